@@ -1,0 +1,47 @@
+"""morphosym: the chapter on morphoelasticity as verified, executable mathematics.
+
+``morphosym.chapter`` is the registry of the chapter's results, in chapter order; each entry is a
+:class:`Derivation` (built on first use) with its steps, its verdict against the printed form and
+its independent numeric checks.
+"""
+
+from __future__ import annotations
+
+from . import rod, symbols
+from ._derivation import (
+    Chapter,
+    Check,
+    CheckReport,
+    Derivation,
+    Step,
+    StepCheck,
+    UnknownLabelError,
+    Verification,
+    chapter,
+)
+from ._numeric import Constraint, Parameter, Twin
+from ._printing import latex, pretty, to_latex, to_text
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Chapter",
+    "Check",
+    "CheckReport",
+    "Constraint",
+    "Derivation",
+    "Parameter",
+    "Step",
+    "StepCheck",
+    "Twin",
+    "UnknownLabelError",
+    "Verification",
+    "chapter",
+    "latex",
+    "pretty",
+    "rod",
+    "symbols",
+    "to_latex",
+    "to_text",
+    "__version__",
+]

@@ -1,0 +1,189 @@
+"""Numeric machinery shared by every derivation: admissible parameters and the numeric twin.
+
+A :class:`Parameter` is a named, validated input with its admissible range. A :class:`Twin` is the
+lambdified right-hand side of a derivation's result: called with parameters by name, it accepts
+floats or numpy arrays (broadcast together), rejects inadmissible values with a ``ValueError`` that
+names the parameter and its range, and evaluates a ``Piecewise`` branch by branch on masks, so that a
+branch is never evaluated outside its own phase (numpy would otherwise evaluate every branch
+everywhere and warn about, or propagate, NaNs: sympy issues #15014, #28585).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+ArrayLike = float | int | np.ndarray | Sequence[float]
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """An admissible input of a numeric twin: a symbol with its range and meaning.
+
+    Parameters
+    ----------
+    symbol
+        The chapter symbol (its ``name`` is the keyword the twin takes).
+    lower, upper
+        Bounds of the admissible range (``-inf``/``inf`` for none).
+    lower_open, upper_open
+        Whether the bound itself is excluded.
+    meaning
+        A few words for error messages and documentation.
+    """
+
+    symbol: sp.Symbol
+    lower: float = -math.inf
+    upper: float = math.inf
+    lower_open: bool = True
+    upper_open: bool = True
+    meaning: str = ""
+
+    @property
+    def name(self) -> str:
+        """The keyword under which the twin takes this parameter."""
+        return self.symbol.name
+
+    def describe(self) -> str:
+        """The admissible range in interval notation, e.g. ``(0, inf)``."""
+        left = "(" if self.lower_open or math.isinf(self.lower) else "["
+        right = ")" if self.upper_open or math.isinf(self.upper) else "]"
+        return f"{left}{_fmt(self.lower)}, {_fmt(self.upper)}{right}"
+
+    def validate(self, value: Any) -> np.ndarray:
+        """Return ``value`` as a float array, or raise ``ValueError`` naming this parameter."""
+        try:
+            array = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"parameter {self.name!r} ({self.meaning}) must be a real number or an array of "
+                f"real numbers in {self.describe()}; got {value!r}"
+            ) from None
+        if np.iscomplexobj(np.asarray(value)):
+            raise ValueError(f"parameter {self.name!r} must be real; got {value!r}")
+        bad = ~np.isfinite(array)
+        if self.lower_open:
+            bad |= array <= self.lower
+        else:
+            bad |= array < self.lower
+        if self.upper_open:
+            bad |= array >= self.upper
+        else:
+            bad |= array > self.upper
+        # A NaN fails every comparison, so it is caught by isfinite above.
+        if np.any(bad):
+            offender = array[bad].flat[0] if array.ndim else float(array)
+            raise ValueError(
+                f"parameter {self.name!r} ({self.meaning}) must be finite and in "
+                f"{self.describe()}; got {offender!r}"
+            )
+        return array
+
+
+def _fmt(x: float) -> str:
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return repr(float(x)) if x != int(x) else str(int(x))
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """A condition joining several parameters, e.g. ``sigma > -E`` (the stretch stays positive)."""
+
+    condition: sp.Basic
+    message: str
+
+
+def _lambdify(args: Sequence[sp.Symbol], expr: sp.Basic, module: str) -> Callable[..., Any]:
+    return sp.lambdify(list(args), expr, modules=module, cse=True)
+
+
+class Twin:
+    """The numeric twin of a result: the result's right-hand side, lambdified once.
+
+    Called with the parameters by name (floats or arrays, broadcast together); returns a float when
+    every input is a scalar, else an array.
+    """
+
+    def __init__(
+        self,
+        expr: sp.Basic,
+        parameters: Sequence[Parameter],
+        constraints: Sequence[Constraint] = (),
+        label: str = "",
+    ) -> None:
+        self.expr = sp.sympify(expr)
+        self.parameters = tuple(parameters)
+        self.constraints = tuple(constraints)
+        self.label = label
+        symbols = [p.symbol for p in self.parameters]
+        unknown = self.expr.free_symbols - set(symbols)
+        if unknown:
+            names = ", ".join(sorted(str(u) for u in unknown))
+            raise ValueError(f"result of {label or 'derivation'} has undeclared symbols: {names}")
+        if isinstance(self.expr, sp.Piecewise):
+            self._branches = [
+                (_lambdify(symbols, e, "numpy"), _lambdify(symbols, c, "numpy"))
+                for e, c in self.expr.args
+            ]
+            self._whole = None
+        else:
+            self._branches = []
+            self._whole = _lambdify(symbols, self.expr, "numpy")
+        self._constraints = [
+            (_lambdify(symbols, c.condition, "numpy"), c.message) for c in self.constraints
+        ]
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Parameter names, in the order of :attr:`parameters`."""
+        return tuple(p.name for p in self.parameters)
+
+    def _arrays(self, kwargs: Mapping[str, Any]) -> list[np.ndarray]:
+        unknown = sorted(set(kwargs) - set(self.names))
+        if unknown:
+            raise ValueError(
+                f"unknown parameter {unknown[0]!r} for {self.label}; expected {', '.join(self.names)}"
+            )
+        missing = [n for n in self.names if n not in kwargs]
+        if missing:
+            raise ValueError(
+                f"missing parameter {missing[0]!r} for {self.label}; expected {', '.join(self.names)}"
+            )
+        arrays = [p.validate(kwargs[p.name]) for p in self.parameters]
+        for check, message in self._constraints:
+            ok = np.asarray(check(*arrays), dtype=bool)
+            if not np.all(ok):
+                raise ValueError(f"{self.label}: {message}")
+        return arrays
+
+    def __call__(self, **kwargs: Any) -> Any:
+        """Evaluate the twin; see the class docstring."""
+        arrays = self._arrays(kwargs)
+        scalar = all(a.ndim == 0 for a in arrays)
+        shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
+        full = [np.broadcast_to(a, shape) for a in arrays]
+        if self._whole is not None:
+            out = np.broadcast_to(np.asarray(self._whole(*full), dtype=float), shape).copy()
+        else:
+            out = np.full(shape, np.nan)
+            todo = np.ones(shape, dtype=bool)
+            for value, condition in self._branches:
+                mask = todo & np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
+                if np.any(mask):
+                    out[mask] = value(*(f[mask] for f in full))
+                todo &= ~mask
+        return float(out) if scalar else out
+
+    def mp(self, **kwargs: Any) -> Any:
+        """Evaluate the twin in mpmath at the current ``mpmath.mp.dps`` (scalars only)."""
+        symbols = [p.symbol for p in self.parameters]
+        if not hasattr(self, "_mp"):
+            self._mp = _lambdify(symbols, self.expr, "mpmath")
+        self._arrays({n: float(v) for n, v in kwargs.items()})
+        return self._mp(*(kwargs[n] for n in self.names))
