@@ -395,13 +395,14 @@ class Derivation:
         worst = 0.0
         details = ""
         for params in sets:
-            if check.precision == "mpmath":
-                with mpmath.workdps(30):
+            try:
+                with np.errstate(invalid="raise", divide="raise"), mpmath.workdps(30 if check.precision == "mpmath" else 15):
                     closed, reference = check.run(self, params)
                     error = relative_error(closed, reference)
-            else:
-                closed, reference = check.run(self, params)
-                error = relative_error(closed, reference)
+            except (ArithmeticError, ValueError, RuntimeError, TypeError) as exc:
+                # A result that cannot even be evaluated along the reference fails its check.
+                failure = f"{type(exc).__name__} at {dict(params)}: {exc}"
+                return CheckReport(check.method, tuple(sets), math.inf, check.tolerance, False, failure)
             worst = max(worst, error)
         if check.details is not None:
             details = check.details(self, sets[0])

@@ -117,7 +117,9 @@ class Twin:
         constraints: Sequence[Constraint] = (),
         label: str = "",
     ) -> None:
-        self.expr = sp.sympify(expr)
+        # A Piecewise inside an expression (−Piecewise(...), say) is folded to the top, so that
+        # its branches are always evaluated on their own masks.
+        self.expr = sp.piecewise_fold(sp.sympify(expr))
         self.parameters = tuple(parameters)
         self.constraints = tuple(constraints)
         self.label = label

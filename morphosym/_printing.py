@@ -30,7 +30,9 @@ def latex(expr: sp.Basic) -> str:
 
 def pretty(expr: sp.Basic) -> str:
     """Unicode rendering of a SymPy expression for a terminal, in the chapter's notation."""
-    return sp.pretty(expr.xreplace(_DISPLAY), use_unicode=True, wrap_line=False)
+    with sp.evaluate(False):  # an unevaluated step (Gt(..., evaluate=False)) must stay a relation
+        shown = expr.xreplace(_DISPLAY)
+    return sp.pretty(shown, use_unicode=True, wrap_line=False)
 
 
 def prose_latex(text: str) -> str:

@@ -23,6 +23,7 @@ import sympy as sp
 from ._derivation import Check, Derivation, Step, chapter
 from ._numeric import ArrayLike, Constraint, Parameter
 from .symbols import (
+    UNICODE_NAMES,
     E,
     G_of,
     L0,
@@ -288,51 +289,52 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
     """Steps from σ = µ(x² − 1/x) to the closed-form positive root x(σ/µ)."""
     law = NEO_HOOKEAN.subs(alpha, unknown)
     cubic = sp.Eq(mu * unknown**3 - stress * unknown - mu, 0)
+    x, q = UNICODE_NAMES[unknown], f"q = {UNICODE_NAMES[stress]}/µ"
     hyperbolic, cardano, trigonometric = _root_branches(_q)
     ratio = ((stress, _q * mu),)
     return (
         Step(sp.Eq(stress, law), law_reason, premise=True),
-        Step(cubic, "multiply by x > 0: a cubic in the stretch", using=((stress, law),)),
+        Step(cubic, f"multiply by {x} > 0: a cubic in the stretch", using=((stress, law),)),
         Step(
             sp.Gt(sp.diff(law, unknown), 0, evaluate=False),
-            "the law increases strictly in x > 0 …",
+            f"the law increases strictly in {x} > 0 …",
         ),
         Step(
             sp.Eq(sp.Limit(law, unknown, 0, "+"), -sp.oo),
-            "… from −∞ at x → 0",
+            f"… from −∞ at {x} → 0",
         ),
         Step(
             sp.Eq(sp.Limit(law, unknown, sp.oo), sp.oo),
-            "… to ∞: exactly one positive root for every σ/µ",
+            f"… to ∞: exactly one positive root {x} for every {q}",
         ),
         Step(
             sp.Eq(unknown, hyperbolic),
-            "σ/µ < 0: hyperbolic form of the single real root (no cancellation)",
+            f"{q} < 0: hyperbolic form of the single real root (no cancellation)",
             solves=cubic,
             using=ratio,
             spot={_q: (-40.0, -0.01), mu: (0.2, 5.0)},
         ),
         Step(
             sp.Eq(unknown, cardano),
-            "0 ≤ σ/µ ≤ 3/∛4: Cardano's formula, both terms positive",
+            f"0 ≤ {q} ≤ 3/∛4: Cardano's formula, both terms positive",
             solves=cubic,
             using=ratio,
             spot={_q: (0.0, float(_SPLIT)), mu: (0.2, 5.0)},
         ),
         Step(
             sp.Eq(unknown, trigonometric),
-            "σ/µ > 3/∛4: three real roots, the largest (trigonometric form) is the positive one",
+            f"{q} > 3/∛4: three real roots; the largest (trigonometric form) is the positive one",
             solves=cubic,
             using=ratio,
             spot={_q: (float(_SPLIT), 40.0), mu: (0.2, 5.0)},
         ),
         Step(
             sp.Eq(sp.Subs(cardano, _q, _SPLIT), sp.Subs(trigonometric, _q, _SPLIT)),
-            "the Cardano and trigonometric forms meet at σ/µ = 3/∛4 (both 2^(2/3))",
+            f"the Cardano and trigonometric forms meet at {q} = 3/∛4 (both 2^(2/3))",
         ),
         Step(
             sp.Eq(unknown, _positive_root(stress / mu)),
-            "assemble the branches: the positive root over the whole range of σ/µ",
+            f"assemble the branches: the positive root over the whole range of {q}",
             solves=cubic,
             using=ratio,
             spot={_q: (-40.0, 40.0), mu: (0.2, 5.0)},
@@ -1398,7 +1400,12 @@ def homeostatic_stability() -> Derivation:
         assumptions=("As for (1.21a).",),
         steps=(
             Step(sp.Eq(alpha_dot, rate), "(1.21), with the rate constant k", premise=True),
-            Step(sp.Eq(omega, slope), "linearise about α*: δα̇ = ω δα, ω = ∂(α̇)/∂α at α*", premise=True),
+            Step(
+                sp.Eq(omega, sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star)),
+                "linearise about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
+                premise=True,
+            ),
+            Step(sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope), "differentiate"),
             Step(
                 sp.Eq(omega, eigen),
                 "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*)",

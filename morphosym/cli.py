@@ -1,0 +1,194 @@
+"""The ``morphosym`` command line: list, show, verify and evaluate the chapter's results.
+
+Exit status: 0 on success, 1 when a check or a step fails (``verify``), 2 for a usage error (an
+unknown label, a bad parameter).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+from ._derivation import Derivation, UnknownLabelError, Verification, chapter
+from ._printing import to_latex, to_text
+
+
+class UsageError(Exception):
+    """A mistake in the command line: reported on stderr with exit status 2."""
+
+
+def _lookup(label: str) -> Derivation:
+    try:
+        return chapter[label]
+    except UnknownLabelError as error:
+        raise UsageError(str(error)) from None
+
+
+def _status(derivation: Derivation, verification: Verification | None) -> str:
+    if not derivation.checks:
+        return "no check (definition)" if derivation.verdict == "definition" else "no check"
+    if verification is None:
+        return f"{len(derivation.checks)} check(s), not run"
+    passed = sum(r.passed for r in verification.reports)
+    word = "passed" if verification.passed else "FAILED"
+    return f"{word} {passed}/{len(verification.reports)}"
+
+
+def _table(rows: Sequence[Sequence[str]], header: Sequence[str]) -> str:
+    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
+    lines = ["  ".join(str(h).ljust(w) for h, w in zip(header, widths, strict=True)).rstrip()]
+    lines.append("  ".join("-" * w for w in widths))
+    lines += ["  ".join(str(c).ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows]
+    return "\n".join(lines)
+
+
+def cmd_list(args: argparse.Namespace) -> int:
+    """``morphosym list``: a row per registered result."""
+    rows = []
+    for label in chapter:
+        d = chapter[label]
+        verification = None if args.no_check else d.check()
+        rows.append((d.label, d.section, d.verdict, _status(d, verification), d.title))
+    print(_table(rows, ("label", "section", "verdict", "checks", "title")))
+    return 0
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    """``morphosym show LABEL``: the derivation step by step."""
+    d = _lookup(args.label)
+    steps = d.verify_steps()
+    if args.latex:
+        sys.stdout.write(to_latex(d, steps))
+    else:
+        sys.stdout.write(to_text(d, steps, d.check() if args.check else None))
+    return 0
+
+
+def _record(d: Derivation, verification: Verification) -> dict[str, Any]:
+    steps = d.verify_steps()
+    return {
+        "label": d.label,
+        "title": d.title,
+        "section": d.section,
+        "verdict": d.verdict,
+        "printed_agrees": d.agrees_with_printed(),
+        "steps": [{"index": s.index, "status": s.status} for s in steps],
+        "checks": [r.as_dict() for r in verification.reports],
+    }
+
+
+def cmd_verify(args: argparse.Namespace) -> int:
+    """``morphosym verify``: every step and every check; exit 1 if anything fails."""
+    rows, records = [], []
+    failures = 0
+    totals = {"checks": 0, "checks_failed": 0, "steps": 0, "steps_failed": 0}
+    for label in chapter:
+        d = chapter[label]
+        steps = d.verify_steps()
+        verification = d.check()
+        consistent = d.agrees_with_printed() == (d.verdict in ("agrees", "definition", "ambiguous"))
+        step_failures = sum(not s.passed for s in steps)
+        check_failures = sum(not r.passed for r in verification.reports)
+        totals["checks"] += len(verification.reports)
+        totals["checks_failed"] += check_failures
+        totals["steps"] += len(steps)
+        totals["steps_failed"] += step_failures
+        ok = consistent and not step_failures and not check_failures
+        failures += not ok
+        worst = f"{verification.max_rel_error:.1e}" if verification.reports else "-"
+        counts = {k: sum(s.status == k for s in steps) for k in ("symbolic", "numeric", "premise")}
+        step_text = f"{counts['symbolic']}s {counts['numeric']}n {counts['premise']}p"
+        if step_failures:
+            step_text += f" {step_failures} FAILED"
+        rows.append(
+            (
+                d.label,
+                d.verdict if consistent else f"{d.verdict} (INCONSISTENT)",
+                step_text,
+                _status(d, verification),
+                worst,
+                "ok" if ok else "FAIL",
+            )
+        )
+        records.append(_record(d, verification))
+    print(_table(rows, ("label", "verdict", "steps", "checks", "max rel err", "")))
+    print(
+        f"\nverify: {len(rows)} results, {failures} failing; "
+        f"{totals['checks'] - totals['checks_failed']} of {totals['checks']} checks passed; "
+        f"{totals['steps'] - totals['steps_failed']} of {totals['steps']} steps verified "
+        "(s symbolic, n numeric spot check, p premise)"
+    )
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as handle:
+            json.dump(records, handle, indent=2, ensure_ascii=False)
+            handle.write("\n")
+    return 1 if failures else 0
+
+
+def _parse_value(text: str) -> Any:
+    if "," in text:
+        return [_parse_value(part) for part in text.split(",")]
+    try:
+        return float(text)
+    except ValueError:
+        raise UsageError(f"not a number: {text!r}") from None
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    """``morphosym eval LABEL name=value ...``: evaluate a result's numeric twin."""
+    d = _lookup(args.label)
+    if d.twin is None:
+        raise UsageError(f"{d.label} is a relation without a numeric twin")
+    params = {}
+    for item in args.params:
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise UsageError(f"parameters are name=value; got {item!r} (expected {', '.join(d.twin.names)})")
+        params[name] = _parse_value(value)
+    try:
+        value = d.twin(**params)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+    print(value if isinstance(value, float) else " ".join(repr(float(v)) for v in value))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``morphosym`` command."""
+    parser = argparse.ArgumentParser(
+        prog="morphosym", description="The chapter on morphoelasticity, derived and verified."
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("list", help="a row per registered result: label, verdict, check status")
+    p.add_argument("--no-check", action="store_true", help="do not run the numeric checks")
+    p.set_defaults(run=cmd_list)
+    p = sub.add_parser("show", help="a derivation step by step")
+    p.add_argument("label", help="chapter equation number, e.g. 1.21 or 1.21a")
+    p.add_argument("--latex", action="store_true", help="print LaTeX instead of text")
+    p.add_argument("--check", action="store_true", help="also run and report the numeric checks")
+    p.set_defaults(run=cmd_show)
+    p = sub.add_parser("verify", help="run every step check and numeric check")
+    p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
+    p.set_defaults(run=cmd_verify)
+    p = sub.add_parser("eval", help="evaluate a result's numeric twin: eval 1.21a sigma_star=2 mu=1")
+    p.add_argument("label")
+    p.add_argument("params", nargs="*", metavar="name=value", help="comma-separated values for arrays")
+    p.set_defaults(run=cmd_eval)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.run(args))
+    except UsageError as error:
+        print(f"morphosym: error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
