@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from . import rod, symbols
 from ._derivation import (
+    VERDICTS,
     Chapter,
     Check,
     CheckReport,
@@ -25,6 +26,7 @@ from ._printing import latex, pretty, to_latex, to_text
 __version__ = "0.1.0"
 
 __all__ = [
+    "VERDICTS",
     "Chapter",
     "Check",
     "CheckReport",
@@ -36,6 +38,7 @@ __all__ = [
     "Twin",
     "UnknownLabelError",
     "Verification",
+    "__version__",
     "chapter",
     "latex",
     "pretty",
@@ -43,5 +46,4 @@ __all__ = [
     "symbols",
     "to_latex",
     "to_text",
-    "__version__",
 ]

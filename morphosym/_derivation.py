@@ -150,7 +150,9 @@ def verify_step(index: int, step: Step) -> StepCheck:
     relation = step.relation
     if isinstance(relation, sp.logic.boolalg.BooleanAtom):
         return StepCheck(
-            index, "failed", "the relation was evaluated when built: build it unevaluated (Subs, evaluate=False)"
+            index,
+            "failed",
+            "the relation was evaluated when built: build it unevaluated (Subs, evaluate=False)",
         )
     if step.ode is not None:
         equation, ics = step.ode
@@ -248,9 +250,7 @@ class CheckReport:
             "max_rel_error": float(f"{self.max_rel_error:.6e}"),
             "tolerance": self.tolerance,
             "passed": self.passed,
-            "parameters": [
-                {k: float(f"{v:.12g}") for k, v in sorted(p.items())} for p in self.parameters
-            ],
+            "parameters": [{k: float(f"{v:.12g}") for k, v in sorted(p.items())} for p in self.parameters],
         }
 
 
@@ -396,7 +396,10 @@ class Derivation:
         details = ""
         for params in sets:
             try:
-                with np.errstate(invalid="raise", divide="raise"), mpmath.workdps(30 if check.precision == "mpmath" else 15):
+                with (
+                    np.errstate(invalid="raise", divide="raise"),
+                    mpmath.workdps(30 if check.precision == "mpmath" else 15),
+                ):
                     closed, reference = check.run(self, params)
                     error = relative_error(closed, reference)
             except (ArithmeticError, ValueError, RuntimeError, TypeError) as exc:
@@ -424,9 +427,7 @@ def _verify_steps_cached(derivation: Derivation) -> tuple[StepCheck, ...]:
     return tuple(verify_step(i + 1, step) for i, step in enumerate(derivation.steps))
 
 
-def same_relation(
-    result: sp.Basic, printed: sp.Basic, parameters: Sequence[Parameter] = ()
-) -> bool:
+def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Parameter] = ()) -> bool:
     """Whether two relations say the same thing.
 
     Compared by difference (``(lhs - rhs)`` of one against the other), else by substituting the
@@ -498,7 +499,9 @@ class Chapter(Mapping[str, Derivation]):
     def __init__(self) -> None:
         self._entries: dict[str, _Entry] = {}
 
-    def register(self, label: str, section: str) -> Callable[[Callable[[], Derivation]], Callable[[], Derivation]]:
+    def register(
+        self, label: str, section: str
+    ) -> Callable[[Callable[[], Derivation]], Callable[[], Derivation]]:
         """Decorator: register a builder of the derivation ``label`` (cached on first call)."""
         label_key(label)
 

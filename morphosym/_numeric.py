@@ -130,16 +130,13 @@ class Twin:
             raise ValueError(f"result of {label or 'derivation'} has undeclared symbols: {names}")
         if isinstance(self.expr, sp.Piecewise):
             self._branches = [
-                (_lambdify(symbols, e, "numpy"), _lambdify(symbols, c, "numpy"))
-                for e, c in self.expr.args
+                (_lambdify(symbols, e, "numpy"), _lambdify(symbols, c, "numpy")) for e, c in self.expr.args
             ]
             self._whole = None
         else:
             self._branches = []
             self._whole = _lambdify(symbols, self.expr, "numpy")
-        self._constraints = [
-            (_lambdify(symbols, c.condition, "numpy"), c.message) for c in self.constraints
-        ]
+        self._constraints = [(_lambdify(symbols, c.condition, "numpy"), c.message) for c in self.constraints]
 
     @property
     def names(self) -> tuple[str, ...]:

@@ -23,11 +23,11 @@ import sympy as sp
 from ._derivation import Check, Derivation, Step, chapter
 from ._numeric import ArrayLike, Constraint, Parameter
 from .symbols import (
+    L0,
+    S0,
     UNICODE_NAMES,
     E,
     G_of,
-    L0,
-    S0,
     a,
     alpha,
     alpha_dot,
@@ -60,11 +60,11 @@ from .symbols import (
 )
 
 __all__ = [
-    "walls_stress",
-    "homeostatic_stretch",
-    "tip_extension_rate",
-    "neo_hookean_stretch",
     "LAWS",
+    "homeostatic_stretch",
+    "neo_hookean_stretch",
+    "tip_extension_rate",
+    "walls_stress",
 ]
 
 # --------------------------------------------------------------------------------- the materials
@@ -108,9 +108,7 @@ def _check(
 ) -> Check:
     """A :class:`Check` whose default samples are ``extra`` plus seeded draws from ``space``."""
     rng = random.Random(zlib.crc32(method.encode()))
-    drawn = tuple(
-        {name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws)
-    )
+    drawn = tuple({name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws))
     return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details)
 
 
@@ -236,7 +234,7 @@ def _run_hooke_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.2a", section="1.2.1")
 def hooke_rod_length() -> Derivation:
-    """Length l = (σ/E + 1) L0 of a Hookean rod: linear in the stress (after (1.2))."""
+    """Length l = (σ/E + 1) L0 of a Hookean rod: linear in the stress (1.2a)."""
     length = (sigma / E + 1) * L0
     return Derivation(
         label="1.2a",
@@ -282,7 +280,10 @@ def _root_branches(q: sp.Basic) -> tuple[sp.Basic, sp.Basic, sp.Basic]:
 
 def _positive_root(q: sp.Basic) -> sp.Piecewise:
     hyperbolic, cardano, trigonometric = _root_branches(q)
-    return sp.Piecewise((hyperbolic, q < 0), (cardano, q <= _SPLIT), (trigonometric, True))
+    # Branch points chosen for conditioning: the hyperbolic form is exact for every q < 0 but is
+    # 0·∞ as q → 0⁻; Cardano's is well conditioned on [−1, 3/∛4] (its two terms at worst cancel by
+    # a factor 1.5, at q = −1); the trigonometric form takes the three-real-root regime.
+    return sp.Piecewise((hyperbolic, q < -1), (cardano, q <= _SPLIT), (trigonometric, True))
 
 
 def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple[Step, ...]:
@@ -309,17 +310,17 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
         ),
         Step(
             sp.Eq(unknown, hyperbolic),
-            f"{q} < 0: hyperbolic form of the single real root (no cancellation)",
+            f"{q} < −1: hyperbolic form of the single real root (no cancellation at large |q|)",
             solves=cubic,
             using=ratio,
-            spot={_q: (-40.0, -0.01), mu: (0.2, 5.0)},
+            spot={_q: (-40.0, -1.0), mu: (0.2, 5.0)},
         ),
         Step(
             sp.Eq(unknown, cardano),
-            f"0 ≤ {q} ≤ 3/∛4: Cardano's formula, both terms positive",
+            f"−1 ≤ {q} ≤ 3/∛4: Cardano's formula, one real root (the terms cancel by at most 1.5×)",
             solves=cubic,
             using=ratio,
-            spot={_q: (0.0, float(_SPLIT)), mu: (0.2, 5.0)},
+            spot={_q: (-1.0, float(_SPLIT)), mu: (0.2, 5.0)},
         ),
         Step(
             sp.Eq(unknown, trigonometric),
@@ -365,7 +366,7 @@ def _run_stretch_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any
     for q in (p["sigma_over_mu"], 0.5 * p["sigma_over_mu"], -p["sigma_over_mu"]):
         stress = mpmath.mpf(q) * modulus
         guess = _invert_law(lambda x: float(_neo_hookean(x, p["mu"])), float(stress))
-        root = mpmath.findroot(lambda x: _neo_hookean_mp(x, modulus) - stress, mpmath.mpf(guess))
+        root = mpmath.findroot(lambda x, s=stress: _neo_hookean_mp(x, modulus) - s, mpmath.mpf(guess))
         reference.append(root)
         closed.append(d.twin.mp(**{name: stress, "mu": modulus}))
     return closed, reference
@@ -393,7 +394,7 @@ def _stretch_checks() -> tuple[Check, ...]:
 
 @chapter.register("1.2b", section="1.2.1")
 def neo_hookean_rod_stretch() -> Derivation:
-    """Stretch α(σ) of the neo-Hookean rod σ = µ(α² − α⁻¹): the real positive root (after (1.2))."""
+    """Stretch α(σ) of the neo-Hookean rod σ = µ(α² − α⁻¹): the real positive root (1.2b)."""
     return Derivation(
         label="1.2b",
         title="Neo-Hookean rod: stretch as a function of the stress",
@@ -483,7 +484,7 @@ def pure_growth_law() -> Derivation:
 
 @chapter.register("1.3a", section="1.2.2")
 def uniform_growth_stretch() -> Derivation:
-    """Uniform growth G = 1: γ(t) = 1 + t with γ(0) = 1 (after (1.3))."""
+    """Uniform growth G = 1: γ(t) = 1 + t with γ(0) = 1 (1.3a)."""
     step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = G = 1 with γ(0) = 1")
     return Derivation(
         label="1.3a",
@@ -499,15 +500,13 @@ def uniform_growth_stretch() -> Derivation:
         "Corrected: γ = 1 + t, as the chapter uses for the same uniform growth in (1.18). γ = t "
         "holds only asymptotically, for t ≫ 1.",
         parameters=(P_t,),
-        checks=(
-            _check("scipy solve_ivp of ∂γ/∂t = 1, γ(0) = 1", _run_uniform_growth, {"T": (0.1, 10.0)}),
-        ),
+        checks=(_check("scipy solve_ivp of ∂γ/∂t = 1, γ(0) = 1", _run_uniform_growth, {"T": (0.1, 10.0)}),),
     )
 
 
 @chapter.register("1.3b", section="1.2.2")
 def uniform_growth_position() -> Derivation:
-    """Uniform growth: s(S0, t) = S0 (1 + t) and l(t) = L0 (1 + t) (after (1.3))."""
+    """Uniform growth: s(S0, t) = S0 (1 + t) and l(t) = L0 (1 + t) (1.3b)."""
     step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = 1 with γ(0) = 1")
     x = sp.Symbol("x", positive=True)
     position = sp.Integral(solution, (x, 0, S0))
@@ -540,7 +539,7 @@ def uniform_growth_position() -> Derivation:
 
 @chapter.register("1.3c", section="1.2.2")
 def exponential_growth_position() -> Derivation:
-    """Exponential growth G = kγ: s(S0, t) = S0 e^{kt} (after (1.3))."""
+    """Exponential growth G = kγ: s(S0, t) = S0 e^{kt} (1.3c)."""
     step, solution = _pure_growth_steps(k * gamma, "solve ∂γ/∂t = kγ with γ(0) = 1")
     x = sp.Symbol("x", positive=True)
     position = sp.Integral(solution, (x, 0, S0))
@@ -570,7 +569,7 @@ def exponential_growth_position() -> Derivation:
 
 @chapter.register("1.3d", section="1.2.2")
 def exponential_growth_length() -> Derivation:
-    """Exponential growth: the rod length l(t) = L0 e^{kt} (after (1.3))."""
+    """Exponential growth: the rod length l(t) = L0 e^{kt} (1.3d)."""
     return Derivation(
         label="1.3d",
         title="Exponential growth: rod length",
@@ -640,7 +639,9 @@ def _zone_increment(rate: float, step: float) -> float:
     return float(solution.y[0, -1])
 
 
-def _tip_stepping(L0_: float, zone: float, rate: float, step: float, steps: int, cells: int = 48) -> np.ndarray:
+def _tip_stepping(
+    L0_: float, zone: float, rate: float, step: float, steps: int, cells: int = 48
+) -> np.ndarray:
     """The chapter's discrete process: at each step, the material in the zone grows by γ(Δt).
 
     Returns the rod lengths l_0, …, l_n at the step times.
@@ -703,9 +704,10 @@ def _tip_convergence_table(d: Derivation, p: Mapping[str, float]) -> str:
     ]
     previous = None
     for steps in (16, 32, 64, 128, 256, 512):
-        error = abs(_stepping_at(p, steps) - closed) / closed
+        length = _stepping_at(p, steps)
+        error = abs(length - closed) / closed
         order = "" if previous is None else f"{math.log2(previous / error):6.3f}"
-        rows.append(f"{steps:5d}  {horizon / steps:10.4e}  {_stepping_at(p, steps):17.12f}  {error:14.4e}      {order}")
+        rows.append(f"{steps:5d}  {horizon / steps:10.4e}  {length:17.12f}  {error:14.4e}      {order}")
         previous = error
     return "\n".join(rows)
 
@@ -721,9 +723,7 @@ def tip_growth_law() -> Derivation:
         label="1.4",
         title="Tip growth: the growth law",
         section="1.2.2",
-        assumptions=(
-            "Growth only in a zone of current length a; ∂s/∂S0 = γ; s(S0, 0) = S0, γ(0) = 1.",
-        ),
+        assumptions=("Growth only in a zone of current length a; ∂s/∂S0 = γ; s(S0, 0) = S0, γ(0) = 1.",),
         steps=(Step(law, "exponential growth restricted to the zone", premise=True),),
         result=law,
         printed=law,
@@ -755,11 +755,20 @@ def tip_step_stretch() -> Derivation:
                 "chain rule: ∂s_{i+1}/∂S0 = (∂s_{i+1}/∂s_i)(∂s_i/∂S0) (1.5)",
                 premise=True,
             ),
-            Step(sp.Eq(step_stretch, ratio), "solve for the stretch of one step", solves=sp.Eq(gamma_i, step_stretch * gamma_prev)),
+            Step(
+                sp.Eq(step_stretch, ratio),
+                "solve for the stretch of one step",
+                solves=sp.Eq(gamma_i, step_stretch * gamma_prev),
+            ),
             Step(
                 sp.Eq(step_stretch, sp.exp(k * dt)),
                 "substitute γ_i, γ_{i−1} and t_i = t_{i−1} + Δt",
-                using=((step_stretch, ratio), (gamma_i, sp.exp(k * t_i)), (gamma_prev, sp.exp(k * t_prev)), (t_i, t_prev + dt)),
+                using=(
+                    (step_stretch, ratio),
+                    (gamma_i, sp.exp(k * t_i)),
+                    (gamma_prev, sp.exp(k * t_prev)),
+                    (t_i, t_prev + dt),
+                ),
             ),
         ),
         result=sp.Eq(step_stretch, sp.exp(k * dt)),
@@ -782,7 +791,7 @@ def tip_step_stretch() -> Derivation:
 
 @chapter.register("1.5a", section="1.2.2")
 def tip_step_extension() -> Derivation:
-    """Per-step extension Δl = a(e^{kΔt} − 1), the same at every step (after (1.5))."""
+    """Per-step extension Δl = a(e^{kΔt} − 1), the same at every step (1.5a)."""
     extension = a * (sp.exp(k * dt) - 1)
     return Derivation(
         label="1.5a",
@@ -796,7 +805,11 @@ def tip_step_extension() -> Derivation:
                 "the zone 0 < s_i < a becomes a e^{kΔt} long; the rest is unchanged",
                 premise=True,
             ),
-            Step(sp.Eq(dl, extension), "substitute (1.5)", using=((dl, a * step_stretch - a), (step_stretch, sp.exp(k * dt)))),
+            Step(
+                sp.Eq(dl, extension),
+                "substitute (1.5)",
+                using=((dl, a * step_stretch - a), (step_stretch, sp.exp(k * dt))),
+            ),
             Step(sp.Eq(sp.Derivative(extension, t_i), 0), "independent of the actual time t_i"),
         ),
         result=sp.Eq(dl, extension),
@@ -818,7 +831,7 @@ def tip_step_extension() -> Derivation:
 
 @chapter.register("1.5b", section="1.2.2")
 def tip_extension_law() -> Derivation:
-    """Continuum extension rate dl/dt = k a: linear growth of the rod (after (1.5))."""
+    """Continuum extension rate dl/dt = k a: linear growth of the rod (1.5b)."""
     x = sp.Symbol("x", positive=True)
     return Derivation(
         label="1.5b",
@@ -827,7 +840,11 @@ def tip_extension_law() -> Derivation:
         assumptions=("Tip growth (1.4) with ∂s/∂S0 = γ, and l ≥ a.",),
         steps=(
             Step(sp.Eq(dl, a * (sp.exp(k * dt) - 1)), "extension per step (1.5a)", premise=True),
-            Step(sp.Eq(sp.Limit(dl / dt, dt, 0), k * a), "the rate as Δt → 0", using=((dl, a * (sp.exp(k * dt) - 1)),)),
+            Step(
+                sp.Eq(sp.Limit(dl / dt, dt, 0), k * a),
+                "the rate as Δt → 0",
+                using=((dl, a * (sp.exp(k * dt) - 1)),),
+            ),
             Step(
                 sp.Eq(l_dot, sp.Integral(k * gamma_of(x), (x, 0, S0))),
                 "the continuum: dl/dt = ∫ ∂tγ dS0 over the zone, whose material has ∫ γ dS0 = a",
@@ -874,7 +891,11 @@ def growth_decomposition() -> Derivation:
         title="Decomposition of the stretch into elastic and growth parts",
         section="1.2.4",
         assumptions=("α satisfies a constitutive law H(α, σ) = 0; γ a growth law ∂tγ = G(α, γ, σ).",),
-        steps=(Step(relation, "the geometric stretch is the product of elastic and growth stretch", premise=True),),
+        steps=(
+            Step(
+                relation, "the geometric stretch is the product of elastic and growth stretch", premise=True
+            ),
+        ),
         result=relation,
         printed=relation,
         verdict="definition",
@@ -965,7 +986,7 @@ def walls_hooke_stress() -> Derivation:
 
 @chapter.register("1.18a", section="1.2.4")
 def walls_hooke_limit() -> Derivation:
-    """As t → ∞ the Hookean wall stress tends to −E: finite (after (1.18))."""
+    """As t → ∞ the Hookean wall stress tends to −E: finite (1.18a)."""
     _, stress = _walls_sigma(HOOKE)
     return Derivation(
         label="1.18a",
@@ -1008,7 +1029,7 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 
 @chapter.register("1.18b", section="1.2.4")
 def walls_neo_hookean_law() -> Derivation:
-    """The neo-Hookean law σ = µ(α² − α⁻¹) used for (1.19) (text before (1.19))."""
+    """The neo-Hookean law σ = µ(α² − α⁻¹) behind (1.19), misprinted before it (1.18b)."""
     return Derivation(
         label="1.18b",
         title="The neo-Hookean law introduced before (1.19)",
@@ -1059,10 +1080,8 @@ def walls_neo_hookean_stress() -> Derivation:
         label="1.19",
         title="Rod between walls, neo-Hookean: compressive stress",
         section="1.2.4",
-        assumptions=(
-            "As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",
-        ),
-        steps=steps + (Step(sp.Eq(stress, reading.rhs), "the chapter's arrangement"),),
+        assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
+        steps=(*steps, Step(sp.Eq(stress, reading.rhs), "the chapter's arrangement")),
         result=sp.Eq(sigma, stress),
         printed=sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - t + 1)),
         reading=reading,
@@ -1091,7 +1110,7 @@ def _unbounded_below(result: sp.Basic, printed: sp.Basic) -> bool:
 
 @chapter.register("1.19a", section="1.2.4")
 def walls_neo_hookean_limit() -> Derivation:
-    """The neo-Hookean wall stress is unbounded: σ/t → −µ, σ → −∞ (after (1.19))."""
+    """The neo-Hookean wall stress is unbounded: σ/t → −µ, σ → −∞ (1.19a)."""
     _, stress = _walls_sigma(NEO_HOOKEAN)
     return Derivation(
         label="1.19a",
@@ -1133,7 +1152,9 @@ def _away_from_zero(q: float) -> float:
     return q + math.copysign(0.01, q) if q != 0 else 0.01
 
 
-def _homeostasis_numeric(sigma_star_: float, mu_: float, k_: float, horizon: float, method: str = "DOP853") -> Any:
+def _homeostasis_numeric(
+    sigma_star_: float, mu_: float, k_: float, horizon: float, method: str = "DOP853"
+) -> Any:
     """(1.20) itself, in γ: ∂γ/∂t = kγ(σ − σ*), σ = µ(α² − 1/α) at α = 1/γ (walls), γ(0) = 1."""
 
     def rhs(_: float, y: np.ndarray) -> list[float]:
@@ -1245,7 +1266,7 @@ def homeostatic_stretch_rate() -> Derivation:
 
 @chapter.register("1.21a", section="1.2.4")
 def homeostatic_equilibrium() -> Derivation:
-    """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (after (1.21))."""
+    """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (1.21a)."""
     return Derivation(
         label="1.21a",
         title="Homeostasis between walls: the equilibrium stretch α*",
@@ -1257,8 +1278,8 @@ def homeostatic_equilibrium() -> Derivation:
                 "equilibrium of (1.21): σ(α*) = σ* (k > 0 drops out)",
                 premise=True,
             ),
-        )
-        + _root_steps(alpha_star, sigma_star, "equivalently, the law at α* gives the target stress"),
+            *_root_steps(alpha_star, sigma_star, "equivalently, the law at α* gives the target stress"),
+        ),
         result=sp.Eq(alpha_star, _positive_root(sigma_star / mu)),
         printed=sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1)),
         verdict="agrees",
@@ -1303,7 +1324,7 @@ def _run_growth_direction(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
 
 @chapter.register("1.21b", section="1.2.4")
 def homeostatic_equilibrium_side() -> Derivation:
-    """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (after (1.21))."""
+    """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (1.21b)."""
     law_at = NEO_HOOKEAN.subs(alpha, alpha_star)
     return Derivation(
         label="1.21b",
@@ -1334,7 +1355,7 @@ def homeostatic_equilibrium_side() -> Derivation:
 
 @chapter.register("1.21c", section="1.2.4")
 def homeostatic_growth_direction() -> Derivation:
-    """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (after (1.21))."""
+    """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (1.21c)."""
     rate_at_start = sp.Subs(k * (alpha * sigma_star - mu * (alpha**3 - 1)), alpha, 1)
     return Derivation(
         label="1.21c",
@@ -1389,7 +1410,7 @@ def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
 
 @chapter.register("1.21d", section="1.2.4")
 def homeostatic_stability() -> Derivation:
-    """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (after (1.21))."""
+    """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (1.21d)."""
     rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
     slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
     eigen = -k * mu * (2 * alpha_star**2 + 1 / alpha_star)

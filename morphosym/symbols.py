@@ -24,7 +24,7 @@ def _symbol(name: str, latex: str, unicode: str, **assumptions: bool) -> sp.Symb
 S0 = _symbol("S0", r"S_0", "S₀", positive=True)  #: initial reference arc length
 s = _symbol("s", r"s", "s", positive=True)  #: current arc length
 L0 = _symbol("L0", r"L_0", "L₀", positive=True)  #: initial length of the rod
-l = _symbol("l", r"l", "l", positive=True)  #: current length of the rod
+l = _symbol("l", r"l", "l", positive=True)  # noqa: E741 (the chapter's name) current length
 a = _symbol("a", r"a", "a", positive=True)  #: length of the growth zone (tip growth)
 t = _symbol("t", r"t", "t", nonnegative=True)  #: time
 dt = _symbol("dt", r"\Delta t", "Δt", positive=True)  #: time step of the discrete process
@@ -41,9 +41,7 @@ gamma_star = _symbol("gamma_star", r"\gamma^{*}", "γ*", positive=True)  #: equi
 gamma_i = _symbol("gamma_i", r"\gamma_{i}", "γᵢ", positive=True)  #: growth at step i
 gamma_prev = _symbol("gamma_prev", r"\gamma_{i-1}", "γᵢ₋₁", positive=True)  #: growth at step i-1
 #: stretch of the growth zone over one step, the chapter's ds_{i+1}/ds_i (1.5)
-step_stretch = _symbol(
-    "step_stretch", r"\frac{\partial s_{i+1}}{\partial s_{i}}", "∂sᵢ₊₁/∂sᵢ", positive=True
-)
+step_stretch = _symbol("step_stretch", r"\frac{\partial s_{i+1}}{\partial s_{i}}", "∂sᵢ₊₁/∂sᵢ", positive=True)
 
 # --- stresses and material constants -------------------------------------------------------------
 sigma = _symbol("sigma", r"\sigma", "σ", real=True)  #: Cauchy stress of the rod

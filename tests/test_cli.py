@@ -1,0 +1,81 @@
+"""The command line: list, show, verify (with JSON), eval, and its exit statuses."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from morphosym import chapter
+from morphosym.cli import main
+
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "morphosym", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def test_list_has_a_row_per_result(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    rows = out.splitlines()[2:]
+    assert [row.split()[0] for row in rows] == list(chapter)
+    assert "erratum" in out and "ambiguous" in out and "definition" in out
+    assert "passed" in out and "FAILED" not in out
+
+
+def test_show_text_and_latex(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["show", "1.21"]) == 0
+    text = capsys.readouterr().out
+    assert "(1.21)" in text and "erratum" in text and "Steps" in text and "[symbolic" in text
+    assert main(["show", "1.21a", "--latex"]) == 0
+    tex = capsys.readouterr().out
+    assert "\\tag{1.21a}" in tex and "\\boxed{" in tex and "\\alpha^{*}" in tex
+
+
+def test_show_with_checks(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["show", "1.5b", "--check"]) == 0
+    out = capsys.readouterr().out
+    assert "passed" in out and "order" in out
+
+
+def test_verify_writes_json(tmp_path) -> None:
+    target = tmp_path / "verification.json"
+    result = run("verify", "--json", str(target))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout.strip().splitlines()[-1].startswith("verify: ")
+    records = json.loads(target.read_text())
+    assert [r["label"] for r in records] == list(chapter)
+    for record in records:
+        assert set(record) >= {"label", "title", "verdict", "checks"}
+        for check in record["checks"]:
+            assert set(check) >= {"method", "max_rel_error", "tolerance", "passed"}
+            assert check["passed"] and check["max_rel_error"] <= check["tolerance"]
+
+
+def test_unknown_label_exits_2_naming_the_nearest() -> None:
+    result = run("show", "1.22")
+    assert result.returncode == 2
+    assert "1.22" in result.stderr and "1.21" in result.stderr
+
+
+def test_eval_and_bad_parameters(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["eval", "1.21a", "sigma_star=2", "mu=1"]) == 0
+    assert float(capsys.readouterr().out) == pytest.approx(1.6180339887498949)
+    assert main(["eval", "1.21a", "sigma_star=2", "mu=-1"]) == 2
+    err = capsys.readouterr().err
+    assert "'mu'" in err and "(0, inf)" in err
+    assert main(["eval", "1.21a", "sigma_star=2"]) == 2
+    assert "missing parameter 'mu'" in capsys.readouterr().err
+    assert main(["eval", "1.21a", "sigma_star=x", "mu=1"]) == 2
+    assert main(["eval", "1.1"]) == 2
+
+
+def test_console_script_is_installed() -> None:
+    script = Path(sys.executable).with_name("morphosym")
+    result = subprocess.run([str(script), "show", "1.1"], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0 and "Geometric stretch" in result.stdout

@@ -1,0 +1,120 @@
+"""Every registered derivation: rendered, every step verified, every check passing, mutants caught."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import sympy as sp
+
+from morphosym import VERDICTS, chapter, to_latex, to_text
+from morphosym._printing import latex
+
+LABELS = chapter.labels()
+CHECKED = [label for label in LABELS if chapter[label].checks]
+
+# What issue 2 asks the registry to hold at least (equations and the running-text claims).
+REQUIRED = {
+    "1.1",
+    "1.2",
+    "1.2a",
+    "1.2b",
+    "1.3",
+    "1.3a",
+    "1.3b",
+    "1.3c",
+    "1.3d",
+    "1.4",
+    "1.5",
+    "1.5a",
+    "1.5b",
+    "1.17",
+    "1.18",
+    "1.18a",
+    "1.18b",
+    "1.19",
+    "1.19a",
+    "1.20",
+    "1.21",
+    "1.21a",
+    "1.21b",
+    "1.21c",
+    "1.21d",
+}
+
+
+def test_registry_holds_the_rod_results_in_chapter_order() -> None:
+    assert REQUIRED <= set(LABELS)
+    order = list(chapter)
+    assert order[:6] == ["1.1", "1.2", "1.2a", "1.2b", "1.3", "1.3a"]
+    assert order.index("1.5b") < order.index("1.17") < order.index("1.21") < order.index("1.21a")
+    assert len(chapter) == len(LABELS)
+    assert [d.label for d in chapter.section("1.2.4")][:2] == ["1.17", "1.18"]
+    assert all(d.section.startswith("1.2") for d in chapter.section("1.2"))
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_record_is_well_formed(label: str) -> None:
+    d = chapter[label]
+    assert d.label == label
+    assert d.verdict in VERDICTS
+    assert d.title and d.section and d.steps
+    assert isinstance(d.result, sp.core.relational.Relational)
+    assert isinstance(d.printed, sp.core.relational.Relational)
+    if d.verdict in ("erratum", "ambiguous"):
+        assert d.note, "an erratum or ambiguity needs a note"
+    if d.verdict != "definition":
+        assert d.checks, "every result that is not a definition has an independent check"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        d.label = "0.0"  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_renders_to_latex_and_text(label: str) -> None:
+    d = chapter[label]
+    tex = to_latex(d, d.verify_steps())
+    assert f"\\tag{{{label}}}" in tex
+    assert latex(d.result) in tex
+    assert "\\begin{align*}" in tex and tex.count("&& \\text{") == len(d.steps)
+    text = to_text(d)
+    assert f"({label})" in text and "True" not in text.split("Steps")[1].split("Result")[0]
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_every_step_verifies(label: str) -> None:
+    checks = chapter[label].verify_steps()
+    assert len(checks) == len(chapter[label].steps)
+    failed = [(c.index, c.detail) for c in checks if not c.passed]
+    assert not failed
+    assert any(c.status != "premise" for c in checks) or chapter[label].verdict == "definition"
+
+
+@pytest.mark.parametrize("label", LABELS)
+def test_verdict_matches_the_printed_form(label: str) -> None:
+    d = chapter[label]
+    if d.verdict == "erratum":
+        assert not d.agrees_with_printed()
+    else:
+        assert d.agrees_with_printed()
+    if d.verdict == "ambiguous":
+        assert d.reading is not None
+
+
+@pytest.mark.parametrize("label", CHECKED)
+def test_default_checks_pass(label: str) -> None:
+    verification = chapter[label].check()
+    assert len(verification) == len(chapter[label].checks)
+    assert verification.passed, [(r.method, r.max_rel_error, r.details) for r in verification]
+
+
+@pytest.mark.parametrize("label", CHECKED)
+@pytest.mark.parametrize(
+    "mutate",
+    [lambda rhs: -rhs, lambda rhs: rhs * sp.Rational(11, 10), lambda rhs: rhs * (1 + sp.Rational(1, 10**4))],
+    ids=["sign-flipped", "factor-1.1", "factor-1.0001"],
+)
+def test_an_altered_result_fails_its_checks(label: str, mutate) -> None:
+    d = chapter[label]
+    altered = dataclasses.replace(d, result=sp.Eq(d.result.lhs, mutate(d.result.rhs), evaluate=False))
+    verification = altered.check()
+    assert not any(report.passed for report in verification), [r.max_rel_error for r in verification]
