@@ -177,6 +177,7 @@ class Twin:
                 if np.any(mask):
                     out[mask] = value(*(f[mask] for f in full))
                 todo &= ~mask
+        out = out + 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0
         return float(out) if scalar else out
 
     def mp(self, **kwargs: Any) -> Any:

@@ -14,6 +14,7 @@ import math
 import random
 import zlib
 from collections.abc import Callable, Mapping
+from functools import cache
 from typing import Any
 
 import mpmath
@@ -73,9 +74,34 @@ HOOKE = E * (alpha - 1)
 NEO_HOOKEAN = mu * (alpha**2 - 1 / alpha)
 LAWS = ("hooke", "neo-hookean")
 
-_hooke = sp.lambdify((alpha, E), HOOKE, "numpy")
-_neo_hookean = sp.lambdify((alpha, mu), NEO_HOOKEAN, "numpy")
-_neo_hookean_mp = sp.lambdify((alpha, mu), NEO_HOOKEAN, "mpmath")
+
+@cache
+def _law(name: str, module: str) -> Callable[[Any, Any], Any]:
+    # lambdified on first use: lambdify at import time would pull in numpy's testing machinery
+    expr, args = {"hooke": (HOOKE, (alpha, E)), "neo-hookean": (NEO_HOOKEAN, (alpha, mu))}[name]
+    return sp.lambdify(args, expr, module)
+
+
+def _hooke(stretch: Any, modulus: Any) -> Any:
+    return _law("hooke", "numpy")(stretch, modulus)
+
+
+def _neo_hookean(stretch: Any, modulus: Any) -> Any:
+    return _law("neo-hookean", "numpy")(stretch, modulus)
+
+
+def _neo_hookean_mp(stretch: Any, modulus: Any) -> Any:
+    return _law("neo-hookean", "mpmath")(stretch, modulus)
+
+
+def _neo_hookean_root_mp(stress: Any, modulus: Any) -> Any:
+    """The stretch carrying ``stress`` on the neo-Hookean law: mpmath findroot at the working precision.
+
+    Started from a bracketed float root, so that the 30-digit root is the law's own, not a formula's.
+    """
+    guess = _invert_law(lambda x: float(_neo_hookean(x, float(modulus))), float(stress))
+    return mpmath.findroot(lambda x: _neo_hookean_mp(x, modulus) - stress, mpmath.mpf(guess))
+
 
 # ------------------------------------------------------------------------------------- parameters
 _INF = math.inf
@@ -365,9 +391,7 @@ def _run_stretch_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any
     name = d.parameters[0].name
     for q in (p["sigma_over_mu"], 0.5 * p["sigma_over_mu"], -p["sigma_over_mu"]):
         stress = mpmath.mpf(q) * modulus
-        guess = _invert_law(lambda x: float(_neo_hookean(x, p["mu"])), float(stress))
-        root = mpmath.findroot(lambda x, s=stress: _neo_hookean_mp(x, modulus) - s, mpmath.mpf(guess))
-        reference.append(root)
+        reference.append(_neo_hookean_root_mp(stress, modulus))
         closed.append(d.twin.mp(**{name: stress, "mu": modulus}))
     return closed, reference
 
@@ -1192,9 +1216,7 @@ def _run_equilibrium_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, 
 def _run_equilibrium_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     modulus = mpmath.mpf(p["mu"])
     target = mpmath.mpf(p["sigma_star_over_mu"]) * modulus
-    guess = _invert_law(lambda x: float(_neo_hookean(x, p["mu"])), float(target))
-    root = mpmath.findroot(lambda x: _neo_hookean_mp(x, modulus) - target, mpmath.mpf(guess))
-    return [d.twin.mp(sigma_star=target, mu=modulus)], [root]
+    return [d.twin.mp(sigma_star=target, mu=modulus)], [_neo_hookean_root_mp(target, modulus)]
 
 
 @chapter.register("1.20", section="1.2.4")
@@ -1233,7 +1255,15 @@ def homeostatic_stretch_rate() -> Derivation:
                 sp.Eq(derivative, -sp.Derivative(gamma_of(t), t) / gamma_of(t) ** 2),
                 "chain rule for α = 1/γ",
             ),
-            Step(sp.Eq(alpha_dot, -gamma_dot / gamma**2), "in the rates α̇ = dα/dt, γ̇ = dγ/dt", premise=True),
+            Step(
+                sp.Eq(alpha_dot, -gamma_dot / gamma**2),
+                "the same in the rates α̇ = dα/dt, γ̇ = dγ/dt",
+                using=(
+                    (alpha_dot, sp.Derivative(1 / gamma_of(t), t)),
+                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
+                    (gamma, gamma_of(t)),
+                ),
+            ),
             Step(
                 sp.Eq(alpha_dot, rate),
                 "substitute (1.20), σ = µ(α² − 1/α) and γ = 1/α",
@@ -1398,8 +1428,7 @@ def homeostatic_growth_direction() -> Derivation:
 def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     modulus, rate = mpmath.mpf(p["mu"]), mpmath.mpf(p["k"])
     target = mpmath.mpf(p["sigma_star_over_mu"]) * modulus
-    guess = _invert_law(lambda x: float(_neo_hookean(x, p["mu"])), float(target))
-    root = mpmath.findroot(lambda x: _neo_hookean_mp(x, modulus) - target, mpmath.mpf(guess))
+    root = _neo_hookean_root_mp(target, modulus)
 
     def growth_rhs(g: Any) -> Any:  # (1.20) in γ between walls
         return rate * g * (_neo_hookean_mp(1 / g, modulus) - target)
