@@ -450,12 +450,15 @@ def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Para
 
 
 def _spot_ranges(parameters: Sequence[Parameter]) -> dict[sp.Symbol, tuple[float, float]]:
+    """Spot-check ranges inside each parameter's admissible range (a span of 10 from a finite bound)."""
     ranges = {}
     for p in parameters:
-        low = p.lower if math.isfinite(p.lower) else -5.0
-        high = p.upper if math.isfinite(p.upper) else low + 10.0 if math.isfinite(p.lower) else 5.0
-        if p.lower_open or math.isfinite(p.lower):
-            low = low + 0.1 if math.isfinite(p.lower) else low
+        if math.isfinite(p.lower):
+            low = p.lower + 0.1
+            high = p.upper if math.isfinite(p.upper) else low + 10.0
+        else:
+            high = p.upper - 0.1 if math.isfinite(p.upper) else 5.0
+            low = high - 10.0
         ranges[p.symbol] = (low, high)
     return ranges
 

@@ -56,8 +56,11 @@ def latex(expr: sp.Basic) -> str:
 
 def pretty(expr: sp.Basic) -> str:
     """Unicode rendering of a SymPy expression for a terminal, in the chapter's notation."""
-    with sp.evaluate(False):  # an unevaluated step (Gt(..., evaluate=False)) must stay a relation
-        shown = expr.xreplace(_DISPLAY)
+    shown = expr.xreplace(_DISPLAY)
+    if isinstance(shown, sp.logic.boolalg.BooleanAtom) and not isinstance(expr, sp.logic.boolalg.BooleanAtom):
+        # an unevaluated step (Gt(..., evaluate=False)) must stay a relation on display
+        with sp.evaluate(False):
+            shown = expr.xreplace(_DISPLAY)
     return sp.pretty(shown, use_unicode=True, wrap_line=False)
 
 

@@ -29,6 +29,7 @@ from .symbols import (
     UNICODE_NAMES,
     E,
     G_of,
+    S_a,
     a,
     alpha,
     alpha_dot,
@@ -870,13 +871,19 @@ def tip_extension_law() -> Derivation:
                 using=((dl, a * (sp.exp(k * dt) - 1)),),
             ),
             Step(
-                sp.Eq(l_dot, sp.Integral(k * gamma_of(x), (x, 0, S0))),
-                "the continuum: dl/dt = ∫ ∂tγ dS0 over the zone, whose material has ∫ γ dS0 = a",
+                sp.Eq(l_dot, sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a))),
+                "continuum: dl/dt = ∫ ∂tγ dS0 = ∫ kγ dS0 over the zone's material 0 < S0 < Sₐ, "
+                "where s(Sₐ, t) = a; γ = ∂s/∂S0",
                 premise=True,
             ),
             Step(
-                sp.Eq(sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S0)), k * s_of(S0) - k * s_of(0)),
-                "∂s/∂S0 = γ: the zone's current length a is ∫ γ dS0 over its material",
+                sp.Eq(sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a)), k * s_of(S_a) - k * s_of(0)),
+                "fundamental theorem of calculus",
+            ),
+            Step(
+                sp.Eq(l_dot, k * a),
+                "s(Sₐ) = a at the zone boundary, s(0) = 0: the same rate, exactly, at every instant",
+                using=((l_dot, k * s_of(S_a) - k * s_of(0)), (s_of(S_a), a), (s_of(0), 0)),
             ),
         ),
         result=sp.Eq(l_dot, k * a),

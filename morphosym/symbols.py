@@ -23,6 +23,7 @@ def _symbol(name: str, latex: str, unicode: str, **assumptions: bool) -> sp.Symb
 # --- positions, lengths, time -------------------------------------------------------------------
 S0 = _symbol("S0", r"S_0", "S₀", positive=True)  #: initial reference arc length
 s = _symbol("s", r"s", "s", positive=True)  #: current arc length
+S_a = _symbol("S_a", r"S_{a}", "Sₐ", positive=True)  #: material point at the growth-zone boundary
 L0 = _symbol("L0", r"L_0", "L₀", positive=True)  #: initial length of the rod
 l = _symbol("l", r"l", "l", positive=True)  # noqa: E741 (the chapter's name) current length
 a = _symbol("a", r"a", "a", positive=True)  #: length of the growth zone (tip growth)
