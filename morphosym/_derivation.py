@@ -355,6 +355,9 @@ class Derivation:
     reading: sp.Basic | None = None
     agreement: Callable[[sp.Basic, sp.Basic], bool] | None = field(default=None, repr=False)
 
+    def __repr__(self) -> str:
+        return f"Derivation({self.label!r}, {self.title!r}, verdict={self.verdict!r})"
+
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict of {self.label} must be one of {VERDICTS}: {self.verdict!r}")
@@ -492,11 +495,12 @@ class _Entry:
     build: Callable[[], Derivation]
 
 
-class Chapter(Mapping[str, Derivation]):
+class Chapter:
     """The registry of chapter results, in chapter order, built lazily and cached.
 
-    ``chapter["1.21"]`` builds (once) and returns a :class:`Derivation`; iteration yields labels in
-    chapter order; :meth:`section` selects by section.
+    ``chapter["1.21"]`` builds (once) and returns a :class:`Derivation`; iterating yields the
+    derivations in chapter order (``labels()`` gives the labels); ``len(chapter)``;
+    ``"1.21" in chapter``; :meth:`section` selects by section.
     """
 
     def __init__(self) -> None:
@@ -521,7 +525,9 @@ class Chapter(Mapping[str, Derivation]):
         """Every registered label in chapter order."""
         return tuple(sorted(self._entries, key=label_key))
 
-    def __getitem__(self, label: str) -> Derivation:
+    def __getitem__(self, label: str | Derivation) -> Derivation:
+        if isinstance(label, Derivation):
+            label = label.label
         entry = self._entries.get(label)
         if entry is None:
             raise UnknownLabelError(label, self.nearest(label))
@@ -530,14 +536,27 @@ class Chapter(Mapping[str, Derivation]):
             raise RuntimeError(f"builder for {label} returned {derivation.label}")
         return derivation
 
-    def __iter__(self) -> Iterator[str]:
-        return iter(self.labels())
+    def __iter__(self) -> Iterator[Derivation]:
+        return (self[label] for label in self.labels())
 
     def __len__(self) -> int:
         return len(self._entries)
 
     def __contains__(self, label: object) -> bool:
+        if isinstance(label, Derivation):
+            label = label.label
         return label in self._entries
+
+    def items(self) -> Iterator[tuple[str, Derivation]]:
+        """``(label, derivation)`` pairs in chapter order."""
+        return ((label, self[label]) for label in self.labels())
+
+    def get(self, label: str, default: Derivation | None = None) -> Derivation | None:
+        """The derivation ``label``, or ``default`` when it is not registered."""
+        return self[label] if label in self._entries else default
+
+    def __repr__(self) -> str:
+        return f"<morphosym chapter: {len(self)} results, {', '.join(self.labels())}>"
 
     def section(self, section: str) -> tuple[Derivation, ...]:
         """The derivations of a section and its subsections (``"1.2"`` includes ``"1.2.4"``)."""

@@ -48,8 +48,7 @@ def _table(rows: Sequence[Sequence[str]], header: Sequence[str]) -> str:
 def cmd_list(args: argparse.Namespace) -> int:
     """``morphosym list``: a row per registered result."""
     rows = []
-    for label in chapter:
-        d = chapter[label]
+    for d in chapter:
         verification = None if args.no_check else d.check()
         rows.append((d.label, d.section, d.verdict, _status(d, verification), d.title))
     print(_table(rows, ("label", "section", "verdict", "checks", "title")))
@@ -85,8 +84,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     rows, records = [], []
     failures = 0
     totals = {"checks": 0, "checks_failed": 0, "steps": 0, "steps_failed": 0}
-    for label in chapter:
-        d = chapter[label]
+    for d in chapter:
         steps = d.verify_steps()
         verification = d.check()
         consistent = d.agrees_with_printed() == (d.verdict in ("agrees", "definition", "ambiguous"))

@@ -23,7 +23,7 @@ def test_list_has_a_row_per_result(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["list"]) == 0
     out = capsys.readouterr().out
     rows = out.splitlines()[2:]
-    assert [row.split()[0] for row in rows] == list(chapter)
+    assert [row.split()[0] for row in rows] == list(chapter.labels())
     assert "erratum" in out and "ambiguous" in out and "definition" in out
     assert "passed" in out and "FAILED" not in out
 
@@ -49,7 +49,7 @@ def test_verify_writes_json(tmp_path) -> None:
     assert result.returncode == 0, result.stdout + result.stderr
     assert result.stdout.strip().splitlines()[-1].startswith("verify: ")
     records = json.loads(target.read_text())
-    assert [r["label"] for r in records] == list(chapter)
+    assert [r["label"] for r in records] == list(chapter.labels())
     for record in records:
         assert set(record) >= {"label", "title", "verdict", "checks"}
         for check in record["checks"]:
@@ -79,3 +79,12 @@ def test_console_script_is_installed() -> None:
     script = Path(sys.executable).with_name("morphosym")
     result = subprocess.run([str(script), "show", "1.1"], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0 and "Geometric stretch" in result.stdout
+
+
+def test_verify_is_deterministic(tmp_path, capsys: pytest.CaptureFixture[str]) -> None:
+    first, second = tmp_path / "first.json", tmp_path / "second.json"
+    assert main(["verify", "--json", str(first)]) == 0
+    table = capsys.readouterr().out
+    assert main(["verify", "--json", str(second)]) == 0
+    assert capsys.readouterr().out == table
+    assert first.read_bytes() == second.read_bytes()

@@ -31,7 +31,7 @@ def test_public_functions_cite_their_equation() -> None:
 
 
 def test_every_builder_docstring_cites_its_label() -> None:
-    for label in chapter:
+    for label in chapter.labels():
         summary = inspect.getdoc(chapter._entries[label].build).splitlines()[0]
         assert summary.endswith(f"({label})."), (label, summary)
 

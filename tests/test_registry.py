@@ -45,7 +45,8 @@ REQUIRED = {
 
 def test_registry_holds_the_rod_results_in_chapter_order() -> None:
     assert REQUIRED <= set(LABELS)
-    order = list(chapter)
+    order = [d.label for d in chapter]
+    assert order == list(chapter.labels())
     assert order[:6] == ["1.1", "1.2", "1.2a", "1.2b", "1.3", "1.3a"]
     assert order.index("1.5b") < order.index("1.17") < order.index("1.21") < order.index("1.21a")
     assert len(chapter) == len(LABELS)
@@ -118,3 +119,11 @@ def test_an_altered_result_fails_its_checks(label: str, mutate) -> None:
     altered = dataclasses.replace(d, result=sp.Eq(d.result.lhs, mutate(d.result.rhs), evaluate=False))
     verification = altered.check()
     assert not any(report.passed for report in verification), [r.max_rel_error for r in verification]
+
+
+def test_chapter_iterates_records_and_looks_up_by_label_or_record() -> None:
+    first = next(iter(chapter))
+    assert first.label == "1.1" and chapter[first] is first and first in chapter and "1.1" in chapter
+    assert dict(chapter.items())["1.21"] is chapter["1.21"]
+    assert chapter.get("9.99") is None
+    assert repr(chapter["1.21"]) == "Derivation('1.21', '" + chapter["1.21"].title + "', verdict='erratum')"
