@@ -133,14 +133,18 @@ def zero_test(
     worst = 0.0
     for _ in range(draws):
         values = _spot_values(expr.free_symbols, spot, rng)
-        value = sp.N(expr.subs(values), 30)
-        if not value.is_number:
+        terms = [sp.N(term.subs(values), 30) for term in sp.Add.make_args(expr)]
+        if not all(term.is_number for term in terms):
             return "failed", f"cannot evaluate {sp.sstr(expr)}"
-        magnitude = abs(complex(value))
+        # relative to the size of the terms that cancel, so that large values are judged fairly
+        scale = max(1.0, sum(abs(complex(term)) for term in terms))
+        magnitude = abs(complex(sp.Add(*terms))) / scale
         worst = max(worst, magnitude)
-        if magnitude > 1e-20:
-            return "failed", f"difference {magnitude:.3g} at {values}"
-    return "numeric", f"spot check at {draws} random points, |difference| <= {worst:.1e} (30 digits)"
+        if not magnitude <= 1e-20:  # also catches a NaN
+            return "failed", f"relative difference {magnitude:.3g} at {values}"
+    return "numeric", (
+        f"spot check at {draws} random points, relative difference <= {worst:.1e} (30 digits)"
+    )
 
 
 def verify_step(index: int, step: Step) -> StepCheck:
