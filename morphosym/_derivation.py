@@ -142,9 +142,7 @@ def zero_test(
         worst = max(worst, magnitude)
         if not magnitude <= 1e-20:  # also catches a NaN
             return "failed", f"relative difference {magnitude:.3g} at {values}"
-    return "numeric", (
-        f"spot check at {draws} random points, relative difference <= {worst:.1e} (30 digits)"
-    )
+    return "numeric", (f"spot check at {draws} random points, relative difference <= {worst:.1e} (30 digits)")
 
 
 def verify_step(index: int, step: Step) -> StepCheck:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import textwrap
 
 import sympy as sp
@@ -11,42 +12,68 @@ from .symbols import LATEX_NAMES, UNICODE_NAMES
 
 _DISPLAY = {symbol: sp.Symbol(name, **symbol.assumptions0) for symbol, name in UNICODE_NAMES.items()}
 
-# Characters of the chapter's notation used in prose (assumptions, notes), as LaTeX.
+# The chapter's notation as it appears in prose (assumptions, reasons, notes), as LaTeX; the
+# sequences (a combining dot, a superscript −1, a cube root of 4) are matched before single signs.
+_PROSE_SEQUENCES = {
+    "α̇": r"$\dot{\alpha}$",
+    "γ̇": r"$\dot{\gamma}$",
+    "l̇": r"$\dot{l}$",
+    "⁻¹": r"$^{-1}$",
+    "∛4": r"$\sqrt[3]{4}$",
+    "µ": r"$\mu$",
+}
 _PROSE_LATEX = {
     "σ": r"$\sigma$",
     "α": r"$\alpha$",
     "γ": r"$\gamma$",
     "λ": r"$\lambda$",
-    "µ": r"$\mu$",
     "μ": r"$\mu$",
     "κ": r"$\kappa$",
     "ω": r"$\omega$",
+    "δ": r"$\delta$",
     "Δ": r"$\Delta$",
     "∂": r"$\partial$",
+    "∫": r"$\int$",
     "≥": r"$\geq$",
     "≤": r"$\leq$",
+    "≫": r"$\gg$",
     "→": r"$\to$",
     "⇒": r"$\Rightarrow$",
     "⇔": r"$\Leftrightarrow$",
     "∞": r"$\infty$",
-    "−": "-",
+    "−": r"$-$",
     "·": r"$\cdot$",
     "≠": r"$\neq$",
     "∈": r"$\in$",
     "²": r"$^2$",
     "³": r"$^3$",
-    "⁻¹": r"$^{-1}$",
+    "¹": r"$^1$",
+    "⁻": r"$^{-}$",
     "₀": r"$_0$",
     "ᵢ": r"$_i$",
+    "ₐ": r"$_a$",
     "*": r"$^*$",
-    "√": r"$\sqrt{}$",
+    "√": r"$\surd$",
+    "∛": r"$\sqrt[3]{}$",
     "≈": r"$\approx$",
     "×": r"$\times$",
     "…": r"\ldots{}",
     "§": r"\S{}",
     "’": "'",
+    "&": r"\&",
+    "%": r"\%",
+    "#": r"\#",
+    "_": r"\_",
+    "$": r"\$",
+    "{": r"\{",
+    "}": r"\}",
+    "^": r"\^{}",
+    "~": r"\~{}",
+    "\\": r"\textbackslash{}",
 }
-_TEX_SPECIAL = {"&": r"\&", "%": r"\%", "#": r"\#", "_": r"\_", "$": r"\$", "{": r"\{", "}": r"\}"}
+_PROSE_PATTERN = re.compile(
+    "|".join(re.escape(s) for s in sorted([*_PROSE_SEQUENCES, *_PROSE_LATEX], key=len, reverse=True))
+)
 
 
 def latex(expr: sp.Basic) -> str:
@@ -66,10 +93,16 @@ def pretty(expr: sp.Basic) -> str:
 
 def prose_latex(text: str) -> str:
     """Escape plain text for LaTeX, turning the chapter's Unicode notation into math."""
-    out = []
-    for char in text:
-        out.append(_TEX_SPECIAL.get(char) or _PROSE_LATEX.get(char) or char)
-    return "".join(out).replace("$$", "")
+    table = {**_PROSE_LATEX, **_PROSE_SEQUENCES}
+    out = _PROSE_PATTERN.sub(lambda m: table[m.group(0)], text)
+    # adjacent math ($\\sigma$$^*$) joins into one formula; any other non-ASCII is refused loudly
+    out = out.replace("$$", "")
+    # α*² is one superscript in LaTeX: ^{*2}, not ^*^2
+    out = re.sub(r"\^\*\^(\{[^}]*\}|\d)", lambda m: "^{*" + m.group(1).strip("{}") + "}", out)
+    strange = sorted({c for c in out if ord(c) > 127})
+    if strange:
+        raise ValueError(f"no LaTeX for {''.join(strange)!r} in: {text}")
+    return out
 
 
 def _indent(block: str, prefix: str) -> str:
@@ -124,14 +157,8 @@ def to_text(
     return "\n".join(lines) + "\n"
 
 
-def _relation_latex(relation: sp.Basic) -> str:
-    if isinstance(relation, sp.Equality):
-        return f"{latex(relation.lhs)} &= {latex(relation.rhs)}"
-    return f"& {latex(relation)}"
-
-
 def to_latex(derivation: Derivation, step_checks: tuple[StepCheck, ...] | None = None) -> str:
-    """The derivation as a LaTeX fragment (amsmath): steps aligned, the result boxed and tagged."""
+    """The derivation as a LaTeX fragment (amsmath): numbered steps, the result boxed and tagged."""
     d = derivation
     checks = {c.index: c for c in step_checks or ()}
     out = [
@@ -146,13 +173,12 @@ def to_latex(derivation: Derivation, step_checks: tuple[StepCheck, ...] | None =
         out += [f"  \\item {prose_latex(a)}" for a in d.assumptions]
         out.append("\\end{itemize}")
     out.append("\\paragraph{Derivation}")
-    out.append("\\begin{align*}")
-    rows = []
+    out.append("\\begin{enumerate}")
     for i, step in enumerate(d.steps, start=1):
-        how = f" [{checks[i].status}]" if i in checks else ""
-        rows.append(f"  {_relation_latex(step.relation)} && \\text{{{prose_latex(step.reason)}{how}}}")
-    out.append(" \\\\\n".join(rows))
-    out.append("\\end{align*}")
+        how = f" \\hfill{{\\small [{checks[i].status}]}}" if i in checks else ""
+        out.append(f"  \\item {prose_latex(step.reason)}{how}")
+        out.append(f"  \\[ {latex(step.relation)} \\]")
+    out.append("\\end{enumerate}")
     out.append("\\paragraph{Result}")
     out.append("\\begin{equation}")
     out.append(f"  \\boxed{{{latex(d.result)}}} \\tag{{{d.label}}}")

@@ -76,7 +76,7 @@ def test_renders_to_latex_and_text(label: str) -> None:
     tex = to_latex(d, d.verify_steps())
     assert f"\\tag{{{label}}}" in tex
     assert latex(d.result) in tex
-    assert "\\begin{align*}" in tex and tex.count("&& \\text{") == len(d.steps)
+    assert "\\begin{enumerate}" in tex and tex.count("\\item ") == len(d.steps) + len(d.assumptions)
     text = to_text(d)
     assert f"({label})" in text and "True" not in text.split("Steps")[1].split("Result")[0]
 

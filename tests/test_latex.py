@@ -1,0 +1,39 @@
+"""The LaTeX face: every record's fragment compiles in one amsmath document (where TeX is installed)."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import pytest
+
+from morphosym import chapter, to_latex
+from morphosym._printing import prose_latex
+
+PREAMBLE = r"""\documentclass{article}
+\usepackage[utf8]{inputenc}\usepackage[T1]{fontenc}\usepackage{amsmath,amssymb}
+\usepackage[a4paper,margin=2cm]{geometry}\allowdisplaybreaks
+\begin{document}
+"""
+
+
+def test_prose_becomes_latex() -> None:
+    assert prose_latex("σ* = µ(α² − α⁻¹)") == r"$\sigma^*$ = $\mu$($\alpha^2$ $-$ $\alpha^{-1}$)"
+    assert prose_latex("α*² and 50% of s_i") == r"$\alpha^{*2}$ and 50\% of s\_i"
+    with pytest.raises(ValueError, match="no LaTeX"):
+        prose_latex("a snowman ☃")
+
+
+@pytest.mark.skipif(shutil.which("pdflatex") is None, reason="TeX is not installed")
+def test_every_fragment_compiles(tmp_path) -> None:
+    body = "\n".join(to_latex(d, d.verify_steps()) for d in chapter)
+    (tmp_path / "all.tex").write_text(PREAMBLE + body + "\n\\end{document}\n", encoding="utf-8")
+    result = subprocess.run(
+        ["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "all.tex"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stdout[-3000:]
+    assert (tmp_path / "all.pdf").stat().st_size > 10_000
