@@ -148,7 +148,9 @@ def zero_test(
 def verify_step(index: int, step: Step) -> StepCheck:
     """Verify one step (see :class:`Step` for the four kinds)."""
     if step.premise:
-        return StepCheck(index, "premise", "stated in the chapter, not derived")
+        return StepCheck(
+            index, "premise", "an assumption, definition or modelling statement: stated, not derived"
+        )
     relation = step.relation
     if isinstance(relation, sp.logic.boolalg.BooleanAtom):
         return StepCheck(

@@ -57,6 +57,7 @@ from .symbols import (
     sigma_star,
     step_stretch,
     t,
+    t_a,
     t_i,
     t_prev,
 )
@@ -66,6 +67,7 @@ __all__ = [
     "homeostatic_stretch",
     "neo_hookean_stretch",
     "tip_extension_rate",
+    "tip_length",
     "walls_stress",
 ]
 
@@ -890,8 +892,8 @@ def tip_extension_law() -> Derivation:
         printed=sp.Eq(l_dot, k * a),
         verdict="agrees",
         note="The chapter's claim: 'even though the tip is growing exponentially, the length of "
-        "the rod is only increasing linearly'. True once l ≥ a: a material point moves with "
-        "∂s/∂t = k min(s, a), so l(t) = L0 e^{kt} until l = a, then l = a + k a (t − ln(a/L0)/k).",
+        "the rod is only increasing linearly'. True once the rod is longer than the zone (l ≥ a); "
+        "before, the whole rod grows exponentially: the length across both phases is (1.5c).",
         parameters=(P_a, P_k),
         checks=(
             _check(
@@ -905,6 +907,92 @@ def tip_extension_law() -> Derivation:
                 _TIP_SPACE,
                 draws=2,
                 details=_tip_convergence_table,
+            ),
+        ),
+    )
+
+
+def _tip_length_closed_form() -> sp.Piecewise:
+    crossing = sp.log(a / L0) / k
+    return sp.Piecewise(
+        (L0 * sp.exp(k * t), L0 * sp.exp(k * t) <= a),
+        (sp.Max(L0, a) + k * a * (t - sp.Max(0, crossing)), True),
+    )
+
+
+def _run_tip_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    L0_ = p["L0_over_a"] * p["a"]
+    times = np.linspace(0.0, p["kT"] / p["k"], 13)
+    reference = _tip_continuum(L0_, p["a"], p["k"], times)
+    return d.twin(t=times, L0=L0_, a=p["a"], k=p["k"]), reference
+
+
+@chapter.register("1.5c", section="1.2.2")
+def tip_length_both_phases() -> Derivation:
+    """Rod length under tip growth across both phases: exponential, then linear at k a (1.5c)."""
+    x = sp.Symbol("x", positive=True)
+    velocity = sp.Eq(sp.Derivative(s_of(S0, t), t), sp.Integral(sp.Derivative(gamma_of(x, t), t), (x, 0, S0)))
+    return Derivation(
+        label="1.5c",
+        title="Tip growth: the rod length, exponential then linear",
+        section="1.2.2",
+        assumptions=(
+            "Tip growth (1.4) with ∂s/∂S0 = γ, s(0, t) = 0, s(S0, 0) = S0, γ(0) = 1.",
+            "The rod may start shorter than the zone (L0 < a) or longer (L0 ≥ a).",
+        ),
+        steps=(
+            Step(
+                velocity, "a material point moves with the growth of all the material below it", premise=True
+            ),
+            Step(
+                sp.Eq(l_dot, k * sp.Min(l, a)),
+                "(1.4): the material below the tip that lies in the zone has current length min(l, a)",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(l_of(t), L0 * sp.exp(k * t)),
+                "while l < a the whole rod grows: l̇ = k l, l(0) = L0",
+                ode=(sp.Eq(sp.Derivative(l_of(t), t), k * l_of(t)), {l_of(0): L0}),
+            ),
+            Step(
+                sp.Eq(t_a, sp.log(a / L0) / k),
+                "the rod outgrows the zone at l(tₐ) = a",
+                solves=sp.Eq(L0 * sp.exp(k * t_a), a),
+            ),
+            Step(
+                sp.Eq(l_of(t), a + k * a * (t - t_a)),
+                "afterwards l̇ = k a from l(tₐ) = a: linear growth",
+                ode=(sp.Eq(sp.Derivative(l_of(t), t), k * a), {l_of(t_a): a}),
+            ),
+            Step(
+                sp.Eq(_tip_length_closed_form().args[1][0], a + k * a * (t - t_a)),
+                "L0 < a: the second branch is the linear phase",
+                using=((t_a, sp.log(a / L0) / k),),
+                spot={L0: (0.1, 0.9), a: (1.0, 3.0)},
+            ),
+            Step(
+                sp.Eq(_tip_length_closed_form().args[1][0], L0 + k * a * t),
+                "L0 ≥ a (tₐ ≤ 0): the rod is linear from the start, l = L0 + k a t",
+                spot={L0: (2.0, 4.0), a: (0.2, 1.9)},
+            ),
+        ),
+        result=sp.Eq(l, _tip_length_closed_form()),
+        printed=sp.Eq(l_dot, k * a),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.diff(result.rhs.args[1][0], t) == printed.rhs,
+        note="Not printed in the chapter, which states only the linear phase (1.5b): the closed "
+        "form across both phases is derived here, for use as a reference solution. Its linear "
+        "branch grows at the chapter's rate k a.",
+        parameters=(P_t, P_L0, P_a, P_k),
+        checks=(
+            _check(
+                "method of lines on Lagrangian cells for (1.4) with ∂s/∂S0 = γ (solve_ivp)",
+                _run_tip_length,
+                {"a": (0.1, 5.0), "k": (0.1, 3.0), "L0_over_a": (0.05, 4.0), "kT": (0.1, 6.0)},
+                extra=(
+                    {"a": 1.0, "k": 1.0, "L0_over_a": 0.2, "kT": 4.0},
+                    {"a": 2.0, "k": 0.5, "L0_over_a": 1.0, "kT": 3.0},
+                ),
             ),
         ),
     )
@@ -1564,6 +1652,28 @@ def neo_hookean_stretch(sigma: ArrayLike, mu: ArrayLike) -> Any:
         α > 0 with µ(α² − 1/α) = σ.
     """
     return chapter["1.2b"].twin(sigma=sigma, mu=mu)
+
+
+def tip_length(t: ArrayLike, L0: ArrayLike, a: ArrayLike, k: ArrayLike) -> Any:
+    """Length l(t) of a rod growing in a zone of length a, across both phases (1.5c).
+
+    Parameters
+    ----------
+    t : float or array
+        Time, t >= 0.
+    L0 : float or array
+        Initial length, L0 > 0 (shorter or longer than the zone).
+    a : float or array
+        Current length of the growth zone, a > 0.
+    k : float or array
+        Exponential growth rate in the zone, k > 0.
+
+    Returns
+    -------
+    float or ndarray
+        l = L0 e^{kt} while l <= a, then growth at the constant rate k a (1.5b).
+    """
+    return chapter["1.5c"].twin(t=t, L0=L0, a=a, k=k)
 
 
 def tip_extension_rate(a: ArrayLike, k: ArrayLike) -> Any:

@@ -29,6 +29,7 @@ l = _symbol("l", r"l", "l", positive=True)  # noqa: E741 (the chapter's name) cu
 a = _symbol("a", r"a", "a", positive=True)  #: length of the growth zone (tip growth)
 t = _symbol("t", r"t", "t", nonnegative=True)  #: time
 dt = _symbol("dt", r"\Delta t", "Δt", positive=True)  #: time step of the discrete process
+t_a = _symbol("t_a", r"t_{a}", "tₐ", real=True)  #: time at which the rod outgrows the growth zone
 t_i = _symbol("t_i", r"t_{i}", "tᵢ", nonnegative=True)  #: time of step i
 t_prev = _symbol("t_prev", r"t_{i-1}", "tᵢ₋₁", nonnegative=True)  #: time of step i - 1
 dl = _symbol("dl", r"\Delta l", "Δl", real=True)  #: extension of the rod in one step

@@ -20,7 +20,9 @@ def test_public_api_is_exported() -> None:
 
 
 def test_public_functions_cite_their_equation() -> None:
-    for name in ("walls_stress", "homeostatic_stretch", "tip_extension_rate", "neo_hookean_stretch"):
+    for name in rod.__all__:
+        if name == "LAWS":
+            continue
         function = getattr(rod, name)
         summary = inspect.getdoc(function).splitlines()[0]
         assert re.search(

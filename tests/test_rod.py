@@ -142,6 +142,25 @@ class TestTipExtensionLaw:
         assert rod.tip_extension_rate(np.array([1.0, 2.0]), 3.0).tolist() == [3.0, 6.0]
 
 
+class TestTipLengthBothPhases:
+    test_checks_at_drawn_parameters = drawn_checks("1.5c")
+
+    def test_phases(self) -> None:
+        # shorter than the zone: exponential until l = a at t = ln 2, then slope k a
+        early, late = rod.tip_length(np.array([0.5, 3.0]), 0.5, 1.0, 1.0)
+        assert early == pytest.approx(0.5 * math.exp(0.5))
+        assert late == pytest.approx(1.0 + (3.0 - math.log(2.0)))
+        # longer than the zone: linear from the start
+        assert rod.tip_length(2.0, 3.0, 1.0, 0.5) == pytest.approx(3.0 + 0.5 * 1.0 * 2.0)
+
+    def test_continuous_at_the_crossing(self) -> None:
+        crossing = math.log(1.0 / 0.3) / 2.0
+        below, above = rod.tip_length(
+            np.array([crossing * (1 - 1e-12), crossing * (1 + 1e-12)]), 0.3, 1.0, 2.0
+        )
+        assert below == pytest.approx(1.0, rel=1e-10) and above == pytest.approx(1.0, rel=1e-10)
+
+
 # --------------------------------------------------------------------------- §1.2.4 walls
 class TestWallsHookeStress:
     test_checks_at_drawn_parameters = drawn_checks("1.18")
@@ -244,6 +263,9 @@ BAD_INPUT = [
     (rod.homeostatic_stretch, {"sigma_star": math.inf, "mu": 1.0}, "'sigma_star'"),
     (rod.homeostatic_stretch, {"sigma_star": "two", "mu": 1.0}, "'sigma_star'"),
     (rod.neo_hookean_stretch, {"sigma": 1.0, "mu": math.nan}, "'mu'"),
+    (rod.tip_length, {"t": -1.0, "L0": 1.0, "a": 1.0, "k": 1.0}, "'t'"),
+    (rod.tip_length, {"t": 1.0, "L0": 0.0, "a": 1.0, "k": 1.0}, "'L0'"),
+    (rod.tip_length, {"t": 1.0, "L0": 1.0, "a": 1.0, "k": math.nan}, "'k'"),
     (rod.tip_extension_rate, {"a": 0.0, "k": 1.0}, "'a'"),
     (rod.tip_extension_rate, {"a": 1.0, "k": -1.0}, "'k'"),
     (rod.tip_extension_rate, {"a": math.nan, "k": 1.0}, "'a'"),
