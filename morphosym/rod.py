@@ -382,8 +382,7 @@ _STRETCH_EDGES = (
 
 def _run_stretch_brentq(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     stresses = p["mu"] * np.array([p["sigma_over_mu"], 0.5 * p["sigma_over_mu"], -p["sigma_over_mu"]])
-    name = d.parameters[0].name
-    closed = d.twin(**{name: stresses, "mu": p["mu"]})
+    closed = d.twin(sigma=stresses, mu=p["mu"])
     reference = [_invert_law(lambda x: float(_neo_hookean(x, p["mu"])), x) for x in stresses]
     return closed, np.array(reference)
 
@@ -391,11 +390,10 @@ def _run_stretch_brentq(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any
 def _run_stretch_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     modulus = mpmath.mpf(p["mu"])
     closed, reference = [], []
-    name = d.parameters[0].name
     for q in (p["sigma_over_mu"], 0.5 * p["sigma_over_mu"], -p["sigma_over_mu"]):
         stress = mpmath.mpf(q) * modulus
         reference.append(_neo_hookean_root_mp(stress, modulus))
-        closed.append(d.twin.mp(**{name: stress, "mu": modulus}))
+        closed.append(d.twin.mp(sigma=stress, mu=modulus))
     return closed, reference
 
 
