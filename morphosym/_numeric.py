@@ -156,9 +156,15 @@ class Twin:
             )
         arrays = [p.validate(kwargs[p.name]) for p in self.parameters]
         for check, message in self._constraints:
-            ok = np.asarray(check(*arrays), dtype=bool)
+            shape = np.broadcast_shapes(*(a.shape for a in arrays))
+            ok = np.broadcast_to(np.asarray(check(*arrays), dtype=bool), shape)
             if not np.all(ok):
-                raise ValueError(f"{self.label}: {message}")
+                first = np.unravel_index(np.argmin(ok), shape) if shape else ()
+                got = ", ".join(
+                    f"{p.name}={float(np.broadcast_to(a, shape)[first])!r}"
+                    for p, a in zip(self.parameters, arrays, strict=True)
+                )
+                raise ValueError(f"{self.label}: {message}; got {got}")
         return arrays
 
     def __call__(self, **kwargs: Any) -> Any:

@@ -315,6 +315,15 @@ def _positive_root(q: sp.Basic) -> sp.Piecewise:
     return sp.Piecewise((hyperbolic, q < -1), (cardano, q <= _SPLIT), (trigonometric, True))
 
 
+def _root_range(stress: sp.Symbol) -> Constraint:
+    # beyond this the hyperbolic branch's (−q)^(3/2) overflows in double precision
+    name = stress.name
+    return Constraint(
+        sp.Abs(stress / mu) <= sp.Float(1e200),
+        f"|{name}/mu| must be at most 1e200 (the closed form overflows in double precision beyond)",
+    )
+
+
 def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple[Step, ...]:
     """Steps from σ = µ(x² − 1/x) to the closed-form positive root x(σ/µ)."""
     law = NEO_HOOKEAN.subs(alpha, unknown)
@@ -435,6 +444,7 @@ def neo_hookean_rod_stretch() -> Derivation:
         note="The chapter prints the law; the inverse, and the rod length l = α(σ) L0, are "
         "derived here. The extraction drops the law's parentheses: σ = µ α2 − α−1.",
         parameters=(P_sigma, P_mu),
+        constraints=(_root_range(sigma),),
         checks=_stretch_checks(),
     )
 
@@ -1409,6 +1419,7 @@ def homeostatic_equilibrium() -> Derivation:
         note="The chapter defines α* implicitly; the closed form, valid over the whole range of "
         "σ*/µ, is derived here (hyperbolic, Cardano and trigonometric branches of the same root).",
         parameters=(P_sigma_star, P_mu),
+        constraints=(_root_range(sigma_star),),
         checks=(
             _check(
                 "limit t → ∞ of (1.20) in γ, scipy solve_ivp (Radau) to t = 40/(kµ)",

@@ -263,6 +263,8 @@ BAD_INPUT = [
     (rod.homeostatic_stretch, {"sigma_star": math.inf, "mu": 1.0}, "'sigma_star'"),
     (rod.homeostatic_stretch, {"sigma_star": "two", "mu": 1.0}, "'sigma_star'"),
     (rod.neo_hookean_stretch, {"sigma": 1.0, "mu": math.nan}, "'mu'"),
+    (rod.neo_hookean_stretch, {"sigma": -1e250, "mu": 1.0}, "sigma/mu"),
+    (rod.homeostatic_stretch, {"sigma_star": 1e250, "mu": 1e-10}, "sigma_star/mu"),
     (rod.tip_length, {"t": -1.0, "L0": 1.0, "a": 1.0, "k": 1.0}, "'t'"),
     (rod.tip_length, {"t": 1.0, "L0": 0.0, "a": 1.0, "k": 1.0}, "'L0'"),
     (rod.tip_length, {"t": 1.0, "L0": 1.0, "a": 1.0, "k": math.nan}, "'k'"),
