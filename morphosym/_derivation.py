@@ -495,7 +495,6 @@ class UnknownLabelError(KeyError):
 @dataclass(frozen=True)
 class _Entry:
     label: str
-    section: str
     build: Callable[[], Derivation]
 
 
@@ -510,9 +509,7 @@ class Chapter:
     def __init__(self) -> None:
         self._entries: dict[str, _Entry] = {}
 
-    def register(
-        self, label: str, section: str
-    ) -> Callable[[Callable[[], Derivation]], Callable[[], Derivation]]:
+    def register(self, label: str) -> Callable[[Callable[[], Derivation]], Callable[[], Derivation]]:
         """Decorator: register a builder of the derivation ``label`` (cached on first call)."""
         label_key(label)
 
@@ -520,7 +517,7 @@ class Chapter:
             if label in self._entries:
                 raise ValueError(f"label {label} registered twice")
             cached = cache(builder)
-            self._entries[label] = _Entry(label, section, cached)
+            self._entries[label] = _Entry(label, cached)
             return cached
 
         return decorate
@@ -536,7 +533,7 @@ class Chapter:
         if entry is None:
             raise UnknownLabelError(label, self.nearest(label))
         derivation = entry.build()
-        if derivation.label != label or derivation.section != entry.section:
+        if derivation.label != label:
             raise RuntimeError(f"builder for {label} returned {derivation.label}")
         return derivation
 
@@ -564,18 +561,7 @@ class Chapter:
 
     def section(self, section: str) -> tuple[Derivation, ...]:
         """The derivations of a section and its subsections (``"1.2"`` includes ``"1.2.4"``)."""
-        return tuple(
-            self[label]
-            for label in self.labels()
-            if self._entries[label].section == section
-            or self._entries[label].section.startswith(section + ".")
-        )
-
-    def section_of(self, label: str) -> str:
-        """The section of ``label`` without building the derivation."""
-        if label not in self._entries:
-            raise UnknownLabelError(label, self.nearest(label))
-        return self._entries[label].section
+        return tuple(d for d in self if d.section == section or d.section.startswith(section + "."))
 
     def nearest(self, label: str, n: int = 3) -> tuple[str, ...]:
         """The ``n`` registered labels nearest to ``label`` (by equation number, else by spelling)."""

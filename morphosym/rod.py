@@ -175,7 +175,7 @@ def _invert_law(law: Callable[[float], float], stress: float) -> float:
 # ===================================================================== §1.2 geometric stretch
 
 
-@chapter.register("1.1", section="1.2")
+@chapter.register("1.1")
 def geometric_stretch() -> Derivation:
     """Geometric stretch λ = ∂s/∂S0 of the rod (1.1)."""
     relation = sp.Eq(lambda_, sp.Derivative(s_of(S0), S0))
@@ -216,7 +216,7 @@ def _run_hooke_position(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any
     return closed, _hooke_rod_numeric(p["E"], stress, positions)
 
 
-@chapter.register("1.2", section="1.2.1")
+@chapter.register("1.2")
 def hooke_rod_position() -> Derivation:
     """Position s(S0) = (σ/E + 1) S0 in a Hookean rod under uniform stress (1.2)."""
     solved = sp.Eq(alpha, sigma / E + 1)
@@ -261,7 +261,7 @@ def _run_hooke_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(sigma=stresses, E=p["E"], L0=p["L0"]), reference
 
 
-@chapter.register("1.2a", section="1.2.1")
+@chapter.register("1.2a")
 def hooke_rod_length() -> Derivation:
     """Length l = (σ/E + 1) L0 of a Hookean rod: linear in the stress (1.2a)."""
     length = (sigma / E + 1) * L0
@@ -426,7 +426,7 @@ def _stretch_checks() -> tuple[Check, ...]:
     )
 
 
-@chapter.register("1.2b", section="1.2.1")
+@chapter.register("1.2b")
 def neo_hookean_rod_stretch() -> Derivation:
     """Stretch α(σ) of the neo-Hookean rod σ = µ(α² − α⁻¹): the real positive root (1.2b)."""
     return Derivation(
@@ -498,7 +498,7 @@ def _pure_growth_steps(law: sp.Basic, law_reason: str) -> tuple[Step, sp.Basic]:
     return step, solution.rhs
 
 
-@chapter.register("1.3", section="1.2.2")
+@chapter.register("1.3")
 def pure_growth_law() -> Derivation:
     """The constitutive law of pure growth, ∂γ/∂t = G(γ, s, S0) (1.3)."""
     law = sp.Eq(sp.Derivative(gamma_of(t), t), G_of(gamma, s, S0))
@@ -517,7 +517,7 @@ def pure_growth_law() -> Derivation:
     )
 
 
-@chapter.register("1.3a", section="1.2.2")
+@chapter.register("1.3a")
 def uniform_growth_stretch() -> Derivation:
     """Uniform growth G = 1: γ(t) = 1 + t with γ(0) = 1 (1.3a)."""
     step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = G = 1 with γ(0) = 1")
@@ -539,7 +539,7 @@ def uniform_growth_stretch() -> Derivation:
     )
 
 
-@chapter.register("1.3b", section="1.2.2")
+@chapter.register("1.3b")
 def uniform_growth_position() -> Derivation:
     """Uniform growth: s(S0, t) = S0 (1 + t) and l(t) = L0 (1 + t) (1.3b)."""
     step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = 1 with γ(0) = 1")
@@ -572,7 +572,7 @@ def uniform_growth_position() -> Derivation:
     )
 
 
-@chapter.register("1.3c", section="1.2.2")
+@chapter.register("1.3c")
 def exponential_growth_position() -> Derivation:
     """Exponential growth G = kγ: s(S0, t) = S0 e^{kt} (1.3c)."""
     step, solution = _pure_growth_steps(k * gamma, "solve ∂γ/∂t = kγ with γ(0) = 1")
@@ -602,7 +602,7 @@ def exponential_growth_position() -> Derivation:
     )
 
 
-@chapter.register("1.3d", section="1.2.2")
+@chapter.register("1.3d")
 def exponential_growth_length() -> Derivation:
     """Exponential growth: the rod length l(t) = L0 e^{kt} (1.3d)."""
     return Derivation(
@@ -747,7 +747,7 @@ def _tip_convergence_table(d: Derivation, p: Mapping[str, float]) -> str:
     return "\n".join(rows)
 
 
-@chapter.register("1.4", section="1.2.2")
+@chapter.register("1.4")
 def tip_growth_law() -> Derivation:
     """Exponentially growing zone: ∂γ/∂t = kγ on 0 < s < a, 0 on a < s < l (1.4)."""
     law = sp.Eq(
@@ -770,7 +770,7 @@ def tip_growth_law() -> Derivation:
     )
 
 
-@chapter.register("1.5", section="1.2.2")
+@chapter.register("1.5")
 def tip_step_stretch() -> Derivation:
     """Per-step stretch of the growth zone, ∂s_{i+1}/∂s_i = e^{kΔt} (1.5)."""
     ratio = gamma_i / gamma_prev
@@ -824,7 +824,7 @@ def tip_step_stretch() -> Derivation:
     )
 
 
-@chapter.register("1.5a", section="1.2.2")
+@chapter.register("1.5a")
 def tip_step_extension() -> Derivation:
     """Per-step extension Δl = a(e^{kΔt} − 1), the same at every step (1.5a)."""
     extension = a * (sp.exp(k * dt) - 1)
@@ -864,7 +864,7 @@ def tip_step_extension() -> Derivation:
     )
 
 
-@chapter.register("1.5b", section="1.2.2")
+@chapter.register("1.5b")
 def tip_extension_law() -> Derivation:
     """Continuum extension rate dl/dt = k a: linear growth of the rod (1.5b)."""
     x = sp.Symbol("x", positive=True)
@@ -935,7 +935,7 @@ def _run_tip_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(t=times, L0=L0_, a=p["a"], k=p["k"]), reference
 
 
-@chapter.register("1.5c", section="1.2.2")
+@chapter.register("1.5c")
 def tip_length_both_phases() -> Derivation:
     """Rod length under tip growth across both phases: exponential, then linear at k a (1.5c)."""
     x = sp.Symbol("x", positive=True)
@@ -1009,7 +1009,7 @@ def tip_length_both_phases() -> Derivation:
 # ===================================================================== §1.2.4 elastic response
 
 
-@chapter.register("1.17", section="1.2.4")
+@chapter.register("1.17")
 def growth_decomposition() -> Derivation:
     """The fundamental assumption of morphoelasticity, λ = α γ (1.17)."""
     relation = sp.Eq(lambda_, alpha * gamma)
@@ -1084,7 +1084,7 @@ def _run_walls_neo_hookean_rate(d: Derivation, p: Mapping[str, float]) -> tuple[
     return np.full(_LATE.shape, d.twin(mu=p["mu"])), reference
 
 
-@chapter.register("1.18", section="1.2.4")
+@chapter.register("1.18")
 def walls_hooke_stress() -> Derivation:
     """Stress σ = −E t/(1 + t) in a Hookean rod growing between two walls (1.18)."""
     steps, stress = _walls_sigma(HOOKE)
@@ -1111,7 +1111,7 @@ def walls_hooke_stress() -> Derivation:
     )
 
 
-@chapter.register("1.18a", section="1.2.4")
+@chapter.register("1.18a")
 def walls_hooke_limit() -> Derivation:
     """As t → ∞ the Hookean wall stress tends to −E: finite (1.18a)."""
     _, stress = _walls_sigma(HOOKE)
@@ -1154,7 +1154,7 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return closed, reference
 
 
-@chapter.register("1.18b", section="1.2.4")
+@chapter.register("1.18b")
 def walls_neo_hookean_law() -> Derivation:
     """The neo-Hookean law σ = µ(α² − α⁻¹) behind (1.19), misprinted before it (1.18b)."""
     return Derivation(
@@ -1198,7 +1198,7 @@ def walls_neo_hookean_law() -> Derivation:
     )
 
 
-@chapter.register("1.19", section="1.2.4")
+@chapter.register("1.19")
 def walls_neo_hookean_stress() -> Derivation:
     """Stress σ = µ(1/(1 + t)² − (1 + t)) in a neo-Hookean rod between walls (1.19)."""
     steps, stress = _walls_sigma(NEO_HOOKEAN)
@@ -1235,7 +1235,7 @@ def _unbounded_below(result: sp.Basic, printed: sp.Basic) -> bool:
     return bool(printed.rhs == -sp.oo and sp.sympify(result.rhs).is_negative)
 
 
-@chapter.register("1.19a", section="1.2.4")
+@chapter.register("1.19a")
 def walls_neo_hookean_limit() -> Derivation:
     """The neo-Hookean wall stress is unbounded: σ/t → −µ, σ → −∞ (1.19a)."""
     _, stress = _walls_sigma(NEO_HOOKEAN)
@@ -1322,7 +1322,7 @@ def _run_equilibrium_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
     return [d.twin.mp(sigma_star=target, mu=modulus)], [_neo_hookean_root_mp(target, modulus)]
 
 
-@chapter.register("1.20", section="1.2.4")
+@chapter.register("1.20")
 def homeostatic_growth_law() -> Derivation:
     """Growth towards a homeostatic stress, ∂γ/∂t = kγ(σ − σ*) (1.20)."""
     law = sp.Eq(gamma_dot, k * gamma * (sigma - sigma_star))
@@ -1338,7 +1338,7 @@ def homeostatic_growth_law() -> Derivation:
     )
 
 
-@chapter.register("1.21", section="1.2.4")
+@chapter.register("1.21")
 def homeostatic_stretch_rate() -> Derivation:
     """Evolution of the elastic stretch between walls, ∂α/∂t = k(ασ* − µ(α³ − 1)) (1.21)."""
     derivative = sp.Derivative(1 / gamma_of(t), t)
@@ -1397,7 +1397,7 @@ def homeostatic_stretch_rate() -> Derivation:
     )
 
 
-@chapter.register("1.21a", section="1.2.4")
+@chapter.register("1.21a")
 def homeostatic_equilibrium() -> Derivation:
     """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (1.21a)."""
     return Derivation(
@@ -1456,7 +1456,7 @@ def _run_growth_direction(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return np.full(24, d.twin(sigma_star=sigma_star_)), np.sign(np.diff(growth))
 
 
-@chapter.register("1.21b", section="1.2.4")
+@chapter.register("1.21b")
 def homeostatic_equilibrium_side() -> Derivation:
     """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (1.21b)."""
     law_at = NEO_HOOKEAN.subs(alpha, alpha_star)
@@ -1487,7 +1487,7 @@ def homeostatic_equilibrium_side() -> Derivation:
     )
 
 
-@chapter.register("1.21c", section="1.2.4")
+@chapter.register("1.21c")
 def homeostatic_growth_direction() -> Derivation:
     """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (1.21c)."""
     rate_at_start = sp.Subs(k * (alpha * sigma_star - mu * (alpha**3 - 1)), alpha, 1)
@@ -1541,7 +1541,7 @@ def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return [d.twin.mp(k=rate, mu=modulus, alpha_star=root)], [eigenvalue]
 
 
-@chapter.register("1.21d", section="1.2.4")
+@chapter.register("1.21d")
 def homeostatic_stability() -> Derivation:
     """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (1.21d)."""
     rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))

@@ -132,9 +132,9 @@ class TestRegistry:
     def test_labels_and_duplicates(self) -> None:
         registry = Chapter()
         with pytest.raises(ValueError, match="not a chapter label"):
-            registry.register("eq14", section="1")
+            registry.register("eq14")
 
-        @registry.register("1.2", section="1.2")
+        @registry.register("1.2")
         def build() -> Derivation:
             return Derivation(
                 "1.2",
@@ -148,7 +148,7 @@ class TestRegistry:
             )
 
         with pytest.raises(ValueError, match="registered twice"):
-            registry.register("1.2", section="1.2")(build)
+            registry.register("1.2")(build)
         assert registry["1.2"] is registry["1.2"]  # cached
 
     def test_verdict_and_note_are_enforced(self) -> None:
