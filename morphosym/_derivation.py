@@ -13,6 +13,7 @@ import difflib
 import math
 import random
 import re
+import zlib
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache, cached_property
@@ -234,6 +235,23 @@ class Check:
     tolerance: float = 1e-8
     precision: str = "float64"
     details: Callable[[Derivation, Mapping[str, float]], str] | None = None
+
+
+def sampled_check(
+    method: str,
+    run: Callable[[Derivation, Mapping[str, float]], tuple[Any, Any]],
+    space: Mapping[str, tuple[float, float]],
+    *,
+    tolerance: float = 1e-8,
+    precision: str = "float64",
+    extra: tuple[Mapping[str, float], ...] = (),
+    draws: int = 3,
+    details: Callable[[Derivation, Mapping[str, float]], str] | None = None,
+) -> Check:
+    """A :class:`Check` whose default samples are ``extra`` plus seeded draws from ``space``."""
+    rng = random.Random(zlib.crc32(method.encode()))
+    drawn = tuple({name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws))
+    return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details)
 
 
 @dataclass(frozen=True)

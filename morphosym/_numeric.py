@@ -193,3 +193,35 @@ class Twin:
             self._mp = _lambdify(symbols, self.expr, "mpmath")
         self._arrays({n: float(v) for n, v in kwargs.items()})
         return self._mp(*(kwargs[n] for n in self.names))
+
+
+def solve_ivp_strict(rhs: Callable[..., Any], span: tuple[float, float], y0: Any, **kwargs: Any) -> Any:
+    """scipy ``solve_ivp`` (DOP853, rtol 1e-12 unless overridden) that raises when it fails."""
+    from scipy.integrate import solve_ivp
+
+    options = {"method": "DOP853", "rtol": 1e-12, "atol": 1e-14}
+    options.update(kwargs)
+    solution = solve_ivp(rhs, span, np.atleast_1d(np.asarray(y0, dtype=float)), **options)
+    if not solution.success:
+        raise RuntimeError(f"solve_ivp failed: {solution.message}")
+    return solution
+
+
+def invert_increasing(law: Callable[[float], float], stress: float) -> float:
+    """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq."""
+    from scipy.optimize import brentq
+
+    low, high = 1.0, 1.0
+    for _ in range(2000):
+        if law(low) <= stress:
+            break
+        low /= 2.0
+    for _ in range(2000):
+        if law(high) >= stress:
+            break
+        high *= 2.0
+    if not law(low) <= stress <= law(high):
+        raise ValueError(f"no positive stretch carries the stress {stress!r}")
+    if low == high:
+        return low
+    return brentq(lambda x: law(x) - stress, low, high, xtol=1e-300, rtol=8.9e-16, maxiter=500)

@@ -11,8 +11,6 @@ moving growth zone of (1.4).
 from __future__ import annotations
 
 import math
-import random
-import zlib
 from collections.abc import Callable, Mapping
 from functools import cache
 from typing import Any
@@ -22,7 +20,10 @@ import numpy as np
 import sympy as sp
 
 from ._derivation import Check, Derivation, Step, chapter
+from ._derivation import sampled_check as _check
 from ._numeric import ArrayLike, Constraint, Parameter
+from ._numeric import invert_increasing as _invert_law
+from ._numeric import solve_ivp_strict as _solve_ivp
 from .symbols import (
     L0,
     S0,
@@ -120,57 +121,6 @@ P_sigma = Parameter(sigma, meaning="stress sigma (any real)")
 P_sigma_star = Parameter(sigma_star, meaning="homeostatic stress sigma_star (any real)")
 P_alpha = Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0")
 P_alpha_star = Parameter(alpha_star, 0, _INF, meaning="equilibrium stretch alpha_star > 0")
-
-# --------------------------------------------------------------------------------- check helpers
-
-
-def _check(
-    method: str,
-    run: Callable[[Derivation, Mapping[str, float]], tuple[Any, Any]],
-    space: Mapping[str, tuple[float, float]],
-    *,
-    tolerance: float = 1e-8,
-    precision: str = "float64",
-    extra: tuple[Mapping[str, float], ...] = (),
-    draws: int = 3,
-    details: Callable[[Derivation, Mapping[str, float]], str] | None = None,
-) -> Check:
-    """A :class:`Check` whose default samples are ``extra`` plus seeded draws from ``space``."""
-    rng = random.Random(zlib.crc32(method.encode()))
-    drawn = tuple({name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws))
-    return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details)
-
-
-def _solve_ivp(rhs: Callable[..., Any], span: tuple[float, float], y0: Any, **kwargs: Any) -> Any:
-    from scipy.integrate import solve_ivp
-
-    options = {"method": "DOP853", "rtol": 1e-12, "atol": 1e-14}
-    options.update(kwargs)
-    solution = solve_ivp(rhs, span, np.atleast_1d(np.asarray(y0, dtype=float)), **options)
-    if not solution.success:
-        raise RuntimeError(f"solve_ivp failed: {solution.message}")
-    return solution
-
-
-def _invert_law(law: Callable[[float], float], stress: float) -> float:
-    """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq."""
-    from scipy.optimize import brentq
-
-    low, high = 1.0, 1.0
-    for _ in range(2000):
-        if law(low) <= stress:
-            break
-        low /= 2.0
-    for _ in range(2000):
-        if law(high) >= stress:
-            break
-        high *= 2.0
-    if not law(low) <= stress <= law(high):
-        raise ValueError(f"no positive stretch carries the stress {stress!r}")
-    if low == high:
-        return low
-    return brentq(lambda x: law(x) - stress, low, high, xtol=1e-300, rtol=8.9e-16, maxiter=500)
-
 
 # ===================================================================== §1.2 geometric stretch
 

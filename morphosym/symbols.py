@@ -59,6 +59,35 @@ l_dot = _symbol("l_dot", r"\dot{l}", "l̇", real=True)  #: dl/dt
 #: growth rate of a small perturbation of the equilibrium α* (linear stability of (1.21))
 omega = _symbol("omega", r"\omega", "ω", real=True)
 
+# --- tumour growth (§1.2.3, §1.2.5) --------------------------------------------------------------
+u = _symbol("u", r"u", "u", nonnegative=True)  #: nutrient concentration
+u0 = _symbol("u0", r"u_0", "u₀", positive=True)  #: nutrient concentration of the bath (1D)
+U_b = _symbol("U_b", r"U_b", "U_b", positive=True)  #: nutrient concentration of the bath (sphere)
+kappa = _symbol("kappa", r"\kappa", "κ", positive=True)  #: growth per unit nutrient intake (1.6)
+D = _symbol("D", r"D", "D", positive=True)  #: diffusion coefficient of the nutrient
+Q = _symbol("Q", r"Q", "Q", positive=True)  #: nutrient uptake per unit length or volume
+x = _symbol("x", r"x", "x", nonnegative=True)  #: current position (integration variable)
+S = _symbol("S", r"S", "S", positive=True)  #: grown (stress-free) reference arc length
+l0 = _symbol("l0", r"l_0", "l₀", positive=True)  #: initial position of the tumour's forefront
+t_cr = _symbol("t_cr", r"t_{cr}", "t_cr", real=True)  #: crossover time, l(t_cr) = a
+r = _symbol("r", r"r", "r", positive=True)  #: current radius
+R0 = _symbol("R0", r"R_0", "R₀", positive=True)  #: initial radius
+b = _symbol("b", r"b", "b", positive=True)  #: current radius of the spherical tumour
+b_cr = _symbol("b_cr", r"b_{cr}", "b_cr", positive=True)  #: critical radius, u(0) = 0
+rho = _symbol("rho", r"\rho", "ρ", positive=True)  #: radius of the necrotic core, b - a
+b_dot = _symbol("b_dot", r"\dot{b}", "ḃ", real=True)  #: db/dt
+n = _symbol("n", r"n", "n", real=True)  #: dimensionless stress σ/|σ*| (1.23)
+d = _symbol("d", r"d", "d", positive=True)  #: distance from the tumour's centre to the wall
+L = _symbol("L", r"L", "L", positive=True)  #: grown reference length of the tumour (Phase 1)
+L_t = _symbol("L_t", r"L_t", "L_t", positive=True)  #: grown reference length of the tumorous layer
+L_n = _symbol("L_n", r"L_n", "L_n", nonnegative=True)  #: grown reference length of the necrotic core
+L_h = _symbol("L_h", r"L_h", "L_h", positive=True)  #: reference length of the healthy layer
+alpha_t = _symbol("alpha_t", r"\alpha_t", "αₜ", positive=True)  #: elastic stretch, tumorous tissue
+alpha_n = _symbol("alpha_n", r"\alpha_n", "αₙ", positive=True)  #: elastic stretch, necrotic tissue
+alpha_h = _symbol("alpha_h", r"\alpha_h", "αₕ", positive=True)  #: elastic stretch, healthy tissue
+#: the healthy tissue's stretch at the homeostatic stress, α_h(σ*)
+alpha_h_star = _symbol("alpha_h_star", r"\alpha_h(\sigma^{*})", "αₕ(σ*)", positive=True)
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)
@@ -66,6 +95,9 @@ alpha_of = sp.Function("alpha", positive=True)  #: α(t)
 sigma_of = sp.Function("sigma", real=True)  #: σ(t)
 l_of = sp.Function("l", positive=True)  #: l(t)
 G_of = sp.Function("G")  #: growth function of (1.3)
+u_of = sp.Function("u", nonnegative=True)  #: u(s) or u(r): the nutrient profile
+S_of = sp.Function("S", positive=True)  #: S(S0, t): the grown reference arc length (1.6)
+b_of = sp.Function("b", positive=True)  #: b(t): the radius of the spherical tumour
 
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)] + [
     "LATEX_NAMES",
@@ -76,4 +108,7 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "sigma_of",
     "l_of",
     "G_of",
+    "u_of",
+    "S_of",
+    "b_of",
 ]
