@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import rod, symbols
+from . import rod, symbols, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -46,4 +46,5 @@ __all__ = [
     "symbols",
     "to_latex",
     "to_text",
+    "tumour",
 ]

@@ -10,10 +10,10 @@ coordinates. Nothing here evaluates a derived profile or front law.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
+from typing import Any
 
 import numpy as np
 
@@ -105,14 +105,15 @@ class NutrientState:
     values: np.ndarray
     intake: float
 
-    def __call__(self, where: np.ndarray) -> np.ndarray:
+    @cached_property
+    def _coefficients(self) -> np.ndarray:
+        return np.polynomial.chebyshev.chebfit(_chebyshev(_NODES)[0], self.values, _NODES)
+
+    def __call__(self, where: Any) -> Any:
         """u at ``where`` (0 inside the necrotic core), by polynomial interpolation of the nodes."""
         where = np.asarray(where, dtype=float)
-        coefficients = np.polynomial.chebyshev.chebfit(
-            2 * (self.nodes - self.nodes[-1]) / (self.nodes[0] - self.nodes[-1]) - 1, self.values, _NODES
-        )
         xi = 2 * (where - self.nodes[-1]) / (self.nodes[0] - self.nodes[-1]) - 1
-        inside = np.polynomial.chebyshev.chebval(xi, coefficients)
+        inside = np.polynomial.chebyshev.chebval(xi, self._coefficients)
         return np.where(where < self.necrotic, 0.0, inside)
 
 
@@ -137,7 +138,11 @@ def line_nutrient(length: float, D: float, Q: float, u0: float, phase: int | Non
 
     # the flux at the necrotic boundary is negative when the boundary is too deep, positive too shallow
     low = 0.0
-    if flux_at(low) > 0.0:
+    if flux_at(low) >= 0.0:
+        if phase == 2 and flux_at(low) <= 1e-9 * u0 / length:
+            # forced Phase 2 at the crossover itself: the core has zero width
+            x, w, _ = _collocate(0.0, length, source, "value", u0)
+            return NutrientState(2, 0.0, x, w, float(_weights(0.0, length) @ w))
         raise ValueError(f"no necrotic core: the nutrient reaches the centre of a line of length {length!r}")
     high = length * (1 - 1e-15)
     boundary = _root(flux_at, low, high)
@@ -255,9 +260,3 @@ def full_problem(
     if not solution.success:
         raise RuntimeError(f"full problem: solve_ivp failed: {solution.message}")
     return FullProblem(solution.t, solution.y[-1], epsilon)
-
-
-def _finite(value: float, name: str) -> float:
-    if not math.isfinite(value):
-        raise ValueError(f"{name} is not finite: {value!r}")
-    return value
