@@ -116,6 +116,14 @@ class NutrientState:
         inside = np.polynomial.chebyshev.chebval(xi, self._coefficients)
         return np.where(where < self.necrotic, 0.0, inside)
 
+    def intake_below(self, where: Any) -> Any:
+        """∫_0^where u: the integral of the interpolant (Clenshaw-Curtis at the outer boundary)."""
+        where = np.asarray(where, dtype=float)
+        half = (self.nodes[0] - self.nodes[-1]) / 2.0
+        antiderivative = np.polynomial.chebyshev.chebint(self._coefficients, lbnd=-1) * half
+        xi = np.clip((where - self.nodes[-1]) / half - 1.0, -1.0, 1.0)
+        return np.polynomial.chebyshev.chebval(xi, antiderivative)
+
 
 def line_nutrient(length: float, D: float, Q: float, u0: float, phase: int | None = None) -> NutrientState:
     """Quasi-static nutrient on the line [0, length]: D u'' = Q, u(length) = u0.
@@ -150,19 +158,19 @@ def line_nutrient(length: float, D: float, Q: float, u0: float, phase: int | Non
     return NutrientState(2, boundary, x, w, float(_weights(boundary, length) @ w))
 
 
-def sphere_nutrient(radius: float, D: float, Q: float, Ub: float) -> NutrientState:
+def sphere_nutrient(radius: float, D: float, Q: float, Ub: float, phase: int | None = None) -> NutrientState:
     """Quasi-static nutrient in a ball of ``radius``: D (r² u')'/r² = Q, u(radius) = Ub.
 
     Solved for v = r u, for which the spherical operator is v'' = r Q/D: v(0) = 0 (u finite at the
-    centre) while u(0) >= 0; else a necrotic core where u = u' = 0 at the unknown radius ρ, i.e.
-    v(ρ) = 0 and v'(ρ) = 0, found by brentq on v'(ρ).
+    centre) while u(0) >= 0 (or when ``phase=1`` forces it); else a necrotic core where u = u' = 0
+    at the unknown radius ρ, i.e. v(ρ) = 0 and v'(ρ) = 0, found by brentq on v'(ρ).
     """
 
     def source(r: np.ndarray) -> np.ndarray:
         return r * Q / D
 
     r, v, dv = _collocate(0.0, radius, source, "value", radius * Ub)
-    if dv[-1] >= 0.0:
+    if phase == 1 or (phase is None and dv[-1] >= 0.0):
         u = np.empty_like(v)
         u[:-1] = v[:-1] / r[:-1]
         u[-1] = dv[-1]  # u(0) = v'(0)
