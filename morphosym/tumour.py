@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from functools import cache
 from typing import Any
 
 import mpmath
@@ -22,7 +23,7 @@ import sympy as sp
 from . import _nutrient
 from ._derivation import Derivation, Step, chapter
 from ._derivation import sampled_check as _check
-from ._numeric import Constraint, Parameter
+from ._numeric import ArrayLike, Constraint, Parameter
 from ._numeric import solve_ivp_strict as _solve_ivp
 from .symbols import (
     R0,
@@ -71,10 +72,15 @@ from .symbols import (
 from .symbols import d as d_wall
 
 __all__ = [
+    "LayeredTumour",
     "crossover_time",
     "front_1d",
+    "layered",
+    "neo_hookean_material",
     "sphere_critical_radius",
+    "sphere_growth_rate",
     "sphere_necrotic_radius",
+    "timescale_study",
 ]
 
 _INF = math.inf
@@ -1902,3 +1908,570 @@ def rim_current_length() -> Derivation:
             ),
         ),
     )
+
+
+# ----------------------------------------------------------------------- the layered solver
+Material = Callable[[float], float]
+
+
+def neo_hookean_material(modulus_ratio: float = 1.0) -> Material:
+    """α(n) of the Fig 1.5 neo-Hookean tissue σ = µ/3 (α² − 1/α), µ = modulus_ratio |σ*| (Fig 1.5).
+
+    Parameters
+    ----------
+    modulus_ratio : float
+        µ/|σ*| > 0; Fig 1.5 takes µ_n = µ_t = µ_h = −σ*, i.e. 1.
+
+    Returns
+    -------
+    callable
+        n ↦ α with n = σ/|σ*|, the real positive root of the cubic (1.2b) with modulus µ/3.
+    """
+    ratio = Parameter(sp.Symbol("modulus_ratio", positive=True), 0, _INF, meaning="mu/|sigma*| > 0")
+    value = float(ratio.validate(modulus_ratio))
+    root = _scalar_root()
+
+    def stretch(stress: float) -> float:
+        return root(stress, value / 3.0)
+
+    return stretch
+
+
+@cache
+def _scalar_root() -> Callable[[float, float], float]:
+    # the closed-form root (1.2b) for scalars: lambdified with ``math``, a Piecewise evaluates one
+    # branch only, some 100 times faster than the array twin inside a root finder
+    record = chapter["1.2b"]
+    return sp.lambdify([sigma, record.parameters[1].symbol], record.result.rhs, "math")
+
+
+_FIG_1_5 = {"d": 3.0, "Lh": 2.5, "t_end": 100.0}
+
+
+def _default_materials() -> dict[str, Material]:
+    return {"n": neo_hookean_material(), "t": neo_hookean_material(), "h": neo_hookean_material()}
+
+
+def _check_materials(materials: Mapping[str, Material], top: float) -> None:
+    if set(materials) != {"n", "t", "h"}:
+        raise ValueError(
+            "parameter 'materials' must map 'n', 't', 'h' to stretch functions alpha(n); "
+            f"got {sorted(materials)}"
+        )
+    grid = np.linspace(-1.0, top, 121)
+    for name, material in materials.items():
+        if not callable(material):
+            raise ValueError(f"material {name!r} must be callable n -> alpha; got {material!r}")
+        values = np.array([float(material(float(g))) for g in grid])
+        if not np.all(np.isfinite(values)) or np.any(values <= 0):
+            raise ValueError(f"material {name!r} must give a finite stretch alpha > 0 for n in [-1, {top:g}]")
+        steps = np.diff(values)
+        if np.any(steps <= 0):
+            where = int(np.argmax(steps <= 0))
+            raise ValueError(
+                f"material {name!r} is not monotone: alpha(n) does not increase between "
+                f"n = {grid[where]:.4g} and n = {grid[where + 1]:.4g} (the chapter needs a monotone law)"
+            )
+
+
+def _stress_root(constraint: Callable[[float], float], start: float = 0.0) -> float:
+    """The n at which the increasing ``constraint(n)`` vanishes: bracketed brentq."""
+    low, high = min(start, -1.0) - 1e-9, max(start, 0.0) + 1e-9
+    for _ in range(200):
+        if constraint(low) <= 0:
+            break
+        low = -1.0 + 2.0 * (low + 1.0) if low < -1.0 else low - 1.0
+    for _ in range(200):
+        if constraint(high) >= 0:
+            break
+        high = 2.0 * high + 1.0
+    if not constraint(low) <= 0 <= constraint(high):
+        raise ValueError("no stress satisfies the wall constraint for these lengths and materials")
+    return _nutrient._root(constraint, low, high)
+
+
+class LayeredTumour:
+    """The solution of the closed systems (1.26)–(1.27) and (1.29)–(1.31), in the variables (1.23).
+
+    Attributes
+    ----------
+    d, Lh, L0, t_end
+        The wall, the healthy layer's reference length, the tumour's initial grown length, the span.
+    t_switch
+        When the front reaches l = 1 (Phase 1 → 2); ``math.inf`` if not within ``t_end``.
+    l_inf
+        The asymptote (1.32) of the front, d − α_h(−1) L_h.
+    n0
+        The initial stress.
+    """
+
+    def __init__(
+        self, d: float, Lh: float, L0: float, t_end: float, materials: Mapping[str, Material]
+    ) -> None:
+        self.d, self.Lh, self.L0, self.t_end = d, Lh, L0, t_end
+        self.materials = dict(materials)
+        _check_materials(self.materials, 1.0)
+        alpha_n_, alpha_t_, alpha_h_ = (self.materials[key] for key in ("n", "t", "h"))
+        self._alpha = (alpha_n_, alpha_t_, alpha_h_)
+        self.n0 = _stress_root(lambda m: L0 * alpha_t_(m) + Lh * alpha_h_(m) - d)
+        if self.n0 <= -1.0:
+            raise ValueError(
+                f"the layers start at or beyond the homeostatic stress (n0 = {self.n0:.6g} <= -1), so "
+                "nothing grows: parameter 'd' must exceed L0 alpha_t(-1) + Lh alpha_h(-1) = "
+                f"{L0 * alpha_t_(-1.0) + Lh * alpha_h_(-1.0):.6g}"
+            )
+        if self.n0 > 0.0:
+            _check_materials(self.materials, self.n0 + 1.0)
+        if alpha_t_(self.n0) * L0 >= 1.0:
+            raise ValueError(
+                f"the tumour starts at or beyond the permeation length (l(0) = {alpha_t_(self.n0) * L0:.6g} "
+                ">= 1, Phase 2): parameter 'L0' must give alpha_t(n0) L0 < 1"
+            )
+        self.l_inf = float(chapter["1.32"].twin(d=d, L_h=Lh, alpha_h_star=alpha_h_(-1.0)))
+        self._solve()
+
+    # -- the two phases --------------------------------------------------------------------------
+    def _stress1(self, length: float) -> float:
+        _, alpha_t_, alpha_h_ = self._alpha
+        return _stress_root(lambda m: length * alpha_t_(m) + self.Lh * alpha_h_(m) - self.d, self.n0)
+
+    def _stress2(self, total: float) -> float:
+        alpha_n_, alpha_t_, alpha_h_ = self._alpha
+        return _stress_root(
+            lambda m: alpha_n_(m) * (total - 1.0 / alpha_t_(m)) + 1.0 + alpha_h_(m) * self.Lh - self.d,
+            self.n0,
+        )
+
+    def _solve(self) -> None:
+        growth1, growth2 = chapter["1.27"].twin, chapter["1.29"].twin
+        alpha_t_ = self._alpha[1]
+
+        def phase1(_: float, y: np.ndarray) -> list[float]:
+            stress = self._stress1(float(y[0]))
+            # min(): the event may overshoot l = 1 by round-off, outside the constraint of (1.27)
+            return [growth1(n=stress, alpha_t=alpha_t_(stress), L=min(float(y[0]), 1.0 / alpha_t_(stress)))]
+
+        def reaches(_: float, y: np.ndarray) -> float:
+            return alpha_t_(self._stress1(float(y[0]))) * float(y[0]) - 1.0
+
+        reaches.terminal = True  # type: ignore[attr-defined]
+
+        def phase2(_: float, y: np.ndarray) -> list[float]:
+            return [growth2(n=self._stress2(float(y[0])))]
+
+        first = _solve_ivp(
+            phase1, (0.0, self.t_end), [self.L0], events=reaches, dense_output=True, rtol=1e-11
+        )
+        self._first = first.sol
+        if first.t_events[0].size:
+            self.t_switch = float(first.t_events[0][0])
+            start = float(first.y_events[0][0][0])
+            second = _solve_ivp(
+                phase2,
+                (self.t_switch, max(self.t_end, self.t_switch)),
+                [start],
+                dense_output=True,
+                rtol=1e-11,
+            )
+            self._second = second.sol
+        else:
+            self.t_switch = math.inf
+            self._second = None
+
+    def _times(self, t: ArrayLike) -> np.ndarray:
+        return Parameter(
+            sp.Symbol("t"),
+            0,
+            self.t_end,
+            lower_open=False,
+            upper_open=False,
+            meaning=f"time in [0, t_end = {self.t_end:g}]",
+        ).validate(t)
+
+    def _state(self, time: float) -> tuple[int, float]:
+        if time <= self.t_switch:
+            return 1, float(self._first(time)[0])
+        return 2, float(self._second(time)[0])
+
+    def n(self, t: ArrayLike) -> Any:
+        """The dimensionless stress n(t) = σ/|σ*| over both phases (Fig 1.5, left)."""
+        times = self._times(t)
+        out = np.array(
+            [self._stress1(v) if p == 1 else self._stress2(v) for p, v in map(self._state, times.ravel())]
+        )
+        return float(out[0]) if times.ndim == 0 else out.reshape(times.shape)
+
+    def l(self, t: ArrayLike) -> Any:  # noqa: E743 (the chapter's name)
+        """The front l(t) in units of a over both phases (Fig 1.5, right)."""
+        times = self._times(t)
+        alpha_n_, alpha_t_, _ = self._alpha
+        values = []
+        for phase, value in map(self._state, times.ravel()):
+            if phase == 1:
+                values.append(alpha_t_(self._stress1(value)) * value)
+            else:
+                stress = self._stress2(value)
+                values.append(alpha_n_(stress) * (value - 1.0 / alpha_t_(stress)) + 1.0)
+        out = np.array(values)
+        return float(out[0]) if times.ndim == 0 else out.reshape(times.shape)
+
+    def __repr__(self) -> str:
+        return (
+            f"LayeredTumour(d={self.d!r}, Lh={self.Lh!r}, L0={self.L0!r}, t_end={self.t_end!r}, "
+            f"t_switch={self.t_switch:.6g}, l_inf={self.l_inf:.6g})"
+        )
+
+
+def layered(
+    d: float = _FIG_1_5["d"],
+    Lh: float = _FIG_1_5["Lh"],
+    L0: float | None = None,
+    t_end: float = _FIG_1_5["t_end"],
+    materials: Mapping[str, Material] | None = None,
+) -> LayeredTumour:
+    """The stress-coupled layered tumour of Fig 1.5, (1.26)–(1.31), in the variables (1.23) (1.32).
+
+    Parameters
+    ----------
+    d : float
+        Distance from the tumour's centre to the wall, in units of the permeation length a.
+        Default 3 (the chapter gives no value).
+    Lh : float
+        Reference length of the healthy layer, default 2.5.
+    L0 : float, optional
+        Initial grown length of the tumour; default ``d - Lh``, a stress-free start (Fig 1.5).
+    t_end : float
+        End of the solution, in units of 1/(κ u0); default 100.
+    materials : mapping, optional
+        ``{"n": α_n, "t": α_t, "h": α_h}``, each a monotone increasing stretch α(n) of the
+        dimensionless stress n = σ/|σ*|. Default: the Fig 1.5 neo-Hookean tissues
+        σ = µ/3 (α² − 1/α) with µ = −σ* (:func:`neo_hookean_material`).
+
+    Returns
+    -------
+    LayeredTumour
+        With ``t_switch``, ``l_inf`` and the callables ``n(t)``, ``l(t)`` over both phases.
+
+    Raises
+    ------
+    ValueError
+        For non-positive or non-finite lengths, d not larger than the initial lengths, a start at
+        or beyond the homeostatic stress, a start in Phase 2, or a material that is not monotone.
+    """
+    names = {"d": d, "Lh": Lh, "t_end": t_end}
+    if L0 is not None:
+        names["L0"] = L0
+    for name, value in names.items():
+        Parameter(
+            sp.Symbol(name),
+            0,
+            _INF,
+            lower_open=name != "t_end",
+            meaning=f"{name} >= 0" if name == "t_end" else f"{name} > 0",
+        ).validate(value)
+    start = float(d) - float(Lh) if L0 is None else float(L0)
+    if start <= 0:
+        raise ValueError(
+            f"parameter 'd' ({d!r}) must be larger than 'Lh' ({Lh!r}) for a stress-free start (L0 = d - Lh)"
+        )
+    if float(d) <= max(start, float(Lh)):
+        raise ValueError(
+            f"parameter 'd' ({d!r}) must be larger than the initial lengths L0 = {start!r} and Lh = {Lh!r}"
+        )
+    chosen = _default_materials() if materials is None else materials
+    if not isinstance(chosen, Mapping):
+        raise ValueError(
+            f"parameter 'materials' must be a mapping {{'n', 't', 'h'}} -> alpha(n); got {chosen!r}"
+        )
+    return LayeredTumour(float(d), float(Lh), start, float(t_end), chosen)
+
+
+# ------------------------------------------------------------ the dimensional model, for (1.32)
+def _dimensional_model(p: Mapping[str, float], times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The layered tumour in dimensional variables, built from (1.22), the layer constraint and the
+    numeric nutrient BVP: σ from the wall constraint with the dimensional neo-Hookean laws
+    σ = µ_i/3 (α² − 1/α) inverted by brentq, growth ∂t(grown length) = κ (1 − σ/σ*) H ∫_0^l u,
+    the phase switched by the event l = a. Returns σ/|σ*| and l/a at ``times``·1/(κ u0)."""
+    from ._numeric import invert_increasing
+
+    kappa_, u0_, a_, star = p["kappa"], p["u0"], p["a"], -p["magnitude"]
+    D_ = 1.3
+    Q_ = 2 * D_ * u0_ / a_**2
+    moduli = {key: p[f"mu_{key}"] * p["magnitude"] for key in "nth"}
+    wall, healthy = p["d"] * a_, p["Lh"] * a_
+    rim = a_  # the living rim, measured from the numeric free-boundary problem below
+    rim = 10 * a_ - _nutrient.line_nutrient(10 * a_, D_, Q_, u0_, phase=2).necrotic
+
+    def stretch(key: str, stress: float) -> float:
+        return invert_increasing(lambda x_: moduli[key] / 3 * (x_**2 - 1 / x_), stress)
+
+    def bracket(constraint: Callable[[float], float]) -> float:
+        return _stress_root(lambda m: constraint(m * p["magnitude"]), 0.0) * p["magnitude"]
+
+    def stress1(grown: float) -> float:
+        return bracket(lambda sg: grown * stretch("t", sg) + healthy * stretch("h", sg) - wall)
+
+    def stress2(grown: float) -> float:
+        return bracket(
+            lambda sg: (
+                stretch("n", sg) * (grown - rim / stretch("t", sg)) + rim + stretch("h", sg) * healthy - wall
+            )
+        )
+
+    def factor(stress: float) -> float:
+        ratio = 1 - stress / star
+        return ratio if ratio > 0 else 0.0
+
+    def phase1(_: float, y: np.ndarray) -> list[float]:
+        sg = stress1(float(y[0]))
+        front = stretch("t", sg) * float(y[0])
+        return [kappa_ * factor(sg) * _nutrient.line_nutrient(front, D_, Q_, u0_, phase=1).intake]
+
+    def phase2(_: float, y: np.ndarray) -> list[float]:
+        sg = stress2(float(y[0]))
+        front = stretch("n", sg) * (float(y[0]) - rim / stretch("t", sg)) + rim
+        return [kappa_ * factor(sg) * _nutrient.line_nutrient(front, D_, Q_, u0_, phase=2).intake]
+
+    def reaches(_: float, y: np.ndarray) -> float:
+        return stretch("t", stress1(float(y[0]))) * float(y[0]) - a_
+
+    reaches.terminal = True  # type: ignore[attr-defined]
+    scale = 1 / (kappa_ * u0_)
+    span = float(times[-1]) * scale
+    first = _solve_ivp(phase1, (0.0, span), [p["L0"] * a_], events=reaches, dense_output=True, rtol=1e-11)
+    switch = float(first.t_events[0][0]) if first.t_events[0].size else math.inf
+    second = None
+    if math.isfinite(switch):
+        second = _solve_ivp(
+            phase2,
+            (switch, max(span, switch)),
+            [float(first.y_events[0][0][0])],
+            dense_output=True,
+            rtol=1e-11,
+        )
+    stresses, fronts = [], []
+    for time in times * scale:
+        if time <= switch:
+            grown = float(first.sol(time)[0])
+            sg = stress1(grown)
+            fronts.append(stretch("t", sg) * grown)
+        else:
+            grown = float(second.sol(time)[0])
+            sg = stress2(grown)
+            fronts.append(stretch("n", sg) * (grown - rim / stretch("t", sg)) + rim)
+        stresses.append(sg)
+    return np.array(stresses) / p["magnitude"], np.array(fronts) / a_
+
+
+def _run_asymptote(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from ._numeric import invert_increasing
+
+    sample = {**_DIMENSIONAL, **p, "d": p["L0"] + p["Lh"]}  # a stress-free start
+    _, fronts = _dimensional_model(sample, np.array([0.0, p["T"]]))
+    healthy = invert_increasing(lambda x_: sample["mu_h"] / 3 * (x_**2 - 1 / x_), -1.0)  # α_h at σ = σ*
+    return d.twin(d=sample["d"], L_h=p["Lh"], alpha_h_star=healthy), fronts[-1]
+
+
+#: the dimensional constants of the independent model (κ, u0, a, |σ*|) and the Fig 1.5 moduli µ_i/|σ*|
+_DIMENSIONAL = {"kappa": 0.7, "u0": 1.4, "a": 0.8, "magnitude": 2.0, "mu_n": 1.0, "mu_t": 1.0, "mu_h": 1.0}
+
+
+@chapter.register("1.32")
+def layered_asymptote() -> Derivation:
+    """Asymptote of the front, l → d − α_h(σ*) L_h as t → ∞ (1.32)."""
+    return Derivation(
+        label="1.32",
+        title="Layered tumour: the asymptotic size",
+        section="1.2.5",
+        assumptions=(
+            "(1.29)–(1.31); growth stops only where 1 + n = 0, so the stress tends to σ* (n → −1).",
+        ),
+        steps=(
+            Step(_eq(_GROWTH2.subs(n, -1), 0), "(1.29) stops growing at n = −1 only", premise=False),
+            Step(
+                _eq(d_wall - alpha_h * L_h, L_n * alpha_n + 1),
+                "(1.30) solved for the front l = α_n L_n + 1",
+                using=((d_wall, L_n * alpha_n + 1 + alpha_h * L_h),),
+            ),
+            Step(sp.Eq(alpha_h, alpha_h_star), "at n = −1 the healthy stretch is α_h(σ*)", premise=True),
+        ),
+        result=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
+        printed=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
+        verdict="agrees",
+        note="Fig 1.5 (µ_i = −σ*): α_h(σ*) is the root of α³ + 3α − 1 = 0, about 0.3222. The approach "
+        "to the asymptote is exponential, not reached in finite time. The size is set by d, the "
+        "healthy tissue's law and σ*, as the chapter concludes.",
+        parameters=(P_d, P_Lh, P_ahs),
+        checks=(
+            _check(
+                "the dimensional model from (1.22), the wall constraint (brentq on σ with the "
+                "dimensional neo-Hookean laws) and the numeric nutrient BVP, integrated to t = T",
+                _run_asymptote,
+                {
+                    "L0": (0.2, 0.9),
+                    "Lh": (1.5, 3.0),
+                    "mu_n": (0.5, 2.0),
+                    "mu_t": (0.5, 2.0),
+                    "mu_h": (0.5, 2.0),
+                    "T": (1500.0, 2000.0),
+                },
+                extra=({"L0": 0.5, "Lh": 2.5, "mu_n": 1.0, "mu_t": 1.0, "mu_h": 1.0, "T": 1500.0},),
+                draws=2,
+            ),
+        ),
+    )
+
+
+# ===================================================================== public functions
+def _phase1_start(l0: ArrayLike, a: ArrayLike) -> None:
+    start, length = P_l0.validate(l0), P_a.validate(a)
+    bad = np.broadcast_to(start >= length, np.broadcast_shapes(start.shape, length.shape))
+    if np.any(bad):
+        first = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
+        got_l0 = float(np.broadcast_to(start, bad.shape)[first])
+        got_a = float(np.broadcast_to(length, bad.shape)[first])
+        raise ValueError(
+            f"parameter 'l0' must be less than 'a': Phase 1 starts below the permeation length "
+            f"(for l0 >= a the front is linear from the start, (1.14)); got l0={got_l0!r}, a={got_a!r}"
+        )
+
+
+def front_1d(t: ArrayLike, l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
+    """Front l(t) of the 1D tumour across both phases, from l(0) = l0 < a (1.14b).
+
+    Parameters
+    ----------
+    t : float or array
+        Time, t >= 0.
+    l0 : float or array
+        Initial front position, 0 < l0 < a.
+    a : float or array
+        Permeation length √(2 D u0/Q) > 0.
+    kappa_u0 : float or array
+        Growth rate κ u0 > 0 (the results depend on κ and u0 through their product only).
+
+    Returns
+    -------
+    float or ndarray
+        (1.11a) until t_cr (1.14a), then a + κ u0 a (t − t_cr)/3 (1.14).
+
+    Raises
+    ------
+    ValueError
+        For l0 >= a (no Phase 1), a non-positive or non-finite parameter, or t < 0.
+    """
+    _phase1_start(l0, a)
+    return chapter["1.14b"].twin(t=t, l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+
+
+def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
+    """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the front reaches a (1.14a).
+
+    Parameters
+    ----------
+    l0 : float or array
+        Initial front position, 0 < l0 < a.
+    a : float or array
+        Permeation length > 0.
+    kappa_u0 : float or array
+        Growth rate κ u0 > 0.
+
+    Returns
+    -------
+    float or ndarray
+        t_cr >= 0.
+    """
+    _phase1_start(l0, a)
+    return chapter["1.14a"].twin(l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+
+
+def sphere_critical_radius(D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Critical radius b_cr = √(6 D Ub/Q) of the spherical tumour, where u(0) = 0 (1.16b).
+
+    Parameters
+    ----------
+    D : float or array
+        Diffusion coefficient > 0.
+    Q : float or array
+        Nutrient uptake per unit volume > 0.
+    Ub : float or array
+        Bath concentration at the surface > 0.
+
+    Returns
+    -------
+    float or ndarray
+        b_cr; a necrotic core exists for b > b_cr.
+    """
+    return chapter["1.16b"].twin(D=D, Q=Q, U_b=Ub)
+
+
+def sphere_necrotic_radius(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Radius ρ of the necrotic core of a sphere of radius b > b_cr, root of a cubic (1.16d).
+
+    Parameters
+    ----------
+    b : float or array
+        Tumour radius, b > b_cr = √(6 D Ub/Q).
+    D, Q, Ub : float or array
+        Diffusion coefficient, uptake and bath concentration, all > 0.
+
+    Returns
+    -------
+    float or ndarray
+        ρ in (0, b); the living rim is b − ρ (1.16e).
+
+    Raises
+    ------
+    ValueError
+        For b <= b_cr (no necrotic core), naming the parameters.
+    """
+    return chapter["1.16d"].twin(b=b, D=D, Q=Q, U_b=Ub)
+
+
+def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Growth rate ḃ = k ∫_0^b u dr of the spherical tumour, both regimes (1.16f).
+
+    Parameters
+    ----------
+    b : float or array
+        Tumour radius > 0.
+    k : float or array
+        Growth rate per unit nutrient > 0.
+    D, Q, Ub : float or array
+        Diffusion coefficient, uptake and bath concentration, all > 0.
+
+    Returns
+    -------
+    float or ndarray
+        ḃ; exponential (ḃ ≈ k Ub b) for b ≪ b_cr (1.16g), tending to k Ub √(2DUb/Q)/3 (1.16h).
+    """
+    return chapter["1.16f"].twin(b=b, k=k, D=D, Q=Q, U_b=Ub)
+
+
+def timescale_study(
+    ratios: tuple[float, ...] = (0.1, 0.03, 0.01, 0.003), l0: float = 0.5, cells: int = 80
+) -> list[tuple[float, float]]:
+    """The full problem (1.8) with growth against the quasi-static front (1.14b), per timescale ratio.
+
+    Parameters
+    ----------
+    ratios : tuple of float
+        ε = κ u0 a²/D, the diffusion time over the growth time; the quasi-static limit is ε → 0.
+    l0 : float
+        Initial front, in units of a (0 < l0 < 1).
+    cells : int
+        Lagrangian cells of the method of lines (graded towards the front).
+
+    Returns
+    -------
+    list of (ε, error)
+        The largest relative difference of l(t) over [0, t_cr + 3] (units a and 1/(κu0)).
+    """
+    switch = float(crossover_time(l0, 1.0, 1.0))
+    times = np.linspace(0.0, switch + 3.0, 9)
+    closed = front_1d(times, l0, 1.0, 1.0)
+    rows = []
+    for ratio in ratios:
+        solution = _nutrient.full_problem(l0, ratio, float(times[-1]), times, cells=cells)
+        rows.append((ratio, float(np.max(np.abs(solution.front / closed - 1.0)))))
+    return rows
