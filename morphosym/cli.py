@@ -1,4 +1,4 @@
-"""The ``morphosym`` command line: list, show, verify and evaluate the chapter's results.
+"""The ``morphosym`` command line: list, show, verify, evaluate the chapter's results, draw figures.
 
 Exit status: 0 on success, 1 when a check or a step fails (``verify``), 2 for a usage error (an
 unknown label, a bad parameter).
@@ -154,6 +154,17 @@ def cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_figure(args: argparse.Namespace) -> int:
+    """``morphosym figure LABEL [--out DIR]``: write a figure as PNG and PDF."""
+    from .figures import FIGURES, write_figure
+
+    if args.label not in FIGURES:
+        raise UsageError(f"unknown figure {args.label!r}; choose one of {', '.join(FIGURES)}")
+    for path in write_figure(args.label, args.out):
+        print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``morphosym`` command."""
     parser = argparse.ArgumentParser(
@@ -175,6 +186,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("label")
     p.add_argument("params", nargs="*", metavar="name=value", help="comma-separated values for arrays")
     p.set_defaults(run=cmd_eval)
+    p = sub.add_parser("figure", help="write a figure as PNG and PDF: 1.3, 1.5 or front-1d")
+    p.add_argument("label", help="1.3 (nutrient in spheres), 1.5 (layered tumour), front-1d (1D front)")
+    p.add_argument("--out", default=".", metavar="DIR", help="output directory (default: .)")
+    p.set_defaults(run=cmd_figure)
     return parser
 
 

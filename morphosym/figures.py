@@ -1,0 +1,172 @@
+"""The chapter's figures, redrawn from the registry's closed forms with their independent numerics.
+
+``FIGURES`` maps a label to a function drawing it: ``"1.3"`` (the nutrient in spheres of three
+sizes), ``"1.5"`` (stress and front of the layered tumour) and ``"front-1d"`` (the 1D front across
+the phase switch). Each is written as PNG and PDF with fixed metadata, so that the same input gives
+the same bytes.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import tumour
+from ._derivation import chapter
+
+# fixed metadata: no dates, no version strings, so that the files are reproducible byte for byte
+_PNG_METADATA = {"Software": None}
+_PDF_METADATA = {"Creator": None, "Producer": None, "CreationDate": None}
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update(
+        {
+            "svg.hashsalt": "morphosym",
+            "font.size": 10,
+            "axes.grid": True,
+            "grid.alpha": 0.3,
+            "figure.dpi": 100,
+            "savefig.dpi": 150,
+        }
+    )
+    return plt
+
+
+def figure_1_3(plt: Any) -> Any:
+    """Fig 1.3: u(r)/Ub against r/b_cr for b < b_cr, b = b_cr and b > b_cr (1.16a, 1.16c, 1.16d)."""
+    D_, Q_, Ub_ = 1.0, 1.0, 1.0
+    critical = float(tumour.sphere_critical_radius(D_, Q_, Ub_))
+    figure, axes = plt.subplots(figsize=(8.0, 4.0))
+    for factor, style, name in (
+        (0.6, "-", "(i) b = 0.6 b_cr"),
+        (1.0, "--", "(ii) b = b_cr"),
+        (2.0, "-.", "(iii) b = 2 b_cr"),
+    ):
+        radius = factor * critical
+        where = np.linspace(0.0, radius, 201)
+        if factor <= 1.0:
+            closed = chapter["1.16a"].twin(r=where, b=radius, D=D_, Q=Q_, U_b=Ub_)
+            numeric = tumour._bvp_sphere(radius, D_, Q_, Ub_, necrotic=False)
+        else:
+            core = float(tumour.sphere_necrotic_radius(radius, D_, Q_, Ub_))
+            rim = where >= core
+            closed = np.zeros_like(where)
+            closed[rim] = chapter["1.16c"].twin(r=where[rim], rho=core, D=D_, Q=Q_)
+            numeric = tumour._bvp_sphere(radius, D_, Q_, Ub_, necrotic=True)
+            axes.axvspan(0.0, core / critical, color="0.85", zorder=0, label="necrotic core of (iii)")
+        line = axes.plot(where / critical, closed / Ub_, style, label=f"{name}: closed form")[0]
+        marks = np.linspace(0.0, radius, 11)
+        axes.plot(
+            marks / critical,
+            numeric(marks) / Ub_,
+            "o",
+            color=line.get_color(),
+            fillstyle="none",
+            label=f"{name}: solve_bvp",
+        )
+    axes.set_xlabel(r"radius $r/b_{cr}$, $b_{cr} = \sqrt{6 D U_b / Q}$")
+    axes.set_ylabel(r"nutrient $u/U_b$")
+    axes.set_title("Fig 1.3: nutrient in spheres of three sizes")
+    axes.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    figure.tight_layout()
+    return figure
+
+
+def figure_1_5(plt: Any) -> Any:
+    """Fig 1.5: n(t) and l(t) of the layered tumour, neo-Hookean µ_i = −σ* (1.26)–(1.32)."""
+    solution = tumour.layered()
+    times = np.linspace(0.0, solution.t_end, 401)
+    marks = np.linspace(0.0, solution.t_end, 11)
+    stress_marks, front_marks = tumour._dimensional_model(
+        {**tumour._DIMENSIONAL, "d": solution.d, "Lh": solution.Lh, "L0": solution.L0}, marks
+    )
+    figure, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    left.plot(times, solution.n(times), label="layered(): (1.26)–(1.31)")
+    left.plot(marks, stress_marks, "o", fillstyle="none", label="dimensional model, rescaled")
+    left.axhline(-1.0, color="0.4", ls="--", lw=0.8, label=r"$n = -1$ ($\sigma = \sigma^*$)")
+    left.set_xlabel(r"time $t\,\kappa u_0$")
+    left.set_ylabel(r"stress $n = \sigma/|\sigma^*|$")
+    right.plot(times, solution.l(times), label="layered()")
+    right.plot(marks, front_marks, "o", fillstyle="none", label="dimensional model, rescaled")
+    right.axhline(solution.l_inf, color="0.4", ls="--", lw=0.8, label=f"(1.32): l → {solution.l_inf:.4f}")
+    right.axhline(1.0, color="0.6", ls=":", lw=0.8)
+    right.set_xlabel(r"time $t\,\kappa u_0$")
+    right.set_ylabel(r"front $l/a$")
+    for axes in (left, right):
+        if math.isfinite(solution.t_switch):
+            axes.axvline(solution.t_switch, color="0.6", ls=":", lw=0.8)
+        axes.legend(fontsize=7)
+    figure.suptitle(
+        f"Fig 1.5: d = {solution.d:g} a, L_h = {solution.Lh:g} a, L0 = {solution.L0:g} a, µ_i = −σ*",
+        fontsize=10,
+    )
+    figure.tight_layout()
+    return figure
+
+
+def figure_front_1d(plt: Any) -> Any:
+    """The 1D front l(t)/a: closed form (1.14b), quasi-static numerics and the full problem (1.8)."""
+    start = 0.2
+    switch = float(tumour.crossover_time(start, 1.0, 1.0))
+    times = np.linspace(0.0, switch + 4.0, 401)
+    marks = np.linspace(0.0, switch + 4.0, 13)
+    _, numeric = tumour._front_simulation(
+        {"a": 1.0, "kappa": 1.0, "u0": 1.0, "l0_over_a": start}, t_end=float(marks[-1])
+    )
+    full = tumour._nutrient.full_problem(start, 0.03, float(marks[-1]), marks, cells=80)
+    figure, axes = plt.subplots(figsize=(6.0, 4.0))
+    axes.plot(times, tumour.front_1d(times, start, 1.0, 1.0), label="closed form (1.11a), (1.14)")
+    axes.plot(
+        marks, numeric(marks), "o", fillstyle="none", label="quasi-static: numeric BVP + event at l = a"
+    )
+    axes.plot(marks, full.front, "x", label=r"full problem (1.8), $\varepsilon = \kappa u_0 a^2/D = 0.03$")
+    axes.plot(times, start * np.exp(times), ":", color="0.5", label=r"$l_0 e^{\kappa u_0 t}$ (1.11b)")
+    axes.axvline(switch, color="0.6", ls="--", lw=0.8, label=f"t_cr = {switch:.3f} (1.14a)")
+    axes.set_ylim(0.0, float(tumour.front_1d(times[-1], start, 1.0, 1.0)) * 1.1)
+    axes.set_xlabel(r"time $t\,\kappa u_0$")
+    axes.set_ylabel(r"front $l/a$")
+    axes.set_title(f"1D tumour front from l0 = {start:g} a")
+    axes.legend(fontsize=7, loc="upper left")
+    figure.tight_layout()
+    return figure
+
+
+FIGURES: dict[str, Callable[[Any], Any]] = {"1.3": figure_1_3, "1.5": figure_1_5, "front-1d": figure_front_1d}
+
+
+def write_figure(label: str, out: str | Path = ".") -> list[Path]:
+    """Draw figure ``label`` (a key of :data:`FIGURES`) into ``out`` as PNG and PDF (Fig 1.3, 1.5).
+
+    Parameters
+    ----------
+    label : str
+        ``"1.3"``, ``"1.5"`` or ``"front-1d"``.
+    out : str or Path
+        Directory, created if missing.
+
+    Returns
+    -------
+    list of Path
+        The two files written, ``fig-LABEL.png`` and ``fig-LABEL.pdf``.
+    """
+    if label not in FIGURES:
+        raise ValueError(f"unknown figure {label!r}; choose one of {', '.join(FIGURES)}")
+    plt = _pyplot()
+    directory = Path(out)
+    directory.mkdir(parents=True, exist_ok=True)
+    figure = FIGURES[label](plt)
+    paths = [directory / f"fig-{label}.png", directory / f"fig-{label}.pdf"]
+    figure.savefig(paths[0], metadata=_PNG_METADATA)
+    figure.savefig(paths[1], metadata=_PDF_METADATA)
+    plt.close(figure)
+    return paths
