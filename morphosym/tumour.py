@@ -85,6 +85,8 @@ __all__ = [
 
 _INF = math.inf
 _X = sp.Symbol("X", positive=True)  # a dummy reference position under an integral
+#: relative slack on a phase boundary, so that round-off at the boundary itself is not refused
+_SLACK = sp.Rational(1, 10**12)
 
 # ------------------------------------------------------------------------------------- parameters
 P_kappa = Parameter(kappa, 0, _INF, meaning="growth per unit nutrient kappa > 0")
@@ -509,7 +511,7 @@ def _front_simulation(
 
 def _run_solution1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     switch, front = _front_simulation(p)
-    times = switch * np.linspace(0.0, 1.0, 9)
+    times = switch * np.linspace(0.0, 0.999, 9)  # inside Phase 1 whatever the event's round-off
     return d.twin(t=times, l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), front(times)
 
 
@@ -551,7 +553,7 @@ def phase1_front_solution() -> Derivation:
         constraints=(
             Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),
             Constraint(
-                t <= _T_CR * (1 + sp.Rational(1, 10**12)),
+                t <= _T_CR * (1 + _SLACK),
                 "the Phase 1 solution holds only until t_cr (when l reaches a); use (1.14) or front_1d after",
             ),
         ),
@@ -996,8 +998,10 @@ def _bvp_sphere(radius: float, D_: float, Q_: float, Ub_: float, necrotic: bool)
         return np.array([ya[0], ya[1], yb[0] - Ub_])
 
     rim = min(math.sqrt(2 * D_ * Ub_ / Q_), 0.999 * radius)  # the thin-rim width, a starting guess
+    mesh = np.linspace(0.0, 1.0, 41)
     guess = np.vstack((Ub_ * mesh**2, 2 * Ub_ * mesh / rim))
-    solution = solve_bvp(fun_p, bc_p, mesh, guess, p=[radius - rim], tol=1e-12, max_nodes=20000)
+    # tol 1e-10 on the collocation residual: 1e-12 can exhaust the mesh; the root is then good to ~1e-14
+    solution = solve_bvp(fun_p, bc_p, mesh, guess, p=[radius - rim], tol=1e-10, max_nodes=20000)
     if not solution.success:
         raise RuntimeError(f"solve_bvp failed: {solution.message}")
     boundary = float(solution.p[0])
@@ -1100,7 +1104,8 @@ def sphere_profile_small() -> Derivation:
         constraints=(
             Constraint(r <= b, "the profile lives inside the tumour: r <= b"),
             Constraint(
-                b <= _B_CR, "this profile holds only for b <= b_cr = sqrt(6 D Ub/Q) (no necrotic core)"
+                b <= _B_CR * (1 + _SLACK),
+                "this profile holds only for b <= b_cr = sqrt(6 D Ub/Q) (no necrotic core)",
             ),
         ),
         checks=(
@@ -1748,7 +1753,9 @@ def phase1_tumour_growth() -> Derivation:
         printed=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
         verdict="agrees",
         parameters=(P_n, P_at, P_L),
-        constraints=(Constraint(alpha_t * L <= 1, "Phase 1 holds only while the front alpha_t L <= 1"),),
+        constraints=(
+            Constraint(alpha_t * L <= 1 + _SLACK, "Phase 1 holds only while the front alpha_t L <= 1"),
+        ),
         checks=(
             _check(
                 "(1 + n) ∫_0^l u with u from the numeric BVP u'' = 2 (Chebyshev collocation)",

@@ -43,6 +43,17 @@ REQUIRED = {
 }
 
 
+# What issue 3 asks for: every equation of the tumour sections, 1.6-1.16 and 1.22-1.32.
+TUMOUR = {f"1.{i}" for i in [*range(6, 17), *range(22, 33)]}
+
+
+def test_registry_holds_the_tumour_equations() -> None:
+    assert set(LABELS) >= TUMOUR
+    assert all(chapter[label].section in ("1.2.3", "1.2.5") for label in TUMOUR)
+    definitions = {d.label for d in chapter if d.verdict == "definition"}
+    assert {"1.6", "1.8", "1.15", "1.16", "1.22", "1.23"} <= definitions
+
+
 def test_registry_holds_the_rod_results_in_chapter_order() -> None:
     assert REQUIRED <= set(LABELS)
     order = [d.label for d in chapter]

@@ -19,19 +19,7 @@ from hypothesis import strategies as st
 from morphosym import chapter, rod
 from morphosym.symbols import alpha, alpha_dot, k, mu, sigma_star
 
-from ._helpers import run_check, space_strategy
-
-
-def drawn_checks(label: str):
-    """A test running every check of ``label`` at hypothesis-drawn parameters of its own space."""
-
-    @given(data=st.data())
-    def test_checks_at_drawn_parameters(self, data: st.DataObject) -> None:
-        for index, check in enumerate(chapter[label].checks):
-            params = data.draw(space_strategy(check.space), label=check.method)
-            run_check(label, index, params)
-
-    return test_checks_at_drawn_parameters
+from ._helpers import drawn_checks
 
 
 # --------------------------------------------------------------------------- §1.2.1 elastic
