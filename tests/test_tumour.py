@@ -1,8 +1,8 @@
 """Tumour growth (§1.2.3, §1.2.5): one class per result, closed forms against independent numerics.
 
 Each class draws parameters with hypothesis from the sample space of each of its record's checks
-and runs the check there (100 examples; 25 or 15 where each example runs a whole simulation,
-example); the result-specific tests add the chapter's claims, the public API and bad input.
+and runs the check there (100 examples; 25 or 15 where each example runs a whole simulation);
+the result-specific tests add the chapter's claims, the public API and bad input.
 """
 
 from __future__ import annotations
