@@ -2,12 +2,13 @@
 
 import os
 
+from hypothesis import HealthCheck, settings
+
 # One BLAS thread per test worker: the workers already use every core, and a stiff solver's LU
 # on threads of its own would only contend with them.
 for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")
 
-from hypothesis import HealthCheck, settings
 
 settings.register_profile(
     "default", max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow]

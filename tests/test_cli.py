@@ -1,4 +1,4 @@
-"""The command line: list, show, verify (with JSON), eval, and its exit statuses."""
+"""The command line: list, show, verify (with JSON), eval, figure, and its exit statuses."""
 
 from __future__ import annotations
 
@@ -88,3 +88,29 @@ def test_verify_is_deterministic(tmp_path, capsys: pytest.CaptureFixture[str]) -
     assert main(["verify", "--json", str(second)]) == 0
     assert capsys.readouterr().out == table
     assert first.read_bytes() == second.read_bytes()
+
+
+def test_figure_writes_png_and_pdf_deterministically(tmp_path) -> None:
+    first, second = tmp_path / "a", tmp_path / "b"
+    for out in (first, second):
+        result = run("figure", "1.3", "--out", str(out))
+        assert result.returncode == 0, result.stderr
+        assert result.stdout.split() == [str(out / "fig-1.3.png"), str(out / "fig-1.3.pdf")]
+    for name in ("fig-1.3.png", "fig-1.3.pdf"):
+        data = (first / name).read_bytes()
+        assert len(data) > 10_000 and data == (second / name).read_bytes()
+    assert (first / "fig-1.3.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (first / "fig-1.3.pdf").read_bytes()[:5] == b"%PDF-"
+
+
+@pytest.mark.parametrize("label", ["1.5", "front-1d"])
+def test_every_figure_is_drawn(tmp_path, label: str) -> None:
+    result = run("figure", label, "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / f"fig-{label}.png").stat().st_size > 10_000
+    assert (tmp_path / f"fig-{label}.pdf").stat().st_size > 5_000
+
+
+def test_unknown_figure_exits_2() -> None:
+    result = run("figure", "1.4")
+    assert result.returncode == 2 and "1.3, 1.5, front-1d" in result.stderr
