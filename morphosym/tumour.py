@@ -1238,9 +1238,11 @@ def necrotic_radius() -> Derivation:
         section="1.2.3",
         assumptions=("The profile (1.16c) with u(b) = Ub; b > b_cr.",),
         steps=(
+            Step(_eq(sp.Subs(_NECROTIC, r, b), U_b), "the bath at the surface: u(b) = Ub", premise=True),
             Step(
-                _eq(_NECROTIC.subs(r, b) * 6 * D * b / Q, (b - rho) ** 2 * (b + 2 * rho)),
-                "u(b) = Ub gives (b − ρ)² (b + 2ρ) = (6 D Ub/Q) b = b_cr² b",
+                _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
+                "so (b − ρ)² (b + 2ρ) = (6 D Ub/Q) b = b_cr² b",
+                using=((b_cr, _B_CR), (U_b, _NECROTIC.subs(r, b))),
             ),
             Step(
                 _eq((b - b * _xi) ** 2 * (b + 2 * b * _xi) / b**3, 2 * _xi**3 - 3 * _xi**2 + 1),
@@ -1296,6 +1298,7 @@ def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def rim_thickness_limit() -> Derivation:
     """The living rim a = b − ρ tends to √(2 D Ub/Q), the 1D permeation length, as b → ∞ (1.16e)."""
     rim = sp.Symbol("a_b", positive=True)
+    _slope = sp.Symbol("a_prime", real=True)  # da/db
     return Derivation(
         label="1.16e",
         title="Spherical tumour: the rim thickness, from b_cr down to the 1D permeation length",
@@ -1317,6 +1320,11 @@ def rim_thickness_limit() -> Derivation:
                 solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
             ),
             Step(_eq((b_cr / sp.sqrt(3)).subs(b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D Ub/Q)"),
+            Step(
+                _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
+                "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
+                solves=sp.Eq(2 * rim * _slope * (3 * b - 2 * rim) + rim**2 * (3 - 2 * _slope), b_cr**2),
+            ),
         ),
         result=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
         printed=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
@@ -1502,8 +1510,9 @@ def sphere_linear_growth() -> Derivation:
         verdict="agrees",
         note="The chapter: 'growth is restricted to a spherical shell and so is equivalent to the tip "
         "growth problem ... transitions to a linear rate'. True as b → ∞, with the limiting speed above "
-        "(the 1D Phase 2 speed (1.13) with κ u0 → k Ub); at finite b the rim is thicker and the speed "
-        "larger.",
+        "(the 1D Phase 2 speed (1.13) with κ u0 → k Ub). Unlike the 1D Phase 2, growth for b > b_cr is "
+        "not exactly linear: ḃ falls from k Ub b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
+        "caption's 'the growth is linear' in regime (iii) holds only asymptotically.",
         parameters=(P_k, P_D, P_Q, P_Ub),
         checks=(
             _check(
@@ -2294,7 +2303,7 @@ def layered_asymptote() -> Derivation:
             "(1.29)–(1.31); growth stops only where 1 + n = 0, so the stress tends to σ* (n → −1).",
         ),
         steps=(
-            Step(_eq(_GROWTH2.subs(n, -1), 0), "(1.29) stops growing at n = −1 only", premise=False),
+            Step(_eq(sp.Subs(_GROWTH2, n, -1), 0), "(1.29) stops growing at n = −1 only"),
             Step(
                 _eq(d_wall - alpha_h * L_h, L_n * alpha_n + 1),
                 "(1.30) solved for the front l = α_n L_n + 1",
