@@ -439,12 +439,18 @@ class Derivation:
 
     def agrees_with_printed(self) -> bool:
         """Whether ``printed`` (or, for an ambiguous print, ``reading``) matches ``result``."""
-        printed = self.reading if self.verdict == "ambiguous" else self.printed
-        if printed is None:
-            return False
-        if self.agreement is not None:
-            return bool(self.agreement(self.result, printed))
-        return same_relation(self.result, printed, self.parameters)
+        return _agrees_cached(self)
+
+
+@cache
+def _agrees_cached(derivation: Derivation) -> bool:
+    # cached per record (a record is immutable): the comparison may need 30-digit spot checks
+    printed = derivation.reading if derivation.verdict == "ambiguous" else derivation.printed
+    if printed is None:
+        return False
+    if derivation.agreement is not None:
+        return bool(derivation.agreement(derivation.result, printed))
+    return same_relation(derivation.result, printed, derivation.parameters)
 
 
 @cache

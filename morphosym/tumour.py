@@ -1221,9 +1221,11 @@ def _run_necrotic_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 def _cubic_root_holds(result: sp.Basic, printed: sp.Basic) -> bool:
     from ._derivation import zero_test
 
+    # six 30-digit spot checks (the nested acos/cos is slow to evaluate), b above b_cr <= √27 ≈ 5.2
     status, _ = zero_test(
         printed.lhs.subs(rho, result.rhs) - printed.rhs,
-        {b: (3.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+        {b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+        draws=6,
     )
     return status != "failed"
 
