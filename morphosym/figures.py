@@ -145,7 +145,7 @@ FIGURES: dict[str, Callable[[Any], Any]] = {"1.3": figure_1_3, "1.5": figure_1_5
 
 
 def write_figure(label: str, out: str | Path = ".") -> list[Path]:
-    """Draw figure ``label`` (a key of :data:`FIGURES`) into ``out`` as PNG and PDF (Fig 1.3, 1.5).
+    """Draw figure ``label`` (a key of :data:`FIGURES`) as PNG and PDF into ``out`` (Fig 1.3, Fig 1.5).
 
     Parameters
     ----------

@@ -2469,7 +2469,7 @@ def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, U
 def timescale_study(
     ratios: tuple[float, ...] = (0.1, 0.03, 0.01, 0.003), l0: float = 0.5, cells: int = 80
 ) -> list[tuple[float, float]]:
-    """The full problem (1.8) with growth against the quasi-static front (1.14b), per timescale ratio.
+    """Error of the full problem (1.8) with growth against the quasi-static front, per ratio ε (1.14b).
 
     Parameters
     ----------

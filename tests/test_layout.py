@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 import morphosym
-from morphosym import chapter, rod
+from morphosym import chapter, figures, rod, tumour
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -15,21 +15,25 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_public_api_is_exported() -> None:
     for name in morphosym.__all__:
         assert hasattr(morphosym, name), name
-    for name in rod.__all__:
-        assert hasattr(rod, name), name
+    for module in (rod, tumour):
+        for name in module.__all__:
+            assert hasattr(module, name), name
 
 
 def test_public_functions_cite_their_equation() -> None:
-    for name in rod.__all__:
-        if name == "LAWS":
-            continue
-        function = getattr(rod, name)
+    public = [getattr(rod, name) for name in rod.__all__ if name != "LAWS"]
+    public += [getattr(tumour, name) for name in tumour.__all__ if name != "LayeredTumour"]
+    public += [tumour.LayeredTumour.n, tumour.LayeredTumour.l, figures.write_figure]
+    for function in public:
         summary = inspect.getdoc(function).splitlines()[0]
         assert re.search(
-            r"\(1\.\d+[a-z]?(, 1\.\d+[a-z]?)*\)\.?$|\(1\.\d+[a-z]?\) and \(1\.\d+[a-z]?\)\.?$", summary
+            r"\((Fig )?1\.\d+[a-z]?(, (Fig )?1\.\d+[a-z]?)*\)\.?$|\(1\.\d+[a-z]?\) and \(1\.\d+[a-z]?\)\.?$"
+            r"|\(Fig 1\.\d, (left|right)\)\.$",
+            summary,
         ), summary
-        assert "Parameters" in inspect.getdoc(function)
         assert inspect.signature(function).return_annotation is not inspect.Signature.empty
+        if function.__name__ not in ("n", "l"):
+            assert "Parameters" in inspect.getdoc(function), function
 
 
 def test_every_builder_docstring_cites_its_label() -> None:
