@@ -951,6 +951,11 @@ _RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), Tru
 _SPHERE_SPACE = {"D": (0.1, 5.0), "Q": (0.1, 5.0), "U_b": (0.1, 5.0)}
 
 
+def _scale(p: Mapping[str, float]) -> float:
+    """√(6 D Ub/Q) of a sample: the unit in which its radii are drawn (b_over_bcr, b0_over_bcr)."""
+    return math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+
+
 def _critical(p: Mapping[str, float]) -> float:
     """b_cr of a sample, found numerically: brentq on b of u(0) from the numeric radial BVP."""
 
@@ -1066,7 +1071,7 @@ def sphere_nutrient_diffusion() -> Derivation:
 
 
 def _run_sphere_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    radius = p["b_over_bcr"] * math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    radius = p["b_over_bcr"] * _scale(p)
     where = np.linspace(0.0, radius, 11)
     profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=False)
     return d.twin(r=where, b=radius, D=p["D"], Q=p["Q"], U_b=p["U_b"]), profile(where)
@@ -1153,7 +1158,7 @@ def critical_radius() -> Derivation:
 
 
 def _run_necrotic_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    radius = p["b_over_bcr"] * math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    radius = p["b_over_bcr"] * _scale(p)
     profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=True)
     where = np.linspace(profile.necrotic, radius, 11)  # type: ignore[attr-defined]
     closed = d.twin(r=where, rho=profile.necrotic, D=p["D"], Q=p["Q"])  # type: ignore[attr-defined]
@@ -1213,7 +1218,7 @@ def sphere_necrotic_profile() -> Derivation:
 
 
 def _run_necrotic_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    radius = p["b_over_bcr"] * math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    radius = p["b_over_bcr"] * _scale(p)
     profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=True)
     return d.twin(b=radius, D=p["D"], Q=p["Q"], U_b=p["U_b"]), profile.necrotic  # type: ignore[attr-defined]
 
@@ -1291,7 +1296,7 @@ def _rim_at(radius: float, p: Mapping[str, float]) -> float:
 
 
 def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    critical = math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    critical = _scale(p)
     radii = [p["scale"] * critical * 2**j for j in range(3)]
     return d.twin(D=p["D"], Q=p["Q"], U_b=p["U_b"]), _richardson([_rim_at(x_, p) for x_ in radii])
 
@@ -1357,7 +1362,7 @@ def _sphere_simulation(p: Mapping[str, float], times: np.ndarray, cells: int = 3
         state = _nutrient.sphere_nutrient(float(edges[-1]), p["D"], p["Q"], p["U_b"])
         return rate * np.diff(state.intake_below(edges))
 
-    start = p["b0_over_bcr"] * math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    start = p["b0_over_bcr"] * _scale(p)
     solution = _solve_ivp(
         rhs, (0.0, float(times[-1])), np.full(cells, start / cells), t_eval=times, rtol=1e-11
     )
@@ -1365,7 +1370,7 @@ def _sphere_simulation(p: Mapping[str, float], times: np.ndarray, cells: int = 3
 
 
 def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    critical = math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    critical = _scale(p)
     times = np.linspace(0.0, p["T"] / (p["k"] * p["U_b"]), 7)
 
     def law(_: float, y: np.ndarray) -> list[float]:
@@ -1432,7 +1437,7 @@ def sphere_growth_law() -> Derivation:
 
 
 def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    critical = math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    critical = _scale(p)
     times = np.log(10.0) / (p["k"] * p["U_b"]) * np.linspace(0.0, 1.0, 6)
     numeric = _sphere_simulation({**p, "b0_over_bcr": p["b0_over_bcr"]}, times, cells=4)
     closed = d.twin(t=times, R0=p["b0_over_bcr"] * critical, k=p["k"], U_b=p["U_b"])
@@ -1481,7 +1486,7 @@ def sphere_exponential_growth() -> Derivation:
 
 
 def _run_sphere_speed(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    critical = math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+    critical = _scale(p)
     radii = [p["scale"] * critical * 2**j for j in range(3)]
     speeds = [p["k"] * _nutrient.sphere_nutrient(x_, p["D"], p["Q"], p["U_b"]).intake for x_ in radii]
     return d.twin(k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"]), _richardson(speeds)
