@@ -604,18 +604,35 @@ def _tip_continuum(L0_: float, zone: float, rate: float, times: np.ndarray, cell
     """Rod length l(t) of the moving-interface problem (1.4), ∂s/∂S0 = γ, by the method of lines.
 
     Lagrangian cells of S0; a cell's current length c_j = ∫ γ dS0 obeys dc_j/dt = ∫ ∂tγ dS0 =
-    k × (its current length inside the zone). Integrated with solve_ivp (DOP853).
+    k × (its current length inside the zone). Integrated with solve_ivp (DOP853), the phase switch
+    at l = a located by an event.
     """
     start = np.full(cells, L0_ / cells)
-    solution = _solve_ivp(
-        lambda _, c: rate * _zone_overlap(c, zone),
-        (0.0, float(times[-1])),
-        start,
-        t_eval=times,
-        rtol=1e-12,
-        atol=1e-15 * L0_,
+    end = float(times[-1])
+
+    def outgrows(_: float, c: np.ndarray) -> float:
+        return float(c.sum()) - zone
+
+    outgrows.terminal = True  # type: ignore[attr-defined]
+    options = {"rtol": 1e-12, "atol": 1e-15 * L0_, "dense_output": True}
+
+    def rhs(_: float, c: np.ndarray) -> np.ndarray:
+        return rate * _zone_overlap(c, zone)
+
+    def inside(_: float, c: np.ndarray) -> np.ndarray:
+        return rate * c  # the whole rod lies in the zone while l < a
+
+    # The rate of l has a kink where the rod outgrows the zone (l = a): while l < a integrate the
+    # smooth law of that phase and stop at l = a by an event, then restart with the zone overlap,
+    # so that no step's stages straddle the kink (DOP853 lost some 1e-8 across it, unflagged).
+    first = _solve_ivp(
+        inside if L0_ < zone else rhs, (0.0, end), start, events=outgrows if L0_ < zone else None, **options
     )
-    return solution.y.sum(axis=0)
+    if first.status == 1 and first.t_events[0].size:
+        switch = float(first.t_events[0][0])
+        second = _solve_ivp(rhs, (switch, max(end, switch)), first.y_events[0][0], **options)
+        return np.array([(first.sol(x) if x <= switch else second.sol(x)).sum() for x in times])
+    return first.sol(times).sum(axis=0)
 
 
 def _zone_increment(rate: float, step: float) -> float:
