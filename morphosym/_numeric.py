@@ -186,6 +186,25 @@ class Twin:
         out = out + 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0
         return float(out) if scalar else out
 
+    def branch(self, index: int, **kwargs: Any) -> Any:
+        """Evaluate branch ``index`` of a ``Piecewise`` result (0 for a plain one), ignoring the
+        branch conditions and the constraints: the analytic continuation of one phase.
+
+        For integrators that locate a phase boundary by an event: their stages may overshoot the
+        boundary, and must see the smooth law of the phase they are in, not the kink. Parameters
+        are still validated against their ranges.
+        """
+        if not hasattr(self, "_continued"):
+            symbols = [p.symbol for p in self.parameters]
+            pieces = [e for e, _ in self.expr.args] if isinstance(self.expr, sp.Piecewise) else [self.expr]
+            self._continued = [_lambdify(symbols, piece, "numpy") for piece in pieces]
+        unknown = sorted(set(kwargs) - set(self.names))
+        if unknown or len(kwargs) != len(self.names):
+            raise ValueError(f"{self.label}: branch() takes exactly the parameters {', '.join(self.names)}")
+        arrays = [p.validate(kwargs[p.name]) for p in self.parameters]
+        out = np.asarray(self._continued[index](*arrays), dtype=float) + 0.0
+        return float(out) if out.ndim == 0 else out
+
     def mp(self, **kwargs: Any) -> Any:
         """Evaluate the twin in mpmath at the current ``mpmath.mp.dps`` (scalars only)."""
         symbols = [p.symbol for p in self.parameters]

@@ -104,21 +104,39 @@ class NutrientState:
     nodes: np.ndarray
     values: np.ndarray
     intake: float
+    #: the sphere's r u at the nodes, a polynomial (u itself has a 1/r part around a core)
+    radial: np.ndarray | None = None
 
     @cached_property
     def _coefficients(self) -> np.ndarray:
-        return np.polynomial.chebyshev.chebfit(_chebyshev(_NODES)[0], self.values, _NODES)
+        sampled = self.values if self.radial is None else self.radial
+        return np.polynomial.chebyshev.chebfit(_chebyshev(_NODES)[0], sampled, _NODES)
+
+    def _interpolant(self, where: np.ndarray) -> np.ndarray:
+        xi = 2 * (where - self.nodes[-1]) / (self.nodes[0] - self.nodes[-1]) - 1
+        return np.polynomial.chebyshev.chebval(xi, self._coefficients)
 
     def __call__(self, where: Any) -> Any:
         """u at ``where`` (0 inside the necrotic core), by polynomial interpolation of the nodes."""
         where = np.asarray(where, dtype=float)
-        xi = 2 * (where - self.nodes[-1]) / (self.nodes[0] - self.nodes[-1]) - 1
-        inside = np.polynomial.chebyshev.chebval(xi, self._coefficients)
+        inside = self._interpolant(where)
+        if self.radial is not None:
+            # u = (r u)/r; at the centre (Phase 1 only) the limit is (r u)'(0), the node value
+            safe = np.where(where > 0, where, 1.0)
+            inside = np.where(where > 0, inside / safe, self.values[-1])
         return np.where(where < self.necrotic, 0.0, inside)
 
     def intake_below(self, where: Any) -> Any:
-        """∫_0^where u: the integral of the interpolant (Clenshaw-Curtis at the outer boundary)."""
+        """∫_0^where u: the integral of the interpolant (Clenshaw-Curtis at the outer boundary);
+        for the sphere, ∫ (r u)/r by 64-point Gauss-Legendre, accurate however small the core."""
         where = np.asarray(where, dtype=float)
+        if self.radial is not None:
+            points, weights = np.polynomial.legendre.leggauss(64)
+            upper = np.maximum(where, self.necrotic)
+            half = (upper - self.necrotic) / 2.0
+            radii = self.necrotic + half[..., None] * (points + 1.0)
+            values = self._interpolant(radii) / np.where(radii > 0, radii, 1.0)
+            return (values * weights).sum(axis=-1) * half
         half = (self.nodes[0] - self.nodes[-1]) / 2.0
         antiderivative = np.polynomial.chebyshev.chebint(self._coefficients, lbnd=-1) * half
         xi = np.clip((where - self.nodes[-1]) / half - 1.0, -1.0, 1.0)
@@ -169,20 +187,26 @@ def sphere_nutrient(radius: float, D: float, Q: float, Ub: float, phase: int | N
     def source(r: np.ndarray) -> np.ndarray:
         return r * Q / D
 
-    r, v, dv = _collocate(0.0, radius, source, "value", radius * Ub)
-    if phase == 1 or (phase is None and dv[-1] >= 0.0):
+    def state(phase_: int, boundary: float, r: np.ndarray, v: np.ndarray, dv: np.ndarray) -> NutrientState:
         u = np.empty_like(v)
         u[:-1] = v[:-1] / r[:-1]
-        u[-1] = dv[-1]  # u(0) = v'(0)
-        return NutrientState(1, 0.0, r, u, float(_weights(0.0, radius) @ u))
+        u[-1] = dv[-1] if boundary == 0.0 else v[-1] / r[-1]  # u(0) = v'(0)
+        partial = NutrientState(phase_, boundary, r, u, 0.0, v)
+        return NutrientState(phase_, boundary, r, u, float(partial.intake_below(radius)), v)
+
+    r, v, dv = _collocate(0.0, radius, source, "value", radius * Ub)
+    if phase == 1 or (phase is None and dv[-1] >= 0.0):
+        return state(1, 0.0, r, v, dv)
 
     def flux_at(boundary: float) -> float:
         return float(_collocate(boundary, radius, source, "value", radius * Ub)[2][-1])
 
+    if flux_at(1e-300) >= 0.0:
+        # forced Phase 2 at the critical radius itself (round-off): the core has zero radius
+        return state(2, 0.0, r, v, dv)
     boundary = _root(flux_at, 1e-300, radius * (1 - 1e-15))
-    r, v, _ = _collocate(boundary, radius, source, "value", radius * Ub)
-    u = v / r
-    return NutrientState(2, boundary, r, u, float(_weights(boundary, radius) @ u))
+    r, v, dv = _collocate(boundary, radius, source, "value", radius * Ub)
+    return state(2, boundary, r, v, dv)
 
 
 # ------------------------------------------------------------------------ the full problem (1.8)

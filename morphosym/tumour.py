@@ -1351,37 +1351,72 @@ def rim_thickness_limit() -> Derivation:
     )
 
 
+def _two_phases(
+    rhs: Callable[[int], Callable[[float, np.ndarray], Any]],
+    switch: Callable[[float, np.ndarray], float],
+    start: np.ndarray,
+    times: np.ndarray,
+    phase: int,
+) -> np.ndarray:
+    """Integrate ``rhs(1)`` until the event ``switch`` crosses zero, then ``rhs(2)`` (from
+    ``rhs(2)`` at once when ``phase`` is 2); the state at ``times``. Each phase has its own smooth
+    law, so that no step's stages straddle the kink at the switch: DOP853 loses some 1e-8 across a
+    kink without noticing."""
+    end = float(times[-1])
+    switch.terminal = True  # type: ignore[attr-defined]
+    options = {"dense_output": True, "rtol": 1e-11}
+    if phase == 2:
+        return _solve_ivp(rhs(2), (0.0, end), start, **options).sol(times)
+    first = _solve_ivp(rhs(1), (0.0, end), start, events=switch, **options)
+    if not first.t_events[0].size:
+        return first.sol(times)
+    crossing = float(first.t_events[0][0])
+    second = _solve_ivp(rhs(2), (crossing, max(end, crossing)), first.y_events[0][0], **options)
+    return np.column_stack([first.sol(x) if x <= crossing else second.sol(x) for x in times])
+
+
 def _sphere_simulation(p: Mapping[str, float], times: np.ndarray, cells: int = 32) -> np.ndarray:
     """Lagrangian simulation of (1.15): cells of initial radial width, current widths w_j,
     ∂t w_j = k ∫_{cell j} u dr (the integral of ∂t γ = k γ u over the cell's material), u from the
-    numeric radial BVP at the current radius b = Σ w_j. Returns b at ``times``."""
+    numeric radial BVP at the current radius b = Σ w_j: regular until u(0) reaches 0 (an event),
+    with a necrotic core after. Returns b at ``times``."""
     rate = p["k"]
 
-    def rhs(_: float, widths: np.ndarray) -> np.ndarray:
-        edges = np.concatenate(([0.0], np.cumsum(widths)))
-        state = _nutrient.sphere_nutrient(float(edges[-1]), p["D"], p["Q"], p["U_b"])
-        return rate * np.diff(state.intake_below(edges))
+    def rhs(phase: int) -> Callable[[float, np.ndarray], np.ndarray]:
+        def law(_: float, widths: np.ndarray) -> np.ndarray:
+            edges = np.concatenate(([0.0], np.cumsum(widths)))
+            state = _nutrient.sphere_nutrient(float(edges[-1]), p["D"], p["Q"], p["U_b"], phase=phase)
+            return rate * np.diff(state.intake_below(edges))
 
-    start = p["b0_over_bcr"] * _scale(p)
-    solution = _solve_ivp(
-        rhs, (0.0, float(times[-1])), np.full(cells, start / cells), t_eval=times, rtol=1e-11
-    )
-    return solution.y.sum(axis=0)
+        return law
+
+    def centre(_: float, widths: np.ndarray) -> float:
+        radius = float(np.sum(widths))
+        return float(_nutrient.sphere_nutrient(radius, p["D"], p["Q"], p["U_b"], phase=1).values[-1])
+
+    start = np.full(cells, p["b0_over_bcr"] * _scale(p) / cells)
+    return _two_phases(rhs, centre, start, times, 1 if centre(0.0, start) > 0 else 2).sum(axis=0)
 
 
 def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     critical = _scale(p)
     times = np.linspace(0.0, p["T"] / (p["k"] * p["U_b"]), 7)
 
-    def law(_: float, y: np.ndarray) -> list[float]:
-        return [d.twin(b=float(y[0]), k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"])]
+    def rhs(phase: int) -> Callable[[float, np.ndarray], list[float]]:
+        def law(_: float, y: np.ndarray) -> list[float]:
+            # the closed form's branch of this phase, continued past b_cr for overshooting stages;
+            # the core branch exists only for b >= b_cr, which a restart may miss by round-off
+            radius = float(y[0]) if phase == 1 else max(float(y[0]), critical * (1 + 4e-15))
+            return [d.twin.branch(phase - 1, b=radius, k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"])]
+
+        return law
 
     def crosses(_: float, y: np.ndarray) -> float:
         return float(y[0]) - critical
 
     start = p["b0_over_bcr"] * critical
-    closed = _solve_ivp(law, (0.0, float(times[-1])), [start], t_eval=times, events=crosses, rtol=1e-11)
-    return closed.y[0], _sphere_simulation(p, times)
+    closed = _two_phases(rhs, crosses, np.array([start]), times, 1 if start < critical else 2)
+    return closed[0], _sphere_simulation(p, times)
 
 
 @chapter.register("1.16f")
@@ -2071,8 +2106,9 @@ class LayeredTumour:
 
         def phase1(_: float, y: np.ndarray) -> list[float]:
             stress = self._stress1(float(y[0]))
-            # min(): the event may overshoot l = 1 by round-off, outside the constraint of (1.27)
-            return [growth1(n=stress, alpha_t=alpha_t_(stress), L=min(float(y[0]), 1.0 / alpha_t_(stress)))]
+            # (1.27) continued past l = 1 (its constraint ignored): the stages of the step in which
+            # the event l = 1 falls may overshoot it, and must see the smooth Phase 1 law, no kink
+            return [growth1.branch(0, n=stress, alpha_t=alpha_t_(stress), L=float(y[0]))]
 
         def reaches(_: float, y: np.ndarray) -> float:
             return alpha_t_(self._stress1(float(y[0]))) * float(y[0]) - 1.0

@@ -111,6 +111,17 @@ class TestTwin:
             out = twin(y=np.array([-4.0, 0.0, math.e - 1]))
         assert np.allclose(out, [-2.0, 0.0, -1.0])
 
+    def test_branch_continues_one_phase_past_its_boundary(self) -> None:
+        expr = sp.Piecewise((x**2, x <= 1), (2 * x - 1, True))
+        twin = Twin(expr, (self.p_x,), (Constraint(x <= 3, "x must be <= 3"),), label="t")
+        assert twin(x=2.0) == 3.0 and twin.branch(0, x=2.0) == 4.0 and twin.branch(1, x=0.5) == 0.0
+        assert twin.branch(0, x=5.0) == 25.0  # the constraint is not applied, the range still is
+        with pytest.raises(ValueError, match="'x'"):
+            twin.branch(0, x=-1.0)
+        with pytest.raises(ValueError, match="takes exactly the parameters x"):
+            twin.branch(0, x=1.0, y=2.0)
+        assert Twin(x * y, (self.p_x, self.p_y)).branch(0, x=2.0, y=3.0) == 6.0
+
     def test_scalars_in_scalars_out_arrays_broadcast(self) -> None:
         twin = Twin(x * y, (self.p_x, self.p_y))
         assert isinstance(twin(x=2.0, y=3.0), float)
