@@ -1506,7 +1506,8 @@ def sphere_exponential_growth() -> Derivation:
         printed=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
         verdict="agrees",
         note="The chapter: 'for b < b_c ... the entire sphere grows and so growth is exponential'. True "
-        "in the limit b ≪ b_cr only, with relative error about (2/3)(b/b_cr)²; the chapter's 'b_c' is b_cr.",
+        "in the limit b ≪ b_cr only: the specific rate ḃ/b falls short of k Ub by (2/3)(b/b_cr)². "
+        "The chapter's 'b_c' is b_cr.",
         parameters=(P_t, Parameter(R0, 0, _INF, meaning="initial radius R0 > 0"), P_k, P_Ub),
         checks=(
             _check(
