@@ -478,7 +478,7 @@ _T_CR = sp.log((3 * a**2 - 2 * l0**2) / l0**2) / (2 * kappa * u0)
 
 
 def _front_simulation(
-    p: Mapping[str, float], t_end: float | None = None, times: np.ndarray | None = None
+    p: Mapping[str, float], t_end: float | None = None
 ) -> tuple[float, Callable[[Any], Any]]:
     """The quasi-static front: l̇ = κ ∫_0^l u with u from the numeric nutrient BVP at every instant;
     Phase 1 until the event l = a, Phase 2 after. Returns the event time and l(t)."""
@@ -569,8 +569,7 @@ def phase1_front_solution() -> Derivation:
 
 
 def _run_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    params = {**p, "l0_over_a": p["l0_over_a"]}
-    _, front = _front_simulation(params)
+    _, front = _front_simulation(p)
     times = np.log(10.0) / (p["kappa"] * p["u0"]) * np.linspace(0.0, 1.0, 7)  # grows tenfold
     closed = d.twin(t=times, l0=p["l0_over_a"] * p["a"], kappa=p["kappa"], u0=p["u0"])
     return closed, front(times)
@@ -1474,7 +1473,7 @@ def sphere_growth_law() -> Derivation:
 def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     critical = _scale(p)
     times = np.log(10.0) / (p["k"] * p["U_b"]) * np.linspace(0.0, 1.0, 6)
-    numeric = _sphere_simulation({**p, "b0_over_bcr": p["b0_over_bcr"]}, times, cells=4)
+    numeric = _sphere_simulation(p, times, cells=4)
     closed = d.twin(t=times, R0=p["b0_over_bcr"] * critical, k=p["k"], U_b=p["U_b"])
     return closed, numeric
 
@@ -2259,7 +2258,7 @@ def _dimensional_model(p: Mapping[str, float], times: np.ndarray) -> tuple[np.nd
     Q_ = 2 * D_ * u0_ / a_**2
     moduli = {key: p[f"mu_{key}"] * p["magnitude"] for key in "nth"}
     wall, healthy = p["d"] * a_, p["Lh"] * a_
-    rim = a_  # the living rim, measured from the numeric free-boundary problem below
+    # the living rim's width, measured on the numeric free-boundary problem of a long line
     rim = 10 * a_ - _nutrient.line_nutrient(10 * a_, D_, Q_, u0_, phase=2).necrotic
 
     def stretch(key: str, stress: float) -> float:
