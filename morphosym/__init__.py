@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import rod, symbols, tumour
+from . import constitutive, rod, symbols, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -40,6 +40,7 @@ __all__ = [
     "Verification",
     "__version__",
     "chapter",
+    "constitutive",
     "latex",
     "pretty",
     "rod",

@@ -88,6 +88,11 @@ alpha_h = _symbol("alpha_h", r"\alpha_h", "αₕ", positive=True)  #: elastic st
 #: the healthy tissue's stretch at the homeostatic stress, α_h(σ*)
 alpha_h_star = _symbol("alpha_h_star", r"\alpha_h(\sigma^{*})", "αₕ(σ*)", positive=True)
 
+# --- 3D constitutive laws (§1.3.3) ----------------------------------------------------------------
+I1 = _symbol("I1", r"I_1", "I₁", positive=True)  #: first invariant of B = A Aᵀ (or C = Aᵀ A)
+I2 = _symbol("I2", r"I_2", "I₂", positive=True)  #: second invariant
+p_lagrange = _symbol("p", r"p", "p", real=True)  #: the Lagrange multiplier of incompressibility (1.48)
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)

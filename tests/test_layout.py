@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 import morphosym
-from morphosym import chapter, figures, rod, tumour
+from morphosym import chapter, constitutive, figures, rod, tumour
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_public_api_is_exported() -> None:
     for name in morphosym.__all__:
         assert hasattr(morphosym, name), name
-    for module in (rod, tumour):
+    for module in (rod, tumour, constitutive):
         for name in module.__all__:
             assert hasattr(module, name), name
 
@@ -23,6 +23,7 @@ def test_public_api_is_exported() -> None:
 def test_public_functions_cite_their_equation() -> None:
     public = [getattr(rod, name) for name in rod.__all__ if name != "LAWS"]
     public += [getattr(tumour, name) for name in tumour.__all__ if name != "LayeredTumour"]
+    public += [getattr(constitutive, name) for name in constitutive.__all__ if name != "ENERGIES"]
     public += [tumour.LayeredTumour.n, tumour.LayeredTumour.l, figures.write_figure]
     for function in public:
         summary = inspect.getdoc(function).splitlines()[0]
