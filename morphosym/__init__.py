@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import constitutive, rod, symbols, tumour
+from . import constitutive, kinematics, rod, symbols, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -41,6 +41,7 @@ __all__ = [
     "__version__",
     "chapter",
     "constitutive",
+    "kinematics",
     "latex",
     "pretty",
     "rod",

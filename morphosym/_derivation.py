@@ -106,9 +106,17 @@ def zero_test(
     """Decide whether ``expr`` is zero: ``("symbolic", how)``, ``("numeric", how)`` or ``("failed", why)``.
 
     A ladder of cheap SymPy simplifications first; where none decides, a numeric spot check at
-    ``draws`` random admissible values of the free symbols, evaluated at 30 digits.
+    ``draws`` random admissible values of the free symbols, evaluated at 30 digits. A matrix is
+    zero when every entry is (the weakest entry's verdict is returned).
     """
     expr = sp.sympify(expr).doit()
+    if isinstance(expr, sp.MatrixBase):
+        verdicts = [zero_test(entry, spot, draws) for entry in expr]
+        for wanted in ("failed", "numeric"):
+            for status, how in verdicts:
+                if status == wanted:
+                    return status, f"entry by entry: {how}"
+        return "symbolic", f"entry by entry ({len(verdicts)} entries): {verdicts[0][1]}"
     if expr == 0:
         return "symbolic", "identical"
     for name, transform in (

@@ -93,6 +93,23 @@ I1 = _symbol("I1", r"I_1", "I₁", positive=True)  #: first invariant of B = A A
 I2 = _symbol("I2", r"I_2", "I₂", positive=True)  #: second invariant
 p_lagrange = _symbol("p", r"p", "p", real=True)  #: the Lagrange multiplier of incompressibility (1.48)
 
+# --- 3D kinematics (§1.3.1, §1.3.2) ---------------------------------------------------------------
+J = _symbol("J", r"J", "J", positive=True)  #: det F
+J_A = _symbol("J_A", r"J_A", "J_A", positive=True)  #: det A
+J_G = _symbol("J_G", r"J_G", "J_G", positive=True)  #: det G
+rho_mass = _symbol("rho_t", r"\rho", "ϱ", positive=True)  #: current mass density (ρ in the chapter)
+rho_r = _symbol("rho_r", r"\rho_r", "ϱ_r", positive=True)  #: virtual reference mass density
+growth_rate = _symbol("gamma_m", r"\gamma", "γ", real=True)  #: volumetric growth rate of (1.37)
+#: entries G_ij of the growth deformation gradient and of its rate, for identities on general matrices
+G_entries = tuple(
+    _symbol(f"G{i}{j}", f"G_{{{i}{j}}}", f"G{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
+)
+G_dot_entries = tuple(
+    _symbol(f"Gd{i}{j}", f"\\dot{{G}}_{{{i}{j}}}", f"Ġ{i}{j}", real=True)
+    for i in range(1, 4)
+    for j in range(1, 4)
+)
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)
@@ -116,4 +133,6 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "u_of",
     "S_of",
     "b_of",
+    "G_entries",
+    "G_dot_entries",
 ]

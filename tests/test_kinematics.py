@@ -1,0 +1,48 @@
+"""Kinematics and mass (§1.3.1, §1.3.2): one class per result, identities on general matrices
+against numpy, the growth rate along a time-dependent G(t)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+
+from morphosym import chapter
+from morphosym.symbols import G_dot_entries, G_entries
+
+from ._helpers import drawn_checks
+
+ENTRIES = st.lists(st.floats(-2.0, 2.0), min_size=9, max_size=9)
+
+
+class TestJacobianProduct:
+    test_checks_at_drawn_parameters = drawn_checks("1.35a")
+
+
+class TestReferenceDensity:
+    test_checks_at_drawn_parameters = drawn_checks("1.36")
+
+
+class TestGrowthRateFromMass:
+    test_checks_at_drawn_parameters = drawn_checks("1.39")
+
+    @given(ENTRIES, ENTRIES)
+    def test_equals_the_trace_at_random_matrices(self, entries: list[float], rates: list[float]) -> None:
+        growth = np.eye(3) * 3.0 + np.array(entries).reshape(3, 3)
+        if abs(np.linalg.det(growth)) < 1e-2:
+            return
+        rate = np.array(rates).reshape(3, 3)
+        values = {s.name: v for s, v in zip(G_entries, growth.ravel(), strict=True)}
+        values.update({s.name: v for s, v in zip(G_dot_entries, rate.ravel(), strict=True)})
+        expected = np.trace(rate @ np.linalg.inv(growth))
+        assert chapter["1.39"].twin(**values) == pytest.approx(expected, rel=1e-9, abs=1e-9)
+
+    def test_diagonal_growth_adds_the_rates_of_the_principal_stretches(self) -> None:
+        result = chapter["1.39"].result.rhs
+        diagonal = {g: 0 for i, g in enumerate(G_entries) if i not in (0, 4, 8)}
+        diagonal.update({g: 0 for i, g in enumerate(G_dot_entries) if i not in (0, 4, 8)})
+        g11, g22, g33 = G_entries[0], G_entries[4], G_entries[8]
+        d11, d22, d33 = G_dot_entries[0], G_dot_entries[4], G_dot_entries[8]
+        assert sp.simplify(result.subs(diagonal) - (d11 / g11 + d22 / g22 + d33 / g33)) == 0
