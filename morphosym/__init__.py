@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import constitutive, kinematics, rod, symbols, tumour
+from . import constitutive, kinematics, rod, symbols, thermodynamics, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -46,6 +46,7 @@ __all__ = [
     "pretty",
     "rod",
     "symbols",
+    "thermodynamics",
     "to_latex",
     "to_text",
     "tumour",

@@ -110,6 +110,20 @@ G_dot_entries = tuple(
     for j in range(1, 4)
 )
 
+# --- balance laws and the second law (§1.3.2) -----------------------------------------------------
+theta = _symbol("theta", r"\theta", "θ", positive=True)  #: absolute temperature
+theta_dot = _symbol("theta_dot", r"\dot{\theta}", "θ̇", real=True)  #: dθ/dt
+eta = _symbol("eta", r"\eta", "η", real=True)  #: entropy density
+eta_dot = _symbol("eta_dot", r"\dot{\eta}", "η̇", real=True)  #: dη/dt
+eps_dot = _symbol("eps_dot", r"\dot{\varepsilon}", "ε̇", real=True)  #: rate of the internal energy density
+psi_dot = _symbol("psi_dot", r"\dot{\psi}", "ψ̇", real=True)  #: rate of the free energy density ψ = ε − θη
+stress_power = _symbol("P_T", r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "T:ḞF⁻¹", real=True)
+r_heat = _symbol("r_heat", r"r", "r", real=True)  #: volumetric heat source (radiation)
+div_q = _symbol("div_q", r"\nabla\cdot\mathbf{q}", "∇·q", real=True)  #: divergence of the heat flux
+q_grad_theta = _symbol("q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True)
+eps_bar = _symbol("eps_bar", r"\bar{\varepsilon}", "ε̄", real=True)  #: non-compliant energy source
+eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True)  #: non-compliant entropy source
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)

@@ -1,5 +1,5 @@
-"""Kinematics and mass (§1.3.1, §1.3.2): one class per result, identities on general matrices
-against numpy, the growth rate along a time-dependent G(t)."""
+"""Kinematics, mass and the second law (§1.3.1, §1.3.2): one class per result, identities on
+general matrices against numpy, the growth rate along a time-dependent G(t), (1.47) at random states."""
 
 from __future__ import annotations
 
@@ -46,3 +46,12 @@ class TestGrowthRateFromMass:
         g11, g22, g33 = G_entries[0], G_entries[4], G_entries[8]
         d11, d22, d33 = G_dot_entries[0], G_dot_entries[4], G_dot_entries[8]
         assert sp.simplify(result.subs(diagonal) - (d11 / g11 + d22 / g22 + d33 / g33)) == 0
+
+
+class TestClausiusDuhem:
+    test_checks_at_drawn_parameters = drawn_checks("1.47")
+
+    def test_equivalent_to_the_entropy_imbalance(self) -> None:
+        # the slack of (1.47) is θ (> 0) times the slack of (1.46): one holds exactly when the other does
+        step = chapter["1.47"].verify_steps()[2]
+        assert step.status == "symbolic"

@@ -1,0 +1,198 @@
+"""The energy balance and the second law in local form (§1.3.2): (1.44), (1.46) and the
+Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη.
+
+The local statements (1.44) and (1.46) are stated in the chapter, not derived; (1.47) is derived
+here from them, symbolically, with the divergence identity θ ∇·(q/θ) = ∇·q − q·∇θ/θ verified on
+explicit fields. The independent check evaluates (1.46) and (1.44) at random states, with the
+divergence of q/θ taken by finite differences of random smooth fields, never from the identity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from ._derivation import Derivation, Step, chapter
+from ._derivation import sampled_check as _check
+from ._numeric import Parameter
+from .symbols import (
+    div_q,
+    eps_bar,
+    eps_dot,
+    eta,
+    eta_bar,
+    eta_dot,
+    psi_dot,
+    q_grad_theta,
+    r_heat,
+    rho_mass,
+    stress_power,
+    theta,
+    theta_dot,
+)
+
+__all__: list[str] = []
+
+_ENERGY_LOCAL = sp.Eq(rho_mass * eps_dot, stress_power + rho_mass * r_heat - div_q + eps_bar)
+_DIV_Q_OVER_THETA = sp.Symbol("div_q_over_theta", real=True)  # ∇·(q/θ)
+_ENTROPY_LOCAL = sp.GreaterThan(
+    rho_mass * eta_dot, rho_mass * r_heat / theta - _DIV_Q_OVER_THETA + (eps_bar - eta_bar) / theta
+)
+_FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
+
+
+def _eq(lhs: Any, rhs: Any) -> sp.Equality:
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
+@chapter.register("1.44")
+def local_energy_balance() -> Derivation:
+    """Local energy balance ρ ε̇ = T : Ḟ F⁻¹ + ρ r − ∇·q + ε̄, as the chapter states it (1.44)."""
+    return Derivation(
+        label="1.44",
+        title="Energy balance, local form",
+        section="1.3.2",
+        assumptions=(
+            "(1.43) localised: the compliant source cancels with the mass balance, and b·v is replaced "
+            "through the linear momentum balance (1.41), so the non-compliant momentum source drops out.",
+        ),
+        steps=(Step(_ENERGY_LOCAL, "the first law, pointwise (stated in the chapter)", premise=True),),
+        result=_ENERGY_LOCAL,
+        printed=_ENERGY_LOCAL,
+        verdict="definition",
+        note="Stated, not derived, here and in the chapter; the stress power T : Ḟ F⁻¹ = T : ∇v uses "
+        "the symmetry of T.",
+    )
+
+
+@chapter.register("1.46")
+def local_entropy_imbalance() -> Derivation:
+    """Local entropy imbalance ρ η̇ ≥ ρ r/θ − ∇·(q/θ) + (ε̄ − η̄)/θ, as the chapter states it (1.46)."""
+    return Derivation(
+        label="1.46",
+        title="Entropy imbalance, local form",
+        section="1.3.2",
+        assumptions=("(1.45) localised; θ > 0 the absolute temperature.",),
+        steps=(Step(_ENTROPY_LOCAL, "the second law, pointwise (stated in the chapter)", premise=True),),
+        result=_ENTROPY_LOCAL,
+        printed=_ENTROPY_LOCAL,
+        verdict="definition",
+        note="Stated, not derived. The non-compliant sources enter as (ε̄ − η̄)/θ.",
+    )
+
+
+def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    state = {
+        name: rng.uniform(-2.0, 2.0)
+        for name in ("P_T", "r_heat", "eps_bar", "eta_bar", "eta", "eta_dot", "theta_dot")
+    }
+    density = rng.uniform(0.5, 3.0)
+    # smooth random fields q(x) (linear plus quadratic) and θ(x) > 0 around the point x = 0
+    q1, q2 = rng.uniform(-1.0, 1.0, (3, 3)), rng.uniform(-1.0, 1.0, (3, 3, 3))
+    t0, t1 = rng.uniform(0.5, 2.0), rng.uniform(-0.3, 0.3, 3)
+
+    def q(x: np.ndarray) -> np.ndarray:
+        return q1 @ x + np.einsum("ijk,j,k->i", q2, x, x) + np.array([0.3, -0.2, 0.1])
+
+    def temperature(x: np.ndarray) -> float:
+        return t0 + t1 @ x + 0.1 * x @ x
+
+    h = 1e-5
+    unit = np.eye(3)
+    div_flux = sum((q(h * unit[i])[i] - q(-h * unit[i])[i]) / (2 * h) for i in range(3))
+    div_ratio = sum(
+        (q(h * unit[i])[i] / temperature(h * unit[i]) - q(-h * unit[i])[i] / temperature(-h * unit[i]))
+        / (2 * h)
+        for i in range(3)
+    )
+    gradient = np.array([(temperature(h * unit[i]) - temperature(-h * unit[i])) / (2 * h) for i in range(3)])
+    theta_ = temperature(np.zeros(3))
+    # ρ ε̇ from (1.44) at this state, and ψ̇ = ε̇ − θ̇ η − θ η̇ (ψ = ε − θη)
+    energy_rate = (state["P_T"] + density * state["r_heat"] - div_flux + state["eps_bar"]) / density
+    free_rate = energy_rate - state["theta_dot"] * state["eta"] - theta_ * state["eta_dot"]
+    closed = (
+        d.twin(
+            P_T=state["P_T"],
+            rho_t=density,
+            theta_dot=state["theta_dot"],
+            eta=state["eta"],
+            q_grad_theta=float(q(np.zeros(3)) @ gradient),
+            theta=theta_,
+            eta_bar=state["eta_bar"],
+        )
+        - density * free_rate
+    )
+    # the slack of (1.46), multiplied by θ > 0, with ∇·(q/θ) by finite differences
+    slack = theta_ * (
+        density * state["eta_dot"]
+        - (density * state["r_heat"] / theta_ - div_ratio + (state["eps_bar"] - state["eta_bar"]) / theta_)
+    )
+    return closed, slack
+
+
+@chapter.register("1.47")
+def clausius_duhem() -> Derivation:
+    """Clausius-Duhem inequality ρ ψ̇ ≤ T : Ḟ F⁻¹ − ρ θ̇ η − q·∇θ/θ + η̄, from (1.44), (1.46) (1.47)."""
+    x1, x2, x3 = sp.symbols("x1:4", real=True)
+    fields = [sp.Function(f"q{i}")(x1, x2, x3) for i in range(1, 4)]
+    temperature = sp.Function("theta", positive=True)(x1, x2, x3)
+    coordinates = (x1, x2, x3)
+    divergence = sum(sp.diff(f, c) for f, c in zip(fields, coordinates, strict=True))
+    ratio_divergence = sum(sp.diff(f / temperature, c) for f, c in zip(fields, coordinates, strict=True))
+    flux_gradient = sum(f * sp.diff(temperature, c) for f, c in zip(fields, coordinates, strict=True))
+    slack_46 = theta * (_ENTROPY_LOCAL.lhs - _ENTROPY_LOCAL.rhs)
+    return Derivation(
+        label="1.47",
+        title="The free-energy imbalance (Clausius-Duhem)",
+        section="1.3.2",
+        assumptions=("The local laws (1.44) and (1.46); θ > 0; the free energy density ψ = ε − θη.",),
+        steps=(
+            Step(
+                _eq(temperature * ratio_divergence, divergence - flux_gradient / temperature),
+                "θ ∇·(q/θ) = ∇·q − q·∇θ/θ, on explicit fields q(x), θ(x)",
+            ),
+            Step(
+                _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                "ψ = ε − θη, differentiated",
+                premise=True,
+            ),
+            Step(
+                _eq(_FREE_ENERGY_RHS - rho_mass * psi_dot, slack_46),
+                "the slack of (1.47) is θ times the slack of (1.46), by (1.44) and the identity above",
+                using=(
+                    (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                    (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
+                    (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                ),
+            ),
+        ),
+        result=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+        printed=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.simplify(result.rhs - printed.rhs) == 0,
+        note="Since θ > 0, (1.47) holds exactly when (1.46) does: they are the same statement. The "
+        "extraction drops the bar of the last term, the non-compliant entropy source η̄.",
+        parameters=(
+            Parameter(stress_power, meaning="stress power T:F'F^-1 (any real)"),
+            Parameter(rho_mass, 0, math.inf, meaning="density rho > 0"),
+            Parameter(theta_dot, meaning="temperature rate (any real)"),
+            Parameter(eta, meaning="entropy density (any real)"),
+            Parameter(q_grad_theta, meaning="q . grad theta (any real)"),
+            Parameter(theta, 0, math.inf, meaning="temperature theta > 0"),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "(1.46) times θ at random states, ∇·(q/θ) and ∇θ by finite differences of random smooth "
+                "fields, against the slack of (1.47) with ρ ε̇ from (1.44)",
+                _run_free_energy,
+                {"seed": (0.0, 1.0)},
+                tolerance=1e-7,
+            ),
+        ),
+    )
