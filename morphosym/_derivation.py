@@ -245,6 +245,11 @@ class Check:
     details: Callable[[Derivation, Mapping[str, float]], str] | None = None
 
 
+def unevaluated_eq(lhs: Any, rhs: Any) -> sp.Equality:
+    """An unevaluated equation: a step whose two sides SymPy already sees as equal stays a step."""
+    return sp.Eq(lhs, rhs, evaluate=False)
+
+
 def sampled_check(
     method: str,
     run: Callable[[Derivation, Mapping[str, float]], tuple[Any, Any]],

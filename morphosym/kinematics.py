@@ -18,6 +18,7 @@ import sympy as sp
 
 from ._derivation import Derivation, Step, chapter, zero_test
 from ._derivation import sampled_check as _check
+from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import J_A, J_G, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t
 
@@ -31,10 +32,6 @@ _X, _x = sp.Symbol("X"), sp.Symbol("x_t")
 _phi = sp.Function("varphi")
 _F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
 _GD_M = sp.MatrixSymbol("Gdot", 3, 3)
-
-
-def _eq(lhs: Any, rhs: Any) -> sp.Equality:
-    return sp.Eq(lhs, rhs, evaluate=False)
 
 
 def _definition(

@@ -18,6 +18,7 @@ import sympy as sp
 
 from ._derivation import Derivation, Step, chapter
 from ._derivation import sampled_check as _check
+from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import (
     div_q,
@@ -43,10 +44,6 @@ _ENTROPY_LOCAL = sp.GreaterThan(
     rho_mass * eta_dot, rho_mass * r_heat / theta - _DIV_Q_OVER_THETA + (eps_bar - eta_bar) / theta
 )
 _FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
-
-
-def _eq(lhs: Any, rhs: Any) -> sp.Equality:
-    return sp.Eq(lhs, rhs, evaluate=False)
 
 
 @chapter.register("1.44")

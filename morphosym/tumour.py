@@ -23,6 +23,7 @@ import sympy as sp
 from . import _nutrient
 from ._derivation import Derivation, Step, chapter
 from ._derivation import sampled_check as _check
+from ._derivation import unevaluated_eq as _eq
 from ._numeric import ArrayLike, Constraint, Parameter
 from ._numeric import solve_ivp_strict as _solve_ivp
 from .symbols import (
@@ -105,11 +106,6 @@ P_alpha = Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0")
 P_gamma = Parameter(gamma, 0, _INF, meaning="growth stretch gamma > 0")
 P_u = Parameter(u, 0, _INF, lower_open=False, meaning="nutrient concentration u >= 0")
 a = P_a.symbol  # the permeation length: the same name and assumptions as the rod's zone length
-
-
-def _eq(lhs: Any, rhs: Any) -> sp.Equality:
-    """An unevaluated equation: a step whose two sides SymPy already sees as equal stays a step."""
-    return sp.Eq(lhs, rhs, evaluate=False)
 
 
 def _line_state(length: float, p: Mapping[str, float], phase: int | None = None) -> _nutrient.NutrientState:
