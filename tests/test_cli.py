@@ -58,9 +58,10 @@ def test_verify_writes_json(tmp_path) -> None:
 
 
 def test_unknown_label_exits_2_naming_the_nearest() -> None:
-    result = run("show", "1.42")
+    # a letter no claim will take: the nearest label is the equation itself, whatever gets registered
+    result = run("show", "1.21z")
     assert result.returncode == 2
-    assert "1.42" in result.stderr and "1.32" in result.stderr
+    assert "1.21z" in result.stderr and "nearest registered labels: 1.21," in result.stderr
 
 
 def test_eval_and_bad_parameters(capsys: pytest.CaptureFixture[str]) -> None:

@@ -170,7 +170,7 @@ class TestRegistry:
             Derivation("1.2", "t", "1.2", (), step, sp.Eq(x, 1), sp.Eq(x, 2), "erratum")
 
     def test_nearest_labels(self) -> None:
-        assert chapter.nearest("1.42")[0] == "1.32"
+        assert chapter.nearest("1.21z")[0] == "1.21"
         assert chapter.nearest("1.3e")[0].startswith("1.3")
         assert len(chapter.nearest("growth")) == 3
         with pytest.raises(KeyError, match="nearest registered labels"):
