@@ -101,7 +101,9 @@ def _spot_values(
 
 
 def zero_test(
-    expr: sp.Basic, spot: Mapping[sp.Symbol, tuple[float, float]] | None = None, draws: int = 24
+    expr: sp.Basic,
+    spot: Mapping[sp.Symbol, tuple[float, float]] | None = None,
+    draws: int = 24,
 ) -> tuple[str, str]:
     """Decide whether ``expr`` is zero: ``("symbolic", how)``, ``("numeric", how)`` or ``("failed", why)``.
 
@@ -131,7 +133,7 @@ def zero_test(
             reduced = transform(expr)
         except Exception:  # a transform that SymPy cannot carry out decides nothing
             continue
-        if reduced == 0:
+        if reduced == 0 or getattr(sp.sympify(reduced).doit(), "is_ZeroMatrix", False):
             return "symbolic", f"difference vanishes ({name})"
     unevaluated = expr.atoms(sp.Derivative, sp.Integral, sp.Limit) or any(
         isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)

@@ -110,6 +110,23 @@ G_dot_entries = tuple(
     for j in range(1, 4)
 )
 
+A_entries = tuple(
+    _symbol(f"A{i}{j}", f"A_{{{i}{j}}}", f"A{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
+)
+A_dot_entries = tuple(
+    _symbol(f"Ad{i}{j}", f"\\dot{{A}}_{{{i}{j}}}", f"Ȧ{i}{j}", real=True)
+    for i in range(1, 4)
+    for j in range(1, 4)
+)
+T_entries = tuple(
+    _symbol(f"T{i}{j}", f"T_{{{i}{j}}}", f"T{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
+)
+#: entries of the growth velocity gradient L_G = Ġ G⁻¹
+L_entries = tuple(
+    _symbol(f"L{i}{j}", f"L_{{{i}{j}}}", f"L{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
+)
+stress_power_J = _symbol("JP", r"J\,\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "J T:ḞF⁻¹", real=True)
+
 # --- balance laws and the second law (§1.3.2) -----------------------------------------------------
 theta = _symbol("theta", r"\theta", "θ", positive=True)  #: absolute temperature
 theta_dot = _symbol("theta_dot", r"\dot{\theta}", "θ̇", real=True)  #: dθ/dt
@@ -149,4 +166,8 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "b_of",
     "G_entries",
     "G_dot_entries",
+    "A_entries",
+    "A_dot_entries",
+    "T_entries",
+    "L_entries",
 ]

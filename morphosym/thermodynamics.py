@@ -1,5 +1,6 @@
 """The energy balance and the second law in local form (§1.3.2): (1.44), (1.46) and the
-Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη.
+Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη; the split of the stress
+power for F = AG (1.55), on general matrices.
 
 The local statements (1.44) and (1.46) are stated in the chapter, not derived; (1.47) is derived
 here from them, symbolically, with the divergence identity θ ∇·(q/θ) = ∇·q − q·∇θ/θ verified on
@@ -21,6 +22,11 @@ from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import (
+    A_dot_entries,
+    A_entries,
+    J,
+    L_entries,
+    T_entries,
     div_q,
     eps_bar,
     eps_dot,
@@ -32,6 +38,7 @@ from .symbols import (
     r_heat,
     rho_mass,
     stress_power,
+    stress_power_J,
     theta,
     theta_dot,
 )
@@ -190,6 +197,91 @@ def clausius_duhem() -> Derivation:
                 _run_free_energy,
                 {"seed": (0.0, 1.0)},
                 tolerance=1e-7,
+            ),
+        ),
+    )
+
+
+# ===================================================================== §1.3.5 the stress power of F = AG
+def _double_dot(left: sp.Matrix, right: sp.Matrix) -> sp.Expr:
+    """X : Y = tr(Xᵀ Y) = Σ X_ij Y_ij."""
+    return sum(left[i, j] * right[i, j] for i in range(3) for j in range(3))
+
+
+_A_M, _G_M, _Ad_M, _Gd_M = (sp.MatrixSymbol(name, 3, 3) for name in ("A", "G", "Adot", "Gdot"))
+
+
+def _run_power_split(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    A = np.eye(3) * p["scale"] + 0.4 * rng.standard_normal((3, 3))
+    G = np.eye(3) / p["scale"] + 0.4 * rng.standard_normal((3, 3))
+    A_dot, G_dot, T = (rng.standard_normal((3, 3)) for _ in range(3))
+    F = A @ G
+    F_dot = A_dot @ G + A @ G_dot  # the product rule on F = AG
+    J_ = abs(np.linalg.det(F))
+    reference = J_ * np.sum(T * (F_dot @ np.linalg.inv(F)))  # J T : Ḟ F⁻¹, primitive
+    values = {"J": J_}
+    for symbols, matrix in (
+        (T_entries, T),
+        (A_entries, A),
+        (A_dot_entries, A_dot),
+        (L_entries, G_dot @ np.linalg.inv(G)),
+    ):
+        values.update({s.name: float(v) for s, v in zip(symbols, matrix.ravel(), strict=True)})
+    return d.twin(**values), reference
+
+
+@chapter.register("1.55")
+def stress_power_split() -> Derivation:
+    """The stress power of F = AG splits, J T : Ḟ F⁻¹ = J T A⁻ᵀ : Ȧ + J Aᵀ T A⁻ᵀ : Ġ G⁻¹ (1.55)."""
+    A, A_dot, T = (sp.Matrix(3, 3, entries) for entries in (A_entries, A_dot_entries, T_entries))
+    L = sp.Matrix(3, 3, L_entries)
+    A_inv = A.adjugate() / A.det()
+    split = _double_dot(T * A_inv.T, A_dot) + _double_dot(A.T * T * A_inv.T, L)
+    return Derivation(
+        label="1.55",
+        title="The stress power of F = AG: elastic and growth parts",
+        section="1.3.5",
+        assumptions=(
+            "F = AG (1.35), so Ḟ = ȦG + AĠ; A, G, T general 3×3 (not symmetric, not diagonal); "
+            "L_G = Ġ G⁻¹ the growth velocity gradient.",
+        ),
+        steps=(
+            Step(
+                _eq(
+                    (_Ad_M * _G_M + _A_M * _Gd_M) * (_A_M * _G_M).I,
+                    _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I,
+                ),
+                "Ḟ F⁻¹ = Ȧ A⁻¹ + A Ġ G⁻¹ A⁻¹, since Ḟ = ȦG + AĠ and (AG)⁻¹ = G⁻¹ A⁻¹ (matrix algebra)",
+            ),
+            Step(
+                _eq(_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
+                "T : Ȧ A⁻¹ = T A⁻ᵀ : Ȧ (trace cyclicity)",
+            ),
+            Step(
+                _eq(_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
+                "T : A L_G A⁻¹ = Aᵀ T A⁻ᵀ : L_G (trace cyclicity)",
+            ),
+        ),
+        result=sp.Eq(stress_power_J, J * split),
+        printed=sp.Eq(stress_power_J, J * split),
+        verdict="agrees",
+        note="Written out in the entries of general matrices (the numeric twin takes J, T11 … T33, "
+        "A11 … A33, Ad11 … Ad33 and L11 … L33, with L = Ġ G⁻¹). Aᵀ T A⁻ᵀ is the stress conjugate to "
+        "growth; it is not symmetric in general.",
+        parameters=(
+            Parameter(J, 0, math.inf, meaning="J = det F > 0"),
+            *(
+                Parameter(s, meaning=f"entry {s.name} (any real)")
+                for s in (*T_entries, *A_entries, *A_dot_entries, *L_entries)
+            ),
+        ),
+        checks=(
+            _check(
+                "numpy: J tr(Tᵀ Ḟ F⁻¹) with F = AG, Ḟ = ȦG + AĠ for random general A, G, Ȧ, Ġ, T",
+                _run_power_split,
+                {"seed": (0.0, 1.0), "scale": (0.6, 2.0)},
+                tolerance=1e-9,
             ),
         ),
     )

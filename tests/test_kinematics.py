@@ -55,3 +55,18 @@ class TestClausiusDuhem:
         # the slack of (1.47) is θ (> 0) times the slack of (1.46): one holds exactly when the other does
         step = chapter["1.47"].verify_steps()[2]
         assert step.status == "symbolic"
+
+
+class TestStressPowerSplit:
+    test_checks_at_drawn_parameters = drawn_checks("1.55")
+
+    @given(st.lists(st.floats(-1.0, 1.0), min_size=45, max_size=45))
+    def test_holds_for_general_matrices(self, entries: list[float]) -> None:
+        # non-symmetric, non-diagonal A, G, Ȧ, Ġ, T: both sides by numpy
+        A, G, A_dot, G_dot, T = (np.array(entries[9 * k : 9 * k + 9]).reshape(3, 3) for k in range(5))
+        A, G = A + 2.5 * np.eye(3), G + 2.5 * np.eye(3)
+        F = A @ G
+        lhs = np.sum(T * ((A_dot @ G + A @ G_dot) @ np.linalg.inv(F)))
+        inverse_t = np.linalg.inv(A).T
+        rhs = np.sum((T @ inverse_t) * A_dot) + np.sum((A.T @ T @ inverse_t) * (G_dot @ np.linalg.inv(G)))
+        assert lhs == pytest.approx(rhs, rel=1e-9, abs=1e-9)
