@@ -48,6 +48,7 @@ _PROSE_LATEX = {
     "ρ": r"$\rho$",
     "φ": r"$\varphi$",
     "θ": r"$\theta$",
+    "Σ": r"$\Sigma$",
     "η": r"$\eta$",
     "ψ": r"$\psi$",
     "Ω": r"$\Omega$",

@@ -127,6 +127,13 @@ L_entries = tuple(
 )
 stress_power_J = _symbol("JP", r"J\,\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "J T:ḞF⁻¹", real=True)
 
+#: principal Cauchy stresses t_i and homeostatic targets t_i* of a diagonal T, T* (1.64)
+principal_stresses = tuple(_symbol(f"t{i}", f"t_{i}", f"t{i}", real=True) for i in range(1, 4))
+target_stresses = tuple(_symbol(f"t{i}_star", f"t_{i}^{{*}}", f"t{i}*", real=True) for i in range(1, 4))
+dissipation = _symbol(
+    "D_G", r"\mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1} + J_A\bar{\eta}", "M:ĠG⁻¹ + J_A η̄", real=True
+)
+
 # --- balance laws and the second law (§1.3.2) -----------------------------------------------------
 theta = _symbol("theta", r"\theta", "θ", positive=True)  #: absolute temperature
 theta_dot = _symbol("theta_dot", r"\dot{\theta}", "θ̇", real=True)  #: dθ/dt
@@ -170,4 +177,6 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "A_dot_entries",
     "T_entries",
     "L_entries",
+    "principal_stresses",
+    "target_stresses",
 ]

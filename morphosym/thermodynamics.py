@@ -27,18 +27,21 @@ from .symbols import (
     J,
     L_entries,
     T_entries,
+    dissipation,
     div_q,
     eps_bar,
     eps_dot,
     eta,
     eta_bar,
     eta_dot,
+    principal_stresses,
     psi_dot,
     q_grad_theta,
     r_heat,
     rho_mass,
     stress_power,
     stress_power_J,
+    target_stresses,
     theta,
     theta_dot,
 )
@@ -282,6 +285,79 @@ def stress_power_split() -> Derivation:
                 _run_power_split,
                 {"seed": (0.0, 1.0), "scale": (0.6, 2.0)},
                 tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+# ===================================================================== §1.3.5 the growth law (1.63)
+def _run_dissipation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    stretches = rng.uniform(0.5, 2.0, 2)
+    A = np.diag([stretches[0], stretches[1], 1.0 / (stretches[0] * stretches[1])])  # J_A = 1
+    G = np.diag(rng.uniform(0.5, 2.0, 3))
+    T, T_star = np.diag(rng.uniform(-2.0, 2.0, 3)), np.diag(rng.uniform(-2.0, 2.0, 3))
+    source = rng.uniform(-1.0, 1.0)
+    G_dot = (T - T_star) @ G  # the growth law (1.63)
+    P_r = np.linalg.det(A) * T @ np.linalg.inv(A).T  # (1.60) with ρ_r = 1
+    mandel = A.T @ P_r
+    reference = np.sum(mandel * (G_dot @ np.linalg.inv(G))) + np.linalg.det(A) * source
+    values = {s.name: float(v) for s, v in zip(principal_stresses, np.diag(T), strict=True)}
+    values.update({s.name: float(v) for s, v in zip(target_stresses, np.diag(T_star), strict=True)})
+    return d.twin(eta_bar=source, **values), reference
+
+
+@chapter.register("1.64")
+def growth_law_dissipation() -> Derivation:
+    """The dissipation of Ġ = (T − T*) G for diagonal, incompressible growth, Σ tᵢ² − Σ tᵢ tᵢ* + η̄ (1.64)."""
+    t_i, s_i = principal_stresses, target_stresses
+    T, T_star = sp.diag(*t_i), sp.diag(*s_i)
+    stretches = sp.symbols("a1:3", positive=True)
+    A = sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1]))
+    result = sum(x**2 for x in t_i) - sum(x * y for x, y in zip(t_i, s_i, strict=True)) + eta_bar
+    plane = {t_i[2]: 0, s_i[2]: 0}
+    printed = t_i[0] ** 2 + t_i[1] ** 2 + t_i[0] * s_i[0] + t_i[1] * s_i[1] + eta_bar
+    return Derivation(
+        label="1.64",
+        title="Dissipation of the growth law Ġ = (T − T*) G, diagonal and incompressible",
+        section="1.3.5",
+        assumptions=(
+            "(1.62) M_r : Ġ G⁻¹ + J_A η̄ >= 0 with the Mandel stress M_r = Aᵀ P_r, P_r = J_A T A⁻ᵀ "
+            "(1.60), ρ_r = 1.",
+            "The growth law (1.63) Ġ = (T − T*) G; G, Ġ, T, T* diagonal; incompressible, J_A = 1.",
+        ),
+        steps=(
+            Step(_eq(A.det(), 1), "incompressible diagonal A"),
+            Step(_eq(A.T * (A.det() * T * A.inv().T), T), "diagonal A and T commute: M_r = T"),
+            Step(
+                _eq(_Gd_M * _G_M.I, sp.MatrixSymbol("T", 3, 3) - sp.MatrixSymbol("T^*", 3, 3)),
+                "(1.63): Ġ G⁻¹ = T − T*",
+                premise=True,
+            ),
+            Step(_eq(_double_dot(T, T - T_star) + eta_bar, result), "M_r : Ġ G⁻¹ + η̄ = T : (T − T*) + η̄"),
+        ),
+        result=sp.Eq(dissipation, result),
+        printed=sp.Eq(dissipation, printed),
+        verdict="erratum",
+        agreement=lambda res, prn: sp.simplify(res.rhs.subs(plane) - prn.rhs) == 0,
+        note="T : (T − T*) = Σ tᵢ² − Σ tᵢ tᵢ*: the cross terms enter with a minus sign. The extracted "
+        "(1.64) has t1² + t2² + t1 t1* + t2 t2* (two components: the plane case t3 = t3* = 0), while "
+        "its left-hand side, T : (T − T*), keeps the minus. The chapter's conclusion survives the "
+        "correction: Σ tᵢ² >= 0 cannot violate the inequality, while −Σ tᵢ tᵢ* is negative wherever "
+        "T and T* are aligned, and there an entropy source η̄ is needed. The last term is the "
+        "non-compliant entropy source η̄ (the extraction drops its bar and J_A = 1).",
+        parameters=(
+            *(Parameter(s, meaning=f"principal stress {s.name} (any real)") for s in t_i),
+            *(Parameter(s, meaning=f"target stress {s.name} (any real)") for s in s_i),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "numpy: M_r = Aᵀ (J_A T A⁻ᵀ) for a random incompressible diagonal A, Ġ from (1.63) for a "
+                "random diagonal G, then M_r : Ġ G⁻¹ + J_A η̄",
+                _run_dissipation,
+                {"seed": (0.0, 1.0)},
+                tolerance=1e-12,
             ),
         ),
     )

@@ -70,3 +70,14 @@ class TestStressPowerSplit:
         inverse_t = np.linalg.inv(A).T
         rhs = np.sum((T @ inverse_t) * A_dot) + np.sum((A.T @ T @ inverse_t) * (G_dot @ np.linalg.inv(G)))
         assert lhs == pytest.approx(rhs, rel=1e-9, abs=1e-9)
+
+
+class TestGrowthLawDissipation:
+    test_checks_at_drawn_parameters = drawn_checks("1.64")
+
+    def test_the_target_term_can_be_negative(self) -> None:
+        # the chapter's point, with the corrected sign: aligned T and T* make −Σ tᵢ tᵢ* negative
+        twin = chapter["1.64"].twin
+        aligned = twin(t1=1.0, t2=1.0, t3=0.0, t1_star=2.0, t2_star=2.0, t3_star=0.0, eta_bar=0.0)
+        assert aligned < 0
+        assert twin(t1=1.0, t2=1.0, t3=0.0, t1_star=2.0, t2_star=2.0, t3_star=0.0, eta_bar=2.5) >= 0
