@@ -345,7 +345,10 @@ def growth_law_dissipation() -> Derivation:
         "its left-hand side, T : (T − T*), keeps the minus. The chapter's conclusion survives the "
         "correction: Σ tᵢ² >= 0 cannot violate the inequality, while −Σ tᵢ tᵢ* is negative wherever "
         "T and T* are aligned, and there an entropy source η̄ is needed. The last term is the "
-        "non-compliant entropy source η̄ (the extraction drops its bar and J_A = 1).",
+        "non-compliant entropy source η̄ (the extraction drops its bar and J_A = 1). Why an erratum and "
+        "not extraction damage: the extraction keeps every other minus sign of this line, and the "
+        "chapter's next sentence ('t1 t1* + t2 t2* can potentially become negative') reads the cross "
+        "terms with a plus.",
         parameters=(
             *(Parameter(s, meaning=f"principal stress {s.name} (any real)") for s in t_i),
             *(Parameter(s, meaning=f"target stress {s.name} (any real)") for s in s_i),
