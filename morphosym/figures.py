@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from . import tumour
+from . import _nutrient, tumour
 from ._derivation import chapter
 
 # fixed metadata: no dates, no version strings, so that the files are reproducible byte for byte
@@ -123,7 +123,7 @@ def figure_front_1d(plt: Any) -> Any:
     _, numeric = tumour._front_simulation(
         {"a": 1.0, "kappa": 1.0, "u0": 1.0, "l0_over_a": start}, t_end=float(marks[-1])
     )
-    full = tumour._nutrient.full_problem(start, 0.03, float(marks[-1]), marks, cells=80)
+    full = _nutrient.full_problem(start, 0.03, float(marks[-1]), marks, cells=80)
     figure, axes = plt.subplots(figsize=(6.0, 4.0))
     axes.plot(times, tumour.front_1d(times, start, 1.0, 1.0), label="closed form (1.11a), (1.14)")
     axes.plot(

@@ -20,14 +20,14 @@ from ._derivation import Derivation, Step, chapter, zero_test
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
-from .symbols import J_A, J_G, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t
+from .symbols import J_A, J_G, A_entries, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t
 
 __all__: list[str] = []
 
 _INF = math.inf
 _G = sp.Matrix(3, 3, G_entries)
 _G_DOT = sp.Matrix(3, 3, G_dot_entries)
-_A_GENERAL = sp.Matrix(3, 3, sp.symbols("A1:4(1:4)", real=True))
+_A_GENERAL = sp.Matrix(3, 3, A_entries)
 _X, _x = sp.Symbol("X"), sp.Symbol("x_t")
 _phi = sp.Function("varphi")
 _F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
@@ -87,15 +87,14 @@ def multiplicative_decomposition() -> Derivation:
     )
 
 
-def _unimodular_pair(p: Mapping[str, float]) -> tuple[np.ndarray, np.ndarray]:
+def _random_matrices(p: Mapping[str, float], *scales: str) -> list[np.ndarray]:
+    """General (non-symmetric) random 3×3 matrices, scale × 1 plus noise, seeded by the sample."""
     rng = np.random.default_rng(zlib.crc32(repr(sorted(p.items())).encode()))
-    A = np.eye(3) * p["scale_A"] + 0.5 * rng.standard_normal((3, 3))
-    G = np.eye(3) * p["scale_G"] + 0.5 * rng.standard_normal((3, 3))
-    return A, G
+    return [np.eye(3) * p[scale] + 0.5 * rng.standard_normal((3, 3)) for scale in scales]
 
 
 def _run_jacobian(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    A, G = _unimodular_pair(p)
+    A, G = _random_matrices(p, "scale_A", "scale_G")
     return d.twin(J_A=abs(np.linalg.det(A)), J_G=abs(np.linalg.det(G))), abs(np.linalg.det(A @ G))
 
 
@@ -137,7 +136,7 @@ def jacobian_product() -> Derivation:
 
 
 def _run_mass(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    A, _ = _unimodular_pair(p)
+    (A,) = _random_matrices(p, "scale_A")
     edges = 1e-3 * np.eye(3)  # a small cube of Br, mass ρ_r dV_r
     mapped = A @ edges
     volume_r = 1e-9
@@ -176,7 +175,7 @@ def reference_density() -> Derivation:
             _check(
                 "the mass of a small cube of Br carried by a random A: volume by the triple product",
                 _run_mass,
-                {"scale_A": (0.5, 3.0), "scale_G": (1.0, 1.0), "rho_r": (0.1, 10.0)},
+                {"scale_A": (0.5, 3.0), "rho_r": (0.1, 10.0)},
             ),
         ),
     )

@@ -20,6 +20,15 @@ def _symbol(name: str, latex: str, unicode: str, **assumptions: bool) -> sp.Symb
     return symbol
 
 
+def _entries(name: str, latex: str, unicode: str) -> tuple[sp.Symbol, ...]:
+    """The nine real entries of a general 3×3 matrix, row by row: ``G11`` … ``G33``."""
+    return tuple(
+        _symbol(f"{name}{i}{j}", f"{latex}_{{{i}{j}}}", f"{unicode}{i}{j}", real=True)
+        for i in range(1, 4)
+        for j in range(1, 4)
+    )
+
+
 # --- positions, lengths, time -------------------------------------------------------------------
 S0 = _symbol("S0", r"S_0", "S₀", positive=True)  #: initial reference arc length
 s = _symbol("s", r"s", "s", positive=True)  #: current arc length
@@ -101,30 +110,13 @@ rho_mass = _symbol("rho_t", r"\rho", "ϱ", positive=True)  #: current mass densi
 rho_r = _symbol("rho_r", r"\rho_r", "ϱ_r", positive=True)  #: virtual reference mass density
 growth_rate = _symbol("gamma_m", r"\gamma", "γ", real=True)  #: volumetric growth rate of (1.37)
 #: entries G_ij of the growth deformation gradient and of its rate, for identities on general matrices
-G_entries = tuple(
-    _symbol(f"G{i}{j}", f"G_{{{i}{j}}}", f"G{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
-)
-G_dot_entries = tuple(
-    _symbol(f"Gd{i}{j}", f"\\dot{{G}}_{{{i}{j}}}", f"Ġ{i}{j}", real=True)
-    for i in range(1, 4)
-    for j in range(1, 4)
-)
-
-A_entries = tuple(
-    _symbol(f"A{i}{j}", f"A_{{{i}{j}}}", f"A{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
-)
-A_dot_entries = tuple(
-    _symbol(f"Ad{i}{j}", f"\\dot{{A}}_{{{i}{j}}}", f"Ȧ{i}{j}", real=True)
-    for i in range(1, 4)
-    for j in range(1, 4)
-)
-T_entries = tuple(
-    _symbol(f"T{i}{j}", f"T_{{{i}{j}}}", f"T{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
-)
+G_entries = _entries("G", "G", "G")
+G_dot_entries = _entries("Gd", r"\dot{G}", "Ġ")
+A_entries = _entries("A", "A", "A")
+A_dot_entries = _entries("Ad", r"\dot{A}", "Ȧ")
+T_entries = _entries("T", "T", "T")
 #: entries of the growth velocity gradient L_G = Ġ G⁻¹
-L_entries = tuple(
-    _symbol(f"L{i}{j}", f"L_{{{i}{j}}}", f"L{i}{j}", real=True) for i in range(1, 4) for j in range(1, 4)
-)
+L_entries = _entries("L", "L", "L")
 stress_power_J = _symbol("JP", r"J\,\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "J T:ḞF⁻¹", real=True)
 
 #: principal Cauchy stresses t_i and homeostatic targets t_i* of a diagonal T, T* (1.64)

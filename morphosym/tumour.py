@@ -38,6 +38,7 @@ from .symbols import (
     S,
     S_of,
     U_b,
+    a,
     alpha,
     alpha_h,
     alpha_h_star,
@@ -56,6 +57,7 @@ from .symbols import (
     l0,
     l_dot,
     l_of,
+    mu,
     n,
     r,
     rho,
@@ -92,7 +94,7 @@ _SLACK = sp.Rational(1, 10**12)
 # ------------------------------------------------------------------------------------- parameters
 P_kappa = Parameter(kappa, 0, _INF, meaning="growth per unit nutrient kappa > 0")
 P_u0 = Parameter(u0, 0, _INF, meaning="bath concentration u0 > 0")
-P_a = Parameter(sp.Symbol("a", positive=True), 0, _INF, meaning="permeation length a > 0")
+P_a = Parameter(a, 0, _INF, meaning="permeation length a > 0")
 P_D = Parameter(D, 0, _INF, meaning="diffusion coefficient D > 0")
 P_Q = Parameter(Q, 0, _INF, meaning="nutrient uptake Q > 0")
 P_l = Parameter(l, 0, _INF, meaning="front position l > 0")
@@ -105,7 +107,6 @@ P_t_cr = Parameter(t_cr, 0, _INF, lower_open=False, meaning="crossover time t_cr
 P_alpha = Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0")
 P_gamma = Parameter(gamma, 0, _INF, meaning="growth stretch gamma > 0")
 P_u = Parameter(u, 0, _INF, lower_open=False, meaning="nutrient concentration u >= 0")
-a = P_a.symbol  # the permeation length: the same name and assumptions as the rod's zone length
 
 
 def _line_state(length: float, p: Mapping[str, float], phase: int | None = None) -> _nutrient.NutrientState:
@@ -1996,7 +1997,7 @@ def _scalar_root() -> Callable[[float, float], float]:
     # the closed-form root (1.2b) for scalars: lambdified with ``math``, a Piecewise evaluates one
     # branch only, some 100 times faster than the array twin inside a root finder
     record = chapter["1.2b"]
-    return sp.lambdify([sigma, record.parameters[1].symbol], record.result.rhs, "math")
+    return sp.lambdify([sigma, mu], record.result.rhs, "math")
 
 
 _FIG_1_5 = {"d": 3.0, "Lh": 2.5, "t_end": 100.0}
