@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import constitutive, kinematics, rod, symbols, thermodynamics, tumour
+from . import balance, constitutive, kinematics, rod, symbols, thermodynamics, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -39,6 +39,7 @@ __all__ = [
     "UnknownLabelError",
     "Verification",
     "__version__",
+    "balance",
     "chapter",
     "constitutive",
     "kinematics",

@@ -140,6 +140,17 @@ q_grad_theta = _symbol("q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇
 eps_bar = _symbol("eps_bar", r"\bar{\varepsilon}", "ε̄", real=True)  #: non-compliant energy source
 eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True)  #: non-compliant entropy source
 
+# --- the local balance laws (§1.3.2): one component of the vector laws --------------------------
+velocity = _symbol("v", r"v", "v", real=True)  #: a component of the velocity v
+accel = _symbol("v_dot", r"\dot{v}", "v̇", real=True)  #: the material acceleration v̇
+rho_dot = _symbol("rho_dot", r"\dot{\rho}", "ρ̇", real=True)  #: material rate of the density
+div_v = _symbol("div_v", r"\nabla\cdot\mathbf{v}", "∇·v", real=True)  #: divergence of the velocity
+b_force = _symbol("b_f", r"b", "b", real=True)  #: body force density (a component)
+div_T = _symbol("div_T", r"(\nabla\cdot\mathbf{T})", "(∇·T)", real=True)  #: divergence of T (a component)
+p_bar = _symbol("p_bar", r"\bar{p}", "p̄", real=True)  #: non-compliant momentum source (a component)
+angular_residual = _symbol("m_1", r"m_1", "m₁", real=True)  #: first component of the local (1.42) residual
+div_q_over_theta = _symbol("div_q_over_theta", r"\nabla\cdot(\mathbf{q}/\theta)", "∇·(q/θ)", real=True)
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)

@@ -21,6 +21,7 @@ from ._derivation import Derivation, Step, chapter
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
+from .balance import ENERGY_LOCAL, ENTROPY_LOCAL
 from .symbols import (
     A_dot_entries,
     A_entries,
@@ -29,7 +30,7 @@ from .symbols import (
     T_entries,
     dissipation,
     div_q,
-    eps_bar,
+    div_q_over_theta,
     eps_dot,
     eta,
     eta_bar,
@@ -37,7 +38,6 @@ from .symbols import (
     principal_stresses,
     psi_dot,
     q_grad_theta,
-    r_heat,
     rho_mass,
     stress_power,
     stress_power_J,
@@ -48,48 +48,8 @@ from .symbols import (
 
 __all__: list[str] = []
 
-_ENERGY_LOCAL = sp.Eq(rho_mass * eps_dot, stress_power + rho_mass * r_heat - div_q + eps_bar)
-_DIV_Q_OVER_THETA = sp.Symbol("div_q_over_theta", real=True)  # ∇·(q/θ)
-_ENTROPY_LOCAL = sp.GreaterThan(
-    rho_mass * eta_dot, rho_mass * r_heat / theta - _DIV_Q_OVER_THETA + (eps_bar - eta_bar) / theta
-)
+_ENERGY_LOCAL, _ENTROPY_LOCAL, _DIV_Q_OVER_THETA = ENERGY_LOCAL, ENTROPY_LOCAL, div_q_over_theta
 _FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
-
-
-@chapter.register("1.44")
-def local_energy_balance() -> Derivation:
-    """Local energy balance ρ ε̇ = T : Ḟ F⁻¹ + ρ r − ∇·q + ε̄, as the chapter states it (1.44)."""
-    return Derivation(
-        label="1.44",
-        title="Energy balance, local form",
-        section="1.3.2",
-        assumptions=(
-            "(1.43) localised: the compliant source cancels with the mass balance, and b·v is replaced "
-            "through the linear momentum balance (1.41), so the non-compliant momentum source drops out.",
-        ),
-        steps=(Step(_ENERGY_LOCAL, "the first law, pointwise (stated in the chapter)", premise=True),),
-        result=_ENERGY_LOCAL,
-        printed=_ENERGY_LOCAL,
-        verdict="definition",
-        note="Stated, not derived, here and in the chapter; the stress power T : Ḟ F⁻¹ = T : ∇v uses "
-        "the symmetry of T.",
-    )
-
-
-@chapter.register("1.46")
-def local_entropy_imbalance() -> Derivation:
-    """Local entropy imbalance ρ η̇ ≥ ρ r/θ − ∇·(q/θ) + (ε̄ − η̄)/θ, as the chapter states it (1.46)."""
-    return Derivation(
-        label="1.46",
-        title="Entropy imbalance, local form",
-        section="1.3.2",
-        assumptions=("(1.45) localised; θ > 0 the absolute temperature.",),
-        steps=(Step(_ENTROPY_LOCAL, "the second law, pointwise (stated in the chapter)", premise=True),),
-        result=_ENTROPY_LOCAL,
-        printed=_ENTROPY_LOCAL,
-        verdict="definition",
-        note="Stated, not derived. The non-compliant sources enter as (ε̄ − η̄)/θ.",
-    )
 
 
 def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
