@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import balance, constitutive, kinematics, rod, symbols, thermodynamics, tumour
+from . import balance, constitutive, growth, kinematics, rod, symbols, thermodynamics, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -42,6 +42,7 @@ __all__ = [
     "balance",
     "chapter",
     "constitutive",
+    "growth",
     "kinematics",
     "latex",
     "pretty",
