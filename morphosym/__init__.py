@@ -7,7 +7,7 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import balance, constitutive, growth, kinematics, rod, symbols, thermodynamics, tumour
+from . import balance, coleman_noll, constitutive, growth, kinematics, rod, symbols, thermodynamics, tumour
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -41,6 +41,7 @@ __all__ = [
     "__version__",
     "balance",
     "chapter",
+    "coleman_noll",
     "constitutive",
     "growth",
     "kinematics",

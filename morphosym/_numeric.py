@@ -119,7 +119,9 @@ class Twin:
     ) -> None:
         # A Piecewise inside an expression (−Piecewise(...), say) is folded to the top, so that
         # its branches are always evaluated on their own masks.
-        self.expr = sp.piecewise_fold(sp.sympify(expr))
+        self.expr = sp.sympify(expr)
+        if not isinstance(self.expr, sp.MatrixBase):
+            self.expr = sp.piecewise_fold(self.expr)
         self.parameters = tuple(parameters)
         self.constraints = tuple(constraints)
         self.label = label
@@ -171,6 +173,10 @@ class Twin:
         """Evaluate the twin; see the class docstring."""
         arrays = self._arrays(kwargs)
         scalar = all(a.ndim == 0 for a in arrays)
+        if isinstance(self.expr, sp.MatrixBase):  # a matrix result: scalar inputs, a matrix out
+            if not scalar:
+                raise ValueError(f"{self.label}: a matrix result takes scalar parameters only")
+            return np.asarray(self._whole(*arrays), dtype=float) + 0.0
         shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
         full = [np.broadcast_to(a, shape) for a in arrays]
         if self._whole is not None:

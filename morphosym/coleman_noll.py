@@ -1,0 +1,1036 @@
+"""The Coleman–Noll procedure for a growing body (§1.3.5): (1.52)–(1.54), (1.56)–(1.63), the Mandel
+stress, and the sign analysis after (1.64).
+
+The symbolic side works on the entries of general 3×3 matrices (A, Ȧ, T, Ġ G⁻¹ and ∂Ψ/∂A), so that
+nothing assumes symmetry or diagonality unless the chapter does. The independent checks use a
+concrete thermoelastic free energy (a compressible neo-Hookean solid with thermal terms, random
+constants), evaluate it along the chapter's own process (1.58) at 30 digits with mpmath, and take
+every rate as a derivative in time along that process (``mpmath.diff``), every partial derivative
+separately: the chain rule and the regrouping are never used to build a reference.
+
+Findings: the printed (1.61) has the heat-conduction term with a plus sign, + J_A q·∇θ/θ, where
+(1.57) and (1.60) give − J_A q·∇θ/θ (an erratum; (1.62) drops the term, so nothing downstream is
+affected). The Mandel stress equals the Cauchy stress exactly when J_A = 1 and A commutes with T
+(or T = 0), which holds in the chapter's diagonal incompressible case.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from ._derivation import Derivation, Step, chapter
+from ._derivation import sampled_check as _check
+from ._derivation import unevaluated_eq as _eq
+from ._numeric import Parameter
+from .symbols import (
+    J_A,
+    J_G,
+    A_dot_entries,
+    A_entries,
+    J,
+    L_entries,
+    T_entries,
+    _entries,
+    _symbol,
+    dissipation,
+    eta,
+    eta_bar,
+    principal_stresses,
+    psi_dot,
+    q_grad_theta,
+    rho_mass,
+    rho_r,
+    stress_power,
+    target_stresses,
+    theta,
+    theta_dot,
+)
+from .thermodynamics import _double_dot
+
+__all__: list[str] = []
+
+_INF = math.inf
+
+PsiA_entries = _entries("PsiA", r"\Psi_{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
+M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
+Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
+Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
+grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
+left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
+
+_A = sp.Matrix(3, 3, A_entries)
+_Ad = sp.Matrix(3, 3, A_dot_entries)
+_T = sp.Matrix(3, 3, T_entries)
+_L = sp.Matrix(3, 3, L_entries)
+_PsiA = sp.Matrix(3, 3, PsiA_entries)
+_M = sp.Matrix(3, 3, M_entries)
+_A_inv = _A.adjugate() / _A.det()
+
+
+def _entry_parameters(*groups: tuple[sp.Symbol, ...], what: str = "entry") -> tuple[Parameter, ...]:
+    return tuple(Parameter(s, meaning=f"{what} {s.name} (any real)") for group in groups for s in group)
+
+
+# ======================================================================= the numeric model (mpmath)
+class _Process:
+    """A thermoelastic free energy and the process (1.58) through a random state, at 30 digits.
+
+    Ψ(A, θ, g) = µ/2 (|A|² − 3) − µ ln J + λ/2 ln² J + c (θ − θr − θ ln(θ/θr)) − β (θ − θr) ln J
+    + κ |g|² (κ = 0 for a material that obeys (1.60)), per unit mass of the grown configuration, ρ_r
+    = 1 unless drawn; g = ∇θ. A(t) = A + t Ȧ, G(t) = G + t Ġ, θ(t) = θ + t θ̇ and ∇θ(t) = g + t ġ at
+    the point X0 (t0 = 0).
+    """
+
+    def __init__(self, p: Mapping[str, float], gradient_energy: bool = False) -> None:
+        rng = np.random.default_rng(int(1e6 * p["seed"]))
+        self.mu, self.lam, self.c, self.beta = (mpmath.mpf(float(x)) for x in rng.uniform(0.3, 2.0, 4))
+        self.theta_r = mpmath.mpf(float(rng.uniform(0.5, 2.0)))
+        self.kappa = mpmath.mpf(float(rng.uniform(0.1, 1.0))) if gradient_energy else mpmath.mpf(0)
+        self.rho_r = mpmath.mpf(float(rng.uniform(0.5, 2.0)))
+
+        def matrix(scale: float) -> mpmath.matrix:
+            return mpmath.matrix(
+                [[mpmath.mpf(float(x)) for x in row] for row in rng.uniform(-scale, scale, (3, 3))]
+            )
+
+        self.A = mpmath.eye(3) + matrix(0.25)
+        self.A_dot = matrix(1.0)
+        self.G = mpmath.eye(3) + matrix(0.25)
+        self.G_dot = matrix(1.0)
+        self.theta = mpmath.mpf(float(rng.uniform(0.5, 2.0)))
+        self.theta_dot = mpmath.mpf(float(rng.uniform(-1.0, 1.0)))
+        self.g = [mpmath.mpf(float(x)) for x in rng.uniform(-1.0, 1.0, 3)]
+        self.g_dot = [mpmath.mpf(float(x)) for x in rng.uniform(-1.0, 1.0, 3)]
+        self.q = [mpmath.mpf(float(x)) for x in rng.uniform(-1.0, 1.0, 3)]
+        self.T = matrix(1.0)  # a trial Cauchy stress (any; (1.60) fixes it where used)
+        self.eta = mpmath.mpf(float(rng.uniform(-1.0, 1.0)))
+        self.eta_bar = mpmath.mpf(float(rng.uniform(-1.0, 1.0)))
+
+    # -- the free energy and its partial derivatives
+    def psi(self, A: mpmath.matrix, theta_: Any, g: list[Any]) -> Any:
+        J_ = mpmath.det(A)
+        first = sum(A[i, j] ** 2 for i in range(3) for j in range(3))
+        log_j = mpmath.log(J_)
+        return (
+            self.mu / 2 * (first - 3)
+            - self.mu * log_j
+            + self.lam / 2 * log_j**2
+            + self.c * (theta_ - self.theta_r - theta_ * mpmath.log(theta_ / self.theta_r))
+            - self.beta * (theta_ - self.theta_r) * log_j
+            + self.kappa * sum(x**2 for x in g)
+        )
+
+    def _flat(self, x: list[Any]) -> Any:
+        return self.psi(_matrix(x[:9]), x[9], list(x[10:]))
+
+    def partials(self) -> tuple[mpmath.matrix, Any, list[Any]]:
+        """∂Ψ/∂A, ∂Ψ/∂θ, ∂Ψ/∂g at the state, each by its own mpmath.diff."""
+        point = [self.A[i, j] for i in range(3) for j in range(3)] + [self.theta] + list(self.g)
+
+        def partial(index: int) -> Any:
+            def along(h: Any) -> Any:
+                shifted = list(point)
+                shifted[index] += h
+                return self._flat(shifted)
+
+            return mpmath.diff(along, 0)
+
+        grads = [partial(i) for i in range(13)]
+        return _matrix(grads[:9]), grads[9], grads[10:]
+
+    # -- the process and its rates
+    def at(self, time: Any) -> tuple[mpmath.matrix, mpmath.matrix, Any, list[Any]]:
+        return (
+            self.A + time * self.A_dot,
+            self.G + time * self.G_dot,
+            self.theta + time * self.theta_dot,
+            [x + time * y for x, y in zip(self.g, self.g_dot, strict=True)],
+        )
+
+    def psi_rate(self) -> Any:
+        """ψ̇ at t0: d/dt Ψ(A(t), θ(t), ∇θ(t)) by mpmath.diff along the process."""
+        return mpmath.diff(lambda time: self.psi(self.at(time)[0], self.at(time)[2], self.at(time)[3]), 0)
+
+    def velocity_gradient(self) -> mpmath.matrix:
+        """Ḟ F⁻¹ with Ḟ = d/dt (A(t) G(t)) by mpmath.diff, entry by entry."""
+        F = self.A * self.G
+        F_dot = mpmath.matrix(3, 3)
+        for i in range(3):
+            for j in range(3):
+                F_dot[i, j] = mpmath.diff(
+                    lambda time, i=i, j=j: (self.at(time)[0] * self.at(time)[1])[i, j], 0
+                )
+        return F_dot * F**-1
+
+    def growth_gradient(self) -> mpmath.matrix:
+        return self.G_dot * self.G**-1
+
+    def slack_53_over_JG(self, T: mpmath.matrix, eta_: Any, q_grad: Any, psi_dot_: Any) -> Any:
+        """The slack of (1.53) divided by J_G, from its primitive pieces: J = det F, ρ J = ρ_r J_G."""
+        J_A_ = mpmath.det(self.A)
+        J_ = mpmath.det(self.A * self.G)
+        J_G_ = J_ / J_A_
+        rho = self.rho_r / J_A_
+        power = _ddot(T, self.velocity_gradient())
+        right = J_ * (power - rho * self.theta_dot * eta_ - q_grad / self.theta + self.eta_bar)
+        return (right - J_ * rho * psi_dot_) / J_G_
+
+    def coleman_noll_stress(self) -> mpmath.matrix:
+        """T from (1.60): J_A T A⁻ᵀ = ρ_r ∂Ψ/∂A."""
+        P_r = self.rho_r * self.partials()[0]
+        return P_r * self.A.T / mpmath.det(self.A)
+
+
+def _matrix(values: list[Any]) -> mpmath.matrix:
+    out = mpmath.matrix(3, 3)
+    for index, value in enumerate(values):
+        out[index // 3, index % 3] = value
+    return out
+
+
+def _ddot(left: mpmath.matrix, right: mpmath.matrix) -> Any:
+    return sum(left[i, j] * right[i, j] for i in range(3) for j in range(3))
+
+
+def _names(symbols: tuple[sp.Symbol, ...], matrix: mpmath.matrix) -> dict[str, Any]:
+    return {s.name: matrix[i // 3, i % 3] for i, s in enumerate(symbols)}
+
+
+_PROCESS_SPACE = {"seed": (0.0, 1.0)}
+
+
+# ======================================================================= (1.52)–(1.54)
+@chapter.register("1.52")
+def constitutive_assumptions() -> Derivation:
+    """The constitutive relations Ψ̂, η̂, T̂, q̂ of (A, θ, ∇θ) to be restricted (1.52)."""
+    A, g = sp.Symbol("A"), sp.Symbol("grad_theta")
+    names = ("Psi", "eta", "T", "q")
+    relation = _eq(
+        sp.Matrix([sp.Symbol(n) for n in names]),
+        sp.Matrix([sp.Function(n + "_hat")(A, theta, g) for n in names]),
+    )
+    return Derivation(
+        label="1.52",
+        title="Constitutive relations and their arguments",
+        section="1.3.5",
+        assumptions=("Truesdell's equipresence: all four depend on the same arguments A, θ, ∇θ.",),
+        steps=(Step(relation, "the constitutive assumptions of rational thermodynamics", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="Stated. (1.60) shows that Ψ̂ cannot depend on ∇θ.",
+    )
+
+
+def _run_pulled_back(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    A, G = (np.eye(3) + 0.3 * rng.standard_normal((3, 3)) for _ in range(2))
+    state = dict(
+        zip(("P_T", "theta_dot", "eta", "q_grad_theta", "eta_bar"), rng.uniform(-2, 2, 5), strict=True)
+    )
+    temperature, reference_density = rng.uniform(0.5, 2.0), rng.uniform(0.5, 3.0)
+    # a small cube of the initial configuration: its mass lives in the virtual configuration
+    # (volume det G, density ρ_r); its current volume is the triple product of the mapped edges
+    edges = 1e-3 * np.eye(3)
+    volume_0 = 1e-9
+    mass = reference_density * abs(np.linalg.det(G)) * volume_0
+    mapped = A @ G @ edges
+    volume_t = abs(np.dot(mapped[:, 0], np.cross(mapped[:, 1], mapped[:, 2])))
+    J_, rho = volume_t / volume_0, mass / volume_t
+    reference = J_ * (
+        state["P_T"]
+        - rho * state["theta_dot"] * state["eta"]
+        - state["q_grad_theta"] / temperature
+        + state["eta_bar"]
+    )
+    closed = d.twin(
+        J_A=abs(np.linalg.det(A)),
+        J_G=abs(np.linalg.det(G)),
+        rho_r=reference_density,
+        theta=temperature,
+        **state,
+    )
+    return closed, reference
+
+
+@chapter.register("1.53")
+def clausius_duhem_times_J() -> Derivation:
+    """The Clausius–Duhem inequality (1.47) times J, per unit initial volume (1.53)."""
+    rhs_47 = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
+    rhs = J_A * J_G * (stress_power - q_grad_theta / theta + eta_bar) - J_G * rho_r * theta_dot * eta
+    printed = sp.LessThan(J * rho_mass * psi_dot, J * rhs_47)
+    pulled = {J: J_A * J_G, rho_mass: rho_r / J_A}
+    return Derivation(
+        label="1.53",
+        title="The Clausius-Duhem inequality with the constitutive relations, times J",
+        section="1.3.5",
+        assumptions=(
+            "(1.47) with Ψ̂, η̂, T̂, q̂ of (1.52) inserted; J > 0; J = J_A J_G (1.35a), J_A ρ = ρ_r (1.36).",
+        ),
+        steps=(
+            Step(
+                _eq(J * (rhs_47 - rho_mass * psi_dot), J * rhs_47 - J * rho_mass * psi_dot),
+                "multiply (1.47) by J > 0: the inequality keeps its direction",
+            ),
+            Step(
+                _eq(J * rho_mass, J_G * rho_r),
+                "J ρ = J_A J_G ρ = J_G ρ_r",
+                using=tuple(pulled.items()),
+            ),
+            Step(
+                _eq(J * rhs_47, rhs),
+                "the right side per unit initial volume",
+                using=tuple(pulled.items()),
+            ),
+        ),
+        result=sp.LessThan(J_G * rho_r * psi_dot, rhs),
+        printed=printed,
+        verdict="agrees",
+        agreement=lambda res, prn: (
+            sp.simplify(res.rhs - prn.rhs.subs(pulled)) == 0
+            and sp.simplify(res.lhs - prn.lhs.subs(pulled)) == 0
+        ),
+        note="The extraction drops the dot of Ḟ and the bar of η̄. Jρ = J_G ρ_r is the mass per unit "
+        "initial volume: it grows with J_G, and is what (1.56) divides by.",
+        parameters=(
+            Parameter(J_A, 0, _INF, meaning="det A > 0"),
+            Parameter(J_G, 0, _INF, meaning="det G > 0"),
+            Parameter(rho_r, 0, _INF, meaning="reference density rho_r > 0"),
+            Parameter(stress_power, meaning="stress power T:F'F^-1 (any real)"),
+            Parameter(theta_dot, meaning="temperature rate (any real)"),
+            Parameter(eta, meaning="entropy density (any real)"),
+            Parameter(q_grad_theta, meaning="q . grad theta (any real)"),
+            Parameter(theta, 0, _INF, meaning="temperature theta > 0"),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "a small cube carried by random A, G: J from the triple product of the mapped edges, ρ = "
+                "mass/volume with the mass ρ_r det G dV0 of the virtual configuration; J × rhs of (1.47)",
+                _run_pulled_back,
+                _PROCESS_SPACE,
+                tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+def _run_chain_rule(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p, gradient_energy=True)
+    grad_A, grad_theta, grad_g = process.partials()
+    values = _names(PsiA_entries, grad_A) | _names(A_dot_entries, process.A_dot)
+    values |= {s.name: v for s, v in zip(Psi_g, grad_g, strict=True)}
+    values |= {s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)}
+    closed = d.twin.mp(Psi_theta=grad_theta, theta_dot=process.theta_dot, **values)
+    return closed, process.psi_rate()
+
+
+@chapter.register("1.54")
+def chain_rule() -> Derivation:
+    """The chain rule Ψ̇ = ∂Ψ/∂A : Ȧ + ∂Ψ/∂θ θ̇ + ∂Ψ/∂∇θ · ∇θ̇ (1.54)."""
+    tt = sp.Symbol("t", real=True)
+    args = [sp.Function(f"a{i}")(tt) for i in range(13)]
+    composed = sp.Function("Psi")(*args)
+    rule = (
+        _double_dot(_PsiA, _Ad)
+        + Psi_theta * theta_dot
+        + sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+    )
+    return Derivation(
+        label="1.54",
+        title="The chain rule for the free energy",
+        section="1.3.5",
+        assumptions=("Ψ̂(A, θ, ∇θ) differentiable; A, θ, ∇θ along a process in time.",),
+        steps=(
+            Step(
+                _eq(sp.diff(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
+            ),
+        ),
+        result=sp.Eq(psi_dot, rule),
+        printed=sp.Eq(psi_dot, rule),
+        verdict="agrees",
+        note="The extraction loses the dot of the last factor (∇θ̇) and writes ':' before θ̇, a scalar.",
+        parameters=(
+            *_entry_parameters(PsiA_entries, A_dot_entries),
+            Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+            Parameter(theta_dot, meaning="temperature rate (any real)"),
+            *_entry_parameters(Psi_g, grad_rate),
+        ),
+        checks=(
+            _check(
+                "mpmath (30 digits): d/dt Ψ along the process (1.58) through a random state, against the "
+                "13 partial derivatives of a thermoelastic Ψ, each by its own mpmath.diff",
+                _run_chain_rule,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.56), (1.57)
+_LEFT_56 = (
+    _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad)
+    + rho_r * (Psi_theta + eta) * theta_dot
+    + rho_r * sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+)
+_RIGHT_57 = _double_dot(_A.T * J_A * _T * _A_inv.T, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
+
+
+def _run_left_56(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p, gradient_energy=True)
+    grad_A, grad_theta, grad_g = process.partials()
+    J_A_ = mpmath.det(process.A)
+    A_inv = process.A**-1
+    # ρ_r ψ̇ − (J_A T : Ḟ F⁻¹ − J_A Aᵀ T A⁻ᵀ : Ġ G⁻¹) + ρ_r η θ̇, every rate along the process
+    elastic_power = J_A_ * (
+        _ddot(process.T, process.velocity_gradient())
+        - _ddot(process.A.T * process.T * A_inv.T, process.growth_gradient())
+    )
+    reference = (
+        process.rho_r * process.psi_rate() - elastic_power + process.rho_r * process.eta * process.theta_dot
+    )
+    values = _names(PsiA_entries, grad_A) | _names(A_dot_entries, process.A_dot)
+    values |= _names(T_entries, process.T) | _names(A_entries, process.A)
+    values |= {s.name: v for s, v in zip(Psi_g, grad_g, strict=True)}
+    values |= {s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)}
+    closed = d.twin.mp(
+        Psi_theta=grad_theta,
+        theta_dot=process.theta_dot,
+        rho_r=process.rho_r,
+        J_A=J_A_,
+        eta=process.eta,
+        **values,
+    )
+    return closed, reference
+
+
+def _process_parameters() -> tuple[Parameter, ...]:
+    return (
+        *_entry_parameters(PsiA_entries, A_dot_entries, T_entries, A_entries),
+        Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+        Parameter(theta_dot, meaning="temperature rate (any real)"),
+        *_entry_parameters(Psi_g, grad_rate),
+        Parameter(rho_r, 0, _INF, meaning="reference density rho_r > 0"),
+        Parameter(J_A, 0, _INF, meaning="det A > 0"),
+        Parameter(eta, meaning="entropy density (any real)"),
+    )
+
+
+@chapter.register("1.56")
+def regrouped_left() -> Derivation:
+    """The terms of (1.53)/J_G in Ȧ, θ̇ and ∇θ̇, collected: the left side of (1.56)."""
+    rule = (
+        _double_dot(_PsiA, _Ad)
+        + Psi_theta * theta_dot
+        + sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+    )
+    return Derivation(
+        label="1.56",
+        title="Coleman-Noll: the terms in the rates Ȧ, θ̇, ∇θ̇",
+        section="1.3.5",
+        assumptions=(
+            "(1.53) divided by J_G > 0, with (1.54) for ψ̇ and the elastic part J_A T A⁻ᵀ : Ȧ of (1.55).",
+        ),
+        steps=(
+            Step(
+                _eq(
+                    rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    _LEFT_56,
+                ),
+                "ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇ with ψ̇ from (1.54), regrouped by rate",
+                using=((psi_dot, rule),),
+            ),
+        ),
+        result=sp.Eq(left_56, _LEFT_56),
+        printed=sp.Eq(left_56, _LEFT_56),
+        verdict="agrees",
+        note="(1.56) and (1.57) are one inequality printed over two lines: Λ ≤ right side of (1.57). "
+        "Written out in the entries of general A, T (not symmetric, not diagonal). The extraction drops "
+        "the dot of ∇θ̇.",
+        parameters=_process_parameters(),
+        checks=(
+            _check(
+                "mpmath: ρ_r ψ̇ along the process (1.58) minus J_A (T : Ḟ F⁻¹ − Aᵀ T A⁻ᵀ : Ġ G⁻¹), Ḟ by "
+                "mpmath.diff of A(t) G(t), plus ρ_r η θ̇; partials of Ψ each by mpmath.diff",
+                _run_left_56,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _run_inequality_57(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p, gradient_energy=True)
+    grad_A, grad_theta, grad_g = process.partials()
+    J_A_ = mpmath.det(process.A)
+    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
+    reference = process.slack_53_over_JG(process.T, process.eta, q_grad, process.psi_rate())
+    left = chapter["1.56"].twin.mp(
+        Psi_theta=grad_theta,
+        theta_dot=process.theta_dot,
+        rho_r=process.rho_r,
+        J_A=J_A_,
+        eta=process.eta,
+        **_names(PsiA_entries, grad_A),
+        **_names(A_dot_entries, process.A_dot),
+        **_names(T_entries, process.T),
+        **_names(A_entries, process.A),
+        **{s.name: v for s, v in zip(Psi_g, grad_g, strict=True)},
+        **{s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)},
+    )
+    right = d.twin.mp(
+        J_A=J_A_,
+        q_grad_theta=q_grad,
+        theta=process.theta,
+        eta_bar=process.eta_bar,
+        **_names(T_entries, process.T),
+        **_names(A_entries, process.A),
+        **_names(L_entries, process.growth_gradient()),
+    )
+    return right - left, reference
+
+
+@chapter.register("1.57")
+def regrouped_inequality() -> Derivation:
+    """(1.53)/J_G regrouped: Λ ≤ Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄ (1.57)."""
+    power_split = _double_dot(_T * _A_inv.T, _Ad) + _double_dot(_A.T * _T * _A_inv.T, _L)
+    slack_53 = (
+        J_A * J_G * (stress_power - q_grad_theta / theta + eta_bar)
+        - J_G * rho_r * theta_dot * eta
+        - J_G * rho_r * psi_dot
+    )
+    return Derivation(
+        label="1.57",
+        title="Coleman-Noll: the regrouped inequality",
+        section="1.3.5",
+        assumptions=("(1.53); J_G > 0; the split (1.55) of the stress power; Λ the left side (1.56).",),
+        steps=(
+            Step(
+                _eq(stress_power, power_split),
+                "(1.55) divided by J: T : Ḟ F⁻¹ = T A⁻ᵀ : Ȧ + Aᵀ T A⁻ᵀ : Ġ G⁻¹",
+                premise=True,
+            ),
+            Step(
+                _eq(
+                    slack_53 / J_G,
+                    _RIGHT_57
+                    - (rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot),
+                ),
+                "the slack of (1.53) over J_G is the right side of (1.57) minus Λ (before the chain rule)",
+                using=((stress_power, power_split),),
+            ),
+        ),
+        result=sp.LessThan(left_56, _RIGHT_57),
+        printed=sp.LessThan(left_56, _RIGHT_57),
+        verdict="agrees",
+        note="In the entries of general matrices. The growth term is the Mandel-type stress Aᵀ J_A T A⁻ᵀ "
+        "against Ġ G⁻¹; ρ_r is kept (the chapter then sets ρ_r = 1).",
+        parameters=(
+            *_entry_parameters(T_entries, A_entries, L_entries),
+            Parameter(J_A, 0, _INF, meaning="det A > 0"),
+            Parameter(q_grad_theta, meaning="q . grad theta (any real)"),
+            Parameter(theta, 0, _INF, meaning="temperature theta > 0"),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "mpmath: the slack of (1.53) over J_G from its primitive pieces along the process (1.58) "
+                "(ψ̇ and Ḟ by mpmath.diff, J = det F, ρ J = ρ_r J_G), against rhs − Λ",
+                _run_inequality_57,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.58), (1.59)
+_X, _X0 = sp.symbols("X1:4", real=True), sp.symbols("X0_1:4", real=True)
+_tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
+_under = {
+    "A": sp.Symbol("A_u", real=True),
+    "A_dot": sp.Symbol("Ad_u", real=True),
+    "theta": sp.Symbol("theta_u", positive=True),
+    "theta_dot": sp.Symbol("thetad_u", real=True),
+}
+_g_u = sp.symbols("g_u1:4", real=True)
+_gd_u = sp.symbols("gd_u1:4", real=True)
+
+
+def _fields_58() -> tuple[sp.Expr, sp.Expr]:
+    A_field = _under["A"] + (_tt - _t0) * _under["A_dot"]
+    theta_field = (
+        _under["theta"]
+        + (_tt - _t0) * _under["theta_dot"]
+        + sum((g + (_tt - _t0) * gd) * (x - x0) for g, gd, x, x0 in zip(_g_u, _gd_u, _X, _X0, strict=True))
+    )
+    return A_field, theta_field
+
+
+@chapter.register("1.58")
+def independent_process() -> Derivation:
+    """The process A = A + (t − t0)Ȧ, θ = θ + (t − t0)θ̇ + [∇θ + (t − t0)∇θ̇]·(X − X0) (1.58)."""
+    A_field, theta_field = _fields_58()
+    relation = _eq(
+        sp.Matrix([sp.Symbol("A(X,t)"), sp.Symbol("theta(X,t)")]), sp.Matrix([A_field, theta_field])
+    )
+    return Derivation(
+        label="1.58",
+        title="A process through arbitrary values of A, Ȧ, θ, θ̇, ∇θ, ∇θ̇",
+        section="1.3.5",
+        assumptions=(
+            "Underlined values arbitrary; one entry of A stands for all nine (each is affine in t).",
+        ),
+        steps=(Step(relation, "the chapter's construction (footnote 4)", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
+        "respect to X.",
+    )
+
+
+def _run_values_59(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    values = {
+        s: float(v) for s, v in zip((*_under.values(), *_g_u, *_gd_u), rng.uniform(0.2, 2.0, 10), strict=True)
+    }
+    point = {x0: float(v) for x0, v in zip(_X0, rng.uniform(-1, 1, 3), strict=True)}
+    start = float(rng.uniform(-1, 1))
+    A_field, theta_field = (
+        sp.lambdify((*_X, _tt), f.subs(values).subs(point).subs(_t0, start), "mpmath") for f in _fields_58()
+    )
+    X0 = [mpmath.mpf(point[x]) for x in _X0]
+    t0 = mpmath.mpf(start)
+    theta_at = lambda *args: theta_field(*args)  # noqa: E731
+    reference = [
+        A_field(*X0, t0),
+        mpmath.diff(lambda s: A_field(*X0, s), t0),
+        theta_at(*X0, t0),
+        mpmath.diff(lambda s: theta_at(*X0, s), t0),
+        mpmath.diff(lambda x: theta_at(x, X0[1], X0[2], t0), X0[0]),
+        mpmath.diff(lambda x, s: theta_at(x, X0[1], X0[2], s), (X0[0], t0), (1, 1)),
+    ]
+    prescribed = [
+        values[_under["A"]],
+        values[_under["A_dot"]],
+        values[_under["theta"]],
+        values[_under["theta_dot"]],
+        values[_g_u[0]],
+    ]
+    closed = [*prescribed, d.twin.mp(gd_u1=values[_gd_u[0]])]
+    return closed, reference
+
+
+@chapter.register("1.59")
+def process_values() -> Derivation:
+    """At (X0, t0) the process (1.58) takes the prescribed A, Ȧ, θ, θ̇, ∇θ and ∇θ̇ (1.59)."""
+    A_field, theta_field = _fields_58()
+    at = {_tt: _t0, **dict(zip(_X, _X0, strict=True))}
+    grad = [sp.diff(theta_field, x) for x in _X]
+    return Derivation(
+        label="1.59",
+        title="The process takes the prescribed values: they are independent",
+        section="1.3.5",
+        assumptions=("The fields (1.58).",),
+        steps=(
+            Step(_eq(A_field.subs(at), _under["A"]), "A(X0, t0) = A"),
+            Step(_eq(sp.diff(A_field, _tt).subs(at), _under["A_dot"]), "Ȧ(X0, t0) = Ȧ"),
+            Step(_eq(theta_field.subs(at), _under["theta"]), "θ(X0, t0) = θ"),
+            Step(_eq(sp.diff(theta_field, _tt).subs(at), _under["theta_dot"]), "θ̇(X0, t0) = θ̇"),
+            Step(_eq(sp.Matrix(grad).subs(at), sp.Matrix(_g_u)), "∇θ(X0, t0) = ∇θ"),
+            Step(
+                _eq(sp.Matrix([sp.diff(g, _tt) for g in grad]).subs(at), sp.Matrix(_gd_u)),
+                "∇θ̇(X0, t0) = ∇θ̇",
+            ),
+        ),
+        result=sp.Eq(sp.Symbol("d/dt grad_theta_1"), _gd_u[0]),
+        printed=sp.Eq(sp.Symbol("d/dt grad_theta_1"), _gd_u[0]),
+        verdict="agrees",
+        note="All six values are verified symbolically (steps); the result records the least obvious, "
+        "∇θ̇ (first component), a mixed derivative.",
+        parameters=(Parameter(_gd_u[0], meaning="prescribed rate of the temperature gradient (any real)"),),
+        checks=(
+            _check(
+                "mpmath.diff of the fields (1.58) at (X0, t0), random prescribed values (the mixed "
+                "∂²θ/∂X∂t for ∇θ̇)",
+                _run_values_59,
+                _PROCESS_SPACE,
+                tolerance=1e-13,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.60)
+def _run_coleman_noll(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p)
+    grad_A, grad_theta, _ = process.partials()
+    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
+
+    def slack(theta_rate: Any = 0, A_rate: mpmath.matrix | None = None) -> Any:
+        """The slack of (1.53)/J_G from primitives, for the process with these rates."""
+        trial = _Process(p)
+        trial.theta_dot = mpmath.mpf(theta_rate)
+        trial.A_dot = A_rate if A_rate is not None else mpmath.matrix(3, 3)
+        return trial.slack_53_over_JG(trial.T, trial.eta, q_grad, trial.psi_rate())
+
+    base = slack()
+    # the η that makes the slack independent of θ̇ (its θ̇-coefficient is −ρ_r(∂Ψ/∂θ + η))
+    eta_star = process.eta + (slack(theta_rate=1) - base) / process.rho_r
+    # the P_r that makes it independent of Ȧ (coefficient J_A (T A⁻ᵀ)_ij − ρ_r ∂Ψ/∂A_ij)
+    J_A_ = mpmath.det(process.A)
+    trial_P = J_A_ * process.T * (process.A**-1).T
+    P_star = []
+    for i in range(3):
+        for j in range(3):
+            unit = mpmath.matrix(3, 3)
+            unit[i, j] = 1
+            P_star.append(trial_P[i, j] - (slack(A_rate=unit) - base))
+    closed = [d.twin.mp(Psi_theta=grad_theta)] + [process.rho_r * grad_A[i // 3, i % 3] for i in range(9)]
+    return closed, [eta_star, *P_star]
+
+
+@chapter.register("1.60")
+def coleman_noll() -> Derivation:
+    """Coleman–Noll: P_r = J_A T A⁻ᵀ = ∂Ψ/∂A, η = −∂Ψ/∂θ, ∂Ψ/∂∇θ = 0 (1.60)."""
+    x, c, d0 = (sp.Symbol(n, real=True) for n in ("x", "c", "d"))
+    slack = d0 + c * x  # the inequality in one rate: d + c x >= 0 for every x
+    Ad_choice = -(d0 + 1) / c
+    return Derivation(
+        label="1.60",
+        title="Coleman-Noll: the Piola stress, the entropy and no dependence on ∇θ",
+        section="1.3.5",
+        assumptions=(
+            "(1.56)–(1.57) for every process; by (1.58)–(1.59) Ȧ, θ̇ and ∇θ̇ take arbitrary values at "
+            "(X0, t0) while A, θ, ∇θ, Ġ stay fixed; ρ_r = 1 as in the chapter (kept here).",
+        ),
+        steps=(
+            Step(
+                _eq(sp.diff(_LEFT_56, theta_dot, 2), 0),
+                "the inequality is affine in each rate (no second derivative): Λ = c·rates with the right "
+                "side independent of the rates",
+            ),
+            Step(
+                _eq(slack.subs(x, Ad_choice), -1),
+                "if a coefficient c ≠ 0, the rate x = −(d + 1)/c makes the slack d + c x = −1 < 0",
+            ),
+            Step(
+                _eq(sp.diff(-_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
+                "so every coefficient vanishes; the θ̇ one: −ρ_r(∂Ψ/∂θ + η) = 0",
+            ),
+            Step(
+                _eq(
+                    sp.diff(_LEFT_56, A_dot_entries[0]), rho_r * PsiA_entries[0] - J_A * (_T * _A_inv.T)[0, 0]
+                ),
+                "the Ȧ_ij ones: ρ_r ∂Ψ/∂A_ij = J_A (T A⁻ᵀ)_ij, i.e. P_r = ∂Ψ/∂A (ρ_r = 1); the ∇θ̇ ones: "
+                "∂Ψ/∂∇θ = 0",
+            ),
+            Step(_eq(eta, -Psi_theta), "solve the θ̇ coefficient for η", solves=sp.Eq(Psi_theta + eta, 0)),
+        ),
+        result=sp.Eq(eta, -Psi_theta),
+        printed=sp.Eq(eta, -Psi_theta),
+        verdict="agrees",
+        note="All three results are derived; the recorded result is the entropy, and the check also "
+        "recovers P_r. The check runs the argument itself: for a thermoelastic Ψ and a trial T, η, it "
+        "finds from the primitive slack of (1.53) the η and P_r that make the slack independent of θ̇ "
+        "and Ȧ, and compares them with −∂Ψ/∂θ and ∂Ψ/∂A.",
+        parameters=(Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),),
+        checks=(
+            _check(
+                "mpmath: the slack of (1.53)/J_G from primitives along (1.58) at θ̇ = 0, 1 and Ȧ = 0, E_ij; "
+                "the η and P_r that cancel the dependence, against −∂Ψ/∂θ and ρ_r ∂Ψ/∂A by mpmath.diff",
+                _run_coleman_noll,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.61), the Mandel stress, (1.62)
+_RIGHT_61 = _double_dot(_M, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
+_RIGHT_61_PRINTED = _double_dot(_M, _L) + J_A * q_grad_theta / theta + J_A * eta_bar
+
+
+def _coleman_noll_state(p: Mapping[str, float], isothermal: bool) -> tuple[_Process, dict[str, Any], Any]:
+    """A process that obeys (1.60): T and η from Ψ; the slack of (1.53)/J_G from primitives."""
+    process = _Process(p)
+    if isothermal:
+        process.g = [mpmath.mpf(0)] * 3
+    grad_A, grad_theta, _ = process.partials()
+    T = process.coleman_noll_stress()
+    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
+    reference = process.slack_53_over_JG(T, -grad_theta, q_grad, process.psi_rate())
+    mandel = process.A.T * (process.rho_r * grad_A)  # M_r = Aᵀ P_r
+    values = _names(M_entries, mandel) | _names(L_entries, process.growth_gradient())
+    values |= {"J_A": mpmath.det(process.A), "eta_bar": process.eta_bar}
+    if not isothermal:
+        values |= {"q_grad_theta": q_grad, "theta": process.theta}
+    return process, values, reference
+
+
+def _run_61(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    _, values, reference = _coleman_noll_state(p, isothermal=False)
+    return d.twin.mp(**values), reference
+
+
+@chapter.register("1.61")
+def reduced_inequality() -> Derivation:
+    """With (1.60), (1.57) reduces to 0 ≤ M_r : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄ (1.61)."""
+    return Derivation(
+        label="1.61",
+        title="The reduced dissipation inequality",
+        section="1.3.5",
+        assumptions=("(1.57) with (1.60): the left side Λ vanishes; ρ_r = 1; M_r := Aᵀ P_r (1.61a).",),
+        steps=(
+            Step(
+                _eq(
+                    _LEFT_56.subs({eta: -Psi_theta, **{s: 0 for s in Psi_g}}),
+                    _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad),
+                ),
+                "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
+            ),
+            Step(
+                _eq(sp.Symbol("Lambda_CN"), 0),
+                "and J_A T A⁻ᵀ = ρ_r ∂Ψ/∂A removes the Ȧ terms: Λ = 0",
+                premise=True,
+            ),
+            Step(
+                _eq(
+                    _double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_A.T * (J_A * _T * _A_inv.T), _L)
+                ),
+                "Aᵀ J_A T A⁻ᵀ = Aᵀ P_r = M_r",
+            ),
+        ),
+        result=sp.LessThan(0, _RIGHT_61),
+        printed=sp.LessThan(0, _RIGHT_61_PRINTED),
+        verdict="erratum",
+        note="The printed (1.61) has + J_A q·∇θ/θ. From (1.57), whose heat term is printed − J_A q·∇θ/θ, "
+        "and Λ = 0 the term keeps its minus: 0 ≤ M_r : Ġ G⁻¹ − (J_A/θ) q·∇θ + J_A η̄. The minus is "
+        "the physical sign: Fourier's q = −k∇θ makes −q·∇θ/θ = k|∇θ|²/θ ≥ 0, a dissipation. Why an "
+        "erratum and not extraction damage: the plus is printed explicitly, and the extraction keeps "
+        "the minus of (1.57). (1.62) assumes ∇θ = 0, so the error does not propagate.",
+        parameters=(
+            *_entry_parameters(M_entries, L_entries),
+            Parameter(J_A, 0, _INF, meaning="det A > 0"),
+            Parameter(q_grad_theta, meaning="q . grad theta (any real)"),
+            Parameter(theta, 0, _INF, meaning="temperature theta > 0"),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "mpmath: a thermoelastic Ψ with T, η from (1.60); the slack of (1.53)/J_G from primitives "
+                "along (1.58) against the right side, M_r = Aᵀ ∂Ψ/∂A by mpmath.diff",
+                _run_61,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _run_mandel(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from .growth import _complex_step_gradient
+
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    shear, bulk = rng.uniform(0.3, 3.0, 2)
+    A = np.eye(3) * p["scale"] + 0.3 * rng.standard_normal((3, 3))
+    if np.linalg.det(A) < 0:
+        A[0] *= -1
+
+    def energy(M: np.ndarray) -> Any:  # compressible neo-Hookean, for a matrix or a stack
+        log_j = np.log(np.linalg.det(M))
+        return shear / 2 * (np.einsum("...ij,...ij->...", M, M) - 3) - shear * log_j + bulk / 2 * log_j**2
+
+    P_r = _complex_step_gradient(energy, A)  # ∂Ψ/∂A, ρ_r = 1
+    J_A_ = np.linalg.det(A)
+    B = A @ A.T
+    T = shear / J_A_ * (B - np.eye(3)) + bulk * np.log(J_A_) / J_A_ * np.eye(3)  # the spatial formula
+    values = {s.name: float(v) for s, v in zip(T_entries, T.ravel(), strict=True)}
+    values |= {s.name: float(v) for s, v in zip(A_entries, A.ravel(), strict=True)}
+    return d.twin(J_A=J_A_, **values), A.T @ P_r - T
+
+
+@chapter.register("1.61a")
+def mandel_stress() -> Derivation:
+    """The Mandel stress M_r = Aᵀ P_r = J_A Aᵀ T A⁻ᵀ; M_r − T = (J_A Aᵀ T − T Aᵀ) A⁻ᵀ (1.61a)."""
+    difference = (J_A * _A.T * _T - _T * _A.T) * _A_inv.T
+    T_sym = sp.Matrix(3, 3, lambda i, j: T_entries[3 * min(i, j) + max(i, j)])
+    return Derivation(
+        label="1.61a",
+        title="The Mandel stress, and exactly when it is the Cauchy stress",
+        section="1.3.5",
+        assumptions=("M_r := Aᵀ P_r (1.61) with P_r = J_A T A⁻ᵀ (1.60); T symmetric (1.42).",),
+        steps=(
+            Step(
+                _eq(J_A * _A.T * _T * _A_inv.T - _T, difference),
+                "M_r − T = J_A Aᵀ T A⁻ᵀ − T Aᵀ A⁻ᵀ",
+            ),
+            Step(
+                _eq((_A.T * _T * _A_inv.T).trace(), _T.trace()),
+                "M_r is similar to J_A T: tr M_r = J_A tr T, and its eigenvalues are J_A times those of T; "
+                "so M_r = T ≠ 0 forces J_A = 1",
+            ),
+            Step(
+                _eq((_A.T * T_sym - T_sym * _A.T).T, T_sym * _A - _A * T_sym),
+                "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
+            ),
+        ),
+        result=_eq(sp.Symbol("M_r - T"), difference),
+        printed=_eq(sp.Symbol("M_r - T"), difference),
+        verdict="agrees",
+        note="Exactly when M_r = T: T = 0, or J_A = 1 and A commutes with T. Cases: diagonal A and T "
+        "with J_A = 1 (the chapter's case before (1.64), true); A = V symmetric (no rotation) with an "
+        "isotropic material, J_A = 1 (true: T is a function of B = V²); A = VR with a rotation R that "
+        "does not commute with T (false: M_r = Rᵀ T R for isotropic materials); J_A ≠ 1 (false: M_r "
+        "= J_A T for diagonal A). M_r is in general not symmetric. The chapter states the diagonal "
+        "case only.",
+        parameters=(*_entry_parameters(T_entries, A_entries), Parameter(J_A, 0, _INF, meaning="det A > 0")),
+        checks=(
+            _check(
+                "numpy: P_r = ∂Ψ/∂A by complex steps of a compressible neo-Hookean Ψ(A) at a random A; T "
+                "by the spatial formula µ/J (B − 1) + λ ln J/J 1; Aᵀ P_r − T against the result",
+                _run_mandel,
+                {"seed": (0.0, 1.0), "scale": (0.7, 1.5)},
+                tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+def _run_62(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    _, values, reference = _coleman_noll_state(p, isothermal=True)
+    return d.twin.mp(**values), reference
+
+
+@chapter.register("1.62")
+def isothermal_inequality() -> Derivation:
+    """Homogeneous temperature: M_r : Ġ G⁻¹ + J_A η̄ >= 0 (1.62)."""
+    return Derivation(
+        label="1.62",
+        title="The dissipation inequality of growth at uniform temperature",
+        section="1.3.5",
+        assumptions=("(1.61) with ∇θ = 0.",),
+        steps=(
+            Step(
+                _eq(_RIGHT_61.subs(q_grad_theta, 0), dissipation),
+                "the heat-conduction term vanishes (whatever its sign)",
+                using=((dissipation, _double_dot(_M, _L) + J_A * eta_bar),),
+            ),
+        ),
+        result=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+        printed=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+        verdict="agrees",
+        note="Agrees; the extraction drops the bar of η̄. Growth must dissipate: M_r : Ġ G⁻¹ >= −J_A η̄.",
+        parameters=(
+            *_entry_parameters(M_entries, L_entries),
+            Parameter(J_A, 0, _INF, meaning="det A > 0"),
+            Parameter(eta_bar, meaning="non-compliant entropy source (any real)"),
+        ),
+        checks=(
+            _check(
+                "mpmath: as for (1.61) with ∇θ = 0 along the process",
+                _run_62,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+@chapter.register("1.63")
+def simple_growth_law() -> Derivation:
+    """The simple growth law Ġ = (T − T*) G (1.63)."""
+    Gd, G, T, Ts = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*"))
+    relation = _eq(Gd, (T - Ts) * G)
+    return Derivation(
+        label="1.63",
+        title="A simple stress-driven growth law",
+        section="1.3.5",
+        assumptions=("(1.50) with K = 1.",),
+        steps=(Step(relation, "the illustration of §1.3.5", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="Its dissipation is (1.64); its sign analysis (1.64a).",
+    )
+
+
+def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from .growth import _complex_step_gradient, _neo_energy
+
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    s1, s2 = rng.uniform(0.6, 1.6, 2)
+    A = np.diag([s1, s2, 1 / (s1 * s2)])
+    pressure = rng.uniform(-2, 2)
+    P_r = _complex_step_gradient(_neo_energy(p["mu"]), A) - pressure * np.linalg.inv(A).T
+    T = P_r @ A.T  # (1.48)
+    T_star = np.diag(rng.uniform(-2, 2, 3))
+    G = np.diag(rng.uniform(0.5, 2.0, 3))
+    G_dot = (T - T_star) @ G  # (1.63)
+    reference = float(np.sum((A.T @ P_r) * (G_dot @ np.linalg.inv(G))))  # M_r : Ġ G⁻¹, η̄ = 0
+    values = {s.name: T[i, i] for i, s in enumerate(principal_stresses)}
+    values |= {s.name: T_star[i, i] for i, s in enumerate(target_stresses)}
+    return d.twin(**values), reference
+
+
+@chapter.register("1.64a")
+def dissipation_sign() -> Derivation:
+    """T : (T − T*) = |T − T*/2|² − |T*|²/4: negative exactly inside a ball, where η̄ > 0 is needed (1.64a)."""
+    t_i, s_i = principal_stresses, target_stresses
+    ball = sum((x - y / 2) ** 2 for x, y in zip(t_i, s_i, strict=True)) - sum(y**2 for y in s_i) / 4
+    growth_part = sum(x**2 for x in t_i)
+    return Derivation(
+        label="1.64a",
+        title="Where the growth law (1.63) needs an entropy source",
+        section="1.3.5",
+        assumptions=("(1.64) corrected: M_r : Ġ G⁻¹ = T : (T − T*), diagonal, J_A = 1.",),
+        steps=(
+            Step(
+                _eq(sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True)), ball),
+                "complete the square",
+            ),
+            Step(
+                sp.GreaterThan(growth_part, 0, evaluate=False),
+                "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
+            ),
+        ),
+        result=sp.Eq(sp.Symbol("T:(T - T^*)"), ball),
+        printed=sp.Eq(sp.Symbol("T:(T - T^*)"), ball),
+        verdict="agrees",
+        note="The chapter's reading survives the erratum of (1.64): the dissipation of Ġ = (T − T*) G "
+        "without a source is negative exactly when T lies inside the ball of radius |T*|/2 centred at "
+        "T*/2 (between the stress-free state and the target), so there η̄ > −T : (T − T*) > 0 is "
+        "required; Ġ = T G alone dissipates T : T >= 0. The extraction's plus sign would instead make "
+        "the sum negative only where T and T* are anti-aligned: the sign decides where.",
+        parameters=(
+            *(Parameter(s, meaning=f"principal stress {s.name} (any real)") for s in t_i),
+            *(Parameter(s, meaning=f"target stress {s.name} (any real)") for s in s_i),
+        ),
+        checks=(
+            _check(
+                "numpy: T from (1.48) by complex-step ∂W/∂A at a random diagonal incompressible A and "
+                "pressure, Ġ from (1.63), then M_r : Ġ G⁻¹ with M_r = Aᵀ P_r",
+                _run_sign,
+                {"seed": (0.0, 1.0), "mu": (0.3, 3.0)},
+                tolerance=1e-12,
+            ),
+        ),
+    )
