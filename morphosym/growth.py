@@ -167,10 +167,11 @@ def _simulate(
 
     start = [g0] if law != "taber" else [g0, target]
 
-    def escape(
-        _: float, y: np.ndarray
-    ) -> float:  # g leaves [g₀ 1e-8, g₀ 1e8]: unbounded growth or resorption
-        return abs(math.log(max(y[0], 1e-300) / g0)) - 3 * math.log(10)
+    def escape(_: float, y: np.ndarray) -> float:  # g (or Taber's t*) leaves [x₀/1000, 1000 x₀]
+        out = abs(math.log(max(y[0], 1e-300) / g0))
+        if law == "taber":
+            out = max(out, abs(math.log(max(y[1], 1e-300) / target)))
+        return out - 3 * math.log(10)
 
     escape.terminal = True  # type: ignore[attr-defined]
     solution = _solve_ivp(
@@ -610,10 +611,11 @@ def taber_load_equilibrium() -> Derivation:
 
 
 def _run_taber_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    end = 0.5 / (p["k"] * p["mu"])
-    run = _taber_run(p, np.array([end]))
     point = _fd_point(p["mu"])
     first = abs(point.stress(p["lambda"] / p["g0"]) - p["ts0_over_mu"] * p["mu"])
+    # short of the finite-time blow-up of t* that a negative b can cause (rate about |b| (t* + |f|))
+    end = 0.2 / (p["k"] * p["mu"] + abs(p["b"]) * (p["ts0_over_mu"] * p["mu"] + first))
+    run = _taber_run(p, np.array([end]))
     last = abs(run["stress"][-1] - run["target"][-1])
     closed = _along(
         run["sol"],
@@ -873,15 +875,14 @@ def eshelby_small_strain() -> Derivation:
 
 def _run_eshelby_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     point = _fd_point(p["mu"])
+    rate = math.copysign(p["k_abs"], p["k_sign"])
     target = p["e_star_over_mu"] * p["mu"]
-    end = 0.3 / (abs(p["k_E"]) * p["mu"])
-    run = _simulate(
-        point, "eshelby", "displacement", p["lambda"], (p["k_E"], 0.0), target, 1.0, np.array([end])
-    )
+    if abs(point.eshelby(p["lambda"]) - target) < 1e-3 * p["mu"]:  # not at the equilibrium itself
+        target -= 0.1 * p["mu"]
+    end = 0.3 / (p["k_abs"] * p["mu"])
+    run = _simulate(point, "eshelby", "displacement", p["lambda"], (rate, 0.0), target, 1.0, np.array([end]))
     offsets = [abs(point.eshelby(p["lambda"] / x) - target) for x in (1.0, run["g"][-1])]
-    closed = _along(
-        run["sol"], 0.0, end, lambda y: d.twin(k_E=p["k_E"], mu=p["mu"], alpha=p["lambda"] / y[0])
-    )
+    closed = _along(run["sol"], 0.0, end, lambda y: d.twin(k_E=rate, mu=p["mu"], alpha=p["lambda"] / y[0]))
     return closed, math.log(offsets[1] / offsets[0])
 
 
@@ -924,7 +925,13 @@ def eshelby_displacement_rate() -> Derivation:
                 "solve_ivp of ġ = k_E(E11 − e*)g with E11 from its definition by complex-step ∂W/∂A; "
                 "ln|E11 − e*| at the ends against ∫ ω(α(t)) dt",
                 _run_eshelby_rate,
-                {"lambda": (0.7, 1.5), "e_star_over_mu": (-1.0, 1.0), "mu": (0.3, 3.0), "k_E": (-2.0, 2.0)},
+                {
+                    "lambda": (0.7, 1.5),
+                    "e_star_over_mu": (-1.0, 1.0),
+                    "mu": (0.3, 3.0),
+                    "k_abs": (0.2, 2.0),
+                    "k_sign": (-1.0, 1.0),
+                },
                 tolerance=1e-8,
             ),
         ),
@@ -935,10 +942,11 @@ def _run_eshelby_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     from .rod import neo_hookean_stretch
 
     load, target = p["sigma_over_mu"] * p["mu"], p["e_star_over_mu"] * p["mu"]
-    times = np.array([0.3, 1.0]) / (abs(p["k_E"]) * p["mu"])
-    run = _simulate(_fd_point(p["mu"]), "eshelby", "load", load, (p["k_E"], 0.0), target, p["g0"], times)
+    rate = math.copysign(p["k_abs"], p["k_sign"])
+    times = np.array([0.3, 1.0]) / (p["k_abs"] * p["mu"])
+    run = _simulate(_fd_point(p["mu"]), "eshelby", "load", load, (rate, 0.0), target, p["g0"], times)
     a = neo_hookean_stretch(load, p["mu"])
-    closed = d.twin(gamma_0=p["g0"], k_E=p["k_E"], mu=p["mu"], alpha=a, e_star=target, t=times)
+    closed = d.twin(gamma_0=p["g0"], k_E=rate, mu=p["mu"], alpha=a, e_star=target, t=times)
     return closed, run["g"]
 
 
@@ -980,7 +988,8 @@ def eshelby_load_growth() -> Derivation:
                     "sigma_over_mu": (-0.8, 2.0),
                     "e_star_over_mu": (-1.0, 1.0),
                     "mu": (0.3, 3.0),
-                    "k_E": (-2.0, 2.0),
+                    "k_abs": (0.2, 2.0),
+                    "k_sign": (-1.0, 1.0),
                     "g0": (0.5, 2.0),
                 },
                 tolerance=1e-8,

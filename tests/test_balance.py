@@ -1,0 +1,70 @@
+"""The balance laws (§1.3.2): one class per result; every local form against its integral statement
+on a material interval moved by the flow, the angular momentum on a box, the (1.43) sign erratum."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import sympy as sp
+from hypothesis import given
+from hypothesis import strategies as st
+
+from morphosym import chapter
+
+from ._helpers import drawn_checks
+
+REALS = st.floats(-5.0, 5.0)
+
+
+class TestMomentumLocal:
+    test_checks_at_drawn_parameters = drawn_checks("1.41", max_examples=30)
+
+    def test_the_compliant_source_cancels_with_the_mass_balance(self) -> None:
+        steps = chapter["1.41"].verify_steps()
+        assert steps[0].status == "symbolic"  # the 1D Leibniz rule on a material interval
+        assert steps[3].status == "symbolic"  # (ρψ)˙ + ρψ ∇·v − γρψ = ρψ̇
+
+
+class TestAngularMomentum:
+    test_checks_at_drawn_parameters = drawn_checks("1.42")
+
+    @given(REALS)
+    def test_a_symmetric_stress_has_no_residual(self, value: float) -> None:
+        assert chapter["1.42"].twin(T23=value, T32=value) == 0.0
+
+    def test_the_printed_symmetry_is_the_vanishing_residual(self) -> None:
+        assert chapter["1.42"].agrees_with_printed()
+
+
+class TestEnergyIntegral:
+    test_checks_at_drawn_parameters = drawn_checks("1.43", max_examples=30)
+
+    def test_the_printed_sign_of_the_heat_flux_fails_the_check(self) -> None:
+        d = chapter["1.43"]
+        printed = dataclasses.replace(d, result=d.printed)
+        report = printed.check()
+        assert not report.passed and report.max_rel_error > 1e-3
+
+    def test_the_correction_is_the_sign_of_the_flux_only(self) -> None:
+        d = chapter["1.43"]
+        difference = sp.simplify(d.printed.rhs - d.result.rhs)
+        assert difference.free_symbols == {sp.Symbol("H_q", real=True)} and difference == 2 * sp.Symbol(
+            "H_q", real=True
+        )
+
+
+class TestEnergyLocal:
+    test_checks_at_drawn_parameters = drawn_checks("1.44", max_examples=30)
+
+    def test_no_momentum_source_survives(self) -> None:
+        assert "p_bar" not in {s.name for s in chapter["1.44"].result.free_symbols}
+
+
+class TestEntropyLocal:
+    test_checks_at_drawn_parameters = drawn_checks("1.46", max_examples=30)
+
+
+@pytest.mark.parametrize("label", ["1.40", "1.45"])
+def test_the_integral_statements_are_definitions(label: str) -> None:
+    assert chapter[label].verdict == "definition"
