@@ -57,7 +57,7 @@ __all__: list[str] = []
 
 _INF = math.inf
 
-PsiA_entries = _entries("PsiA", r"\Psi_{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
+PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
 M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
 Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
 Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))

@@ -177,8 +177,10 @@ def _simulate(
     solution = _solve_ivp(
         rhs, (0.0, float(times[-1])), start, t_eval=times, dense_output=True, rtol=1e-11, events=escape
     )
+    states = np.asarray(solution.y, dtype=float).reshape(len(start), -1)  # empty if it escaped early
+    reached = states.shape[1]
     g = np.full(times.shape, np.nan)
-    g[: solution.y.shape[1]] = solution.y[0]
+    g[:reached] = states[0]
     a = np.array([_elastic_stretch(model, control, value, x) if np.isfinite(x) else np.nan for x in g])
     out = {
         "g": g,
@@ -189,8 +191,8 @@ def _simulate(
         "escaped": solution.t_events[0][0] if len(solution.t_events[0]) else None,
     }
     if law == "taber":
-        out["target"][: solution.y.shape[1]] = solution.y[1]
-        out["target"][solution.y.shape[1] :] = np.nan
+        out["target"][:reached] = states[1]
+        out["target"][reached:] = np.nan
     out["sol"] = solution
     return out
 
@@ -603,7 +605,14 @@ def taber_load_equilibrium() -> Derivation:
                 "solve_ivp of Taber's material point under load to late times (α by brentq on the "
                 "complex-step stress)",
                 _run_taber_load,
-                {**_TABER_SPACE, "sigma_over_mu": (0.2, 2.0), "g0": (0.5, 2.0)},
+                # g∞/g₀ = (σ/t*₀)^{a/b} stays within a factor 10 (beyond 1000 the simulation stops)
+                {
+                    **_TABER_SPACE,
+                    "k": (0.2, 1.0),
+                    "b": (1.0, 2.0),
+                    "sigma_over_mu": (0.2, 2.0),
+                    "g0": (0.5, 2.0),
+                },
                 tolerance=1e-8,
             ),
         ),

@@ -59,6 +59,7 @@ def deformation_map() -> Derivation:
         "1.3.1",
         _eq(_x, _phi(_X, t)),
         "B0 (initial, stress-free) is mapped to Bt (current); φ is assumed invertible.",
+        note="Stated; agrees with the printed form. Everything in §1.3 is built on it.",
     )
 
 
@@ -71,6 +72,7 @@ def deformation_gradient() -> Derivation:
         "1.3.1",
         _eq(sp.Symbol("F"), sp.Derivative(_phi(_X, t), _X)),
         "F is the gradient of the deformation map with respect to the initial coordinates.",
+        note="Stated; agrees with the printed form. F = AG (1.35) splits it.",
     )
 
 
@@ -167,6 +169,8 @@ def reference_density() -> Derivation:
         result=sp.Eq(rho_r, J_A * rho_mass),
         printed=sp.Eq(J_A * rho_mass, rho_r),
         verdict="agrees",
+        note="Agrees. The chapter then takes ρ_r constant in time (and later ρ_r = 1): the new mass "
+        "comes in at the reference density, which is what makes (1.39) a statement about G alone.",
         parameters=(
             Parameter(J_A, 0, _INF, meaning="det A > 0"),
             Parameter(rho_mass, 0, _INF, meaning="current density rho > 0"),
@@ -191,6 +195,8 @@ def mass_balance() -> Derivation:
         "1.3.2",
         _eq(sp.Derivative(sp.Integral(rho_mass, dV), t), sp.Integral(rho_mass * growth_rate, dV)),
         "Nutrient uptake is a volumetric source ρ γ; no mass flux through the boundary.",
+        note="Stated, the primitive statement of mass balance; (1.39) and the local mass balance used "
+        "in (1.41), (1.44), (1.46) follow from it.",
     )
 
 
@@ -203,6 +209,7 @@ def volume_transform() -> Derivation:
         "1.3.2",
         _eq(sp.Symbol("dV_t"), J * sp.Symbol("dV_0")),
         "Change of variables from Ω0 to Ωt.",
+        note="Stated; agrees with the printed form. Used to pull (1.37) back to Ω0 in (1.39).",
     )
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
@@ -55,6 +56,7 @@ from .symbols import (
     s_of,
     sigma,
     sigma_of,
+    sigma_prime,
     sigma_star,
     step_stretch,
     t,
@@ -65,6 +67,8 @@ from .symbols import (
 
 __all__ = [
     "LAWS",
+    "Homeostasis",
+    "homeostasis",
     "homeostatic_stretch",
     "neo_hookean_stretch",
     "tip_extension_rate",
@@ -1554,6 +1558,87 @@ def homeostatic_stability() -> Derivation:
     )
 
 
+def _mooney_uniaxial_mp(c1: Any, c2: Any) -> Callable[[Any], Any]:
+    """σ(α) of a Mooney–Rivlin rod by virtual work, σ = α dW/dα along A = diag(α, α^−½, α^−½)."""
+
+    def energy(x: Any) -> Any:
+        return c1 * (x**2 + 2 / x - 3) + c2 * (2 * x + 1 / x**2 - 3)
+
+    return lambda x: x * mpmath.diff(energy, x)
+
+
+def _run_any_law_stability(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    c1, c2, rate = (mpmath.mpf(p[n]) for n in ("C1", "C2", "k"))
+    law = _mooney_uniaxial_mp(c1, c2)
+    target = mpmath.mpf(p["sigma_star_over_mu"]) * 2 * (c1 + c2)
+    guess = _invert_law(lambda x: float(law(mpmath.mpf(x))), float(target))
+    root = mpmath.findroot(lambda x: law(x) - target, mpmath.mpf(guess))
+
+    def growth_rhs(g: Any) -> Any:  # (1.20) in γ between walls, α = 1/γ
+        return rate * g * (law(1 / g) - target)
+
+    eigenvalue = mpmath.diff(growth_rhs, 1 / root)
+    return [d.twin.mp(k=rate, alpha_star=root, sigma_prime=mpmath.diff(law, root))], [eigenvalue]
+
+
+@chapter.register("1.21e")
+def homeostatic_any_law() -> Derivation:
+    """Any increasing law σ(α) between walls: α* = σ⁻¹(σ*) attracts at ω = −k α* σ'(α*) (1.21e)."""
+    law = sigma_of(alpha)
+    rate = -k * alpha * (law - sigma_star)
+    slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
+    return Derivation(
+        label="1.21e",
+        title="Homeostasis between walls for any material: the equilibrium and its rate",
+        section="1.2.4",
+        assumptions=(
+            "The rod between walls (γ = 1/α) with the growth law (1.20) and any uniaxial law σ(α), e.g. "
+            "constitutive.uniaxial_stress(W) of a user's strain energy; σ increasing.",
+        ),
+        steps=(
+            Step(sp.Eq(alpha_dot, -alpha * gamma_dot / gamma), "α = 1/γ: α̇ = −α γ̇/γ", premise=True),
+            Step(
+                sp.Eq(-alpha * gamma_dot / gamma, rate),
+                "with (1.20): α̇ = −k α (σ(α) − σ*); for µ(α² − 1/α) this is (1.21)",
+                using=((gamma_dot, k * gamma * (law - sigma_star)),),
+            ),
+            Step(
+                sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
+                "linearise about an equilibrium α*, where σ(α*) = σ*",
+            ),
+            Step(
+                sp.Eq(
+                    slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime),
+                    -k * alpha_star * sigma_prime,
+                ),
+                "the first term vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
+                using=((sigma_of(alpha_star), sigma_star),),
+            ),
+        ),
+        result=sp.Eq(omega, -k * alpha_star * sigma_prime),
+        printed=sp.Eq(omega, -k * alpha_star * sigma_prime),
+        verdict="agrees",
+        note="Generalises (1.21a)–(1.21d), which the chapter gives for the neo-Hookean law only: for any "
+        "increasing σ(α) the equilibrium σ(α*) = σ* is unique and attracting (ω < 0); rod.homeostasis(W, "
+        "sigma_star, k) evaluates it for a user's W. For µ(α² − 1/α), σ' = µ(2α + 1/α²) gives (1.21d).",
+        parameters=(
+            P_k,
+            P_alpha_star,
+            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at alpha_star > 0"),
+        ),
+        checks=(
+            _check(
+                "mpmath: a Mooney-Rivlin rod, σ = α dW/dα by mpmath.diff; α* by findroot; ω by mpmath.diff "
+                "of (1.20)'s rate in γ at 1/α*",
+                _run_any_law_stability,
+                {"C1": (0.1, 2.0), "C2": (0.0, 1.0), "k": (0.2, 5.0), "sigma_star_over_mu": (-5.0, 5.0)},
+                tolerance=1e-25,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
 # ===================================================================== public functions
 _TIME = Parameter(sp.Symbol("t", nonnegative=True), 0, _INF, lower_open=False, meaning="time t >= 0")
 _MODULUS = Parameter(
@@ -1561,17 +1646,19 @@ _MODULUS = Parameter(
 )
 
 
-def walls_stress(t: ArrayLike, law: str, modulus: ArrayLike) -> Any:
-    """Stress in a rod growing between two walls with γ = 1 + t, (1.18) and (1.19).
+def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> Any:
+    """Stress in a rod growing between two walls with γ = 1 + t, (1.18) and (1.19), or any W.
 
     Parameters
     ----------
     t : float or array
         Time, t >= 0.
-    law : {"hooke", "neo-hookean"}
-        ``"hooke"``: σ = E(α − 1), (1.18); ``"neo-hookean"``: σ = µ(α² − α⁻¹), (1.19).
-    modulus : float or array
-        E for Hooke, µ for neo-Hookean; > 0.
+    law : {"hooke", "neo-hookean"} or sympy.Expr
+        ``"hooke"``: σ = E(α − 1), (1.18); ``"neo-hookean"``: σ = µ(α² − α⁻¹), (1.19); or a
+        user's strain energy W in I1, I2 with numeric constants, whose uniaxial law (1.48) is
+        used: σ(t) = σ_W(1/(1 + t)), by the same steps as (1.18).
+    modulus : float or array, optional
+        E for Hooke, µ for neo-Hookean; > 0. Not used with a W (its constants are in W).
 
     Returns
     -------
@@ -1581,10 +1668,24 @@ def walls_stress(t: ArrayLike, law: str, modulus: ArrayLike) -> Any:
     Raises
     ------
     ValueError
-        For an unknown law, t < 0, modulus <= 0, or a non-finite value, naming the parameter.
+        For an unknown law, t < 0, modulus <= 0, a modulus given with a W, a W with symbolic
+        constants, or a non-finite value, naming the parameter.
     """
+    if isinstance(law, sp.Basic):
+        if modulus is not None:
+            raise ValueError(
+                "parameter 'modulus' is not used with a strain energy W (its constants are in W)"
+            )
+        time = _TIME.validate(t)
+        stress = _walls_energy_stress(law)
+        out = np.asarray(stress(time), dtype=float) + 0.0
+        return float(out) if time.ndim == 0 else out
     if law not in LAWS:
-        raise ValueError(f"parameter 'law' must be one of {', '.join(map(repr, LAWS))}; got {law!r}")
+        raise ValueError(
+            f"parameter 'law' must be one of {', '.join(map(repr, LAWS))} or a strain energy W; got {law!r}"
+        )
+    if modulus is None:
+        raise ValueError(f"parameter 'modulus' (> 0) is required for the law {law!r}")
     time, value = _TIME.validate(t), _MODULUS.validate(modulus)
     scalar = time.ndim == 0 and value.ndim == 0
     if law == "hooke":
@@ -1592,6 +1693,90 @@ def walls_stress(t: ArrayLike, law: str, modulus: ArrayLike) -> Any:
     else:
         out = chapter["1.19"].twin(t=time, mu=value)
     return float(out) if scalar else out
+
+
+def _numeric_law(W: sp.Basic) -> sp.Expr:
+    """The uniaxial law σ(α) of a strain energy with numeric constants (1.48), validated."""
+    from .constitutive import uniaxial_stress
+
+    law = uniaxial_stress(W)
+    extra = sorted(str(x) for x in law.free_symbols - {alpha})
+    if extra:
+        raise ValueError(
+            f"parameter 'W' must have numeric constants; substitute values for {', '.join(extra)}"
+        )
+    return law
+
+
+def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
+    _, stress = _walls_sigma(_numeric_law(W))
+    return sp.lambdify(t, stress, "numpy")
+
+
+@dataclass(frozen=True)
+class Homeostasis:
+    """The homeostatic state of a rod between walls (1.21e).
+
+    Attributes
+    ----------
+    alpha_star : float
+        The equilibrium elastic stretch, σ(α*) = σ*.
+    gamma_star : float
+        The equilibrium growth stretch, 1/α* (the walls keep λ = 1).
+    rate : float
+        ω = −k α* σ'(α*) < 0: perturbations decay as e^{ωt}.
+    law : sympy.Expr
+        The uniaxial law σ(α) used.
+    """
+
+    alpha_star: float
+    gamma_star: float
+    rate: float
+    law: sp.Expr
+
+
+def homeostasis(W: sp.Basic, sigma_star: float, k: float = 1.0) -> Homeostasis:
+    """Homeostatic equilibrium of a rod of any material between walls, α* and ω (1.21e).
+
+    Parameters
+    ----------
+    W : sympy.Expr
+        A strain energy in I1, I2 with numeric constants (e.g. ``constitutive.mooney_rivlin(0.3,
+        0.2)`` or ``constitutive.parse_energy(text)`` with values substituted).
+    sigma_star : float
+        Homeostatic stress σ*, any real value that the law can carry.
+    k : float
+        Growth rate constant of (1.20), k > 0.
+
+    Returns
+    -------
+    Homeostasis
+        α* by a bracketed root of the law, γ* = 1/α*, and the rate ω of (1.21e).
+
+    Raises
+    ------
+    ValueError
+        For a W that is not a strain energy or has symbolic constants, a non-finite σ*, k <= 0, a σ*
+        that no stretch carries, or a law that does not increase at α* (no stable homeostasis).
+    """
+    law = _numeric_law(W)
+    target = float(P_sigma_star.validate(sigma_star))
+    rate_constant = float(P_k.validate(k))
+    stress = sp.lambdify(alpha, law, "math")
+    slope = sp.lambdify(alpha, sp.diff(law, alpha), "math")
+    try:
+        root = _invert_law(lambda x: float(stress(x)), target)
+    except ValueError:
+        raise ValueError(
+            f"parameter 'sigma_star': no positive stretch carries {target!r} on this W"
+        ) from None
+    steepness = float(slope(root))
+    if not steepness > 0:
+        raise ValueError(
+            f"parameter 'W': its law does not increase at alpha* = {root:.6g} (no stable homeostasis)"
+        )
+    omega_ = chapter["1.21e"].twin(k=rate_constant, alpha_star=root, sigma_prime=steepness)
+    return Homeostasis(alpha_star=root, gamma_star=1.0 / root, rate=omega_, law=law)
 
 
 def homeostatic_stretch(sigma_star: ArrayLike, mu: ArrayLike) -> Any:

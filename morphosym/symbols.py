@@ -66,6 +66,9 @@ alpha_dot = _symbol("alpha_dot", r"\dot{\alpha}", "α̇", real=True)  #: dα/dt
 gamma_dot = _symbol("gamma_dot", r"\dot{\gamma}", "γ̇", real=True)  #: dγ/dt
 l_dot = _symbol("l_dot", r"\dot{l}", "l̇", real=True)  #: dl/dt
 #: growth rate of a small perturbation of the equilibrium α* (linear stability of (1.21))
+sigma_prime = _symbol(
+    "sigma_prime", r"\sigma'(\alpha^{*})", "σ'(α*)", positive=True
+)  #: slope of the law at α*
 omega = _symbol("omega", r"\omega", "ω", real=True)
 
 # --- tumour growth (§1.2.3, §1.2.5) --------------------------------------------------------------

@@ -47,6 +47,18 @@ REQUIRED = {
 TUMOUR = {f"1.{i}" for i in [*range(6, 17), *range(22, 33)]}
 
 
+# What issue 4 asks for: every numbered equation of §1.3, 1.33-1.64.
+THEORY = {f"1.{i}" for i in range(33, 65)}
+
+
+def test_registry_holds_every_equation_of_the_3d_theory() -> None:
+    assert set(LABELS) >= THEORY
+    assert all(chapter[label].section.startswith("1.3.") for label in THEORY)
+    assert all(chapter[label].note for label in THEORY), "every 3D-theory record carries a note"
+    errata = {d.label for d in chapter if d.verdict == "erratum" and d.label in THEORY}
+    assert {"1.43", "1.61", "1.64"} <= errata
+
+
 def test_registry_holds_the_tumour_equations() -> None:
     assert set(LABELS) >= TUMOUR
     assert all(chapter[label].section in ("1.2.3", "1.2.5") for label in TUMOUR)

@@ -274,3 +274,54 @@ def test_arrays_are_accepted_everywhere() -> None:
     times = np.linspace(0.0, 5.0, 11)
     assert rod.walls_stress(times, "neo-hookean", 2.0).shape == (11,)
     assert rod.homeostatic_stretch(np.linspace(-3, 3, 7), np.array([[1.0], [2.0]])).shape == (2, 7)
+
+
+class TestHomeostasisAnyLaw:
+    test_checks_at_drawn_parameters = drawn_checks("1.21e")
+
+    def test_reduces_to_the_neo_hookean_rate(self) -> None:
+        from morphosym.constitutive import neo_hookean
+
+        state = rod.homeostasis(neo_hookean(1.5), 0.7, k=2.0)
+        assert state.alpha_star == pytest.approx(rod.homeostatic_stretch(0.7, 1.5), rel=1e-13)
+        expected = chapter["1.21d"].twin(k=2.0, mu=1.5, alpha_star=state.alpha_star)
+        assert state.rate == pytest.approx(expected, rel=1e-12)
+
+    @pytest.mark.parametrize("name", ["mooney-rivlin", "gent", "fung"])
+    def test_a_users_rod_between_walls_reaches_its_homeostasis(self, name: str) -> None:
+        from scipy.integrate import solve_ivp
+
+        from morphosym.constitutive import ENERGIES, uniaxial_stress
+
+        constants = {"mooney-rivlin": (0.3, 0.2), "gent": (1.0, 10.0), "fung": (1.0, 0.5)}[name]
+        W = ENERGIES[name](*constants)
+        state = rod.homeostasis(W, -0.3, k=1.5)
+        law = sp.lambdify(alpha, uniaxial_stress(W))
+        # (1.20) itself between walls, γ(0) = 1, α = 1/γ
+        path = solve_ivp(
+            lambda _, g: [1.5 * g[0] * (law(1.0 / g[0]) - (-0.3))], (0.0, 60.0), [1.0], rtol=1e-12, atol=1e-14
+        )
+        assert path.y[0, -1] == pytest.approx(state.gamma_star, rel=1e-8)
+        assert state.rate < 0
+
+    def test_walls_stress_of_a_users_energy(self) -> None:
+        from morphosym.constitutive import neo_hookean
+
+        times = np.array([0.0, 0.5, 3.0])
+        assert np.allclose(
+            rod.walls_stress(times, neo_hookean(2.0)), rod.walls_stress(times, "neo-hookean", 2.0)
+        )
+
+    def test_bad_energies_are_refused(self) -> None:
+        from morphosym.constitutive import mooney_rivlin, neo_hookean
+
+        with pytest.raises(ValueError, match="'W'"):
+            rod.homeostasis(mooney_rivlin(), 0.1)  # symbolic constants C1, C2
+        with pytest.raises(ValueError, match="'W'"):
+            rod.homeostasis(-neo_hookean(1.0), 0.1)  # a decreasing law
+        with pytest.raises(ValueError, match="'modulus'"):
+            rod.walls_stress(1.0, neo_hookean(1.0), 2.0)
+        with pytest.raises(ValueError, match="'modulus'"):
+            rod.walls_stress(1.0, "hooke")
+        with pytest.raises(ValueError, match="'k'"):
+            rod.homeostasis(neo_hookean(1.0), 0.1, k=0.0)
