@@ -300,7 +300,7 @@ def _run_entropy_local(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
 
 
 # ============================================================== the derivation steps
-_phi = sp.Function("phi")
+_phi, _qf = sp.Function("phi"), sp.Function("q")
 _x1, _x2 = sp.Function("x_1"), sp.Function("x_2")
 
 
@@ -481,7 +481,7 @@ def _run_angular(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.42")
 def angular_momentum() -> Derivation:
-    """Angular momentum (1.42) localised with (1.41): the residual is the skew part of T, so T = Tᵀ."""
+    """Angular momentum localised with (1.41): the residual is the skew part of T, so T = Tᵀ (1.42)."""
     T = _stress_fields()
     x = sp.Matrix(_X)
     v, v_dot = sp.Matrix(sp.symbols("v1:4", real=True)), sp.Matrix(sp.symbols("vd1:4", real=True))
@@ -569,6 +569,14 @@ def energy_integral() -> Derivation:
                 _ENERGY_INTEGRAL,
                 "the first law: the heating is Q = ∫ ρr dV − ∮ q·n dA, the same convention as (1.45)",
                 premise=True,
+            ),
+            Step(
+                _eq(
+                    -(_qf(_x2(_tt)) - _qf(_x1(_tt))),
+                    -sp.Integral(sp.Derivative(_qf(_x), _x), (_x, _x1(_tt), _x2(_tt))),
+                ),
+                "in 1D the outward flux through the ends, q(x2) − q(x1), is ∫ ∂q/∂x dx: − ∮ q·n dA "
+                "localises to the − ∇·q of (1.44); the printed + ∮ q·n would give + ∇·q",
             ),
         ),
         result=_ENERGY_INTEGRAL,

@@ -1045,8 +1045,9 @@ def passive_layer_equilibrium() -> Derivation:
             ),
             Step(
                 _eq(lam, passive_stretch),
-                "λ∞ is the neo-Hookean root (1.2b) for that stress and µ_p",
-                premise=True,
+                "λ∞ is the neo-Hookean root (1.2b) for that stress and µ_p: the load balance holds",
+                solves=sp.Eq(phi_p * sigma_star + (1 - phi_p) * mu_p * (lam**2 - 1 / lam), load_bar),
+                spot={phi_p: (0.1, 0.9)},
             ),
             Step(
                 _eq(gamma_inf, lam / active),

@@ -1647,7 +1647,7 @@ _MODULUS = Parameter(
 
 
 def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> Any:
-    """Stress in a rod growing between two walls with γ = 1 + t, (1.18) and (1.19), or any W.
+    """Stress in a rod growing between two walls with γ = 1 + t, for any W too, (1.18) and (1.19).
 
     Parameters
     ----------
@@ -1764,9 +1764,13 @@ def homeostasis(W: sp.Basic, sigma_star: float, k: float = 1.0) -> Homeostasis:
     rate_constant = float(P_k.validate(k))
     stress = sp.lambdify(alpha, law, "math")
     slope = sp.lambdify(alpha, sp.diff(law, alpha), "math")
+    if not float(slope(1.0)) > 0:
+        raise ValueError(
+            "parameter 'W': its uniaxial law must increase with the stretch (it does not at alpha = 1)"
+        )
     try:
         root = _invert_law(lambda x: float(stress(x)), target)
-    except ValueError:
+    except (ValueError, OverflowError):
         raise ValueError(
             f"parameter 'sigma_star': no positive stretch carries {target!r} on this W"
         ) from None

@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 import morphosym
-from morphosym import chapter, constitutive, figures, rod, tumour
+from morphosym import chapter, constitutive, figures, growth, rod, tumour
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -15,13 +15,14 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_public_api_is_exported() -> None:
     for name in morphosym.__all__:
         assert hasattr(morphosym, name), name
-    for module in (rod, tumour, constitutive):
+    for module in (rod, tumour, constitutive, growth):
         for name in module.__all__:
             assert hasattr(module, name), name
 
 
 def test_public_functions_cite_their_equation() -> None:
-    public = [getattr(rod, name) for name in rod.__all__ if name != "LAWS"]
+    public = [getattr(rod, name) for name in rod.__all__ if name not in ("LAWS", "Homeostasis")]
+    public += [growth.material_point]
     public += [getattr(tumour, name) for name in tumour.__all__ if name != "LayeredTumour"]
     public += [getattr(constitutive, name) for name in constitutive.__all__ if name != "ENERGIES"]
     public += [tumour.LayeredTumour.n, tumour.LayeredTumour.l, figures.write_figure]
