@@ -1,11 +1,12 @@
-"""The energy balance and the second law in local form (§1.3.2): (1.44), (1.46) and the
-Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη; the split of the stress
-power for F = AG (1.55), on general matrices.
+"""The Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη (§1.3.2); the split of
+the stress power for F = AG (1.55) on general matrices, and the dissipation (1.64) of the growth law
+(1.63) (§1.3.5).
 
-The local statements (1.44) and (1.46) are stated in the chapter, not derived; (1.47) is derived
-here from them, symbolically, with the divergence identity θ ∇·(q/θ) = ∇·q − q·∇θ/θ verified on
-explicit fields. The independent check evaluates (1.46) and (1.44) at random states, with the
-divergence of q/θ taken by finite differences of random smooth fields, never from the identity.
+(1.47) is derived from the local laws (1.44) and (1.46) (themselves derived from the integral
+balances in :mod:`morphosym.balance`), symbolically, with the divergence identity θ ∇·(q/θ) = ∇·q −
+q·∇θ/θ verified on explicit fields. Its independent check evaluates (1.46) and (1.44) at random
+states, with the divergence of q/θ taken by finite differences of random smooth fields, never from
+the identity.
 """
 
 from __future__ import annotations

@@ -30,27 +30,27 @@ class TestPulledBack:
 
 
 class TestChainRule:
-    test_checks_at_drawn_parameters = drawn_checks("1.54", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.54")
 
 
 class TestRegroupedLeft:
-    test_checks_at_drawn_parameters = drawn_checks("1.56", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.56")
 
 
 class TestRegroupedInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.57", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.57")
 
 
 class TestProcessValues:
-    test_checks_at_drawn_parameters = drawn_checks("1.59", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.59")
 
 
 class TestColemanNoll:
-    test_checks_at_drawn_parameters = drawn_checks("1.60", max_examples=25)
+    test_checks_at_drawn_parameters = drawn_checks("1.60")
 
 
 class TestReducedInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.61", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.61")
 
     def test_the_printed_sign_of_the_heat_term_fails_the_check(self) -> None:
         d = chapter["1.61"]
@@ -92,7 +92,7 @@ class TestMandelStress:
 
 
 class TestIsothermalInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.62", max_examples=30)
+    test_checks_at_drawn_parameters = drawn_checks("1.62")
 
 
 class TestDissipationSign:
