@@ -375,6 +375,9 @@ class Derivation:
     agreement
         Optional ``agreement(result, printed) -> bool`` where printed and result are not
         comparable term by term (a limit against an asymptote, say).
+    display
+        Optional compact form of ``result`` for documents (matrix notation for a result that is
+        checked written out in the entries of general matrices); never used for checking.
     """
 
     label: str
@@ -391,6 +394,7 @@ class Derivation:
     checks: tuple[Check, ...] = ()
     reading: sp.Basic | None = None
     agreement: Callable[[sp.Basic, sp.Basic], bool] | None = field(default=None, repr=False)
+    display: sp.Basic | None = field(default=None, repr=False)
 
     def __repr__(self) -> str:
         return f"Derivation({self.label!r}, {self.title!r}, verdict={self.verdict!r})"

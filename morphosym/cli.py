@@ -165,6 +165,18 @@ def cmd_figure(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_build(args: argparse.Namespace) -> int:
+    """``morphosym build [--out DIR] [--no-pdf]``: the derivations document, figures, errata, JSON."""
+    from .document import build
+
+    result = build(args.out, pdf=not args.no_pdf)
+    for path in result.files:
+        print(path)
+    if result.failures:
+        print(f"morphosym build: {result.failures} results fail verification", file=sys.stderr)
+    return 1 if result.failures else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``morphosym`` command."""
     parser = argparse.ArgumentParser(
@@ -190,6 +202,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("label", help="1.3 (nutrient in spheres), 1.5 (layered tumour), front-1d (1D front)")
     p.add_argument("--out", default=".", metavar="DIR", help="output directory (default: .)")
     p.set_defaults(run=cmd_figure)
+    p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
+    p.add_argument("--out", default="build", metavar="DIR", help="output directory (default: build)")
+    p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")
+    p.set_defaults(run=cmd_build)
     return parser
 
 

@@ -46,6 +46,7 @@ from .symbols import (
     q_grad_theta,
     rho_mass,
     rho_r,
+    shown,
     stress_power,
     target_stresses,
     theta,
@@ -452,6 +453,17 @@ def regrouped_left() -> Derivation:
         ),
         result=sp.Eq(left_56, _LEFT_56),
         printed=sp.Eq(left_56, _LEFT_56),
+        display=sp.Eq(
+            left_56,
+            shown(
+                "left_56",
+                r"\Big(\rho_r \frac{\partial\Psi}{\partial\mathbf{A}}"
+                r" - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
+                r" + \rho_r\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)\dot{\theta}"
+                r" + \rho_r \frac{\partial\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}",
+                "(ρ_r ∂Ψ/∂A − J_A T A⁻ᵀ) : Ȧ + ρ_r(∂Ψ/∂θ + η) θ̇ + ρ_r ∂Ψ/∂∇θ · ∇θ̇",
+            ),
+        ),
         verdict="agrees",
         note="(1.56) and (1.57) are one inequality printed over two lines: Λ ≤ right side of (1.57). "
         "Written out in the entries of general A, T (not symmetric, not diagonal). The extraction drops "
@@ -533,6 +545,16 @@ def regrouped_inequality() -> Derivation:
         ),
         result=sp.LessThan(left_56, _RIGHT_57),
         printed=sp.LessThan(left_56, _RIGHT_57),
+        display=sp.LessThan(
+            left_56,
+            shown(
+                "right_57",
+                r"\mathbf{A}^{\mathsf{T}} J_A \mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                r" : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                r" - \frac{J_A}{\theta}\,\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta}",
+                "Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄",
+            ),
+        ),
         verdict="agrees",
         note="In the entries of general matrices. The growth term is the Mandel-type stress Aᵀ J_A T A⁻ᵀ "
         "against Ġ G⁻¹; ρ_r is kept (the chapter then sets ρ_r = 1).",
@@ -894,6 +916,15 @@ def mandel_stress() -> Derivation:
         ),
         result=_eq(sp.Symbol("M_r - T"), difference),
         printed=_eq(sp.Symbol("M_r - T"), difference),
+        display=sp.Eq(
+            shown("mandel_minus_T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T"),
+            shown(
+                "mandel_61a",
+                r"\big(J_A \mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}\big)"
+                r"\mathbf{A}^{-\mathsf{T}}",
+                "(J_A Aᵀ T − T Aᵀ) A⁻ᵀ",
+            ),
+        ),
         verdict="agrees",
         note="Exactly when M_r = T: T = 0, or J_A = 1 and A commutes with T. Cases: diagonal A and T "
         "with J_A = 1 (the chapter's case before (1.64), true); A = V symmetric (no rotation) with an "

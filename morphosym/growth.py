@@ -42,6 +42,7 @@ from .symbols import (
     lambda_,
     mu,
     omega,
+    shown,
     sigma,
     sigma_star,
     t,
@@ -890,6 +891,12 @@ def _run_eshelby_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
         target -= 0.1 * p["mu"]
     end = 0.3 / (p["k_abs"] * p["mu"])
     run = _simulate(point, "eshelby", "displacement", p["lambda"], (rate, 0.0), target, 1.0, np.array([end]))
+    # the unstable sign runs away in finite time: stop well before, while g is within a factor 2
+    while run["escaped"] is not None or not 0.5 < run["g"][-1] < 2.0:
+        end = 0.5 * (run["escaped"] or end)
+        run = _simulate(
+            point, "eshelby", "displacement", p["lambda"], (rate, 0.0), target, 1.0, np.array([end])
+        )
     offsets = [abs(point.eshelby(p["lambda"] / x) - target) for x in (1.0, run["g"][-1])]
     closed = _along(run["sol"], 0.0, end, lambda y: d.twin(k_E=rate, mu=p["mu"], alpha=p["lambda"] / y[0]))
     return closed, math.log(offsets[1] / offsets[0])
@@ -1056,6 +1063,16 @@ def passive_layer_equilibrium() -> Derivation:
         ),
         result=sp.Eq(gamma_inf, passive_stretch / active),
         printed=sp.Eq(gamma_inf, passive_stretch / active),
+        display=sp.Eq(
+            gamma_inf,
+            shown(
+                "layers_51f",
+                r"\frac{\alpha_{\mu_p}\big((\bar{\sigma} - \phi\, t^{*})/(1 - \phi)\big)}"
+                r"{\alpha_{\mu}(t^{*})},\quad \alpha_{\mu}(s) \text{ the positive root of }"
+                r" \mu(\alpha^2 - 1/\alpha) = s \text{ (1.2b)}",
+                "α_µp((σ̄ − φ t*)/(1 − φ)) / α_µ(t*)",
+            ),
+        ),
         verdict="agrees",
         note="The chapter reports (after Ambrosi and Guana) that passive layers make homeostasis reachable "
         "under prescribed load. The reason: the load is shared, so when the active layer grows it "

@@ -285,6 +285,7 @@ def growth_rate_from_mass() -> Derivation:
         ),
         result=sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
         printed=sp.Eq(growth_rate, sp.Trace(_GD_M * _G_M.inverse())),
+        display=sp.Eq(growth_rate, sp.Trace(_GD_M * _G_M.inverse())),
         verdict="agrees",
         agreement=_trace_form,
         note="The result is written out in the entries G_ij, Ġ_ij of general 3×3 matrices (its numeric "

@@ -168,6 +168,7 @@ b_of = sp.Function("b", positive=True)  #: b(t): the radius of the spherical tum
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)] + [
     "LATEX_NAMES",
     "UNICODE_NAMES",
+    "shown",
     "s_of",
     "gamma_of",
     "alpha_of",
@@ -186,3 +187,9 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "principal_stresses",
     "target_stresses",
 ]
+
+
+def shown(name: str, latex: str, unicode: str) -> sp.Symbol:
+    """A symbol that stands for a typeset formula: the compact, matrix-notation face of a result
+    that is checked written out in entries (``Derivation.display``); never used in a check."""
+    return _symbol(name, latex, unicode, real=True)

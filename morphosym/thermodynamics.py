@@ -40,6 +40,7 @@ from .symbols import (
     psi_dot,
     q_grad_theta,
     rho_mass,
+    shown,
     stress_power,
     stress_power_J,
     target_stresses,
@@ -229,6 +230,15 @@ def stress_power_split() -> Derivation:
         ),
         result=sp.Eq(stress_power_J, J * split),
         printed=sp.Eq(stress_power_J, J * split),
+        display=sp.Eq(
+            stress_power_J,
+            shown(
+                "split_55",
+                r"J\,\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{A}} + J\,\mathbf{A}^{\mathsf{T}}"
+                r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}",
+                "J T A⁻ᵀ : Ȧ + J Aᵀ T A⁻ᵀ : Ġ G⁻¹",
+            ),
+        ),
         verdict="agrees",
         note="Written out in the entries of general matrices (the numeric twin takes J, T11 … T33, "
         "A11 … A33, Ad11 … Ad33 and L11 … L33, with L = Ġ G⁻¹). Aᵀ T A⁻ᵀ is the stress conjugate to "

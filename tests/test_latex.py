@@ -37,3 +37,10 @@ def test_every_fragment_compiles(tmp_path) -> None:
     )
     assert result.returncode == 0, result.stdout[-3000:]
     assert (tmp_path / "all.pdf").stat().st_size > 10_000
+
+
+def test_every_check_method_is_printable() -> None:
+    # the document prints each check's method in prose
+    for d in chapter:
+        for check in d.checks:
+            prose_latex(check.method)

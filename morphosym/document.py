@@ -1,0 +1,430 @@
+"""The derivations document and ``morphosym build``: the registry as a paper (LaTeX, PDF), with the
+figures, the errata (Markdown and JSON) and the verification record (JSON).
+
+Everything is generated from the registry, so a new result appears without extra work. The output
+is deterministic: no dates, records in chapter order, floats formatted with a fixed number of
+digits; the PDF is compiled with ``SOURCE_DATE_EPOCH`` fixed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+
+from . import __version__
+from ._derivation import Derivation, StepCheck, Verification, chapter
+from ._printing import latex, pretty, prose_latex
+
+__all__ = ["BuildResult", "build", "derivations_tex", "errata_records", "verification_record"]
+
+#: chapter sections, in order, with their headings (a record's section selects one)
+SECTIONS: dict[str, str] = {
+    "1.2": "Growing rods",
+    "1.2.1": "Elastic rods",
+    "1.2.2": "Pure growth and tip growth",
+    "1.2.3": "Tumour growth driven by nutrient diffusion",
+    "1.2.4": "Rods between walls and homeostasis",
+    "1.2.5": "A tumour between walls: growth coupled to stress",
+    "1.3": "The three-dimensional theory",
+    "1.3.1": "Kinematics: F = AG",
+    "1.3.2": "Mass and the balance laws",
+    "1.3.3": "Constitutive laws",
+    "1.3.4": "Growth laws",
+    "1.3.5": "Thermodynamic restrictions of growth laws",
+}
+
+#: a figure drawn after the record that completes it
+FIGURE_AFTER: dict[str, tuple[str, str]] = {
+    "1.14b": (
+        "front-1d",
+        "The 1D tumour front across the phase switch: closed forms (lines), independent numerics",
+    ),
+    "1.16d": (
+        "1.3",
+        "Fig 1.3: the nutrient in spheres smaller than, equal to and larger than the critical radius",
+    ),
+    "1.32": ("1.5", "Fig 1.5: stress and size of the layered tumour between walls"),
+}
+
+_TEMPLATE = Path(__file__).resolve().parents[1] / "docs" / "template" / "derivations.tex"
+_LONG = 260  # LaTeX characters above which a display is broken over lines
+_TOO_LONG = 2400  # above which a relation written out in entries is not printed at all
+_LINE = 150  # LaTeX characters per broken line
+
+
+# ============================================================================ records as data
+def verification_record(d: Derivation, verification: Verification) -> dict[str, Any]:
+    """The JSON record of one result, as ``morphosym verify --json`` writes it."""
+    steps = d.verify_steps()
+    return {
+        "label": d.label,
+        "title": d.title,
+        "section": d.section,
+        "verdict": d.verdict,
+        "printed_agrees": d.agrees_with_printed(),
+        "steps": [{"index": s.index, "status": s.status} for s in steps],
+        "checks": [r.as_dict() for r in verification.reports],
+    }
+
+
+def _shown(d: Derivation) -> sp.Basic:
+    return d.display if d.display is not None else d.result
+
+
+def errata_records(records: Iterable[Derivation] | None = None) -> list[dict[str, str]]:
+    """Every erratum and ambiguous print: what the chapter prints, what holds, and why."""
+    out = []
+    for d in records if records is not None else chapter:
+        if d.verdict not in ("erratum", "ambiguous"):
+            continue
+        corrected = d.reading if d.verdict == "ambiguous" and d.reading is not None else _shown(d)
+        out.append(
+            {
+                "label": d.label,
+                "title": d.title,
+                "section": d.section,
+                "kind": d.verdict,
+                "printed": pretty(d.printed) if len(latex(d.printed)) < _TOO_LONG else "(see the record)",
+                "printed_latex": latex(d.printed),
+                "derived": pretty(corrected),
+                "derived_latex": latex(corrected),
+                "note": d.note,
+            }
+        )
+    return out
+
+
+def errata_markdown(errata: list[dict[str, str]]) -> str:
+    """The errata as a Markdown document."""
+    lines = [
+        "# Errata of the chapter, as found by morphosym",
+        "",
+        "Each entry: the label, what the chapter prints, what the derivation gives, and why. "
+        "Damage done by the text extraction is not listed here (it is noted in each record).",
+        "",
+    ]
+    for entry in errata:
+        lines += [
+            f"## ({entry['label']}) {entry['title']}",
+            "",
+            f"Section {entry['section']}, {entry['kind']}.",
+            "",
+            "Printed:",
+            "",
+            "```text",
+            entry["printed"],
+            "```",
+            "",
+            "Derived:" if entry["kind"] == "erratum" else "Reading taken:",
+            "",
+            "```text",
+            entry["derived"],
+            "```",
+            "",
+            entry["note"],
+            "",
+        ]
+    return "\n".join(lines)
+
+
+# ============================================================================ LaTeX
+_RELATIONS = {
+    sp.Equality: "=",
+    sp.LessThan: r"\leq",
+    sp.GreaterThan: r"\geq",
+    sp.StrictLessThan: "<",
+    sp.StrictGreaterThan: ">",
+}
+
+
+def _broken(expr: sp.Basic) -> str | None:
+    """A relation whose right side is a long sum, broken into aligned lines of terms."""
+    relation = _RELATIONS.get(type(expr))
+    if relation is None:
+        return None
+    rhs = expr.rhs
+    if not isinstance(rhs, sp.Add):
+        return None
+    terms = rhs.as_ordered_terms()
+    if len(terms) < 2:
+        return None
+    lines, current = [], ""
+    for index, term in enumerate(terms):
+        text = latex(term)
+        piece = text if index == 0 else (f"- {text[1:].lstrip()}" if text.startswith("-") else f"+ {text}")
+        if current and len(current) + len(piece) > _LINE:
+            lines.append(current)
+            current = ""
+        current += (" " if current else "") + piece
+    lines.append(current)
+    body = (r" \\" + "\n  &\\quad ").join(lines)
+    return f"\\begin{{aligned}}\n  {latex(expr.lhs)} &{relation} {body}\n\\end{{aligned}}"
+
+
+def _math(expr: sp.Basic, label: str) -> str:
+    """The LaTeX of a displayed relation: as is, broken over lines, or (too long) described."""
+    text = latex(expr)
+    if len(text) <= _LONG:
+        return text
+    if len(text) <= _TOO_LONG:
+        broken = _broken(expr)
+        return broken if broken is not None else text
+    return (
+        r"\text{(written out in the entries of general $3\times3$ matrices: "
+        f"{len(text):,} characters of LaTeX; "
+        r"\texttt{morphosym show " + label + r"} prints it)}"
+    )
+
+
+def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
+    out = [r"\paragraph{Derivation}", r"\begin{enumerate}"]
+    for i, step in enumerate(d.steps, start=1):
+        status = checks[i].status if i in checks else ""
+        out.append(f"  \\item {prose_latex(step.reason)} \\hfill{{\\small [{status}]}}")
+        out.append(f"  \\[ {_math(step.relation, d.label)} \\]")
+    out.append(r"\end{enumerate}")
+    return out
+
+
+def _fmt(value: float) -> str:
+    return f"{value:.1e}".replace("e-0", "e-").replace("e+0", "e+")
+
+
+def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | None) -> str:
+    checks = {c.index: c for c in d.verify_steps()}
+    out = [
+        f"\\subsubsection*{{({d.label}) {prose_latex(d.title)}}}",
+        f"\\addcontentsline{{toc}}{{subsubsection}}{{({d.label}) {prose_latex(d.title)}}}",
+        f"\\label{{eq:{d.label}}}",
+        f"Verdict: \\verdict{{{d.verdict}}}"
+        + (f" (see the \\hyperref[err:{d.label}]{{errata}})" if d.verdict in ("erratum", "ambiguous") else "")
+        + ".",
+    ]
+    if d.assumptions:
+        out += [r"\paragraph{Assumptions}", r"\begin{itemize}"]
+        out += [f"  \\item {prose_latex(a)}" for a in d.assumptions]
+        out.append(r"\end{itemize}")
+    out += _step_lines(d, checks)
+    out += [
+        r"\paragraph{Result}",
+        r"\begin{equation}",
+        f"  \\boxed{{{_math(_shown(d), d.label)}}} \\tag{{{d.label}}}",
+        r"\end{equation}",
+    ]
+    if d.display is not None:
+        out.append(
+            "(In matrix notation; the result is checked written out in the entries of general matrices.)"
+        )
+    out += [r"\paragraph{Printed in the chapter}", f"\\[ {_math(d.printed, d.label)} \\]"]
+    if d.reading is not None:
+        out += ["Reading taken:", f"\\[ {_math(d.reading, d.label)} \\]"]
+    if d.note:
+        out.append(f"\\paragraph{{Note}} {prose_latex(d.note)}")
+    if verification.reports:
+        out += [r"\paragraph{Independent check}", r"\begin{itemize}"]
+        for report in verification.reports:
+            status = "passed" if report.passed else r"\textbf{FAILED}"
+            out.append(
+                f"  \\item {prose_latex(report.method)}: largest relative error "
+                f"${_fmt(report.max_rel_error)}$ (tolerance ${_fmt(report.tolerance)}$), {status}."
+            )
+        out.append(r"\end{itemize}")
+    if figure is not None:
+        name, caption = figure
+        out += [
+            r"\begin{figure}[ht]",
+            r"  \centering",
+            f"  \\includegraphics[width=\\linewidth]{{figures/fig-{name}.pdf}}",
+            f"  \\caption{{{prose_latex(caption)}.}}",
+            r"\end{figure}",
+        ]
+    return "\n".join(out) + "\n"
+
+
+def _errata_section(records: list[Derivation]) -> str:
+    out = [
+        r"\section{Errata}",
+        r"\label{sec:errata}",
+        "What the chapter prints wrong (\\verdict{erratum}) or ambiguously (\\verdict{ambiguous}), with the "
+        "derived form. Damage done by the text extraction of the chapter (lost parentheses, primes, "
+        "bars and dots) is not an erratum; it is noted in each record.",
+    ]
+    for d in records:
+        if d.verdict not in ("erratum", "ambiguous"):
+            continue
+        corrected = d.reading if d.verdict == "ambiguous" and d.reading is not None else _shown(d)
+        out += [
+            f"\\subsection*{{\\hyperref[eq:{d.label}]{{({d.label})}} {prose_latex(d.title)}}}",
+            f"\\label{{err:{d.label}}}",
+            f"\\verdict{{{d.verdict}}}, section {d.section}. Printed:",
+            f"\\[ {_math(d.printed, d.label)} \\]",
+            "Derived:" if d.verdict == "erratum" else "Reading taken:",
+            f"\\[ {_math(corrected, d.label)} \\]",
+            prose_latex(d.note),
+        ]
+    return "\n".join(out) + "\n"
+
+
+def _summary(records: list[Derivation], verifications: dict[str, Verification]) -> str:
+    counts = {
+        v: sum(d.verdict == v for d in records) for v in ("agrees", "erratum", "ambiguous", "definition")
+    }
+    steps = [c for d in records for c in d.verify_steps()]
+    reports = [r for v in verifications.values() for r in v.reports]
+    return (
+        "\\begin{center}\\begin{minipage}{0.8\\linewidth}\n"
+        f"This document holds {len(records)} results of the chapter: {counts['agrees']} agree with the "
+        f"printed form, {counts['erratum']} are errata, {counts['ambiguous']} ambiguous, "
+        f"{counts['definition']} definitions. Of their {len(steps)} derivation steps, "
+        f"{sum(c.status == 'symbolic' for c in steps)} are verified symbolically, "
+        f"{sum(c.status == 'numeric' for c in steps)} by a 30-digit spot check and "
+        f"{sum(c.status == 'premise' for c in steps)} are premises; "
+        f"{sum(not c.passed for c in steps)} fail. {sum(r.passed for r in reports)} of the {len(reports)} "
+        "independent numeric checks pass. Each result carries the chapter's equation number; a claim in "
+        "running text takes the number of the equation before it and a letter. The errata are listed "
+        "in Section~\\ref{sec:errata}.\n"
+        "\\end{minipage}\\end{center}\n"
+    )
+
+
+def derivations_tex(
+    records: list[Derivation], verifications: dict[str, Verification], template: Path | None = None
+) -> str:
+    """The derivations document: the template filled with a section per chapter section."""
+    body: list[str] = []
+    current_top, current_sub = "", ""
+    for d in records:
+        top = ".".join(d.section.split(".")[:2])
+        if top != current_top:
+            body.append(f"\\section{{{prose_latex(SECTIONS.get(top, top))}}}")
+            current_top, current_sub = top, ""
+        if d.section != current_sub and d.section != top:
+            body.append(f"\\subsection{{\\S{d.section} {prose_latex(SECTIONS.get(d.section, d.section))}}}")
+            current_sub = d.section
+        body.append(_entry(d, verifications[d.label], FIGURE_AFTER.get(d.label)))
+    body.append(_errata_section(records))
+    text = (template or _TEMPLATE).read_text(encoding="utf-8")
+    for marker, value in (
+        ("%%VERSION%%", __version__),
+        ("%%SUMMARY%%", _summary(records, verifications)),
+        ("%%BODY%%", "\n".join(body)),
+    ):
+        text = text.replace(marker, value)
+    return text
+
+
+# ============================================================================ the build
+@dataclass
+class BuildResult:
+    """What ``build`` wrote: the paths, the number of failures, and whether a PDF was compiled."""
+
+    out: Path
+    files: list[Path] = field(default_factory=list)
+    failures: int = 0
+    pdf: Path | None = None
+    message: str = ""
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _compile(out: Path, progress: Callable[[str], None]) -> tuple[Path | None, str]:
+    env = dict(os.environ, SOURCE_DATE_EPOCH="0", FORCE_SOURCE_DATE="1")
+    latexmk, pdflatex = shutil.which("latexmk"), shutil.which("pdflatex")
+    if latexmk:
+        command = [latexmk, "-pdf", "-interaction=nonstopmode", "-halt-on-error", "-quiet", "derivations.tex"]
+    elif pdflatex:
+        command = [pdflatex, "-interaction=nonstopmode", "-halt-on-error", "derivations.tex"]
+    else:
+        return None, (
+            "TeX is not installed: wrote derivations.tex but no PDF. Install it with, on Debian or Ubuntu, "
+            "'apt-get install texlive-latex-base texlive-latex-recommended lmodern latexmk', then run "
+            "'latexmk -pdf derivations.tex' in the build folder (or morphosym build again)."
+        )
+    runs = 1 if latexmk else 3  # pdflatex alone: three runs settle the contents and the links
+    for run in range(runs):
+        progress(f"compiling derivations.pdf ({' '.join(Path(command[0]).name.split())}, run {run + 1})")
+        result = subprocess.run(command, cwd=out, env=env, capture_output=True, text=True, timeout=900)
+        if result.returncode != 0:
+            log = (
+                (out / "derivations.log").read_text(errors="replace")[-3000:]
+                if (out / "derivations.log").exists()
+                else ""
+            )
+            raise RuntimeError(f"LaTeX failed on derivations.tex:\n{result.stdout[-2000:]}\n{log}")
+    return out / "derivations.pdf", "compiled derivations.pdf"
+
+
+def build(
+    out: str | Path = "build", *, pdf: bool = True, progress: Callable[[str], None] | None = None
+) -> BuildResult:
+    """Build the derivations document, figures, errata and verification record (1.1–1.64).
+
+    Parameters
+    ----------
+    out : str or Path
+        The folder to write into (created if missing).
+    pdf : bool
+        Compile ``derivations.pdf`` with latexmk or pdflatex where TeX is installed.
+    progress : callable, optional
+        Called with a line of progress for each long step (default: print to stderr).
+
+    Returns
+    -------
+    BuildResult
+        The files written, the number of results that fail verification, the PDF (or None and why).
+    """
+    from .figures import FIGURES, write_figure
+
+    say = progress or (lambda line: print(f"morphosym build: {line}", file=sys.stderr, flush=True))
+    folder = Path(out)
+    (folder / "figures").mkdir(parents=True, exist_ok=True)
+    records = list(chapter)
+    result = BuildResult(out=folder)
+    verifications: dict[str, Verification] = {}
+    json_records = []
+    say(f"verifying {len(records)} results (steps, printed forms, independent checks)")
+    for index, d in enumerate(records, start=1):
+        verification = d.check()
+        verifications[d.label] = verification
+        record = verification_record(d, verification)
+        consistent = record["printed_agrees"] == (d.verdict in ("agrees", "definition", "ambiguous"))
+        failed = (
+            not consistent or any(s["status"] == "failed" for s in record["steps"]) or not verification.passed
+        )
+        result.failures += failed
+        json_records.append(record)
+        if index % 20 == 0 or index == len(records):
+            say(f"  {index}/{len(records)} verified")
+    result.files.append(
+        _write(folder / "verification.json", json.dumps(json_records, indent=2, ensure_ascii=False) + "\n")
+    )
+    errata = errata_records(records)
+    result.files.append(
+        _write(folder / "errata.json", json.dumps(errata, indent=2, ensure_ascii=False) + "\n")
+    )
+    result.files.append(_write(folder / "errata.md", errata_markdown(errata)))
+    for name in FIGURES:
+        say(f"drawing figure {name}")
+        result.files += write_figure(name, folder / "figures")
+    say("writing derivations.tex")
+    result.files.append(_write(folder / "derivations.tex", derivations_tex(records, verifications)))
+    if pdf:
+        result.pdf, result.message = _compile(folder, say)
+        if result.pdf is not None:
+            result.files.append(result.pdf)
+    else:
+        result.message = "PDF not requested"
+    say(result.message)
+    return result
