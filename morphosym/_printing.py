@@ -148,12 +148,25 @@ def pretty(expr: sp.Basic) -> str:
     return sp.pretty(shown, use_unicode=True, wrap_line=False)
 
 
+_SUBSCRIPT = re.compile(r"(?<![A-Za-z0-9_.\\])([A-Za-zρσµθηψεγλφΨ])_([A-Za-z0-9]{1,3})(?![A-Za-z0-9_(])")
+
+
+def _subscripted(base: str, index: str) -> str:
+    inner = base[1:-1] if base.startswith("$") else base
+    return f"${inner}_{{{index}}}$"
+
+
 def prose_latex(text: str) -> str:
     """Escape plain text for LaTeX, turning the chapter's Unicode notation into math."""
     table = {**_PROSE_LATEX, **_PROSE_SEQUENCES}
+    # a one-letter name with a short subscript (J_A, ρ_r, M_r) is math; code names (a_b_c) are not
+    text = _SUBSCRIPT.sub(lambda m: f"{m.group(1)}\x00{m.group(2)}\x01", text)
     out = _PROSE_PATTERN.sub(lambda m: table[m.group(0)], text)
+    out = re.sub(
+        r"(\$[^$]*\$|[A-Za-z])\x00([A-Za-z0-9]+)\x01", lambda m: _subscripted(m.group(1), m.group(2)), out
+    )
     # adjacent math ($\\sigma$$^*$) joins into one formula; any other non-ASCII is refused loudly
-    out = out.replace("$$", "")
+    out = re.sub(r"\$\$(?=[A-Za-z])", " ", out).replace("$$", "")  # no \partials from \partial + s
     # α*² is one superscript in LaTeX: ^{*2}, not ^*^2
     out = re.sub(r"\^\*\^(\{[^}]*\}|\d)", lambda m: "^{*" + m.group(1).strip("{}") + "}", out)
     strange = sorted({c for c in out if ord(c) > 127})

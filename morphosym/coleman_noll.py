@@ -841,6 +841,15 @@ def reduced_inequality() -> Derivation:
         ),
         result=sp.LessThan(0, _RIGHT_61),
         printed=sp.LessThan(0, _RIGHT_61_PRINTED),
+        display=sp.LessThan(
+            0,
+            shown(
+                "right_61",
+                r"\mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                r" - \frac{J_A}{\theta}\,\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta}",
+                "M_r : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄",
+            ),
+        ),
         verdict="erratum",
         note="The printed (1.61) has + J_A q·∇θ/θ. From (1.57), whose heat term is printed − J_A q·∇θ/θ, "
         "and Λ = 0 the term keeps its minus: 0 ≤ M_r : Ġ G⁻¹ − (J_A/θ) q·∇θ + J_A η̄. The minus is "
@@ -967,6 +976,7 @@ def isothermal_inequality() -> Derivation:
         ),
         result=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
         printed=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+        display=sp.LessThan(0, dissipation),
         verdict="agrees",
         note="Agrees; the extraction drops the bar of η̄. Growth must dissipate: M_r : Ġ G⁻¹ >= −J_A η̄.",
         parameters=(

@@ -56,8 +56,8 @@ FIGURE_AFTER: dict[str, tuple[str, str]] = {
 }
 
 _TEMPLATE = Path(__file__).resolve().parents[1] / "docs" / "template" / "derivations.tex"
-_LONG = 260  # LaTeX characters above which a display is broken over lines
-_TOO_LONG = 2400  # above which a relation written out in entries is not printed at all
+_LONG = 150  # LaTeX characters above which a display is broken over lines and fitted
+_TOO_LONG = 1500  # above which a relation written out in entries is not printed at all
 _LINE = 150  # LaTeX characters per broken line
 
 
@@ -146,17 +146,9 @@ _RELATIONS = {
 }
 
 
-def _broken(expr: sp.Basic) -> str | None:
-    """A relation whose right side is a long sum, broken into aligned lines of terms."""
-    relation = _RELATIONS.get(type(expr))
-    if relation is None:
-        return None
-    rhs = expr.rhs
-    if not isinstance(rhs, sp.Add):
-        return None
-    terms = rhs.as_ordered_terms()
-    if len(terms) < 2:
-        return None
+def _terms(side: sp.Basic) -> list[str]:
+    """The terms of a sum as signed LaTeX pieces, grouped into lines of about ``_LINE`` characters."""
+    terms = side.as_ordered_terms() if isinstance(side, sp.Add) else [side]
     lines, current = [], ""
     for index, term in enumerate(terms):
         text = latex(term)
@@ -166,23 +158,50 @@ def _broken(expr: sp.Basic) -> str | None:
             current = ""
         current += (" " if current else "") + piece
     lines.append(current)
-    body = (r" \\" + "\n  &\\quad ").join(lines)
-    return f"\\begin{{aligned}}\n  {latex(expr.lhs)} &{relation} {body}\n\\end{{aligned}}"
+    return lines
 
 
-def _math(expr: sp.Basic, label: str) -> str:
-    """The LaTeX of a displayed relation: as is, broken over lines, or (too long) described."""
+def _broken(expr: sp.Basic) -> str | None:
+    """A relation with a long sum on either side, broken into aligned lines of terms."""
+    relation = _RELATIONS.get(type(expr))
+    if relation is None or not (isinstance(expr.lhs, sp.Add) or isinstance(expr.rhs, sp.Add)):
+        return None
+    left, right = _terms(expr.lhs), _terms(expr.rhs)
+    if len(left) == 1 and len(right) == 1:
+        return None
+    rows = [f"&{line}" if i == 0 else f"&\\quad {line}" for i, line in enumerate(left)]
+    rows += [f"&{relation} {line}" if i == 0 else f"&\\qquad {line}" for i, line in enumerate(right)]
+    return "\\begin{aligned}\n  " + " \\\\\n  ".join(rows) + "\n\\end{aligned}"
+
+
+def _fit(math: str) -> str:
+    """Display math scaled down to the line width only where it is wider (graphicx)."""
+    return r"\resizebox{\ifdim\width>\linewidth\linewidth\else\width\fi}{!}{$\displaystyle " + math + "$}"
+
+
+def _math(expr: sp.Basic, label: str) -> str | None:
+    """The LaTeX of a displayed relation: as is, broken over lines and fitted to the line width, or
+    None where it is too long to print (a relation written out in the entries of matrices)."""
     text = latex(expr)
     if len(text) <= _LONG:
         return text
-    if len(text) <= _TOO_LONG:
-        broken = _broken(expr)
-        return broken if broken is not None else text
+    if len(text) > _TOO_LONG:
+        return None
+    broken = _broken(expr)
+    return _fit(broken if broken is not None else text)
+
+
+def _too_long(expr: sp.Basic, label: str) -> str:
+    size = f"{len(latex(expr)):,}"
     return (
-        r"\text{(written out in the entries of general $3\times3$ matrices: "
-        f"{len(text):,} characters of LaTeX; "
-        r"\texttt{morphosym show " + label + r"} prints it)}"
+        r"\emph{Written out in the entries of general $3\times3$ matrices (" + size + r" characters of "
+        r"LaTeX): too long to print; \texttt{morphosym show " + label + r"} prints it.}"
     )
+
+
+def _display(expr: sp.Basic, label: str) -> str:
+    math = _math(expr, label)
+    return f"\\[ {math} \\]" if math is not None else _too_long(expr, label)
 
 
 def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
@@ -190,17 +209,24 @@ def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
     for i, step in enumerate(d.steps, start=1):
         status = checks[i].status if i in checks else ""
         out.append(f"  \\item {prose_latex(step.reason)} \\hfill{{\\small [{status}]}}")
-        out.append(f"  \\[ {_math(step.relation, d.label)} \\]")
+        out.append(f"  {_display(step.relation, d.label)}")
     out.append(r"\end{enumerate}")
     return out
 
 
 def _fmt(value: float) -> str:
-    return f"{value:.1e}".replace("e-0", "e-").replace("e+0", "e+")
+    """A relative error as LaTeX math: 5.0 \\times 10^{-16}, 0, or \\infty."""
+    if value == 0:
+        return "0"
+    if value != value or value in (float("inf"), float("-inf")):
+        return r"\infty"
+    mantissa, exponent = f"{value:.1e}".split("e")
+    return f"{mantissa}\\times 10^{{{int(exponent)}}}"
 
 
 def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | None) -> str:
     checks = {c.index: c for c in d.verify_steps()}
+    result_math = _math(_shown(d), d.label) or r"\text{(too long to print: morphosym show " + d.label + ")}"
     out = [
         f"\\subsubsection*{{({d.label}) {prose_latex(d.title)}}}",
         f"\\addcontentsline{{toc}}{{subsubsection}}{{({d.label}) {prose_latex(d.title)}}}",
@@ -217,16 +243,16 @@ def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | 
     out += [
         r"\paragraph{Result}",
         r"\begin{equation}",
-        f"  \\boxed{{{_math(_shown(d), d.label)}}} \\tag{{{d.label}}}",
+        f"  \\boxed{{{result_math}}} \\tag{{{d.label}}}",
         r"\end{equation}",
     ]
     if d.display is not None:
         out.append(
             "(In matrix notation; the result is checked written out in the entries of general matrices.)"
         )
-    out += [r"\paragraph{Printed in the chapter}", f"\\[ {_math(d.printed, d.label)} \\]"]
+    out += [r"\paragraph{Printed in the chapter}", _display(d.printed, d.label)]
     if d.reading is not None:
-        out += ["Reading taken:", f"\\[ {_math(d.reading, d.label)} \\]"]
+        out += ["Reading taken:", _display(d.reading, d.label)]
     if d.note:
         out.append(f"\\paragraph{{Note}} {prose_latex(d.note)}")
     if verification.reports:
@@ -266,9 +292,9 @@ def _errata_section(records: list[Derivation]) -> str:
             f"\\subsection*{{\\hyperref[eq:{d.label}]{{({d.label})}} {prose_latex(d.title)}}}",
             f"\\label{{err:{d.label}}}",
             f"\\verdict{{{d.verdict}}}, section {d.section}. Printed:",
-            f"\\[ {_math(d.printed, d.label)} \\]",
+            _display(d.printed, d.label),
             "Derived:" if d.verdict == "erratum" else "Reading taken:",
-            f"\\[ {_math(corrected, d.label)} \\]",
+            _display(corrected, d.label),
             prose_latex(d.note),
         ]
     return "\n".join(out) + "\n"

@@ -37,7 +37,6 @@ from ._numeric import solve_ivp_strict as _solve_ivp
 from .symbols import (
     _symbol,
     alpha,
-    gamma,
     k,
     lambda_,
     mu,
@@ -53,6 +52,9 @@ __all__ = ["MaterialPoint", "material_point"]
 _INF = math.inf
 
 # --- symbols of the material point -----------------------------------------------------------------
+gamma = _symbol("g", r"g", "g", positive=True)  #: growth stretch of the material point, G = diag(g, 1, 1)
+g_dot = _symbol("g_dot", r"\dot{g}", "ġ", real=True)  #: its rate
+T11 = _symbol("T11", r"T_{11}", "T11", real=True)  #: the axial Cauchy stress
 gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True)  #: initial growth stretch
 gamma_inf = _symbol("gamma_inf", r"g_{\infty}", "g∞", positive=True)  #: growth stretch at t → ∞
 sigma_inf = _symbol("sigma_inf", r"T_{11}(\infty)", "T11(∞)", real=True)  #: axial stress at t → ∞
@@ -215,7 +217,7 @@ def _along(solution: Any, t1: float, t2: float, fn: Callable[[np.ndarray], np.nd
 # ======================================================================= (1.50) the Cauchy law
 _Gd, _G, _T, _Ts, _K = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*", "K"))
 _LAW_STEP = Step(
-    _eq(sp.Symbol("g_dot"), k * (sp.Symbol("T11") - sigma_star) * gamma),
+    _eq(g_dot, k * (T11 - sigma_star) * gamma),
     "(1.50) on G = diag(g, 1, 1) with K = k e1⊗e1 (k > 0): ġ = k (T11 − t*) g",
     premise=True,
 )
@@ -457,10 +459,10 @@ def cauchy_load_growth() -> Derivation:
 @chapter.register("1.50d")
 def taber_law() -> Derivation:
     """Taber's law: Ġ G⁻¹ = 𝔸 (T − T*), Ṫ* (T*)⁻¹ = 𝔹 (T − T*), on the material point (1.50d)."""
-    g_dot, t_dot = sp.Symbol("g_dot", real=True), sp.Symbol("t_star_dot", real=True)
+    t_dot = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)
     relation = _eq(
         sp.Matrix([g_dot / gamma, t_dot / sigma_star]),
-        sp.Matrix([k * (sp.Symbol("T11") - sigma_star), k_target * (sp.Symbol("T11") - sigma_star)]),
+        sp.Matrix([k * (T11 - sigma_star), k_target * (T11 - sigma_star)]),
     )
     return Derivation(
         label="1.50d",

@@ -19,7 +19,8 @@ PREAMBLE = r"""\documentclass{article}
 
 def test_prose_becomes_latex() -> None:
     assert prose_latex("σ* = µ(α² − α⁻¹)") == r"$\sigma^*$ = $\mu$($\alpha^2$ $-$ $\alpha^{-1}$)"
-    assert prose_latex("α*² and 50% of s_i") == r"$\alpha^{*2}$ and 50\% of s\_i"
+    assert prose_latex("α*² and 50% of s_i") == r"$\alpha^{*2}$ and 50\% of $s_{i}$"
+    assert prose_latex("rod.uniaxial_stress") == r"rod.uniaxial\_stress"
     with pytest.raises(ValueError, match="no LaTeX"):
         prose_latex("a snowman ☃")
 

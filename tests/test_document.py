@@ -1,0 +1,88 @@
+"""The derivations document (`morphosym build`): every result in the PDF, errata files, determinism."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+
+import pytest
+
+from morphosym import chapter
+from morphosym.cli import main
+from morphosym.document import _broken, _math, build, errata_markdown, errata_records
+
+# one worker builds the document once for the whole module
+pytestmark = pytest.mark.xdist_group("document")
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("build")
+    return build(out, pdf=shutil.which("pdflatex") is not None, progress=lambda line: None)
+
+
+def test_build_writes_every_file(built) -> None:
+    names = {p.relative_to(built.out).as_posix() for p in built.files}
+    assert {"derivations.tex", "verification.json", "errata.json", "errata.md"} <= names
+    assert {f"figures/fig-{n}.{ext}" for n in ("1.3", "1.5", "front-1d") for ext in ("png", "pdf")} <= names
+    assert built.failures == 0
+
+
+def test_every_result_is_in_the_document(built) -> None:
+    tex = (built.out / "derivations.tex").read_text()
+    for d in chapter:
+        assert f"\\label{{eq:{d.label}}}" in tex and f"\\tag{{{d.label}}}" in tex, d.label
+    assert "%%" not in tex.replace("\\%", "")  # every marker of the template is filled
+
+
+def test_errata_link_both_ways(built) -> None:
+    tex = (built.out / "derivations.tex").read_text()
+    errata = [d.label for d in chapter if d.verdict in ("erratum", "ambiguous")]
+    assert errata
+    for label in errata:
+        assert f"\\label{{err:{label}}}" in tex and f"\\hyperref[err:{label}]" in tex
+        assert f"\\hyperref[eq:{label}]" in tex
+    records = json.loads((built.out / "errata.json").read_text())
+    assert [r["label"] for r in records] == errata
+    markdown = (built.out / "errata.md").read_text()
+    assert all(f"({label})" in markdown for label in errata)
+    assert errata_markdown(errata_records()) == markdown
+
+
+def test_verification_json_matches_the_registry(built) -> None:
+    records = json.loads((built.out / "verification.json").read_text())
+    assert [r["label"] for r in records] == list(chapter.labels())
+    assert all(all(c["passed"] for c in r["checks"]) for r in records)
+
+
+@pytest.mark.skipif(shutil.which("pdftotext") is None or shutil.which("pdflatex") is None, reason="no TeX")
+def test_the_pdf_has_pages_and_every_label(built) -> None:
+    assert built.pdf is not None and built.pdf.stat().st_size > 100_000
+    text = subprocess.run(
+        ["pdftotext", str(built.pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    info = subprocess.run(["pdfinfo", str(built.pdf)], capture_output=True, text=True, check=True).stdout
+    assert int(info.split("Pages:")[1].split()[0]) > 20
+    missing = [d.label for d in chapter if f"({d.label})" not in text]
+    assert not missing
+
+
+def test_two_builds_give_the_same_bytes(built, tmp_path) -> None:
+    again = build(tmp_path, pdf=False, progress=lambda line: None)
+    for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
+        assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
+    for name in ("fig-1.3.pdf", "fig-1.5.png"):
+        assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
+
+
+def test_long_sums_are_broken_over_lines() -> None:
+    d = chapter["1.55"]
+    assert _math(d.result, d.label) is None  # 12k characters: described, not printed
+    broken = _broken(chapter["1.35a"].steps[0].relation)
+    assert broken is not None and broken.count("\\\\") >= 2
+
+
+def test_build_is_a_command() -> None:
+    with pytest.raises(SystemExit):
+        main(["build", "--help"])
