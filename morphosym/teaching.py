@@ -1,0 +1,338 @@
+"""What the teaching notebooks in ``derivations/`` call: a record shown as Markdown with LaTeX, plots
+of the closed forms against the independent numerics, parameter sliders, and answer checks for the
+exercises. The notebooks import and display only; every formula lives in the registry.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from ._derivation import Derivation, chapter
+
+__all__ = [
+    "Shown",
+    "check_answer",
+    "plot_eshelby_sign",
+    "plot_homeostasis",
+    "plot_layered",
+    "plot_material_point",
+    "plot_taber",
+    "plot_tip_growth",
+    "plot_uniaxial_laws",
+    "show",
+    "slider",
+]
+
+
+class Shown:
+    """A record for a notebook: renders as Markdown with LaTeX (``_repr_markdown_``) and as text."""
+
+    def __init__(self, derivation: Derivation, checks: bool = False) -> None:
+        self.derivation = derivation
+        self.checks = checks
+
+    def _repr_markdown_(self) -> str:
+        from .document import _math, _shown
+
+        d = self.derivation
+        statuses = {c.index: c.status for c in d.verify_steps()}
+        lines = [f"**({d.label}) {d.title}** — §{d.section}, verdict: *{d.verdict}*", ""]
+        for a in d.assumptions:
+            lines.append(f"- {a}")
+        lines.append("")
+        for i, step in enumerate(d.steps, start=1):
+            math_ = _math(step.relation, d.label)
+            shown = f"$${math_}$$" if math_ is not None else "*(written out in matrix entries: too long)*"
+            lines += [f"{i}. {step.reason} *[{statuses.get(i, '')}]*", "", shown, ""]
+        result = _math(_shown(d), d.label) or r"\text{(too long)}"
+        printed = _math(d.printed, d.label) or r"\text{(too long)}"
+        lines += ["Result:", "", f"$$\\boxed{{{result}}}\\tag{{{d.label}}}$$", "", "Printed in the chapter:"]
+        lines += ["", f"$${printed}$$", ""]
+        if d.note:
+            lines += [f"*Note.* {d.note}", ""]
+        if self.checks:
+            for report in d.check():
+                status = "passed" if report.passed else "FAILED"
+                lines.append(f"- check: {report.method}: {report.max_rel_error:.1e} ({status})")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        from ._printing import to_text
+
+        return to_text(self.derivation, self.derivation.verify_steps())
+
+
+def show(label: str, checks: bool = False) -> Shown:
+    """Show record ``label`` step by step in a notebook (every result, 1.1–1.64).
+
+    Parameters
+    ----------
+    label : str
+        A registered label, e.g. ``"1.21a"``.
+    checks : bool
+        Also run the independent checks and list their errors.
+
+    Returns
+    -------
+    Shown
+        Renders as Markdown with LaTeX in Jupyter, as text elsewhere.
+    """
+    return Shown(chapter[label], checks=checks)
+
+
+def check_answer(name: str, answer: float | None, expected: float, rel: float = 1e-6) -> str:
+    """The verdict on an exercise's answer against the value morphosym computes (1.21a).
+
+    Parameters
+    ----------
+    name : str
+        What is asked, for the message.
+    answer : float or None
+        The reader's answer (None: not answered yet).
+    expected : float
+        The value computed by morphosym.
+    rel : float
+        Relative tolerance.
+
+    Returns
+    -------
+    str
+        A one-line verdict (also printed).
+    """
+    if answer is None:
+        message = f"{name}: not answered yet (morphosym computes {expected:.6g})"
+    elif math.isclose(float(answer), expected, rel_tol=rel, abs_tol=rel):
+        message = f"{name}: correct, {float(answer):.6g}"
+    else:
+        message = f"{name}: {float(answer):.6g} is off; morphosym computes {expected:.6g}"
+    print(message)
+    return message
+
+
+def slider(function: Callable[..., Any], **ranges: tuple[float, float, float]) -> Any:
+    """An ipywidgets slider over ``function``'s keyword arguments, or None without ipywidgets (1.21a).
+
+    Parameters
+    ----------
+    function : callable
+        A plotting function of this module.
+    **ranges : (low, high, step)
+        A float slider per argument.
+
+    Returns
+    -------
+    ipywidgets.interactive or None
+    """
+    try:
+        import ipywidgets
+    except ImportError:  # the static plot next to it still reads
+        return None
+    widgets = {
+        name: ipywidgets.FloatSlider(value=(low + high) / 2, min=low, max=high, step=step)
+        for name, (low, high, step) in ranges.items()
+    }
+    return ipywidgets.interactive(function, **widgets)
+
+
+def _axes(title: str) -> Any:
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(6.5, 3.6))
+    axes.set_title(title)
+    axes.grid(alpha=0.3)
+    return figure, axes
+
+
+def plot_tip_growth(a: float = 1.0, k: float = 1.0, L0: float = 0.3) -> Any:
+    """Tip growth: the closed form (1.5c) against the Lagrangian simulation of its check (1.5c).
+
+    Parameters
+    ----------
+    a, k, L0 : float
+        Zone length, rate and initial length (all > 0).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import rod
+
+    figure, axes = _axes("Tip growth: exponential, then linear (1.5c)")
+    times = np.linspace(0.0, 4.0 / k, 200)  # kT = 4
+    axes.plot(times, rod.tip_length(times, L0, a, k), label="closed form (1.5c)")
+    d = chapter["1.5c"]
+    check = d.checks[0]  # the Lagrangian simulation of the moving growth zone (1.4)
+    span = 4.0
+    _, simulated = check.run(d, {"a": a, "k": k, "L0_over_a": L0 / a, "kT": span})
+    axes.plot(np.linspace(0.0, span / k, 13), simulated, "o", label="Lagrangian simulation of (1.4)")
+    axes.set_xlabel("t")
+    axes.set_ylabel("l(t)")
+    axes.axhline(a, color="grey", linestyle=":", label="l = a")
+    axes.legend()
+    return figure
+
+
+def plot_homeostasis(sigma_star_over_mu: float = 1.0) -> Any:
+    """α* against σ*/µ (1.21a), with the root found by solve_ivp of (1.20) between walls (1.21a).
+
+    Parameters
+    ----------
+    sigma_star_over_mu : float
+        The marked value of σ*/µ.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import rod
+
+    figure, axes = _axes("Homeostasis between walls: the equilibrium stretch α* (1.21a)")
+    ratios = np.linspace(-5.0, 5.0, 201)
+    axes.plot(ratios, rod.homeostatic_stretch(ratios, 1.0), label="closed form (1.21a)")
+    marks = np.linspace(-4.5, 4.5, 7)
+    d = chapter["1.21a"]
+    numeric = [d.checks[0].run(d, {"sigma_star_over_mu": q, "mu": 1.0, "k": 1.0})[1] for q in marks]
+    axes.plot(marks, numeric, "o", label="solve_ivp of (1.20), t → ∞")
+    axes.axvline(sigma_star_over_mu, color="grey", linestyle=":")
+    axes.set_xlabel("σ*/µ")
+    axes.set_ylabel("α*")
+    axes.legend()
+    return figure
+
+
+def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
+    """σ(α) of the four energies by (1.48) with free lateral faces (1.49a).
+
+    Parameters
+    ----------
+    stretch_max : float
+        The largest stretch shown (> 1).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import sympy as sp
+
+    from .constitutive import ENERGIES, uniaxial_stress
+    from .symbols import alpha
+
+    constants = {"neo-hookean": (1.0,), "mooney-rivlin": (0.3, 0.2), "gent": (1.0, 5.0), "fung": (1.0, 1.0)}
+    figure, axes = _axes("Uniaxial tension from the strain energy, (1.48) with p eliminated")
+    stretches = np.linspace(0.5, stretch_max, 200)
+    for name, energy in ENERGIES.items():
+        law = sp.lambdify(alpha, uniaxial_stress(energy(*constants[name])), "numpy")
+        axes.plot(stretches, law(stretches), label=f"{name} {constants[name]}")
+    axes.set_xlabel("α")
+    axes.set_ylabel("σ")
+    axes.legend()
+    return figure
+
+
+def plot_layered(d: float = 3.0, Lh: float = 2.5) -> Any:
+    """The layered tumour of Fig 1.5: front l(t) and stress n(t), with the asymptote (1.32).
+
+    Parameters
+    ----------
+    d, Lh : float
+        Wall distance and healthy-layer length (units of a), d > Lh.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from . import tumour
+
+    figure, axes = _axes(f"Layered tumour, d = {d:g}, L_h = {Lh:g} (1.26)-(1.32)")
+    try:
+        solution = tumour.layered(d=d, Lh=Lh)
+    except ValueError as error:  # a slider may reach a start outside Phase 1: say so on the plot
+        axes.text(0.02, 0.5, str(error), transform=axes.transAxes, wrap=True, fontsize=8)
+        return figure
+    times = np.linspace(0.0, solution.t_end, 300)
+    axes.plot(times, solution.l(times), label="front l(t)")
+    axes.plot(times, solution.n(times), label="stress n(t)")
+    axes.axhline(solution.l_inf, color="grey", linestyle=":", label="asymptote (1.32)")
+    axes.set_xlabel("t κ u0")
+    axes.legend()
+    return figure
+
+
+def plot_material_point(k: float = 1.0, target: float = -0.3) -> Any:
+    """The Cauchy law (1.50) under displacement and under load: homeostasis or none (1.50a).
+
+    Parameters
+    ----------
+    k : float
+        Rate constant, > 0.
+    target : float
+        Homeostatic stress t* (µ = 1).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .growth import material_point
+
+    figure, axes = _axes("A growing material point: displacement against load control (1.50a-c)")
+    held = material_point("cauchy", "displacement", target=target, stretch=1.0, k=k, t_end=10.0)
+    loaded = material_point("cauchy", "load", target=target, load=target + 0.1, k=k, t_end=10.0)
+    axes.plot(held.times, held.growth, label="displacement control: g → λ/α*(t*)")
+    axes.plot(loaded.times, loaded.growth, label="load control: g grows without bound")
+    axes.set_yscale("log")
+    axes.set_xlabel("t")
+    axes.set_ylabel("g")
+    axes.legend()
+    return figure
+
+
+def plot_eshelby_sign(k_E: float = -1.0) -> Any:
+    """The Eshelby law (1.51) under displacement control: attracting only for k_E < 0 (1.51d).
+
+    Parameters
+    ----------
+    k_E : float
+        Rate constant of (1.51), non-zero.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .growth import material_point
+
+    figure, axes = _axes(f"Eshelby law, displacement control, k_E = {k_E:g} (1.51d)")
+    run = material_point("eshelby", "displacement", target=-0.1, k=k_E, stretch=1.2, t_end=8.0)
+    axes.plot(run.times, run.distance, label="|E11 − e*|")
+    axes.set_yscale("log")
+    axes.set_xlabel("t")
+    axes.legend()
+    return figure
+
+
+def plot_taber(target_rate: float = 1.0) -> Any:
+    """Taber's law from two initial targets: different equilibria, as the chapter objects (1.50e).
+
+    Parameters
+    ----------
+    target_rate : float
+        Taber's b.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .growth import material_point
+
+    figure, axes = _axes(f"Taber's law, b = {target_rate:g}: the equilibrium remembers T*(0) (1.50e)")
+    for initial in (0.3, 0.6):
+        run = material_point(
+            "taber", "displacement", target=initial, stretch=1.2, target_rate=target_rate, t_end=30.0
+        )
+        axes.plot(run.times, run.growth, label=f"g(t), t*(0) = {initial}")
+    axes.set_xlabel("t")
+    axes.legend()
+    return figure
