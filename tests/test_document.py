@@ -86,3 +86,11 @@ def test_long_sums_are_broken_over_lines() -> None:
 def test_build_is_a_command() -> None:
     with pytest.raises(SystemExit):
         main(["build", "--help"])
+
+
+def test_without_tex_the_tex_is_written_and_the_reason_given(tmp_path, monkeypatch) -> None:
+    from morphosym import document
+
+    monkeypatch.setattr(document.shutil, "which", lambda name: None)
+    pdf, message = document._compile(tmp_path, lambda line: None)
+    assert pdf is None and "apt-get install" in message and "texlive-latex-base" in message
