@@ -7,7 +7,10 @@ its independent numeric checks.
 
 from __future__ import annotations
 
-from . import balance, coleman_noll, constitutive, growth, kinematics, rod, symbols, thermodynamics, tumour
+import importlib
+from typing import Any
+
+from . import symbols
 from ._derivation import (
     VERDICTS,
     Chapter,
@@ -24,6 +27,19 @@ from ._numeric import Constraint, Parameter, Twin
 from ._printing import latex, pretty, to_latex, to_text
 
 __version__ = "0.1.0"
+
+#: submodules imported on first use (``morphosym.rod``, ``from morphosym import tumour``): the records
+#: are derived lazily, so that ``import morphosym`` costs little more than ``import sympy``
+_LAZY = frozenset(
+    {"balance", "coleman_noll", "constitutive", "document", "figures", "growth", "kinematics", "rod"}
+    | {"teaching", "thermodynamics", "tumour", "cli"}
+)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 __all__ = [
     "VERDICTS",

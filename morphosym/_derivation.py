@@ -461,20 +461,35 @@ class Derivation:
         return _agrees_cached(self)
 
 
-@cache
+_AGREES: dict[Derivation, bool] = {}
+_STEPS: dict[Derivation, tuple[StepCheck, ...]] = {}
+
+
 def _agrees_cached(derivation: Derivation) -> bool:
     # cached per record (a record is immutable): the comparison may need 30-digit spot checks
+    if derivation in _AGREES:
+        return _AGREES[derivation]
     printed = derivation.reading if derivation.verdict == "ambiguous" else derivation.printed
     if printed is None:
-        return False
-    if derivation.agreement is not None:
-        return bool(derivation.agreement(derivation.result, printed))
-    return same_relation(derivation.result, printed, derivation.parameters)
+        value = False
+    elif derivation.agreement is not None:
+        value = bool(derivation.agreement(derivation.result, printed))
+    else:
+        value = same_relation(derivation.result, printed, derivation.parameters)
+    _AGREES[derivation] = value
+    return value
 
 
-@cache
 def _verify_steps_cached(derivation: Derivation) -> tuple[StepCheck, ...]:
-    return tuple(verify_step(i + 1, step) for i, step in enumerate(derivation.steps))
+    if derivation not in _STEPS:
+        _STEPS[derivation] = tuple(verify_step(i + 1, step) for i, step in enumerate(derivation.steps))
+    return _STEPS[derivation]
+
+
+def remember(derivation: Derivation, steps: tuple[StepCheck, ...], agrees: bool) -> None:
+    """Seed the per-record caches with results computed elsewhere (in a worker process)."""
+    _STEPS[derivation] = tuple(steps)
+    _AGREES[derivation] = bool(agrees)
 
 
 def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Parameter] = ()) -> bool:
@@ -549,18 +564,31 @@ class Chapter:
     ``"1.21" in chapter``; :meth:`section` selects by section.
     """
 
-    def __init__(self) -> None:
-        self._entries: dict[str, _Entry] = {}
+    def __init__(self, modules: tuple[str, ...] = ()) -> None:
+        self._registered: dict[str, _Entry] = {}
+        self._modules = modules
+        self._loaded = False
+
+    @property
+    def _entries(self) -> dict[str, _Entry]:
+        """The registered builders, after importing the modules that register them (once)."""
+        if not self._loaded:
+            self._loaded = True  # first: the modules register while they are imported
+            import importlib
+
+            for name in self._modules:
+                importlib.import_module(name)
+        return self._registered
 
     def register(self, label: str) -> Callable[[Callable[[], Derivation]], Callable[[], Derivation]]:
         """Decorator: register a builder of the derivation ``label`` (cached on first call)."""
         label_key(label)
 
         def decorate(builder: Callable[[], Derivation]) -> Callable[[], Derivation]:
-            if label in self._entries:
+            if label in self._registered:
                 raise ValueError(f"label {label} registered twice")
             cached = cache(builder)
-            self._entries[label] = _Entry(label, cached)
+            self._registered[label] = _Entry(label, cached)
             return cached
 
         return decorate
@@ -621,4 +649,15 @@ class Chapter:
         return tuple(difflib.get_close_matches(label, labels, n=n, cutoff=0.0))
 
 
-chapter = Chapter()
+#: the modules whose records make up the chapter, imported on the registry's first use
+RECORD_MODULES = (
+    "morphosym.rod",
+    "morphosym.tumour",
+    "morphosym.kinematics",
+    "morphosym.balance",
+    "morphosym.thermodynamics",
+    "morphosym.constitutive",
+    "morphosym.growth",
+    "morphosym.coleman_noll",
+)
+chapter = Chapter(RECORD_MODULES)

@@ -14,6 +14,7 @@ from typing import Any
 
 from ._derivation import Derivation, UnknownLabelError, Verification, chapter
 from ._printing import to_latex, to_text
+from .document import verification_record
 
 
 class UsageError(Exception):
@@ -47,9 +48,12 @@ def _table(rows: Sequence[Sequence[str]], header: Sequence[str]) -> str:
 
 def cmd_list(args: argparse.Namespace) -> int:
     """``morphosym list``: a row per registered result."""
+    from .document import verify_all
+
+    outcomes = {} if args.no_check else verify_all(args.jobs)
     rows = []
     for d in chapter:
-        verification = None if args.no_check else d.check()
+        verification = outcomes[d.label].verification if d.label in outcomes else None
         rows.append((d.label, d.section, d.verdict, _status(d, verification), d.title))
     print(_table(rows, ("label", "section", "verdict", "checks", "title")))
     return 0
@@ -66,27 +70,17 @@ def cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
-def _record(d: Derivation, verification: Verification) -> dict[str, Any]:
-    steps = d.verify_steps()
-    return {
-        "label": d.label,
-        "title": d.title,
-        "section": d.section,
-        "verdict": d.verdict,
-        "printed_agrees": d.agrees_with_printed(),
-        "steps": [{"index": s.index, "status": s.status} for s in steps],
-        "checks": [r.as_dict() for r in verification.reports],
-    }
-
-
 def cmd_verify(args: argparse.Namespace) -> int:
     """``morphosym verify``: every step and every check; exit 1 if anything fails."""
     rows, records = [], []
     failures = 0
     totals = {"checks": 0, "checks_failed": 0, "steps": 0, "steps_failed": 0}
+    from .document import verify_all
+
+    outcomes = verify_all(args.jobs)
     for d in chapter:
-        steps = d.verify_steps()
-        verification = d.check()
+        steps = d.verify_steps()  # seeded by verify_all: no work here
+        verification = outcomes[d.label].verification
         consistent = d.agrees_with_printed() == (d.verdict in ("agrees", "definition", "ambiguous"))
         step_failures = sum(not s.passed for s in steps)
         check_failures = sum(not r.passed for r in verification.reports)
@@ -111,7 +105,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
                 "ok" if ok else "FAIL",
             )
         )
-        records.append(_record(d, verification))
+        records.append(verification_record(d, verification))
     print(_table(rows, ("label", "verdict", "steps", "checks", "max rel err", "")))
     print(
         f"\nverify: {len(rows)} results, {failures} failing; "
@@ -169,7 +163,7 @@ def cmd_build(args: argparse.Namespace) -> int:
     """``morphosym build [--out DIR] [--no-pdf]``: the derivations document, figures, errata, JSON."""
     from .document import build
 
-    result = build(args.out, pdf=not args.no_pdf)
+    result = build(args.out, pdf=not args.no_pdf, jobs=args.jobs)
     for path in result.files:
         print(path)
     if result.failures:
@@ -185,6 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("list", help="a row per registered result: label, verdict, check status")
     p.add_argument("--no-check", action="store_true", help="do not run the numeric checks")
+    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
     p.set_defaults(run=cmd_list)
     p = sub.add_parser("show", help="a derivation step by step")
     p.add_argument("label", help="chapter equation number, e.g. 1.21 or 1.21a")
@@ -193,6 +188,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_show)
     p = sub.add_parser("verify", help="run every step check and numeric check")
     p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
+    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
     p.set_defaults(run=cmd_verify)
     p = sub.add_parser("eval", help="evaluate a result's numeric twin: eval 1.21a sigma_star=2 mu=1")
     p.add_argument("label")
@@ -205,6 +201,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
     p.add_argument("--out", default="build", metavar="DIR", help="output directory (default: build)")
     p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")
+    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
     p.set_defaults(run=cmd_build)
     return parser
 

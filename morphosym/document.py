@@ -61,6 +61,64 @@ _TOO_LONG = 1500  # above which a relation written out in entries is not printed
 _LINE = 150  # LaTeX characters per broken line
 
 
+# ============================================================================ verifying, in parallel
+@dataclass(frozen=True)
+class Outcome:
+    """One record verified: its step checks, its numeric checks, and its agreement with the print."""
+
+    label: str
+    steps: tuple[StepCheck, ...]
+    verification: Verification
+    agrees: bool
+
+
+def _outcome(label: str) -> Outcome:
+    d = chapter[label]
+    return Outcome(label, d.verify_steps(), d.check(), d.agrees_with_printed())
+
+
+def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None = None) -> dict[str, Outcome]:
+    """Verify every record (steps, printed form, numeric checks), in ``jobs`` processes (1.1–1.64).
+
+    Parameters
+    ----------
+    jobs : int, optional
+        Worker processes; default the number of CPUs (at most 4). 1 runs in this process.
+    progress : callable, optional
+        Called with a line every 20 records.
+
+    Returns
+    -------
+    dict
+        label → :class:`Outcome`, in chapter order; the records' caches in this process are seeded
+        with the results, so that rendering them costs nothing more.
+    """
+    from ._derivation import remember
+
+    labels = list(chapter.labels())
+    workers = jobs if jobs is not None else min(4, os.cpu_count() or 1)
+    if workers > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
+            results = pool.map(_outcome, labels, chunksize=1)
+            outcomes = {}
+            for index, outcome in enumerate(results, start=1):
+                outcomes[outcome.label] = outcome
+                if progress and (index % 20 == 0 or index == len(labels)):
+                    progress(f"  {index}/{len(labels)} verified")
+    else:
+        outcomes = {}
+        for index, label in enumerate(labels, start=1):
+            outcomes[label] = _outcome(label)
+            if progress and (index % 20 == 0 or index == len(labels)):
+                progress(f"  {index}/{len(labels)} verified")
+    for label, outcome in outcomes.items():
+        remember(chapter[label], outcome.steps, outcome.agrees)
+    return outcomes
+
+
 # ============================================================================ records as data
 def verification_record(d: Derivation, verification: Verification) -> dict[str, Any]:
     """The JSON record of one result, as ``morphosym verify --json`` writes it."""
@@ -393,7 +451,11 @@ def _compile(out: Path, progress: Callable[[str], None]) -> tuple[Path | None, s
 
 
 def build(
-    out: str | Path = "build", *, pdf: bool = True, progress: Callable[[str], None] | None = None
+    out: str | Path = "build",
+    *,
+    pdf: bool = True,
+    progress: Callable[[str], None] | None = None,
+    jobs: int | None = None,
 ) -> BuildResult:
     """Build the derivations document, figures, errata and verification record (1.1–1.64).
 
@@ -405,6 +467,8 @@ def build(
         Compile ``derivations.pdf`` with latexmk or pdflatex where TeX is installed.
     progress : callable, optional
         Called with a line of progress for each long step (default: print to stderr).
+    jobs : int, optional
+        Worker processes for the verification (default: the CPUs, at most 4).
 
     Returns
     -------
@@ -418,12 +482,12 @@ def build(
     (folder / "figures").mkdir(parents=True, exist_ok=True)
     records = list(chapter)
     result = BuildResult(out=folder)
-    verifications: dict[str, Verification] = {}
-    json_records = []
     say(f"verifying {len(records)} results (steps, printed forms, independent checks)")
-    for index, d in enumerate(records, start=1):
-        verification = d.check()
-        verifications[d.label] = verification
+    outcomes = verify_all(jobs, progress=say)
+    verifications = {label: outcome.verification for label, outcome in outcomes.items()}
+    json_records = []
+    for d in records:
+        verification = verifications[d.label]
         record = verification_record(d, verification)
         consistent = record["printed_agrees"] == (d.verdict in ("agrees", "definition", "ambiguous"))
         failed = (
@@ -431,8 +495,6 @@ def build(
         )
         result.failures += failed
         json_records.append(record)
-        if index % 20 == 0 or index == len(records):
-            say(f"  {index}/{len(records)} verified")
     result.files.append(
         _write(folder / "verification.json", json.dumps(json_records, indent=2, ensure_ascii=False) + "\n")
     )

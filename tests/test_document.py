@@ -69,7 +69,7 @@ def test_the_pdf_has_pages_and_every_label(built) -> None:
 
 
 def test_two_builds_give_the_same_bytes(built, tmp_path) -> None:
-    again = build(tmp_path, pdf=False, progress=lambda line: None)
+    again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)  # sequential against parallel
     for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
         assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
     for name in ("fig-1.3.pdf", "fig-1.5.png"):
