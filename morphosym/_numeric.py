@@ -55,6 +55,14 @@ class Parameter:
         right = ")" if self.upper_open or math.isinf(self.upper) else "]"
         return f"{left}{_fmt(self.lower)}, {_fmt(self.upper)}{right}"
 
+    def _inside(self, low: float, high: float) -> bool:
+        """Whether the whole range [low, high] of an array is finite and admissible (NaN: no)."""
+        if not (math.isfinite(low) and math.isfinite(high)):
+            return False
+        above = low > self.lower if self.lower_open else low >= self.lower
+        below = high < self.upper if self.upper_open else high <= self.upper
+        return above and below
+
     def validate(self, value: Any) -> np.ndarray:
         """Return ``value`` as a float array, or raise ``ValueError`` naming this parameter."""
         try:
@@ -66,6 +74,8 @@ class Parameter:
             ) from None
         if np.iscomplexobj(np.asarray(value)):
             raise ValueError(f"parameter {self.name!r} must be real; got {value!r}")
+        if array.size and self._inside(float(array.min()), float(array.max())):
+            return array  # two reductions, no temporaries: the fast path for large arrays
         bad = ~np.isfinite(array)
         if self.lower_open:
             bad |= array <= self.lower
@@ -180,7 +190,12 @@ class Twin:
         shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
         full = [np.broadcast_to(a, shape) for a in arrays]
         if self._whole is not None:
-            out = np.broadcast_to(np.asarray(self._whole(*full), dtype=float), shape).copy()
+            value = np.asarray(self._whole(*full), dtype=float)
+            fresh = value.shape == shape and value.flags.writeable
+            if fresh and not any(np.may_share_memory(value, a) for a in full):
+                out = value  # the lambdified result is already a new array of the right shape
+            else:
+                out = np.broadcast_to(value, shape).copy()
         else:
             out = np.full(shape, np.nan)
             todo = np.ones(shape, dtype=bool)
@@ -189,7 +204,7 @@ class Twin:
                 if np.any(mask):
                     out[mask] = value(*(f[mask] for f in full))
                 todo &= ~mask
-        out = out + 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0
+        out += 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0 (in place)
         return float(out) if scalar else out
 
     def branch(self, index: int, **kwargs: Any) -> Any:

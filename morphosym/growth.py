@@ -435,7 +435,7 @@ def cauchy_load_growth() -> Derivation:
             Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
             Parameter(sigma, meaning="prescribed axial stress sigma (any real)"),
             Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
-            Parameter(t, 0, _INF, meaning="time t >= 0"),
+            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
         ),
         checks=(
             _check(
@@ -995,7 +995,7 @@ def eshelby_load_growth() -> Derivation:
             Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
             Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0 set by the load"),
             Parameter(e_star, meaning="homeostatic Eshelby stress e* (any real)"),
-            Parameter(t, 0, _INF, meaning="time t >= 0"),
+            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
         ),
         checks=(
             _check(
