@@ -197,15 +197,37 @@ class Twin:
             else:
                 out = np.broadcast_to(value, shape).copy()
         else:
-            out = np.full(shape, np.nan)
-            todo = np.ones(shape, dtype=bool)
-            for value, condition in self._branches:
-                mask = todo & np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
-                if np.any(mask):
-                    out[mask] = value(*(f[mask] for f in full))
-                todo &= ~mask
+            out = self._piecewise(full, shape)
         out += 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0 (in place)
         return float(out) if scalar else out
+
+    def _piecewise(self, full: list[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
+        """A ``Piecewise`` result: each branch where it is the first whose condition holds.
+
+        Small inputs, and results of more than two branches, evaluate each branch on its own points
+        only (boolean masks), so that no branch is ever computed outside its phase. Two-phase
+        results on large inputs (from 4096 points) evaluate both branches on every point, with
+        floating-point warnings off, and select: the values outside a branch's phase are computed
+        and discarded, about twice as fast as gathering the masks (benchmarks/run).
+        """
+        size = int(np.prod(shape)) if shape else 1
+        if size >= 4096 and len(self._branches) <= 2:
+            with np.errstate(all="ignore"):
+                conditions = [
+                    np.broadcast_to(np.asarray(c(*full), dtype=bool), shape) for _, c in self._branches
+                ]
+                values = [
+                    np.broadcast_to(np.asarray(v(*full), dtype=float), shape) for v, _ in self._branches
+                ]
+            return np.select(conditions, values, default=np.nan)
+        out = np.full(shape, np.nan)
+        todo = np.ones(shape, dtype=bool)
+        for value, condition in self._branches:
+            mask = todo & np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
+            if np.any(mask):
+                out[mask] = value(*(f[mask] for f in full))
+            todo &= ~mask
+        return out
 
     def branch(self, index: int, **kwargs: Any) -> Any:
         """Evaluate branch ``index`` of a ``Piecewise`` result (0 for a plain one), ignoring the

@@ -175,3 +175,17 @@ class TestRegistry:
         assert len(chapter.nearest("growth")) == 3
         with pytest.raises(KeyError, match="nearest registered labels"):
             chapter["1.99"]
+
+
+def test_large_piecewise_inputs_select_the_same_values_as_masks() -> None:
+    # from 4096 points a two-phase result evaluates both branches everywhere and selects
+    import numpy as np
+
+    from morphosym import chapter
+
+    rng = np.random.default_rng(1)
+    times = rng.uniform(0.0, 8.0, 10_000)
+    twin = chapter["1.5c"].twin
+    whole = twin(t=times, L0=0.2, a=1.0, k=1.0)
+    pieces = np.concatenate([twin(t=chunk, L0=0.2, a=1.0, k=1.0) for chunk in np.array_split(times, 10)])
+    assert np.array_equal(whole, pieces) and np.all(np.isfinite(whole))
