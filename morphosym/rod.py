@@ -1709,7 +1709,8 @@ def _numeric_law(W: sp.Basic) -> sp.Expr:
 
 
 def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
-    _, stress = _walls_sigma(_numeric_law(W))
+    # float constants as exact rationals, so that the factor t of σ(t) survives: σ(0) = 0 exactly
+    _, stress = _walls_sigma(sp.nsimplify(_numeric_law(W), rational=True))
     return sp.lambdify(t, stress, "numpy")
 
 

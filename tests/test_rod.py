@@ -325,3 +325,9 @@ class TestHomeostasisAnyLaw:
             rod.walls_stress(1.0, "hooke")
         with pytest.raises(ValueError, match="'k'"):
             rod.homeostasis(neo_hookean(1.0), 0.1, k=0.0)
+
+
+def test_walls_stress_of_a_float_energy_is_exactly_zero_at_the_start() -> None:
+    from morphosym.constitutive import parse_energy
+
+    assert rod.walls_stress(0.0, parse_energy("0.3*(I1 - 3) + 0.2*(I2 - 3)")) == 0.0
