@@ -156,8 +156,46 @@ def _subscripted(base: str, index: str) -> str:
     return f"${inner}_{{{index}}}$"
 
 
+# a word written in TeX's own notation (e^{kt}, ∫_0^l, s_{i+1}) is set as one formula
+_TEX_WORD = re.compile(
+    r"(?:[^\s,;:(){}]|\{[^{}]*\})*(?:\^\{[^{}]*\}|_\{[^{}]*\}|∫_|\^[A-Za-z0-9])(?:[^\s,;:(){}]|\{[^{}]*\})*"
+)
+_MATH_ONLY = {"_": "_", "^": "^", "{": "{", "}": "}", "\\": "\\"}
+
+
+def _tex_word(word: str) -> str:
+    """One word of TeX notation as math: its Unicode signs by their commands, braces kept."""
+    tail = ""
+    while word and word[-1] in ".)":
+        if word[-1] == ")" and word.count("(") >= word.count(")"):
+            break
+        word, tail = word[:-1], word[-1] + tail
+    table = {**_PROSE_LATEX, **_PROSE_SEQUENCES, **_MATH_ONLY}
+
+    def command(sign: str) -> str:
+        value = table[sign].replace("$", "")
+        return value + " " if re.search(r"\\[A-Za-z]+$", value) else value
+
+    inner = _PROSE_PATTERN.sub(lambda m: command(m.group(0)), word)
+    return f"${inner}$" + tail
+
+
 def prose_latex(text: str) -> str:
     """Escape plain text for LaTeX, turning the chapter's Unicode notation into math."""
+    pieces, last = [], 0
+    for match in _TEX_WORD.finditer(text):
+        pieces += [_prose(text[last : match.start()]), _tex_word(match.group(0))]
+        last = match.end()
+    out = "".join([*pieces, _prose(text[last:])])
+    out = re.sub(r"\$\$(?=[A-Za-z])", " ", out).replace("$$", "")
+    strange = sorted({c for c in out if ord(c) > 127})
+    if strange:
+        raise ValueError(f"no LaTeX for {''.join(strange)!r} in: {text}")
+    return out
+
+
+def _prose(text: str) -> str:
+    """Plain text (no TeX notation in it) for LaTeX."""
     table = {**_PROSE_LATEX, **_PROSE_SEQUENCES}
     # a one-letter name with a short subscript (J_A, ρ_r, M_r) is math; code names (a_b_c) are not
     text = _SUBSCRIPT.sub(lambda m: f"{m.group(1)}\x00{m.group(2)}\x01", text)
@@ -168,11 +206,7 @@ def prose_latex(text: str) -> str:
     # adjacent math ($\\sigma$$^*$) joins into one formula; any other non-ASCII is refused loudly
     out = re.sub(r"\$\$(?=[A-Za-z])", " ", out).replace("$$", "")  # no \partials from \partial + s
     # α*² is one superscript in LaTeX: ^{*2}, not ^*^2
-    out = re.sub(r"\^\*\^(\{[^}]*\}|\d)", lambda m: "^{*" + m.group(1).strip("{}") + "}", out)
-    strange = sorted({c for c in out if ord(c) > 127})
-    if strange:
-        raise ValueError(f"no LaTeX for {''.join(strange)!r} in: {text}")
-    return out
+    return re.sub(r"\^\*\^(\{[^}]*\}|\d)", lambda m: "^{*" + m.group(1).strip("{}") + "}", out)
 
 
 def _indent(block: str, prefix: str) -> str:
