@@ -396,7 +396,13 @@ def derivations_tex(
             current_sub = d.section
         body.append(_entry(d, verifications[d.label], FIGURE_AFTER.get(d.label)))
     body.append(_errata_section(records))
-    text = (template or _TEMPLATE).read_text(encoding="utf-8")
+    source = template or _TEMPLATE
+    if not source.is_file():
+        raise FileNotFoundError(
+            f"the LaTeX template {source} is missing: morphosym build runs from a checkout of the "
+            "repository installed with 'pip install -e .' (the template lives in docs/template/)"
+        )
+    text = source.read_text(encoding="utf-8")
     for marker, value in (
         ("%%VERSION%%", __version__),
         ("%%SUMMARY%%", _summary(records, verifications)),
