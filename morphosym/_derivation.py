@@ -649,6 +649,29 @@ class Chapter:
         return tuple(difflib.get_close_matches(label, labels, n=n, cutoff=0.0))
 
 
+def definition(
+    label: str,
+    title: str,
+    section: str,
+    relation: sp.Basic,
+    reason: str,
+    note: str = "",
+    assumptions: tuple[str, ...] | None = None,
+) -> Derivation:
+    """A record the chapter states and nothing derives: one premise step, verdict ``definition``."""
+    return Derivation(
+        label=label,
+        title=title,
+        section=section,
+        assumptions=assumptions if assumptions is not None else (reason,),
+        steps=(Step(relation, reason, premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note=note,
+    )
+
+
 #: the modules whose records make up the chapter, imported on the registry's first use
 RECORD_MODULES = (
     "morphosym.rod",

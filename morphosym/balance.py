@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ._derivation import Derivation, Step, chapter
+from ._derivation import Derivation, Step, chapter, definition
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
@@ -340,17 +340,7 @@ def _reynolds_steps(density: sp.Expr, name: str) -> tuple[Step, ...]:
 
 
 def _definition(label: str, title: str, relation: sp.Basic, reason: str, note: str) -> Derivation:
-    return Derivation(
-        label=label,
-        title=title,
-        section="1.3.2",
-        assumptions=(reason,),
-        steps=(Step(relation, reason, premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
-        note=note,
-    )
+    return definition(label, title, "1.3.2", relation, reason, note)
 
 
 @chapter.register("1.40")

@@ -80,15 +80,15 @@ def cmd_verify(args: argparse.Namespace) -> int:
     outcomes = verify_all(args.jobs)
     for d in chapter:
         steps = d.verify_steps()  # seeded by verify_all: no work here
-        verification = outcomes[d.label].verification
-        consistent = d.agrees_with_printed() == (d.verdict in ("agrees", "definition", "ambiguous"))
+        outcome = outcomes[d.label]
+        verification, consistent = outcome.verification, outcome.consistent
         step_failures = sum(not s.passed for s in steps)
         check_failures = sum(not r.passed for r in verification.reports)
         totals["checks"] += len(verification.reports)
         totals["checks_failed"] += check_failures
         totals["steps"] += len(steps)
         totals["steps_failed"] += step_failures
-        ok = consistent and not step_failures and not check_failures
+        ok = outcome.ok
         failures += not ok
         worst = f"{verification.max_rel_error:.1e}" if verification.reports else "-"
         counts = {k: sum(s.status == k for s in steps) for k in ("symbolic", "numeric", "premise")}

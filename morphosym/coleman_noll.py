@@ -24,7 +24,7 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from ._derivation import Derivation, Step, chapter
+from ._derivation import Derivation, Step, chapter, definition
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
@@ -216,16 +216,14 @@ def constitutive_assumptions() -> Derivation:
         sp.Matrix([sp.Symbol(n) for n in names]),
         sp.Matrix([sp.Function(n + "_hat")(A, theta, g) for n in names]),
     )
-    return Derivation(
-        label="1.52",
-        title="Constitutive relations and their arguments",
-        section="1.3.5",
-        assumptions=("Truesdell's equipresence: all four depend on the same arguments A, θ, ∇θ.",),
-        steps=(Step(relation, "the constitutive assumptions of rational thermodynamics", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
+    return definition(
+        "1.52",
+        "Constitutive relations and their arguments",
+        "1.3.5",
+        relation,
+        "the constitutive assumptions of rational thermodynamics",
         note="Stated. (1.60) shows that Ψ̂ cannot depend on ∇θ.",
+        assumptions=("Truesdell's equipresence: all four depend on the same arguments A, θ, ∇θ.",),
     )
 
 
@@ -608,19 +606,17 @@ def independent_process() -> Derivation:
     relation = _eq(
         sp.Matrix([sp.Symbol("A(X,t)"), sp.Symbol("theta(X,t)")]), sp.Matrix([A_field, theta_field])
     )
-    return Derivation(
-        label="1.58",
-        title="A process through arbitrary values of A, Ȧ, θ, θ̇, ∇θ, ∇θ̇",
-        section="1.3.5",
+    return definition(
+        "1.58",
+        "A process through arbitrary values of A, Ȧ, θ, θ̇, ∇θ, ∇θ̇",
+        "1.3.5",
+        relation,
+        "the chapter's construction (footnote 4)",
+        note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
+        "respect to X.",
         assumptions=(
             "Underlined values arbitrary; one entry of A stands for all nine (each is affine in t).",
         ),
-        steps=(Step(relation, "the chapter's construction (footnote 4)", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
-        note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
-        "respect to X.",
     )
 
 
@@ -1001,16 +997,14 @@ def simple_growth_law() -> Derivation:
     """The simple growth law Ġ = (T − T*) G (1.63)."""
     Gd, G, T, Ts = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*"))
     relation = _eq(Gd, (T - Ts) * G)
-    return Derivation(
-        label="1.63",
-        title="A simple stress-driven growth law",
-        section="1.3.5",
-        assumptions=("(1.50) with K = 1.",),
-        steps=(Step(relation, "the illustration of §1.3.5", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
+    return definition(
+        "1.63",
+        "A simple stress-driven growth law",
+        "1.3.5",
+        relation,
+        "the illustration of §1.3.5",
         note="Its dissipation is (1.64); its sign analysis (1.64a).",
+        assumptions=("(1.50) with K = 1.",),
     )
 
 

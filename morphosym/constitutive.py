@@ -19,7 +19,7 @@ from typing import Any
 
 import sympy as sp
 
-from ._derivation import Derivation, Step, chapter
+from ._derivation import Derivation, Step, chapter, definition
 from ._derivation import sampled_check as _check
 from ._numeric import Parameter
 from .symbols import I1, I2, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
@@ -31,6 +31,7 @@ __all__ = [
     "gent",
     "mooney_rivlin",
     "neo_hookean",
+    "numeric_uniaxial",
     "parse_energy",
     "uniaxial_stress",
 ]
@@ -205,6 +206,34 @@ def uniaxial_stress(W: sp.Expr) -> sp.Expr:
     return sp.simplify(stress[0, 0].subs(lateral[0]))
 
 
+def numeric_uniaxial(W: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """σ(α) of :func:`uniaxial_stress` and W on the same path, for a W with numeric constants (1.48).
+
+    Parameters
+    ----------
+    W : sympy.Expr
+        Strain energy in I1, I2 whose other symbols have all been given values.
+
+    Returns
+    -------
+    (sympy.Expr, sympy.Expr)
+        The law σ(α) and the energy W(α) along A = diag(α, α^−½, α^−½), both in α alone.
+
+    Raises
+    ------
+    ValueError
+        For a W that is not a strain energy, or that still has symbolic constants (named).
+    """
+    energy = _energy(W)
+    extra = sorted(str(x) for x in energy.free_symbols - {I1, I2})
+    if extra:
+        raise ValueError(
+            f"parameter 'W' must have numeric constants; substitute values for {', '.join(extra)}"
+        )
+    path = {I1: alpha**2 + 2 / alpha, I2: 2 * alpha + 1 / alpha**2}
+    return uniaxial_stress(energy), energy.subs(path, simultaneous=True)
+
+
 # -------------------------------------------------------------------------------- safe parsing
 _FUNCTIONS: Mapping[str, Any] = {"exp": sp.exp, "log": sp.log, "sqrt": sp.sqrt, "atan": sp.atan}
 _OPERATORS: Mapping[type, Any] = {
@@ -304,20 +333,18 @@ _DW_DA = sp.MatrixSymbol("W_A", 3, 3)  # ∂W/∂A
 def hyperelastic_stress() -> Derivation:
     """Cauchy stress of an incompressible hyperelastic material, T = (∂W/∂A) Aᵀ − p 1 (1.48)."""
     relation = sp.Eq(_T, _DW_DA * _A.T - p_lagrange * sp.Identity(3), evaluate=False)
-    return Derivation(
-        label="1.48",
-        title="Hyperelastic Cauchy stress with a pressure",
-        section="1.3.3",
+    return definition(
+        "1.48",
+        "Hyperelastic Cauchy stress with a pressure",
+        "1.3.3",
+        relation,
+        "the constitutive law of an incompressible hyperelastic solid",
+        note="For an isotropic W(I1, I2) of B = A Aᵀ the chain rule (∂I1/∂A = 2A, ∂I2/∂A = 2(I1 A − B A)) "
+        "gives T = 2 W₁ B + 2 W₂ (I1 B − B²) − p 1: constitutive.cauchy_stress(W, A).",
         assumptions=(
             "Hyperelastic and isothermal: W = W(A); incompressible, det A = 1, enforced by the "
             "Lagrange multiplier p.",
         ),
-        steps=(Step(relation, "the constitutive law of an incompressible hyperelastic solid", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
-        note="For an isotropic W(I1, I2) of B = A Aᵀ the chain rule (∂I1/∂A = 2A, ∂I2/∂A = 2(I1 A − B A)) "
-        "gives T = 2 W₁ B + 2 W₂ (I1 B − B²) − p 1: constitutive.cauchy_stress(W, A).",
     )
 
 

@@ -71,6 +71,16 @@ class Outcome:
     verification: Verification
     agrees: bool
 
+    @property
+    def consistent(self) -> bool:
+        """The verdict matches the comparison with the print (an erratum must disagree)."""
+        return self.agrees == (chapter[self.label].verdict in ("agrees", "definition", "ambiguous"))
+
+    @property
+    def ok(self) -> bool:
+        """Consistent, every step verified and every check passed."""
+        return self.consistent and all(s.passed for s in self.steps) and self.verification.passed
+
 
 def _outcome(label: str) -> Outcome:
     d = chapter[label]
@@ -495,11 +505,7 @@ def build(
     for d in records:
         verification = verifications[d.label]
         record = verification_record(d, verification)
-        consistent = record["printed_agrees"] == (d.verdict in ("agrees", "definition", "ambiguous"))
-        failed = (
-            not consistent or any(s["status"] == "failed" for s in record["steps"]) or not verification.passed
-        )
-        result.failures += failed
+        result.failures += not outcomes[d.label].ok
         json_records.append(record)
     result.files.append(
         _write(folder / "verification.json", json.dumps(json_records, indent=2, ensure_ascii=False) + "\n")

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ._derivation import Derivation, Step, chapter
+from ._derivation import Derivation, Step, chapter, definition
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
@@ -241,17 +241,15 @@ def _uniaxial_law_step() -> Step:
 def cauchy_growth_law() -> Derivation:
     """The Cauchy-stress growth law Ġ = K (T − T*) G (1.50)."""
     relation = _eq(_Gd, _K * (_T - _Ts) * _G)
-    return Derivation(
-        label="1.50",
-        title="Growth driven by the Cauchy stress",
-        section="1.3.4",
-        assumptions=("K a tensor of constant coefficients, T* the homeostatic stress.",),
-        steps=(Step(relation, "the growth law of Ramasubramanian and Taber (2008)", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
+    return definition(
+        "1.50",
+        "Growth driven by the Cauchy stress",
+        "1.3.4",
+        relation,
+        "the growth law of Ramasubramanian and Taber (2008)",
         note="Stated. Its material-point consequences are (1.50a)–(1.50c); with an evolving target, "
         "Taber's law (1.50d)–(1.50g).",
+        assumptions=("K a tensor of constant coefficients, T* the homeostatic stress.",),
     )
 
 
@@ -464,20 +462,18 @@ def taber_law() -> Derivation:
         sp.Matrix([g_dot / gamma, t_dot / sigma_star]),
         sp.Matrix([k * (T11 - sigma_star), k_target * (T11 - sigma_star)]),
     )
-    return Derivation(
-        label="1.50d",
-        title="Taber's law with an evolving target stress",
-        section="1.3.4",
+    return definition(
+        "1.50d",
+        "Taber's law with an evolving target stress",
+        "1.3.4",
+        relation,
+        "Taber (2008, 2009), on the material point",
+        note="The extraction scrambles the second equation into '−1 Ṫ*(T*) = 𝔹(T − T*)'; read as "
+        "Ṫ*(T*)⁻¹ = 𝔹(T − T*), the form that makes T* = T an equilibrium of both equations.",
         assumptions=(
             "𝔸, 𝔹 fourth-order tensors with constant entries; on the material point (G = diag(g, 1, 1), "
             "T*11 = t* > 0) they act as the scalars a = k and b.",
         ),
-        steps=(Step(relation, "Taber (2008, 2009), on the material point", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
-        note="The extraction scrambles the second equation into '−1 Ṫ*(T*) = 𝔹(T − T*)'; read as "
-        "Ṫ*(T*)⁻¹ = 𝔹(T − T*), the form that makes T* = T an equilibrium of both equations.",
     )
 
 
@@ -695,16 +691,14 @@ _E, _Es, _P, _A = (sp.MatrixSymbol(n, 3, 3) for n in ("E", "E^*", "P_r", "A"))
 def eshelby_growth_law() -> Derivation:
     """The Eshelby-stress growth law Ġ = K (E − E*) G (1.51)."""
     relation = _eq(_Gd, _K * (_E - _Es) * _G)
-    return Derivation(
-        label="1.51",
-        title="Growth driven by the Eshelby stress",
-        section="1.3.4",
-        assumptions=("K constant coefficients, E* the homeostatic Eshelby stress; E defined in (1.51a).",),
-        steps=(Step(relation, "the growth law of Ambrosi and Guana (2007)", premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
+    return definition(
+        "1.51",
+        "Growth driven by the Eshelby stress",
+        "1.3.4",
+        relation,
+        "the growth law of Ambrosi and Guana (2007)",
         note="Stated. The chapter does not define the Eshelby stress; (1.51a) does, with its sign.",
+        assumptions=("K constant coefficients, E* the homeostatic Eshelby stress; E defined in (1.51a).",),
     )
 
 
@@ -713,28 +707,20 @@ def eshelby_stress() -> Derivation:
     """The Eshelby stress E = W 1 − Aᵀ P_r, P_r = ∂W/∂A − p A⁻ᵀ (1.51a)."""
     W_A = sp.MatrixSymbol("W_A", 3, 3)
     relation = _eq(_E, W_ * sp.Identity(3) - _A.T * (W_A - sp.Symbol("p") * _A.inverse().T))
-    return Derivation(
-        label="1.51a",
-        title="The Eshelby stress and its sign convention",
-        section="1.3.4",
-        assumptions=(
-            "W(A) per unit volume of the grown (stress-free) configuration, ρ_r = 1; P_r the first Piola "
-            "stress relative to it, with the pressure p of incompressibility, so that T = P_r Aᵀ (J_A = 1).",
-        ),
-        steps=(
-            Step(
-                relation,
-                "Eshelby's energy-momentum tensor, relative to the grown configuration",
-                premise=True,
-            ),
-        ),
-        result=relation,
-        printed=relation,
-        verdict="definition",
+    return definition(
+        "1.51a",
+        "The Eshelby stress and its sign convention",
+        "1.3.4",
+        relation,
+        "Eshelby's energy-momentum tensor, relative to the grown configuration",
         note="A definition the chapter leaves implicit. E = W 1 − M_r with the Mandel stress M_r = Aᵀ P_r "
         "of (1.61). Sign convention: Eshelby's original W 1 − Fᵀ P; some authors use the opposite sign "
         "(Aᵀ P_r − W 1), with which (1.51) and (1.50) agree with the same sign of K. With this one, "
         "E ≈ −T for small strains (1.51b, 1.51c): the chapter's 'coincides with (1.50) up to a sign'.",
+        assumptions=(
+            "W(A) per unit volume of the grown (stress-free) configuration, ρ_r = 1; P_r the first Piola "
+            "stress relative to it, with the pressure p of incompressibility, so that T = P_r Aᵀ (J_A = 1).",
+        ),
     )
 
 
@@ -802,28 +788,46 @@ def eshelby_diagonal() -> Derivation:
 def _run_eshelby_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     import mpmath
 
-    c1, c2 = mpmath.mpf(p["C1"]), mpmath.mpf(p["C2"])
-    h = mpmath.mpf(10) ** -15
     rng = np.random.default_rng(int(1e6 * p["seed"]))
-    strains = [mpmath.mpf(float(x)) for x in rng.uniform(-1, 1, 4)]
+    strains = [float(x) for x in rng.uniform(-1, 1, 4)]
+    pressures = [float(x) for x in rng.uniform(-2, 2, 2)]
+    with mpmath.workdps(80):  # R = O(h²) = 1e-30 out of terms O(1)
+        c1, c2 = mpmath.mpf(p["C1"]), mpmath.mpf(p["C2"])
+        h = mpmath.mpf(10) ** -15
 
-    def energy(e1: Any, e2: Any) -> Any:  # Mooney-Rivlin on A = diag(1 + e1, 1 + e2, 1/((1 + e1)(1 + e2)))
-        s = [1 + e1, 1 + e2, 1 / ((1 + e1) * (1 + e2))]
-        first = sum(x**2 for x in s)
-        second = s[0] ** 2 * s[1] ** 2 + s[1] ** 2 * s[2] ** 2 + s[0] ** 2 * s[2] ** 2
-        return c1 * (first - 3) + c2 * (second - 3)
+        def energy(A: Any) -> Any:  # Mooney-Rivlin W(A), A an mpmath matrix
+            B = A * A.T
+            first = sum(B[i, i] for i in range(3))
+            second = (first**2 - sum((B * B)[i, i] for i in range(3))) / 2
+            return c1 * (first - 3) + c2 * (second - 3)
 
-    # R = (E − E*) + (T − T*) = (W − W*) 1 by (1.51b); its size at strains h ε, divided by h²
-    # (80 digits: W − 3c = O(h) cancels down to O(h²) = 1e-30)
-    with mpmath.workdps(80):
-        reference = (energy(h * strains[0], h * strains[1]) - energy(h * strains[2], h * strains[3])) / h**2
-    closed = d.twin.mp(
-        mu=2 * (c1 + c2),
-        epsilon1=strains[0],
-        epsilon2=strains[1],
-        epsilon1_star=strains[2],
-        epsilon2_star=strains[3],
-    )
+        def stresses(e1: Any, e2: Any, pressure: Any) -> tuple[Any, Any]:
+            """E11 and T11 from their definitions (1.51a), (1.48): ∂W/∂A entry by entry."""
+            A = mpmath.diag([1 + e1, 1 + e2, 1 / ((1 + e1) * (1 + e2))])
+            grad = mpmath.matrix(3, 3)
+            for i in range(3):
+                for j in range(3):
+
+                    def along(x: Any, i: int = i, j: int = j) -> Any:
+                        shifted = A.copy()
+                        shifted[i, j] += x
+                        return energy(shifted)
+
+                    grad[i, j] = mpmath.diff(along, 0)
+            P_r = grad - pressure * (A**-1).T
+            E = energy(A) * mpmath.eye(3) - A.T * P_r
+            return E[0, 0], (P_r * A.T)[0, 0]
+
+        E, T = stresses(h * strains[0], h * strains[1], pressures[0])
+        E_s, T_s = stresses(h * strains[2], h * strains[3], pressures[1])
+        reference = ((E - E_s) + (T - T_s)) / h**2  # R/h² from the definitions
+        closed = d.twin.mp(
+            mu=2 * (c1 + c2),
+            epsilon1=strains[0],
+            epsilon2=strains[1],
+            epsilon1_star=strains[2],
+            epsilon2_star=strains[3],
+        )
     return closed, reference
 
 
@@ -874,8 +878,9 @@ def eshelby_small_strain() -> Derivation:
         ),
         checks=(
             _check(
-                "mpmath at 30 digits: (W − W*)/h² of a Mooney-Rivlin solid at strains h ε, h = 1e-15, µ = "
-                "2(C1 + C2)",
+                "mpmath at 80 digits: (E − E*) + (T − T*) of a Mooney-Rivlin solid from the definitions "
+                "(1.51a), (1.48), ∂W/∂A by mpmath.diff, random pressures, strains h ε with h = 1e-15, "
+                "over h², µ = 2(C1 + C2)",
                 _run_eshelby_small,
                 {"seed": (0.0, 1.0), "C1": (0.1, 2.0), "C2": (0.0, 1.0)},
                 tolerance=1e-12,
@@ -1168,17 +1173,9 @@ def _finite(name: str, value: Any, low: float = -_INF, high: float = _INF, open_
 
 def _uniaxial_model(W: Any, modulus: float) -> tuple[Callable[[float], float], Callable[[float], float]]:
     """σ(α) and e(α) = W − σ on the uniaxial path, lambdified from a strain energy W (1.48)."""
-    from .constitutive import _energy, neo_hookean, uniaxial_stress
-    from .symbols import I1, I2
+    from .constitutive import neo_hookean, numeric_uniaxial
 
-    energy = neo_hookean(modulus) if W is None else _energy(W)
-    extra = sorted(str(s) for s in energy.free_symbols - {I1, I2})
-    if extra:
-        raise ValueError(
-            f"parameter 'W' must have numeric constants; substitute values for {', '.join(extra)}"
-        )
-    law = uniaxial_stress(energy)
-    on_path = energy.subs({I1: alpha**2 + 2 / alpha, I2: 2 * alpha + 1 / alpha**2}, simultaneous=True)
+    law, on_path = numeric_uniaxial(neo_hookean(modulus) if W is None else W)
     stress = sp.lambdify(alpha, law, "math")
     eshelby = sp.lambdify(alpha, on_path - law, "math")
     return (lambda a: float(stress(a))), (lambda a: float(eshelby(a)))

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ._derivation import Derivation, Step, chapter, zero_test
+from ._derivation import Derivation, Step, chapter, definition, zero_test
 from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
@@ -34,26 +34,10 @@ _F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
 _GD_M = sp.MatrixSymbol("Gdot", 3, 3)
 
 
-def _definition(
-    label: str, title: str, section: str, relation: sp.Basic, reason: str, note: str = ""
-) -> Derivation:
-    return Derivation(
-        label=label,
-        title=title,
-        section=section,
-        assumptions=(reason,),
-        steps=(Step(relation, reason, premise=True),),
-        result=relation,
-        printed=relation,
-        verdict="definition",
-        note=note,
-    )
-
-
 @chapter.register("1.33")
 def deformation_map() -> Derivation:
     """The deformation map x = φ(X, t) from the initial to the current configuration (1.33)."""
-    return _definition(
+    return definition(
         "1.33",
         "Deformation map",
         "1.3.1",
@@ -66,7 +50,7 @@ def deformation_map() -> Derivation:
 @chapter.register("1.34")
 def deformation_gradient() -> Derivation:
     """The deformation gradient F = ∇_X φ = ∂x/∂X (1.34)."""
-    return _definition(
+    return definition(
         "1.34",
         "Deformation gradient",
         "1.3.1",
@@ -79,7 +63,7 @@ def deformation_gradient() -> Derivation:
 @chapter.register("1.35")
 def multiplicative_decomposition() -> Derivation:
     """The multiplicative decomposition F = A G into elastic and growth parts (1.35)."""
-    return _definition(
+    return definition(
         "1.35",
         "F = AG",
         "1.3.1",
@@ -189,7 +173,7 @@ def reference_density() -> Derivation:
 def mass_balance() -> Derivation:
     """Mass balance with a volumetric source, d/dt ∫_Ωt ρ dV_t = ∫_Ωt ρ γ dV_t (1.37)."""
     dV = sp.Symbol("dV_t", positive=True)
-    return _definition(
+    return definition(
         "1.37",
         "Mass balance",
         "1.3.2",
@@ -203,7 +187,7 @@ def mass_balance() -> Derivation:
 @chapter.register("1.38")
 def volume_transform() -> Derivation:
     """Volume elements transform as dV_t = J dV_0 (1.38)."""
-    return _definition(
+    return definition(
         "1.38",
         "Volume elements",
         "1.3.2",

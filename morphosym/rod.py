@@ -1697,15 +1697,9 @@ def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> An
 
 def _numeric_law(W: sp.Basic) -> sp.Expr:
     """The uniaxial law σ(α) of a strain energy with numeric constants (1.48), validated."""
-    from .constitutive import uniaxial_stress
+    from .constitutive import numeric_uniaxial
 
-    law = uniaxial_stress(W)
-    extra = sorted(str(x) for x in law.free_symbols - {alpha})
-    if extra:
-        raise ValueError(
-            f"parameter 'W' must have numeric constants; substitute values for {', '.join(extra)}"
-        )
-    return law
+    return numeric_uniaxial(W)[0]
 
 
 def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
