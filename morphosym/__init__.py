@@ -11,16 +11,14 @@ import importlib
 from typing import Any
 
 from . import symbols
+from ._checks import Check, CheckReport, Residual, Slack, Verification
 from ._derivation import (
     VERDICTS,
     Chapter,
-    Check,
-    CheckReport,
     Derivation,
     Step,
     StepCheck,
     UnknownLabelError,
-    Verification,
     chapter,
 )
 from ._numeric import Constraint, Parameter, Twin
@@ -50,6 +48,8 @@ __all__ = [
     "Constraint",
     "Derivation",
     "Parameter",
+    "Residual",
+    "Slack",
     "Step",
     "StepCheck",
     "Twin",

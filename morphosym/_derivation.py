@@ -13,7 +13,6 @@ import difflib
 import math
 import random
 import re
-import zlib
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cache, cached_property
@@ -23,9 +22,21 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from ._numeric import Constraint, Parameter, Twin
+from ._checks import (
+    Check,
+    CheckError,
+    CheckReport,
+    Residual,
+    Slack,
+    Verification,
+    _all_mp,
+    relative_error,
+    scale_of,
+    smallest,
+)
+from ._numeric import Constraint, Parameter, Twin, branch_coverage
 
-VERDICTS = ("agrees", "erratum", "ambiguous", "definition")
+VERDICTS = ("agrees", "erratum", "ambiguous", "definition", "derived")
 _LABEL = re.compile(r"^(\d+)\.(\d+)([a-z]?)$")
 
 
@@ -142,18 +153,29 @@ def zero_test(
         return "failed", f"difference does not vanish: {sp.sstr(expr)}"
     rng = random.Random(20261214)
     worst = 0.0
-    for _ in range(draws):
+    evaluated = 0
+    for _ in range(2 * draws):
+        if evaluated == draws:
+            break
         values = _spot_values(expr.free_symbols, spot, rng)
-        terms = [sp.N(term.subs(values), 30) for term in sp.Add.make_args(expr)]
+        try:
+            terms = [sp.N(term.subs(values), 30) for term in sp.Add.make_args(expr)]
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue  # a point outside the expression's domain (a comparison made complex): skip it
         if not all(term.is_number for term in terms):
             return "failed", f"cannot evaluate {sp.sstr(expr)}"
+        evaluated += 1
         # relative to the size of the terms that cancel, so that large values are judged fairly
         scale = max(1.0, sum(abs(complex(term)) for term in terms))
         magnitude = abs(complex(sp.Add(*terms))) / scale
         worst = max(worst, magnitude)
         if not magnitude <= 1e-20:  # also catches a NaN
             return "failed", f"relative difference {magnitude:.3g} at {values}"
-    return "numeric", (f"spot check at {draws} random points, relative difference <= {worst:.1e} (30 digits)")
+    if evaluated < draws // 2:
+        return "failed", f"cannot evaluate {sp.sstr(expr)} at enough random points ({evaluated})"
+    return "numeric", (
+        f"spot check at {evaluated} random points, relative difference <= {worst:.1e} (30 digits)"
+    )
 
 
 def verify_step(index: int, step: Step) -> StepCheck:
@@ -213,132 +235,93 @@ def verify_step(index: int, step: Step) -> StepCheck:
     return StepCheck(index, "failed", f"unsupported relation {type(relation).__name__}")
 
 
-# --------------------------------------------------------------------------------------- checks
-@dataclass(frozen=True, eq=False)
-class Check:
-    """An independent numeric check of a result.
-
-    Parameters
-    ----------
-    method
-        What the independent computation is (solver, primitive statement it starts from).
-    run
-        ``run(derivation, params) -> (closed, reference)``: the record's own result evaluated
-        through its twin, and the independent values, at the same points.
-    space
-        ``{name: (low, high)}``: the admissible sample space of ``params`` (hypothesis draws here).
-    samples
-        Parameter sets for the default run of :meth:`Derivation.check`.
-    tolerance
-        Largest admissible relative error.
-    precision
-        ``"float64"`` (scipy) or ``"mpmath"`` (30 digits).
-    details
-        Optional ``details(derivation, params) -> str``: a table (a convergence study, say) shown
-        with the report.
-    """
-
-    method: str
-    run: Callable[[Derivation, Mapping[str, float]], tuple[Any, Any]]
-    space: Mapping[str, tuple[float, float]]
-    samples: tuple[Mapping[str, float], ...]
-    tolerance: float = 1e-8
-    precision: str = "float64"
-    details: Callable[[Derivation, Mapping[str, float]], str] | None = None
-
-
 def unevaluated_eq(lhs: Any, rhs: Any) -> sp.Equality:
     """An unevaluated equation: a step whose two sides SymPy already sees as equal stays a step."""
     return sp.Eq(lhs, rhs, evaluate=False)
 
 
-def sampled_check(
-    method: str,
-    run: Callable[[Derivation, Mapping[str, float]], tuple[Any, Any]],
-    space: Mapping[str, tuple[float, float]],
-    *,
-    tolerance: float = 1e-8,
-    precision: str = "float64",
-    extra: tuple[Mapping[str, float], ...] = (),
-    draws: int = 3,
-    details: Callable[[Derivation, Mapping[str, float]], str] | None = None,
-) -> Check:
-    """A :class:`Check` whose default samples are ``extra`` plus seeded draws from ``space``."""
-    rng = random.Random(zlib.crc32(method.encode()))
-    drawn = tuple({name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws))
-    return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details)
+# --------------------------------------------------------------------------------------- relations
+_DIRECTION = {
+    sp.Equality: ("=", False),
+    sp.LessThan: ("<=", False),
+    sp.StrictLessThan: ("<", False),
+    sp.GreaterThan: ("<=", True),
+    sp.StrictGreaterThan: ("<", True),
+}
 
 
-@dataclass(frozen=True)
-class CheckReport:
-    """The outcome of one :class:`Check` over its parameter sets."""
-
-    method: str
-    parameters: tuple[Mapping[str, float], ...]
-    max_rel_error: float
-    tolerance: float
-    passed: bool
-    details: str = ""
-
-    def as_dict(self) -> dict[str, Any]:
-        """JSON-ready form: method, max_rel_error, tolerance, passed (and the parameters)."""
-        return {
-            "method": self.method,
-            "max_rel_error": float(f"{self.max_rel_error:.6e}"),
-            "tolerance": self.tolerance,
-            "passed": self.passed,
-            "parameters": [{k: float(f"{v:.12g}") for k, v in sorted(p.items())} for p in self.parameters],
-        }
+def normal_form(relation: sp.Basic) -> tuple[str, sp.Basic, sp.Basic]:
+    """``(kind, small, large)`` with kind ``"="``, ``"<="`` or ``"<"``: ``a >= b`` reads ``b <= a``."""
+    entry = _DIRECTION.get(type(relation))
+    if entry is None:
+        raise TypeError(f"not a relation: {relation!r}")
+    kind, swap = entry
+    return (kind, relation.rhs, relation.lhs) if swap else (kind, relation.lhs, relation.rhs)
 
 
-@dataclass(frozen=True)
-class Verification:
-    """Every check report of one derivation."""
-
-    label: str
-    reports: tuple[CheckReport, ...]
-
-    @property
-    def passed(self) -> bool:
-        """True when every check passed (vacuously for a definition without checks)."""
-        return all(r.passed for r in self.reports)
-
-    @property
-    def max_rel_error(self) -> float:
-        """The worst relative error over all checks (0 when there are none)."""
-        return max((r.max_rel_error for r in self.reports), default=0.0)
-
-    def __iter__(self) -> Iterator[CheckReport]:
-        return iter(self.reports)
-
-    def __len__(self) -> int:
-        return len(self.reports)
+def is_inequality(relation: sp.Basic) -> bool:
+    """Whether ``relation`` is one of ≤, <, ≥, >."""
+    return type(relation) in _DIRECTION and not isinstance(relation, sp.Equality)
 
 
-def relative_error(closed: Any, reference: Any) -> float:
-    """Largest pointwise relative error of ``closed`` against ``reference``.
+def _residual_difference(first: sp.Basic, second: sp.Basic) -> list[sp.Basic]:
+    """The differences whose vanishing makes two relations of the same kind say the same thing."""
+    kind, small1, large1 = normal_form(first)
+    _, small2, large2 = normal_form(second)
+    try:
+        difference = (large1 - small1) - (large2 - small2)
+    except TypeError:  # a named matrix equal to a matrix of entries: compare side by side
+        if small1 == small2:
+            return [large1 - large2]
+        return [small1 - small2] if large1 == large2 else []
+    if kind == "=":  # an equation reads the same with its sides exchanged
+        return [difference, (large1 - small1) + (large2 - small2)]
+    return [difference]
 
-    Each point is measured against ``max(|reference_i|, 1e-6 max|reference|)`` so that a curve
-    passing through zero is judged against its own scale; a NaN anywhere counts as an infinite error.
+
+def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Parameter] = ()) -> bool:
+    """Whether two relations say the same thing: the same kind, the same direction, the same slack.
+
+    Equations are compared by difference (``lhs − rhs`` of one against the other, either way round),
+    else by substituting the result (read as ``lhs := rhs``) into the printed relation; inequalities
+    by their slack (large side minus small side), so that a reversed inequality never agrees.
     """
-    if isinstance(reference, list | tuple) and reference and isinstance(reference[0], mpmath.mpf):
-        ref = [mpmath.mpf(r) for r in reference]
-        val = [mpmath.mpf(v) for v in closed]
-        scale = max(abs(r) for r in ref)
-        worst = mpmath.mpf(0)
-        for v, r in zip(val, ref, strict=True):
-            worst = max(worst, abs(v - r) / max(abs(r), scale * mpmath.mpf("1e-6")))
-        return float(worst)
-    ref = np.atleast_1d(np.asarray(reference, dtype=float))
-    val = np.atleast_1d(np.asarray(closed, dtype=float))
-    if ref.shape != val.shape:
-        val = np.broadcast_to(val, ref.shape)
-    if not (np.all(np.isfinite(ref)) and np.all(np.isfinite(val))):
-        return math.inf
-    scale = float(np.max(np.abs(ref)))
-    if scale == 0.0:
-        return float(np.max(np.abs(val)))
-    return float(np.max(np.abs(val - ref) / np.maximum(np.abs(ref), 1e-6 * scale)))
+    if result == printed:
+        return True
+    try:
+        kind_result, kind_printed = normal_form(result)[0], normal_form(printed)[0]
+    except TypeError:
+        return False
+    if kind_result != kind_printed:
+        return False
+    spot = _spot_ranges(parameters)
+    if kind_result == "=" and result.lhs == printed.lhs:
+        return zero_test(result.rhs - printed.rhs, spot)[0] != "failed"
+    if kind_result == "=" and isinstance(result.lhs, sp.Symbol):
+        residual = (printed.lhs - printed.rhs).subs(result.lhs, result.rhs)
+        if zero_test(residual, spot)[0] != "failed":
+            return True
+    return any(zero_test(diff, spot)[0] != "failed" for diff in _residual_difference(result, printed))
+
+
+def concludes(step: Step, result: sp.Basic, spot: Mapping[sp.Symbol, tuple[float, float]]) -> tuple[str, str]:
+    """Whether the last step states exactly the record's result: ``(status, how)``."""
+    relation = step.relation
+    if relation == result:
+        return "symbolic", "the last step is the result"
+    try:
+        kind_step, kind_result = normal_form(relation)[0], normal_form(result)[0]
+    except TypeError:
+        return "failed", "the last step or the result is not a relation"
+    if kind_step != kind_result:
+        return "failed", f"the last step is a relation '{kind_step}', the result '{kind_result}'"
+    outcomes = [zero_test(diff, spot) for diff in _residual_difference(relation, result)]
+    if not outcomes:
+        return "failed", "the last step and the result relate different quantities"
+    for status, how in outcomes:
+        if status != "failed":
+            return status, f"the last step is the result: {how}"
+    return "failed", "the result does not follow from the last step: " + outcomes[0][1]
 
 
 # --------------------------------------------------------------------------------------- record
@@ -356,13 +339,16 @@ class Derivation:
     assumptions
         The chapter's stated assumptions, as sentences.
     steps
-        The derivation, each :class:`Step` verified by :meth:`verify_steps`.
+        The derivation, each :class:`Step` verified by :meth:`verify_steps`; the last one states
+        the result (:meth:`verify_conclusion`).
     result
         The derived closed form (a SymPy relation).
     printed
-        The form printed in the chapter, transcribed into SymPy as printed, mistakes included.
+        The form printed in the chapter, transcribed into SymPy as printed, mistakes included;
+        None for a result the chapter does not print (verdict ``"derived"``).
     verdict
-        ``"agrees"``, ``"erratum"``, ``"ambiguous"`` or ``"definition"``.
+        ``"agrees"``, ``"erratum"``, ``"ambiguous"``, ``"definition"`` or ``"derived"`` (derived
+        here, not printed in the chapter, so there is nothing to agree with).
     note
         For an erratum, what is wrong and the corrected form; for ambiguous, the readings and
         which one is taken; else remarks (text-extraction damage is noted here).
@@ -374,10 +360,15 @@ class Derivation:
         For an ambiguous print, the reading morphosym takes (it must agree with ``result``).
     agreement
         Optional ``agreement(result, printed) -> bool`` where printed and result are not
-        comparable term by term (a limit against an asymptote, say).
+        comparable term by term (a limit against an asymptote, say); it must judge the whole
+        relation, its kind and direction included.
     display
         Optional compact form of ``result`` for documents (matrix notation for a result that is
         checked written out in the entries of general matrices); never used for checking.
+    measured
+        The quantity whose values a check's ``(closed, reference)`` reference holds: by default
+        the result's left side as built (the name the chapter gives it). Kept apart from
+        ``result``, so that the check evaluates the record's own left side through it.
     """
 
     label: str
@@ -386,7 +377,7 @@ class Derivation:
     assumptions: tuple[str, ...]
     steps: tuple[Step, ...]
     result: sp.Basic
-    printed: sp.Basic
+    printed: sp.Basic | None
     verdict: str
     note: str = ""
     parameters: tuple[Parameter, ...] = ()
@@ -395,6 +386,7 @@ class Derivation:
     reading: sp.Basic | None = None
     agreement: Callable[[sp.Basic, sp.Basic], bool] | None = field(default=None, repr=False)
     display: sp.Basic | None = field(default=None, repr=False)
+    measured: sp.Basic | None = field(default=None, repr=False)
 
     def __repr__(self) -> str:
         return f"Derivation({self.label!r}, {self.title!r}, verdict={self.verdict!r})"
@@ -406,8 +398,15 @@ class Derivation:
             raise ValueError(f"label must look like '1.21' or '1.21a': {self.label!r}")
         if self.verdict in ("erratum", "ambiguous") and not self.note:
             raise ValueError(f"{self.label}: an {self.verdict} needs a note")
+        if (self.verdict == "derived") != (self.printed is None):
+            raise ValueError(
+                f"{self.label}: a result the chapter does not print has verdict 'derived' and printed "
+                "None, and only such a result"
+            )
+        if self.measured is None and isinstance(self.result, sp.core.relational.Relational):
+            object.__setattr__(self, "measured", self.result.lhs)
 
-    # -- the numeric twin ------------------------------------------------------------------------
+    # -- the numeric twins -----------------------------------------------------------------------
     @cached_property
     def twin(self) -> Twin | None:
         """The result's right-hand side lambdified, parameters by name (None for a pure relation)."""
@@ -415,54 +414,191 @@ class Derivation:
             return None
         return Twin(self.result.rhs, self.parameters, self.constraints, label=self.label)
 
+    @cached_property
+    def lhs_twin(self) -> Twin:
+        """The result's left-hand side lambdified, its symbols by name: what a :class:`Residual`
+        or :class:`Slack` check evaluates as the record's own left side."""
+        lhs = sp.sympify(self.result.lhs)
+        known = {p.symbol: p for p in self.parameters}
+        parameters = []
+        for symbol in sorted(lhs.free_symbols, key=str):
+            if symbol in known:
+                parameters.append(known[symbol])
+            elif symbol.is_positive:
+                parameters.append(Parameter(symbol, 0, math.inf, meaning=f"{symbol.name} > 0"))
+            else:
+                parameters.append(Parameter(symbol, meaning=f"{symbol.name} (any real)"))
+        return Twin(lhs, parameters, label=f"{self.label} (left side)")
+
+    def slack(self, lhs: Any, rhs: Any) -> Any:
+        """The slack of the record's inequality from the values of its two sides: ``rhs − lhs``
+        for ≤ and <, ``lhs − rhs`` for ≥ and > (non-negative exactly when the relation holds)."""
+        if not is_inequality(self.result):
+            raise CheckError(f"{self.label}: the result is not an inequality; it has no slack")
+        swapped = normal_form(self.result)[1] is not self.result.lhs
+        return lhs - rhs if swapped else rhs - lhs
+
+    def _measured_to_lhs(self, reference: Any, mp: bool) -> Any:
+        """The record's left side, evaluated at the independent values of the measured quantity."""
+        lhs = self.result.lhs
+        if lhs == self.measured:
+            return reference
+        zeta = sp.Dummy("measured")
+        expr = sp.sympify(lhs).subs(self.measured, zeta)
+        if expr.free_symbols - {zeta} or not expr.has(zeta):
+            raise CheckError(
+                f"the left side {sp.sstr(lhs)} is not a function of the measured quantity "
+                f"{sp.sstr(self.measured)}: the check cannot evaluate it"
+            )
+        fn = sp.lambdify([zeta], expr, "mpmath" if mp else "numpy")
+        if mp:
+            if isinstance(reference, list | tuple):
+                return [
+                    self._measured_to_lhs(r, mp) if isinstance(r, list | tuple) else fn(r) for r in reference
+                ]
+            if isinstance(reference, mpmath.matrix):
+                return reference.apply(fn)
+            return fn(reference)
+        if isinstance(reference, list | tuple):
+            reference = np.asarray(reference, dtype=float)
+        return fn(reference)
+
     # -- verification ----------------------------------------------------------------------------
     def verify_steps(self) -> tuple[StepCheck, ...]:
         """Check every step: premise, symbolic (the difference simplifies to zero) or numeric."""
         return _verify_steps_cached(self)
 
+    def verify_conclusion(self) -> StepCheck:
+        """Check that the last step states exactly the result (index 0 in the report)."""
+        return _conclusion_cached(self)
+
     def check(self, params: Mapping[str, float] | None = None) -> Verification:
         """Compare ``result`` with the independent computations (one report per :class:`Check`).
 
         With ``params``, every check that takes exactly those names runs at that one point; without,
-        each check runs over its default ``samples``.
+        each check runs over its default ``samples``, which must reach every branch of a
+        ``Piecewise`` result. A call that would run no check at all is an error.
+
+        Raises
+        ------
+        ValueError
+            The record has no check (a definition), or no check takes the names in ``params``.
         """
+        if not self.checks:
+            raise ValueError(
+                f"{self.label} has no numeric check: it is a {self.verdict} "
+                "(a relation the chapter states, with nothing to compute)"
+            )
         reports = []
         for check in self.checks:
             if params is not None and set(params) != set(check.space):
                 continue
             sets = (params,) if params is not None else check.samples
-            reports.append(self.run_check(check, sets))
+            reports.append(self.run_check(check, sets, coverage=params is None))
+        if not reports:
+            wanted = "; ".join(", ".join(sorted(c.space)) for c in self.checks)
+            raise ValueError(
+                f"no check of {self.label} takes the parameters {', '.join(sorted(params or {}))}; "
+                f"its checks take: {wanted}"
+            )
         return Verification(self.label, tuple(reports))
 
-    def run_check(self, check: Check, sets: Sequence[Mapping[str, float]]) -> CheckReport:
-        """Run one check over the parameter sets ``sets``."""
+    def run_check(
+        self,
+        check: Check,
+        sets: Sequence[Mapping[str, float]],
+        *,
+        coverage: bool = False,
+        stop_early: bool = False,
+    ) -> CheckReport:
+        """Run one check over the parameter sets ``sets``.
+
+        ``coverage`` also requires that the sets reach every branch of a ``Piecewise`` twin;
+        ``stop_early`` ends at the first parameter set beyond the tolerance (for mutants).
+        """
         worst = 0.0
         details = ""
-        for params in sets:
-            try:
-                with (
-                    np.errstate(invalid="raise", divide="raise"),
-                    mpmath.workdps(30 if check.precision == "mpmath" else 15),
-                ):
-                    closed, reference = check.run(self, params)
-                    error = relative_error(closed, reference)
-            except (ArithmeticError, ValueError, RuntimeError, TypeError) as exc:
-                # A result that cannot even be evaluated along the reference fails its check.
-                failure = f"{type(exc).__name__} at {dict(params)}: {exc}"
-                return CheckReport(check.method, tuple(sets), math.inf, check.tolerance, False, failure)
-            worst = max(worst, error)
+        mp = check.precision == "mpmath"
+
+        def report(error: float, passed: bool, failure: str = "", details: str = "") -> CheckReport:
+            return CheckReport(
+                check.method,
+                tuple(sets),
+                error,
+                check.tolerance,
+                passed,
+                details,
+                check.precision_text,
+                failure,
+            )
+
+        twin = self.twin if not isinstance(self.result.rhs, sp.MatrixBase) else None
+        with branch_coverage() as hits:
+            for params in sets:
+                try:
+                    with np.errstate(invalid="raise", divide="raise"), mpmath.workdps(check.digits):
+                        evidence = check.run(self, params)
+                        error = self._judge(evidence, check, mp)
+                except (ArithmeticError, ValueError, RuntimeError, TypeError, CheckError) as exc:
+                    # A result that cannot even be evaluated along the reference fails its check.
+                    failure = f"{type(exc).__name__} at {dict(params)}: {exc}"
+                    return report(math.inf, False, failure, failure)
+                worst = max(worst, error)
+                if stop_early and not worst <= check.tolerance:
+                    break
+        if coverage and twin is not None and twin.branches:
+            reached = hits.get(id(twin), set())
+            missing = [i for i in range(twin.branches) if i not in reached]
+            if missing:
+                conditions = "; ".join(f"branch {i + 1} ({sp.sstr(twin.expr.args[i][1])})" for i in missing)
+                failure = f"the samples never reach {conditions} of the result"
+                return report(worst, False, failure, failure)
         if check.details is not None:
             details = check.details(self, sets[0])
         passed = bool(worst <= check.tolerance)
-        return CheckReport(check.method, tuple(sets), worst, check.tolerance, passed, details)
+        return report(worst, passed, "" if passed else "error beyond the tolerance", details)
+
+    def _judge(self, evidence: Any, check: Check, mp: bool) -> float:
+        """The relative error of one piece of evidence (see :mod:`morphosym._checks`)."""
+        inequality = is_inequality(self.result)
+        if isinstance(evidence, Slack):
+            if not inequality:
+                raise CheckError("a Slack check judges an inequality; the result is an equation")
+            closed, reference = evidence.closed, evidence.reference
+            strict = normal_form(self.result)[0] == "<"
+            lowest, size = smallest(reference), scale_of(reference)
+            if lowest < -check.tolerance * max(size, 1e-300) or (strict and lowest <= 0):
+                raise CheckError(
+                    f"the independent slack reaches {lowest:.3g}: the states are not admissible, or the "
+                    "inequality does not hold"
+                )
+        elif isinstance(evidence, Residual):
+            if inequality:
+                raise CheckError("an inequality is judged by its Slack, not a Residual")
+            closed, reference = evidence.closed, evidence.reference
+        else:
+            if inequality:
+                raise CheckError("an inequality is judged by its Slack: return Slack(closed, reference)")
+            closed, reference = evidence
+            reference = self._measured_to_lhs(reference, mp)
+        if mp and not (_all_mp(closed) and _all_mp(reference)):
+            raise CheckError(
+                f"the check declares {check.precision_text} but returned float64 values: the precision "
+                "was not kept end to end"
+            )
+        return relative_error(closed, reference)
 
     def agrees_with_printed(self) -> bool:
-        """Whether ``printed`` (or, for an ambiguous print, ``reading``) matches ``result``."""
+        """Whether ``printed`` (or, for an ambiguous print, ``reading``) matches ``result``.
+
+        False for a result the chapter does not print (verdict ``"derived"``).
+        """
         return _agrees_cached(self)
 
 
 _AGREES: dict[Derivation, bool] = {}
 _STEPS: dict[Derivation, tuple[StepCheck, ...]] = {}
+_CONCLUSIONS: dict[Derivation, StepCheck] = {}
 
 
 def _agrees_cached(derivation: Derivation) -> bool:
@@ -486,32 +622,27 @@ def _verify_steps_cached(derivation: Derivation) -> tuple[StepCheck, ...]:
     return _STEPS[derivation]
 
 
-def remember(derivation: Derivation, steps: tuple[StepCheck, ...], agrees: bool) -> None:
+def _conclusion_cached(derivation: Derivation) -> StepCheck:
+    if derivation not in _CONCLUSIONS:
+        if not derivation.steps:
+            conclusion = StepCheck(0, "failed", "a derivation without steps concludes nothing")
+        else:
+            status, how = concludes(
+                derivation.steps[-1], derivation.result, _spot_ranges(derivation.parameters)
+            )
+            conclusion = StepCheck(0, status, how)
+        _CONCLUSIONS[derivation] = conclusion
+    return _CONCLUSIONS[derivation]
+
+
+def remember(
+    derivation: Derivation, steps: tuple[StepCheck, ...], agrees: bool, conclusion: StepCheck | None = None
+) -> None:
     """Seed the per-record caches with results computed elsewhere (in a worker process)."""
     _STEPS[derivation] = tuple(steps)
     _AGREES[derivation] = bool(agrees)
-
-
-def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Parameter] = ()) -> bool:
-    """Whether two relations say the same thing.
-
-    Compared by difference (``(lhs - rhs)`` of one against the other), else by substituting the
-    result (read as ``lhs := rhs``) into the printed relation, symbolically or by a spot check.
-    """
-    if result == printed:
-        return True
-    if not (isinstance(result, sp.Equality) and isinstance(printed, sp.Equality)):
-        return False
-    spot = _spot_ranges(parameters)
-    if result.lhs == printed.lhs:
-        status, _ = zero_test(result.rhs - printed.rhs, spot)
-        return status != "failed"
-    if isinstance(result.lhs, sp.Symbol):
-        residual = (printed.lhs - printed.rhs).subs(result.lhs, result.rhs)
-        status, _ = zero_test(residual, spot)
-        return status != "failed"
-    status, _ = zero_test((result.lhs - result.rhs) - (printed.lhs - printed.rhs), spot)
-    return status != "failed"
+    if conclusion is not None:
+        _CONCLUSIONS[derivation] = conclusion
 
 
 def _spot_ranges(parameters: Sequence[Parameter]) -> dict[sp.Symbol, tuple[float, float]]:

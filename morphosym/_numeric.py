@@ -10,11 +10,15 @@ everywhere and warn about, or propagate, NaNs: sympy issues #15014, #28585).
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
-from collections.abc import Callable, Mapping, Sequence
+import sys
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import mpmath
 import numpy as np
 import sympy as sp
 
@@ -113,11 +117,56 @@ def _lambdify(args: Sequence[sp.Symbol], expr: sp.Basic, module: str) -> Callabl
     return sp.lambdify(list(args), expr, modules=module, cse=True)
 
 
+def _cancellation_free(expr: sp.Basic) -> sp.Basic:
+    """``exp(x) − 1`` as ``expm1(x)``, ``log(1 + x)`` as ``log1p(x)`` (sympy.codegen's C99 rewrites):
+    the float64 twin keeps its digits where x is small."""
+    from sympy.codegen.rewriting import optimize, optims_c99
+
+    try:
+        return optimize(expr, optims_c99)
+    except Exception:  # a rewrite SymPy cannot carry out leaves the expression as it is
+        return expr
+
+
+#: branch hits of the Piecewise twins evaluated in the current check (see :func:`branch_coverage`)
+_HITS: contextvars.ContextVar[dict[int, set[int]] | None] = contextvars.ContextVar("hits", default=None)
+
+
+@contextlib.contextmanager
+def branch_coverage() -> Iterator[dict[int, set[int]]]:
+    """Record which branches of each Piecewise twin are evaluated inside the ``with`` block.
+
+    Yields ``{id(twin): {branch indices}}``; a check's default run uses it to prove that its samples
+    reach every branch of the result.
+    """
+    hits: dict[int, set[int]] = {}
+    token = _HITS.set(hits)
+    try:
+        yield hits
+    finally:
+        _HITS.reset(token)
+
+
+def _hit(twin: Twin, index: int) -> None:
+    hits = _HITS.get()
+    if hits is not None:
+        hits.setdefault(id(twin), set()).add(index)
+
+
+#: decimal digits tried in turn by the high-precision evaluation until two agree
+_DIGITS_LADDER = (40, 80, 160, 320)
+_TINY = sys.float_info.min  # the smallest normal float64
+
+
 class Twin:
     """The numeric twin of a result: the result's right-hand side, lambdified once.
 
     Called with the parameters by name (floats or arrays, broadcast together); returns a float when
-    every input is a scalar, else an array.
+    every input is a scalar, else an array. The float64 evaluation uses cancellation-free forms
+    (expm1, log1p). Where it overflows, divides by zero, produces a NaN, or underflows to zero, the
+    affected points are evaluated again in mpmath at rising precision until two precisions agree;
+    a value beyond the range of float64 raises ``OverflowError`` naming the parameters, never a
+    silent inf or NaN.
     """
 
     def __init__(
@@ -136,24 +185,31 @@ class Twin:
         self.constraints = tuple(constraints)
         self.label = label
         symbols = [p.symbol for p in self.parameters]
+        self._symbols = symbols
         unknown = self.expr.free_symbols - set(symbols)
         if unknown:
             names = ", ".join(sorted(str(u) for u in unknown))
             raise ValueError(f"result of {label or 'derivation'} has undeclared symbols: {names}")
         if isinstance(self.expr, sp.Piecewise):
             self._branches = [
-                (_lambdify(symbols, e, "numpy"), _lambdify(symbols, c, "numpy")) for e, c in self.expr.args
+                (_lambdify(symbols, _cancellation_free(e), "numpy"), _lambdify(symbols, c, "numpy"))
+                for e, c in self.expr.args
             ]
             self._whole = None
         else:
             self._branches = []
-            self._whole = _lambdify(symbols, self.expr, "numpy")
+            self._whole = _lambdify(symbols, _cancellation_free(self.expr), "numpy")
         self._constraints = [(_lambdify(symbols, c.condition, "numpy"), c.message) for c in self.constraints]
 
     @property
     def names(self) -> tuple[str, ...]:
         """Parameter names, in the order of :attr:`parameters`."""
         return tuple(p.name for p in self.parameters)
+
+    @property
+    def branches(self) -> int:
+        """The number of branches of a ``Piecewise`` result (0 for a plain one)."""
+        return len(self._branches)
 
     def _arrays(self, kwargs: Mapping[str, Any]) -> list[np.ndarray]:
         unknown = sorted(set(kwargs) - set(self.names))
@@ -169,7 +225,8 @@ class Twin:
         arrays = [p.validate(kwargs[p.name]) for p in self.parameters]
         for check, message in self._constraints:
             shape = np.broadcast_shapes(*(a.shape for a in arrays))
-            ok = np.broadcast_to(np.asarray(check(*arrays), dtype=bool), shape)
+            with np.errstate(all="ignore"):  # a constraint is a comparison: its overflow decides nothing
+                ok = np.broadcast_to(np.asarray(check(*arrays), dtype=bool), shape)
             if not np.all(ok):
                 first = np.unravel_index(np.argmin(ok), shape) if shape else ()
                 got = ", ".join(
@@ -186,22 +243,30 @@ class Twin:
         if isinstance(self.expr, sp.MatrixBase):  # a matrix result: scalar inputs, a matrix out
             if not scalar:
                 raise ValueError(f"{self.label}: a matrix result takes scalar parameters only")
-            return np.asarray(self._whole(*arrays), dtype=float) + 0.0
+            with np.errstate(all="ignore"):
+                matrix = np.asarray(self._whole(*arrays), dtype=float) + 0.0
+            if not np.all(np.isfinite(matrix)):
+                matrix = self._precise_matrix([float(a) for a in arrays])
+            return matrix
         shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
         full = [np.broadcast_to(a, shape) for a in arrays]
-        if self._whole is not None:
-            value = np.asarray(self._whole(*full), dtype=float)
-            fresh = value.shape == shape and value.flags.writeable
-            if fresh and not any(np.may_share_memory(value, a) for a in full):
-                out = value  # the lambdified result is already a new array of the right shape
+        trouble = _Trouble()
+        with np.errstate(over="call", invalid="call", divide="call", under="call", call=trouble):
+            if self._whole is not None:
+                value = np.asarray(self._whole(*full), dtype=float)
+                fresh = value.shape == shape and value.flags.writeable
+                if fresh and not any(np.may_share_memory(value, a) for a in full):
+                    out = value  # the lambdified result is already a new array of the right shape
+                else:
+                    out = np.broadcast_to(value, shape).copy()
             else:
-                out = np.broadcast_to(value, shape).copy()
-        else:
-            out = self._piecewise(full, shape)
+                out = self._piecewise(full, shape, trouble)
         out += 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0 (in place)
+        if trouble.any or not np.all(np.isfinite(out)):
+            self._refine(out, full, trouble)
         return float(out) if scalar else out
 
-    def _piecewise(self, full: list[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
+    def _piecewise(self, full: list[np.ndarray], shape: tuple[int, ...], trouble: _Trouble) -> np.ndarray:
         """A ``Piecewise`` result: each branch where it is the first whose condition holds.
 
         Small inputs, and results of more than two branches, evaluate each branch on its own points
@@ -219,15 +284,100 @@ class Twin:
                 values = [
                     np.broadcast_to(np.asarray(v(*full), dtype=float), shape) for v, _ in self._branches
                 ]
+            taken = np.zeros(shape, dtype=bool)
+            for index, condition in enumerate(conditions):
+                if np.any(condition & ~taken):
+                    _hit(self, index)
+                taken |= condition
+            trouble.blind = True  # warnings were off: only a non-finite value tells
             return np.select(conditions, values, default=np.nan)
         out = np.full(shape, np.nan)
         todo = np.ones(shape, dtype=bool)
-        for value, condition in self._branches:
-            mask = todo & np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
+        for index, (value, condition) in enumerate(self._branches):
+            with np.errstate(all="ignore"):
+                selected = np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
+            mask = todo & selected
             if np.any(mask):
+                _hit(self, index)
                 out[mask] = value(*(f[mask] for f in full))
             todo &= ~mask
         return out
+
+    # -- the high-precision fallback --------------------------------------------------------------
+    def _refine(self, out: np.ndarray, full: list[np.ndarray], trouble: _Trouble) -> None:
+        """Evaluate again, in mpmath, the points where float64 failed (in place)."""
+        bad = ~np.isfinite(out)
+        if trouble.under or trouble.blind:
+            bad |= np.abs(out) < _TINY  # an underflow may have zeroed a value that is representable
+        if trouble.over or trouble.invalid or trouble.divide:
+            if out.ndim == 0 or out.size <= 64:
+                bad |= True  # few points: the flag cannot say which, so all are redone
+        if out.ndim == 0:
+            if bad:
+                out[()] = self._precise([float(f) for f in full])
+            return
+        for index in zip(*np.nonzero(bad), strict=True):
+            out[index] = self._precise([float(f[index]) for f in full])
+
+    def _mp_functions(self) -> list[tuple[Callable[..., Any], Callable[..., Any] | None]]:
+        if not hasattr(self, "_mp_pieces"):
+            if isinstance(self.expr, sp.Piecewise):
+                self._mp_pieces = [
+                    (_lambdify(self._symbols, e, "mpmath"), _lambdify(self._symbols, c, "mpmath"))
+                    for e, c in self.expr.args
+                ]
+            else:
+                self._mp_pieces = [(_lambdify(self._symbols, self.expr, "mpmath"), None)]
+        return self._mp_pieces
+
+    def _mp_value(self, args: Sequence[Any], record: bool = False) -> Any:
+        """The twin in mpmath at the current precision (the first branch whose condition holds)."""
+        for index, (value, condition) in enumerate(self._mp_functions()):
+            if condition is None or bool(condition(*args)):
+                if record and condition is not None:
+                    _hit(self, index)
+                return value(*args)
+        raise ValueError(f"{self.label}: no branch of the result holds at {self._point(args)}")
+
+    def _point(self, args: Sequence[Any]) -> str:
+        return ", ".join(f"{n}={float(v):.6g}" for n, v in zip(self.names, args, strict=True))
+
+    def _precise(self, args: Sequence[float]) -> float:
+        """One point in mpmath, at rising precision until two agree; then as a float64, or an error."""
+        previous = None
+        for digits in _DIGITS_LADDER:
+            with mpmath.workdps(digits):
+                try:
+                    value = mpmath.mpmathify(self._mp_value([mpmath.mpf(x) for x in args]))
+                except ZeroDivisionError:
+                    raise ValueError(
+                        f"{self.label}: the result is singular at {self._point(args)}"
+                    ) from None
+                if previous is not None and (
+                    value == previous or abs(value - previous) <= mpmath.mpf(10) ** -17 * abs(value)
+                ):
+                    break
+                previous = value
+        else:
+            raise ArithmeticError(f"{self.label}: no stable value at {self._point(args)}")
+        if isinstance(value, mpmath.mpc):
+            if value.imag != 0 and abs(value.imag) > mpmath.mpf(10) ** -25 * abs(value):
+                raise ValueError(f"{self.label}: the result is not real at {self._point(args)}")
+            value = value.real
+        if not mpmath.isfinite(value):
+            raise ValueError(f"{self.label}: the result is not finite at {self._point(args)}")
+        if abs(value) > sys.float_info.max:
+            exponent = int(mpmath.floor(mpmath.log10(abs(value))))
+            raise OverflowError(
+                f"{self.label}: the result, about {'-' if value < 0 else ''}1e{exponent}, is beyond the "
+                f"range of double precision (1.8e308) at {self._point(args)}"
+            )
+        return float(value)
+
+    def _precise_matrix(self, args: Sequence[float]) -> np.ndarray:
+        entries = [Twin(entry, self.parameters, label=self.label) for entry in self.expr]
+        values = [e._precise(args) for e in entries]
+        return np.array(values, dtype=float).reshape(self.expr.shape)
 
     def branch(self, index: int, **kwargs: Any) -> Any:
         """Evaluate branch ``index`` of a ``Piecewise`` result (0 for a plain one), ignoring the
@@ -238,9 +388,8 @@ class Twin:
         are still validated against their ranges.
         """
         if not hasattr(self, "_continued"):
-            symbols = [p.symbol for p in self.parameters]
             pieces = [e for e, _ in self.expr.args] if isinstance(self.expr, sp.Piecewise) else [self.expr]
-            self._continued = [_lambdify(symbols, piece, "numpy") for piece in pieces]
+            self._continued = [_lambdify(self._symbols, piece, "numpy") for piece in pieces]
         unknown = sorted(set(kwargs) - set(self.names))
         if unknown or len(kwargs) != len(self.names):
             raise ValueError(f"{self.label}: branch() takes exactly the parameters {', '.join(self.names)}")
@@ -250,11 +399,37 @@ class Twin:
 
     def mp(self, **kwargs: Any) -> Any:
         """Evaluate the twin in mpmath at the current ``mpmath.mp.dps`` (scalars only)."""
-        symbols = [p.symbol for p in self.parameters]
-        if not hasattr(self, "_mp"):
-            self._mp = _lambdify(symbols, self.expr, "mpmath")
         self._arrays({n: float(v) for n, v in kwargs.items()})
-        return self._mp(*(kwargs[n] for n in self.names))
+        missing = [n for n in self.names if n not in kwargs]
+        if missing:
+            raise ValueError(f"missing parameter {missing[0]!r} for {self.label}")
+        if isinstance(self.expr, sp.MatrixBase):
+            if not hasattr(self, "_mp_matrix"):
+                self._mp_matrix = _lambdify(self._symbols, self.expr, "mpmath")
+            return self._mp_matrix(*(kwargs[n] for n in self.names))
+        return self._mp_value([kwargs[n] for n in self.names], record=True)
+
+
+class _Trouble:
+    """The floating-point events of one evaluation (numpy's error callback)."""
+
+    def __init__(self) -> None:
+        self.over = self.invalid = self.divide = self.under = self.blind = False
+
+    @property
+    def any(self) -> bool:
+        return self.over or self.invalid or self.divide or self.under or self.blind
+
+    def __call__(self, kind: str, flag: int) -> None:
+        kind = kind.lower()
+        if "overflow" in kind:
+            self.over = True
+        elif "underflow" in kind:
+            self.under = True
+        elif "divide" in kind:
+            self.divide = True
+        else:
+            self.invalid = True
 
 
 def solve_ivp_strict(rhs: Callable[..., Any], span: tuple[float, float], y0: Any, **kwargs: Any) -> Any:

@@ -7,7 +7,8 @@ import textwrap
 
 import sympy as sp
 
-from ._derivation import Derivation, StepCheck, Verification
+from ._checks import Verification
+from ._derivation import Derivation, StepCheck
 from .symbols import LATEX_NAMES, UNICODE_NAMES
 
 _DISPLAY = {symbol: sp.Symbol(name, **symbol.assumptions0) for symbol, name in UNICODE_NAMES.items()}

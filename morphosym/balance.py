@@ -28,8 +28,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition
-from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from ._numeric import solve_ivp_strict as _solve_ivp

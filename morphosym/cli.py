@@ -12,7 +12,8 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
-from ._derivation import Derivation, UnknownLabelError, Verification, chapter
+from ._checks import Verification
+from ._derivation import Derivation, UnknownLabelError, chapter
 from ._printing import to_latex, to_text
 from .document import verification_record
 

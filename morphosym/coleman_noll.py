@@ -24,8 +24,8 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition
-from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import (
@@ -873,7 +873,7 @@ def reduced_inequality() -> Derivation:
 
 
 def _run_mandel(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    from .growth import _complex_step_gradient
+    from .growth._point import _complex_step_gradient
 
     rng = np.random.default_rng(int(1e6 * p["seed"]))
     shear, bulk = rng.uniform(0.3, 3.0, 2)
@@ -1009,7 +1009,7 @@ def simple_growth_law() -> Derivation:
 
 
 def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    from .growth import _complex_step_gradient, _neo_energy
+    from .growth._point import _complex_step_gradient, _neo_energy
 
     rng = np.random.default_rng(int(1e6 * p["seed"]))
     s1, s2 = rng.uniform(0.6, 1.6, 2)

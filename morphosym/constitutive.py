@@ -19,8 +19,8 @@ from typing import Any
 
 import sympy as sp
 
+from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition
-from ._derivation import sampled_check as _check
 from ._numeric import Parameter
 from .symbols import I1, I2, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
 

@@ -21,7 +21,8 @@ from typing import Any
 import sympy as sp
 
 from . import __version__
-from ._derivation import Derivation, StepCheck, Verification, chapter
+from ._checks import Verification
+from ._derivation import Derivation, StepCheck, chapter
 from ._printing import latex, pretty, prose_latex
 
 __all__ = ["BuildResult", "build", "derivations_tex", "errata_records", "verification_record"]
@@ -70,21 +71,32 @@ class Outcome:
     steps: tuple[StepCheck, ...]
     verification: Verification
     agrees: bool
+    conclusion: StepCheck
 
     @property
     def consistent(self) -> bool:
-        """The verdict matches the comparison with the print (an erratum must disagree)."""
-        return self.agrees == (chapter[self.label].verdict in ("agrees", "definition", "ambiguous"))
+        """The verdict matches the comparison with the print (an erratum must disagree; a derived
+        result has no print to agree with)."""
+        verdict = chapter[self.label].verdict
+        if verdict == "derived":
+            return not self.agrees
+        return self.agrees == (verdict in ("agrees", "definition", "ambiguous"))
 
     @property
     def ok(self) -> bool:
-        """Consistent, every step verified and every check passed."""
-        return self.consistent and all(s.passed for s in self.steps) and self.verification.passed
+        """Consistent, every step verified, the last step the result, and every check passed."""
+        return (
+            self.consistent
+            and all(s.passed for s in self.steps)
+            and self.conclusion.passed
+            and self.verification.passed
+        )
 
 
 def _outcome(label: str) -> Outcome:
     d = chapter[label]
-    return Outcome(label, d.verify_steps(), d.check(), d.agrees_with_printed())
+    verification = d.check() if d.checks else Verification(label, ())
+    return Outcome(label, d.verify_steps(), verification, d.agrees_with_printed(), d.verify_conclusion())
 
 
 def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None = None) -> dict[str, Outcome]:
@@ -125,7 +137,7 @@ def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None =
             if progress and (index % 20 == 0 or index == len(labels)):
                 progress(f"  {index}/{len(labels)} verified")
     for label, outcome in outcomes.items():
-        remember(chapter[label], outcome.steps, outcome.agrees)
+        remember(chapter[label], outcome.steps, outcome.agrees, outcome.conclusion)
     return outcomes
 
 

@@ -56,13 +56,13 @@ def figure_1_3(plt: Any) -> Any:
         where = np.linspace(0.0, radius, 201)
         if factor <= 1.0:
             closed = chapter["1.16a"].twin(r=where, b=radius, D=D_, Q=Q_, U_b=Ub_)
-            numeric = tumour._bvp_sphere(radius, D_, Q_, Ub_, necrotic=False)
+            numeric = tumour.sphere._bvp_sphere(radius, D_, Q_, Ub_, necrotic=False)
         else:
             core = float(tumour.sphere_necrotic_radius(radius, D_, Q_, Ub_))
             rim = where >= core
             closed = np.zeros_like(where)
             closed[rim] = chapter["1.16c"].twin(r=where[rim], rho=core, D=D_, Q=Q_)
-            numeric = tumour._bvp_sphere(radius, D_, Q_, Ub_, necrotic=True)
+            numeric = tumour.sphere._bvp_sphere(radius, D_, Q_, Ub_, necrotic=True)
             axes.axvspan(0.0, core / critical, color="0.85", zorder=0, label="necrotic core of (iii)")
         line = axes.plot(where / critical, closed / Ub_, style, label=f"{name}: closed form")[0]
         marks = np.linspace(0.0, radius, 11)
@@ -87,8 +87,8 @@ def figure_1_5(plt: Any) -> Any:
     solution = tumour.layered()
     times = np.linspace(0.0, solution.t_end, 401)
     marks = np.linspace(0.0, solution.t_end, 11)
-    stress_marks, front_marks = tumour._dimensional_model(
-        {**tumour._DIMENSIONAL, "d": solution.d, "Lh": solution.Lh, "L0": solution.L0}, marks
+    stress_marks, front_marks = tumour.between_walls._dimensional_model(
+        {**tumour.between_walls._DIMENSIONAL, "d": solution.d, "Lh": solution.Lh, "L0": solution.L0}, marks
     )
     figure, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.6))
     left.plot(times, solution.n(times), label="layered(): (1.26)–(1.31)")
@@ -120,7 +120,7 @@ def figure_front_1d(plt: Any) -> Any:
     switch = float(tumour.crossover_time(start, 1.0, 1.0))
     times = np.linspace(0.0, switch + 4.0, 401)
     marks = np.linspace(0.0, switch + 4.0, 13)
-    _, numeric = tumour._front_simulation(
+    _, numeric = tumour.one_d._front_simulation(
         {"a": 1.0, "kappa": 1.0, "u0": 1.0, "l0_over_a": start}, t_end=float(marks[-1])
     )
     full = _nutrient.full_problem(start, 0.03, float(marks[-1]), marks, cells=80)

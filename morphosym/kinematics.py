@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition, zero_test
-from ._derivation import sampled_check as _check
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import J_A, J_G, A_entries, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t

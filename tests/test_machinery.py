@@ -13,7 +13,8 @@ import pytest
 import sympy as sp
 
 from morphosym import Chapter, Constraint, Derivation, Parameter, Step, Twin, chapter
-from morphosym._derivation import relative_error, verify_step, zero_test
+from morphosym._checks import relative_error
+from morphosym._derivation import verify_step, zero_test
 
 x = sp.Symbol("x", positive=True)
 y = sp.Symbol("y", real=True)

@@ -105,7 +105,7 @@ class TestTipStepExtension:
     test_checks_at_drawn_parameters = drawn_checks("1.5a")
 
     def test_extension_is_the_same_at_every_step(self) -> None:
-        lengths = rod._tip_stepping(3.0, 1.0, 0.7, 0.05, 40)
+        lengths = rod.pure_tip_growth._tip_stepping(3.0, 1.0, 0.7, 0.05, 40)
         increments = np.diff(lengths)
         assert np.ptp(increments) < 1e-12 * increments.mean()
 
@@ -122,7 +122,7 @@ class TestTipExtensionLaw:
     def test_before_the_rod_outgrows_the_zone_it_grows_exponentially(self) -> None:
         # the closed form is for l >= a; the simulation shows the earlier exponential phase
         times = np.linspace(0.0, 0.5, 6)
-        lengths = rod._tip_continuum(0.5, 1.0, 1.0, times)
+        lengths = rod.pure_tip_growth._tip_continuum(0.5, 1.0, 1.0, times)
         assert np.allclose(lengths, 0.5 * np.exp(times), rtol=1e-9)
 
     def test_public_rate(self) -> None:

@@ -1,0 +1,267 @@
+"""(1.50): the Cauchy-stress growth law on a material point, displacement and load control."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter, definition
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import Parameter
+from ..symbols import (
+    alpha,
+    k,
+    lambda_,
+    mu,
+    omega,
+    sigma,
+    sigma_star,
+    t,
+)
+from ._common import _INF, _NEO, T11, _root, g_dot, gamma, gamma_0, gamma_inf, sigma_inf
+from ._point import _along, _fd_point, _simulate
+
+# ======================================================================= (1.50) the Cauchy law
+_Gd, _G, _T, _Ts, _K = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*", "K"))
+_LAW_STEP = Step(
+    _eq(g_dot, k * (T11 - sigma_star) * gamma),
+    "(1.50) on G = diag(g, 1, 1) with K = k e1⊗e1 (k > 0): ġ = k (T11 − t*) g",
+    premise=True,
+)
+_KINEMATIC_STEP = Step(
+    _eq(alpha, lambda_ / gamma),
+    "A = F G⁻¹ with F11 = λ: the axial elastic stretch α = λ/g; free lateral faces",
+    premise=True,
+)
+
+
+def _uniaxial_law_step() -> Step:
+    from ..constitutive import neo_hookean, uniaxial_stress
+
+    return Step(
+        _eq(uniaxial_stress(neo_hookean(mu)), _NEO),
+        "T11 = µ(α² − 1/α) from (1.48) with W = µ/2 (I1 − 3), p from T22 = 0 (constitutive.uniaxial_stress)",
+    )
+
+
+@chapter.register("1.50")
+def cauchy_growth_law() -> Derivation:
+    """The Cauchy-stress growth law Ġ = K (T − T*) G (1.50)."""
+    relation = _eq(_Gd, _K * (_T - _Ts) * _G)
+    return definition(
+        "1.50",
+        "Growth driven by the Cauchy stress",
+        "1.3.4",
+        relation,
+        "the growth law of Ramasubramanian and Taber (2008)",
+        note="Stated. Its material-point consequences are (1.50a)–(1.50c); with an evolving target, "
+        "Taber's law (1.50d)–(1.50g).",
+        assumptions=("K a tensor of constant coefficients, T* the homeostatic stress.",),
+    )
+
+
+def _space_displacement() -> dict[str, tuple[float, float]]:
+    return {"lambda": (0.5, 2.0), "sigma_star_over_mu": (-1.5, 2.0), "mu": (0.3, 3.0), "k": (0.2, 3.0)}
+
+
+def _run_cauchy_equilibrium(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    target = p["sigma_star_over_mu"] * p["mu"]
+    rate = p["k"] * p["mu"]  # the relaxation rate is about 3 k µ
+    times = np.array([40.0 / rate])
+    run = _simulate(
+        _fd_point(p["mu"]), "cauchy", "displacement", p["lambda"], (p["k"], 0.0), target, 1.0, times
+    )
+    return d.twin(**{"lambda": p["lambda"]}, sigma_star=target, mu=p["mu"]), run["g"][-1]
+
+
+def _stress_at_equilibrium(result: sp.Basic, printed: sp.Basic) -> bool:
+    """The printed claim T11(∞) = t*: the law at α = λ/g∞ gives t*, at a few values (30 digits)."""
+    for lam, target, modulus in (("1.3", "0.7", "2"), ("0.8", "-0.4", "0.5"), ("1", "3", "1.5")):
+        lam, target, modulus = sp.Rational(lam), sp.Rational(target), sp.Rational(modulus)
+        values = {lambda_: lam, sigma_star: target, mu: modulus}
+        g_inf = sp.N(result.rhs.subs(values), 30)
+        stress = _NEO.subs({alpha: lam / g_inf, mu: modulus})
+        if abs(sp.N(stress - target, 30)) > 1e-20:
+            return False
+    return printed.rhs == sigma_star
+
+
+@chapter.register("1.50a")
+def cauchy_displacement_equilibrium() -> Derivation:
+    """Displacement control: (1.50) brings the material point to g∞ = λ/α*(t*), T11 → t* (1.50a)."""
+    root = _root(sigma_star)
+    return Derivation(
+        label="1.50a",
+        title="Cauchy law, displacement control: homeostasis",
+        section="1.3.4",
+        assumptions=(
+            "The material point: G = diag(g, 1, 1), incompressible neo-Hookean W = µ/2 (I1 − 3), free "
+            "lateral faces, total stretch λ prescribed.",
+        ),
+        steps=(
+            _LAW_STEP,
+            _KINEMATIC_STEP,
+            _uniaxial_law_step(),
+            Step(
+                _eq(sp.Symbol("alpha_eq"), sp.Symbol("alpha_eq")),
+                "ġ = 0 with g > 0 exactly when µ(α² − 1/α) = t*: the unique positive root α*(t*) of (1.2b)",
+                premise=True,
+            ),
+            Step(
+                _eq(gamma_inf, lambda_ / root),
+                "α = λ/g∞ = α*(t*)",
+                solves=sp.Eq(lambda_ / gamma_inf, root),
+            ),
+        ),
+        result=sp.Eq(gamma_inf, lambda_ / root),
+        printed=sp.Eq(sigma_inf, sigma_star),
+        verdict="agrees",
+        agreement=_stress_at_equilibrium,
+        note="The chapter (after Ambrosi and Guana) reports convergence to the homeostatic stress under "
+        "displacement control: T11(∞) = t*, the printed form, holds at g∞ = λ/α*(t*) for every t*, and "
+        "the state is attracting for every k > 0 (1.50b). This is the rod between walls of (1.21a) with "
+        "λ = 1.",
+        parameters=(
+            Parameter(lambda_, 0, _INF, meaning="prescribed total stretch lambda > 0"),
+            Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
+            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of ġ = k(T11 − t*)g to 40/(kµ), T11 from complex-step ∂W/∂A of W(A) and p from "
+                "T22 = 0, α = λ/g",
+                _run_cauchy_equilibrium,
+                _space_displacement(),
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+
+def _run_cauchy_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    target = p["sigma_star_over_mu"] * p["mu"]
+    point = _fd_point(p["mu"])
+    end = 1.0 / (p["k"] * p["mu"])
+    run = _simulate(point, "cauchy", "displacement", p["lambda"], (p["k"], 0.0), target, 1.0, np.array([end]))
+    offset = [abs(point.stress(p["lambda"] / x) - target) for x in (1.0, run["g"][-1])]
+    reference = math.log(offset[1] / offset[0])
+    closed = _along(run["sol"], 0.0, end, lambda y: d.twin(k=p["k"], mu=p["mu"], alpha=p["lambda"] / y[0]))
+    return closed, reference
+
+
+@chapter.register("1.50b")
+def cauchy_displacement_rate() -> Derivation:
+    """Along every path, d ln|T11 − t*|/dt = −k µ (2α² + 1/α) < 0: homeostasis attracts (1.50b)."""
+    f = sp.Symbol("f", real=True)  # T11 − t*
+    law_prime = sp.diff(_NEO, alpha)
+    return Derivation(
+        label="1.50b",
+        title="Cauchy law, displacement control: the distance from homeostasis decays",
+        section="1.3.4",
+        assumptions=("The material point of (1.50a); k > 0.",),
+        steps=(
+            _LAW_STEP,
+            _KINEMATIC_STEP,
+            Step(
+                _eq(sp.Symbol("alpha_dot"), -alpha * k * f),
+                "α̇ = −λ ġ/g² = −α k f with f = T11 − t*",
+                premise=True,
+            ),
+            Step(
+                _eq(law_prime * (-alpha * k * f) / f, -k * mu * (2 * alpha**2 + 1 / alpha)),
+                "ḟ = σ'(α) α̇, so ḟ/f = −k α σ'(α)",
+            ),
+        ),
+        result=sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
+        printed=sp.StrictLessThan(omega, 0),
+        verdict="agrees",
+        agreement=lambda res, prn: bool(res.rhs.is_negative),
+        note="Exact, not linearised: |T11 − t*| decays monotonically at the rate ω(α(t)); at the "
+        "equilibrium ω is the rate (1.21d) of the rod between walls.",
+        parameters=(
+            Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
+            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of the material point; ln|T11 − t*| at the ends (complex-step stress) against "
+                "∫ ω(α(t)) dt by Gauss-Legendre on the dense output",
+                _run_cauchy_rate,
+                _space_displacement(),
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+
+def _run_cauchy_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    load = p["sigma_over_mu"] * p["mu"]
+    target = p["sigma_star_over_mu"] * p["mu"]
+    times = np.array([0.3, 1.0, 2.0]) / (p["k"] * p["mu"])
+    run = _simulate(_fd_point(p["mu"]), "cauchy", "load", load, (p["k"], 0.0), target, p["g0"], times)
+    closed = d.twin(gamma_0=p["g0"], k=p["k"], sigma=load, sigma_star=target, t=times)
+    return closed, run["g"]
+
+
+@chapter.register("1.50c")
+def cauchy_load_growth() -> Derivation:
+    """Load control: g = g₀ e^{k(σ − t*)t}, ever-growing for σ > t*, no attracting homeostasis (1.50c)."""
+    g_t = sp.Function("g", positive=True)(t)
+    law = sp.Eq(sp.Derivative(g_t, t), k * (sigma - sigma_star) * g_t)
+    solution = gamma_0 * sp.exp(k * (sigma - sigma_star) * t)
+    return Derivation(
+        label="1.50c",
+        title="Cauchy law, load control: exponential growth or decay",
+        section="1.3.4",
+        assumptions=("The material point of (1.50a), but the axial stress T11 = σ is prescribed.",),
+        steps=(
+            _LAW_STEP,
+            Step(
+                law,
+                "T11 = σ whatever g (the load fixes α; growth only changes λ = α g)",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(g_t, solution),
+                "solve the linear ODE with g(0) = g₀",
+                ode=(law, {g_t.subs(t, 0): gamma_0}),
+            ),
+        ),
+        result=sp.Eq(gamma, solution),
+        printed=sp.Eq(gamma, solution),
+        verdict="agrees",
+        note="The chapter reports an ever-growing body under prescribed load. Exactly: g grows without "
+        "bound for σ > t*, resorbs to 0 for σ < t*, and is stationary only for σ = t* exactly, a state "
+        "that no perturbation of the load returns to. A prescribed force instead of a Cauchy stress "
+        "gives the same conclusion: the force also fixes α.",
+        parameters=(
+            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
+            Parameter(sigma, meaning="prescribed axial stress sigma (any real)"),
+            Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
+            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of ġ = k(T11 − t*)g with α from T11(α) = σ by brentq at every step, complex-step "
+                "stress",
+                _run_cauchy_load,
+                {
+                    "sigma_over_mu": (-1.0, 2.0),
+                    "sigma_star_over_mu": (-1.0, 2.0),
+                    "mu": (0.3, 3.0),
+                    "k": (0.2, 2.0),
+                    "g0": (0.5, 2.0),
+                },
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+

@@ -1,0 +1,488 @@
+"""(1.51): the Eshelby-stress growth law, the Eshelby stress, homeostasis and passive layers."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter, definition
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import Parameter
+from ..symbols import (
+    alpha,
+    k,
+    mu,
+    omega,
+    shown,
+    sigma_star,
+    t,
+)
+from ._common import (
+    _INF,
+    _NEO,
+    _NEO_ESHELBY,
+    W_,
+    W_s,
+    _h,
+    _root,
+    e_diff,
+    e_star,
+    eps,
+    eps_s,
+    gamma,
+    gamma_0,
+    gamma_inf,
+    k_E,
+    load_bar,
+    mu_p,
+    phi_p,
+    remainder,
+    t_1,
+    t_1s,
+)
+from ._point import (
+    _along,
+    _complex_step_gradient,
+    _fd_point,
+    _mooney_energy,
+    _neo_energy,
+    _Point,
+    _simulate,
+    _uniaxial_numeric,
+)
+from .cauchy import _G, _K, _Gd
+
+# ======================================================================= (1.51) the Eshelby law
+_E, _Es, _P, _A = (sp.MatrixSymbol(n, 3, 3) for n in ("E", "E^*", "P_r", "A"))
+
+
+@chapter.register("1.51")
+def eshelby_growth_law() -> Derivation:
+    """The Eshelby-stress growth law Ġ = K (E − E*) G (1.51)."""
+    relation = _eq(_Gd, _K * (_E - _Es) * _G)
+    return definition(
+        "1.51",
+        "Growth driven by the Eshelby stress",
+        "1.3.4",
+        relation,
+        "the growth law of Ambrosi and Guana (2007)",
+        note="Stated. The chapter does not define the Eshelby stress; (1.51a) does, with its sign.",
+        assumptions=("K constant coefficients, E* the homeostatic Eshelby stress; E defined in (1.51a).",),
+    )
+
+
+@chapter.register("1.51a")
+def eshelby_stress() -> Derivation:
+    """The Eshelby stress E = W 1 − Aᵀ P_r, P_r = ∂W/∂A − p A⁻ᵀ (1.51a)."""
+    W_A = sp.MatrixSymbol("W_A", 3, 3)
+    relation = _eq(_E, W_ * sp.Identity(3) - _A.T * (W_A - sp.Symbol("p") * _A.inverse().T))
+    return definition(
+        "1.51a",
+        "The Eshelby stress and its sign convention",
+        "1.3.4",
+        relation,
+        "Eshelby's energy-momentum tensor, relative to the grown configuration",
+        note="A definition the chapter leaves implicit. E = W 1 − M_r with the Mandel stress M_r = Aᵀ P_r "
+        "of (1.61). Sign convention: Eshelby's original W 1 − Fᵀ P; some authors use the opposite sign "
+        "(Aᵀ P_r − W 1), with which (1.51) and (1.50) agree with the same sign of K. With this one, "
+        "E ≈ −T for small strains (1.51b, 1.51c): the chapter's 'coincides with (1.50) up to a sign'.",
+        assumptions=(
+            "W(A) per unit volume of the grown (stress-free) configuration, ρ_r = 1; P_r the first Piola "
+            "stress relative to it, with the pressure p of incompressibility, so that T = P_r Aᵀ (J_A = 1).",
+        ),
+    )
+
+
+def _run_eshelby_diagonal(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    energy = _mooney_energy(p["C1"], p["C2"])
+    values = []
+    for _ in range(2):  # the state and the homeostatic state
+        s1, s2 = rng.uniform(0.6, 1.6, 2)
+        A = np.diag([s1, s2, 1 / (s1 * s2)])
+        pressure = rng.uniform(-2, 2)
+        P_r = _complex_step_gradient(energy, A) - pressure * np.linalg.inv(A).T
+        T = P_r @ A.T  # (1.48)
+        E = float(energy(A).real) * np.eye(3) - A.T @ P_r  # (1.51a)
+        values.append((T, E, float(energy(A).real)))
+    (T, E, W), (Ts, Es, Ws) = values
+    closed = [d.twin(t1=T[i, i], t1_star=Ts[i, i], W=W, W_star=Ws) for i in range(3)]
+    return closed, [E[i, i] - Es[i, i] for i in range(3)]
+
+
+@chapter.register("1.51b")
+def eshelby_diagonal() -> Derivation:
+    """Diagonal incompressible A: E − E* = −(T − T*) + (W − W*) 1, exactly (1.51b)."""
+    stretches = sp.symbols("a1:3", positive=True)
+    A = sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1]))
+    T = sp.diag(*sp.symbols("T1:4", real=True))
+    P_r = T * A.inv().T  # T = P_r Aᵀ
+    return Derivation(
+        label="1.51b",
+        title="Eshelby against Cauchy stress for diagonal incompressible growth",
+        section="1.3.4",
+        assumptions=("(1.51a) with A and T diagonal (so G diagonal), J_A = 1; any isotropic W, any p.",),
+        steps=(
+            Step(_eq(A.det(), 1), "incompressible diagonal A"),
+            Step(_eq(A.T * P_r, T), "Aᵀ P_r = Aᵀ T A⁻ᵀ = T: diagonal matrices commute"),
+            Step(
+                _eq(e_diff, (W_ - t_1) - (W_s - t_1s)),
+                "so E = W 1 − T, entry by entry, at the state and at the homeostatic state",
+                premise=True,
+            ),
+        ),
+        result=sp.Eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
+        printed=sp.Eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
+        verdict="agrees",
+        note="Exact for diagonal A; the remainder (W − W*) 1 is second order in the strains (1.51c). The "
+        "same holds for every diagonal entry (the check tests all three).",
+        parameters=(
+            Parameter(t_1, meaning="T11 (any real)"),
+            Parameter(t_1s, meaning="homeostatic T*11 (any real)"),
+            Parameter(W_, meaning="strain energy W at the state"),
+            Parameter(W_s, meaning="strain energy W* at the homeostatic state"),
+        ),
+        checks=(
+            _check(
+                "numpy: Mooney-Rivlin W(A), ∂W/∂A by complex steps at random diagonal incompressible A, A* "
+                "and random pressures; E from its definition, T from (1.48)",
+                _run_eshelby_diagonal,
+                {"seed": (0.0, 1.0), "C1": (0.1, 2.0), "C2": (0.0, 1.0)},
+                tolerance=1e-12,
+            ),
+        ),
+    )
+
+
+def _run_eshelby_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    import mpmath
+
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    strains = [float(x) for x in rng.uniform(-1, 1, 4)]
+    pressures = [float(x) for x in rng.uniform(-2, 2, 2)]
+    with mpmath.workdps(80):  # R = O(h²) = 1e-30 out of terms O(1)
+        c1, c2 = mpmath.mpf(p["C1"]), mpmath.mpf(p["C2"])
+        h = mpmath.mpf(10) ** -15
+
+        def energy(A: Any) -> Any:  # Mooney-Rivlin W(A), A an mpmath matrix
+            B = A * A.T
+            first = sum(B[i, i] for i in range(3))
+            second = (first**2 - sum((B * B)[i, i] for i in range(3))) / 2
+            return c1 * (first - 3) + c2 * (second - 3)
+
+        def stresses(e1: Any, e2: Any, pressure: Any) -> tuple[Any, Any]:
+            """E11 and T11 from their definitions (1.51a), (1.48): ∂W/∂A entry by entry."""
+            A = mpmath.diag([1 + e1, 1 + e2, 1 / ((1 + e1) * (1 + e2))])
+            grad = mpmath.matrix(3, 3)
+            for i in range(3):
+                for j in range(3):
+
+                    def along(x: Any, i: int = i, j: int = j) -> Any:
+                        shifted = A.copy()
+                        shifted[i, j] += x
+                        return energy(shifted)
+
+                    grad[i, j] = mpmath.diff(along, 0)
+            P_r = grad - pressure * (A**-1).T
+            E = energy(A) * mpmath.eye(3) - A.T * P_r
+            return E[0, 0], (P_r * A.T)[0, 0]
+
+        E, T = stresses(h * strains[0], h * strains[1], pressures[0])
+        E_s, T_s = stresses(h * strains[2], h * strains[3], pressures[1])
+        reference = ((E - E_s) + (T - T_s)) / h**2  # R/h² from the definitions
+        closed = d.twin.mp(
+            mu=2 * (c1 + c2),
+            epsilon1=strains[0],
+            epsilon2=strains[1],
+            epsilon1_star=strains[2],
+            epsilon2_star=strains[3],
+        )
+    return closed, reference
+
+
+@chapter.register("1.51c")
+def eshelby_small_strain() -> Derivation:
+    """Small strains: E − E* = −(T − T*) + O(ε²), remainder 2µ(ε1² + ε1ε2 + ε2²) − (…)* (1.51c)."""
+    A = sp.diag(1 + _h * eps[0], 1 + _h * eps[1], 1 / ((1 + _h * eps[0]) * (1 + _h * eps[1])))
+    B = A * A.T
+    first = B.trace()
+    energy = mu / 2 * (first - 3)
+    quadratic = 2 * mu * (eps[0] ** 2 + eps[0] * eps[1] + eps[1] ** 2)
+    quadratic_s = quadratic.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True)
+    stress = mu * (B - B[2, 2] * sp.eye(3))  # (1.48), neo-Hookean, p fixed by T33 = 0
+    return Derivation(
+        label="1.51c",
+        title="Small deformations: the Eshelby law is the Cauchy law with the opposite sign",
+        section="1.3.4",
+        assumptions=(
+            "(1.51b); A = diag(1 + hε1, 1 + hε2, ·) incompressible, h → 0; neo-Hookean W = µ/2 (I1 − 3) "
+            "for the expansion, µ the shear modulus (any isotropic W with µ = 2(W₁ + W₂) at I = 3 in "
+            "the check).",
+        ),
+        steps=(
+            Step(
+                _eq(sp.series(energy, _h, 0, 3).removeO(), _h**2 * quadratic),
+                "W = 2µ(ε1² + ε1ε2 + ε2²) h² + O(h³): no linear term (the stress-free state is a minimum)",
+            ),
+            Step(
+                _eq(sp.series(stress[0, 0], _h, 0, 2).removeO(), 2 * mu * _h * (2 * eps[0] + eps[1])),
+                "T11 = 2µ(2ε1 + ε2) h + O(h²) (T33 = 0): the stress is first order",
+            ),
+            Step(
+                _eq(remainder, (W_ - W_s)),
+                "R = (E − E*) + (T − T*) = (W − W*) by (1.51b)",
+                premise=True,
+            ),
+        ),
+        result=sp.Eq(remainder / _h**2, quadratic - quadratic_s),
+        printed=sp.Eq(remainder / _h**2, quadratic - quadratic_s),
+        verdict="agrees",
+        note="So E − E* = −(T − T*) + O(h²) while T − T* = O(h): to first order (1.51) is (1.50) with K "
+        "replaced by −K, the chapter's 'up to a sign' (Ambrosi and Guana). The remainder is second "
+        "order, relative size O(h), and does not vanish in general (for W ≠ W*). The sign matters: "
+        "with the same K the two laws have opposite stability (1.50b, 1.51d).",
+        parameters=(
+            Parameter(mu, 0, _INF, meaning="shear modulus mu > 0"),
+            *(Parameter(s, meaning=f"strain {s.name} (any real)") for s in (*eps, *eps_s)),
+        ),
+        checks=(
+            _check(
+                "mpmath at 80 digits: (E − E*) + (T − T*) of a Mooney-Rivlin solid from the definitions "
+                "(1.51a), (1.48), ∂W/∂A by mpmath.diff, random pressures, strains h ε with h = 1e-15, "
+                "over h², µ = 2(C1 + C2)",
+                _run_eshelby_small,
+                {"seed": (0.0, 1.0), "C1": (0.1, 2.0), "C2": (0.0, 1.0)},
+                tolerance=1e-12,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _run_eshelby_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    point = _fd_point(p["mu"])
+    rate = math.copysign(p["k_abs"], p["k_sign"])
+    target = p["e_star_over_mu"] * p["mu"]
+    if abs(point.eshelby(p["lambda"]) - target) < 1e-3 * p["mu"]:  # not at the equilibrium itself
+        target -= 0.1 * p["mu"]
+    end = 0.3 / (p["k_abs"] * p["mu"])
+    run = _simulate(point, "eshelby", "displacement", p["lambda"], (rate, 0.0), target, 1.0, np.array([end]))
+    # the unstable sign runs away in finite time: stop well before, while g is within a factor 2
+    while run["escaped"] is not None or not 0.5 < run["g"][-1] < 2.0:
+        end = 0.5 * (run["escaped"] or end)
+        run = _simulate(
+            point, "eshelby", "displacement", p["lambda"], (rate, 0.0), target, 1.0, np.array([end])
+        )
+    offsets = [abs(point.eshelby(p["lambda"] / x) - target) for x in (1.0, run["g"][-1])]
+    closed = _along(run["sol"], 0.0, end, lambda y: d.twin(k_E=rate, mu=p["mu"], alpha=p["lambda"] / y[0]))
+    return closed, math.log(offsets[1] / offsets[0])
+
+
+@chapter.register("1.51d")
+def eshelby_displacement_rate() -> Derivation:
+    """Displacement control, (1.51): d ln|E11 − e*|/dt = k_E µ(α² + 2/α), stable only for k_E < 0 (1.51d)."""
+    f = sp.Symbol("f", real=True)
+    return Derivation(
+        label="1.51d",
+        title="Eshelby law, displacement control: homeostasis attracts only with the opposite sign of K",
+        section="1.3.4",
+        assumptions=(
+            "The material point of (1.50a) with ġ = k_E (E11 − e*) g, K = k_E e1⊗e1, λ prescribed.",
+        ),
+        steps=(
+            Step(
+                _eq(mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO, _NEO_ESHELBY),
+                "E11 = W − T11 (1.51b) on the uniaxial path, W = µ/2 (α² + 2/α − 3)",
+            ),
+            Step(
+                _eq(sp.diff(_NEO_ESHELBY, alpha) * (-alpha * k_E * f) / f, k_E * mu * (alpha**2 + 2 / alpha)),
+                "α̇ = −α k_E f with f = E11 − e*, so ḟ/f = −k_E α e'(α), and e'(α) = −µ(α + 2/α²) < 0",
+            ),
+        ),
+        result=sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
+        printed=sp.StrictLessThan(omega, 0),
+        verdict="agrees",
+        agreement=lambda res, prn: bool(res.rhs.subs(k_E, -k).is_negative),
+        note="The chapter reports convergence to homeostasis under displacement control. That holds for "
+        "k_E < 0, the sign that makes (1.51) ≈ (1.50) with k > 0 (1.51c); with k_E > 0 the homeostatic "
+        "state repels (the Eshelby stress grows with g, where the Cauchy stress falls). At α = 1 the "
+        "two rates agree to first order: 3k_E µ against −3kµ.",
+        parameters=(
+            Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
+            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of ġ = k_E(E11 − e*)g with E11 from its definition by complex-step ∂W/∂A; "
+                "ln|E11 − e*| at the ends against ∫ ω(α(t)) dt",
+                _run_eshelby_rate,
+                {
+                    "lambda": (0.7, 1.5),
+                    "e_star_over_mu": (-1.0, 1.0),
+                    "mu": (0.3, 3.0),
+                    "k_abs": (0.2, 2.0),
+                    "k_sign": (-1.0, 1.0),
+                },
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+
+def _run_eshelby_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from ..rod import neo_hookean_stretch
+
+    load, target = p["sigma_over_mu"] * p["mu"], p["e_star_over_mu"] * p["mu"]
+    rate = math.copysign(p["k_abs"], p["k_sign"])
+    times = np.array([0.3, 1.0]) / (p["k_abs"] * p["mu"])
+    run = _simulate(_fd_point(p["mu"]), "eshelby", "load", load, (rate, 0.0), target, p["g0"], times)
+    a = neo_hookean_stretch(load, p["mu"])
+    closed = d.twin(gamma_0=p["g0"], k_E=rate, mu=p["mu"], alpha=a, e_star=target, t=times)
+    return closed, run["g"]
+
+
+@chapter.register("1.51e")
+def eshelby_load_growth() -> Derivation:
+    """Load control, (1.51): g = g₀ exp(k_E (e(α) − e*) t), α fixed by the load: no homeostasis (1.51e)."""
+    g_t = sp.Function("g", positive=True)(t)
+    drive = _NEO_ESHELBY - e_star
+    law = sp.Eq(sp.Derivative(g_t, t), k_E * drive * g_t)
+    solution = gamma_0 * sp.exp(k_E * drive * t)
+    return Derivation(
+        label="1.51e",
+        title="Eshelby law, load control: ever-growing or vanishing",
+        section="1.3.4",
+        assumptions=("The material point of (1.51d), but T11 = σ prescribed: α = α(σ) is constant.",),
+        steps=(
+            Step(law, "E11 = e(α) is fixed with α by the load", premise=True),
+            Step(sp.Eq(g_t, solution), "the linear ODE with g(0) = g₀", ode=(law, {g_t.subs(t, 0): gamma_0})),
+        ),
+        result=sp.Eq(gamma, solution),
+        printed=sp.Eq(gamma, solution),
+        verdict="agrees",
+        note="The chapter's divergent (ever-growing) case under prescribed load: unless e(α(σ)) = e* "
+        "exactly, g grows or resorbs exponentially, for either sign of k_E.",
+        parameters=(
+            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
+            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0 set by the load"),
+            Parameter(e_star, meaning="homeostatic Eshelby stress e* (any real)"),
+            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of ġ = k_E(E11 − e*)g, α from T11(α) = σ by brentq and E11 from its definition "
+                "(complex steps); α for the closed form from (1.2b)",
+                _run_eshelby_load,
+                {
+                    "sigma_over_mu": (-0.8, 2.0),
+                    "e_star_over_mu": (-1.0, 1.0),
+                    "mu": (0.3, 3.0),
+                    "k_abs": (0.2, 2.0),
+                    "k_sign": (-1.0, 1.0),
+                    "g0": (0.5, 2.0),
+                },
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+
+def _run_layers(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    energy_a, energy_p = _neo_energy(p["mu"]), _neo_energy(p["mu_p"])
+    model = _Point(
+        lambda a: _uniaxial_numeric(energy_a, a)[0],
+        lambda a: _uniaxial_numeric(energy_a, a)[1],
+        passive=lambda a: _uniaxial_numeric(energy_p, a)[0],
+        fraction=p["phi"],
+    )
+    load, target = p["sigma_bar_over_mu"] * p["mu"], p["sigma_star_over_mu"] * p["mu"]
+    times = np.array([60.0 / (p["k"] * p["mu"])])
+    run = _simulate(model, "cauchy", "load", load, (p["k"], 0.0), target, 1.0, times)
+    closed = d.twin(sigma_bar=load, sigma_star=target, phi_p=p["phi"], mu=p["mu"], mu_p=p["mu_p"])
+    return closed, run["g"][-1]
+
+
+@chapter.register("1.51f")
+def passive_layer_equilibrium() -> Derivation:
+    """A passive layer in parallel restores homeostasis under load: g∞ = λ∞/α*(t*) (1.51f)."""
+    passive_stretch = _root((load_bar - phi_p * sigma_star) / (1 - phi_p), mu_p)
+    active = _root(sigma_star)
+    lam = sp.Symbol("lambda_inf", positive=True)
+    return Derivation(
+        label="1.51f",
+        title="An active and a passive layer in parallel under load: homeostasis is reached",
+        section="1.3.4",
+        assumptions=(
+            "An active layer (area fraction φ, modulus µ, ġ = k(T11 − t*)g) glued to a passive one "
+            "(1 − φ, µ_p, no growth), sharing the total stretch λ; the mean stress φ T_a + (1 − φ) T_p = "
+            "σ̄ prescribed. Neo-Hookean layers.",
+        ),
+        steps=(
+            Step(
+                _eq(sp.Symbol("equilibrium"), sp.Symbol("equilibrium")),
+                "at equilibrium T_a = t*, so the passive layer carries (σ̄ − φ t*)/(1 − φ) at the stretch λ∞",
+                premise=True,
+            ),
+            Step(
+                _eq(lam, passive_stretch),
+                "λ∞ is the neo-Hookean root (1.2b) for that stress and µ_p",
+                premise=True,
+            ),
+            Step(
+                _eq(gamma_inf, lam / active),
+                "the active layer's elastic stretch λ∞/g∞ = α*(t*)",
+                solves=sp.Eq(lam / gamma_inf, active),
+            ),
+        ),
+        result=sp.Eq(gamma_inf, passive_stretch / active),
+        printed=sp.Eq(gamma_inf, passive_stretch / active),
+        display=sp.Eq(
+            gamma_inf,
+            shown(
+                "layers_51f",
+                r"\frac{\alpha_{\mu_p}\big((\bar{\sigma} - \phi\, t^{*})/(1 - \phi)\big)}"
+                r"{\alpha_{\mu}(t^{*})},\quad \alpha_{\mu}(s) \text{ the positive root of }"
+                r" \mu(\alpha^2 - 1/\alpha) = s \text{ (1.2b)}",
+                "α_µp((σ̄ − φ t*)/(1 − φ)) / α_µ(t*)",
+            ),
+        ),
+        verdict="agrees",
+        note="The chapter reports (after Ambrosi and Guana) that passive layers make homeostasis reachable "
+        "under prescribed load. The reason: the load is shared, so when the active layer grows it "
+        "unloads itself (T_a falls with g at fixed σ̄), as under displacement control. Checked here for "
+        "the Cauchy law; the public material_point also runs the Eshelby law with a passive layer (a "
+        "test shows convergence for k_E < 0).",
+        parameters=(
+            Parameter(load_bar, meaning="mean prescribed stress sigma_bar (any real)"),
+            Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
+            Parameter(phi_p, 0, 1, meaning="active area fraction 0 < phi < 1"),
+            Parameter(mu, 0, _INF, meaning="active modulus mu > 0"),
+            Parameter(mu_p, 0, _INF, meaning="passive modulus mu_p > 0"),
+        ),
+        checks=(
+            _check(
+                "solve_ivp of the active layer's ġ = k(T_a − t*)g with λ from the load balance by brentq at "
+                "every step (complex-step stresses), to late times",
+                _run_layers,
+                {
+                    "sigma_bar_over_mu": (-0.5, 1.5),
+                    "sigma_star_over_mu": (-0.5, 1.0),
+                    "phi": (0.2, 0.8),
+                    "mu": (0.3, 3.0),
+                    "mu_p": (0.3, 3.0),
+                    "k": (0.3, 2.0),
+                },
+                tolerance=1e-8,
+            ),
+        ),
+    )
+
+

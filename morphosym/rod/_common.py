@@ -1,0 +1,79 @@
+"""Shared by the rod records: the 1D constitutive laws of §1.2 and the admissible parameters."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from functools import cache
+from typing import Any
+
+import mpmath
+import sympy as sp
+
+from .._numeric import Parameter
+from .._numeric import invert_increasing as _invert_law
+from ..symbols import (
+    L0,
+    S0,
+    E,
+    a,
+    alpha,
+    alpha_star,
+    dt,
+    k,
+    mu,
+    sigma,
+    sigma_star,
+    t,
+)
+
+# --------------------------------------------------------------------------------- the materials
+#: The two 1D constitutive laws of §1.2, σ as a function of the elastic stretch α.
+HOOKE = E * (alpha - 1)
+NEO_HOOKEAN = mu * (alpha**2 - 1 / alpha)
+LAWS = ("hooke", "neo-hookean")
+
+
+@cache
+def _law(name: str, module: str) -> Callable[[Any, Any], Any]:
+    # lambdified on first use: lambdify at import time would pull in numpy's testing machinery
+    expr, args = {"hooke": (HOOKE, (alpha, E)), "neo-hookean": (NEO_HOOKEAN, (alpha, mu))}[name]
+    return sp.lambdify(args, expr, module)
+
+
+def _hooke(stretch: Any, modulus: Any) -> Any:
+    return _law("hooke", "numpy")(stretch, modulus)
+
+
+def _neo_hookean(stretch: Any, modulus: Any) -> Any:
+    return _law("neo-hookean", "numpy")(stretch, modulus)
+
+
+def _neo_hookean_mp(stretch: Any, modulus: Any) -> Any:
+    return _law("neo-hookean", "mpmath")(stretch, modulus)
+
+
+def _neo_hookean_root_mp(stress: Any, modulus: Any) -> Any:
+    """The stretch carrying ``stress`` on the neo-Hookean law: mpmath findroot at the working precision.
+
+    Started from a bracketed float root, so that the 30-digit root is the law's own, not a formula's.
+    """
+    guess = _invert_law(lambda x: float(_neo_hookean(x, float(modulus))), float(stress))
+    return mpmath.findroot(lambda x: _neo_hookean_mp(x, modulus) - stress, mpmath.mpf(guess))
+
+
+# ------------------------------------------------------------------------------------- parameters
+_INF = math.inf
+P_E = Parameter(E, 0, _INF, meaning="Young's modulus E > 0")
+P_mu = Parameter(mu, 0, _INF, meaning="neo-Hookean modulus mu > 0")
+P_k = Parameter(k, 0, _INF, meaning="growth rate constant k > 0")
+P_t = Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0")
+P_S0 = Parameter(S0, 0, _INF, lower_open=False, meaning="reference position S0 >= 0")
+P_L0 = Parameter(L0, 0, _INF, meaning="initial length L0 > 0")
+P_a = Parameter(a, 0, _INF, meaning="length of the growth zone a > 0")
+P_dt = Parameter(dt, 0, _INF, meaning="time step dt > 0")
+P_sigma = Parameter(sigma, meaning="stress sigma (any real)")
+P_sigma_star = Parameter(sigma_star, meaning="homeostatic stress sigma_star (any real)")
+P_alpha = Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0")
+P_alpha_star = Parameter(alpha_star, 0, _INF, meaning="equilibrium stretch alpha_star > 0")
+

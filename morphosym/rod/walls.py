@@ -1,0 +1,874 @@
+"""§1.2.4: rods growing between walls (Hookean, neo-Hookean, any W) and homeostasis."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from .._numeric import ArrayLike, Parameter
+from .._numeric import invert_increasing as _invert_law
+from .._numeric import solve_ivp_strict as _solve_ivp
+from ..symbols import (
+    E,
+    alpha,
+    alpha_dot,
+    alpha_of,
+    alpha_star,
+    gamma,
+    gamma_dot,
+    gamma_of,
+    gamma_star,
+    k,
+    lambda_,
+    mu,
+    omega,
+    sigma,
+    sigma_of,
+    sigma_prime,
+    sigma_star,
+    t,
+)
+from ._common import (
+    _INF,
+    HOOKE,
+    LAWS,
+    NEO_HOOKEAN,
+    P_E,
+    P_alpha,
+    P_alpha_star,
+    P_k,
+    P_mu,
+    P_sigma_star,
+    P_t,
+    _hooke,
+    _neo_hookean,
+    _neo_hookean_mp,
+    _neo_hookean_root_mp,
+)
+from .elastic import _SPLIT, _positive_root, _root_range, _root_steps
+
+# ===================================================================== §1.2.4 elastic response
+
+
+@chapter.register("1.17")
+def growth_decomposition() -> Derivation:
+    """The fundamental assumption of morphoelasticity, λ = α γ (1.17)."""
+    relation = sp.Eq(lambda_, alpha * gamma)
+    return Derivation(
+        label="1.17",
+        title="Decomposition of the stretch into elastic and growth parts",
+        section="1.2.4",
+        assumptions=("α satisfies a constitutive law H(α, σ) = 0; γ a growth law ∂tγ = G(α, γ, σ).",),
+        steps=(
+            Step(
+                relation, "the geometric stretch is the product of elastic and growth stretch", premise=True
+            ),
+        ),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+    )
+
+
+def _walls_numeric(law: Callable[[float], Any], times: np.ndarray) -> np.ndarray:
+    """σ(t) in a rod between walls, from its primitive statement.
+
+    The growth law ∂γ/∂t = 1, γ(0) = 1 by solve_ivp; the wall constraint ∫ αγ dS0 = L0 with
+    uniform stress (so uniform α): α = 1/γ; the constitutive law evaluated at that α.
+    """
+    times = np.asarray(times, dtype=float)
+    solution = _solve_ivp(lambda _, g: [1.0], (0.0, float(times.max())), [1.0], t_eval=np.sort(times))
+    return np.asarray(law(1.0 / solution.y[0]), dtype=float)
+
+
+def _walls_sigma(law: sp.Basic) -> tuple[tuple[Step, ...], sp.Basic]:
+    """The steps from λ = αγ, λ = 1, γ = 1 + t and a law σ(α) to σ(t)."""
+    stress = sp.factor(sp.together(law.subs(alpha, 1 / (1 + t))))
+    steps = (
+        Step(sp.Eq(lambda_, alpha * gamma), "decomposition (1.17)", premise=True),
+        Step(sp.Eq(lambda_, 1), "the walls keep the length fixed", premise=True),
+        Step(sp.Eq(gamma, 1 + t), "linear uniform growth (1.3a)", premise=True),
+        Step(sp.Eq(alpha, 1 / gamma), "solve λ = αγ = 1 for α", solves=sp.Eq(alpha * gamma, 1)),
+        Step(sp.Eq(sigma, law), "the constitutive law", premise=True),
+        Step(
+            sp.Eq(sigma, stress),
+            "substitute α = 1/(1 + t)",
+            using=((sigma, law), (alpha, 1 / gamma), (gamma, 1 + t)),
+        ),
+    )
+    return steps, stress
+
+
+_WALL_TIMES = np.array([0.05, 0.3, 1.0, 3.0, 10.0, 100.0])
+
+
+def _run_walls_hooke(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    reference = _walls_numeric(lambda x: _hooke(x, p["E"]), _WALL_TIMES)
+    return d.twin(t=_WALL_TIMES, E=p["E"]), reference
+
+
+def _run_walls_neo_hookean(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    reference = _walls_numeric(lambda x: _neo_hookean(x, p["mu"]), _WALL_TIMES)
+    return d.twin(t=_WALL_TIMES, mu=p["mu"]), reference
+
+
+_LATE = np.array([1e10, 1e11, 1e12])
+
+
+def _run_walls_hooke_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    reference = _walls_numeric(lambda x: _hooke(x, p["E"]), _LATE)
+    return np.full(_LATE.shape, d.twin(E=p["E"])), reference
+
+
+def _run_walls_neo_hookean_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    reference = _walls_numeric(lambda x: _neo_hookean(x, p["mu"]), _LATE) / _LATE
+    return np.full(_LATE.shape, d.twin(mu=p["mu"])), reference
+
+
+@chapter.register("1.18")
+def walls_hooke_stress() -> Derivation:
+    """Stress σ = −E t/(1 + t) in a Hookean rod growing between two walls (1.18)."""
+    steps, stress = _walls_sigma(HOOKE)
+    return Derivation(
+        label="1.18",
+        title="Rod between walls, Hookean: compressive stress",
+        section="1.2.4",
+        assumptions=(
+            "A rod growing between two fixed walls: λ = 1.",
+            "Linear uniform growth γ = 1 + t; Hooke's law σ = E(α − 1).",
+        ),
+        steps=steps,
+        result=sp.Eq(sigma, stress),
+        printed=sp.Eq(sigma, -E * t / (1 + t)),
+        verdict="agrees",
+        parameters=(P_t, P_E),
+        checks=(
+            _check(
+                "solve_ivp of ∂γ/∂t = 1, wall constraint α = 1/γ, Hooke's law",
+                _run_walls_hooke,
+                {"E": (0.1, 100.0)},
+            ),
+        ),
+    )
+
+
+@chapter.register("1.18a")
+def walls_hooke_limit() -> Derivation:
+    """As t → ∞ the Hookean wall stress tends to −E: finite (1.18a)."""
+    _, stress = _walls_sigma(HOOKE)
+    return Derivation(
+        label="1.18a",
+        title="Rod between walls, Hookean: the stress stays finite",
+        section="1.2.4",
+        assumptions=("As for (1.18).",),
+        steps=(
+            Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.18)", premise=True),
+            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -E), "the limit t → ∞"),
+        ),
+        result=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
+        printed=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
+        verdict="agrees",
+        note="The chapter's point: only a finite stress −E is needed to compress an ever longer "
+        "rod into the walls, an artefact of the linear law (the stretch α = 1/(1 + t) → 0 costs "
+        "finite stress).",
+        parameters=(P_E,),
+        checks=(
+            _check(
+                "the primitive model (solve_ivp, wall constraint, Hooke) at t = 1e10 … 1e12",
+                _run_walls_hooke_limit,
+                {"E": (0.1, 100.0)},
+            ),
+        ),
+    )
+
+
+def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    modulus = mpmath.mpf(p["mu"])
+
+    def energy(x: Any) -> Any:
+        # incompressible, free lateral faces: principal stretches (x, 1/√x, 1/√x), W = µ/2 (I1 − 3)
+        return modulus / 2 * (x**2 + 2 / x - 3)
+
+    stretches = [mpmath.mpf(p["alpha"]) * j / 4 for j in range(1, 9)]
+    reference = [x * mpmath.diff(energy, x) for x in stretches]
+    closed = [d.twin.mp(alpha=x, mu=modulus) for x in stretches]
+    return closed, reference
+
+
+@chapter.register("1.18b")
+def walls_neo_hookean_law() -> Derivation:
+    """The neo-Hookean law σ = µ(α² − α⁻¹) behind (1.19), misprinted before it (1.18b)."""
+    return Derivation(
+        label="1.18b",
+        title="The neo-Hookean law introduced before (1.19)",
+        section="1.2.4",
+        assumptions=(
+            "The rod is stress free in its initial configuration: σ = 0 at α = 1.",
+            "The 1D law is the uniaxial Cauchy stress of an incompressible neo-Hookean solid "
+            "W = µ/2 (I1 − 3) with free lateral faces (stretches α, α^(−1/2), α^(−1/2)).",
+        ),
+        steps=(
+            Step(sp.Eq(sigma, NEO_HOOKEAN), "the neo-Hookean law of §1.2.1 and of (1.20)", premise=True),
+            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "stress free at α = 1"),
+            Step(
+                sp.Eq(alpha * sp.Derivative(mu / 2 * (alpha**2 + 2 / alpha - 3), alpha), NEO_HOOKEAN),
+                "Cauchy stress σ = α dW/dα of the uniaxial energy",
+            ),
+            Step(
+                sp.Eq(sp.Subs(mu * (alpha**2 + 1 / alpha), alpha, 1), 2 * mu),
+                "the printed '+' sign gives σ = 2µ at α = 1: not stress free",
+            ),
+        ),
+        result=sp.Eq(sigma, NEO_HOOKEAN),
+        printed=sp.Eq(sigma, mu * (alpha**2 + 1 / alpha)),
+        verdict="erratum",
+        note="The sentence before (1.19) gives the neo-Hookean law as σ = µ(α² + α⁻¹). The sign "
+        "is wrong: §1.2.1 and (1.20) use σ = µ(α² − α⁻¹), the '+' law is not stress free at "
+        "α = 1 (σ = 2µ) and it would give a tensile, not compressive, wall stress. Corrected: "
+        "σ = µ(α² − α⁻¹), from which (1.19) follows.",
+        parameters=(P_alpha, P_mu),
+        checks=(
+            _check(
+                "mpmath diff of the uniaxial energy W(α) = µ/2 (α² + 2/α − 3), σ = α W′(α), 30 digits",
+                _run_law_from_energy,
+                {"alpha": (0.2, 3.0), "mu": (0.2, 5.0)},
+                tolerance=1e-25,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+@chapter.register("1.19")
+def walls_neo_hookean_stress() -> Derivation:
+    """Stress σ = µ(1/(1 + t)² − (1 + t)) in a neo-Hookean rod between walls (1.19)."""
+    steps, stress = _walls_sigma(NEO_HOOKEAN)
+    reading = sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - (t + 1)))
+    return Derivation(
+        label="1.19",
+        title="Rod between walls, neo-Hookean: compressive stress",
+        section="1.2.4",
+        assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
+        steps=(*steps, Step(sp.Eq(stress, reading.rhs), "the chapter's arrangement")),
+        result=sp.Eq(sigma, stress),
+        printed=sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - t + 1)),
+        reading=reading,
+        verdict="ambiguous",
+        note="The extraction reads σ = µ(1/(1 + t)² − t + 1), with all parentheses lost (the "
+        "denominator's (1 + t) too). Read literally, − t + 1 is wrong: σ(0) = 2µ, while the rod "
+        "starts stress free. Read as − (t + 1), with the parentheses the extraction drops "
+        "elsewhere, it is exactly the derived σ = µ(1/(1 + t)² − (1 + t)). morphosym takes the "
+        "second reading, the only one consistent with the derivation; if the PDF prints − t + 1, "
+        "it is an erratum.",
+        parameters=(P_t, P_mu),
+        checks=(
+            _check(
+                "solve_ivp of ∂γ/∂t = 1, wall constraint α = 1/γ, neo-Hookean law",
+                _run_walls_neo_hookean,
+                {"mu": (0.1, 100.0)},
+            ),
+        ),
+    )
+
+
+def _unbounded_below(result: sp.Basic, printed: sp.Basic) -> bool:
+    # σ/t → −µ < 0 means σ → −∞, the chapter's claim.
+    return bool(printed.rhs == -sp.oo and sp.sympify(result.rhs).is_negative)
+
+
+@chapter.register("1.19a")
+def walls_neo_hookean_limit() -> Derivation:
+    """The neo-Hookean wall stress is unbounded: σ/t → −µ, σ → −∞ (1.19a)."""
+    _, stress = _walls_sigma(NEO_HOOKEAN)
+    return Derivation(
+        label="1.19a",
+        title="Rod between walls, neo-Hookean: the stress grows without bound",
+        section="1.2.4",
+        assumptions=("As for (1.19).",),
+        steps=(
+            Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.19)", premise=True),
+            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -sp.oo), "the limit t → ∞"),
+            Step(sp.Eq(sp.Limit(stress / t, t, sp.oo), -mu), "at the rate σ ~ −µ t"),
+        ),
+        result=sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
+        printed=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -sp.oo),
+        verdict="agrees",
+        agreement=_unbounded_below,
+        note="The chapter states σ → −∞; morphosym also derives the rate, σ/t → −µ.",
+        parameters=(P_mu,),
+        checks=(
+            _check(
+                "the primitive model (solve_ivp, wall constraint, neo-Hookean) σ/t at t = 1e10 … 1e12",
+                _run_walls_neo_hookean_rate,
+                {"mu": (0.1, 100.0)},
+            ),
+        ),
+    )
+
+
+# ------------------------------------------------------------------------- homeostasis (1.20)
+_HOMEOSTASIS_SPACE = {"sigma_star_over_mu": (-30.0, 30.0), "mu": (0.2, 5.0), "k": (0.2, 5.0)}
+_HOMEOSTASIS_EDGES = (
+    {"sigma_star_over_mu": 1.0, "mu": 1.0, "k": 2.0},
+    {"sigma_star_over_mu": -1.0, "mu": 1.0, "k": 0.5},
+    {"sigma_star_over_mu": float(_SPLIT), "mu": 1.5, "k": 1.0},
+)
+
+
+def _away_from_zero(q: float) -> float:
+    # σ* = 0 makes α* = 1 and the sign claims degenerate: keep draws at |σ*/µ| ≥ 0.01.
+    return q + math.copysign(0.01, q) if q != 0 else 0.01
+
+
+def _homeostasis_numeric(
+    sigma_star_: float, mu_: float, k_: float, horizon: float, method: str = "DOP853"
+) -> Any:
+    """(1.20) itself, in γ: ∂γ/∂t = kγ(σ − σ*), σ = µ(α² − 1/α) at α = 1/γ (walls), γ(0) = 1."""
+
+    def rhs(_: float, y: np.ndarray) -> list[float]:
+        return [k_ * y[0] * (float(_neo_hookean(1.0 / y[0], mu_)) - sigma_star_)]
+
+    return _solve_ivp(rhs, (0.0, horizon), [1.0], dense_output=True, method=method)
+
+
+def _relaxation_time(p: Mapping[str, float]) -> float:
+    # a time over which the path has moved most of the way (rates scale with k µ (2 + |σ*/µ|))
+    return 1.0 / (p["k"] * p["mu"] * (2.0 + abs(p["sigma_star_over_mu"])))
+
+
+def _run_alpha_path(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    sigma_star_ = p["sigma_star_over_mu"] * p["mu"]
+    horizon = 3.0 * _relaxation_time(p)
+    times = np.linspace(0.0, horizon, 10)
+    primitive = _homeostasis_numeric(sigma_star_, p["mu"], p["k"], horizon)
+    derived = _solve_ivp(
+        lambda _, y: [d.twin(alpha=y[0], sigma_star=sigma_star_, mu=p["mu"], k=p["k"])],
+        (0.0, horizon),
+        [1.0],
+        t_eval=times,
+    )
+    return derived.y[0], 1.0 / primitive.sol(times)[0]
+
+
+def _run_equilibrium_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    sigma_star_ = p["sigma_star_over_mu"] * p["mu"]
+    horizon = 40.0 / (p["k"] * p["mu"])
+    solution = _homeostasis_numeric(sigma_star_, p["mu"], p["k"], horizon, method="Radau")
+    return d.twin(sigma_star=sigma_star_, mu=p["mu"]), 1.0 / solution.y[0, -1]
+
+
+def _run_equilibrium_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    modulus = mpmath.mpf(p["mu"])
+    target = mpmath.mpf(p["sigma_star_over_mu"]) * modulus
+    return [d.twin.mp(sigma_star=target, mu=modulus)], [_neo_hookean_root_mp(target, modulus)]
+
+
+@chapter.register("1.20")
+def homeostatic_growth_law() -> Derivation:
+    """Growth towards a homeostatic stress, ∂γ/∂t = kγ(σ − σ*) (1.20)."""
+    law = sp.Eq(gamma_dot, k * gamma * (sigma - sigma_star))
+    return Derivation(
+        label="1.20",
+        title="Stress-driven growth towards a homeostatic stress",
+        section="1.2.4",
+        assumptions=("The body grows until a target (homeostatic) stress σ* is reached.",),
+        steps=(Step(law, "a growth law driven by the departure from the target stress", premise=True),),
+        result=law,
+        printed=law,
+        verdict="definition",
+    )
+
+
+@chapter.register("1.21")
+def homeostatic_stretch_rate() -> Derivation:
+    """Evolution of the elastic stretch between walls, ∂α/∂t = k(ασ* − µ(α³ − 1)) (1.21)."""
+    derivative = sp.Derivative(1 / gamma_of(t), t)
+    rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
+    return Derivation(
+        label="1.21",
+        title="Homeostasis between walls: evolution of the elastic stretch",
+        section="1.2.4",
+        assumptions=(
+            "The rod between two walls: λ = αγ = 1, so γ = 1/α.",
+            "The neo-Hookean law σ = µ(α² − α⁻¹); the growth law (1.20) with rate constant k.",
+        ),
+        steps=(
+            Step(sp.Eq(gamma_dot, k * gamma * (sigma - sigma_star)), "the growth law (1.20)", premise=True),
+            Step(sp.Eq(alpha, 1 / gamma), "the wall constraint", premise=True),
+            Step(
+                sp.Eq(derivative, -sp.Derivative(gamma_of(t), t) / gamma_of(t) ** 2),
+                "chain rule for α = 1/γ",
+            ),
+            Step(
+                sp.Eq(alpha_dot, -gamma_dot / gamma**2),
+                "the same in the rates α̇ = dα/dt, γ̇ = dγ/dt",
+                using=(
+                    (alpha_dot, sp.Derivative(1 / gamma_of(t), t)),
+                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
+                    (gamma, gamma_of(t)),
+                ),
+            ),
+            Step(
+                sp.Eq(alpha_dot, rate),
+                "substitute (1.20), σ = µ(α² − 1/α) and γ = 1/α",
+                using=(
+                    (alpha_dot, -gamma_dot / gamma**2),
+                    (gamma_dot, k * gamma * (sigma - sigma_star)),
+                    (sigma, NEO_HOOKEAN),
+                    (gamma, 1 / alpha),
+                ),
+            ),
+        ),
+        result=sp.Eq(alpha_dot, rate),
+        printed=sp.Eq(alpha_dot, alpha * sigma_star - mu * (alpha**3 - 1)),
+        verdict="erratum",
+        note="The printed (1.21) drops the rate constant k of (1.20): it holds only for k = 1, or "
+        "with time measured in units of 1/k, which the chapter does not say. Corrected: "
+        "∂α/∂t = k[ασ* − µ(α³ − 1)]. The equilibrium α* and the claims that follow do not depend "
+        "on k. The extraction also drops the law's parentheses (σ = µ α2 − α−1).",
+        parameters=(P_alpha, P_sigma_star, P_mu, P_k),
+        checks=(
+            _check(
+                "path: solve_ivp of (1.20) in γ against solve_ivp of the derived ODE in α",
+                _run_alpha_path,
+                _HOMEOSTASIS_SPACE,
+                extra=_HOMEOSTASIS_EDGES,
+            ),
+        ),
+    )
+
+
+@chapter.register("1.21a")
+def homeostatic_equilibrium() -> Derivation:
+    """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (1.21a)."""
+    return Derivation(
+        label="1.21a",
+        title="Homeostasis between walls: the equilibrium stretch α*",
+        section="1.2.4",
+        assumptions=("As for (1.21); equilibrium: the right-hand side of (1.21) vanishes.",),
+        steps=(
+            Step(
+                sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1)),
+                "equilibrium of (1.21): σ(α*) = σ* (k > 0 drops out)",
+                premise=True,
+            ),
+            *_root_steps(alpha_star, sigma_star, "equivalently, the law at α* gives the target stress"),
+        ),
+        result=sp.Eq(alpha_star, _positive_root(sigma_star / mu)),
+        printed=sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1)),
+        verdict="agrees",
+        note="The chapter defines α* implicitly; the closed form, valid over the whole range of "
+        "σ*/µ, is derived here (hyperbolic, Cardano and trigonometric branches of the same root).",
+        parameters=(P_sigma_star, P_mu),
+        constraints=(_root_range(sigma_star),),
+        checks=(
+            _check(
+                "limit t → ∞ of (1.20) in γ, scipy solve_ivp (Radau) to t = 40/(kµ)",
+                _run_equilibrium_limit,
+                _HOMEOSTASIS_SPACE,
+                extra=_HOMEOSTASIS_EDGES,
+            ),
+            _check(
+                "mpmath findroot of σ(α) = σ* on the neo-Hookean law, 30 digits",
+                _run_equilibrium_mpmath,
+                _HOMEOSTASIS_SPACE,
+                tolerance=1e-25,
+                precision="mpmath",
+                extra=_HOMEOSTASIS_EDGES,
+            ),
+        ),
+    )
+
+
+def _run_equilibrium_side(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    q = _away_from_zero(p["sigma_star_over_mu"])
+    sigma_star_ = q * p["mu"]
+    horizon = 40.0 / (p["k"] * p["mu"])
+    solution = _homeostasis_numeric(sigma_star_, p["mu"], p["k"], horizon, method="Radau")
+    return d.twin(sigma_star=sigma_star_), np.sign(1.0 / solution.y[0, -1] - 1.0)
+
+
+def _run_growth_direction(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    q = _away_from_zero(p["sigma_star_over_mu"])
+    sigma_star_ = q * p["mu"]
+    horizon = 3.0 * _relaxation_time({**p, "sigma_star_over_mu": q})
+    solution = _homeostasis_numeric(sigma_star_, p["mu"], p["k"], horizon)
+    growth = solution.sol(np.linspace(0.0, horizon, 25))[0]
+    return np.full(24, d.twin(sigma_star=sigma_star_)), np.sign(np.diff(growth))
+
+
+@chapter.register("1.21b")
+def homeostatic_equilibrium_side() -> Derivation:
+    """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (1.21b)."""
+    law_at = NEO_HOOKEAN.subs(alpha, alpha_star)
+    return Derivation(
+        label="1.21b",
+        title="Homeostasis between walls: a tensile target gives α* > 1, a compressive one α* < 1",
+        section="1.2.4",
+        assumptions=("As for (1.21a).",),
+        steps=(
+            Step(sp.Eq(sigma_star, law_at), "equilibrium: the law at α* gives σ*", premise=True),
+            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "the law vanishes at α = 1 (stress free)"),
+            Step(sp.Gt(sp.diff(law_at, alpha_star), 0, evaluate=False), "and increases strictly"),
+        ),
+        result=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
+        printed=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
+        verdict="agrees",
+        note="Transcribed from the prose: 'If σ* > 0, α* > 1 … if σ* < 0 … α* < 1'.",
+        parameters=(P_sigma_star,),
+        checks=(
+            _check(
+                "sign of α(∞) − 1 from the long-time solution of (1.20) (solve_ivp, Radau)",
+                _run_equilibrium_side,
+                _HOMEOSTASIS_SPACE,
+                extra=_HOMEOSTASIS_EDGES,
+                tolerance=0.0,
+            ),
+        ),
+    )
+
+
+@chapter.register("1.21c")
+def homeostatic_growth_direction() -> Derivation:
+    """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (1.21c)."""
+    rate_at_start = sp.Subs(k * (alpha * sigma_star - mu * (alpha**3 - 1)), alpha, 1)
+    return Derivation(
+        label="1.21c",
+        title="Homeostasis between walls: the rod grows for σ* < 0 and contracts for σ* > 0",
+        section="1.2.4",
+        assumptions=("As for (1.21), starting stress free: α(0) = 1.",),
+        steps=(
+            Step(sp.Eq(rate_at_start, k * sigma_star), "at t = 0, α̇ = kσ*: α moves towards α*"),
+            Step(
+                sp.Eq(alpha_dot, k * (alpha * sigma_star - mu * (alpha**3 - 1))),
+                "(1.21) has the single positive equilibrium α*, which a path from α = 1 cannot cross "
+                "(uniqueness of solutions): α̇ keeps the sign of σ* and α → α* monotonically",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(sp.Derivative(1 / alpha_of(t), t), -sp.Derivative(alpha_of(t), t) / alpha_of(t) ** 2),
+                "γ = 1/α: γ̇ = −α̇/α² has the opposite sign of α̇",
+            ),
+            Step(sp.Eq(gamma_star, 1 / alpha_star), "γ tends to γ* = 1/α*", premise=True),
+        ),
+        result=sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
+        printed=sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
+        verdict="agrees",
+        note="Transcribed from the prose: for a tensile target 'γ decreasing from 1 to γ* = 1/α* … "
+        "the rod contracts', for a compressive one 'the rod grows until the proper compression "
+        "is reached'.",
+        parameters=(P_sigma_star,),
+        checks=(
+            _check(
+                "sign of the increments of γ along the solve_ivp solution of (1.20)",
+                _run_growth_direction,
+                _HOMEOSTASIS_SPACE,
+                extra=_HOMEOSTASIS_EDGES,
+                tolerance=0.0,
+            ),
+        ),
+    )
+
+
+def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    modulus, rate = mpmath.mpf(p["mu"]), mpmath.mpf(p["k"])
+    target = mpmath.mpf(p["sigma_star_over_mu"]) * modulus
+    root = _neo_hookean_root_mp(target, modulus)
+
+    def growth_rhs(g: Any) -> Any:  # (1.20) in γ between walls
+        return rate * g * (_neo_hookean_mp(1 / g, modulus) - target)
+
+    eigenvalue = mpmath.diff(growth_rhs, 1 / root)
+    return [d.twin.mp(k=rate, mu=modulus, alpha_star=root)], [eigenvalue]
+
+
+@chapter.register("1.21d")
+def homeostatic_stability() -> Derivation:
+    """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (1.21d)."""
+    rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
+    slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
+    eigen = -k * mu * (2 * alpha_star**2 + 1 / alpha_star)
+    return Derivation(
+        label="1.21d",
+        title="Homeostasis between walls: α* is linearly stable",
+        section="1.2.4",
+        assumptions=("As for (1.21a).",),
+        steps=(
+            Step(sp.Eq(alpha_dot, rate), "(1.21), with the rate constant k", premise=True),
+            Step(
+                sp.Eq(omega, sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star)),
+                "linearise about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
+                premise=True,
+            ),
+            Step(sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope), "differentiate"),
+            Step(
+                sp.Eq(omega, eigen),
+                "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*)",
+                using=((omega, slope), (sigma_star, NEO_HOOKEAN.subs(alpha, alpha_star))),
+            ),
+            Step(sp.Lt(eigen, 0, evaluate=False), "negative for every α* > 0: stable"),
+        ),
+        result=sp.Eq(omega, eigen),
+        printed=sp.Eq(sp.Limit(alpha_of(t), t, sp.oo), alpha_star),
+        verdict="agrees",
+        agreement=lambda result, printed: bool(sp.sympify(result.rhs).is_negative),
+        note="The chapter does not state the stability; it claims α 'limits to α* as t → ∞', which "
+        "the negative ω confirms locally (and 1.21c globally, for the path from α = 1).",
+        parameters=(P_k, P_mu, P_alpha_star),
+        checks=(
+            _check(
+                "mpmath: α* by findroot on the law, ω by mpmath.diff of (1.20)'s rate in γ, 30 digits",
+                _run_stability_mpmath,
+                _HOMEOSTASIS_SPACE,
+                tolerance=1e-25,
+                precision="mpmath",
+                extra=_HOMEOSTASIS_EDGES,
+            ),
+        ),
+    )
+
+
+def _mooney_uniaxial_mp(c1: Any, c2: Any) -> Callable[[Any], Any]:
+    """σ(α) of a Mooney–Rivlin rod by virtual work, σ = α dW/dα along A = diag(α, α^−½, α^−½)."""
+
+    def energy(x: Any) -> Any:
+        return c1 * (x**2 + 2 / x - 3) + c2 * (2 * x + 1 / x**2 - 3)
+
+    return lambda x: x * mpmath.diff(energy, x)
+
+
+def _run_any_law_stability(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    c1, c2, rate = (mpmath.mpf(p[n]) for n in ("C1", "C2", "k"))
+    law = _mooney_uniaxial_mp(c1, c2)
+    target = mpmath.mpf(p["sigma_star_over_mu"]) * 2 * (c1 + c2)
+    guess = _invert_law(lambda x: float(law(mpmath.mpf(x))), float(target))
+    root = mpmath.findroot(lambda x: law(x) - target, mpmath.mpf(guess))
+
+    def growth_rhs(g: Any) -> Any:  # (1.20) in γ between walls, α = 1/γ
+        return rate * g * (law(1 / g) - target)
+
+    eigenvalue = mpmath.diff(growth_rhs, 1 / root)
+    return [d.twin.mp(k=rate, alpha_star=root, sigma_prime=mpmath.diff(law, root))], [eigenvalue]
+
+
+@chapter.register("1.21e")
+def homeostatic_any_law() -> Derivation:
+    """Any increasing law σ(α) between walls: α* = σ⁻¹(σ*) attracts at ω = −k α* σ'(α*) (1.21e)."""
+    law = sigma_of(alpha)
+    rate = -k * alpha * (law - sigma_star)
+    slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
+    return Derivation(
+        label="1.21e",
+        title="Homeostasis between walls for any material: the equilibrium and its rate",
+        section="1.2.4",
+        assumptions=(
+            "The rod between walls (γ = 1/α) with the growth law (1.20) and any uniaxial law σ(α), e.g. "
+            "constitutive.uniaxial_stress(W) of a user's strain energy; σ increasing.",
+        ),
+        steps=(
+            Step(sp.Eq(alpha_dot, -alpha * gamma_dot / gamma), "α = 1/γ: α̇ = −α γ̇/γ", premise=True),
+            Step(
+                sp.Eq(-alpha * gamma_dot / gamma, rate),
+                "with (1.20): α̇ = −k α (σ(α) − σ*); for µ(α² − 1/α) this is (1.21)",
+                using=((gamma_dot, k * gamma * (law - sigma_star)),),
+            ),
+            Step(
+                sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
+                "linearise about an equilibrium α*, where σ(α*) = σ*",
+            ),
+            Step(
+                sp.Eq(
+                    slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime),
+                    -k * alpha_star * sigma_prime,
+                ),
+                "the first term vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
+                using=((sigma_of(alpha_star), sigma_star),),
+            ),
+        ),
+        result=sp.Eq(omega, -k * alpha_star * sigma_prime),
+        printed=sp.Eq(omega, -k * alpha_star * sigma_prime),
+        verdict="agrees",
+        note="Generalises (1.21a)–(1.21d), which the chapter gives for the neo-Hookean law only: for any "
+        "increasing σ(α) the equilibrium σ(α*) = σ* is unique and attracting (ω < 0); rod.homeostasis(W, "
+        "sigma_star, k) evaluates it for a user's W. For µ(α² − 1/α), σ' = µ(2α + 1/α²) gives (1.21d).",
+        parameters=(
+            P_k,
+            P_alpha_star,
+            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at alpha_star > 0"),
+        ),
+        checks=(
+            _check(
+                "mpmath: a Mooney-Rivlin rod, σ = α dW/dα by mpmath.diff; α* by findroot; ω by mpmath.diff "
+                "of (1.20)'s rate in γ at 1/α*",
+                _run_any_law_stability,
+                {"C1": (0.1, 2.0), "C2": (0.0, 1.0), "k": (0.2, 5.0), "sigma_star_over_mu": (-5.0, 5.0)},
+                tolerance=1e-25,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ===================================================================== public functions
+_TIME = Parameter(sp.Symbol("t", nonnegative=True), 0, _INF, lower_open=False, meaning="time t >= 0")
+_MODULUS = Parameter(
+    sp.Symbol("modulus", positive=True), 0, _INF, meaning="E for 'hooke', mu for 'neo-hookean', > 0"
+)
+
+
+def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> Any:
+    """Stress in a rod growing between two walls with γ = 1 + t, for any W too, (1.18) and (1.19).
+
+    Parameters
+    ----------
+    t : float or array
+        Time, t >= 0.
+    law : {"hooke", "neo-hookean"} or sympy.Expr
+        ``"hooke"``: σ = E(α − 1), (1.18); ``"neo-hookean"``: σ = µ(α² − α⁻¹), (1.19); or a
+        user's strain energy W in I1, I2 with numeric constants, whose uniaxial law (1.48) is
+        used: σ(t) = σ_W(1/(1 + t)), by the same steps as (1.18).
+    modulus : float or array, optional
+        E for Hooke, µ for neo-Hookean; > 0. Not used with a W (its constants are in W).
+
+    Returns
+    -------
+    float or ndarray
+        The (compressive, negative) stress σ(t).
+
+    Raises
+    ------
+    ValueError
+        For an unknown law, t < 0, modulus <= 0, a modulus given with a W, a W with symbolic
+        constants, or a non-finite value, naming the parameter.
+    """
+    if isinstance(law, sp.Basic):
+        if modulus is not None:
+            raise ValueError(
+                "parameter 'modulus' is not used with a strain energy W (its constants are in W)"
+            )
+        time = _TIME.validate(t)
+        stress = _walls_energy_stress(law)
+        out = np.asarray(stress(time), dtype=float) + 0.0
+        return float(out) if time.ndim == 0 else out
+    if law not in LAWS:
+        raise ValueError(
+            f"parameter 'law' must be one of {', '.join(map(repr, LAWS))} or a strain energy W; got {law!r}"
+        )
+    if modulus is None:
+        raise ValueError(f"parameter 'modulus' (> 0) is required for the law {law!r}")
+    time, value = _TIME.validate(t), _MODULUS.validate(modulus)
+    scalar = time.ndim == 0 and value.ndim == 0
+    if law == "hooke":
+        out = chapter["1.18"].twin(t=time, E=value)
+    else:
+        out = chapter["1.19"].twin(t=time, mu=value)
+    return float(out) if scalar else out
+
+
+def _numeric_law(W: sp.Basic) -> sp.Expr:
+    """The uniaxial law σ(α) of a strain energy with numeric constants (1.48), validated."""
+    from ..constitutive import numeric_uniaxial
+
+    return numeric_uniaxial(W)[0]
+
+
+def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
+    # float constants as exact rationals, so that the factor t of σ(t) survives: σ(0) = 0 exactly
+    _, stress = _walls_sigma(sp.nsimplify(_numeric_law(W), rational=True))
+    return sp.lambdify(t, stress, "numpy")
+
+
+@dataclass(frozen=True)
+class Homeostasis:
+    """The homeostatic state of a rod between walls (1.21e).
+
+    Attributes
+    ----------
+    alpha_star : float
+        The equilibrium elastic stretch, σ(α*) = σ*.
+    gamma_star : float
+        The equilibrium growth stretch, 1/α* (the walls keep λ = 1).
+    rate : float
+        ω = −k α* σ'(α*) < 0: perturbations decay as e^{ωt}.
+    law : sympy.Expr
+        The uniaxial law σ(α) used.
+    """
+
+    alpha_star: float
+    gamma_star: float
+    rate: float
+    law: sp.Expr
+
+
+def homeostasis(W: sp.Basic, sigma_star: float, k: float = 1.0) -> Homeostasis:
+    """Homeostatic equilibrium of a rod of any material between walls, α* and ω (1.21e).
+
+    Parameters
+    ----------
+    W : sympy.Expr
+        A strain energy in I1, I2 with numeric constants (e.g. ``constitutive.mooney_rivlin(0.3,
+        0.2)`` or ``constitutive.parse_energy(text)`` with values substituted).
+    sigma_star : float
+        Homeostatic stress σ*, any real value that the law can carry.
+    k : float
+        Growth rate constant of (1.20), k > 0.
+
+    Returns
+    -------
+    Homeostasis
+        α* by a bracketed root of the law, γ* = 1/α*, and the rate ω of (1.21e).
+
+    Raises
+    ------
+    ValueError
+        For a W that is not a strain energy or has symbolic constants, a non-finite σ*, k <= 0, a σ*
+        that no stretch carries, or a law that does not increase at α* (no stable homeostasis).
+    """
+    law = _numeric_law(W)
+    target = float(P_sigma_star.validate(sigma_star))
+    rate_constant = float(P_k.validate(k))
+    stress = sp.lambdify(alpha, law, "math")
+    slope = sp.lambdify(alpha, sp.diff(law, alpha), "math")
+    if not float(slope(1.0)) > 0:
+        raise ValueError(
+            "parameter 'W': its uniaxial law must increase with the stretch (it does not at alpha = 1)"
+        )
+    try:
+        root = _invert_law(lambda x: float(stress(x)), target)
+    except (ValueError, OverflowError):
+        raise ValueError(
+            f"parameter 'sigma_star': no positive stretch carries {target!r} on this W"
+        ) from None
+    steepness = float(slope(root))
+    if not steepness > 0:
+        raise ValueError(
+            f"parameter 'W': its law does not increase at alpha* = {root:.6g} (no stable homeostasis)"
+        )
+    omega_ = chapter["1.21e"].twin(k=rate_constant, alpha_star=root, sigma_prime=steepness)
+    return Homeostasis(alpha_star=root, gamma_star=1.0 / root, rate=omega_, law=law)
+
+
+def homeostatic_stretch(sigma_star: ArrayLike, mu: ArrayLike) -> Any:
+    """Equilibrium stretch α* of a neo-Hookean rod between walls, α σ* = µ(α³ − 1) (1.21a).
+
+    Parameters
+    ----------
+    sigma_star : float or array
+        Homeostatic (target) stress σ*, any real value.
+    mu : float or array
+        Neo-Hookean modulus µ > 0.
+
+    Returns
+    -------
+    float or ndarray
+        The real positive root α*; α* > 1 for σ* > 0, α* < 1 for σ* < 0 (1.21b).
+    """
+    return chapter["1.21a"].twin(sigma_star=sigma_star, mu=mu)

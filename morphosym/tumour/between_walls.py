@@ -1,0 +1,864 @@
+"""§1.2.5, the tumour between walls coupled to stress, Fig 1.5: (1.22)-(1.32) and layered()."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .. import _nutrient
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import ArrayLike, Constraint, Parameter
+from .._numeric import solve_ivp_strict as _solve_ivp
+from ..symbols import (
+    L,
+    L_h,
+    L_n,
+    L_t,
+    S,
+    a,
+    alpha,
+    alpha_h,
+    alpha_h_star,
+    alpha_n,
+    alpha_t,
+    gamma,
+    gamma_dot,
+    kappa,
+    l,
+    l_of,
+    mu,
+    n,
+    s,
+    sigma,
+    sigma_star,
+    t,
+    u,
+    u0,
+    u_of,
+    x,
+)
+from ..symbols import d as d_wall
+from ._common import _INF, _SLACK, P_alpha, P_gamma, P_l, P_u, P_x
+from .one_d import _PHASE1, _PHASE2
+
+# ===================================================================== §1.2.5 the layered tumour
+P_n = Parameter(n, -_INF, _INF, meaning="dimensionless stress n = sigma/|sigma*| (any real)")
+P_L = Parameter(L, 0, _INF, meaning="grown reference length of the tumour L > 0")
+P_Ln = Parameter(L_n, 0, _INF, lower_open=False, meaning="reference length of the necrotic core L_n >= 0")
+P_Lh = Parameter(L_h, 0, _INF, meaning="reference length of the healthy layer L_h > 0")
+P_d = Parameter(d_wall, 0, _INF, meaning="distance to the wall d > 0")
+P_at = Parameter(alpha_t, 0, _INF, meaning="stretch of the tumorous tissue alpha_t > 0")
+P_an = Parameter(alpha_n, 0, _INF, meaning="stretch of the necrotic tissue alpha_n > 0")
+P_ah = Parameter(alpha_h, 0, _INF, meaning="stretch of the healthy tissue alpha_h > 0")
+P_ahs = Parameter(
+    alpha_h_star, 0, _INF, meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0"
+)
+
+_MAGNITUDE = sp.Symbol("|sigma*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
+_STOP = (1 + n) * sp.Heaviside(1 + n)
+_L_of = sp.Function("L", positive=True)
+_DIMLESS_SPACE = {"u0": (0.1, 3.0), "kappa": (0.1, 3.0), "magnitude": (0.1, 10.0)}
+
+
+def _run_dimensionless_law(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    stresses = np.linspace(-0.95, p["n_max"], 6)
+    star = -p["magnitude"]  # σ* < 0
+    sigma_ = stresses * p["magnitude"]
+    alpha_, gamma_, u_star = 0.8, 1.7, 0.6
+    ratio = 1 - sigma_ / star
+    dimensional = p["kappa"] * alpha_ * gamma_ * (u_star * p["u0"]) * ratio * np.heaviside(ratio, 0.5)
+    return d.twin(alpha=alpha_, gamma=gamma_, u=u_star, n=stresses), dimensional / (p["kappa"] * p["u0"])
+
+
+@chapter.register("1.22")
+def stress_growth_law() -> Derivation:
+    """Growth law with a homeostatic stop, ∂t γ = κ α γ u (1 − σ/σ*) H(1 − σ/σ*) (1.22)."""
+    ratio = 1 - sigma / sigma_star
+    law = sp.Eq(gamma_dot, kappa * alpha * gamma * u * ratio * sp.Heaviside(ratio))
+    return Derivation(
+        label="1.22",
+        title="Layered tumour: growth stopped at the homeostatic stress",
+        section="1.2.5",
+        assumptions=(
+            "1D, no distributed load: the stress σ is uniform along necrotic, tumorous and healthy layers.",
+            "Each tissue has a monotone constitutive law, inverted as α_n(σ), α_t(σ), α_h(σ).",
+            "The healthy layer is held by a fixed wall at distance d from the tumour's centre.",
+        ),
+        steps=(Step(law, "(1.7) modified: growth slows as σ nears σ* and stops beyond it", premise=True),),
+        result=law,
+        printed=law,
+        verdict="definition",
+    )
+
+
+@chapter.register("1.23")
+def layered_scalings() -> Derivation:
+    """Dimensionless variables: t = t*/(κ u0), lengths in a, σ = n |σ*|, u = u0 u* (1.23)."""
+    relation = sp.Eq(sigma, n * _MAGNITUDE)
+    return Derivation(
+        label="1.23",
+        title="Layered tumour: the dimensionless variables",
+        section="1.2.5",
+        assumptions=(
+            "t = t*/(κ u0); l = a l*, L = a L*, L0 = a L0*, ℓ = a ℓ*; σ = n |σ*|; u = u0 u*.",
+            "The stars are dropped afterwards.",
+        ),
+        steps=(Step(relation, "the stress scale is the homeostatic stress", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="The extraction garbles the list (1.23); read from the text and from (1.24)–(1.31).",
+    )
+
+
+@chapter.register("1.24")
+def dimensionless_growth_law() -> Derivation:
+    """Dimensionless growth law ∂t γ = α γ u (1 + n) H(1 + n), for σ* < 0 (1.24)."""
+    ratio = 1 - sigma / sigma_star
+    return Derivation(
+        label="1.24",
+        title="Layered tumour: the dimensionless growth law",
+        section="1.2.5",
+        assumptions=("(1.22) in the variables (1.23), with a compressive homeostatic stress σ* < 0.",),
+        steps=(
+            Step(
+                _eq(ratio.subs({sigma: n * _MAGNITUDE, sigma_star: -_MAGNITUDE}), 1 + n),
+                "σ* = −|σ*| < 0: 1 − σ/σ* = 1 + n",
+            ),
+            Step(
+                _eq(kappa * alpha * gamma * (u0 * u) * _STOP / (kappa * u0), alpha * gamma * u * _STOP),
+                "time in units of 1/(κ u0), u in units of u0",
+            ),
+        ),
+        result=sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
+        printed=sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
+        verdict="agrees",
+        note="Holds for σ* < 0 only (the case of Fig 1.5); for σ* > 0 the factor is (1 − n) H(1 − n).",
+        parameters=(P_alpha, P_gamma, P_u, P_n),
+        checks=(
+            _check(
+                "(1.22) evaluated in dimensional variables (σ* < 0) and rescaled by (1.23)",
+                _run_dimensionless_law,
+                {**_DIMLESS_SPACE, "n_max": (0.0, 3.0)},
+            ),
+        ),
+    )
+
+
+def _unit_state(length: float, phase: int | None = None) -> _nutrient.NutrientState:
+    """The numeric nutrient in the units of (1.23): a = 1, u0 = 1 (D = 1, Q = 2)."""
+    return _nutrient.line_nutrient(length, 1.0, 2.0, 1.0, phase)
+
+
+def _run_unit_profile1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    where = np.linspace(0.0, 1.4 * p["l"], 12)
+    state = _unit_state(p["l"], phase=1)
+    return d.twin(x=where, l=p["l"]), np.where(where > p["l"], 1.0, state(np.minimum(where, p["l"])))
+
+
+@chapter.register("1.25")
+def dimensionless_profile1() -> Derivation:
+    """Dimensionless Phase 1 profile u = x² + 1 − l² for x ≤ l (1.25)."""
+    profile = x**2 + 1 - l**2
+    return Derivation(
+        label="1.25",
+        title="Layered tumour, Phase 1: the dimensionless nutrient profile",
+        section="1.2.5",
+        assumptions=("(1.9) in the variables (1.23).",),
+        steps=(
+            Step(
+                _eq(_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, profile),
+                "s = a x, l = a l*, u = u0 u*",
+            ),
+        ),
+        result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
+        printed=sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
+        verdict="agrees",
+        parameters=(P_x, P_l),
+        constraints=(Constraint(l <= 1, "the Phase 1 profile holds only for l <= 1"),),
+        checks=(
+            _check(
+                "numeric BVP u'' = 2, u'(0) = 0, u(l) = 1 (Chebyshev collocation)",
+                _run_unit_profile1,
+                {"l": (0.05, 1.0)},
+            ),
+        ),
+    )
+
+
+def _wall_position(stretches: list[float], lengths: list[float]) -> float:
+    """Current position of the wall: solve_ivp of ds/dS = α(S) through the layers, layer by layer."""
+    position = 0.0
+    for stretch, length in zip(stretches, lengths, strict=True):
+        position = float(_solve_ivp(lambda _, y, c=stretch: [c], (0.0, length), [position]).y[0, -1])
+    return position
+
+
+def _run_wall1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    closed = d.twin(L=p["L"], L_h=p["L_h"], alpha_t=p["alpha_t"], alpha_h=p["alpha_h"])
+    return closed, _wall_position([p["alpha_t"], p["alpha_h"]], [p["L"], p["L_h"]])
+
+
+_LAYER_SPACE = {"L_h": (0.1, 5.0), "alpha_h": (0.2, 2.0)}
+
+
+@chapter.register("1.26")
+def wall_constraint_phase1() -> Derivation:
+    """Phase 1 wall constraint d = L α_t(n) + L_h α_h(n), an implicit equation for n (1.26)."""
+    return Derivation(
+        label="1.26",
+        title="Layered tumour, Phase 1: the wall constraint",
+        section="1.2.5",
+        assumptions=(
+            "The stress is uniform, so each layer has a uniform stretch α_t(n) or α_h(n).",
+            "The tumour's grown reference length is L, the healthy layer's L_h (= d − L0 when the "
+            "tumour starts stress-free at L0).",
+        ),
+        steps=(
+            Step(
+                _eq(
+                    sp.Integral(alpha_t, (S, 0, L)) + sp.Integral(alpha_h, (S, 0, L_h)),
+                    L * alpha_t + L_h * alpha_h,
+                ),
+                "the current lengths of the two layers add up to d",
+            ),
+        ),
+        result=sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
+        printed=sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
+        verdict="agrees",
+        note="The printed middle step integrates the healthy layer over [0, d − L0]: its reference "
+        "length when the tumour starts stress-free at L0, named L_h in the last step.",
+        parameters=(P_L, P_Lh, P_at, P_ah),
+        checks=(
+            _check(
+                "solve_ivp of ds/dS = α through the two layers",
+                _run_wall1,
+                {**_LAYER_SPACE, "L": (0.1, 5.0), "alpha_t": (0.2, 2.0)},
+            ),
+        ),
+    )
+
+
+_GROWTH1 = _STOP * alpha_t * L * (1 - sp.Rational(2, 3) * alpha_t**2 * L**2)
+
+
+def _run_growth1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    stresses = np.linspace(-1.5, p["n_max"], 7)
+    front = p["front"]
+    intake = _unit_state(front, phase=1).intake
+    reference = np.where(stresses > -1, (1 + stresses) * intake, 0.0)
+    lengths = front / p["alpha_t"]
+    return d.twin(n=stresses, alpha_t=p["alpha_t"], L=lengths), reference
+
+
+@chapter.register("1.27")
+def phase1_tumour_growth() -> Derivation:
+    """Phase 1 growth ∂t L = H(1 + n)(1 + n) α_t L (1 − (2/3) α_t² L²) (1.27)."""
+    front = alpha_t * L
+    return Derivation(
+        label="1.27",
+        title="Layered tumour, Phase 1: growth of the tumour",
+        section="1.2.5",
+        assumptions=("(1.24) integrated over the tumour's material; the profile (1.25) with l = α_t L.",),
+        steps=(
+            Step(
+                _eq(sp.Derivative(_L_of(t), t), _STOP * sp.Integral(u_of(s), (s, 0, l))),
+                "∂t L = ∫ ∂t γ dS0 = H(1+n)(1+n) ∫ α γ u dS0 = H(1+n)(1+n) ∫_0^l u ds",
+                premise=True,
+            ),
+            Step(
+                _eq(
+                    sp.Integral(s**2 + 1 - front**2, (s, 0, front)),
+                    front * (1 - sp.Rational(2, 3) * front**2),
+                ),
+                "integrate (1.25) up to the front l = α_t L",
+            ),
+        ),
+        result=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
+        printed=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
+        verdict="agrees",
+        parameters=(P_n, P_at, P_L),
+        constraints=(
+            Constraint(alpha_t * L <= 1 + _SLACK, "Phase 1 holds only while the front alpha_t L <= 1"),
+        ),
+        checks=(
+            _check(
+                "(1 + n) ∫_0^l u with u from the numeric BVP u'' = 2 (Chebyshev collocation)",
+                _run_growth1,
+                {"front": (0.05, 1.0), "alpha_t": (0.2, 2.0), "n_max": (0.0, 2.0)},
+            ),
+        ),
+    )
+
+
+def _run_unit_profile2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    where = np.linspace(0.0, 1.3 * p["l"], 14)
+    state = _unit_state(p["l"], phase=2)
+    return d.twin(x=where, l=p["l"]), np.where(where > p["l"], 1.0, state(np.minimum(where, p["l"])))
+
+
+@chapter.register("1.28")
+def dimensionless_profile2() -> Derivation:
+    """Dimensionless Phase 2 profile u = (x + 1 − l)² on [l − 1, l], 0 below (1.28)."""
+    profile = (x + 1 - l) ** 2
+    return Derivation(
+        label="1.28",
+        title="Layered tumour, Phase 2: the dimensionless nutrient profile",
+        section="1.2.5",
+        assumptions=("(1.12) in the variables (1.23).",),
+        steps=(
+            Step(
+                _eq(_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, profile),
+                "x = a x*, l = a l*, u = u0 u*",
+            ),
+        ),
+        result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
+        printed=sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
+        verdict="agrees",
+        parameters=(P_x, P_l),
+        constraints=(Constraint(l >= 1, "the Phase 2 profile holds only for l >= 1"),),
+        checks=(
+            _check(
+                "numeric free-boundary BVP u'' = 2, u = u' = 0 at the necrotic boundary, u(l) = 1",
+                _run_unit_profile2,
+                {"l": (1.05, 6.0)},
+            ),
+        ),
+    )
+
+
+_GROWTH2 = _STOP / 3
+
+
+def _run_growth2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    stresses = np.linspace(-1.5, p["n_max"], 7)
+    intake = _unit_state(p["front"], phase=2).intake
+    return d.twin(n=stresses), np.where(stresses > -1, (1 + stresses) * intake, 0.0)
+
+
+@chapter.register("1.29")
+def phase2_tumour_growth() -> Derivation:
+    """Phase 2 growth ∂t(L_n + L_t) = H(1 + n)(1 + n)/3 (1.29)."""
+    core = alpha_n * L_n
+    total = sp.Derivative(_L_of(t), t)
+    return Derivation(
+        label="1.29",
+        title="Layered tumour, Phase 2: growth of necrotic plus tumorous tissue",
+        section="1.2.5",
+        assumptions=("As (1.27), with the Phase 2 profile (1.28); the core ends at α_n L_n = l − 1.",),
+        steps=(
+            Step(
+                _eq(sp.Integral((s - core) ** 2, (s, core, core + 1)), sp.Rational(1, 3)),
+                "only the rim [α_n L_n, α_n L_n + 1] takes up nutrient",
+            ),
+        ),
+        result=sp.Eq(total, _GROWTH2),
+        printed=sp.Eq(total, _GROWTH2),
+        verdict="agrees",
+        note="L here is the total grown length L_n + L_t of necrotic and tumorous tissue. The chapter "
+        "writes ∂t(L_n + L), its L being the tumorous length, named L_t in (1.31): notation, not "
+        "mathematics.",
+        parameters=(P_n,),
+        checks=(
+            _check(
+                "(1 + n) ∫_0^l u with u from the numeric free-boundary BVP u'' = 2",
+                _run_growth2,
+                {"front": (1.05, 6.0), "n_max": (0.0, 2.0)},
+            ),
+        ),
+    )
+
+
+def _run_wall2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    front = p["front"]
+    rim = front - _unit_state(front, phase=2).necrotic  # the living rim's current width
+    core = (front - rim) / p["alpha_n"]
+    closed = d.twin(L_n=core, alpha_n=p["alpha_n"], alpha_h=p["alpha_h"], L_h=p["L_h"])
+    reference = _wall_position(
+        [p["alpha_n"], p["alpha_t"], p["alpha_h"]], [core, rim / p["alpha_t"], p["L_h"]]
+    )
+    return closed, reference
+
+
+@chapter.register("1.30")
+def wall_constraint_phase2() -> Derivation:
+    """Phase 2 wall constraint d = L_n α_n + 1 + α_h L_h (1.30)."""
+    return Derivation(
+        label="1.30",
+        title="Layered tumour, Phase 2: the wall constraint",
+        section="1.2.5",
+        assumptions=("Three layers: necrotic L_n, tumorous L_t, healthy L_h; α_t L_t = 1 (1.31).",),
+        steps=(
+            Step(
+                _eq(L_n * alpha_n + L_t * alpha_t + L_h * alpha_h, L_n * alpha_n + 1 + alpha_h * L_h),
+                "the tumorous rim has current length 1",
+                using=((L_t, 1 / alpha_t),),
+            ),
+        ),
+        result=sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
+        printed=sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
+        verdict="agrees",
+        parameters=(P_Ln, P_an, P_ah, P_Lh),
+        checks=(
+            _check(
+                "solve_ivp of ds/dS = α through the three layers, the rim width from the numeric "
+                "free-boundary BVP",
+                _run_wall2,
+                {**_LAYER_SPACE, "front": (1.05, 6.0), "alpha_n": (0.2, 2.0), "alpha_t": (0.2, 2.0)},
+            ),
+        ),
+    )
+
+
+def _run_rim(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    fronts = np.linspace(1.05, p["front"], 4)
+    widths = [x_ - _unit_state(x_, phase=2).necrotic for x_ in fronts]
+    return np.full(fronts.size, d.twin()), widths
+
+
+@chapter.register("1.31")
+def rim_current_length() -> Derivation:
+    """The tumorous tissue spans a current length α_t L_t = 1, the permeation length (1.31)."""
+    return Derivation(
+        label="1.31",
+        title="Layered tumour, Phase 2: the tumorous rim has current length 1",
+        section="1.2.5",
+        assumptions=("Tissue is tumorous where it receives nutrient, necrotic where u = 0 (1.28).",),
+        steps=(
+            Step(_eq(sp.Subs((x + 1 - l) ** 2, x, l - 1), 0), "(1.28) vanishes at x = l − 1"),
+            Step(_eq(l - (l - 1), 1), "the rim [l − 1, l] has length 1 in units of a"),
+        ),
+        result=sp.Eq(alpha_t * L_t, 1),
+        printed=sp.Eq(alpha_t * L_t, 1),
+        verdict="agrees",
+        parameters=(),
+        checks=(
+            _check(
+                "the rim width l − ρ from the numeric free-boundary BVP u'' = 2 (brentq on the flux)",
+                _run_rim,
+                {"front": (1.1, 8.0)},
+            ),
+        ),
+    )
+
+
+# ----------------------------------------------------------------------- the layered solver
+Material = Callable[[float], float]
+
+
+def neo_hookean_material(modulus_ratio: float = 1.0) -> Material:
+    """α(n) of the Fig 1.5 neo-Hookean tissue σ = µ/3 (α² − 1/α), µ = modulus_ratio |σ*| (Fig 1.5).
+
+    Parameters
+    ----------
+    modulus_ratio : float
+        µ/|σ*| > 0; Fig 1.5 takes µ_n = µ_t = µ_h = −σ*, i.e. 1.
+
+    Returns
+    -------
+    callable
+        n ↦ α with n = σ/|σ*|, the real positive root of the cubic (1.2b) with modulus µ/3.
+    """
+    ratio = Parameter(sp.Symbol("modulus_ratio", positive=True), 0, _INF, meaning="mu/|sigma*| > 0")
+    value = float(ratio.validate(modulus_ratio))
+    root = _scalar_root()
+
+    def stretch(stress: float) -> float:
+        return root(stress, value / 3.0)
+
+    return stretch
+
+
+@cache
+def _scalar_root() -> Callable[[float, float], float]:
+    # the closed-form root (1.2b) for scalars: lambdified with ``math``, a Piecewise evaluates one
+    # branch only, some 100 times faster than the array twin inside a root finder
+    record = chapter["1.2b"]
+    return sp.lambdify([sigma, mu], record.result.rhs, "math")
+
+
+_FIG_1_5 = {"d": 3.0, "Lh": 2.5, "t_end": 100.0}
+
+
+def _default_materials() -> dict[str, Material]:
+    return {"n": neo_hookean_material(), "t": neo_hookean_material(), "h": neo_hookean_material()}
+
+
+def _check_materials(materials: Mapping[str, Material], top: float) -> None:
+    if set(materials) != {"n", "t", "h"}:
+        raise ValueError(
+            "parameter 'materials' must map 'n', 't', 'h' to stretch functions alpha(n); "
+            f"got {sorted(materials)}"
+        )
+    grid = np.linspace(-1.0, top, 121)
+    for name, material in materials.items():
+        if not callable(material):
+            raise ValueError(f"material {name!r} must be callable n -> alpha; got {material!r}")
+        values = np.array([float(material(float(g))) for g in grid])
+        if not np.all(np.isfinite(values)) or np.any(values <= 0):
+            raise ValueError(f"material {name!r} must give a finite stretch alpha > 0 for n in [-1, {top:g}]")
+        steps = np.diff(values)
+        if np.any(steps <= 0):
+            where = int(np.argmax(steps <= 0))
+            raise ValueError(
+                f"material {name!r} is not monotone: alpha(n) does not increase between "
+                f"n = {grid[where]:.4g} and n = {grid[where + 1]:.4g} (the chapter needs a monotone law)"
+            )
+
+
+def _stress_root(constraint: Callable[[float], float], start: float = 0.0) -> float:
+    """The n at which the increasing ``constraint(n)`` vanishes: bracketed brentq."""
+    low, high = min(start, -1.0) - 1e-9, max(start, 0.0) + 1e-9
+    for _ in range(200):
+        if constraint(low) <= 0:
+            break
+        low = -1.0 + 2.0 * (low + 1.0) if low < -1.0 else low - 1.0
+    for _ in range(200):
+        if constraint(high) >= 0:
+            break
+        high = 2.0 * high + 1.0
+    if not constraint(low) <= 0 <= constraint(high):
+        raise ValueError("no stress satisfies the wall constraint for these lengths and materials")
+    return _nutrient._root(constraint, low, high)
+
+
+class LayeredTumour:
+    """The solution of the closed systems (1.26)–(1.27) and (1.29)–(1.31), in the variables (1.23).
+
+    Attributes
+    ----------
+    d, Lh, L0, t_end
+        The wall, the healthy layer's reference length, the tumour's initial grown length, the span.
+    t_switch
+        When the front reaches l = 1 (Phase 1 → 2); ``math.inf`` if not within ``t_end``.
+    l_inf
+        The asymptote (1.32) of the front, d − α_h(−1) L_h.
+    n0
+        The initial stress.
+    """
+
+    def __init__(
+        self, d: float, Lh: float, L0: float, t_end: float, materials: Mapping[str, Material]
+    ) -> None:
+        self.d, self.Lh, self.L0, self.t_end = d, Lh, L0, t_end
+        self.materials = dict(materials)
+        _check_materials(self.materials, 1.0)
+        alpha_n_, alpha_t_, alpha_h_ = (self.materials[key] for key in ("n", "t", "h"))
+        self._alpha = (alpha_n_, alpha_t_, alpha_h_)
+        self.n0 = _stress_root(lambda m: L0 * alpha_t_(m) + Lh * alpha_h_(m) - d)
+        if self.n0 <= -1.0:
+            raise ValueError(
+                f"the layers start at or beyond the homeostatic stress (n0 = {self.n0:.6g} <= -1), so "
+                "nothing grows: parameter 'd' must exceed L0 alpha_t(-1) + Lh alpha_h(-1) = "
+                f"{L0 * alpha_t_(-1.0) + Lh * alpha_h_(-1.0):.6g}"
+            )
+        if self.n0 > 0.0:
+            _check_materials(self.materials, self.n0 + 1.0)
+        if alpha_t_(self.n0) * L0 >= 1.0:
+            raise ValueError(
+                f"the tumour starts at or beyond the permeation length (l(0) = {alpha_t_(self.n0) * L0:.6g} "
+                ">= 1, Phase 2): parameter 'L0' must give alpha_t(n0) L0 < 1"
+            )
+        self.l_inf = float(chapter["1.32"].twin(d=d, L_h=Lh, alpha_h_star=alpha_h_(-1.0)))
+        self._solve()
+
+    # -- the two phases --------------------------------------------------------------------------
+    def _stress1(self, length: float) -> float:
+        _, alpha_t_, alpha_h_ = self._alpha
+        return _stress_root(lambda m: length * alpha_t_(m) + self.Lh * alpha_h_(m) - self.d, self.n0)
+
+    def _stress2(self, total: float) -> float:
+        alpha_n_, alpha_t_, alpha_h_ = self._alpha
+        return _stress_root(
+            lambda m: alpha_n_(m) * (total - 1.0 / alpha_t_(m)) + 1.0 + alpha_h_(m) * self.Lh - self.d,
+            self.n0,
+        )
+
+    def _solve(self) -> None:
+        growth1, growth2 = chapter["1.27"].twin, chapter["1.29"].twin
+        alpha_t_ = self._alpha[1]
+
+        def phase1(_: float, y: np.ndarray) -> list[float]:
+            stress = self._stress1(float(y[0]))
+            # (1.27) continued past l = 1 (its constraint ignored): the stages of the step in which
+            # the event l = 1 falls may overshoot it, and must see the smooth Phase 1 law, no kink
+            return [growth1.branch(0, n=stress, alpha_t=alpha_t_(stress), L=float(y[0]))]
+
+        def reaches(_: float, y: np.ndarray) -> float:
+            return alpha_t_(self._stress1(float(y[0]))) * float(y[0]) - 1.0
+
+        reaches.terminal = True  # type: ignore[attr-defined]
+
+        def phase2(_: float, y: np.ndarray) -> list[float]:
+            return [growth2(n=self._stress2(float(y[0])))]
+
+        first = _solve_ivp(
+            phase1, (0.0, self.t_end), [self.L0], events=reaches, dense_output=True, rtol=1e-11
+        )
+        self._first = first.sol
+        if first.t_events[0].size:
+            self.t_switch = float(first.t_events[0][0])
+            start = float(first.y_events[0][0][0])
+            second = _solve_ivp(
+                phase2,
+                (self.t_switch, max(self.t_end, self.t_switch)),
+                [start],
+                dense_output=True,
+                rtol=1e-11,
+            )
+            self._second = second.sol
+        else:
+            self.t_switch = math.inf
+            self._second = None
+
+    def _times(self, t: ArrayLike) -> np.ndarray:
+        return Parameter(
+            sp.Symbol("t"),
+            0,
+            self.t_end,
+            lower_open=False,
+            upper_open=False,
+            meaning=f"time in [0, t_end = {self.t_end:g}]",
+        ).validate(t)
+
+    def _state(self, time: float) -> tuple[int, float]:
+        if time <= self.t_switch:
+            return 1, float(self._first(time)[0])
+        return 2, float(self._second(time)[0])
+
+    def n(self, t: ArrayLike) -> Any:
+        """The dimensionless stress n(t) = σ/|σ*| over both phases (Fig 1.5, left)."""
+        times = self._times(t)
+        out = np.array(
+            [self._stress1(v) if p == 1 else self._stress2(v) for p, v in map(self._state, times.ravel())]
+        )
+        return float(out[0]) if times.ndim == 0 else out.reshape(times.shape)
+
+    def l(self, t: ArrayLike) -> Any:  # noqa: E743 (the chapter's name)
+        """The front l(t) in units of a over both phases (Fig 1.5, right)."""
+        times = self._times(t)
+        alpha_n_, alpha_t_, _ = self._alpha
+        values = []
+        for phase, value in map(self._state, times.ravel()):
+            if phase == 1:
+                values.append(alpha_t_(self._stress1(value)) * value)
+            else:
+                stress = self._stress2(value)
+                values.append(alpha_n_(stress) * (value - 1.0 / alpha_t_(stress)) + 1.0)
+        out = np.array(values)
+        return float(out[0]) if times.ndim == 0 else out.reshape(times.shape)
+
+    def __repr__(self) -> str:
+        return (
+            f"LayeredTumour(d={self.d!r}, Lh={self.Lh!r}, L0={self.L0!r}, t_end={self.t_end!r}, "
+            f"t_switch={self.t_switch:.6g}, l_inf={self.l_inf:.6g})"
+        )
+
+
+def layered(
+    d: float = _FIG_1_5["d"],
+    Lh: float = _FIG_1_5["Lh"],
+    L0: float | None = None,
+    t_end: float = _FIG_1_5["t_end"],
+    materials: Mapping[str, Material] | None = None,
+) -> LayeredTumour:
+    """The stress-coupled layered tumour of Fig 1.5, (1.26)–(1.31), in the variables (1.23) (1.32).
+
+    Parameters
+    ----------
+    d : float
+        Distance from the tumour's centre to the wall, in units of the permeation length a.
+        Default 3 (the chapter gives no value).
+    Lh : float
+        Reference length of the healthy layer, default 2.5.
+    L0 : float, optional
+        Initial grown length of the tumour; default ``d - Lh``, a stress-free start (Fig 1.5).
+    t_end : float
+        End of the solution, in units of 1/(κ u0); default 100.
+    materials : mapping, optional
+        ``{"n": α_n, "t": α_t, "h": α_h}``, each a monotone increasing stretch α(n) of the
+        dimensionless stress n = σ/|σ*|. Default: the Fig 1.5 neo-Hookean tissues
+        σ = µ/3 (α² − 1/α) with µ = −σ* (:func:`neo_hookean_material`).
+
+    Returns
+    -------
+    LayeredTumour
+        With ``t_switch``, ``l_inf`` and the callables ``n(t)``, ``l(t)`` over both phases.
+
+    Raises
+    ------
+    ValueError
+        For non-positive or non-finite lengths, d not larger than the initial lengths, a start at
+        or beyond the homeostatic stress, a start in Phase 2, or a material that is not monotone.
+    """
+    names = {"d": d, "Lh": Lh, "t_end": t_end}
+    if L0 is not None:
+        names["L0"] = L0
+    for name, value in names.items():
+        Parameter(
+            sp.Symbol(name),
+            0,
+            _INF,
+            lower_open=name != "t_end",
+            meaning=f"{name} >= 0" if name == "t_end" else f"{name} > 0",
+        ).validate(value)
+    start = float(d) - float(Lh) if L0 is None else float(L0)
+    if start <= 0:
+        raise ValueError(
+            f"parameter 'd' ({d!r}) must be larger than 'Lh' ({Lh!r}) for a stress-free start (L0 = d - Lh)"
+        )
+    if float(d) <= max(start, float(Lh)):
+        raise ValueError(
+            f"parameter 'd' ({d!r}) must be larger than the initial lengths L0 = {start!r} and Lh = {Lh!r}"
+        )
+    chosen = _default_materials() if materials is None else materials
+    if not isinstance(chosen, Mapping):
+        raise ValueError(
+            f"parameter 'materials' must be a mapping {{'n', 't', 'h'}} -> alpha(n); got {chosen!r}"
+        )
+    return LayeredTumour(float(d), float(Lh), start, float(t_end), chosen)
+
+
+# ------------------------------------------------------------ the dimensional model, for (1.32)
+def _dimensional_model(p: Mapping[str, float], times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The layered tumour in dimensional variables, built from (1.22), the layer constraint and the
+    numeric nutrient BVP: σ from the wall constraint with the dimensional neo-Hookean laws
+    σ = µ_i/3 (α² − 1/α) inverted by brentq, growth ∂t(grown length) = κ (1 − σ/σ*) H ∫_0^l u,
+    the phase switched by the event l = a. Returns σ/|σ*| and l/a at ``times``·1/(κ u0)."""
+    from .._numeric import invert_increasing
+
+    kappa_, u0_, a_, star = p["kappa"], p["u0"], p["a"], -p["magnitude"]
+    D_ = 1.3
+    Q_ = 2 * D_ * u0_ / a_**2
+    moduli = {key: p[f"mu_{key}"] * p["magnitude"] for key in "nth"}
+    wall, healthy = p["d"] * a_, p["Lh"] * a_
+    # the living rim's width, measured on the numeric free-boundary problem of a long line
+    rim = 10 * a_ - _nutrient.line_nutrient(10 * a_, D_, Q_, u0_, phase=2).necrotic
+
+    def stretch(key: str, stress: float) -> float:
+        return invert_increasing(lambda x_: moduli[key] / 3 * (x_**2 - 1 / x_), stress)
+
+    def bracket(constraint: Callable[[float], float]) -> float:
+        return _stress_root(lambda m: constraint(m * p["magnitude"]), 0.0) * p["magnitude"]
+
+    def stress1(grown: float) -> float:
+        return bracket(lambda sg: grown * stretch("t", sg) + healthy * stretch("h", sg) - wall)
+
+    def stress2(grown: float) -> float:
+        return bracket(
+            lambda sg: (
+                stretch("n", sg) * (grown - rim / stretch("t", sg)) + rim + stretch("h", sg) * healthy - wall
+            )
+        )
+
+    def factor(stress: float) -> float:
+        ratio = 1 - stress / star
+        return ratio if ratio > 0 else 0.0
+
+    def phase1(_: float, y: np.ndarray) -> list[float]:
+        sg = stress1(float(y[0]))
+        front = stretch("t", sg) * float(y[0])
+        return [kappa_ * factor(sg) * _nutrient.line_nutrient(front, D_, Q_, u0_, phase=1).intake]
+
+    def phase2(_: float, y: np.ndarray) -> list[float]:
+        sg = stress2(float(y[0]))
+        front = stretch("n", sg) * (float(y[0]) - rim / stretch("t", sg)) + rim
+        return [kappa_ * factor(sg) * _nutrient.line_nutrient(front, D_, Q_, u0_, phase=2).intake]
+
+    def reaches(_: float, y: np.ndarray) -> float:
+        return stretch("t", stress1(float(y[0]))) * float(y[0]) - a_
+
+    reaches.terminal = True  # type: ignore[attr-defined]
+    scale = 1 / (kappa_ * u0_)
+    span = float(times[-1]) * scale
+    first = _solve_ivp(phase1, (0.0, span), [p["L0"] * a_], events=reaches, dense_output=True, rtol=1e-11)
+    switch = float(first.t_events[0][0]) if first.t_events[0].size else math.inf
+    second = None
+    if math.isfinite(switch):
+        second = _solve_ivp(
+            phase2,
+            (switch, max(span, switch)),
+            [float(first.y_events[0][0][0])],
+            dense_output=True,
+            rtol=1e-11,
+        )
+    stresses, fronts = [], []
+    for time in times * scale:
+        if time <= switch:
+            grown = float(first.sol(time)[0])
+            sg = stress1(grown)
+            fronts.append(stretch("t", sg) * grown)
+        else:
+            grown = float(second.sol(time)[0])
+            sg = stress2(grown)
+            fronts.append(stretch("n", sg) * (grown - rim / stretch("t", sg)) + rim)
+        stresses.append(sg)
+    return np.array(stresses) / p["magnitude"], np.array(fronts) / a_
+
+
+def _run_asymptote(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from .._numeric import invert_increasing
+
+    sample = {**_DIMENSIONAL, **p, "d": p["L0"] + p["Lh"]}  # a stress-free start
+    _, fronts = _dimensional_model(sample, np.array([0.0, p["T"]]))
+    healthy = invert_increasing(lambda x_: sample["mu_h"] / 3 * (x_**2 - 1 / x_), -1.0)  # α_h at σ = σ*
+    return d.twin(d=sample["d"], L_h=p["Lh"], alpha_h_star=healthy), fronts[-1]
+
+
+#: the dimensional constants of the independent model (κ, u0, a, |σ*|) and the Fig 1.5 moduli µ_i/|σ*|
+_DIMENSIONAL = {"kappa": 0.7, "u0": 1.4, "a": 0.8, "magnitude": 2.0, "mu_n": 1.0, "mu_t": 1.0, "mu_h": 1.0}
+
+
+@chapter.register("1.32")
+def layered_asymptote() -> Derivation:
+    """Asymptote of the front, l → d − α_h(σ*) L_h as t → ∞ (1.32)."""
+    return Derivation(
+        label="1.32",
+        title="Layered tumour: the asymptotic size",
+        section="1.2.5",
+        assumptions=(
+            "(1.29)–(1.31); growth stops only where 1 + n = 0, so the stress tends to σ* (n → −1).",
+        ),
+        steps=(
+            Step(_eq(sp.Subs(_GROWTH2, n, -1), 0), "(1.29) stops growing at n = −1 only"),
+            Step(
+                _eq(d_wall - alpha_h * L_h, L_n * alpha_n + 1),
+                "(1.30) solved for the front l = α_n L_n + 1",
+                using=((d_wall, L_n * alpha_n + 1 + alpha_h * L_h),),
+            ),
+            Step(sp.Eq(alpha_h, alpha_h_star), "at n = −1 the healthy stretch is α_h(σ*)", premise=True),
+        ),
+        result=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
+        printed=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
+        verdict="agrees",
+        note="Fig 1.5 (µ_i = −σ*): α_h(σ*) is the root of α³ + 3α − 1 = 0, about 0.3222. The approach "
+        "to the asymptote is exponential, not reached in finite time. The size is set by d, the "
+        "healthy tissue's law and σ*, as the chapter concludes.",
+        parameters=(P_d, P_Lh, P_ahs),
+        checks=(
+            _check(
+                "the dimensional model from (1.22), the wall constraint (brentq on σ with the "
+                "dimensional neo-Hookean laws) and the numeric nutrient BVP, integrated to t = T",
+                _run_asymptote,
+                {
+                    "L0": (0.2, 0.9),
+                    "Lh": (1.5, 3.0),
+                    "mu_n": (0.5, 2.0),
+                    "mu_t": (0.5, 2.0),
+                    "mu_h": (0.5, 2.0),
+                    "T": (1500.0, 2000.0),
+                },
+                extra=({"L0": 0.5, "Lh": 2.5, "mu_n": 1.0, "mu_t": 1.0, "mu_h": 1.0, "T": 1500.0},),
+                draws=2,
+            ),
+        ),
+    )
+
+

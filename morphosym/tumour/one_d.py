@@ -1,0 +1,921 @@
+"""§1.2.3, the 1D tumour: the nutrient profiles of both phases, the front laws, t_cr (1.6)-(1.14c)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from .. import _nutrient
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import ArrayLike, Constraint
+from .._numeric import solve_ivp_strict as _solve_ivp
+from ..symbols import (
+    S0,
+    D,
+    Q,
+    S,
+    S_of,
+    a,
+    alpha,
+    gamma,
+    gamma_dot,
+    gamma_of,
+    kappa,
+    l,
+    l0,
+    l_dot,
+    l_of,
+    rho,
+    s,
+    s_of,
+    t,
+    t_cr,
+    u,
+    u0,
+    u_of,
+    x,
+)
+from ._common import (
+    _SLACK,
+    _X,
+    P_D,
+    P_Q,
+    P_S,
+    P_a,
+    P_alpha,
+    P_gamma,
+    P_kappa,
+    P_l,
+    P_l0,
+    P_s,
+    P_t,
+    P_t_cr,
+    P_u,
+    P_u0,
+    P_x,
+    _bvp_line,
+    _line_state,
+)
+
+# ===================================================================== §1.2.3 the 1D tumour
+
+
+@chapter.register("1.6")
+def nutrient_growth_law() -> Derivation:
+    """Growth in proportion to the nutrient intake, ∂t S = κ ∫_0^s u dx (1.6)."""
+    relation = sp.Eq(sp.Derivative(S_of(S0, t), t), kappa * sp.Integral(u_of(x, t), (x, 0, s_of(S0, t))))
+    return Derivation(
+        label="1.6",
+        title="Tumour growth driven by the nutrient intake",
+        section="1.2.3",
+        assumptions=(
+            "A line of tumour: centre at S0 = 0, tip at S0 = L0, in a bath of nutrient at concentration u0.",
+            "S(S0, t) is the grown (stress-free) reference length of the material in [0, S0], s(S0, t) "
+            "its current length; u(x, t) is the line concentration of nutrient.",
+            "No compression by the surrounding tissue (α = 1 in this section).",
+        ),
+        steps=(
+            Step(relation, "any region [0, S0] grows in proportion to its nutrient intake", premise=True),
+        ),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="The left-hand side is the rate of the grown reference length S (not of the current "
+        "length s): differentiating in S0 gives (1.7) with its factor α.",
+    )
+
+
+def _run_local_law(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    kappa_ = mpmath.mpf(p["kappa"])
+    c1, c2, where = mpmath.mpf(p["c1"]), mpmath.mpf(p["c2"]), mpmath.mpf(p["S0"])
+
+    def growth(X: Any) -> Any:
+        return 1 + c1 * X**2
+
+    def stretch(X: Any) -> Any:
+        return 1 + c2 * mpmath.sin(X)
+
+    def nutrient(y: Any) -> Any:
+        return mpmath.exp(-y / 2) * (1 + y)
+
+    def position(X: Any) -> Any:
+        return mpmath.quad(lambda z: stretch(z) * growth(z), [0, X])
+
+    # (1.6): the rate of S at S0 is κ ∫_0^{s(S0)} u; its S0-derivative is the rate of γ
+    reference = mpmath.diff(lambda X: kappa_ * mpmath.quad(nutrient, [0, position(X)]), where)
+    closed = d.twin.mp(kappa=kappa_, alpha=stretch(where), gamma=growth(where), u=nutrient(position(where)))
+    return [closed], [reference]
+
+
+@chapter.register("1.7")
+def local_growth_law() -> Derivation:
+    """Local growth law ∂t γ = κ α γ u, from (1.6) differentiated in S0 (1.7)."""
+    position = s_of(S0, t)
+    intake = kappa * sp.Integral(u_of(x, t), (x, 0, position))
+    leibniz = kappa * u_of(position, t) * sp.Derivative(position, S0)
+    return Derivation(
+        label="1.7",
+        title="Local growth law of the tumour",
+        section="1.2.3",
+        assumptions=(
+            "(1.6), with S(S0, t) = ∫_0^S0 γ dS0 the grown reference length.",
+            "The geometric stretch is λ = ∂s/∂S0 = α γ (1.17).",
+        ),
+        steps=(
+            Step(
+                _eq(S_of(S0, t), sp.Integral(gamma_of(_X, t), (_X, 0, S0))),
+                "the grown reference length is the integral of the growth stretch",
+                premise=True,
+            ),
+            Step(_eq(sp.Derivative(position, S0), alpha * gamma_of(S0, t)), "λ = α γ (1.17)", premise=True),
+            Step(
+                _eq(
+                    sp.Derivative(sp.Integral(gamma_of(_X, t), (_X, 0, S0)), t, S0),
+                    sp.Derivative(gamma_of(S0, t), t),
+                ),
+                "∂S0 of the left-hand side of (1.6) is the rate of γ",
+            ),
+            Step(_eq(sp.Derivative(intake, S0), leibniz), "∂S0 of the right-hand side (Leibniz rule)"),
+            Step(
+                _eq(leibniz, kappa * alpha * gamma_of(S0, t) * u_of(position, t)),
+                "substitute ∂s/∂S0 = α γ",
+                using=((sp.Derivative(position, S0), alpha * gamma_of(S0, t)),),
+            ),
+        ),
+        result=sp.Eq(gamma_dot, kappa * alpha * gamma * u),
+        printed=sp.Eq(gamma_dot, kappa * alpha * gamma * u),
+        verdict="agrees",
+        parameters=(P_kappa, P_alpha, P_gamma, P_u),
+        checks=(
+            _check(
+                "mpmath: ∂/∂S0 of κ ∫_0^{s(S0)} u dx (1.6) by numerical differentiation of quad, for "
+                "γ = 1 + c1 S0², α = 1 + c2 sin S0, u = e^{-x/2}(1 + x) (30 digits)",
+                _run_local_law,
+                {"kappa": (0.1, 3.0), "c1": (0.0, 1.0), "c2": (-0.5, 0.5), "S0": (0.1, 2.0)},
+                tolerance=1e-20,
+                precision="mpmath",
+                draws=2,
+            ),
+        ),
+    )
+
+
+@chapter.register("1.8")
+def nutrient_diffusion() -> Derivation:
+    """Fick's law with uptake, u_t = D u_ss − Q (1.8)."""
+    relation = sp.Eq(sp.Derivative(u_of(s, t), t), D * sp.Derivative(u_of(s, t), (s, 2)) - Q)
+    return Derivation(
+        label="1.8",
+        title="Nutrient diffusion with uptake",
+        section="1.2.3",
+        assumptions=("Fick's law with a constant sink Q, the nutrient consumed by the tumour.",),
+        steps=(Step(relation, "Fick's law of diffusion with a sink term", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+        note="Written in the current configuration, with no transport of nutrient by the growing "
+        "tissue. Where the nutrient is exhausted the sink must stop (u = 0 in the necrotic core), "
+        "which the profiles (1.12) and (1.16) build in.",
+    )
+
+
+_PERMEATION = sp.sqrt(2 * D * u0 / Q)
+_PHASE1 = u0 * (s**2 + a**2 - l**2) / a**2
+_STEADY = sp.Eq(D * sp.Derivative(u_of(s), (s, 2)), Q)
+
+
+def _run_phase1_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    D_, u0_ = p["D"], p["u0"]
+    a_ = p["a"]
+    Q_ = 2 * D_ * u0_ / a_**2
+    length = p["l_over_a"] * a_
+    where = np.linspace(0.0, 1.5 * length, 13)
+    profile = _bvp_line(length, D_, Q_, u0_, necrotic=False)
+    return d.twin(s=where, l=length, a=a_, u0=u0_), profile(where)
+
+
+_LINE_SPACE = {"D": (0.1, 5.0), "u0": (0.1, 5.0), "a": (0.2, 5.0)}
+
+
+@chapter.register("1.9")
+def phase1_nutrient_profile() -> Derivation:
+    """Phase 1 nutrient profile u = u0 (s² + a² − l²)/a² for s ≤ l (1.9)."""
+    general = Q * s**2 / (2 * D) + u0 - Q * l**2 / (2 * D)
+    return Derivation(
+        label="1.9",
+        title="1D tumour, Phase 1: the quasi-static nutrient profile",
+        section="1.2.3",
+        assumptions=(
+            "Diffusion is much faster than growth: (1.8) is solved at steady state, D u'' = Q.",
+            "u(l) = u0 at the front (the bath) and u'(0) = 0 (no flux through the centre).",
+            "The permeation length is a = √(2 D u0/Q).",
+        ),
+        steps=(
+            Step(_STEADY, "quasi-static (1.8): u_t negligible on the growth timescale", premise=True),
+            Step(
+                _eq(u_of(s), general),
+                "the even solution (u'(0) = 0) with u(l) = u0",
+                ode=(_STEADY, {u_of(l): u0}),
+            ),
+            Step(
+                _eq(sp.Subs(sp.Derivative(general, s), s, 0), 0),
+                "zero flux through the centre",
+            ),
+            Step(_eq(a, _PERMEATION), "definition of the permeation length", premise=True),
+            Step(_eq(general, _PHASE1), "write Q/(2D) = u0/a²", using=((a, _PERMEATION),)),
+        ),
+        result=sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
+        printed=sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
+        verdict="agrees",
+        note="The text extraction scrambles the fraction u0/a² and drops the square root of "
+        "a = √(2 D u0/Q); the printed profile is as derived. The profile is non-negative only for "
+        "l ≤ a (Phase 1): at s = 0 it is u0 (1 − l²/a²).",
+        parameters=(P_s, P_l, P_a, P_u0),
+        constraints=(Constraint(l <= a, "the Phase 1 profile holds only for l <= a (no necrotic core)"),),
+        checks=(
+            _check(
+                "scipy solve_bvp of D u'' = Q, u'(0) = 0, u(l) = u0 (Q from a = √(2 D u0/Q))",
+                _run_phase1_profile,
+                {**_LINE_SPACE, "l_over_a": (0.05, 1.0)},
+                extra=({"D": 1.0, "u0": 1.0, "a": 1.0, "l_over_a": 1.0},),
+            ),
+        ),
+    )
+
+
+def _run_permeation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    D_, Q_, u0_ = p["D"], p["Q"], p["u0"]
+
+    def centre(length: float) -> float:
+        return float(_nutrient.line_nutrient(length, D_, Q_, u0_, phase=1).values[-1])
+
+    high = 1.0
+    while centre(high) > 0:
+        high *= 2.0
+    return d.twin(D=D_, Q=Q_, u0=u0_), _nutrient._root(centre, 1e-12 * high, high)
+
+
+@chapter.register("1.9a")
+def permeation_length() -> Derivation:
+    """Permeation length a = √(2 D u0/Q): the longest tumour the nutrient still reaches (1.9a)."""
+    centre = u0 - Q * l**2 / (2 * D)
+    return Derivation(
+        label="1.9a",
+        title="1D tumour: the permeation length of the nutrient",
+        section="1.2.3",
+        assumptions=("The Phase 1 profile (1.9) before a is named: u = u0 + Q (s² − l²)/(2D).",),
+        steps=(
+            Step(_eq(u_of(0), centre), "the profile at the centre", premise=True),
+            Step(_eq(l, _PERMEATION), "u(0) vanishes at l = √(2 D u0/Q)", solves=sp.Eq(centre, 0)),
+        ),
+        result=sp.Eq(a, _PERMEATION),
+        printed=sp.Eq(a, _PERMEATION),
+        verdict="agrees",
+        note="The text extraction drops the square root and the subscript of u0. For l > a the Phase "
+        "1 solution would be negative at the centre: a necrotic core forms (Phase 2).",
+        parameters=(P_D, P_Q, P_u0),
+        checks=(
+            _check(
+                "brentq on l of the numeric Phase 1 BVP (Chebyshev collocation): u(0; l) = 0",
+                _run_permeation,
+                {"D": (0.1, 5.0), "Q": (0.1, 5.0), "u0": (0.1, 5.0)},
+            ),
+        ),
+    )
+
+
+_VELOCITY1 = kappa * u0 / a**2 * (S**3 / 3 + (a**2 - l**2) * S)
+
+
+def _run_velocity1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from scipy.integrate import quad
+
+    length = p["l_over_a"] * p["a"]
+    state = _line_state(length, p, phase=1)
+    where = p["S_over_l"] * length * np.linspace(0.2, 1.0, 5)
+    reference = [p["kappa"] * quad(state, 0.0, w, epsabs=0, epsrel=1e-13)[0] for w in where]
+    return d.twin(S=where, l=length, a=p["a"], kappa=p["kappa"], u0=p["u0"]), reference
+
+
+_FRONT_SPACE = {"a": (0.2, 5.0), "kappa": (0.1, 3.0), "u0": (0.1, 3.0)}
+
+
+@chapter.register("1.10")
+def phase1_material_velocity() -> Derivation:
+    """Phase 1 growth ∂t S = κ u0/a² (S³/3 + (a² − l²) S) (1.10)."""
+    return Derivation(
+        label="1.10",
+        title="1D tumour, Phase 1: growth of the material below S",
+        section="1.2.3",
+        assumptions=("(1.6) with the Phase 1 profile (1.9); α = 1, so S and s coincide.",),
+        steps=(
+            Step(_eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True),
+            Step(
+                _eq(kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S)), _VELOCITY1),
+                "integrate the profile (1.9) over [0, S]",
+            ),
+        ),
+        result=sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
+        printed=sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
+        verdict="agrees",
+        note="The extraction scatters the exponents and the fraction κ u0/a²; the printed form is "
+        "as derived.",
+        parameters=(P_S, P_l, P_a, P_kappa, P_u0),
+        constraints=(
+            Constraint(S <= l, "the material point lies inside the tumour: S <= l"),
+            Constraint(l <= a, "the Phase 1 law holds only for l <= a (no necrotic core)"),
+        ),
+        checks=(
+            _check(
+                "scipy quad of κ u over [0, S], u from the numeric Phase 1 BVP (Chebyshev collocation)",
+                _run_velocity1,
+                {**_FRONT_SPACE, "l_over_a": (0.05, 1.0), "S_over_l": (0.05, 1.0)},
+            ),
+        ),
+    )
+
+
+_FRONT1 = kappa * u0 * l * (1 - 2 * l**2 / (3 * a**2))
+
+
+def _run_front1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    lengths = p["a"] * np.linspace(0.05, p["l_over_a"], 6)
+    reference = [p["kappa"] * _line_state(x_, p, phase=1).intake for x_ in lengths]
+    return d.twin(l=lengths, a=p["a"], kappa=p["kappa"], u0=p["u0"]), reference
+
+
+@chapter.register("1.11")
+def phase1_front_law() -> Derivation:
+    """Phase 1 front law ∂t l = κ u0 l (1 − 2 l²/(3 a²)) (1.11)."""
+    return Derivation(
+        label="1.11",
+        title="1D tumour, Phase 1: the front law",
+        section="1.2.3",
+        assumptions=("(1.10) at the front, S = l.",),
+        steps=(Step(_eq(_VELOCITY1.subs(S, l), _FRONT1), "specialise (1.10) to S = l"),),
+        result=sp.Eq(l_dot, _FRONT1),
+        printed=sp.Eq(l_dot, _FRONT1),
+        verdict="agrees",
+        parameters=(P_l, P_a, P_kappa, P_u0),
+        constraints=(Constraint(l <= a, "the Phase 1 front law holds only for l <= a"),),
+        checks=(
+            _check(
+                "κ ∫_0^l u, u from the numeric Phase 1 BVP (Chebyshev collocation, Clenshaw-Curtis)",
+                _run_front1,
+                {**_FRONT_SPACE, "l_over_a": (0.1, 1.0)},
+            ),
+        ),
+    )
+
+
+_GROWTH = sp.exp(kappa * u0 * t)
+_SOLUTION1 = l0 * _GROWTH / sp.sqrt(1 + 2 * l0**2 * (_GROWTH**2 - 1) / (3 * a**2))
+_T_CR = sp.log((3 * a**2 - 2 * l0**2) / l0**2) / (2 * kappa * u0)
+
+
+def _front_simulation(
+    p: Mapping[str, float], t_end: float | None = None
+) -> tuple[float, Callable[[Any], Any]]:
+    """The quasi-static front: l̇ = κ ∫_0^l u with u from the numeric nutrient BVP at every instant;
+    Phase 1 until the event l = a, Phase 2 after. Returns the event time and l(t)."""
+    a_, rate = p["a"], p["kappa"]
+    start = p["l0_over_a"] * a_
+
+    def phase1(_: float, y: np.ndarray) -> list[float]:
+        return [rate * _line_state(float(y[0]), p, phase=1).intake]
+
+    def phase2(_: float, y: np.ndarray) -> list[float]:
+        return [rate * _line_state(float(y[0]), p, phase=2).intake]
+
+    def reaches(_: float, y: np.ndarray) -> float:
+        return float(y[0]) - a_
+
+    reaches.terminal = True  # type: ignore[attr-defined]
+    first = _solve_ivp(phase1, (0.0, 1e6), [start], events=reaches, dense_output=True)
+    switch = float(first.t_events[0][0])
+    end = switch + 1.0 if t_end is None else max(t_end, switch)
+    second = _solve_ivp(phase2, (switch, end), [a_], dense_output=True)
+
+    def front(time: Any) -> Any:
+        time = np.asarray(time, dtype=float)
+        return np.where(
+            time <= switch, first.sol(np.minimum(time, switch))[0], second.sol(np.maximum(time, switch))[0]
+        )
+
+    return switch, front
+
+
+def _run_solution1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    switch, front = _front_simulation(p)
+    times = switch * np.linspace(0.0, 0.999, 9)  # inside Phase 1 whatever the event's round-off
+    return d.twin(t=times, l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), front(times)
+
+
+_START_SPACE = {**_FRONT_SPACE, "l0_over_a": (0.02, 0.95)}
+
+
+@chapter.register("1.11a")
+def phase1_front_solution() -> Derivation:
+    """Phase 1 front l(t) = l0 e^{κu0t}/√(1 + 2 l0² (e^{2κu0t} − 1)/(3a²)), from l(0) = l0 < a (1.11a)."""
+    w = sp.Function("w", positive=True)
+    bernoulli = sp.Eq(sp.Derivative(w(t), t), -2 * kappa * u0 * w(t) + 4 * kappa * u0 / (3 * a**2))
+    w_solution = 2 / (3 * a**2) + (1 / l0**2 - 2 / (3 * a**2)) * sp.exp(-2 * kappa * u0 * t)
+    ode = sp.Eq(sp.Derivative(l_of(t), t), _FRONT1.subs(l, l_of(t)))
+    return Derivation(
+        label="1.11a",
+        title="1D tumour, Phase 1: the front in closed form",
+        section="1.2.3",
+        assumptions=("(1.11) from l(0) = l0 < a, until the front reaches a.",),
+        steps=(
+            Step(
+                _eq(sp.Derivative(l_of(t) ** -2, t).doit(), -2 * _FRONT1.subs(l, l_of(t)) / l_of(t) ** 3),
+                "(1.11) is a Bernoulli equation: w = l⁻² turns it linear",
+                using=((sp.Derivative(l_of(t), t), _FRONT1.subs(l, l_of(t))),),
+            ),
+            Step(
+                _eq(w(t), w_solution),
+                "the linear equation ẇ = −2κu0 w + 4κu0/(3a²) from w(0) = l0⁻²",
+                ode=(bernoulli, {w(0): 1 / l0**2}),
+            ),
+            Step(_eq(l_of(t), _SOLUTION1), "l = w^(−1/2), solving (1.11)", ode=(ode, {l_of(0): l0})),
+        ),
+        result=sp.Eq(l, _SOLUTION1),
+        printed=sp.Eq(l_dot, _FRONT1),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.checkodesol(ode, sp.Eq(l_of(t), result.rhs))[0],
+        note="Not printed in the chapter, which gives only the ODE (1.11); derived here as a "
+        "reference solution. It solves (1.11) (the agreement checked) and holds until t_cr (1.14a).",
+        parameters=(P_t, P_l0, P_a, P_kappa, P_u0),
+        constraints=(
+            Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),
+            Constraint(
+                t <= _T_CR * (1 + _SLACK),
+                "the Phase 1 solution holds only until t_cr (when l reaches a); use (1.14) or front_1d after",
+            ),
+        ),
+        checks=(
+            _check(
+                "scipy solve_ivp of l̇ = κ ∫_0^l u, u from the numeric BVP at every instant, stopped by "
+                "the event l = a",
+                _run_solution1,
+                _START_SPACE,
+            ),
+        ),
+    )
+
+
+def _run_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    _, front = _front_simulation(p)
+    times = np.log(10.0) / (p["kappa"] * p["u0"]) * np.linspace(0.0, 1.0, 7)  # grows tenfold
+    closed = d.twin(t=times, l0=p["l0_over_a"] * p["a"], kappa=p["kappa"], u0=p["u0"])
+    return closed, front(times)
+
+
+@chapter.register("1.11b")
+def phase1_exponential_growth() -> Derivation:
+    """Phase 1 grows exponentially, l ≈ l0 e^{κ u0 t}, only while l ≪ a (1.11b)."""
+    return Derivation(
+        label="1.11b",
+        title="1D tumour, Phase 1: exponential growth while l ≪ a",
+        section="1.2.3",
+        assumptions=("The closed form (1.11a); the claim below (1.11) that Phase 1 grows exponentially.",),
+        steps=(
+            Step(
+                _eq(sp.Limit(_SOLUTION1, a, sp.oo), l0 * _GROWTH),
+                "far below the permeation length (a → ∞ at fixed l0, t) the growth is exponential",
+            ),
+            Step(
+                _eq(sp.Limit(_FRONT1 / l, l, 0), kappa * u0),
+                "equivalently the specific rate l̇/l of (1.11) tends to κ u0 as l/a → 0",
+            ),
+            Step(
+                _eq(_FRONT1.subs(l, a) / a, kappa * u0 / 3),
+                "but at l = a the specific rate has fallen to κ u0/3",
+            ),
+        ),
+        result=sp.Eq(l, l0 * _GROWTH),
+        printed=sp.Eq(l, l0 * _GROWTH),
+        verdict="agrees",
+        note="The chapter's 'Eq. (1.11) indicates an exponential growth in Phase 1' holds only in the "
+        "limit l ≪ a, with relative error about l²/(3a²); near the crossover Phase 1 grows at a third "
+        "of the exponential rate, so the whole of Phase 1 is not exponential.",
+        parameters=(P_t, P_l0, P_kappa, P_u0),
+        checks=(
+            _check(
+                "scipy solve_ivp of l̇ = κ ∫_0^l u with the numeric BVP, l0/a ≤ 1e-4, over a tenfold growth",
+                _run_exponential,
+                {**_FRONT_SPACE, "l0_over_a": (1e-5, 1e-4)},
+                tolerance=1e-5,
+            ),
+        ),
+    )
+
+
+_PHASE2 = u0 * (x - (l - a)) ** 2 / a**2
+
+
+def _run_phase2_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    D_, u0_, a_ = p["D"], p["u0"], p["a"]
+    Q_ = 2 * D_ * u0_ / a_**2
+    length = p["l_over_a"] * a_
+    where = np.linspace(0.0, 1.3 * length, 14)
+    profile = _bvp_line(length, D_, Q_, u0_, necrotic=True)
+    return d.twin(x=where, l=length, a=a_, u0=u0_), profile(where)
+
+
+@chapter.register("1.12")
+def phase2_nutrient_profile() -> Derivation:
+    """Phase 2 nutrient profile u = u0 (x − (l − a))²/a² on [l − a, l], 0 in the necrotic core (1.12)."""
+    quadratic = Q * (x - rho) ** 2 / (2 * D)
+    steady = sp.Eq(D * sp.Derivative(u_of(x), (x, 2)), Q)
+    return Derivation(
+        label="1.12",
+        title="1D tumour, Phase 2: the nutrient profile with a necrotic core",
+        section="1.2.3",
+        assumptions=(
+            "l > a: the nutrient no longer reaches the centre; u = 0 in the necrotic core x < ρ.",
+            "Quasi-static D u'' = Q where u > 0, u(l) = u0.",
+            "At the necrotic boundary ρ: u(ρ) = 0 and zero flux u'(ρ) = 0 (the flux −D u' is "
+            "continuous and vanishes in the core); u(ρ) = 0 alone would leave ρ undetermined.",
+        ),
+        steps=(
+            Step(steady, "quasi-static (1.8) in the living rim", premise=True),
+            Step(_eq(u_of(x), quadratic), "u(ρ) = 0 with zero flux there", ode=(steady, {u_of(rho): 0})),
+            Step(
+                _eq(sp.Subs(sp.Derivative(quadratic, x), x, rho), 0),
+                "zero flux at the necrotic boundary",
+            ),
+            Step(
+                _eq(rho, l - _PERMEATION),
+                "u(l) = u0 places the boundary one permeation length behind the front",
+                solves=sp.Eq(quadratic.subs(x, l), u0),
+            ),
+            Step(
+                _eq(quadratic.subs(rho, l - a), _PHASE2),
+                "with ρ = l − a and Q/(2D) = u0/a²",
+                using=((a, _PERMEATION),),
+            ),
+        ),
+        result=sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
+        printed=sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
+        verdict="agrees",
+        note="The chapter names the conditions u(l) = u0 and u(l − a) = 0; these fix the quadratic "
+        "only once the width a is given. The width follows from the zero-flux condition u'(l − a) = 0 "
+        "(the chapter's 'u is C¹ by construction'). The extraction scrambles the fraction u0/a².",
+        parameters=(P_x, P_l, P_a, P_u0),
+        constraints=(Constraint(l >= a, "the Phase 2 profile holds only for l >= a (a necrotic core)"),),
+        checks=(
+            _check(
+                "scipy solve_bvp of D u'' = Q with u = u' = 0 at a free necrotic boundary (an unknown "
+                "parameter) and u(l) = u0",
+                _run_phase2_profile,
+                {**_LINE_SPACE, "l_over_a": (1.05, 5.0)},
+            ),
+        ),
+    )
+
+
+def _run_profiles_meet(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    D_, u0_, a_ = p["D"], p["u0"], p["a"]
+    Q_ = 2 * D_ * u0_ / a_**2
+    where = np.linspace(0.0, 1.2 * a_, 13)
+    first = _bvp_line(a_, D_, Q_, u0_, necrotic=False)(where)
+    second = _bvp_line(a_, D_, Q_, u0_, necrotic=True)(where)
+    closed = d.twin(s=where, a=a_, u0=u0_)
+    return np.concatenate((closed, closed)), np.concatenate((first, second))
+
+
+@chapter.register("1.12a")
+def profiles_meet() -> Derivation:
+    """At l = a the Phase 1 and Phase 2 profiles coincide, u = u0 s²/a² (1.12a)."""
+    meeting = u0 * s**2 / a**2
+    return Derivation(
+        label="1.12a",
+        title="1D tumour: the two profiles coincide at l = a",
+        section="1.2.3",
+        assumptions=("(1.9) and (1.12) at the crossover l = a.",),
+        steps=(
+            Step(_eq(_PHASE1.subs(l, a), meeting), "(1.9) at l = a"),
+            Step(_eq(_PHASE2.subs({l: a, x: s}), meeting), "(1.12) at l = a: the core has zero width"),
+        ),
+        result=sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
+        printed=sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
+        verdict="agrees",
+        note="The chapter's 'the profiles (1.9) and (1.12) are identical when l = a'.",
+        parameters=(P_s, P_a, P_u0),
+        checks=(
+            _check(
+                "scipy solve_bvp at l = a, both as the Phase 1 problem (zero flux at 0) and as the Phase 2 "
+                "free-boundary problem",
+                _run_profiles_meet,
+                _LINE_SPACE,
+            ),
+        ),
+    )
+
+
+def _run_front2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    lengths = p["a"] * np.linspace(1.0 + 1e-6, p["l_over_a"], 5)
+    reference = [p["kappa"] * _line_state(x_, p, phase=2).intake for x_ in lengths]
+    return d.twin(a=p["a"], kappa=p["kappa"], u0=p["u0"]) * np.ones(lengths.size), reference
+
+
+@chapter.register("1.13")
+def phase2_front_law() -> Derivation:
+    """Phase 2 front law ∂t l = κ u0 a/3, independent of l (1.13)."""
+    return Derivation(
+        label="1.13",
+        title="1D tumour, Phase 2: the front law",
+        section="1.2.3",
+        assumptions=("(1.6) at the front with the Phase 2 profile (1.12).",),
+        steps=(
+            Step(
+                _eq(kappa * sp.Integral(_PHASE2, (x, l - a, l)), kappa * u0 * a / 3),
+                "only the living rim [l − a, l] takes up nutrient",
+            ),
+        ),
+        result=sp.Eq(l_dot, kappa * u0 * a / 3),
+        printed=sp.Eq(l_dot, kappa * u0 * a / 3),
+        verdict="agrees",
+        parameters=(P_a, P_kappa, P_u0),
+        checks=(
+            _check(
+                "κ ∫_0^l u, u from the numeric free-boundary BVP (Chebyshev collocation, brentq on the flux)",
+                _run_front2,
+                {**_FRONT_SPACE, "l_over_a": (1.1, 6.0)},
+            ),
+        ),
+    )
+
+
+_SOLUTION2 = a + kappa * u0 * a * (t - t_cr) / 3
+
+
+def _run_solution2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    def phase2(_: float, y: np.ndarray) -> list[float]:
+        return [p["kappa"] * _line_state(float(y[0]), p, phase=2).intake]
+
+    times = p["t_cr"] + np.linspace(0.0, p["T"], 7)
+    numeric = _solve_ivp(phase2, (times[0], times[-1]), [p["a"]], t_eval=times)
+    return d.twin(t=times, t_cr=p["t_cr"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), numeric.y[0]
+
+
+@chapter.register("1.14")
+def phase2_front_solution() -> Derivation:
+    """Phase 2 front l(t) = a + κ u0 a (t − t_cr)/3: linear growth (1.14)."""
+    return Derivation(
+        label="1.14",
+        title="1D tumour, Phase 2: linear growth of the front",
+        section="1.2.3",
+        assumptions=("(1.13) from l(t_cr) = a.",),
+        steps=(
+            Step(
+                _eq(l_of(t), _SOLUTION2),
+                "integrate (1.13) from the crossover",
+                ode=(sp.Eq(sp.Derivative(l_of(t), t), kappa * u0 * a / 3), {l_of(t_cr): a}),
+            ),
+        ),
+        result=sp.Eq(l, _SOLUTION2),
+        printed=sp.Eq(l, _SOLUTION2),
+        verdict="agrees",
+        note="Phase 2 is exactly linear in the quasi-static model (not only asymptotically).",
+        parameters=(P_t, P_t_cr, P_a, P_kappa, P_u0),
+        constraints=(Constraint(t >= t_cr, "the Phase 2 law holds only after the crossover: t >= t_cr"),),
+        checks=(
+            _check(
+                "scipy solve_ivp of l̇ = κ ∫_0^l u from l(t_cr) = a, u from the numeric free-boundary BVP",
+                _run_solution2,
+                {**_FRONT_SPACE, "t_cr": (0.0, 5.0), "T": (0.1, 10.0)},
+            ),
+        ),
+    )
+
+
+def _run_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    switch, _ = _front_simulation(p)
+    return d.twin(l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), switch
+
+
+@chapter.register("1.14a")
+def crossover() -> Derivation:
+    """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the Phase 1 front reaches a (1.14a)."""
+    return Derivation(
+        label="1.14a",
+        title="1D tumour: the crossover time t_cr",
+        section="1.2.3",
+        assumptions=(
+            "(1.11a) from l0 < a; t_cr is 'the time at which the exponential growth ... reaches l = a'.",
+        ),
+        steps=(
+            Step(
+                _eq(t_cr, _T_CR),
+                "solve l(t_cr) = a with (1.11a)",
+                solves=sp.Eq(_SOLUTION1.subs(t, t_cr), a),
+            ),
+            Step(_eq(_T_CR.subs(l0, a), 0), "a tumour starting at l0 = a crosses at once"),
+        ),
+        result=sp.Eq(t_cr, _T_CR),
+        printed=sp.Eq(l_of(t_cr), a),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.simplify(_SOLUTION1.subs(t, result.rhs) - printed.rhs) == 0,
+        note="The chapter defines t_cr in words only; the closed form is derived here. For l0 ≪ a, "
+        "t_cr ≈ ln(3a²/l0²)/(2κu0), later than the pure exponential's ln(a/l0)/(κu0) by ln 3/(2κu0).",
+        parameters=(P_l0, P_a, P_kappa, P_u0),
+        constraints=(Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),),
+        checks=(
+            _check(
+                "the event l = a of scipy solve_ivp of l̇ = κ ∫_0^l u (numeric BVP at every instant)",
+                _run_crossover,
+                _START_SPACE,
+            ),
+        ),
+    )
+
+
+_FRONT_BOTH = sp.Piecewise((_SOLUTION1, t <= _T_CR), (_SOLUTION2.subs(t_cr, _T_CR), True))
+
+
+def _run_front_both(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    switch, front = _front_simulation(p, t_end=None)
+    times = np.linspace(0.0, switch + 1.0, 13)
+    closed = d.twin(t=times, l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"])
+    return closed, front(times)
+
+
+@chapter.register("1.14b")
+def front_both_phases() -> Derivation:
+    """The 1D front across both phases: (1.11a) until t_cr, then the linear law (1.14) (1.14b)."""
+    return Derivation(
+        label="1.14b",
+        title="1D tumour: the front across both phases",
+        section="1.2.3",
+        assumptions=("l(0) = l0 < a; Phase 1 (1.11a) until t_cr (1.14a), Phase 2 (1.14) after.",),
+        steps=(
+            Step(
+                _eq(_SOLUTION1.subs(t, _T_CR), a),
+                "the Phase 1 branch reaches a at t_cr",
+                spot={l0: (0.05, 0.95), a: (1.0, 1.0)},
+            ),
+            Step(
+                _eq(_SOLUTION2.subs({t_cr: _T_CR, t: _T_CR}), a), "the Phase 2 branch starts from a at t_cr"
+            ),
+        ),
+        result=sp.Eq(l, _FRONT_BOTH),
+        printed=sp.Eq(l, _SOLUTION2),
+        verdict="agrees",
+        agreement=lambda result, printed: (
+            sp.simplify(result.rhs.args[1][0] - printed.rhs.subs(t_cr, _T_CR)) == 0
+        ),
+        note="Assembled from (1.11a), (1.14a) and (1.14), whose printed parts agree. Exponential only "
+        "while l ≪ a (1.11b); exactly linear after t_cr. The front is C¹ at t_cr (1.14c).",
+        parameters=(P_t, P_l0, P_a, P_kappa, P_u0),
+        constraints=(Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),),
+        checks=(
+            _check(
+                "scipy solve_ivp of l̇ = κ ∫_0^l u with the numeric BVP at every instant, the phase "
+                "switched by the event l = a",
+                _run_front_both,
+                _START_SPACE,
+            ),
+        ),
+    )
+
+
+def _run_speed_at_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    a_ = p["a"]
+    below = p["kappa"] * _line_state(a_, p, phase=1).intake
+    above = p["kappa"] * _line_state(a_ * (1 + 1e-12), p, phase=2).intake
+    closed = d.twin(a=a_, kappa=p["kappa"], u0=p["u0"])
+    return [closed, closed], [below, above]
+
+
+@chapter.register("1.14c")
+def speed_at_crossover() -> Derivation:
+    """At l = a the front speed is continuous, κ u0 a/3; its acceleration jumps to 0 (1.14c)."""
+    acceleration1 = sp.diff(_FRONT1, l) * _FRONT1
+    return Derivation(
+        label="1.14c",
+        title="1D tumour: what happens at l = a",
+        section="1.2.3",
+        assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),
+        steps=(
+            Step(_eq(_FRONT1.subs(l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a"),
+            Step(
+                _eq(acceleration1.subs(l, a), -((kappa * u0) ** 2) * a / 3),
+                "Phase 1 acceleration l̈ = f'(l) f(l) at l = a",
+            ),
+            Step(_eq(sp.diff(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero"),
+        ),
+        result=sp.Eq(l_dot, kappa * u0 * a / 3),
+        printed=sp.Eq(l_dot, kappa * u0 * a / 3),
+        verdict="agrees",
+        note="The front speed and the profile u are continuous at l = a, so l(t) is C¹; the "
+        "acceleration jumps from −(κu0)² a/3 to 0, so l(t) is not C².",
+        parameters=(P_a, P_kappa, P_u0),
+        checks=(
+            _check(
+                "κ ∫ u from the numeric BVP at l = a: the Phase 1 problem and the free-boundary problem",
+                _run_speed_at_crossover,
+                _FRONT_SPACE,
+            ),
+        ),
+    )
+
+
+# ===================================================================== public functions
+def _phase1_start(l0: ArrayLike, a: ArrayLike) -> None:
+    start, length = P_l0.validate(l0), P_a.validate(a)
+    bad = np.broadcast_to(start >= length, np.broadcast_shapes(start.shape, length.shape))
+    if np.any(bad):
+        first = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
+        got_l0 = float(np.broadcast_to(start, bad.shape)[first])
+        got_a = float(np.broadcast_to(length, bad.shape)[first])
+        raise ValueError(
+            f"parameter 'l0' must be less than 'a': Phase 1 starts below the permeation length "
+            f"(for l0 >= a the front is linear from the start, (1.14)); got l0={got_l0!r}, a={got_a!r}"
+        )
+
+
+def front_1d(t: ArrayLike, l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
+    """Front l(t) of the 1D tumour across both phases, from l(0) = l0 < a (1.14b).
+
+    Parameters
+    ----------
+    t : float or array
+        Time, t >= 0.
+    l0 : float or array
+        Initial front position, 0 < l0 < a.
+    a : float or array
+        Permeation length √(2 D u0/Q) > 0.
+    kappa_u0 : float or array
+        Growth rate κ u0 > 0 (the results depend on κ and u0 through their product only).
+
+    Returns
+    -------
+    float or ndarray
+        (1.11a) until t_cr (1.14a), then a + κ u0 a (t − t_cr)/3 (1.14).
+
+    Raises
+    ------
+    ValueError
+        For l0 >= a (no Phase 1), a non-positive or non-finite parameter, or t < 0.
+    """
+    _phase1_start(l0, a)
+    return chapter["1.14b"].twin(t=t, l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+
+
+def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
+    """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the front reaches a (1.14a).
+
+    Parameters
+    ----------
+    l0 : float or array
+        Initial front position, 0 < l0 < a.
+    a : float or array
+        Permeation length > 0.
+    kappa_u0 : float or array
+        Growth rate κ u0 > 0.
+
+    Returns
+    -------
+    float or ndarray
+        t_cr >= 0.
+    """
+    _phase1_start(l0, a)
+    return chapter["1.14a"].twin(l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+
+
+
+def timescale_study(
+    ratios: tuple[float, ...] = (0.1, 0.03, 0.01, 0.003), l0: float = 0.5, cells: int = 80
+) -> list[tuple[float, float]]:
+    """Error of the full problem (1.8) with growth against the quasi-static front, per ratio ε (1.14b).
+
+    Parameters
+    ----------
+    ratios : tuple of float
+        ε = κ u0 a²/D, the diffusion time over the growth time; the quasi-static limit is ε → 0.
+    l0 : float
+        Initial front, in units of a (0 < l0 < 1).
+    cells : int
+        Lagrangian cells of the method of lines (graded towards the front).
+
+    Returns
+    -------
+    list of (ε, error)
+        The largest relative difference of l(t) over [0, t_cr + 3] (units a and 1/(κu0)).
+    """
+    switch = float(crossover_time(l0, 1.0, 1.0))
+    times = np.linspace(0.0, switch + 3.0, 9)
+    closed = front_1d(times, l0, 1.0, 1.0)
+    rows = []
+    for ratio in ratios:
+        solution = _nutrient.full_problem(l0, ratio, float(times[-1]), times, cells=cells)
+        rows.append((ratio, float(np.max(np.abs(solution.front / closed - 1.0)))))
+    return rows

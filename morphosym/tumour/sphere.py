@@ -1,0 +1,740 @@
+"""§1.2.3, the spherical tumour of Fig 1.3: profiles, b_cr, the necrotic core, growth (1.15)-(1.16h)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .. import _nutrient
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import ArrayLike, Constraint, Parameter
+from .._numeric import solve_ivp_strict as _solve_ivp
+from ..symbols import (
+    R0,
+    D,
+    Q,
+    U_b,
+    b,
+    b_cr,
+    b_dot,
+    b_of,
+    gamma_of,
+    k,
+    r,
+    rho,
+    s_of,
+    t,
+    u,
+    u_of,
+)
+from ._common import _INF, _SLACK, P_D, P_Q, P_t
+
+# ===================================================================== §1.2.3 the spherical tumour
+P_k = Parameter(k, 0, _INF, meaning="growth rate per unit nutrient k > 0")
+P_Ub = Parameter(U_b, 0, _INF, meaning="bath concentration Ub > 0")
+P_b = Parameter(b, 0, _INF, meaning="tumour radius b > 0")
+P_r = Parameter(r, 0, _INF, lower_open=False, meaning="radius r >= 0")
+P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >= 0")
+
+_B_CR = sp.sqrt(6 * D * U_b / Q)
+_RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
+_A_SPH, _B_SPH = sp.symbols("A B", real=True)
+_GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
+_STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
+_SMALL = U_b - Q * (b**2 - r**2) / (6 * D)
+_NECROTIC = Q * (r - rho) ** 2 * (r + 2 * rho) / (6 * D * r)
+_beta = sp.Symbol("beta", positive=True)  # (b_cr/b)², in (0, 1) when a core exists
+_xi = sp.Symbol("xi", positive=True)  # ρ/b
+_ROOT = sp.Rational(1, 2) + sp.cos((sp.pi + sp.acos(1 - 2 * _beta)) / 3)
+_RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
+_RATE_SMALL = k * U_b * b * (1 - 2 * b**2 / (3 * _B_CR**2))
+_RATE_CORE = k * Q / (18 * D) * (b**3 - 9 * b * rho**2 + 8 * rho**3 + 6 * rho**3 * sp.log(b / rho))
+_RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), True))
+_SPHERE_SPACE = {"D": (0.1, 5.0), "Q": (0.1, 5.0), "U_b": (0.1, 5.0)}
+
+
+def _scale(p: Mapping[str, float]) -> float:
+    """√(6 D Ub/Q) of a sample: the unit in which its radii are drawn (b_over_bcr, b0_over_bcr)."""
+    return math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
+
+
+def _critical(p: Mapping[str, float]) -> float:
+    """b_cr of a sample, found numerically: brentq on b of u(0) from the numeric radial BVP."""
+
+    def centre(radius: float) -> float:
+        return float(_nutrient.sphere_nutrient(radius, p["D"], p["Q"], p["U_b"], phase=1).values[-1])
+
+    high = 1.0
+    while centre(high) > 0:
+        high *= 2.0
+    return _nutrient._root(centre, 1e-12 * high, high)
+
+
+def _bvp_sphere(radius: float, D_: float, Q_: float, Ub_: float, necrotic: bool) -> Callable[[Any], Any]:
+    """scipy ``solve_bvp`` of D (r² u')'/r² = Q in the ball: regular at the centre (the singular term
+    −2u'/r handled by solve_bvp), or u = u' = 0 at an unknown necrotic radius ρ (a free parameter);
+    u(radius) = Ub. Returns u(r), with the found ρ as ``.necrotic``."""
+    from scipy.integrate import solve_bvp
+
+    mesh = np.linspace(0.0, 1.0, 21)
+    if not necrotic:
+        singular = np.array([[0.0, 0.0], [0.0, -2.0]])
+
+        def fun(xi: np.ndarray, y: np.ndarray) -> np.ndarray:
+            return np.vstack((radius * y[1], radius * np.full_like(y[0], Q_ / D_)))
+
+        def bc(ya: np.ndarray, yb: np.ndarray) -> np.ndarray:
+            return np.array([ya[1], yb[0] - Ub_])
+
+        solution = solve_bvp(fun, bc, mesh, np.zeros((2, mesh.size)), S=singular, tol=1e-12, max_nodes=20000)
+        if not solution.success:
+            raise RuntimeError(f"solve_bvp failed: {solution.message}")
+
+        def regular(where: Any) -> Any:
+            return solution.sol(np.asarray(where, dtype=float) / radius)[0]
+
+        regular.necrotic = 0.0  # type: ignore[attr-defined]
+        return regular
+
+    def fun_p(xi: np.ndarray, y: np.ndarray, p: np.ndarray) -> np.ndarray:
+        width = radius - p[0]
+        position = p[0] + width * xi
+        return np.vstack((width * y[1], width * (Q_ / D_ - 2.0 * y[1] / position)))
+
+    def bc_p(ya: np.ndarray, yb: np.ndarray, p: np.ndarray) -> np.ndarray:
+        return np.array([ya[0], ya[1], yb[0] - Ub_])
+
+    rim = min(math.sqrt(2 * D_ * Ub_ / Q_), 0.999 * radius)  # the thin-rim width, a starting guess
+    mesh = np.linspace(0.0, 1.0, 41)
+    guess = np.vstack((Ub_ * mesh**2, 2 * Ub_ * mesh / rim))
+    # tol 1e-10 on the collocation residual: 1e-12 can exhaust the mesh; the root is then good to ~1e-14
+    solution = solve_bvp(fun_p, bc_p, mesh, guess, p=[radius - rim], tol=1e-10, max_nodes=20000)
+    if not solution.success:
+        raise RuntimeError(f"solve_bvp failed: {solution.message}")
+    boundary = float(solution.p[0])
+
+    def profile(where: Any) -> Any:
+        where = np.asarray(where, dtype=float)
+        xi = np.clip((where - boundary) / (radius - boundary), 0.0, 1.0)
+        return np.where(where < boundary, 0.0, solution.sol(xi)[0])
+
+    profile.necrotic = boundary  # type: ignore[attr-defined]
+    return profile
+
+
+@chapter.register("1.15")
+def sphere_growth_kinematics() -> Derivation:
+    """Growth of the spherical tumour, ∂t γ = k γ u(r) with ∂r/∂R0 = γ (1.15)."""
+    law = sp.Eq(sp.Derivative(gamma_of(R0, t), t), k * gamma_of(R0, t) * u_of(r))
+    return Derivation(
+        label="1.15",
+        title="Spherical tumour: growth proportional to the nutrient",
+        section="1.2.3",
+        assumptions=(
+            "r(R0, t) is the current radius of the material at initial radius R0; b(t) the tumour's radius.",
+            "Growth is exponential at a rate proportional to the local nutrient concentration.",
+        ),
+        steps=(
+            Step(law, "exponential growth proportional to the nutrient", premise=True),
+            Step(
+                sp.Eq(sp.Derivative(s_of(R0, t), R0), gamma_of(R0, t)),
+                "∂r/∂R0 = γ: radial growth",
+                premise=True,
+            ),
+        ),
+        result=law,
+        printed=law,
+        verdict="definition",
+        note="Only the radial stretch is grown (∂r/∂R0 = γ): the model is a radial line of tissue fed by "
+        "the 3D nutrient field, not an isotropically growing ball (whose volume would grow instead).",
+    )
+
+
+@chapter.register("1.16")
+def sphere_nutrient_diffusion() -> Derivation:
+    """Fick's law in spherical coordinates, u_t = (D/r²) ∂r(r² ∂r u) − Q (1.16)."""
+    relation = sp.Eq(
+        sp.Derivative(u_of(r, t), t),
+        D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r, t), r), r) - Q,
+    )
+    return Derivation(
+        label="1.16",
+        title="Spherical tumour: nutrient diffusion with uptake",
+        section="1.2.3",
+        assumptions=(
+            "Radially symmetric nutrient; constant diffusion coefficient D and uptake Q.",
+            "u(b, t) = Ub.",
+        ),
+        steps=(Step(relation, "Fick's law with a sink, radially symmetric", premise=True),),
+        result=relation,
+        printed=relation,
+        verdict="definition",
+    )
+
+
+def _run_sphere_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    radius = p["b_over_bcr"] * _scale(p)
+    where = np.linspace(0.0, radius, 11)
+    profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=False)
+    return d.twin(r=where, b=radius, D=p["D"], Q=p["Q"], U_b=p["U_b"]), profile(where)
+
+
+@chapter.register("1.16a")
+def sphere_profile_small() -> Derivation:
+    """Nutrient in a small sphere, u = Ub − Q (b² − r²)/(6D), regime (i) of Fig 1.3 (1.16a)."""
+    return Derivation(
+        label="1.16a",
+        title="Spherical tumour: the nutrient profile while it reaches the centre",
+        section="1.2.3",
+        assumptions=(
+            "Quasi-static (1.16): D (r² u')'/r² = Q.",
+            "u(b) = Ub and 0 <= u(0) < ∞ (b small enough: no necrotic core).",
+        ),
+        steps=(
+            Step(_STEADY_SPH, "quasi-static (1.16)", premise=True),
+            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {})),
+            Step(_eq(_B_SPH, 0), "u(0) finite removes the B/r term", premise=True),
+            Step(
+                _eq(_A_SPH, U_b - Q * b**2 / (6 * D)),
+                "u(b) = Ub",
+                solves=sp.Eq(_GENERAL_SPH.subs({_B_SPH: 0, r: b}), U_b),
+            ),
+            Step(_eq(_GENERAL_SPH.subs({_B_SPH: 0, _A_SPH: U_b - Q * b**2 / (6 * D)}), _SMALL), "collect"),
+        ),
+        result=sp.Eq(u, _SMALL),
+        printed=sp.Eq(u_of(0), U_b - Q * b**2 / (6 * D)),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.simplify(result.rhs.subs(r, 0) - printed.rhs) == 0,
+        note="The chapter draws this profile (Fig 1.3 (i)) without a formula; derived here. Its "
+        "centre value Ub − Q b²/(6D) is the chapter's 0 <= u(0) while b <= b_cr (1.16b).",
+        parameters=(P_r, P_b, P_D, P_Q, P_Ub),
+        constraints=(
+            Constraint(r <= b, "the profile lives inside the tumour: r <= b"),
+            Constraint(
+                b <= _B_CR * (1 + _SLACK),
+                "this profile holds only for b <= b_cr = sqrt(6 D Ub/Q) (no necrotic core)",
+            ),
+        ),
+        checks=(
+            _check(
+                "scipy solve_bvp of D (r² u')'/r² = Q with its singular term at r = 0, u(b) = Ub",
+                _run_sphere_small,
+                {**_SPHERE_SPACE, "b_over_bcr": (0.05, 1.0)},
+            ),
+        ),
+    )
+
+
+def _run_critical(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    return d.twin(D=p["D"], Q=p["Q"], U_b=p["U_b"]), _critical(p)
+
+
+@chapter.register("1.16b")
+def critical_radius() -> Derivation:
+    """Critical radius b_cr = √(6 D Ub/Q) at which u(0) = 0, regime (ii) of Fig 1.3 (1.16b)."""
+    centre = _SMALL.subs(r, 0)
+    return Derivation(
+        label="1.16b",
+        title="Spherical tumour: the critical radius b_cr",
+        section="1.2.3",
+        assumptions=("The regular profile (1.16a); 'for some b_cr the diffusion will satisfy u(0) = 0'.",),
+        steps=(
+            Step(_eq(sp.Subs(_SMALL, r, 0), centre), "(1.16a) at the centre"),
+            Step(_eq(b, _B_CR), "u(0) = 0", solves=sp.Eq(centre, 0)),
+            Step(_eq(_SMALL.subs(b, _B_CR), Q * r**2 / (6 * D)), "the critical profile u = Q r²/(6D)"),
+        ),
+        result=sp.Eq(b_cr, _B_CR),
+        printed=sp.Eq(u_of(0), 0),
+        verdict="agrees",
+        agreement=lambda result, printed: sp.simplify(_SMALL.subs({r: 0, b: result.rhs})) == printed.rhs,
+        note="The chapter names b_cr without a formula; b_cr = √3 times the 1D permeation length √(2DUb/Q).",
+        parameters=(P_D, P_Q, P_Ub),
+        checks=(
+            _check(
+                "brentq on b of u(0) from the numeric radial BVP (Chebyshev collocation of (r u)'' = r Q/D)",
+                _run_critical,
+                _SPHERE_SPACE,
+            ),
+        ),
+    )
+
+
+def _run_necrotic_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    radius = p["b_over_bcr"] * _scale(p)
+    profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=True)
+    where = np.linspace(profile.necrotic, radius, 11)  # type: ignore[attr-defined]
+    closed = d.twin(r=where, rho=profile.necrotic, D=p["D"], Q=p["Q"])  # type: ignore[attr-defined]
+    return closed, profile(where)
+
+
+_CORE_SPACE = {**_SPHERE_SPACE, "b_over_bcr": (1.05, 20.0)}
+
+
+@chapter.register("1.16c")
+def sphere_necrotic_profile() -> Derivation:
+    """Nutrient around a necrotic core of radius ρ, u = Q (r − ρ)² (r + 2ρ)/(6 D r), regime (iii) (1.16c)."""
+    return Derivation(
+        label="1.16c",
+        title="Spherical tumour: the nutrient profile around a necrotic core",
+        section="1.2.3",
+        assumptions=(
+            "b > b_cr: the nutrient is exhausted inside a necrotic core r < ρ = b − a, where u = 0.",
+            "At r = ρ: u(ρ) = 0, and zero flux u'(ρ) = 0, since the flux −D u' is continuous and vanishes "
+            "in the core. u(ρ) = 0 alone leaves ρ, hence a, undetermined: with u(b) = Ub the second "
+            "condition is what fixes the rim width a.",
+        ),
+        steps=(
+            Step(_STEADY_SPH, "quasi-static (1.16) in the living rim", premise=True),
+            Step(
+                sp.Eq(u_of(r), _NECROTIC),
+                "the radial solution with u(ρ) = 0",
+                ode=(_STEADY_SPH, {u_of(rho): 0}),
+            ),
+            Step(_eq(sp.Subs(sp.Derivative(_NECROTIC, r), r, rho), 0), "zero flux into the core"),
+            Step(
+                _eq(
+                    _NECROTIC,
+                    _GENERAL_SPH.subs({_A_SPH: -Q * rho**2 / (2 * D), _B_SPH: Q * rho**3 / (3 * D)}),
+                ),
+                "the constants A = −Qρ²/(2D), B = Qρ³/(3D) of the general solution",
+            ),
+        ),
+        result=sp.Eq(u, _NECROTIC),
+        printed=sp.Eq(u_of(rho), 0),
+        verdict="agrees",
+        agreement=lambda result, printed: result.rhs.subs(r, rho) == printed.rhs,
+        note="The chapter gives only u(b − a) = 0 'where a > 0 is the penetration length'. That condition "
+        "is right but incomplete: the zero-flux condition u'(b − a) = 0 is also needed, and a is not a "
+        "constant: it depends on b (1.16d, 1.16e).",
+        parameters=(P_r, P_rho, P_D, P_Q),
+        constraints=(Constraint(r >= rho, "the profile lives in the rim: r >= rho"),),
+        checks=(
+            _check(
+                "scipy solve_bvp with u = u' = 0 at a free necrotic radius (an unknown parameter), "
+                "u(b) = Ub; the closed form evaluated at the ρ found",
+                _run_necrotic_profile,
+                _CORE_SPACE,
+            ),
+        ),
+    )
+
+
+def _run_necrotic_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    radius = p["b_over_bcr"] * _scale(p)
+    profile = _bvp_sphere(radius, p["D"], p["Q"], p["U_b"], necrotic=True)
+    return d.twin(b=radius, D=p["D"], Q=p["Q"], U_b=p["U_b"]), profile.necrotic  # type: ignore[attr-defined]
+
+
+def _cubic_root_holds(result: sp.Basic, printed: sp.Basic) -> bool:
+    from .._derivation import zero_test
+
+    # six 30-digit spot checks (the nested acos/cos is slow to evaluate), b above b_cr <= √27 ≈ 5.2
+    status, _ = zero_test(
+        printed.lhs.subs(rho, result.rhs) - printed.rhs,
+        {b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+        draws=6,
+    )
+    return status != "failed"
+
+
+@chapter.register("1.16d")
+def necrotic_radius() -> Derivation:
+    """Necrotic radius ρ = b (1/2 + cos((π + arccos(1 − 2 b_cr²/b²))/3)), the root of a cubic (1.16d)."""
+    cubic = sp.Eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b)
+    return Derivation(
+        label="1.16d",
+        title="Spherical tumour: the radius of the necrotic core",
+        section="1.2.3",
+        assumptions=("The profile (1.16c) with u(b) = Ub; b > b_cr.",),
+        steps=(
+            Step(_eq(sp.Subs(_NECROTIC, r, b), U_b), "the bath at the surface: u(b) = Ub", premise=True),
+            Step(
+                _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
+                "so (b − ρ)² (b + 2ρ) = (6 D Ub/Q) b = b_cr² b",
+                using=((b_cr, _B_CR), (U_b, _NECROTIC.subs(r, b))),
+            ),
+            Step(
+                _eq((b - b * _xi) ** 2 * (b + 2 * b * _xi) / b**3, 2 * _xi**3 - 3 * _xi**2 + 1),
+                "with ξ = ρ/b the cubic is 2ξ³ − 3ξ² + 1 = β, β = (b_cr/b)²",
+            ),
+            Step(
+                _eq(_xi, _ROOT),
+                "the trigonometric root in (0, 1) (the others lie in (1, 3/2) and (−1/2, 0))",
+                solves=sp.Eq(2 * _xi**3 - 3 * _xi**2 + 1, _beta),
+                spot={_beta: (0.01, 0.99)},
+            ),
+            Step(_eq(_ROOT.subs(_beta, 1), 0), "ρ = 0 at b = b_cr: the core appears continuously"),
+        ),
+        result=sp.Eq(rho, _RHO),
+        printed=sp.Eq(cubic.lhs.subs(b_cr, _B_CR), cubic.rhs.subs(b_cr, _B_CR)),
+        verdict="agrees",
+        agreement=_cubic_root_holds,
+        note="The chapter gives no formula for the core; its condition u(b − a) = 0 leaves a free (see "
+        "1.16c). With zero flux at the core the radius is the root above of the cubic (printed form "
+        "here: the cubic itself, which the root satisfies). The rim a = b − ρ falls from b_cr at "
+        "b = b_cr to √(2 D Ub/Q) as b → ∞ (1.16e).",
+        parameters=(P_b, P_D, P_Q, P_Ub),
+        constraints=(Constraint(b > _B_CR, "a necrotic core exists only for b > b_cr = sqrt(6 D Ub/Q)"),),
+        checks=(
+            _check(
+                "scipy solve_bvp with u = u' = 0 at a free necrotic radius (an unknown parameter), u(b) = Ub",
+                _run_necrotic_radius,
+                _CORE_SPACE,
+                extra=({"D": 1.0, "Q": 1.0, "U_b": 1.0, "b_over_bcr": 1.05},),
+            ),
+        ),
+    )
+
+
+def _richardson(values: list[float]) -> float:
+    """Extrapolate f(h), f(h/2), f(h/4) with errors in powers of h to h = 0 (orders 1 and 2 removed)."""
+    first = [2 * values[i + 1] - values[i] for i in range(2)]
+    return (4 * first[1] - first[0]) / 3
+
+
+def _rim_at(radius: float, p: Mapping[str, float]) -> float:
+    state = _nutrient.sphere_nutrient(radius, p["D"], p["Q"], p["U_b"])
+    return radius - state.necrotic
+
+
+def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    critical = _scale(p)
+    radii = [p["scale"] * critical * 2**j for j in range(3)]
+    return d.twin(D=p["D"], Q=p["Q"], U_b=p["U_b"]), _richardson([_rim_at(x_, p) for x_ in radii])
+
+
+@chapter.register("1.16e")
+def rim_thickness_limit() -> Derivation:
+    """The living rim a = b − ρ tends to √(2 D Ub/Q), the 1D permeation length, as b → ∞ (1.16e)."""
+    rim = sp.Symbol("a_b", positive=True)
+    _slope = sp.Symbol("a_prime", real=True)  # da/db
+    return Derivation(
+        label="1.16e",
+        title="Spherical tumour: the rim thickness, from b_cr down to the 1D permeation length",
+        section="1.2.3",
+        assumptions=("(1.16d); a = b − ρ is the chapter's penetration length.",),
+        steps=(
+            Step(
+                _eq(((b - rho) ** 2 * (b + 2 * rho)).subs(rho, b - rim), rim**2 * (3 * b - 2 * rim)),
+                "with ρ = b − a the cubic reads a² (3b − 2a) = b_cr² b",
+            ),
+            Step(
+                _eq(rim, b_cr),
+                "at b = b_cr (ρ = 0) the rim is the whole ball",
+                solves=sp.Eq(rim**2 * (3 * rim - 2 * rim), b_cr**2 * rim),
+            ),
+            Step(
+                _eq(rim, b_cr / sp.sqrt(3)),
+                "as b → ∞ at bounded a: a² (3 − 2a/b) = b_cr² tends to 3a² = b_cr²",
+                solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
+            ),
+            Step(_eq((b_cr / sp.sqrt(3)).subs(b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D Ub/Q)"),
+            Step(
+                _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
+                "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
+                solves=sp.Eq(2 * rim * _slope * (3 * b - 2 * rim) + rim**2 * (3 - 2 * _slope), b_cr**2),
+            ),
+        ),
+        result=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
+        printed=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
+        verdict="agrees",
+        note="Not in the chapter, which treats a as a constant 'penetration length'. The rim falls "
+        "monotonically from b_cr at b = b_cr to the 1D permeation length √(2DUb/Q) = b_cr/√3: for a "
+        "large tumour the rim is thin and the problem is the 1D one of (1.12).",
+        parameters=(P_D, P_Q, P_Ub),
+        checks=(
+            _check(
+                "b − ρ from the numeric free-boundary BVP (Chebyshev collocation, brentq on the flux) at "
+                "b = s, 2s, 4s times b_cr (s >= 500), Richardson-extrapolated to b → ∞",
+                _run_rim_limit,
+                {**_SPHERE_SPACE, "scale": (500.0, 2000.0)},
+            ),
+        ),
+    )
+
+
+def _two_phases(
+    rhs: Callable[[int], Callable[[float, np.ndarray], Any]],
+    switch: Callable[[float, np.ndarray], float],
+    start: np.ndarray,
+    times: np.ndarray,
+    phase: int,
+) -> np.ndarray:
+    """Integrate ``rhs(1)`` until the event ``switch`` crosses zero, then ``rhs(2)`` (from
+    ``rhs(2)`` at once when ``phase`` is 2); the state at ``times``. Each phase has its own smooth
+    law, so that no step's stages straddle the kink at the switch: DOP853 loses some 1e-8 across a
+    kink without noticing."""
+    end = float(times[-1])
+    switch.terminal = True  # type: ignore[attr-defined]
+    options = {"dense_output": True, "rtol": 1e-11}
+    if phase == 2:
+        return _solve_ivp(rhs(2), (0.0, end), start, **options).sol(times)
+    first = _solve_ivp(rhs(1), (0.0, end), start, events=switch, **options)
+    if not first.t_events[0].size:
+        return first.sol(times)
+    crossing = float(first.t_events[0][0])
+    second = _solve_ivp(rhs(2), (crossing, max(end, crossing)), first.y_events[0][0], **options)
+    return np.column_stack([first.sol(x) if x <= crossing else second.sol(x) for x in times])
+
+
+def _sphere_simulation(p: Mapping[str, float], times: np.ndarray, cells: int = 32) -> np.ndarray:
+    """Lagrangian simulation of (1.15): cells of initial radial width, current widths w_j,
+    ∂t w_j = k ∫_{cell j} u dr (the integral of ∂t γ = k γ u over the cell's material), u from the
+    numeric radial BVP at the current radius b = Σ w_j: regular until u(0) reaches 0 (an event),
+    with a necrotic core after. Returns b at ``times``."""
+    rate = p["k"]
+
+    def rhs(phase: int) -> Callable[[float, np.ndarray], np.ndarray]:
+        def law(_: float, widths: np.ndarray) -> np.ndarray:
+            edges = np.concatenate(([0.0], np.cumsum(widths)))
+            state = _nutrient.sphere_nutrient(float(edges[-1]), p["D"], p["Q"], p["U_b"], phase=phase)
+            return rate * np.diff(state.intake_below(edges))
+
+        return law
+
+    def centre(_: float, widths: np.ndarray) -> float:
+        radius = float(np.sum(widths))
+        return float(_nutrient.sphere_nutrient(radius, p["D"], p["Q"], p["U_b"], phase=1).values[-1])
+
+    start = np.full(cells, p["b0_over_bcr"] * _scale(p) / cells)
+    return _two_phases(rhs, centre, start, times, 1 if centre(0.0, start) > 0 else 2).sum(axis=0)
+
+
+def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    critical = _scale(p)
+    times = np.linspace(0.0, p["T"] / (p["k"] * p["U_b"]), 7)
+
+    def rhs(phase: int) -> Callable[[float, np.ndarray], list[float]]:
+        def law(_: float, y: np.ndarray) -> list[float]:
+            # the closed form's branch of this phase, continued past b_cr for overshooting stages;
+            # the core branch exists only for b >= b_cr, which a restart may miss by round-off
+            radius = float(y[0]) if phase == 1 else max(float(y[0]), critical * (1 + 4e-15))
+            return [d.twin.branch(phase - 1, b=radius, k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"])]
+
+        return law
+
+    def crosses(_: float, y: np.ndarray) -> float:
+        return float(y[0]) - critical
+
+    start = p["b0_over_bcr"] * critical
+    closed = _two_phases(rhs, crosses, np.array([start]), times, 1 if start < critical else 2)
+    return closed[0], _sphere_simulation(p, times)
+
+
+@chapter.register("1.16f")
+def sphere_growth_law() -> Derivation:
+    """Growth law of the sphere, ḃ = k ∫_0^b u dr, in closed form on both sides of b_cr (1.16f)."""
+    return Derivation(
+        label="1.16f",
+        title="Spherical tumour: the growth law for b(t)",
+        section="1.2.3",
+        assumptions=(
+            "(1.15): ∂t r(R0) = ∫_0^R0 ∂t γ dR0' = k ∫_0^R0 γ u dR0' = k ∫_0^r u dr'; at the surface, "
+            "ḃ = k ∫_0^b u dr.",
+            "u from (1.16a) for b <= b_cr and from (1.16c), (1.16d) for b > b_cr.",
+        ),
+        steps=(
+            Step(
+                _eq(b_dot, k * sp.Integral(u_of(r), (r, 0, b))),
+                "integrate ∂t γ = k γ u over the material below the surface, with dr = γ dR0",
+                premise=True,
+            ),
+            Step(
+                _eq(k * sp.Integral(_SMALL, (r, 0, b)), _RATE_SMALL.subs(_B_CR, sp.sqrt(6 * D * U_b / Q))),
+                "b <= b_cr: integrate (1.16a)",
+            ),
+            Step(
+                _eq(k * sp.Integral(sp.expand(_NECROTIC), (r, rho, b)), _RATE_CORE),
+                "b > b_cr: integrate (1.16c) over the rim [ρ, b]",
+            ),
+            Step(
+                _eq(_RATE_SMALL.subs(b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
+                "at b = b_cr both branches give k Q b_cr³/(18D) = k Ub b_cr/3 (ρ = 0): ḃ is continuous",
+            ),
+        ),
+        result=sp.Eq(b_dot, _RATE),
+        printed=sp.Eq(b_dot, _RATE),
+        verdict="agrees",
+        note="Not in the chapter, which describes b(t) in words only; derived here from (1.15) as the "
+        "chapter states it (radial growth, ∂r/∂R0 = γ). For b <= b_cr it has the form of the 1D law "
+        "(1.11) with a → b_cr. Round-off in the b > b_cr branch grows like (b/a)³ × 1e-16 (about 1e-11 "
+        "at b = 20 b_cr); beyond b ≈ 1000 b_cr use the limiting speed (1.16h).",
+        parameters=(P_b, P_k, P_D, P_Q, P_Ub),
+        checks=(
+            _check(
+                "Lagrangian simulation of (1.15) on 32 material cells, u from the numeric radial BVP "
+                "(Chebyshev) at every instant, against solve_ivp of ḃ = (the closed form)",
+                _run_sphere_growth,
+                {**_SPHERE_SPACE, "k": (0.2, 3.0), "b0_over_bcr": (0.2, 3.0), "T": (0.5, 4.0)},
+                extra=({"D": 1.0, "Q": 1.0, "U_b": 1.0, "k": 1.0, "b0_over_bcr": 0.5, "T": 4.0},),
+                draws=2,
+            ),
+        ),
+    )
+
+
+def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    critical = _scale(p)
+    times = np.log(10.0) / (p["k"] * p["U_b"]) * np.linspace(0.0, 1.0, 6)
+    numeric = _sphere_simulation(p, times, cells=4)
+    closed = d.twin(t=times, R0=p["b0_over_bcr"] * critical, k=p["k"], U_b=p["U_b"])
+    return closed, numeric
+
+
+@chapter.register("1.16g")
+def sphere_exponential_growth() -> Derivation:
+    """A small sphere grows exponentially, b ≈ b(0) e^{k Ub t}, while b ≪ b_cr (1.16g)."""
+    return Derivation(
+        label="1.16g",
+        title="Spherical tumour: exponential growth while b ≪ b_cr",
+        section="1.2.3",
+        assumptions=("(1.16f) for b <= b_cr; b(0) = R0.",),
+        steps=(
+            Step(
+                _eq(sp.Limit(_RATE_SMALL / b, b, 0), k * U_b),
+                "the specific rate ḃ/b tends to k Ub as b/b_cr → 0",
+            ),
+            Step(
+                sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
+                "integrate ḃ = k Ub b from b(0) = R0",
+                ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
+            ),
+            Step(
+                _eq(_RATE_SMALL.subs(b, _B_CR) / _B_CR, k * U_b / 3),
+                "at b = b_cr the specific rate is only k Ub/3",
+            ),
+        ),
+        result=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
+        printed=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
+        verdict="agrees",
+        note="The chapter: 'for b < b_c ... the entire sphere grows and so growth is exponential'. True "
+        "in the limit b ≪ b_cr only: the specific rate ḃ/b falls short of k Ub by (2/3)(b/b_cr)². "
+        "The chapter's 'b_c' is b_cr.",
+        parameters=(P_t, Parameter(R0, 0, _INF, meaning="initial radius R0 > 0"), P_k, P_Ub),
+        checks=(
+            _check(
+                "Lagrangian simulation of (1.15) (numeric radial BVP), b(0)/b_cr <= 1e-4, over a tenfold "
+                "growth",
+                _run_sphere_exponential,
+                {**_SPHERE_SPACE, "k": (0.2, 3.0), "b0_over_bcr": (1e-5, 1e-4)},
+                tolerance=1e-5,
+            ),
+        ),
+    )
+
+
+def _run_sphere_speed(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    critical = _scale(p)
+    radii = [p["scale"] * critical * 2**j for j in range(3)]
+    speeds = [p["k"] * _nutrient.sphere_nutrient(x_, p["D"], p["Q"], p["U_b"]).intake for x_ in radii]
+    return d.twin(k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"]), _richardson(speeds)
+
+
+@chapter.register("1.16h")
+def sphere_linear_growth() -> Derivation:
+    """A large sphere grows linearly, ḃ → k Ub √(2 D Ub/Q)/3 as b → ∞ (1.16h)."""
+    rim = sp.Symbol("a_b", positive=True)
+    speed = k * U_b * _RIM_LIMIT / 3
+    return Derivation(
+        label="1.16h",
+        title="Spherical tumour: the limiting linear speed",
+        section="1.2.3",
+        assumptions=("(1.16f) for b > b_cr with the rim a = b − ρ (1.16e).",),
+        steps=(
+            Step(
+                _eq(sp.Limit(_RATE_CORE.subs(rho, b - rim), b, sp.oo), k * Q * rim**3 / (6 * D)),
+                "as b → ∞ at bounded rim a the rate tends to k Q a³/(6D): a thin shell",
+            ),
+            Step(
+                _eq((k * Q * rim**3 / (6 * D)).subs(rim, _RIM_LIMIT), speed),
+                "with the limiting rim a = √(2 D Ub/Q) (1.16e)",
+            ),
+        ),
+        result=sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
+        printed=sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
+        verdict="agrees",
+        note="The chapter: 'growth is restricted to a spherical shell and so is equivalent to the tip "
+        "growth problem ... transitions to a linear rate'. True as b → ∞, with the limiting speed above "
+        "(the 1D Phase 2 speed (1.13) with κ u0 → k Ub). Unlike the 1D Phase 2, growth for b > b_cr is "
+        "not exactly linear: ḃ falls from k Ub b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
+        "caption's 'the growth is linear' in regime (iii) holds only asymptotically.",
+        parameters=(P_k, P_D, P_Q, P_Ub),
+        checks=(
+            _check(
+                "k ∫ u from the numeric free-boundary BVP at b = s, 2s, 4s times b_cr (s >= 500), "
+                "Richardson-extrapolated to b → ∞",
+                _run_sphere_speed,
+                {**_SPHERE_SPACE, "k": (0.2, 3.0), "scale": (500.0, 2000.0)},
+            ),
+        ),
+    )
+
+
+def sphere_critical_radius(D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Critical radius b_cr = √(6 D Ub/Q) of the spherical tumour, where u(0) = 0 (1.16b).
+
+    Parameters
+    ----------
+    D : float or array
+        Diffusion coefficient > 0.
+    Q : float or array
+        Nutrient uptake per unit volume > 0.
+    Ub : float or array
+        Bath concentration at the surface > 0.
+
+    Returns
+    -------
+    float or ndarray
+        b_cr; a necrotic core exists for b > b_cr.
+    """
+    return chapter["1.16b"].twin(D=D, Q=Q, U_b=Ub)
+
+
+def sphere_necrotic_radius(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Radius ρ of the necrotic core of a sphere of radius b > b_cr, root of a cubic (1.16d).
+
+    Parameters
+    ----------
+    b : float or array
+        Tumour radius, b > b_cr = √(6 D Ub/Q).
+    D, Q, Ub : float or array
+        Diffusion coefficient, uptake and bath concentration, all > 0.
+
+    Returns
+    -------
+    float or ndarray
+        ρ in (0, b); the living rim is b − ρ (1.16e).
+
+    Raises
+    ------
+    ValueError
+        For b <= b_cr (no necrotic core), naming the parameters.
+    """
+    return chapter["1.16d"].twin(b=b, D=D, Q=Q, U_b=Ub)
+
+
+def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Growth rate ḃ = k ∫_0^b u dr of the spherical tumour, both regimes (1.16f).
+
+    Parameters
+    ----------
+    b : float or array
+        Tumour radius > 0.
+    k : float or array
+        Growth rate per unit nutrient > 0.
+    D, Q, Ub : float or array
+        Diffusion coefficient, uptake and bath concentration, all > 0.
+
+    Returns
+    -------
+    float or ndarray
+        ḃ; exponential (ḃ ≈ k Ub b) for b ≪ b_cr (1.16g), tending to k Ub √(2DUb/Q)/3 (1.16h).
+    """
+    return chapter["1.16f"].twin(b=b, k=k, D=D, Q=Q, U_b=Ub)
+
