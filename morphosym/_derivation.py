@@ -115,16 +115,18 @@ def zero_test(
     expr: sp.Basic,
     spot: Mapping[sp.Symbol, tuple[float, float]] | None = None,
     draws: int = 24,
+    symbolic: bool = True,
 ) -> tuple[str, str]:
     """Decide whether ``expr`` is zero: ``("symbolic", how)``, ``("numeric", how)`` or ``("failed", why)``.
 
-    A ladder of cheap SymPy simplifications first; where none decides, a numeric spot check at
-    ``draws`` random admissible values of the free symbols, evaluated at 30 digits. A matrix is
-    zero when every entry is (the weakest entry's verdict is returned).
+    A ladder of cheap SymPy simplifications first (skipped with ``symbolic=False``); where none
+    decides, a numeric spot check at ``draws`` random admissible values of the free symbols,
+    evaluated at 30 digits. A matrix is zero when every entry is (the weakest entry's verdict is
+    returned).
     """
     expr = sp.sympify(expr).doit()
     if isinstance(expr, sp.MatrixBase):
-        verdicts = [zero_test(entry, spot, draws) for entry in expr]
+        verdicts = [zero_test(entry, spot, draws, symbolic) for entry in expr]
         for wanted in ("failed", "numeric"):
             for status, how in verdicts:
                 if status == wanted:
@@ -133,10 +135,14 @@ def zero_test(
     if expr == 0:
         return "symbolic", "identical"
     for name, transform in (
-        ("expand", sp.expand),
-        ("cancel", lambda e: sp.cancel(sp.together(e))),
-        ("powsimp", lambda e: sp.powsimp(sp.expand(e), force=True)),
-        ("simplify", sp.simplify),
+        ()
+        if not symbolic
+        else (
+            ("expand", sp.expand),
+            ("cancel", lambda e: sp.cancel(sp.together(e))),
+            ("powsimp", lambda e: sp.powsimp(sp.expand(e), force=True)),
+            ("simplify", sp.simplify),
+        )
     ):
         if name == "simplify" and sp.count_ops(expr) > 400:
             continue
@@ -304,9 +310,20 @@ def same_relation(result: sp.Basic, printed: sp.Basic, parameters: Sequence[Para
     return any(zero_test(diff, spot)[0] != "failed" for diff in _residual_difference(result, printed))
 
 
+def _named(relation: sp.Basic, result: sp.Basic) -> sp.Basic:
+    """``s(S0)`` read as ``s`` where the result names the function's value by a symbol ``s``."""
+    names = {symbol.name: symbol for symbol in result.free_symbols if isinstance(symbol, sp.Symbol)}
+    applied = {
+        f: names[f.func.__name__]
+        for f in relation.atoms(sp.core.function.AppliedUndef)
+        if f.func.__name__ in names and not result.has(f)
+    }
+    return relation.xreplace(applied) if applied else relation
+
+
 def concludes(step: Step, result: sp.Basic, spot: Mapping[sp.Symbol, tuple[float, float]]) -> tuple[str, str]:
     """Whether the last step states exactly the record's result: ``(status, how)``."""
-    relation = step.relation
+    relation = _named(step.relation, result)
     if relation == result:
         return "symbolic", "the last step is the result"
     try:

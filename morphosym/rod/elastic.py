@@ -141,10 +141,14 @@ def hooke_rod_length() -> Derivation:
         assumptions=("As for (1.2).",),
         steps=(
             Step(sp.Eq(s, (sigma / E + 1) * S0), "position in the rod (1.2)", premise=True),
-            Step(sp.Eq(l, length), "the end S0 = L0 is at s = l", using=((l, length),)),
             Step(
-                sp.Eq(sp.Derivative(length, sigma, 2), 0),
-                "the length increases linearly with the stress",
+                sp.Eq(sp.Derivative((sigma / E + 1) * L0, sigma, 2), 0),
+                "s(L0) is linear in the stress: its second derivative in σ vanishes",
+            ),
+            Step(
+                sp.Eq(l, length),
+                "the end S0 = L0 is at s = l: (1.2) at S0 = L0",
+                using=((l, ((sigma / E + 1) * S0).subs(S0, L0)),),
             ),
         ),
         result=sp.Eq(l, length),

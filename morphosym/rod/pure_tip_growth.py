@@ -146,6 +146,7 @@ def uniform_growth_position() -> Derivation:
             Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ (uniform in S0) from s(0) = 0", premise=True),
             Step(sp.Eq(position, S0 * (1 + t)), "evaluate the integral"),
             Step(sp.Eq(l, L0 * (1 + t)), "the end S0 = L0", using=((l, position.subs(S0, L0)),)),
+            Step(sp.Eq(s, S0 * (1 + t)), "so the current position is", using=((s, position),)),
         ),
         result=sp.Eq(s, S0 * (1 + t)),
         printed=sp.Eq(s, S0 * t),
@@ -178,6 +179,7 @@ def exponential_growth_position() -> Derivation:
             step,
             Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ from s(0) = 0", premise=True),
             Step(sp.Eq(position, S0 * sp.exp(k * t)), "evaluate the integral"),
+            Step(sp.Eq(s, S0 * sp.exp(k * t)), "so the current position is", using=((s, position),)),
         ),
         result=sp.Eq(s, S0 * sp.exp(k * t)),
         printed=sp.Eq(s, S0 * sp.exp(k * t)),
@@ -203,7 +205,11 @@ def exponential_growth_length() -> Derivation:
         assumptions=("As for (1.3c).",),
         steps=(
             Step(sp.Eq(s, S0 * sp.exp(k * t)), "the current position (1.3c)", premise=True),
-            Step(sp.Eq(l, L0 * sp.exp(k * t)), "the end S0 = L0", using=((l, L0 * sp.exp(k * t)),)),
+            Step(
+                sp.Eq(l, L0 * sp.exp(k * t)),
+                "the end S0 = L0 is at s = l",
+                using=((l, s), (s, S0 * sp.exp(k * t)), (S0, L0)),
+            ),
         ),
         result=sp.Eq(l, L0 * sp.exp(k * t)),
         printed=sp.Eq(l_of(t), L0 * sp.exp(k * t)),
@@ -449,11 +455,14 @@ def tip_step_extension() -> Derivation:
                 premise=True,
             ),
             Step(
+                sp.Eq(sp.Derivative(a * (step_stretch - 1), t_i), 0),
+                "the same at every step: the zone's length a and its stretch (1.5) do not depend on t_i",
+            ),
+            Step(
                 sp.Eq(dl, extension),
                 "substitute (1.5)",
                 using=((dl, a * step_stretch - a), (step_stretch, sp.exp(k * dt))),
             ),
-            Step(sp.Eq(sp.Derivative(extension, t_i), 0), "independent of the actual time t_i"),
         ),
         result=sp.Eq(dl, extension),
         printed=sp.Eq(dl, a * (sp.exp(k * dt) - 1)),
@@ -591,11 +600,24 @@ def tip_length_both_phases() -> Derivation:
                 "L0 ≥ a (tₐ ≤ 0): the rod is linear from the start, l = L0 + k a t",
                 spot={L0: (2.0, 4.0), a: (0.2, 1.9)},
             ),
+            Step(
+                sp.Eq(l, _tip_length_closed_form()),
+                "both phases in one formula: exponential while l ≤ a, then linear at the rate k a",
+                using=(
+                    (
+                        l,
+                        sp.Piecewise(
+                            (L0 * sp.exp(k * t), L0 * sp.exp(k * t) <= a),
+                            (a + k * a * (t - sp.log(a / L0) / k), L0 < a),
+                            (L0 + k * a * t, True),
+                        ),
+                    ),
+                ),
+            ),
         ),
         result=sp.Eq(l, _tip_length_closed_form()),
-        printed=sp.Eq(l_dot, k * a),
-        verdict="agrees",
-        agreement=lambda result, printed: sp.diff(result.rhs.args[1][0], t) == printed.rhs,
+        printed=None,
+        verdict="derived",
         note="Not printed in the chapter, which states only the linear phase (1.5b): the closed "
         "form across both phases is derived here, for use as a reference solution. Its linear "
         "branch grows at the chapter's rate k a.",
@@ -608,6 +630,7 @@ def tip_length_both_phases() -> Derivation:
                 extra=(
                     {"a": 1.0, "k": 1.0, "L0_over_a": 0.2, "kT": 4.0},
                     {"a": 2.0, "k": 0.5, "L0_over_a": 1.0, "kT": 3.0},
+                    {"a": 1.5, "k": 0.7, "L0_over_a": 0.3, "kT": 3.0},
                 ),
             ),
         ),

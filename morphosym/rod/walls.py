@@ -171,7 +171,11 @@ def walls_hooke_limit() -> Derivation:
         assumptions=("As for (1.18).",),
         steps=(
             Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.18)", premise=True),
-            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -E), "the limit t → ∞"),
+            Step(
+                sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
+                "the limit t → ∞ of (1.18)",
+                using=((sigma_of(t), stress),),
+            ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
         printed=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
@@ -219,12 +223,13 @@ def walls_neo_hookean_law() -> Derivation:
             Step(sp.Eq(sigma, NEO_HOOKEAN), "the neo-Hookean law of §1.2.1 and of (1.20)", premise=True),
             Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "stress free at α = 1"),
             Step(
-                sp.Eq(alpha * sp.Derivative(mu / 2 * (alpha**2 + 2 / alpha - 3), alpha), NEO_HOOKEAN),
-                "Cauchy stress σ = α dW/dα of the uniaxial energy",
-            ),
-            Step(
                 sp.Eq(sp.Subs(mu * (alpha**2 + 1 / alpha), alpha, 1), 2 * mu),
                 "the printed '+' sign gives σ = 2µ at α = 1: not stress free",
+            ),
+            Step(
+                sp.Eq(sigma, NEO_HOOKEAN),
+                "the Cauchy stress σ = α dW/dα of the uniaxial energy W(α) = µ/2 (α² + 2/α − 3)",
+                using=((sigma, alpha * sp.Derivative(mu / 2 * (alpha**2 + 2 / alpha - 3), alpha)),),
             ),
         ),
         result=sp.Eq(sigma, NEO_HOOKEAN),
@@ -257,7 +262,11 @@ def walls_neo_hookean_stress() -> Derivation:
         title="Rod between walls, neo-Hookean: compressive stress",
         section="1.2.4",
         assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
-        steps=(*steps, Step(sp.Eq(stress, reading.rhs), "the chapter's arrangement")),
+        steps=(
+            *steps[:-1],
+            Step(sp.Eq(stress, reading.rhs), "the same as the chapter's arrangement µ(1/(1 + t)² − (1 + t))"),
+            steps[-1],
+        ),
         result=sp.Eq(sigma, stress),
         printed=sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - t + 1)),
         reading=reading,
@@ -296,7 +305,11 @@ def walls_neo_hookean_limit() -> Derivation:
         steps=(
             Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.19)", premise=True),
             Step(sp.Eq(sp.Limit(stress, t, sp.oo), -sp.oo), "the limit t → ∞"),
-            Step(sp.Eq(sp.Limit(stress / t, t, sp.oo), -mu), "at the rate σ ~ −µ t"),
+            Step(
+                sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
+                "at the rate σ ~ −µ t",
+                using=((sigma_of(t), stress),),
+            ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
         printed=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -sp.oo),
@@ -518,6 +531,11 @@ def homeostatic_equilibrium_side() -> Derivation:
             Step(sp.Eq(sigma_star, law_at), "equilibrium: the law at α* gives σ*", premise=True),
             Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "the law vanishes at α = 1 (stress free)"),
             Step(sp.Gt(sp.diff(law_at, alpha_star), 0, evaluate=False), "and increases strictly"),
+            Step(
+                sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
+                "so σ* = σ(α*) has the sign of α* − 1",
+                using=((sigma_star, law_at),),
+            ),
         ),
         result=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
         printed=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
@@ -548,16 +566,21 @@ def homeostatic_growth_direction() -> Derivation:
         steps=(
             Step(sp.Eq(rate_at_start, k * sigma_star), "at t = 0, α̇ = kσ*: α moves towards α*"),
             Step(
-                sp.Eq(alpha_dot, k * (alpha * sigma_star - mu * (alpha**3 - 1))),
+                sp.Eq(sp.sign(alpha_dot), sp.sign(sigma_star)),
                 "(1.21) has the single positive equilibrium α*, which a path from α = 1 cannot cross "
                 "(uniqueness of solutions): α̇ keeps the sign of σ* and α → α* monotonically",
                 premise=True,
             ),
+            Step(sp.Eq(gamma_star, 1 / alpha_star), "γ tends to γ* = 1/α*", premise=True),
             Step(
                 sp.Eq(sp.Derivative(1 / alpha_of(t), t), -sp.Derivative(alpha_of(t), t) / alpha_of(t) ** 2),
-                "γ = 1/α: γ̇ = −α̇/α² has the opposite sign of α̇",
+                "γ = 1/α: γ̇ = −α̇/α²",
             ),
-            Step(sp.Eq(gamma_star, 1 / alpha_star), "γ tends to γ* = 1/α*", premise=True),
+            Step(
+                sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
+                "so γ̇ has the opposite sign of α̇, that of −σ*",
+                using=((gamma_dot, -alpha_dot / alpha**2), (sp.sign(alpha_dot), sp.sign(sigma_star))),
+            ),
         ),
         result=sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
         printed=sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
@@ -609,12 +632,12 @@ def homeostatic_stability() -> Derivation:
                 premise=True,
             ),
             Step(sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope), "differentiate"),
+            Step(sp.Lt(eigen, 0, evaluate=False), "the rate below is negative for every α* > 0: stable"),
             Step(
                 sp.Eq(omega, eigen),
                 "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*)",
                 using=((omega, slope), (sigma_star, NEO_HOOKEAN.subs(alpha, alpha_star))),
             ),
-            Step(sp.Lt(eigen, 0, evaluate=False), "negative for every α* > 0: stable"),
         ),
         result=sp.Eq(omega, eigen),
         printed=sp.Eq(sp.Limit(alpha_of(t), t, sp.oo), alpha_star),
@@ -691,6 +714,14 @@ def homeostatic_any_law() -> Derivation:
                 ),
                 "the first term vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
                 using=((sigma_of(alpha_star), sigma_star),),
+            ),
+            Step(
+                sp.Eq(omega, -k * alpha_star * sigma_prime),
+                "perturbations δα̇ = ω δα decay at the slope ω of α̇ at α*",
+                using=(
+                    (omega, slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime)),
+                    (sigma_of(alpha_star), sigma_star),
+                ),
             ),
         ),
         result=sp.Eq(omega, -k * alpha_star * sigma_prime),

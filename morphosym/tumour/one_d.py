@@ -147,6 +147,16 @@ def local_growth_law() -> Derivation:
                 "substitute ∂s/∂S0 = α γ",
                 using=((sp.Derivative(position, S0), alpha * gamma_of(S0, t)),),
             ),
+            Step(
+                sp.Eq(gamma_dot, kappa * alpha * gamma * u),
+                "the two sides of (1.6), differentiated in S0, are equal: γ̇ = κ α γ u",
+                using=(
+                    (gamma_dot, leibniz),
+                    (sp.Derivative(position, S0), alpha * gamma_of(S0, t)),
+                    (gamma, gamma_of(S0, t)),
+                    (u, u_of(position, t)),
+                ),
+            ),
         ),
         result=sp.Eq(gamma_dot, kappa * alpha * gamma * u),
         printed=sp.Eq(gamma_dot, kappa * alpha * gamma * u),
@@ -229,6 +239,11 @@ def phase1_nutrient_profile() -> Derivation:
             ),
             Step(_eq(a, _PERMEATION), "definition of the permeation length", premise=True),
             Step(_eq(general, _PHASE1), "write Q/(2D) = u0/a²", using=((a, _PERMEATION),)),
+            Step(
+                sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
+                "the bath outside the front, the profile inside",
+                using=((u, sp.Piecewise((u0, s > l), (general, True))), (a, _PERMEATION)),
+            ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
         printed=sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
@@ -272,7 +287,11 @@ def permeation_length() -> Derivation:
         assumptions=("The Phase 1 profile (1.9) before a is named: u = u0 + Q (s² − l²)/(2D).",),
         steps=(
             Step(_eq(u_of(0), centre), "the profile at the centre", premise=True),
-            Step(_eq(l, _PERMEATION), "u(0) vanishes at l = √(2 D u0/Q)", solves=sp.Eq(centre, 0)),
+            Step(
+                _eq(a, _PERMEATION),
+                "the permeation length a is the front position at which u(0) vanishes",
+                solves=sp.Eq(centre.subs(l, a), 0),
+            ),
         ),
         result=sp.Eq(a, _PERMEATION),
         printed=sp.Eq(a, _PERMEATION),
@@ -320,6 +339,11 @@ def phase1_material_velocity() -> Derivation:
                 _eq(kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S)), _VELOCITY1),
                 "integrate the profile (1.9) over [0, S]",
             ),
+            Step(
+                sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
+                "(1.6) with s = S: the rate is κ times the intake over [0, S]",
+                using=((sp.Derivative(S_of(S0, t), t), kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S))),),
+            ),
         ),
         result=sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
         printed=sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
@@ -358,7 +382,14 @@ def phase1_front_law() -> Derivation:
         title="1D tumour, Phase 1: the front law",
         section="1.2.3",
         assumptions=("(1.10) at the front, S = l.",),
-        steps=(Step(_eq(_VELOCITY1.subs(S, l), _FRONT1), "specialise (1.10) to S = l"),),
+        steps=(
+            Step(_eq(sp.Subs(_VELOCITY1, S, l), _FRONT1), "specialise (1.10) to S = l"),
+            Step(
+                sp.Eq(l_dot, _FRONT1),
+                "the front moves with the material at S = l",
+                using=((l_dot, sp.Subs(_VELOCITY1, S, l)),),
+            ),
+        ),
         result=sp.Eq(l_dot, _FRONT1),
         printed=sp.Eq(l_dot, _FRONT1),
         verdict="agrees",
@@ -446,11 +477,10 @@ def phase1_front_solution() -> Derivation:
             Step(_eq(l_of(t), _SOLUTION1), "l = w^(−1/2), solving (1.11)", ode=(ode, {l_of(0): l0})),
         ),
         result=sp.Eq(l, _SOLUTION1),
-        printed=sp.Eq(l_dot, _FRONT1),
-        verdict="agrees",
-        agreement=lambda result, printed: sp.checkodesol(ode, sp.Eq(l_of(t), result.rhs))[0],
+        printed=None,
+        verdict="derived",
         note="Not printed in the chapter, which gives only the ODE (1.11); derived here as a "
-        "reference solution. It solves (1.11) (the agreement checked) and holds until t_cr (1.14a).",
+        "reference solution. It solves (1.11) (the last step, checked) and holds until t_cr (1.14a).",
         parameters=(P_t, P_l0, P_a, P_kappa, P_u0),
         constraints=(
             Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),
@@ -487,16 +517,17 @@ def phase1_exponential_growth() -> Derivation:
         assumptions=("The closed form (1.11a); the claim below (1.11) that Phase 1 grows exponentially.",),
         steps=(
             Step(
-                _eq(sp.Limit(_SOLUTION1, a, sp.oo), l0 * _GROWTH),
-                "far below the permeation length (a → ∞ at fixed l0, t) the growth is exponential",
-            ),
-            Step(
                 _eq(sp.Limit(_FRONT1 / l, l, 0), kappa * u0),
-                "equivalently the specific rate l̇/l of (1.11) tends to κ u0 as l/a → 0",
+                "the specific rate l̇/l of (1.11) tends to κ u0 as l/a → 0",
             ),
             Step(
-                _eq(_FRONT1.subs(l, a) / a, kappa * u0 / 3),
-                "but at l = a the specific rate has fallen to κ u0/3",
+                _eq(sp.Subs(_FRONT1 / l, l, a), kappa * u0 / 3),
+                "but at l = a it has fallen to κ u0/3",
+            ),
+            Step(
+                sp.Eq(l, l0 * _GROWTH),
+                "far below the permeation length (a → ∞ at fixed l0, t) the front (1.11a) is exponential",
+                using=((l, sp.Limit(_SOLUTION1, a, sp.oo)),),
             ),
         ),
         result=sp.Eq(l, l0 * _GROWTH),
@@ -561,6 +592,14 @@ def phase2_nutrient_profile() -> Derivation:
                 "with ρ = l − a and Q/(2D) = u0/a²",
                 using=((a, _PERMEATION),),
             ),
+            Step(
+                sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
+                "the bath, the living rim and the necrotic core",
+                using=(
+                    (u, sp.Piecewise((u0, x > l), (quadratic.subs(rho, l - a), x >= l - a), (0, True))),
+                    (a, _PERMEATION),
+                ),
+            ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
         printed=sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
@@ -601,8 +640,13 @@ def profiles_meet() -> Derivation:
         section="1.2.3",
         assumptions=("(1.9) and (1.12) at the crossover l = a.",),
         steps=(
-            Step(_eq(_PHASE1.subs(l, a), meeting), "(1.9) at l = a"),
-            Step(_eq(_PHASE2.subs({l: a, x: s}), meeting), "(1.12) at l = a: the core has zero width"),
+            Step(_eq(sp.Subs(_PHASE1, l, a), meeting), "(1.9) at l = a"),
+            Step(_eq(sp.Subs(_PHASE2, (l, x), (a, s)), meeting), "(1.12) at l = a: the core has zero width"),
+            Step(
+                sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
+                "so both phases give the same profile at l = a",
+                using=((u, sp.Piecewise((u0, s > a), (sp.Subs(_PHASE1, l, a), True))),),
+            ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
         printed=sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
@@ -638,6 +682,11 @@ def phase2_front_law() -> Derivation:
             Step(
                 _eq(kappa * sp.Integral(_PHASE2, (x, l - a, l)), kappa * u0 * a / 3),
                 "only the living rim [l − a, l] takes up nutrient",
+            ),
+            Step(
+                sp.Eq(l_dot, kappa * u0 * a / 3),
+                "the front moves at κ times the intake of the rim",
+                using=((l_dot, kappa * sp.Integral(_PHASE2, (x, l - a, l))),),
             ),
         ),
         result=sp.Eq(l_dot, kappa * u0 * a / 3),
@@ -713,12 +762,12 @@ def crossover() -> Derivation:
             "(1.11a) from l0 < a; t_cr is 'the time at which the exponential growth ... reaches l = a'.",
         ),
         steps=(
+            Step(_eq(sp.Subs(_T_CR, l0, a), 0), "the formula below gives 0 for a tumour starting at l0 = a"),
             Step(
                 _eq(t_cr, _T_CR),
                 "solve l(t_cr) = a with (1.11a)",
                 solves=sp.Eq(_SOLUTION1.subs(t, t_cr), a),
             ),
-            Step(_eq(_T_CR.subs(l0, a), 0), "a tumour starting at l0 = a crosses at once"),
         ),
         result=sp.Eq(t_cr, _T_CR),
         printed=sp.Eq(l_of(t_cr), a),
@@ -739,6 +788,7 @@ def crossover() -> Derivation:
 
 
 _FRONT_BOTH = sp.Piecewise((_SOLUTION1, t <= _T_CR), (_SOLUTION2.subs(t_cr, _T_CR), True))
+_L1, _L2 = sp.Symbol("l_1", positive=True), sp.Symbol("l_2", positive=True)  # the fronts of the two phases
 
 
 def _run_front_both(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -763,17 +813,26 @@ def front_both_phases() -> Derivation:
                 spot={l0: (0.05, 0.95), a: (1.0, 1.0)},
             ),
             Step(
-                _eq(_SOLUTION2.subs({t_cr: _T_CR, t: _T_CR}), a), "the Phase 2 branch starts from a at t_cr"
+                _eq(sp.Subs(_SOLUTION2.subs(t_cr, _T_CR), t, _T_CR), a),
+                "the Phase 2 branch starts from a at t_cr",
+            ),
+            Step(
+                sp.Eq(l, _FRONT_BOTH),
+                "the front is l₁ of Phase 1 (1.11a) until t_cr (1.14a), then l₂ of Phase 2 (1.14)",
+                using=(
+                    (l, sp.Piecewise((_L1, t <= t_cr), (_L2, True))),
+                    (_L1, _SOLUTION1),
+                    (_L2, _SOLUTION2),
+                    (t_cr, _T_CR),
+                ),
             ),
         ),
         result=sp.Eq(l, _FRONT_BOTH),
-        printed=sp.Eq(l, _SOLUTION2),
-        verdict="agrees",
-        agreement=lambda result, printed: (
-            sp.simplify(result.rhs.args[1][0] - printed.rhs.subs(t_cr, _T_CR)) == 0
-        ),
-        note="Assembled from (1.11a), (1.14a) and (1.14), whose printed parts agree. Exponential only "
-        "while l ≪ a (1.11b); exactly linear after t_cr. The front is C¹ at t_cr (1.14c).",
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter as one formula: assembled from (1.11a), (1.14a) and (1.14). "
+        "Exponential only while l ≪ a (1.11b); exactly linear after t_cr. The front is C¹ at t_cr "
+        "(1.14c).",
         parameters=(P_t, P_l0, P_a, P_kappa, P_u0),
         constraints=(Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),),
         checks=(
@@ -805,12 +864,17 @@ def speed_at_crossover() -> Derivation:
         section="1.2.3",
         assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),
         steps=(
-            Step(_eq(_FRONT1.subs(l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a"),
+            Step(_eq(sp.Subs(_FRONT1, l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a"),
             Step(
                 _eq(acceleration1.subs(l, a), -((kappa * u0) ** 2) * a / 3),
                 "Phase 1 acceleration l̈ = f'(l) f(l) at l = a",
             ),
-            Step(_eq(sp.diff(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero"),
+            Step(_eq(sp.Derivative(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero"),
+            Step(
+                sp.Eq(l_dot, kappa * u0 * a / 3),
+                "so the speed is continuous at l = a: κ u0 a/3 from both sides",
+                using=((l_dot, sp.Subs(_FRONT1, l, a)),),
+            ),
         ),
         result=sp.Eq(l_dot, kappa * u0 * a / 3),
         printed=sp.Eq(l_dot, kappa * u0 * a / 3),

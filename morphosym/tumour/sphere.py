@@ -20,6 +20,7 @@ from ..symbols import (
     D,
     Q,
     U_b,
+    _symbol,
     b,
     b_cr,
     b_dot,
@@ -44,6 +45,9 @@ P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >
 
 _B_CR = sp.sqrt(6 * D * U_b / Q)
 _RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
+#: the rim width a = b − ρ of a sphere with a core, and its slope da/db
+_RIM = _symbol("a_rim", "a", "a", positive=True)
+_RIM_SLOPE = _symbol("da_db", r"\frac{\mathrm{d}a}{\mathrm{d}b}", "da/db", real=True)
 _A_SPH, _B_SPH = sp.symbols("A B", real=True)
 _GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
 _STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
@@ -141,12 +145,12 @@ def sphere_growth_kinematics() -> Derivation:
             "Growth is exponential at a rate proportional to the local nutrient concentration.",
         ),
         steps=(
-            Step(law, "exponential growth proportional to the nutrient", premise=True),
             Step(
                 sp.Eq(sp.Derivative(s_of(R0, t), R0), gamma_of(R0, t)),
                 "∂r/∂R0 = γ: radial growth",
                 premise=True,
             ),
+            Step(law, "exponential growth proportional to the nutrient", premise=True),
         ),
         result=law,
         printed=law,
@@ -205,12 +209,15 @@ def sphere_profile_small() -> Derivation:
                 "u(b) = Ub",
                 solves=sp.Eq(_GENERAL_SPH.subs({_B_SPH: 0, r: b}), U_b),
             ),
-            Step(_eq(_GENERAL_SPH.subs({_B_SPH: 0, _A_SPH: U_b - Q * b**2 / (6 * D)}), _SMALL), "collect"),
+            Step(
+                sp.Eq(u, _SMALL),
+                "the regular profile: the general solution with these constants",
+                using=((u, _GENERAL_SPH), (_B_SPH, 0), (_A_SPH, U_b - Q * b**2 / (6 * D))),
+            ),
         ),
         result=sp.Eq(u, _SMALL),
-        printed=sp.Eq(u_of(0), U_b - Q * b**2 / (6 * D)),
-        verdict="agrees",
-        agreement=lambda result, printed: sp.simplify(result.rhs.subs(r, 0) - printed.rhs) == 0,
+        printed=None,
+        verdict="derived",
         note="The chapter draws this profile (Fig 1.3 (i)) without a formula; derived here. Its "
         "centre value Ub − Q b²/(6D) is the chapter's 0 <= u(0) while b <= b_cr (1.16b).",
         parameters=(P_r, P_b, P_D, P_Q, P_Ub),
@@ -246,8 +253,15 @@ def critical_radius() -> Derivation:
         assumptions=("The regular profile (1.16a); 'for some b_cr the diffusion will satisfy u(0) = 0'.",),
         steps=(
             Step(_eq(sp.Subs(_SMALL, r, 0), centre), "(1.16a) at the centre"),
-            Step(_eq(b, _B_CR), "u(0) = 0", solves=sp.Eq(centre, 0)),
-            Step(_eq(_SMALL.subs(b, _B_CR), Q * r**2 / (6 * D)), "the critical profile u = Q r²/(6D)"),
+            Step(
+                _eq(sp.Subs(_SMALL, b, _B_CR), Q * r**2 / (6 * D)),
+                "the radius below makes the profile u = Q r²/(6D), zero at the centre",
+            ),
+            Step(
+                _eq(b_cr, _B_CR),
+                "b_cr is the radius at which u(0) = 0",
+                solves=sp.Eq(centre.subs(b, b_cr), 0),
+            ),
         ),
         result=sp.Eq(b_cr, _B_CR),
         printed=sp.Eq(u_of(0), 0),
@@ -304,14 +318,18 @@ def sphere_necrotic_profile() -> Derivation:
                 ),
                 "the constants A = −Qρ²/(2D), B = Qρ³/(3D) of the general solution",
             ),
+            Step(
+                sp.Eq(u, _NECROTIC),
+                "the profile in the rim: the general solution with u(ρ) = u'(ρ) = 0",
+                using=((u, _GENERAL_SPH), (_A_SPH, -Q * rho**2 / (2 * D)), (_B_SPH, Q * rho**3 / (3 * D))),
+            ),
         ),
         result=sp.Eq(u, _NECROTIC),
-        printed=sp.Eq(u_of(rho), 0),
-        verdict="agrees",
-        agreement=lambda result, printed: result.rhs.subs(r, rho) == printed.rhs,
-        note="The chapter gives only u(b − a) = 0 'where a > 0 is the penetration length'. That condition "
-        "is right but incomplete: the zero-flux condition u'(b − a) = 0 is also needed, and a is not a "
-        "constant: it depends on b (1.16d, 1.16e).",
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter, which gives only the condition u(b − a) = 0 'where a > 0 is "
+        "the penetration length'. That condition is right but incomplete: the zero-flux condition "
+        "u'(b − a) = 0 is also needed, and a is not a constant: it depends on b (1.16d, 1.16e).",
         parameters=(P_r, P_rho, P_D, P_Q),
         constraints=(Constraint(r >= rho, "the profile lives in the rim: r >= rho"),),
         checks=(
@@ -331,22 +349,9 @@ def _run_necrotic_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return d.twin(b=radius, D=p["D"], Q=p["Q"], U_b=p["U_b"]), profile.necrotic  # type: ignore[attr-defined]
 
 
-def _cubic_root_holds(result: sp.Basic, printed: sp.Basic) -> bool:
-    from .._derivation import zero_test
-
-    # six 30-digit spot checks (the nested acos/cos is slow to evaluate), b above b_cr <= √27 ≈ 5.2
-    status, _ = zero_test(
-        printed.lhs.subs(rho, result.rhs) - printed.rhs,
-        {b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
-        draws=6,
-    )
-    return status != "failed"
-
-
 @chapter.register("1.16d")
 def necrotic_radius() -> Derivation:
     """Necrotic radius ρ = b (1/2 + cos((π + arccos(1 − 2 b_cr²/b²))/3)), the root of a cubic (1.16d)."""
-    cubic = sp.Eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b)
     return Derivation(
         label="1.16d",
         title="Spherical tumour: the radius of the necrotic core",
@@ -369,16 +374,20 @@ def necrotic_radius() -> Derivation:
                 solves=sp.Eq(2 * _xi**3 - 3 * _xi**2 + 1, _beta),
                 spot={_beta: (0.01, 0.99)},
             ),
-            Step(_eq(_ROOT.subs(_beta, 1), 0), "ρ = 0 at b = b_cr: the core appears continuously"),
+            Step(_eq(sp.Subs(_ROOT, _beta, 1), 0), "ξ = 0 at b = b_cr (β = 1): the core appears gradually"),
+            Step(
+                sp.Eq(rho, _RHO),
+                "ρ = b ξ with β = (b_cr/b)², b_cr = √(6 D Ub/Q)",
+                using=((rho, b * _xi), (_xi, _ROOT), (_beta, (b_cr / b) ** 2), (b_cr, _B_CR)),
+                spot={b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+            ),
         ),
         result=sp.Eq(rho, _RHO),
-        printed=sp.Eq(cubic.lhs.subs(b_cr, _B_CR), cubic.rhs.subs(b_cr, _B_CR)),
-        verdict="agrees",
-        agreement=_cubic_root_holds,
+        printed=None,
+        verdict="derived",
         note="The chapter gives no formula for the core; its condition u(b − a) = 0 leaves a free (see "
-        "1.16c). With zero flux at the core the radius is the root above of the cubic (printed form "
-        "here: the cubic itself, which the root satisfies). The rim a = b − ρ falls from b_cr at "
-        "b = b_cr to √(2 D Ub/Q) as b → ∞ (1.16e).",
+        "1.16c). With zero flux at the core the radius is the root above of the cubic (b − ρ)² (b + 2ρ) "
+        "= b_cr² b. The rim a = b − ρ falls from b_cr at b = b_cr to √(2 D Ub/Q) as b → ∞ (1.16e).",
         parameters=(P_b, P_D, P_Q, P_Ub),
         constraints=(Constraint(b > _B_CR, "a necrotic core exists only for b > b_cr = sqrt(6 D Ub/Q)"),),
         checks=(
@@ -412,8 +421,7 @@ def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.16e")
 def rim_thickness_limit() -> Derivation:
     """The living rim a = b − ρ tends to √(2 D Ub/Q), the 1D permeation length, as b → ∞ (1.16e)."""
-    rim = sp.Symbol("a_b", positive=True)
-    _slope = sp.Symbol("a_prime", real=True)  # da/db
+    rim, _slope = _RIM, _RIM_SLOPE
     return Derivation(
         label="1.16e",
         title="Spherical tumour: the rim thickness, from b_cr down to the 1D permeation length",
@@ -434,16 +442,21 @@ def rim_thickness_limit() -> Derivation:
                 "as b → ∞ at bounded a: a² (3 − 2a/b) = b_cr² tends to 3a² = b_cr²",
                 solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
             ),
-            Step(_eq((b_cr / sp.sqrt(3)).subs(b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D Ub/Q)"),
+            Step(_eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D Ub/Q)"),
             Step(
                 _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
                 "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
                 solves=sp.Eq(2 * rim * _slope * (3 * b - 2 * rim) + rim**2 * (3 - 2 * _slope), b_cr**2),
             ),
+            Step(
+                sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
+                "so the rim b − ρ falls to b_cr/√3 = √(2 D Ub/Q) as b → ∞",
+                using=((sp.Limit(b - rho, b, sp.oo), b_cr / sp.sqrt(3)), (b_cr, _B_CR)),
+            ),
         ),
         result=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
-        printed=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
-        verdict="agrees",
+        printed=None,
+        verdict="derived",
         note="Not in the chapter, which treats a as a constant 'penetration length'. The rim falls "
         "monotonically from b_cr at b = b_cr to the 1D permeation length √(2DUb/Q) = b_cr/√3: for a "
         "large tumour the rim is thin and the problem is the 1D one of (1.12).",
@@ -524,7 +537,13 @@ def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
 
     start = p["b0_over_bcr"] * critical
     closed = _two_phases(rhs, crosses, np.array([start]), times, 1 if start < critical else 2)
-    return closed[0], _sphere_simulation(p, times)
+    simulated = _sphere_simulation(p, times)
+    # and the law itself, at the simulated radii: ḃ = k ∫_0^b u dr from the numeric BVP
+    rates = d.twin(b=simulated, k=p["k"], D=p["D"], Q=p["Q"], U_b=p["U_b"])
+    intake = [
+        p["k"] * _nutrient.sphere_nutrient(float(x_), p["D"], p["Q"], p["U_b"]).intake for x_ in simulated
+    ]
+    return np.concatenate((closed[0], rates)), np.concatenate((simulated, intake))
 
 
 @chapter.register("1.16f")
@@ -554,13 +573,25 @@ def sphere_growth_law() -> Derivation:
                 "b > b_cr: integrate (1.16c) over the rim [ρ, b]",
             ),
             Step(
-                _eq(_RATE_SMALL.subs(b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
+                _eq(sp.Subs(_RATE_SMALL, b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
                 "at b = b_cr both branches give k Q b_cr³/(18D) = k Ub b_cr/3 (ρ = 0): ḃ is continuous",
+            ),
+            Step(
+                sp.Eq(b_dot, _RATE),
+                "ḃ from the profile of each regime, the core radius ρ from (1.16d)",
+                using=(
+                    (
+                        b_dot,
+                        sp.Piecewise((k * sp.Integral(_SMALL, (r, 0, b)), b <= _B_CR), (_RATE_CORE, True)),
+                    ),
+                    (rho, _RHO),
+                ),
+                spot={b: (0.5, 12.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5), k: (0.5, 2.0)},
             ),
         ),
         result=sp.Eq(b_dot, _RATE),
-        printed=sp.Eq(b_dot, _RATE),
-        verdict="agrees",
+        printed=None,
+        verdict="derived",
         note="Not in the chapter, which describes b(t) in words only; derived here from (1.15) as the "
         "chapter states it (radial growth, ∂r/∂R0 = γ). For b <= b_cr it has the form of the 1D law "
         "(1.11) with a → b_cr. Round-off in the b > b_cr branch grows like (b/a)³ × 1e-16 (about 1e-11 "
@@ -601,13 +632,13 @@ def sphere_exponential_growth() -> Derivation:
                 "the specific rate ḃ/b tends to k Ub as b/b_cr → 0",
             ),
             Step(
-                sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
-                "integrate ḃ = k Ub b from b(0) = R0",
-                ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
+                _eq(sp.Subs(_RATE_SMALL / b, b, _B_CR), k * U_b / 3),
+                "but at b = b_cr the specific rate is only k Ub/3",
             ),
             Step(
-                _eq(_RATE_SMALL.subs(b, _B_CR) / _B_CR, k * U_b / 3),
-                "at b = b_cr the specific rate is only k Ub/3",
+                sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
+                "while b ≪ b_cr, integrate ḃ = k Ub b from b(0) = R0",
+                ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
             ),
         ),
         result=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
@@ -639,7 +670,7 @@ def _run_sphere_speed(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.16h")
 def sphere_linear_growth() -> Derivation:
     """A large sphere grows linearly, ḃ → k Ub √(2 D Ub/Q)/3 as b → ∞ (1.16h)."""
-    rim = sp.Symbol("a_b", positive=True)
+    rim = _RIM
     speed = k * U_b * _RIM_LIMIT / 3
     return Derivation(
         label="1.16h",
@@ -652,17 +683,23 @@ def sphere_linear_growth() -> Derivation:
                 "as b → ∞ at bounded rim a the rate tends to k Q a³/(6D): a thin shell",
             ),
             Step(
-                _eq((k * Q * rim**3 / (6 * D)).subs(rim, _RIM_LIMIT), speed),
+                _eq(sp.Subs(k * Q * rim**3 / (6 * D), rim, _RIM_LIMIT), speed),
                 "with the limiting rim a = √(2 D Ub/Q) (1.16e)",
+            ),
+            Step(
+                sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
+                "so ḃ tends to a constant speed: growth becomes linear",
+                using=((sp.Limit(b_dot, b, sp.oo), k * Q * rim**3 / (6 * D)), (rim, _RIM_LIMIT)),
             ),
         ),
         result=sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
-        printed=sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
-        verdict="agrees",
-        note="The chapter: 'growth is restricted to a spherical shell and so is equivalent to the tip "
-        "growth problem ... transitions to a linear rate'. True as b → ∞, with the limiting speed above "
-        "(the 1D Phase 2 speed (1.13) with κ u0 → k Ub). Unlike the 1D Phase 2, growth for b > b_cr is "
-        "not exactly linear: ḃ falls from k Ub b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter, which says in words only that growth 'transitions to a linear "
+        "rate'. The chapter: 'growth is restricted to a spherical shell and so is equivalent to the tip "
+        "growth problem ... transitions to a linear rate'. True as b → ∞, with the limiting speed above (the "
+        "1D Phase 2 speed (1.13) with κ u0 → k Ub). Unlike the 1D Phase 2, growth for b > b_cr is not "
+        "exactly linear: ḃ falls from k Ub b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
         "caption's 'the growth is linear' in regime (iii) holds only asymptotically.",
         parameters=(P_k, P_D, P_Q, P_Ub),
         checks=(
