@@ -62,19 +62,41 @@ P_ahs = Parameter(
 )
 
 _MAGNITUDE = sp.Symbol("|sigma*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
+_U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration
+_LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
 _L_of = sp.Function("L", positive=True)
 _DIMLESS_SPACE = {"u0": (0.1, 3.0), "kappa": (0.1, 3.0), "magnitude": (0.1, 10.0)}
 
 
+def _histories(p: Mapping[str, float]) -> tuple[Callable[[float], float], ...]:
+    """Prescribed histories in dimensionless time τ: the stress n(τ) (crossing −1), u(τ), α(τ)."""
+    return (
+        lambda tau: p["n0"] + p["n1"] * math.sin(tau),
+        lambda tau: 0.5 + 0.3 * math.cos(2 * tau),
+        lambda tau: 0.8 + 0.1 * math.sin(3 * tau),
+    )
+
+
 def _run_dimensionless_law(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    stresses = np.linspace(-0.95, p["n_max"], 6)
-    star = -p["magnitude"]  # σ* < 0
-    sigma_ = stresses * p["magnitude"]
-    alpha_, gamma_, u_star = 0.8, 1.7, 0.6
-    ratio = 1 - sigma_ / star
-    dimensional = p["kappa"] * alpha_ * gamma_ * (u_star * p["u0"]) * ratio * np.heaviside(ratio, 0.5)
-    return d.twin(alpha=alpha_, gamma=gamma_, u=u_star, n=stresses), dimensional / (p["kappa"] * p["u0"])
+    kappa_, u0_, magnitude = p["kappa"], p["u0"], p["magnitude"]
+    stress, nutrient, stretch = _histories(p)
+    span = 4.0  # in units of 1/(κ u0)
+    taus = np.linspace(0.0, span, 9)
+
+    def dimensional(time: float, y: np.ndarray) -> list[float]:
+        # (1.22) itself, in dimensional time, stress and nutrient, with σ* = −|σ*| < 0
+        tau = kappa_ * u0_ * time
+        sigma_, concentration, star = stress(tau) * magnitude, u0_ * nutrient(tau), -magnitude
+        ratio = 1 - sigma_ / star
+        return [kappa_ * stretch(tau) * y[0] * concentration * ratio * (1.0 if ratio > 0 else 0.0)]
+
+    def scaled(tau: float, y: np.ndarray) -> list[float]:
+        return [d.twin(alpha=stretch(tau), gamma=float(y[0]), u=nutrient(tau), n=stress(tau))]
+
+    primitive = _solve_ivp(dimensional, (0.0, span / (kappa_ * u0_)), [1.0], t_eval=taus / (kappa_ * u0_))
+    record = _solve_ivp(scaled, (0.0, span), [1.0], t_eval=taus)
+    return record.y[0], primitive.y[0]
 
 
 @chapter.register("1.22")
@@ -133,8 +155,14 @@ def dimensionless_growth_law() -> Derivation:
                 "σ* = −|σ*| < 0: 1 − σ/σ* = 1 + n",
             ),
             Step(
-                _eq(kappa * alpha * gamma * (u0 * u) * _STOP / (kappa * u0), alpha * gamma * u * _STOP),
-                "time in units of 1/(κ u0), u in units of u0",
+                sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
+                "(1.22) with time in units of 1/(κ u0) (γ̇ = γ̇_dim/(κ u0)), u = U/u0 and σ = n |σ*|",
+                using=(
+                    (gamma_dot, _LAW_22 / (kappa * u0)),
+                    (_U_DIM, u0 * u),
+                    (sigma, n * _MAGNITUDE),
+                    (sigma_star, -_MAGNITUDE),
+                ),
             ),
         ),
         result=sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
@@ -144,9 +172,12 @@ def dimensionless_growth_law() -> Derivation:
         parameters=(P_alpha, P_gamma, P_u, P_n),
         checks=(
             _check(
-                "(1.22) evaluated in dimensional variables (σ* < 0) and rescaled by (1.23)",
+                "solve_ivp of (1.22) in dimensional time, stress and nutrient (σ* < 0), against solve_ivp of "
+                "the record in the variables (1.23), along prescribed histories n(τ), u(τ), α(τ)",
                 _run_dimensionless_law,
-                {**_DIMLESS_SPACE, "n_max": (0.0, 3.0)},
+                {**_DIMLESS_SPACE, "n0": (-1.2, 1.0), "n1": (0.1, 0.8)},
+                extra=({"u0": 1.3, "kappa": 0.6, "magnitude": 2.5, "n0": -0.8, "n1": 0.6},),
+                tolerance=1e-9,
             ),
         ),
     )
@@ -177,6 +208,18 @@ def dimensionless_profile1() -> Derivation:
                 _eq(_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, profile),
                 "s = a x, l = a l*, u = u0 u*",
             ),
+            Step(
+                sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
+                "the bath (u = 1) outside the front, the profile inside",
+                using=(
+                    (
+                        u,
+                        sp.Piecewise(
+                            (1, x > l), (_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, True)
+                        ),
+                    ),
+                ),
+            ),
         ),
         result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
         printed=sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
@@ -201,12 +244,55 @@ def _wall_position(stretches: list[float], lengths: list[float]) -> float:
     return position
 
 
+def _bar_equilibrium(cells: list[tuple[float, float]], wall: float) -> np.ndarray:
+    """The stretches of a composite bar between walls at 0 and ``wall``, by Newton on the nodes.
+
+    ``cells`` are (grown length, modulus) in order from the centre; each cell stores the energy
+    Δ W(α) with W'(α) = µ/3 (α² − 1/α), the Fig 1.5 law, and the bar minimises the total energy
+    with both ends held. Nothing here assumes a uniform stress: it is what equilibrium produces.
+    """
+    widths = np.array([c[0] for c in cells])
+    moduli = np.array([c[1] for c in cells])
+    nodes = np.concatenate(([0.0], np.cumsum(widths) / widths.sum() * wall))
+    for _ in range(100):
+        stretch = np.diff(nodes) / widths
+        force = moduli / 3 * (stretch**2 - 1 / stretch)
+        stiffness = moduli / 3 * (2 * stretch + 1 / stretch**2) / widths
+        gradient = force[:-1] - force[1:]  # ∂E/∂x_j at the interior nodes
+        if np.max(np.abs(gradient)) <= 1e-14 * max(1.0, float(np.max(np.abs(force)))):
+            break
+        diagonal = stiffness[:-1] + stiffness[1:]
+        off = -stiffness[1:-1]
+        hessian = np.diag(diagonal) + np.diag(off, 1) + np.diag(off, -1)
+        step = np.linalg.solve(hessian, -gradient)
+        scale = 1.0
+        while np.any(np.diff(nodes[1:-1] + scale * step, prepend=0.0, append=wall) <= 0):
+            scale /= 2  # keep every cell's current length positive
+        nodes[1:-1] += scale * step
+        if np.max(np.abs(scale * step)) <= 1e-15 * wall:
+            break  # converged to round-off
+    else:
+        raise RuntimeError("the bar's equilibrium did not converge")
+    return np.diff(nodes) / widths
+
+
+def _cells(rng: np.random.Generator, length: float, modulus: float, count: int) -> list[tuple[float, float]]:
+    """A layer of grown length ``length`` cut into ``count`` cells of random widths."""
+    widths = rng.uniform(0.5, 1.5, count)
+    return [(float(w), modulus) for w in widths / widths.sum() * length]
+
+
 def _run_wall1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    closed = d.twin(L=p["L"], L_h=p["L_h"], alpha_t=p["alpha_t"], alpha_h=p["alpha_h"])
-    return closed, _wall_position([p["alpha_t"], p["alpha_h"]], [p["L"], p["L_h"]])
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    tumour, healthy = _cells(rng, p["L"], p["mu_t"], 5), _cells(rng, p["L_h"], p["mu_h"], 4)
+    wall = p["d_over_length"] * (p["L"] + p["L_h"])
+    stretch = _bar_equilibrium(tumour + healthy, wall)
+    # the record's d from the layers' stretches (the first cell of each), against the wall
+    closed = d.twin(L=p["L"], L_h=p["L_h"], alpha_t=float(stretch[0]), alpha_h=float(stretch[5]))
+    return closed, wall
 
 
-_LAYER_SPACE = {"L_h": (0.1, 5.0), "alpha_h": (0.2, 2.0)}
+_LAYER_SPACE = {"L_h": (0.1, 5.0), "mu_h": (0.3, 3.0), "d_over_length": (0.4, 1.3), "seed": (0.0, 1.0)}
 
 
 @chapter.register("1.26")
@@ -227,7 +313,12 @@ def wall_constraint_phase1() -> Derivation:
                     sp.Integral(alpha_t, (S, 0, L)) + sp.Integral(alpha_h, (S, 0, L_h)),
                     L * alpha_t + L_h * alpha_h,
                 ),
-                "the current lengths of the two layers add up to d",
+                "the current lengths of the two uniformly stretched layers",
+            ),
+            Step(
+                sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
+                "they fill the space up to the wall",
+                using=((d_wall, sp.Integral(alpha_t, (S, 0, L)) + sp.Integral(alpha_h, (S, 0, L_h))),),
             ),
         ),
         result=sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
@@ -238,9 +329,11 @@ def wall_constraint_phase1() -> Derivation:
         parameters=(P_L, P_Lh, P_at, P_ah),
         checks=(
             _check(
-                "solve_ivp of ds/dS = α through the two layers",
+                "equilibrium of a composite bar between walls (Newton on the nodes of random cells, the "
+                "energy of the Fig 1.5 law): the wall position against the record with the cells' stretches",
                 _run_wall1,
-                {**_LAYER_SPACE, "L": (0.1, 5.0), "alpha_t": (0.2, 2.0)},
+                {**_LAYER_SPACE, "L": (0.1, 5.0), "mu_t": (0.3, 3.0)},
+                tolerance=1e-12,
             ),
         ),
     )
@@ -280,6 +373,13 @@ def phase1_tumour_growth() -> Derivation:
                 ),
                 "integrate (1.25) up to the front l = α_t L",
             ),
+            Step(
+                sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
+                "so the grown length of the tumour grows at",
+                using=(
+                    (sp.Derivative(_L_of(t), t), _STOP * sp.Integral(s**2 + 1 - front**2, (s, 0, front))),
+                ),
+            ),
         ),
         result=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
         printed=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
@@ -317,6 +417,20 @@ def dimensionless_profile2() -> Derivation:
             Step(
                 _eq(_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, profile),
                 "x = a x*, l = a l*, u = u0 u*",
+            ),
+            Step(
+                sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
+                "the bath, the living rim [l − 1, l] and the necrotic core",
+                using=(
+                    (
+                        u,
+                        sp.Piecewise(
+                            (1, x > l),
+                            (_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, x >= l - 1),
+                            (0, True),
+                        ),
+                    ),
+                ),
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
@@ -358,6 +472,11 @@ def phase2_tumour_growth() -> Derivation:
                 _eq(sp.Integral((s - core) ** 2, (s, core, core + 1)), sp.Rational(1, 3)),
                 "only the rim [α_n L_n, α_n L_n + 1] takes up nutrient",
             ),
+            Step(
+                sp.Eq(total, _GROWTH2),
+                "so necrotic plus tumorous tissue grow at",
+                using=((total, _STOP * sp.Integral((s - core) ** 2, (s, core, core + 1))),),
+            ),
         ),
         result=sp.Eq(total, _GROWTH2),
         printed=sp.Eq(total, _GROWTH2),
@@ -377,14 +496,33 @@ def phase2_tumour_growth() -> Derivation:
 
 
 def _run_wall2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    front = p["front"]
-    rim = front - _unit_state(front, phase=2).necrotic  # the living rim's current width
-    core = (front - rim) / p["alpha_n"]
-    closed = d.twin(L_n=core, alpha_n=p["alpha_n"], alpha_h=p["alpha_h"], L_h=p["L_h"])
-    reference = _wall_position(
-        [p["alpha_n"], p["alpha_t"], p["alpha_h"]], [core, rim / p["alpha_t"], p["L_h"]]
+    from scipy.optimize import brentq
+
+    rim = p["front"] - _unit_state(p["front"], phase=2).necrotic  # the living rim's width (BVP)
+    seed = int(1e6 * p["seed"])
+    wall = p["d_over_length"] * (p["L_n"] + rim + p["L_h"])
+
+    def bar(grown_rim: float) -> tuple[list[tuple[float, float]], np.ndarray]:
+        rng = np.random.default_rng(seed)
+        cells = (
+            _cells(rng, p["L_n"], p["mu_n"], 3)
+            + _cells(rng, grown_rim, p["mu_t"], 3)
+            + _cells(rng, p["L_h"], p["mu_h"], 3)
+        )
+        return cells, _bar_equilibrium(cells, wall)
+
+    def rim_mismatch(grown_rim: float) -> float:
+        cells, stretch = bar(grown_rim)
+        return sum(c[0] * x_ for c, x_ in zip(cells[3:6], stretch[3:6], strict=True)) - rim
+
+    # the rim's grown length at which its current length is the living rim of the nutrient BVP
+    grown_rim = brentq(rim_mismatch, 1e-6 * rim, 1e3 * rim, xtol=1e-15, rtol=8.9e-16)
+    _, stretch = bar(grown_rim)
+    scale = rim  # the unit of length of (1.23) is the permeation length: the rim's width
+    closed = d.twin(
+        L_n=p["L_n"] / scale, alpha_n=float(stretch[0]), alpha_h=float(stretch[6]), L_h=p["L_h"] / scale
     )
-    return closed, reference
+    return closed, wall / scale
 
 
 @chapter.register("1.30")
@@ -401,6 +539,11 @@ def wall_constraint_phase2() -> Derivation:
                 "the tumorous rim has current length 1",
                 using=((L_t, 1 / alpha_t),),
             ),
+            Step(
+                sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
+                "the three layers fill the space up to the wall",
+                using=((d_wall, L_n * alpha_n + L_t * alpha_t + L_h * alpha_h), (L_t, 1 / alpha_t)),
+            ),
         ),
         result=sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
         printed=sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
@@ -408,10 +551,18 @@ def wall_constraint_phase2() -> Derivation:
         parameters=(P_Ln, P_an, P_ah, P_Lh),
         checks=(
             _check(
-                "solve_ivp of ds/dS = α through the three layers, the rim width from the numeric "
-                "free-boundary BVP",
+                "equilibrium of a three-layer bar between walls (Newton on random cells, the Fig 1.5 law), "
+                "the rim's grown length set by brentq so that its current width is the living rim of the "
+                "numeric free-boundary BVP",
                 _run_wall2,
-                {**_LAYER_SPACE, "front": (1.05, 6.0), "alpha_n": (0.2, 2.0), "alpha_t": (0.2, 2.0)},
+                {
+                    **_LAYER_SPACE,
+                    "front": (1.05, 6.0),
+                    "L_n": (0.1, 3.0),
+                    "mu_n": (0.3, 3.0),
+                    "mu_t": (0.3, 3.0),
+                },
+                tolerance=1e-10,
             ),
         ),
     )
@@ -433,7 +584,11 @@ def rim_current_length() -> Derivation:
         assumptions=("Tissue is tumorous where it receives nutrient, necrotic where u = 0 (1.28).",),
         steps=(
             Step(_eq(sp.Subs((x + 1 - l) ** 2, x, l - 1), 0), "(1.28) vanishes at x = l − 1"),
-            Step(_eq(l - (l - 1), 1), "the rim [l − 1, l] has length 1 in units of a"),
+            Step(
+                sp.Eq(alpha_t * L_t, 1),
+                "the tumorous tissue fills the living rim [l − 1, l]: its current length α_t L_t is 1",
+                using=((alpha_t * L_t, l - (l - 1)),),
+            ),
         ),
         result=sp.Eq(alpha_t * L_t, 1),
         printed=sp.Eq(alpha_t * L_t, 1),
@@ -834,6 +989,11 @@ def layered_asymptote() -> Derivation:
                 using=((d_wall, L_n * alpha_n + 1 + alpha_h * L_h),),
             ),
             Step(sp.Eq(alpha_h, alpha_h_star), "at n = −1 the healthy stretch is α_h(σ*)", premise=True),
+            Step(
+                sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
+                "as t → ∞ the front l = d − α_h L_h tends to",
+                using=((sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h * L_h), (alpha_h, alpha_h_star)),
+            ),
         ),
         result=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
         printed=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
@@ -860,5 +1020,3 @@ def layered_asymptote() -> Derivation:
             ),
         ),
     )
-
-
