@@ -644,9 +644,11 @@ def _conclusion_cached(derivation: Derivation) -> StepCheck:
         if not derivation.steps:
             conclusion = StepCheck(0, "failed", "a derivation without steps concludes nothing")
         else:
-            status, how = concludes(
-                derivation.steps[-1], derivation.result, _spot_ranges(derivation.parameters)
-            )
+            last = derivation.steps[-1]
+            status, how = concludes(last, derivation.result, _spot_ranges(derivation.parameters))
+            if last.premise and status != "failed":
+                stated = ")" if derivation.verdict == "definition" else ": nothing derives it)"
+                how += " (stated, a premise" + stated
             conclusion = StepCheck(0, status, how)
         _CONCLUSIONS[derivation] = conclusion
     return _CONCLUSIONS[derivation]

@@ -350,9 +350,7 @@ class Twin:
                 try:
                     value = mpmath.mpmathify(self._mp_value([mpmath.mpf(x) for x in args]))
                 except ZeroDivisionError:
-                    raise ValueError(
-                        f"{self.label}: the result is singular at {self._point(args)}"
-                    ) from None
+                    raise ValueError(f"{self.label}: the result is singular at {self._point(args)}") from None
                 if previous is not None and (
                     value == previous or abs(value - previous) <= mpmath.mpf(10) ** -17 * abs(value)
                 ):

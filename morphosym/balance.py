@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ._checks import Residual, Slack
 from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition
 from ._derivation import unevaluated_eq as _eq
@@ -71,6 +72,28 @@ MOMENTUM_LOCAL = sp.Eq(rho_mass * accel, b_force + div_T + p_bar)
 MASS_LOCAL = sp.Eq(rho_dot + rho_mass * div_v, growth_rate * rho_mass)
 
 _dV, _dA = sp.Symbol("dV_t", positive=True), sp.Symbol("dA_t", positive=True)
+
+# quantities that premises state in words of vectors and tensors (displayed, never computed with)
+_PHI = _symbol("phi_any", r"\varphi", "φ", real=True)  #: any density per unit current volume
+_PHI_DOT = _symbol("phi_any_dot", r"\dot{\varphi}", "φ̇", real=True)
+_F_MASS = _symbol("f_mass", "f", "f", real=True)  #: any quantity per unit mass
+_F_MASS_DOT = _symbol("f_mass_dot", r"\dot{f}", "ḟ", real=True)
+_TRACTION = _symbol("Tn", r"\mathbf{T}\mathbf{n}", "Tn", real=True)
+_Q_NORMAL = _symbol("q_n", r"\mathbf{q}\cdot\mathbf{n}", "q·n", real=True)
+_GRAD_V = _symbol("grad_v", r"\nabla\mathbf{v}", "∇v", commutative=False)
+_F_DOT = _symbol("F_dot", r"\dot{\mathbf{F}}", "Ḟ", commutative=False)
+_F_INV = _symbol("F_inv", r"\mathbf{F}^{-1}", "F⁻¹", commutative=False)
+_X_CROSS = {
+    name: _symbol(f"x_cross_{name}", rf"\mathbf{{x}}\times{latex}", f"x×{text}", real=True)
+    for name, latex, text in (
+        ("v", r"\mathbf{v}", "v"),
+        ("b", r"\mathbf{b}", "b"),
+        ("Tn", r"\mathbf{T}\mathbf{n}", "Tn"),
+        ("p", r"\bar{\mathbf{p}}", "p̄"),
+    )
+}
+#: the slack of the entropy imbalance, a name for the integrand that (1.45) makes non-negative
+_ENTROPY_SLACK = _symbol("s_eta", "s", "s", nonnegative=True)
 
 
 def _integral(expr: sp.Expr, element: sp.Symbol = _dV) -> sp.Integral:
@@ -210,15 +233,14 @@ def _run_momentum(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
         - body.integrate(f["gamma"] * rho * v)
         - body.integrate(f["p_bar"])
     )
-    acceleration = body._numeric(rho * body.material(v))
-    args = _args(body, b_f=f["b"], div_T=sp.diff(f["T"], _x), p_bar=f["p_bar"], rho_t=rho)
-    twin = d.twin
+    sides = _args(body, rho_t=rho, v_dot=body.material(v))
+    args = _args(body, b_f=f["b"], div_T=sp.diff(f["T"], _x), p_bar=f["p_bar"])
+    lhs, rhs = d.lhs_twin, d.twin
 
     def local(xs: np.ndarray, ts: np.ndarray) -> Any:
-        a = args(xs, ts)
-        return acceleration(xs, ts) - twin(b_f=a["b_f"], div_T=a["div_T"], p_bar=a["p_bar"])
+        return lhs(**sides(xs, ts)) - rhs(**args(xs, ts))  # the record's own two sides
 
-    return body.space_time(local), reference
+    return Residual(body.space_time(local), reference)
 
 
 def _momentum_fields(body: _Body1D) -> sp.Expr:
@@ -251,6 +273,63 @@ def _run_energy_integral(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return float(rates @ body.time_weights), body.change(rho * (f["eps"] + v**2 / 2))
 
 
+def _run_energy_lattice(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    """A lattice of heat-conducting cells, energy bookkept cell by cell, against (1.43) on a segment.
+
+    Cells of width h carry the energy ρ c θ h; heat flows from each cell to the next at the rate
+    k (θ_j − θ_{j+1})/h, from hot to cold (k > 0): the continuum flux q, heat flowing along +x. Each
+    cell also gains mass at the rate γ_j (bringing its own energy per unit mass) and energy from a
+    supply ρ r_j and a non-compliant source ε̄_j. Nothing mechanical (v = 0, so P = 0). The record's
+    d(E + K)/dt, integrated in time, against the change of the segment's energy.
+    """
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    cells, width = 40, p["length"] / 40
+    heat_capacity, conductivity = rng.uniform(0.5, 2.0), p["k"]
+    phases = rng.uniform(0, 2 * math.pi, 3)
+    centres = (np.arange(cells) + 0.5) * width
+
+    def supply(time: float) -> np.ndarray:  # ρ r, random smooth in space and time
+        return np.sin(3 * centres + phases[0] + time)
+
+    def growth(time: float) -> np.ndarray:  # γ, the relative rate of mass gain
+        return 0.2 * np.cos(2 * centres + phases[1] - time)
+
+    def source(time: float) -> np.ndarray:  # ε̄
+        return 0.5 * np.sin(centres + phases[2] + 2 * time)
+
+    def fluxes(state: np.ndarray) -> np.ndarray:
+        mass, energy = state[:cells], state[cells : 2 * cells]
+        temperature = energy / (mass * heat_capacity)
+        return conductivity * (temperature[:-1] - temperature[1:]) / width  # interior faces, along +x
+
+    first, last = 10, 30  # the segment: cells 10 … 29, inside the lattice
+    segment = slice(first, last)
+
+    def record(time: float, mass: np.ndarray, energy: np.ndarray, flow: np.ndarray) -> float:
+        return d.twin(
+            P_mech=0.0,
+            H_r=float(np.sum(width * supply(time)[segment])),
+            H_q=float(flow[last] - flow[first]),  # ∮ q·n: out at the right end, in at the left
+            C_e=float(np.sum((growth(time) * energy)[segment])),
+            N_e=float(np.sum(width * source(time)[segment])),
+        )
+
+    def rhs(time: float, state: np.ndarray) -> np.ndarray:
+        mass, energy = state[:cells], state[cells : 2 * cells]
+        flow = np.concatenate(([0.0], fluxes(state[: 2 * cells]), [0.0]))  # insulated outer faces
+        gained = growth(time) * mass  # new mass, at the cell's own energy per unit mass
+        rate = flow[:-1] - flow[1:] + width * (supply(time) + source(time)) + gained * energy / mass
+        # the last component integrates the record's d(E + K)/dt along the same solution
+        return np.concatenate((gained, rate, [record(time, mass, energy, flow)]))
+
+    start_temperature = 1.0 + 0.5 * np.sin(5 * centres / p["length"] + phases[0])
+    mass0 = np.full(cells, width)
+    state0 = np.concatenate((mass0, heat_capacity * mass0 * start_temperature, [0.0]))
+    end = _solve_ivp(rhs, (0.0, p["t_end"]), state0, rtol=1e-13, atol=1e-15).y[:, -1]
+    change = end[cells + first : cells + last].sum() - state0[cells + first : cells + last].sum()
+    return float(end[-1]), float(change)
+
+
 def _run_energy_local(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     body = _Body1D(p)
     f = body.fields
@@ -260,7 +339,7 @@ def _run_energy_local(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     parts = _energy_integrals(body, b, f["r"])
     supply = parts["P_mech"] + parts["H_r"] - parts["H_q"] + parts["C_e"] + parts["N_e"]
     reference = body.change(rho * (f["eps"] + v**2 / 2)) - float(supply @ body.time_weights)
-    rate = body._numeric(rho * body.material(f["eps"]))
+    sides = _args(body, rho_t=rho, eps_dot=body.material(f["eps"]))
     args = _args(
         body,
         P_T=f["T"] * sp.diff(v, _x),
@@ -269,34 +348,48 @@ def _run_energy_local(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
         div_q=sp.diff(f["q"], _x),
         eps_bar=f["eps_bar"],
     )
-    twin = d.twin
-    return body.space_time(lambda xs, ts: rate(xs, ts) - twin(**args(xs, ts))), reference
+    lhs, rhs = d.lhs_twin, d.twin
+    return Residual(body.space_time(lambda xs, ts: lhs(**sides(xs, ts)) - rhs(**args(xs, ts))), reference)
 
 
-def _run_entropy_local(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+def _run_entropy_local(d: Derivation, p: Mapping[str, float]) -> Slack:
     body = _Body1D(p)
     f = body.fields
     rho, temperature = f["rho"], f["theta"]
-    # the slack of the integral imbalance (1.45), time-integrated
+    # admissible states: a random positive entropy production s(x, t), and the heat supply r that the
+    # states then need (r is free in rational thermodynamics); everything else random
+    production = sp.Float(0.1) + (f["eta_bar"] + 2) ** 2 / 4
+    heat = (
+        temperature
+        / rho
+        * (
+            rho * body.material(f["eta"])
+            + sp.diff(f["q"] / temperature, _x)
+            - (f["eps_bar"] - f["eta_bar"]) / temperature
+            - production
+        )
+    )
+    # the slack of the integral imbalance (1.45), time-integrated on the moving interval: > 0 here
     supply = (
-        body.integrate(rho * f["r"] / temperature)
+        body.integrate(rho * heat / temperature)
         - body.boundary(f["q"] / temperature)
         + body.integrate(f["gamma"] * rho * f["eta"])
         + body.integrate((f["eps_bar"] - f["eta_bar"]) / temperature)
     )
     reference = body.change(rho * f["eta"]) - supply
-    rate = body._numeric(rho * body.material(f["eta"]))
+    sides = _args(body, rho_t=rho, eta_dot=body.material(f["eta"]))
     args = _args(
         body,
         rho_t=rho,
-        r_heat=f["r"],
+        r_heat=heat,
         theta=temperature,
         div_q_over_theta=sp.diff(f["q"] / temperature, _x),
         eps_bar=f["eps_bar"],
         eta_bar=f["eta_bar"],
     )
-    twin = d.twin
-    return body.space_time(lambda xs, ts: rate(xs, ts) - twin(**args(xs, ts))), reference
+    lhs, rhs = d.lhs_twin, d.twin
+    closed = body.space_time(lambda xs, ts: d.slack(lhs(**sides(xs, ts)), rhs(**args(xs, ts))))
+    return Slack(closed, reference)
 
 
 # ============================================================== the derivation steps
@@ -319,21 +412,21 @@ def _reynolds_steps(density: sp.Expr, name: str) -> tuple[Step, ...]:
             "Reynolds in 1D: the Leibniz rule on a material interval, whose ends move with ẋᵢ = v(xᵢ, t)",
         ),
         Step(
-            _eq(sp.Symbol("RTT"), sp.Symbol("RTT")),
-            f"Reynolds' transport theorem in 3D, d/dt ∫_Ωt φ dV = ∫_Ωt (φ̇ + φ ∇·v) dV, with φ = {name} "
-            "(stated: the 1D case above plus the divergence theorem)",
+            _eq(sp.Derivative(_integral(_PHI), t), _integral(_PHI_DOT + _PHI * div_v)),
+            f"Reynolds' transport theorem in 3D, here with φ = {name} (stated: the 1D case above plus the "
+            "divergence theorem)",
             premise=True,
         ),
         Step(MASS_LOCAL, "the local mass balance: (1.37) with Reynolds' theorem, Ωt arbitrary", premise=True),
         Step(
             _eq(
-                (rho_dot * sp.Symbol("psi") + rho_mass * sp.Symbol("psi_dot"))
-                + rho_mass * sp.Symbol("psi") * div_v
-                - growth_rate * rho_mass * sp.Symbol("psi"),
-                rho_mass * sp.Symbol("psi_dot"),
+                (rho_dot * _F_MASS + rho_mass * _F_MASS_DOT)
+                + rho_mass * _F_MASS * div_v
+                - growth_rate * rho_mass * _F_MASS,
+                rho_mass * _F_MASS_DOT,
             ),
-            "for any ψ per unit mass: (ρψ)˙ + ρψ ∇·v − γρψ = ρψ̇ by the mass balance, so d/dt ∫ρψ dV = "
-            "∫ (ρψ̇ + γρψ) dV and the compliant source γρψ cancels",
+            "for any f per unit mass: (ρf)˙ + ρf ∇·v − γρf = ρḟ by the mass balance, so d/dt ∫ρf dV = "
+            "∫ (ρḟ + γρf) dV and the compliant source γρf cancels",
             using=((rho_dot, growth_rate * rho_mass - rho_mass * div_v),),
         ),
     )
@@ -376,8 +469,8 @@ def momentum_local() -> Derivation:
         steps=(
             *_reynolds_steps(rho_mass * accel, "ρv"),
             Step(
-                _eq(sp.Symbol("DivT"), sp.Symbol("DivT")),
-                "the divergence theorem: ∮ Tn dA = ∫ ∇·T dV (stated)",
+                _eq(_integral(_TRACTION, _dA), _integral(div_T)),
+                "the divergence theorem (stated)",
                 premise=True,
             ),
             Step(
@@ -404,7 +497,8 @@ def momentum_local() -> Derivation:
         checks=(
             _check(
                 "the integral law (1.40), time-integrated on a material interval of a 1D body moved by "
-                "solve_ivp, random smooth fields, Gauss-Legendre quadrature; against ∫∫ (ρ v̇ − rhs) dx dt",
+                "solve_ivp, random smooth fields, Gauss-Legendre quadrature; against ∫∫ (lhs − rhs) dx dt of "
+                "the record",
                 _run_momentum,
                 _BODY_SPACE,
                 tolerance=1e-9,
@@ -489,8 +583,14 @@ def angular_momentum() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.Symbol("L42"), sp.Symbol("L42")),
-                "(1.42): d/dt ∫ ρ x×v dV = ∫ x×b dV + ∮ x×Tn dA + ∫ γρ x×v dV + ∫ x×p̄ dV",
+                _eq(
+                    sp.Derivative(_integral(rho_mass * _X_CROSS["v"]), t),
+                    _integral(_X_CROSS["b"])
+                    + _integral(_X_CROSS["Tn"], _dA)
+                    + _integral(growth_rate * rho_mass * _X_CROSS["v"])
+                    + _integral(_X_CROSS["p"]),
+                ),
+                "(1.42), the balance of angular momentum about the origin",
                 premise=True,
             ),
             Step(
@@ -503,15 +603,15 @@ def angular_momentum() -> Derivation:
                 "divergence theorem on x × Tn, first component: ∂_l(x × T e_l)₁ = (x × ∇·T)₁ + T32 − T23",
             ),
             Step(
-                _eq(angular_residual, T32 - T23),
-                "subtract x × (1.41): the residual of (1.42) per unit volume is m₁ = T32 − T23 (m₂ = T13 − "
-                "T31, m₃ = T21 − T12 by cyclic permutation)",
-                premise=True,
+                _eq(T23, T32),
+                "Ω arbitrary: the residual below vanishes, m = 0, so T23 = T32 (and cyclically): T = Tᵀ",
+                solves=sp.Eq(T32 - T23, 0),
             ),
             Step(
-                _eq(T23, T32),
-                "Ω arbitrary: m = 0, so T23 = T32 (and cyclically): T = Tᵀ",
-                solves=sp.Eq(T32 - T23, 0),
+                _eq(angular_residual, T[2, 1] - T[1, 2]),
+                "subtract x × (1.41): the residual of (1.42) per unit volume is m₁ = T32 − T23 (m₂ = T13 − "
+                "T31, m₃ = T21 − T12 by cyclic permutation)",
+                using=((angular_residual, moment_flux - _cross(x, divergence)[0]),),
             ),
         ),
         result=sp.Eq(angular_residual, T32 - T23),
@@ -556,17 +656,17 @@ def energy_integral() -> Derivation:
         ),
         steps=(
             Step(
-                _ENERGY_INTEGRAL,
-                "the first law: the heating is Q = ∫ ρr dV − ∮ q·n dA, the same convention as (1.45)",
-                premise=True,
-            ),
-            Step(
                 _eq(
                     -(_qf(_x2(_tt)) - _qf(_x1(_tt))),
                     -sp.Integral(sp.Derivative(_qf(_x), _x), (_x, _x1(_tt), _x2(_tt))),
                 ),
                 "in 1D the outward flux through the ends, q(x2) − q(x1), is ∫ ∂q/∂x dx: − ∮ q·n dA "
                 "localises to the − ∇·q of (1.44); the printed + ∮ q·n would give + ∇·q",
+            ),
+            Step(
+                _ENERGY_INTEGRAL,
+                "the first law, stated: the heating is Q = ∫ ρr dV − ∮ q·n dA, the same convention as (1.45)",
+                premise=True,
             ),
         ),
         result=_ENERGY_INTEGRAL,
@@ -585,8 +685,17 @@ def energy_integral() -> Derivation:
         ),
         checks=(
             _check(
-                "1D body, b from (1.41) and r from (1.44), the integrals of (1.43) at each time by "
-                "Gauss-Legendre on the interval moved by solve_ivp; ∫ d(E+K)/dt dt against E + K at the ends",
+                "a lattice of conducting cells (heat flows from hot to cold, k > 0), growing and heated, "
+                "with its energy bookkept cell by cell (solve_ivp): the change of a segment's energy against "
+                "the record integrated in time",
+                _run_energy_lattice,
+                {"seed": (0.0, 1.0), "length": (0.5, 3.0), "k": (0.1, 2.0), "t_end": (0.2, 2.0)},
+                tolerance=1e-9,
+            ),
+            _check(
+                "consistency with the local laws: 1D body, b from (1.41) and r from (1.44), the integrals of "
+                "(1.43) at each time by Gauss-Legendre on the interval moved by solve_ivp; ∫ d(E+K)/dt dt "
+                "against E + K at the ends",
                 _run_energy_integral,
                 _BODY_SPACE,
                 tolerance=1e-9,
@@ -605,8 +714,10 @@ def local_energy_balance() -> Derivation:
     power_flux = sum(sp.diff((T_sym * vf)[j], _X[j]) for j in range(3))
     div_T3 = sp.Matrix([sum(sp.diff(T_sym[i, j], _X[j]) for j in range(3)) for i in range(3)])
     grad_v = sp.Matrix(3, 3, lambda i, j: sp.diff(vf[i], _X[j]))
-    kinetic = sp.Symbol("v_dot_vdot", real=True)  # v · v̇
-    b_v, divT_v, pbar_v = (sp.Symbol(n, real=True) for n in ("b_dot_v", "divT_dot_v", "pbar_dot_v"))
+    kinetic = _symbol("v_dot_vdot", r"\mathbf{v}\cdot\dot{\mathbf{v}}", "v·v̇", real=True)
+    b_v = _symbol("b_dot_v", r"\mathbf{b}\cdot\mathbf{v}", "b·v", real=True)
+    divT_v = _symbol("divT_dot_v", r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v}", "(∇·T)·v", real=True)
+    pbar_v = _symbol("pbar_dot_v", r"\bar{\mathbf{p}}\cdot\mathbf{v}", "p̄·v", real=True)
     density_form = _eq(
         rho_mass * (eps_dot + kinetic),
         b_v + divT_v + stress_power + rho_mass * r_heat - div_q + eps_bar + pbar_v,
@@ -629,8 +740,8 @@ def local_energy_balance() -> Derivation:
                 "∇·(Tv) = v·(∇·T) + T : ∇v for symmetric T, on explicit fields (∮ n·Tv dA = ∫ ∇·(Tv) dV)",
             ),
             Step(
-                _eq(sp.Symbol("L"), sp.Symbol("L")),
-                "∇v = Ḟ F⁻¹ (the velocity gradient), so T : ∇v = T : Ḟ F⁻¹",
+                _eq(_GRAD_V, _F_DOT * _F_INV),
+                "the velocity gradient, so T : ∇v = T : Ḟ F⁻¹",
                 premise=True,
             ),
             Step(
@@ -645,6 +756,14 @@ def local_energy_balance() -> Derivation:
                 using=((b_v, rho_mass * kinetic - divT_v - pbar_v),),
             ),
             Step(_eq(sp.diff((v_t.T * v_t)[0] / 2, t), (v_t.T * v_t.diff(t))[0]), "(½|v|²)˙ = v · v̇"),
+            Step(
+                ENERGY_LOCAL,
+                "subtract the kinetic part, ρ v·v̇ = b·v + (∇·T)·v + p̄·v by (1.41)",
+                using=(
+                    (eps_dot, density_form.rhs / rho_mass - kinetic),
+                    (b_v, rho_mass * kinetic - divT_v - pbar_v),
+                ),
+            ),
         ),
         result=ENERGY_LOCAL,
         printed=ENERGY_LOCAL,
@@ -661,7 +780,8 @@ def local_energy_balance() -> Derivation:
         checks=(
             _check(
                 "1D body, b from (1.41): the residual of the integral law (1.43, outward flux), "
-                "time-integrated on the interval moved by solve_ivp, against ∫∫ (ρ ε̇ − rhs) dx dt",
+                "time-integrated on the interval moved by solve_ivp, against ∫∫ (lhs − rhs) dx dt of the "
+                "record",
                 _run_energy_local,
                 _BODY_SPACE,
                 tolerance=1e-9,
@@ -674,7 +794,7 @@ def local_energy_balance() -> Derivation:
 @chapter.register("1.45")
 def entropy_integral() -> Derivation:
     """Entropy imbalance of a material domain with compliant and non-compliant sources (1.45)."""
-    q_n = sp.Symbol("q_n", real=True)
+    q_n = _Q_NORMAL
     relation = sp.GreaterThan(
         sp.Derivative(_integral(rho_mass * eta), t),
         _integral(rho_mass * r_heat / theta)
@@ -703,15 +823,20 @@ def local_entropy_imbalance() -> Derivation:
         steps=(
             *_reynolds_steps(rho_mass * eta_dot, "ρη"),
             Step(
-                _eq(sp.Symbol("Divq"), sp.Symbol("Divq")),
-                "the divergence theorem: ∮ q·n/θ dA = ∫ ∇·(q/θ) dV (stated)",
+                _eq(_integral(_Q_NORMAL / theta, _dA), _integral(div_q_over_theta)),
+                "the divergence theorem (stated)",
                 premise=True,
             ),
             Step(
-                sp.GreaterThan(slack, 0),
-                "∫_Ωt (ρη̇ − ρr/θ + ∇·(q/θ) − (ε̄ − η̄)/θ) dV >= 0 for every Ωt: the continuous integrand is "
-                "non-negative (else a small domain where it is negative violates (1.45))",
+                _eq(_ENTROPY_SLACK, slack),
+                "∫_Ωt s dV >= 0 for every Ωt, with this integrand s: a continuous integrand is then "
+                "non-negative, s >= 0 (else a small domain where it is negative violates (1.45))",
                 premise=True,
+            ),
+            Step(
+                ENTROPY_LOCAL,
+                "so the local imbalance holds, with slack s >= 0",
+                using=((eta_dot, (ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),),
             ),
         ),
         result=ENTROPY_LOCAL,
@@ -728,8 +853,9 @@ def local_entropy_imbalance() -> Derivation:
         ),
         checks=(
             _check(
-                "1D body: the slack of the integral imbalance (1.45), time-integrated on the interval "
-                "moved by solve_ivp, against ∫∫ (ρ η̇ − rhs) dx dt",
+                "1D body at admissible states (a random positive entropy production, the heat supply it "
+                "needs): the slack of the integral imbalance (1.45), time-integrated on the interval moved "
+                "by solve_ivp, against ∫∫ of the record's slack",
                 _run_entropy_local,
                 _BODY_SPACE,
                 tolerance=1e-9,

@@ -24,8 +24,9 @@ import mpmath
 import numpy as np
 import sympy as sp
 
+from ._checks import Slack
 from ._checks import sampled_check as _check
-from ._derivation import Derivation, Step, chapter, definition
+from ._derivation import Derivation, Step, chapter, definition, same_relation
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
 from .symbols import (
@@ -64,6 +65,12 @@ Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ
 Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
 grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
 left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
+
+#: the slack of an inequality of the chain, non-negative: what the next inequality inherits
+_SLACKS = {
+    label: _symbol(f"s_{label}", rf"s_{{({label})}}", f"s({label})", nonnegative=True)
+    for label in ("1.47", "1.53", "1.57", "1.61")
+}
 
 _A = sp.Matrix(3, 3, A_entries)
 _Ad = sp.Matrix(3, 3, A_dot_entries)
@@ -187,6 +194,41 @@ class _Process:
         P_r = self.rho_r * self.partials()[0]
         return P_r * self.A.T / mpmath.det(self.A)
 
+    def make_admissible(self, viscous: bool, isothermal: bool = False) -> Any:
+        """Turn the state into one of an admissible material; return its dissipation (>= 0).
+
+        The material obeys (1.60) for η (η = −∂Ψ/∂θ) and adds to the Coleman-Noll stress a viscous
+        one, T = T_CN + 2ν sym(Ȧ A⁻¹) (ν = 0 unless ``viscous``); heat flows by Fourier's law q = −k
+        ∇θ, k > 0; growth follows Ġ G⁻¹ = c M_r with c > 0 and the Mandel stress M_r = J_A Aᵀ T A⁻ᵀ;
+        the non-compliant entropy source is η̄ > 0. Its dissipation per unit grown volume, the slack
+        of (1.53)/J_G, is then known term by term and non-negative:
+        2ν J_A |sym(Ȧ A⁻¹)|² + c |M_r|² + J_A k |∇θ|²/θ + J_A η̄.
+        """
+        rng = np.random.default_rng(int(1e6 * float(self.theta_r)))
+        viscosity = mpmath.mpf(float(rng.uniform(0.2, 2.0))) if viscous else mpmath.mpf(0)
+        conductivity, rate = (mpmath.mpf(float(x)) for x in rng.uniform(0.2, 2.0, 2))
+        self.kappa = mpmath.mpf(0)
+        if isothermal:
+            self.g = [mpmath.mpf(0)] * 3
+        self.eta = -self.partials()[1]
+        rate_A = self.A_dot * self.A**-1
+        symmetric = (rate_A + rate_A.T) / 2
+        self.T = self.coleman_noll_stress() + 2 * viscosity * symmetric
+        J_A_ = mpmath.det(self.A)
+        mandel = J_A_ * self.A.T * self.T * (self.A**-1).T
+        self.G_dot = rate * mandel * self.G
+        self.q = [-conductivity * x for x in self.g]
+        self.eta_bar = mpmath.mpf(float(rng.uniform(0.05, 1.0)))
+        return (
+            2 * viscosity * J_A_ * _ddot(symmetric, symmetric)
+            + rate * _ddot(mandel, mandel)
+            + J_A_ * conductivity * sum(x**2 for x in self.g) / self.theta
+            + J_A_ * self.eta_bar
+        )
+
+    def q_grad(self) -> Any:
+        return sum(x * y for x, y in zip(self.q, self.g, strict=True))
+
 
 def _matrix(values: list[Any]) -> mpmath.matrix:
     out = mpmath.matrix(3, 3)
@@ -227,35 +269,23 @@ def constitutive_assumptions() -> Derivation:
     )
 
 
-def _run_pulled_back(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    rng = np.random.default_rng(int(1e6 * p["seed"]))
-    A, G = (np.eye(3) + 0.3 * rng.standard_normal((3, 3)) for _ in range(2))
-    state = dict(
-        zip(("P_T", "theta_dot", "eta", "q_grad_theta", "eta_bar"), rng.uniform(-2, 2, 5), strict=True)
+def _run_pulled_back(d: Derivation, p: Mapping[str, float]) -> Slack:
+    process = _Process(p)
+    dissipation_ = process.make_admissible(viscous=True)
+    J_A_, J_G_ = mpmath.det(process.A), mpmath.det(process.G)
+    lhs = d.lhs_twin.mp(J_G=J_G_, rho_r=process.rho_r, psi_dot=process.psi_rate())
+    rhs = d.twin.mp(
+        J_A=J_A_,
+        J_G=J_G_,
+        rho_r=process.rho_r,
+        P_T=_ddot(process.T, process.velocity_gradient()),
+        theta_dot=process.theta_dot,
+        eta=process.eta,
+        q_grad_theta=process.q_grad(),
+        theta=process.theta,
+        eta_bar=process.eta_bar,
     )
-    temperature, reference_density = rng.uniform(0.5, 2.0), rng.uniform(0.5, 3.0)
-    # a small cube of the initial configuration: its mass lives in the virtual configuration
-    # (volume det G, density ρ_r); its current volume is the triple product of the mapped edges
-    edges = 1e-3 * np.eye(3)
-    volume_0 = 1e-9
-    mass = reference_density * abs(np.linalg.det(G)) * volume_0
-    mapped = A @ G @ edges
-    volume_t = abs(np.dot(mapped[:, 0], np.cross(mapped[:, 1], mapped[:, 2])))
-    J_, rho = volume_t / volume_0, mass / volume_t
-    reference = J_ * (
-        state["P_T"]
-        - rho * state["theta_dot"] * state["eta"]
-        - state["q_grad_theta"] / temperature
-        + state["eta_bar"]
-    )
-    closed = d.twin(
-        J_A=abs(np.linalg.det(A)),
-        J_G=abs(np.linalg.det(G)),
-        rho_r=reference_density,
-        theta=temperature,
-        **state,
-    )
-    return closed, reference
+    return Slack(d.slack(lhs, rhs), J_G_ * dissipation_)
 
 
 @chapter.register("1.53")
@@ -287,14 +317,16 @@ def clausius_duhem_times_J() -> Derivation:
                 "the right side per unit initial volume",
                 using=tuple(pulled.items()),
             ),
+            Step(
+                sp.LessThan(J_G * rho_r * psi_dot, rhs),
+                "so with the slack s >= 0 of (1.47), the slack here is J s >= 0",
+                using=((psi_dot, (rhs_47 - _SLACKS["1.47"]) / rho_mass), *pulled.items()),
+            ),
         ),
         result=sp.LessThan(J_G * rho_r * psi_dot, rhs),
         printed=printed,
         verdict="agrees",
-        agreement=lambda res, prn: (
-            sp.simplify(res.rhs - prn.rhs.subs(pulled)) == 0
-            and sp.simplify(res.lhs - prn.lhs.subs(pulled)) == 0
-        ),
+        agreement=lambda res, prn: same_relation(res, prn.subs(pulled)),
         note="The extraction drops the dot of Ḟ and the bar of η̄. Jρ = J_G ρ_r is the mass per unit "
         "initial volume: it grows with J_G, and is what (1.56) divides by.",
         parameters=(
@@ -310,11 +342,13 @@ def clausius_duhem_times_J() -> Derivation:
         ),
         checks=(
             _check(
-                "a small cube carried by random A, G: J from the triple product of the mapped edges, ρ = "
-                "mass/volume with the mass ρ_r det G dV0 of the virtual configuration; J × rhs of (1.47)",
+                "mpmath: admissible states of a growing thermo-viscoelastic material (Coleman-Noll stress "
+                "plus 2ν sym(Ȧ A⁻¹), Fourier's q = −k∇θ, Ġ G⁻¹ = c M_r, η̄ > 0) along the process (1.58), "
+                "ψ̇ and Ḟ by mpmath.diff: the record's slack against J_G times the material's dissipation",
                 _run_pulled_back,
                 _PROCESS_SPACE,
-                tolerance=1e-9,
+                tolerance=1e-20,
+                precision="mpmath",
             ),
         ),
     )
@@ -350,6 +384,21 @@ def chain_rule() -> Derivation:
             Step(
                 _eq(sp.diff(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
                 "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
+            ),
+            Step(
+                sp.Eq(psi_dot, rule),
+                "with the arguments the entries of A, then θ, then ∇θ",
+                using=(
+                    (psi_dot, sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                    *(
+                        (sp.diff(composed, a), partial)
+                        for a, partial in zip(args, (*PsiA_entries, Psi_theta, *Psi_g), strict=True)
+                    ),
+                    *(
+                        (sp.diff(a, tt), rate)
+                        for a, rate in zip(args, (*A_dot_entries, theta_dot, *grad_rate), strict=True)
+                    ),
+                ),
             ),
         ),
         result=sp.Eq(psi_dot, rule),
@@ -448,6 +497,17 @@ def regrouped_left() -> Derivation:
                 "ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇ with ψ̇ from (1.54), regrouped by rate",
                 using=((psi_dot, rule),),
             ),
+            Step(
+                sp.Eq(left_56, _LEFT_56),
+                "Λ, the terms of (1.53)/J_G in the rates, so regrouped",
+                using=(
+                    (
+                        left_56,
+                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    ),
+                    (psi_dot, rule),
+                ),
+            ),
         ),
         result=sp.Eq(left_56, _LEFT_56),
         printed=sp.Eq(left_56, _LEFT_56),
@@ -480,35 +540,34 @@ def regrouped_left() -> Derivation:
     )
 
 
-def _run_inequality_57(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    process = _Process(p, gradient_energy=True)
-    grad_A, grad_theta, grad_g = process.partials()
+def _left_side(process: _Process) -> Any:
+    """Λ from its definition, ρ_r ψ̇ − J_A (T : Ḟ F⁻¹ − Aᵀ T A⁻ᵀ : Ġ G⁻¹) + ρ_r η θ̇, every rate along
+    the process (mpmath.diff): the terms of (1.53)/J_G in the rates, without the chain rule."""
     J_A_ = mpmath.det(process.A)
-    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
-    reference = process.slack_53_over_JG(process.T, process.eta, q_grad, process.psi_rate())
-    left = chapter["1.56"].twin.mp(
-        Psi_theta=grad_theta,
-        theta_dot=process.theta_dot,
-        rho_r=process.rho_r,
-        J_A=J_A_,
-        eta=process.eta,
-        **_names(PsiA_entries, grad_A),
-        **_names(A_dot_entries, process.A_dot),
-        **_names(T_entries, process.T),
-        **_names(A_entries, process.A),
-        **{s.name: v for s, v in zip(Psi_g, grad_g, strict=True)},
-        **{s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)},
+    A_inv = process.A**-1
+    elastic_power = J_A_ * (
+        _ddot(process.T, process.velocity_gradient())
+        - _ddot(process.A.T * process.T * A_inv.T, process.growth_gradient())
     )
-    right = d.twin.mp(
-        J_A=J_A_,
-        q_grad_theta=q_grad,
+    return (
+        process.rho_r * process.psi_rate() - elastic_power + process.rho_r * process.eta * process.theta_dot
+    )
+
+
+def _run_inequality_57(d: Derivation, p: Mapping[str, float]) -> Slack:
+    process = _Process(p)
+    dissipation_ = process.make_admissible(viscous=True)  # viscous: Λ ≠ 0
+    lhs = d.lhs_twin.mp(Lambda_56=_left_side(process))
+    rhs = d.twin.mp(
+        J_A=mpmath.det(process.A),
+        q_grad_theta=process.q_grad(),
         theta=process.theta,
         eta_bar=process.eta_bar,
         **_names(T_entries, process.T),
         **_names(A_entries, process.A),
         **_names(L_entries, process.growth_gradient()),
     )
-    return right - left, reference
+    return Slack(d.slack(lhs, rhs), dissipation_)
 
 
 @chapter.register("1.57")
@@ -540,6 +599,18 @@ def regrouped_inequality() -> Derivation:
                 "the slack of (1.53) over J_G is the right side of (1.57) minus Λ (before the chain rule)",
                 using=((stress_power, power_split),),
             ),
+            Step(
+                sp.LessThan(left_56, _RIGHT_57),
+                "so with the slack s >= 0 of (1.53), the slack here is s/J_G >= 0",
+                using=(
+                    (
+                        left_56,
+                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    ),
+                    (psi_dot, (slack_53 + J_G * rho_r * psi_dot - _SLACKS["1.53"]) / (J_G * rho_r)),
+                    (stress_power, power_split),
+                ),
+            ),
         ),
         result=sp.LessThan(left_56, _RIGHT_57),
         printed=sp.LessThan(left_56, _RIGHT_57),
@@ -565,8 +636,9 @@ def regrouped_inequality() -> Derivation:
         ),
         checks=(
             _check(
-                "mpmath: the slack of (1.53) over J_G from its primitive pieces along the process (1.58) "
-                "(ψ̇ and Ḟ by mpmath.diff, J = det F, ρ J = ρ_r J_G), against rhs − Λ",
+                "mpmath: admissible states of a growing thermo-viscoelastic material (as for (1.53)), Λ from "
+                "its definition along the process (ψ̇ and Ḟ by mpmath.diff): the record's slack against the "
+                "material's dissipation",
                 _run_inequality_57,
                 _PROCESS_SPACE,
                 tolerance=1e-20,
@@ -579,14 +651,17 @@ def regrouped_inequality() -> Derivation:
 # ======================================================================= (1.58), (1.59)
 _X, _X0 = sp.symbols("X1:4", real=True), sp.symbols("X0_1:4", real=True)
 _tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
+#: the prescribed (underlined) values of the process (1.58)
 _under = {
-    "A": sp.Symbol("A_u", real=True),
-    "A_dot": sp.Symbol("Ad_u", real=True),
-    "theta": sp.Symbol("theta_u", positive=True),
-    "theta_dot": sp.Symbol("thetad_u", real=True),
+    "A": _symbol("A_u", r"\underline{A}", "A̲", real=True),
+    "A_dot": _symbol("Ad_u", r"\underline{\dot{A}}", "Ȧ̲", real=True),
+    "theta": _symbol("theta_u", r"\underline{\theta}", "θ̲", positive=True),
+    "theta_dot": _symbol("thetad_u", r"\underline{\dot{\theta}}", "θ̲̇", real=True),
 }
-_g_u = sp.symbols("g_u1:4", real=True)
-_gd_u = sp.symbols("gd_u1:4", real=True)
+_g_u = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
+_gd_u = tuple(_symbol(f"gd_u{i}", rf"\underline{{\dot{{g}}}}_{i}", f"ġ̲{i}", real=True) for i in range(1, 4))
+#: the first component of ∇θ̇ at (X0, t0), the value (1.59) records
+_grad_rate_1 = _symbol("grad_theta_dot_1", r"(\nabla\dot{\theta})_1", "(∇θ̇)₁", real=True)
 
 
 def _fields_58() -> tuple[sp.Expr, sp.Expr]:
@@ -604,7 +679,8 @@ def independent_process() -> Derivation:
     """The process A = A + (t − t0)Ȧ, θ = θ + (t − t0)θ̇ + [∇θ + (t − t0)∇θ̇]·(X − X0) (1.58)."""
     A_field, theta_field = _fields_58()
     relation = _eq(
-        sp.Matrix([sp.Symbol("A(X,t)"), sp.Symbol("theta(X,t)")]), sp.Matrix([A_field, theta_field])
+        sp.Matrix([sp.Function("A")(*_X, _tt), sp.Function("theta")(*_X, _tt)]),
+        sp.Matrix([A_field, theta_field]),
     )
     return definition(
         "1.58",
@@ -615,7 +691,7 @@ def independent_process() -> Derivation:
         note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
         "respect to X.",
         assumptions=(
-            "Underlined values arbitrary; one entry of A stands for all nine (each is affine in t).",
+            "The underlined values are arbitrary; one entry of A stands for all nine (each is affine in t).",
         ),
     )
 
@@ -642,13 +718,10 @@ def _run_values_59(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
         mpmath.diff(lambda x, s: theta_at(x, X0[1], X0[2], s), (X0[0], t0), (1, 1)),
     ]
     prescribed = [
-        values[_under["A"]],
-        values[_under["A_dot"]],
-        values[_under["theta"]],
-        values[_under["theta_dot"]],
-        values[_g_u[0]],
+        mpmath.mpf(values[key])
+        for key in (_under["A"], _under["A_dot"], _under["theta"], _under["theta_dot"], _g_u[0])
     ]
-    closed = [*prescribed, d.twin.mp(gd_u1=values[_gd_u[0]])]
+    closed = [*prescribed, d.twin.mp(gd_u1=mpmath.mpf(values[_gd_u[0]]))]
     return closed, reference
 
 
@@ -673,9 +746,14 @@ def process_values() -> Derivation:
                 _eq(sp.Matrix([sp.diff(g, _tt) for g in grad]).subs(at), sp.Matrix(_gd_u)),
                 "∇θ̇(X0, t0) = ∇θ̇",
             ),
+            Step(
+                sp.Eq(_grad_rate_1, _gd_u[0]),
+                "in particular the mixed derivative ∂²θ/∂X1∂t at (X0, t0)",
+                using=((_grad_rate_1, sp.diff(grad[0], _tt).subs(at)),),
+            ),
         ),
-        result=sp.Eq(sp.Symbol("d/dt grad_theta_1"), _gd_u[0]),
-        printed=sp.Eq(sp.Symbol("d/dt grad_theta_1"), _gd_u[0]),
+        result=sp.Eq(_grad_rate_1, _gd_u[0]),
+        printed=sp.Eq(_grad_rate_1, _gd_u[0]),
         verdict="agrees",
         note="All six values are verified symbolically (steps); the result records the least obvious, "
         "∇θ̇ (first component), a mixed derivative.",
@@ -781,30 +859,28 @@ def coleman_noll() -> Derivation:
 
 
 # ======================================================================= (1.61), the Mandel stress, (1.62)
+_MANDEL_MINUS_T = _symbol("M_r - T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T", real=True)
 _RIGHT_61 = _double_dot(_M, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
 _RIGHT_61_PRINTED = _double_dot(_M, _L) + J_A * q_grad_theta / theta + J_A * eta_bar
 
 
-def _coleman_noll_state(p: Mapping[str, float], isothermal: bool) -> tuple[_Process, dict[str, Any], Any]:
-    """A process that obeys (1.60): T and η from Ψ; the slack of (1.53)/J_G from primitives."""
+def _coleman_noll_state(p: Mapping[str, float], isothermal: bool) -> tuple[dict[str, Any], Any]:
+    """An admissible state of a material that obeys (1.60) exactly (no viscosity): the values the
+    reduced inequality takes, and the material's dissipation."""
     process = _Process(p)
-    if isothermal:
-        process.g = [mpmath.mpf(0)] * 3
-    grad_A, grad_theta, _ = process.partials()
-    T = process.coleman_noll_stress()
-    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
-    reference = process.slack_53_over_JG(T, -grad_theta, q_grad, process.psi_rate())
-    mandel = process.A.T * (process.rho_r * grad_A)  # M_r = Aᵀ P_r
+    dissipation_ = process.make_admissible(viscous=False, isothermal=isothermal)
+    grad_A = process.partials()[0]
+    mandel = process.A.T * (process.rho_r * grad_A)  # M_r = Aᵀ P_r, P_r = ρ_r ∂Ψ/∂A
     values = _names(M_entries, mandel) | _names(L_entries, process.growth_gradient())
     values |= {"J_A": mpmath.det(process.A), "eta_bar": process.eta_bar}
     if not isothermal:
-        values |= {"q_grad_theta": q_grad, "theta": process.theta}
-    return process, values, reference
+        values |= {"q_grad_theta": process.q_grad(), "theta": process.theta}
+    return values, dissipation_
 
 
-def _run_61(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    _, values, reference = _coleman_noll_state(p, isothermal=False)
-    return d.twin.mp(**values), reference
+def _run_61(d: Derivation, p: Mapping[str, float]) -> Slack:
+    values, dissipation_ = _coleman_noll_state(p, isothermal=False)
+    return Slack(d.slack(mpmath.mpf(0), d.twin.mp(**values)), dissipation_)
 
 
 @chapter.register("1.61")
@@ -824,15 +900,21 @@ def reduced_inequality() -> Derivation:
                 "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
             ),
             Step(
-                _eq(sp.Symbol("Lambda_CN"), 0),
+                _eq(left_56, 0),
                 "and J_A T A⁻ᵀ = ρ_r ∂Ψ/∂A removes the Ȧ terms: Λ = 0",
                 premise=True,
             ),
             Step(
-                _eq(
-                    _double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_A.T * (J_A * _T * _A_inv.T), _L)
-                ),
+                _eq(_double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_M, _L)),
                 "Aᵀ J_A T A⁻ᵀ = Aᵀ P_r = M_r",
+                using=tuple(zip(M_entries, _A.T * J_A * _T * _A_inv.T, strict=True)),
+            ),
+            Step(
+                sp.LessThan(0, _RIGHT_61),
+                "so (1.57) with Λ = 0 and its slack s >= 0: the right side is s >= 0",
+                using=(
+                    (eta_bar, (_SLACKS["1.57"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
+                ),
             ),
         ),
         result=sp.LessThan(0, _RIGHT_61),
@@ -861,8 +943,9 @@ def reduced_inequality() -> Derivation:
         ),
         checks=(
             _check(
-                "mpmath: a thermoelastic Ψ with T, η from (1.60); the slack of (1.53)/J_G from primitives "
-                "along (1.58) against the right side, M_r = Aᵀ ∂Ψ/∂A by mpmath.diff",
+                "mpmath: admissible states of a material obeying (1.60) (T, η from Ψ, Fourier's q = −k∇θ, "
+                "Ġ G⁻¹ = c M_r, η̄ > 0), M_r = Aᵀ ρ_r ∂Ψ/∂A by mpmath.diff: the record's slack against the "
+                "material's dissipation",
                 _run_61,
                 _PROCESS_SPACE,
                 tolerance=1e-20,
@@ -906,10 +989,6 @@ def mandel_stress() -> Derivation:
         assumptions=("M_r := Aᵀ P_r (1.61) with P_r = J_A T A⁻ᵀ (1.60); T symmetric (1.42).",),
         steps=(
             Step(
-                _eq(J_A * _A.T * _T * _A_inv.T - _T, difference),
-                "M_r − T = J_A Aᵀ T A⁻ᵀ − T Aᵀ A⁻ᵀ",
-            ),
-            Step(
                 _eq((_A.T * _T * _A_inv.T).trace(), _T.trace()),
                 "M_r is similar to J_A T: tr M_r = J_A tr T, and its eigenvalues are J_A times those of T; "
                 "so M_r = T ≠ 0 forces J_A = 1",
@@ -918,9 +997,14 @@ def mandel_stress() -> Derivation:
                 _eq((_A.T * T_sym - T_sym * _A.T).T, T_sym * _A - _A * T_sym),
                 "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
             ),
+            Step(
+                _eq(_MANDEL_MINUS_T, difference),
+                "M_r − T = J_A Aᵀ T A⁻ᵀ − T Aᵀ A⁻ᵀ",
+                using=((_MANDEL_MINUS_T, J_A * _A.T * _T * _A_inv.T - _T),),
+            ),
         ),
-        result=_eq(sp.Symbol("M_r - T"), difference),
-        printed=_eq(sp.Symbol("M_r - T"), difference),
+        result=_eq(_MANDEL_MINUS_T, difference),
+        printed=_eq(_MANDEL_MINUS_T, difference),
         display=sp.Eq(
             shown("mandel_minus_T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T"),
             shown(
@@ -950,9 +1034,9 @@ def mandel_stress() -> Derivation:
     )
 
 
-def _run_62(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    _, values, reference = _coleman_noll_state(p, isothermal=True)
-    return d.twin.mp(**values), reference
+def _run_62(d: Derivation, p: Mapping[str, float]) -> Slack:
+    values, dissipation_ = _coleman_noll_state(p, isothermal=True)
+    return Slack(d.slack(mpmath.mpf(0), d.twin.mp(**values)), dissipation_)
 
 
 @chapter.register("1.62")
@@ -969,6 +1053,14 @@ def isothermal_inequality() -> Derivation:
                 "the heat-conduction term vanishes (whatever its sign)",
                 using=((dissipation, _double_dot(_M, _L) + J_A * eta_bar),),
             ),
+            Step(
+                sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+                "so (1.61) with ∇θ = 0 and its slack s >= 0: the right side is s >= 0",
+                using=(
+                    (eta_bar, (_SLACKS["1.61"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
+                    (q_grad_theta, 0),
+                ),
+            ),
         ),
         result=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
         printed=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
@@ -982,7 +1074,7 @@ def isothermal_inequality() -> Derivation:
         ),
         checks=(
             _check(
-                "mpmath: as for (1.61) with ∇θ = 0 along the process",
+                "mpmath: as for (1.61), at uniform temperature (∇θ = 0)",
                 _run_62,
                 _PROCESS_SPACE,
                 tolerance=1e-20,
@@ -1026,6 +1118,11 @@ def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(**values), reference
 
 
+_T_DISSIPATION = _symbol(
+    "T:(T - T^*)", r"\mathbf{T} : (\mathbf{T} - \mathbf{T}^{*})", "T : (T − T*)", real=True
+)
+
+
 @chapter.register("1.64a")
 def dissipation_sign() -> Derivation:
     """T : (T − T*) = |T − T*/2|² − |T*|²/4: negative exactly inside a ball, where η̄ > 0 is needed (1.64a)."""
@@ -1039,16 +1136,21 @@ def dissipation_sign() -> Derivation:
         assumptions=("(1.64) corrected: M_r : Ġ G⁻¹ = T : (T − T*), diagonal, J_A = 1.",),
         steps=(
             Step(
+                sp.GreaterThan(growth_part, 0, evaluate=False),
+                "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
+            ),
+            Step(
                 _eq(sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True)), ball),
                 "complete the square",
             ),
             Step(
-                sp.GreaterThan(growth_part, 0, evaluate=False),
-                "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
+                sp.Eq(_T_DISSIPATION, ball),
+                "so T : (T − T*) is the square of the distance to T*/2, less |T*|²/4",
+                using=((_T_DISSIPATION, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),),
             ),
         ),
-        result=sp.Eq(sp.Symbol("T:(T - T^*)"), ball),
-        printed=sp.Eq(sp.Symbol("T:(T - T^*)"), ball),
+        result=sp.Eq(_T_DISSIPATION, ball),
+        printed=sp.Eq(_T_DISSIPATION, ball),
         verdict="agrees",
         note="The chapter's reading survives the erratum of (1.64): the dissipation of Ġ = (T − T*) G "
         "without a source is negative exactly when T lies inside the ball of radius |T*|/2 centred at "

@@ -359,15 +359,15 @@ def neo_hookean_energy() -> Derivation:
         section="1.3.3",
         assumptions=("I1 = tr C = α1² + α2² + α3², C = Aᵀ A, αi the principal elastic stretches.",),
         steps=(
-            Step(sp.Eq(_W_OF(I1), energy), "the neo-Hookean energy as the chapter writes it", premise=True),
             Step(
                 sp.Eq(
-                    energy.subs(I1, sum(x**2 for x in stretches)),
+                    sp.Subs(energy, I1, sum(x**2 for x in stretches)),
                     mu * (sum(x**2 for x in stretches) - 3),
                     evaluate=False,
                 ),
-                "in the principal stretches",
+                "in the principal stretches, with I1 = α1² + α2² + α3²",
             ),
+            Step(sp.Eq(_W_OF(I1), energy), "the neo-Hookean energy as the chapter writes it", premise=True),
         ),
         result=sp.Eq(_W_OF(I1), energy),
         printed=sp.Eq(_W_OF(I1), energy),
@@ -413,8 +413,9 @@ def neo_hookean_uniaxial() -> Derivation:
             Step(sp.Eq(stress[1, 1], lateral - pressure, evaluate=False), "T22 = T33 from (1.48)"),
             Step(sp.Eq(pressure, lateral), "free lateral faces: T22 = 0", solves=sp.Eq(stress[1, 1], 0)),
             Step(
-                sp.Eq(stress[0, 0].subs(pressure, lateral), law, evaluate=False),
-                "the axial stress with p eliminated",
+                sp.Eq(sigma, law),
+                "the axial stress T11 with p eliminated",
+                using=((sigma, stress[0, 0]), (pressure, lateral)),
             ),
         ),
         result=sp.Eq(sigma, law),

@@ -103,6 +103,11 @@ def jacobian_product() -> Derivation:
                 "a diagonal A: J_A is the product of the principal stretches",
             ),
             Step(_eq(J_A * J_G, J_G), "incompressible (J_A = 1): J = J_G", using=((J_A, 1),)),
+            Step(
+                sp.Eq(J, J_A * J_G),
+                "so J = det F = det(AG) = det A det G",
+                using=((J, (a * g).det()), (J_A, a.det()), (J_G, g.det())),
+            ),
         ),
         result=sp.Eq(J, J_A * J_G),
         printed=sp.Eq(J, J_A * J_G),
@@ -121,14 +126,28 @@ def jacobian_product() -> Derivation:
     )
 
 
+def _tetrahedron_volume(vertices: np.ndarray) -> float:
+    """The volume of a tetrahedron from its six edge lengths alone (the Cayley-Menger determinant)."""
+    squared = np.array([[float(np.sum((u - w) ** 2)) for w in vertices] for u in vertices])
+    menger = np.ones((5, 5))
+    menger[0, 0] = 0.0
+    menger[1:, 1:] = squared
+    return math.sqrt(np.linalg.det(menger) / 288.0)
+
+
 def _run_mass(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     (A,) = _random_matrices(p, "scale_A")
-    edges = 1e-3 * np.eye(3)  # a small cube of Br, mass ρ_r dV_r
-    mapped = A @ edges
-    volume_r = 1e-9
-    volume_t = abs(np.dot(mapped[:, 0], np.cross(mapped[:, 1], mapped[:, 2])))  # triple product
-    density = p["rho_r"] * volume_r / volume_t  # no mass added from Br to Bt
-    return d.twin(J_A=volume_t / volume_r, rho_t=density), p["rho_r"]
+    rng = np.random.default_rng(zlib.crc32(repr(sorted(p.items())).encode()) + 1)
+    # a reference density field, affine in X, and a small tetrahedron of Br carrying its mass
+    slope = rng.uniform(-0.3, 0.3, 3) * p["rho_r"]
+    vertices = rng.uniform(-1.0, 1.0, 3) + 1e-2 * rng.uniform(-1.0, 1.0, (4, 3))
+    centroid = vertices.mean(axis=0)
+    density_r = p["rho_r"] + slope @ centroid  # the field's mean over the tetrahedron, exactly
+    mass = density_r * _tetrahedron_volume(vertices)  # dM_r = ρ_r dV_r
+    # the same material in Bt (an affine map keeps it a tetrahedron): ρ = dM_t/dV_t with dM_t = dM_r,
+    # the current volume measured from the current edge lengths, never from A
+    density_t = mass / _tetrahedron_volume(vertices @ A.T)
+    return d.twin(J_A=abs(np.linalg.det(A)), rho_t=density_t), density_r
 
 
 @chapter.register("1.36")
@@ -161,9 +180,12 @@ def reference_density() -> Derivation:
         ),
         checks=(
             _check(
-                "the mass of a small cube of Br carried by a random A: volume by the triple product",
+                "the mass of a small tetrahedron of Br (an affine density field) carried by a random A: "
+                "ρ = mass over the current volume, both volumes from edge lengths (Cayley-Menger); J_A = "
+                "det A by numpy",
                 _run_mass,
                 {"scale_A": (0.5, 3.0), "rho_r": (0.1, 10.0)},
+                tolerance=1e-9,
             ),
         ),
     )
@@ -266,6 +288,11 @@ def growth_rate_from_mass() -> Derivation:
                 "Jacobi's formula: d(det G)/dt = tr(adj(G) Ġ)",
             ),
             Step(_eq((adjugate * _G_DOT).trace() / _G.det(), _RATE), "so J̇_G/J_G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)"),
+            Step(
+                sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
+                "γ = J̇_G/J_G with Jacobi's formula, in the entries of G and Ġ",
+                using=((growth_rate, (adjugate * _G_DOT).trace() / _G.det()),),
+            ),
         ),
         result=sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
         printed=sp.Eq(growth_rate, sp.Trace(_GD_M * _G_M.inverse())),

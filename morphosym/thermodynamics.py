@@ -13,16 +13,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from functools import cache
 from typing import Any
 
 import numpy as np
 import sympy as sp
 
+from ._checks import Slack
 from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter
 from ._derivation import unevaluated_eq as _eq
 from ._numeric import Parameter
-from .balance import ENERGY_LOCAL, ENTROPY_LOCAL
+from .balance import _ENTROPY_SLACK, ENERGY_LOCAL, ENTROPY_LOCAL
 from .symbols import (
     A_dot_entries,
     A_entries,
@@ -54,54 +56,62 @@ _ENERGY_LOCAL, _ENTROPY_LOCAL, _DIV_Q_OVER_THETA = ENERGY_LOCAL, ENTROPY_LOCAL, 
 _FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
 
 
-def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    rng = np.random.default_rng(int(1e6 * p["seed"]))
-    state = {
-        name: rng.uniform(-2.0, 2.0)
-        for name in ("P_T", "r_heat", "eps_bar", "eta_bar", "eta", "eta_dot", "theta_dot")
+_X_REF = sp.Symbol("X", real=True)
+_T_TIME = sp.Symbol("t", real=True)
+
+
+@cache
+def _thermoelastic_bar(seed: float) -> dict[str, Any]:
+    """A 1D thermoelastic bar with Fourier conduction, in a random smooth motion and temperature.
+
+    ψ(λ, θ) = (µ/ρ0)(λ²/2 − ln λ − 1/2) + c (θ − θr − θ ln(θ/θr)) − (β/ρ0)(θ − θr) ln λ per unit mass,
+    the stress σ = ρ λ ∂ψ/∂λ and the entropy η = −∂ψ/∂θ (a material that obeys Coleman-Noll), the
+    heat flux q = −k ∂θ/∂x with k > 0 and a non-compliant entropy source η̄ > 0: an admissible
+    material, whose dissipation η̄ + k |∂θ/∂x|²/θ is known. Every rate is a derivative in time at
+    fixed X of the fields themselves (SymPy, then lambdified), never the chain rule of the record.
+    """
+    rng = np.random.default_rng(int(1e6 * seed))
+    mu_, c_, beta_, k_, theta_r, rho0 = rng.uniform(0.5, 2.0, 6)
+    w = rng.uniform(-1.5, 1.5, 4)
+    phase = rng.uniform(0, 2 * math.pi, 4)
+    X, t_ = _X_REF, _T_TIME
+    position = X + 0.15 * sp.sin(1.3 * X + w[0] * t_ + phase[0]) + 0.1 * t_ * sp.cos(X + phase[1])
+    temperature = 1.2 + 0.4 * sp.sin(2.1 * X + w[1] * t_ + phase[2]) + 0.2 * sp.cos(w[2] * t_ + phase[3])
+    stretch = sp.diff(position, X)
+    lam, th = sp.Symbol("lam", positive=True), sp.Symbol("th", positive=True)
+    psi = (
+        mu_ / rho0 * (lam**2 / 2 - sp.log(lam) - sp.Rational(1, 2))
+        + c_ * (th - theta_r - th * sp.log(th / theta_r))
+        - beta_ / rho0 * (th - theta_r) * sp.log(lam)
+    )
+    density = rho0 / stretch
+    fields = {lam: stretch, th: temperature}
+    stress = (density * lam * sp.diff(psi, lam)).subs(fields)
+    entropy = (-sp.diff(psi, th)).subs(fields)
+    gradient = sp.diff(temperature, X) / stretch  # ∂θ/∂x
+    flux = -k_ * gradient
+    source = 0.1 + 0.3 * sp.sin(X + 3 * t_ + phase[1]) ** 2
+    exprs = {
+        "P_T": stress * sp.diff(stretch, t_) / stretch,  # σ ∂v/∂x, with ∂v/∂x = λ̇/λ
+        "rho_t": density,
+        "theta_dot": sp.diff(temperature, t_),
+        "eta": entropy,
+        "q_grad_theta": flux * gradient,
+        "theta": temperature,
+        "eta_bar": source,
+        "psi_dot": sp.diff(psi.subs(fields), t_),
+        "dissipation": source + k_ * gradient**2 / temperature,
     }
-    density = rng.uniform(0.5, 3.0)
-    # smooth random fields q(x) (linear plus quadratic) and θ(x) > 0 around the point x = 0
-    q1, q2 = rng.uniform(-1.0, 1.0, (3, 3)), rng.uniform(-1.0, 1.0, (3, 3, 3))
-    t0, t1 = rng.uniform(0.5, 2.0), rng.uniform(-0.3, 0.3, 3)
+    return {name: sp.lambdify((X, t_), e, "numpy") for name, e in exprs.items()}
 
-    def q(x: np.ndarray) -> np.ndarray:
-        return q1 @ x + np.einsum("ijk,j,k->i", q2, x, x) + np.array([0.3, -0.2, 0.1])
 
-    def temperature(x: np.ndarray) -> float:
-        return t0 + t1 @ x + 0.1 * x @ x
-
-    h = 1e-5
-    unit = np.eye(3)
-    div_flux = sum((q(h * unit[i])[i] - q(-h * unit[i])[i]) / (2 * h) for i in range(3))
-    div_ratio = sum(
-        (q(h * unit[i])[i] / temperature(h * unit[i]) - q(-h * unit[i])[i] / temperature(-h * unit[i]))
-        / (2 * h)
-        for i in range(3)
-    )
-    gradient = np.array([(temperature(h * unit[i]) - temperature(-h * unit[i])) / (2 * h) for i in range(3)])
-    theta_ = temperature(np.zeros(3))
-    # ρ ε̇ from (1.44) at this state, and ψ̇ = ε̇ − θ̇ η − θ η̇ (ψ = ε − θη)
-    energy_rate = (state["P_T"] + density * state["r_heat"] - div_flux + state["eps_bar"]) / density
-    free_rate = energy_rate - state["theta_dot"] * state["eta"] - theta_ * state["eta_dot"]
-    closed = (
-        d.twin(
-            P_T=state["P_T"],
-            rho_t=density,
-            theta_dot=state["theta_dot"],
-            eta=state["eta"],
-            q_grad_theta=float(q(np.zeros(3)) @ gradient),
-            theta=theta_,
-            eta_bar=state["eta_bar"],
-        )
-        - density * free_rate
-    )
-    # the slack of (1.46), multiplied by θ > 0, with ∇·(q/θ) by finite differences
-    slack = theta_ * (
-        density * state["eta_dot"]
-        - (density * state["r_heat"] / theta_ - div_ratio + (state["eps_bar"] - state["eta_bar"]) / theta_)
-    )
-    return closed, slack
+def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> Slack:
+    bar = _thermoelastic_bar(p["seed"])
+    X, t_ = np.meshgrid(np.linspace(0.0, 1.0, 7), np.linspace(0.0, p["t_end"], 5))
+    values = {name: np.broadcast_to(fn(X, t_), X.shape) for name, fn in bar.items()}
+    lhs = d.lhs_twin(rho_t=values["rho_t"], psi_dot=values["psi_dot"])
+    rhs = d.twin(**{name: values[name] for name in d.twin.names})
+    return Slack(d.slack(lhs, rhs), values["dissipation"])
 
 
 @chapter.register("1.47")
@@ -139,11 +149,20 @@ def clausius_duhem() -> Derivation:
                     (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
                 ),
             ),
+            Step(
+                sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+                "so with the slack s >= 0 of (1.46), the slack of (1.47) is θ s >= 0 (θ > 0)",
+                using=(
+                    (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                    (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
+                    (eta_dot, (_ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),
+                    (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                ),
+            ),
         ),
         result=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
         printed=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
         verdict="agrees",
-        agreement=lambda result, printed: sp.simplify(result.rhs - printed.rhs) == 0,
         note="Since θ > 0, (1.47) holds exactly when (1.46) does: they are the same statement. The "
         "extraction drops the bar of the last term, the non-compliant entropy source η̄.",
         parameters=(
@@ -157,11 +176,12 @@ def clausius_duhem() -> Derivation:
         ),
         checks=(
             _check(
-                "(1.46) times θ at random states, ∇·(q/θ) and ∇θ by finite differences of random smooth "
-                "fields, against the slack of (1.47) with ρ ε̇ from (1.44)",
+                "admissible states of a 1D thermoelastic bar with Fourier conduction (σ = ρλ ∂ψ/∂λ, η = "
+                "−∂ψ/∂θ, q = −k ∂θ/∂x, η̄ > 0) in a random motion and temperature, every rate a derivative "
+                "at fixed X: the record's slack against the dissipation η̄ + k |∂θ/∂x|²/θ",
                 _run_free_energy,
-                {"seed": (0.0, 1.0)},
-                tolerance=1e-7,
+                {"seed": (0.0, 1.0), "t_end": (0.2, 2.0)},
+                tolerance=1e-12,
             ),
         ),
     )
@@ -226,6 +246,13 @@ def stress_power_split() -> Derivation:
             Step(
                 _eq(_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
                 "T : A L_G A⁻¹ = Aᵀ T A⁻ᵀ : L_G (trace cyclicity)",
+            ),
+            Step(
+                sp.Eq(stress_power_J, J * split),
+                "so J T : Ḟ F⁻¹ = J T : (Ȧ A⁻¹ + A L_G A⁻¹) splits into the two parts",
+                using=(
+                    (stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
+                ),
             ),
         ),
         result=sp.Eq(stress_power_J, J * split),
@@ -305,7 +332,11 @@ def growth_law_dissipation() -> Derivation:
                 "(1.63): Ġ G⁻¹ = T − T*",
                 premise=True,
             ),
-            Step(_eq(_double_dot(T, T - T_star) + eta_bar, result), "M_r : Ġ G⁻¹ + η̄ = T : (T − T*) + η̄"),
+            Step(
+                sp.Eq(dissipation, result),
+                "the dissipation M_r : Ġ G⁻¹ + J_A η̄ = T : (T − T*) + η̄",
+                using=((dissipation, _double_dot(T, T - T_star) + eta_bar),),
+            ),
         ),
         result=sp.Eq(dissipation, result),
         printed=sp.Eq(dissipation, printed),

@@ -39,6 +39,8 @@ remainder = _symbol("R_E", r"R_E", "R", real=True)  #: (E − E*) + (T − T*) p
 eps = sp.symbols("epsilon1:3", real=True)
 eps_s = sp.symbols("epsilon1_star epsilon2_star", real=True)
 _h = sp.Symbol("h", positive=True)
+_T_STAR_DOT = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)  #: rate of the target stress
+_F_DOT = _symbol("f_dot", r"\dot{f}", "ḟ", real=True)  #: rate of f = T11 − t*
 
 _NEO = mu * (alpha**2 - 1 / alpha)  # §1.2's uniaxial law, W = µ/2 (I1 − 3)
 _NEO_ESHELBY = mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO  # E11 = W − T11 on the uniaxial path
@@ -48,5 +50,3 @@ _NEO_ESHELBY = mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO  # E11 = W − T11 on 
 def _root(stress: sp.Symbol, modulus: sp.Symbol = mu) -> sp.Basic:
     """The positive root α of µ(α² − 1/α) = stress: the verified closed form of (1.2b)."""
     return chapter["1.2b"].result.rhs.subs({sigma: stress, mu: modulus}, simultaneous=True)
-
-

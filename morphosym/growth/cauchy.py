@@ -15,6 +15,7 @@ from .._derivation import unevaluated_eq as _eq
 from .._numeric import Parameter
 from ..symbols import (
     alpha,
+    alpha_dot,
     k,
     lambda_,
     mu,
@@ -108,8 +109,8 @@ def cauchy_displacement_equilibrium() -> Derivation:
             _KINEMATIC_STEP,
             _uniaxial_law_step(),
             Step(
-                _eq(sp.Symbol("alpha_eq"), sp.Symbol("alpha_eq")),
-                "ġ = 0 with g > 0 exactly when µ(α² − 1/α) = t*: the unique positive root α*(t*) of (1.2b)",
+                _eq(_NEO, sigma_star),
+                "ġ = 0 with g > 0 exactly when T11 = t*: its unique positive root α*(t*) is (1.2b)",
                 premise=True,
             ),
             Step(
@@ -138,6 +139,12 @@ def cauchy_displacement_equilibrium() -> Derivation:
                 _run_cauchy_equilibrium,
                 _space_displacement(),
                 tolerance=1e-8,
+                # the three branches of the root α*(t*): hyperbolic, Cardano, trigonometric
+                extra=(
+                    {"lambda": 1.2, "sigma_star_over_mu": -1.4, "mu": 1.0, "k": 1.0},
+                    {"lambda": 0.8, "sigma_star_over_mu": 0.5, "mu": 2.0, "k": 0.5},
+                    {"lambda": 1.5, "sigma_star_over_mu": 3.0, "mu": 0.7, "k": 2.0},
+                ),
             ),
         ),
     )
@@ -168,7 +175,7 @@ def cauchy_displacement_rate() -> Derivation:
             _LAW_STEP,
             _KINEMATIC_STEP,
             Step(
-                _eq(sp.Symbol("alpha_dot"), -alpha * k * f),
+                _eq(alpha_dot, -alpha * k * f),
                 "α̇ = −λ ġ/g² = −α k f with f = T11 − t*",
                 premise=True,
             ),
@@ -176,13 +183,18 @@ def cauchy_displacement_rate() -> Derivation:
                 _eq(law_prime * (-alpha * k * f) / f, -k * mu * (2 * alpha**2 + 1 / alpha)),
                 "ḟ = σ'(α) α̇, so ḟ/f = −k α σ'(α)",
             ),
+            Step(
+                sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
+                "the rate ω = d ln|f|/dt = ḟ/f, negative for every α",
+                using=((omega, law_prime * alpha_dot / f), (alpha_dot, -alpha * k * f)),
+            ),
         ),
         result=sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
-        printed=sp.StrictLessThan(omega, 0),
-        verdict="agrees",
-        agreement=lambda res, prn: bool(res.rhs.is_negative),
-        note="Exact, not linearised: |T11 − t*| decays monotonically at the rate ω(α(t)); at the "
-        "equilibrium ω is the rate (1.21d) of the rod between walls.",
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter, which reports (after Ambrosi and Guana) the convergence to "
+        "homeostasis in words. Exact, not linearised: |T11 − t*| decays monotonically at the rate "
+        "ω(α(t)) < 0; at the equilibrium ω is the rate (1.21d) of the rod between walls.",
         parameters=(
             Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
             Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
@@ -263,5 +275,3 @@ def cauchy_load_growth() -> Derivation:
             ),
         ),
     )
-
-

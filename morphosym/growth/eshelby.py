@@ -14,8 +14,9 @@ from .._derivation import Derivation, Step, chapter, definition
 from .._derivation import unevaluated_eq as _eq
 from .._numeric import Parameter
 from ..symbols import (
+    _symbol,
     alpha,
-    k,
+    alpha_dot,
     mu,
     omega,
     shown,
@@ -238,6 +239,21 @@ def eshelby_small_strain() -> Derivation:
                 "R = (E − E*) + (T − T*) = (W − W*) by (1.51b)",
                 premise=True,
             ),
+            Step(
+                sp.Eq(remainder / _h**2, quadratic - quadratic_s),
+                "so R/h² is, to leading order in h, the difference of the quadratic energies",
+                using=(
+                    (
+                        remainder,
+                        sp.series(
+                            energy - energy.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True),
+                            _h,
+                            0,
+                            3,
+                        ).removeO(),
+                    ),
+                ),
+            ),
         ),
         result=sp.Eq(remainder / _h**2, quadratic - quadratic_s),
         printed=sp.Eq(remainder / _h**2, quadratic - quadratic_s),
@@ -303,12 +319,17 @@ def eshelby_displacement_rate() -> Derivation:
                 _eq(sp.diff(_NEO_ESHELBY, alpha) * (-alpha * k_E * f) / f, k_E * mu * (alpha**2 + 2 / alpha)),
                 "α̇ = −α k_E f with f = E11 − e*, so ḟ/f = −k_E α e'(α), and e'(α) = −µ(α + 2/α²) < 0",
             ),
+            Step(
+                sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
+                "the rate ω = d ln|f|/dt = ḟ/f: of the sign of k_E",
+                using=((omega, sp.diff(_NEO_ESHELBY, alpha) * alpha_dot / f), (alpha_dot, -alpha * k_E * f)),
+            ),
         ),
         result=sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
-        printed=sp.StrictLessThan(omega, 0),
-        verdict="agrees",
-        agreement=lambda res, prn: bool(res.rhs.subs(k_E, -k).is_negative),
-        note="The chapter reports convergence to homeostasis under displacement control. That holds for "
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter, which reports in words the convergence to homeostasis under "
+        "displacement control. That holds for "
         "k_E < 0, the sign that makes (1.51) ≈ (1.50) with k > 0 (1.51c); with k_E > 0 the homeostatic "
         "state repels (the Eshelby stress grows with g, where the Cauchy stress falls). At α = 1 the "
         "two rates agree to first order: 3k_E µ against −3kµ.",
@@ -415,7 +436,8 @@ def passive_layer_equilibrium() -> Derivation:
     """A passive layer in parallel restores homeostasis under load: g∞ = λ∞/α*(t*) (1.51f)."""
     passive_stretch = _root((load_bar - phi_p * sigma_star) / (1 - phi_p), mu_p)
     active = _root(sigma_star)
-    lam = sp.Symbol("lambda_inf", positive=True)
+    lam = _symbol("lambda_inf", r"\lambda_{\infty}", "λ∞", positive=True)
+    passive_load = _symbol("T_p", r"T_p", "T_p", real=True)
     return Derivation(
         label="1.51f",
         title="An active and a passive layer in parallel under load: homeostasis is reached",
@@ -427,8 +449,9 @@ def passive_layer_equilibrium() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.Symbol("equilibrium"), sp.Symbol("equilibrium")),
-                "at equilibrium T_a = t*, so the passive layer carries (σ̄ − φ t*)/(1 − φ) at the stretch λ∞",
+                _eq(passive_load, (load_bar - phi_p * sigma_star) / (1 - phi_p)),
+                "at equilibrium T_a = t*, so the load balance φ T_a + (1 − φ) T_p = σ̄ leaves the passive "
+                "layer this stress, at the stretch λ∞",
                 premise=True,
             ),
             Step(
@@ -440,6 +463,11 @@ def passive_layer_equilibrium() -> Derivation:
                 _eq(gamma_inf, lam / active),
                 "the active layer's elastic stretch λ∞/g∞ = α*(t*)",
                 solves=sp.Eq(lam / gamma_inf, active),
+            ),
+            Step(
+                sp.Eq(gamma_inf, passive_stretch / active),
+                "so the active layer stops growing at",
+                using=((gamma_inf, lam / active), (lam, passive_stretch)),
             ),
         ),
         result=sp.Eq(gamma_inf, passive_stretch / active),
@@ -481,8 +509,19 @@ def passive_layer_equilibrium() -> Derivation:
                     "k": (0.3, 2.0),
                 },
                 tolerance=1e-8,
+                # the nine branches: each root (active, passive) hyperbolic, Cardano or trigonometric
+                extra=tuple(
+                    {
+                        "sigma_bar_over_mu": (0.5 * active + 0.5 * passive * 1.2),
+                        "sigma_star_over_mu": active,
+                        "phi": 0.5,
+                        "mu": 1.0,
+                        "mu_p": 1.2,
+                        "k": 1.0,
+                    }
+                    for active in (-1.4, 0.5, 2.5)
+                    for passive in (-1.3, 0.4, 2.6)
+                ),
             ),
         ),
     )
-
-

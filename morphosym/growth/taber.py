@@ -14,8 +14,8 @@ from .._derivation import Derivation, Step, chapter, definition
 from .._derivation import unevaluated_eq as _eq
 from .._numeric import Parameter
 from ..symbols import (
-    _symbol,
     alpha,
+    alpha_dot,
     k,
     mu,
     omega,
@@ -23,7 +23,20 @@ from ..symbols import (
     sigma_star,
     t,
 )
-from ._common import _INF, _NEO, T11, conserved, g_dot, gamma, gamma_0, gamma_inf, k_target, sigma_star0
+from ._common import (
+    _F_DOT,
+    _INF,
+    _NEO,
+    _T_STAR_DOT,
+    T11,
+    conserved,
+    g_dot,
+    gamma,
+    gamma_0,
+    gamma_inf,
+    k_target,
+    sigma_star0,
+)
 from ._point import _along, _fd_point, _simulate
 
 
@@ -31,7 +44,7 @@ from ._point import _along, _fd_point, _simulate
 @chapter.register("1.50d")
 def taber_law() -> Derivation:
     """Taber's law: Ġ G⁻¹ = 𝔸 (T − T*), Ṫ* (T*)⁻¹ = 𝔹 (T − T*), on the material point (1.50d)."""
-    t_dot = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)
+    t_dot = _T_STAR_DOT
     relation = _eq(
         sp.Matrix([g_dot / gamma, t_dot / sigma_star]),
         sp.Matrix([k * (T11 - sigma_star), k_target * (T11 - sigma_star)]),
@@ -147,7 +160,7 @@ def taber_load_equilibrium() -> Derivation:
         assumptions=("(1.50d) with T11 = σ > 0 prescribed, t*₀ > 0, b > 0 (so that t* → σ).",),
         steps=(
             Step(
-                _eq(sp.Symbol("t_star_dot"), k_target * (sigma - sigma_star) * sigma_star),
+                _eq(_T_STAR_DOT, k_target * (sigma - sigma_star) * sigma_star),
                 "under load ṫ* = b (σ − t*) t*: logistic, t* → σ for b > 0",
                 premise=True,
             ),
@@ -156,8 +169,17 @@ def taber_load_equilibrium() -> Derivation:
                     k_target * sp.log(gamma_inf) - k * sp.log(sigma),
                     k_target * sp.log(gamma_0) - k * sp.log(sigma_star0),
                 ),
-                "the conserved quantity (1.50e) at t = 0 and t → ∞",
+                "the conserved quantity (1.50e) at t = 0 and t → ∞, with g∞ below",
                 using=((gamma_inf, gamma_0 * (sigma / sigma_star0) ** (k / k_target)),),
+                spot={sigma: (0.2, 3.0), sigma_star0: (0.2, 3.0)},
+            ),
+            Step(
+                relation,
+                "solve it for g∞, with t*(∞) = σ",
+                solves=sp.Eq(
+                    k_target * sp.log(gamma_inf) - k * sp.log(sigma),
+                    k_target * sp.log(gamma_0) - k * sp.log(sigma_star0),
+                ),
                 spot={sigma: (0.2, 3.0), sigma_star0: (0.2, 3.0)},
             ),
         ),
@@ -221,7 +243,7 @@ def taber_rate() -> Derivation:
         assumptions=("(1.50d) on the material point of (1.50a), λ prescribed.",),
         steps=(
             Step(
-                _eq(sp.Symbol("f_dot"), law_prime * sp.Symbol("alpha_dot") - sp.Symbol("t_star_dot")),
+                _eq(_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
                 "f = T11 − t*: ḟ = σ'(α) α̇ − ṫ*",
                 premise=True,
             ),
@@ -229,11 +251,22 @@ def taber_rate() -> Derivation:
                 _eq((law_prime * (-alpha * k * f) - k_target * f * sigma_star) / f, rate),
                 "α̇ = −α a f and ṫ* = b f t*, so ḟ/f = −(a α σ'(α) + b t*)",
             ),
+            Step(
+                sp.Eq(omega, rate),
+                "the rate ω = d ln|f|/dt = ḟ/f",
+                using=(
+                    (omega, _F_DOT / f),
+                    (_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
+                    (alpha_dot, -alpha * k * f),
+                    (_T_STAR_DOT, k_target * f * sigma_star),
+                ),
+            ),
         ),
         result=sp.Eq(omega, rate),
-        printed=sp.Eq(omega, rate),
-        verdict="agrees",
-        note="The chapter's three outcomes: T and T* converge (ω < 0, e.g. a, b > 0 with t* > 0) to an "
+        printed=None,
+        verdict="derived",
+        note="Not printed in the chapter, which describes the outcomes in words. The chapter's three "
+        "outcomes: T and T* converge (ω < 0, e.g. a, b > 0 with t* > 0) to an "
         "equilibrium on the curve of (1.50e); or they diverge, when b t* < −a µ(2α² + 1/α) (a "
         "negative b, or a compressive target with b > 0). 'Converge to different values' does not "
         "occur on one material point (equilibria have T = T*); it needs several coupled parts, as "
@@ -255,5 +288,3 @@ def taber_rate() -> Derivation:
             ),
         ),
     )
-
-

@@ -76,4 +76,3 @@ P_sigma = Parameter(sigma, meaning="stress sigma (any real)")
 P_sigma_star = Parameter(sigma_star, meaning="homeostatic stress sigma_star (any real)")
 P_alpha = Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0")
 P_alpha_star = Parameter(alpha_star, 0, _INF, meaning="equilibrium stretch alpha_star > 0")
-

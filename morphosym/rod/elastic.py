@@ -322,8 +322,6 @@ def neo_hookean_rod_stretch() -> Derivation:
     )
 
 
-
-
 def neo_hookean_stretch(sigma: ArrayLike, mu: ArrayLike) -> Any:
     """Stretch α(σ) of the neo-Hookean rod σ = µ(α² − α⁻¹), the real positive root (1.2b).
 
@@ -340,5 +338,3 @@ def neo_hookean_stretch(sigma: ArrayLike, mu: ArrayLike) -> Any:
         α > 0 with µ(α² − 1/α) = σ.
     """
     return chapter["1.2b"].twin(sigma=sigma, mu=mu)
-
-

@@ -637,7 +637,6 @@ def tip_length_both_phases() -> Derivation:
     )
 
 
-
 def tip_length(t: ArrayLike, L0: ArrayLike, a: ArrayLike, k: ArrayLike) -> Any:
     """Length l(t) of a rod growing in a zone of length a, across both phases (1.5c).
 

@@ -99,5 +99,3 @@ def _bvp_line(length: float, D_: float, Q_: float, u0_: float, necrotic: bool) -
 
     profile.necrotic = boundary  # type: ignore[attr-defined]
     return profile
-
-

@@ -955,7 +955,6 @@ def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
     return chapter["1.14a"].twin(l0=l0, a=a, kappa=kappa_u0, u0=1.0)
 
 
-
 def timescale_study(
     ratios: tuple[float, ...] = (0.1, 0.03, 0.01, 0.003), l0: float = 0.5, cells: int = 80
 ) -> list[tuple[float, float]]:

@@ -774,4 +774,3 @@ def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, U
         ḃ; exponential (ḃ ≈ k Ub b) for b ≪ b_cr (1.16g), tending to k Ub √(2DUb/Q)/3 (1.16h).
     """
     return chapter["1.16f"].twin(b=b, k=k, D=D, Q=Q, U_b=Ub)
-
