@@ -366,9 +366,10 @@ class Twin:
             raise ValueError(f"{self.label}: the result is not finite at {self._point(args)}")
         if abs(value) > sys.float_info.max:
             exponent = int(mpmath.floor(mpmath.log10(abs(value))))
+            size = f"about {'-' if value < 0 else ''}1e{exponent}" if exponent < 10**6 else "beyond 1e1000000"
             raise OverflowError(
-                f"{self.label}: the result, about {'-' if value < 0 else ''}1e{exponent}, is beyond the "
-                f"range of double precision (1.8e308) at {self._point(args)}"
+                f"{self.label}: the result, {size}, is beyond the range of double precision (1.8e308) at "
+                f"{self._point(args)}"
             )
         return float(value)
 

@@ -240,8 +240,13 @@ def to_text(
         lines.append(_indent(pretty(step.relation), "       "))
         if i in checks:
             lines.append(f"       [{checks[i].status}: {checks[i].detail}]")
+    conclusion = d.verify_conclusion()
+    lines.append(f"       [the last step is the result: {conclusion.status}]")
     lines += ["", "Result", _indent(pretty(d.result), "  "), ""]
-    lines += ["Printed in the chapter", _indent(pretty(d.printed), "  ")]
+    if d.printed is None:
+        lines += ["Printed in the chapter", "  not printed: derived here (verdict derived)"]
+    else:
+        lines += ["Printed in the chapter", _indent(pretty(d.printed), "  ")]
     if d.reading is not None:
         lines += ["Reading taken", _indent(pretty(d.reading), "  ")]
     if d.note:
@@ -255,15 +260,22 @@ def to_text(
                 status = "passed" if r.passed else "FAILED"
                 lines.append(
                     f"  - {r.method}: max rel. error {r.max_rel_error:.2e} "
-                    f"(tolerance {r.tolerance:.0e}) {status}"
+                    f"(tolerance {r.tolerance:.0e}, {r.precision}) {status}"
                 )
+                if r.failure and not r.passed:
+                    lines.append(_wrap(r.failure, "      "))
                 if r.details:
                     lines.append(_indent(r.details, "      "))
     return "\n".join(lines) + "\n"
 
 
-def to_latex(derivation: Derivation, step_checks: tuple[StepCheck, ...] | None = None) -> str:
-    """The derivation as a LaTeX fragment (amsmath): numbered steps, the result boxed and tagged."""
+def to_latex(
+    derivation: Derivation,
+    step_checks: tuple[StepCheck, ...] | None = None,
+    verification: Verification | None = None,
+) -> str:
+    """The derivation as a LaTeX fragment (amsmath): numbered steps, the result boxed and tagged,
+    and, with ``verification``, the checks with their measured errors."""
     d = derivation
     checks = {c.index: c for c in step_checks or ()}
     out = [
@@ -289,10 +301,23 @@ def to_latex(derivation: Derivation, step_checks: tuple[StepCheck, ...] | None =
     out.append(f"  \\boxed{{{latex(d.result)}}} \\tag{{{d.label}}}")
     out.append("\\end{equation}")
     out.append("\\paragraph{Printed in the chapter}")
-    out.append(f"\\[ {latex(d.printed)} \\]")
+    if d.printed is None:
+        out.append("Not printed: derived here (verdict \\textbf{derived}).")
+    else:
+        out.append(f"\\[ {latex(d.printed)} \\]")
     if d.reading is not None:
         out.append("Reading taken:")
         out.append(f"\\[ {latex(d.reading)} \\]")
     if d.note:
         out.append(f"\\paragraph{{Note}} {prose_latex(d.note)}")
+    if verification is not None and verification.reports:
+        out.append("\\paragraph{Independent checks}")
+        out.append("\\begin{itemize}")
+        for r in verification.reports:
+            status = "passed" if r.passed else "\\textbf{FAILED}"
+            out.append(
+                f"  \\item {prose_latex(r.method)}: largest relative error ${r.max_rel_error:.1e}$ "
+                f"(tolerance ${r.tolerance:.0e}$, {r.precision}), {status}."
+            )
+        out.append("\\end{itemize}")
     return "\n".join(out) + "\n"

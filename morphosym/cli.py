@@ -1,25 +1,101 @@
 """The ``morphosym`` command line: list, show, verify, evaluate the chapter's results, draw figures.
 
-Exit status: 0 on success, 1 when a check or a step fails (``verify``), 2 for a usage error (an
-unknown label, a bad parameter).
+Exit status: 0 when all is well; 1 when a step, a conclusion, a check or a mutant fails
+(``verify``, ``build``); 2 for bad usage or input (an unknown label, a bad parameter, an output
+path that cannot be written); 3 for an internal error (a bug: please report it). A closed output
+pipe (``morphosym list | head``) ends the output quietly, with the status of the work done.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 from ._checks import Verification
 from ._derivation import Derivation, UnknownLabelError, chapter
 from ._printing import to_latex, to_text
+from ._progress import progress as _progress
 from .document import verification_record
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 
 
 class UsageError(Exception):
     """A mistake in the command line: reported on stderr with exit status 2."""
+
+
+# ------------------------------------------------------------------------------------ output
+class _Output:
+    """Standard output that survives a reader closing the pipe (``| head``): the rest is dropped."""
+
+    def __init__(self) -> None:
+        self.closed = False
+
+    def write(self, text: str) -> None:
+        if self.closed:
+            return
+        try:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        except BrokenPipeError:
+            self.closed = True
+            # the reader is gone: point stdout at /dev/null, so that Python's exit flush is silent
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+
+    def line(self, text: str = "") -> None:
+        self.write(text + "\n")
+
+
+OUT = _Output()
+
+
+# ------------------------------------------------------------------------------------ arguments
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1; got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1; got {value}")
+    return value
+
+
+def _output_dir(text: str, option: str) -> Path:
+    """A folder to write into: it may not exist yet, but nothing on its path may be a file."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{option} must be a folder; {text!r} is a file")
+    for parent in path.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise UsageError(f"{option} {text!r}: {str(parent)!r} is a file, not a folder")
+            if not os.access(parent, os.W_OK):
+                raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} cannot be written")
+            break
+    return path
+
+
+def _output_file(text: str, option: str) -> Path | None:
+    """A file to write, checked before any work: None for ``-`` (standard output)."""
+    if text == "-":
+        return None
+    path = Path(text)
+    if path.is_dir():
+        raise UsageError(f"{option} must be a file; {text!r} is a folder")
+    parent = path.parent
+    if not parent.exists():
+        raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} does not exist")
+    if not parent.is_dir():
+        raise UsageError(f"{option} {text!r}: {str(parent)!r} is a file, not a folder")
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} cannot be written")
+    return path
 
 
 def _lookup(label: str) -> Derivation:
@@ -29,6 +105,13 @@ def _lookup(label: str) -> Derivation:
         raise UsageError(str(error)) from None
 
 
+def _labels(chosen: Sequence[str]) -> list[str]:
+    for label in chosen:
+        _lookup(label)
+    return list(chosen) or list(chapter.labels())
+
+
+# ------------------------------------------------------------------------------------ tables
 def _status(derivation: Derivation, verification: Verification | None) -> str:
     if not derivation.checks:
         return "no check (definition)" if derivation.verdict == "definition" else "no check"
@@ -47,78 +130,145 @@ def _table(rows: Sequence[Sequence[str]], header: Sequence[str]) -> str:
     return "\n".join(lines)
 
 
-def cmd_list(args: argparse.Namespace) -> int:
-    """``morphosym list``: a row per registered result."""
-    from .document import verify_all
+def _summary_row(d: Derivation, status: str, ok: bool) -> dict[str, Any]:
+    return {"section": d.section, "verdict": d.verdict, "title": d.title, "checks": status, "ok": ok}
 
-    outcomes = {} if args.no_check else verify_all(args.jobs)
-    rows = []
-    for d in chapter:
-        verification = outcomes[d.label].verification if d.label in outcomes else None
-        rows.append((d.label, d.section, d.verdict, _status(d, verification), d.title))
-    print(_table(rows, ("label", "section", "verdict", "checks", "title")))
-    return 0
+
+# ------------------------------------------------------------------------------------ commands
+def cmd_list(args: argparse.Namespace) -> int:
+    """``morphosym list``: a row per registered result, at once (from the cache where it can)."""
+    from . import _cache
+
+    if args.check:
+        from .document import verify_all
+
+        labels = list(chapter.labels())
+        outcomes = verify_all(args.jobs, progress=_progress(len(labels), "verifying"))
+        records = {
+            d.label: _summary_row(d, _status(d, outcomes[d.label].verification), outcomes[d.label].ok)
+            for d in chapter
+        }
+        _cache.store(records, verified=True)
+        verified = True
+    else:
+        cached = _cache.load()
+        if cached is None:
+            records = {d.label: _summary_row(d, _status(d, None), True) for d in chapter}
+            _cache.store(records, verified=False)
+            verified = False
+        else:
+            records, verified = cached["records"], cached["verified"]
+    rows = [(label, r["section"], r["verdict"], r["checks"], r["title"]) for label, r in records.items()]
+    OUT.line(_table(rows, ("label", "section", "verdict", "checks", "title")))
+    if not verified:
+        OUT.line("\n(checks not run: `morphosym verify` runs them, and later lists show the outcome)")
+    return EXIT_OK
 
 
 def cmd_show(args: argparse.Namespace) -> int:
     """``morphosym show LABEL``: the derivation step by step."""
     d = _lookup(args.label)
     steps = d.verify_steps()
+    verification = d.check() if args.check and d.checks else None
     if args.latex:
-        sys.stdout.write(to_latex(d, steps))
+        OUT.write(to_latex(d, steps, verification))
     else:
-        sys.stdout.write(to_text(d, steps, d.check() if args.check else None))
-    return 0
+        OUT.write(to_text(d, steps, verification))
+    return EXIT_OK
 
 
 def cmd_verify(args: argparse.Namespace) -> int:
-    """``morphosym verify``: every step and every check; exit 1 if anything fails."""
-    rows, records = [], []
-    failures = 0
-    totals = {"checks": 0, "checks_failed": 0, "steps": 0, "steps_failed": 0}
+    """``morphosym verify [LABEL ...]``: every step, conclusion and check; exit 1 if anything fails."""
+    json_path = _output_file(args.json, "--json") if args.json else None
+    labels = _labels(args.labels)
+    if args.mutants:
+        return _verify_mutants(args, labels)
+    from . import _cache
     from .document import verify_all
 
-    outcomes = verify_all(args.jobs)
-    for d in chapter:
-        steps = d.verify_steps()  # seeded by verify_all: no work here
-        outcome = outcomes[d.label]
-        verification, consistent = outcome.verification, outcome.consistent
+    outcomes = verify_all(args.jobs, progress=_progress(len(labels), "verifying"), labels=labels)
+    rows, records, summary = [], [], {}
+    failures = 0
+    totals = {"checks": 0, "checks_failed": 0, "steps": 0, "steps_failed": 0, "conclusions_failed": 0}
+    for label in labels:
+        d = chapter[label]
+        outcome = outcomes[label]
+        steps, verification = outcome.steps, outcome.verification
         step_failures = sum(not s.passed for s in steps)
         check_failures = sum(not r.passed for r in verification.reports)
         totals["checks"] += len(verification.reports)
         totals["checks_failed"] += check_failures
         totals["steps"] += len(steps)
         totals["steps_failed"] += step_failures
-        ok = outcome.ok
-        failures += not ok
+        totals["conclusions_failed"] += not outcome.conclusion.passed
+        failures += not outcome.ok
         worst = f"{verification.max_rel_error:.1e}" if verification.reports else "-"
         counts = {k: sum(s.status == k for s in steps) for k in ("symbolic", "numeric", "premise")}
         step_text = f"{counts['symbolic']}s {counts['numeric']}n {counts['premise']}p"
         if step_failures:
             step_text += f" {step_failures} FAILED"
-        rows.append(
-            (
-                d.label,
-                d.verdict if consistent else f"{d.verdict} (INCONSISTENT)",
-                step_text,
-                _status(d, verification),
-                worst,
-                "ok" if ok else "FAIL",
-            )
-        )
-        records.append(verification_record(d, verification))
-    print(_table(rows, ("label", "verdict", "steps", "checks", "max rel err", "")))
-    print(
-        f"\nverify: {len(rows)} results, {failures} failing; "
+        if not outcome.conclusion.passed:
+            step_text += " conclusion FAILED"
+        verdict = d.verdict if outcome.consistent else f"{d.verdict} (INCONSISTENT)"
+        status = _status(d, verification)
+        rows.append((label, verdict, step_text, status, worst, "ok" if outcome.ok else "FAIL"))
+        records.append(verification_record(d, verification, outcome.conclusion))
+        summary[label] = _summary_row(d, status, outcome.ok)
+    if len(labels) == len(chapter):
+        _cache.store(summary, verified=True)
+    table = _table(rows, ("label", "verdict", "steps", "checks", "max rel err", "status"))
+    counted = {v: sum(chapter[label].verdict == v for label in labels) for v in sorted(set(_verdicts()))}
+    verdicts = ", ".join(f"{n} {v}" for v, n in counted.items() if n)
+    footer = (
+        f"\nverify: {len(rows)} results ({verdicts}), {failures} failing; "
         f"{totals['checks'] - totals['checks_failed']} of {totals['checks']} checks passed; "
         f"{totals['steps'] - totals['steps_failed']} of {totals['steps']} steps verified "
-        "(s symbolic, n numeric spot check, p premise)"
+        "(s symbolic, n numeric spot check, p premise); "
+        f"{len(rows) - totals['conclusions_failed']} of {len(rows)} derivations end in their result"
     )
+    text = json.dumps(records, indent=2, ensure_ascii=False) + "\n"
+    if args.json and json_path is None:  # --json -: the JSON on stdout, the table on stderr
+        print(table + footer, file=sys.stderr)
+        OUT.write(text)
+    else:
+        OUT.line(table + footer)
+        if json_path is not None:
+            json_path.write_text(text, encoding="utf-8")
+    return EXIT_FAILED if failures else EXIT_OK
+
+
+def _verdicts() -> tuple[str, ...]:
+    from ._derivation import VERDICTS
+
+    return VERDICTS
+
+
+def _verify_mutants(args: argparse.Namespace, labels: list[str]) -> int:
+    from ._mutation import kill_table, mutation_report
+
+    checked = [label for label in labels if chapter[label].checks]
+    outcomes = mutation_report(checked, args.jobs, progress=_progress(len(checked), "mutants"))
+    rows = kill_table(outcomes)
+    OUT.line(_table(rows, ("label", "mutants", "killed", "equivalent", "survived", "conclusion kills")))
+    counted = [o for o in outcomes if o.status != "equivalent"]
+    killed = sum(o.status == "killed" for o in counted)
+    equivalent = len(outcomes) - len(counted)
+    share = 100.0 * killed / len(counted) if counted else 100.0
+    OUT.line(
+        f"\nmutants: {len(outcomes)} over {len(checked)} records; {killed} of {len(counted)} killed by the "
+        f"checks ({share:.1f}%), {equivalent} equivalent to the original (not counted)"
+    )
+    survivors = [o for o in counted if o.status != "killed"]
+    for o in survivors:
+        OUT.line(f"  SURVIVED {o.label} {o.operator}: {o.by}")
     if args.json:
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(records, handle, indent=2, ensure_ascii=False)
-            handle.write("\n")
-    return 1 if failures else 0
+        path = _output_file(args.json, "--json")
+        text = json.dumps([o.__dict__ for o in outcomes], indent=2, ensure_ascii=False) + "\n"
+        if path is None:
+            OUT.write(text)
+        else:
+            path.write_text(text, encoding="utf-8")
+    return EXIT_FAILED if survivors else EXIT_OK
 
 
 def _parse_value(text: str) -> Any:
@@ -143,10 +293,19 @@ def cmd_eval(args: argparse.Namespace) -> int:
         params[name] = _parse_value(value)
     try:
         value = d.twin(**params)
-    except ValueError as error:
+    except (ValueError, OverflowError, ArithmeticError) as error:
         raise UsageError(str(error)) from None
-    print(value if isinstance(value, float) else " ".join(repr(float(v)) for v in value))
-    return 0
+    import numpy as np
+
+    array = np.asarray(value, dtype=float)
+    if array.ndim == 2:  # a matrix result
+        for row in array:
+            OUT.line(" ".join(repr(float(x)) for x in row))
+    elif array.ndim == 0:
+        OUT.line(repr(float(array)))
+    else:
+        OUT.line(" ".join(repr(float(x)) for x in array.ravel()))
+    return EXIT_OK
 
 
 def cmd_figure(args: argparse.Namespace) -> int:
@@ -155,41 +314,58 @@ def cmd_figure(args: argparse.Namespace) -> int:
 
     if args.label not in FIGURES:
         raise UsageError(f"unknown figure {args.label!r}; choose one of {', '.join(FIGURES)}")
-    for path in write_figure(args.label, args.out):
-        print(path)
-    return 0
+    out = _output_dir(args.out, "--out")
+    for path in write_figure(args.label, out):
+        OUT.line(str(path))
+    return EXIT_OK
 
 
 def cmd_build(args: argparse.Namespace) -> int:
     """``morphosym build [--out DIR] [--no-pdf]``: the derivations document, figures, errata, JSON."""
     from .document import build
 
-    result = build(args.out, pdf=not args.no_pdf, jobs=args.jobs)
+    out = _output_dir(args.out, "--out")
+    result = build(out, pdf=not args.no_pdf, jobs=args.jobs)
     for path in result.files:
-        print(path)
+        OUT.line(str(path))
     if result.failures:
         print(f"morphosym build: {result.failures} results fail verification", file=sys.stderr)
-    return 1 if result.failures else 0
+    return EXIT_FAILED if result.failures else EXIT_OK
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``morphosym`` command."""
     parser = argparse.ArgumentParser(
-        prog="morphosym", description="The chapter on morphoelasticity, derived and verified."
+        prog="morphosym",
+        description="The chapter on morphoelasticity, derived and verified.",
+        epilog="Exit status: 0 all well, 1 a check (or step, conclusion, mutant) failed, 2 bad usage or "
+        "input, 3 an internal error.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("list", help="a row per registered result: label, verdict, check status")
-    p.add_argument("--no-check", action="store_true", help="do not run the numeric checks")
-    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
+    jobs = {
+        "type": _positive_int,
+        "default": None,
+        "help": "worker processes >= 1 (default: the CPUs, at most 4)",
+    }
+    p = sub.add_parser("list", help="a row per registered result: label, verdict, check status (instant)")
+    p.add_argument("--check", action="store_true", help="run every check first (as verify does)")
+    p.add_argument("--no-check", action="store_true", help="do not run the checks (the default)")
+    p.add_argument("--jobs", **jobs)
     p.set_defaults(run=cmd_list)
     p = sub.add_parser("show", help="a derivation step by step")
     p.add_argument("label", help="chapter equation number, e.g. 1.21 or 1.21a")
     p.add_argument("--latex", action="store_true", help="print LaTeX instead of text")
     p.add_argument("--check", action="store_true", help="also run and report the numeric checks")
     p.set_defaults(run=cmd_show)
-    p = sub.add_parser("verify", help="run every step check and numeric check")
-    p.add_argument("--json", metavar="FILE", help="also write the results as JSON")
-    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
+    p = sub.add_parser("verify", help="run every step check, conclusion and numeric check")
+    p.add_argument("labels", nargs="*", metavar="LABEL", help="only these results (default: all)")
+    p.add_argument("--json", metavar="FILE", help="also write the results as JSON (- for standard output)")
+    p.add_argument(
+        "--mutants",
+        action="store_true",
+        help="mutate every result and require its checks to fail: a kill table",
+    )
+    p.add_argument("--jobs", **jobs)
     p.set_defaults(run=cmd_verify)
     p = sub.add_parser("eval", help="evaluate a result's numeric twin: eval 1.21a sigma_star=2 mu=1")
     p.add_argument("label")
@@ -197,24 +373,39 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_eval)
     p = sub.add_parser("figure", help="write a figure as PNG and PDF: 1.3, 1.5 or front-1d")
     p.add_argument("label", help="1.3 (nutrient in spheres), 1.5 (layered tumour), front-1d (1D front)")
-    p.add_argument("--out", default=".", metavar="DIR", help="output directory (default: .)")
+    p.add_argument("--out", default=".", metavar="DIR", help="output folder (default: .)")
     p.set_defaults(run=cmd_figure)
     p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
-    p.add_argument("--out", default="build", metavar="DIR", help="output directory (default: build)")
+    p.add_argument("--out", default="build", metavar="DIR", help="output folder (default: build)")
     p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")
-    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: the CPUs, at most 4)")
+    p.add_argument("--jobs", **jobs)
     p.set_defaults(run=cmd_build)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
-    args = build_parser().parse_args(argv)
+    """Run the command line; returns the exit status (see the module docstring)."""
+    OUT.closed = False
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exit_:  # argparse: --help (0) or a usage error (2)
+        return int(exit_.code or 0)
     try:
         return int(args.run(args))
     except UsageError as error:
         print(f"morphosym: error: {error}", file=sys.stderr)
-        return 2
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("morphosym: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        OUT.closed = True
+        return EXIT_OK
+    except Exception as error:  # a bug: one line, no traceback, its own status
+        print(
+            f"morphosym: internal error: {type(error).__name__}: {error} (please report it)", file=sys.stderr
+        )
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -99,15 +99,21 @@ def _outcome(label: str) -> Outcome:
     return Outcome(label, d.verify_steps(), verification, d.agrees_with_printed(), d.verify_conclusion())
 
 
-def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None = None) -> dict[str, Outcome]:
-    """Verify every record (steps, printed form, numeric checks), in ``jobs`` processes (1.1–1.64).
+def verify_all(
+    jobs: int | None = None,
+    progress: Callable[[str], None] | None = None,
+    labels: list[str] | None = None,
+) -> dict[str, Outcome]:
+    """Verify every record (steps, conclusion, printed form, numeric checks), in ``jobs`` processes.
 
     Parameters
     ----------
     jobs : int, optional
         Worker processes; default the number of CPUs (at most 4). 1 runs in this process.
     progress : callable, optional
-        Called with a line every 20 records.
+        Called with the label of each record as it is done.
+    labels : list of str, optional
+        Only these records (default: every registered one, 1.1–1.64).
 
     Returns
     -------
@@ -117,7 +123,7 @@ def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None =
     """
     from ._derivation import remember
 
-    labels = list(chapter.labels())
+    labels = list(labels) if labels is not None else list(chapter.labels())
     workers = jobs if jobs is not None else min(4, os.cpu_count() or 1)
     if workers > 1:
         import multiprocessing
@@ -126,32 +132,36 @@ def verify_all(jobs: int | None = None, progress: Callable[[str], None] | None =
         with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
             results = pool.map(_outcome, labels, chunksize=1)
             outcomes = {}
-            for index, outcome in enumerate(results, start=1):
+            for outcome in results:
                 outcomes[outcome.label] = outcome
-                if progress and (index % 20 == 0 or index == len(labels)):
-                    progress(f"  {index}/{len(labels)} verified")
+                if progress:
+                    progress(outcome.label)
     else:
         outcomes = {}
-        for index, label in enumerate(labels, start=1):
+        for label in labels:
             outcomes[label] = _outcome(label)
-            if progress and (index % 20 == 0 or index == len(labels)):
-                progress(f"  {index}/{len(labels)} verified")
+            if progress:
+                progress(label)
     for label, outcome in outcomes.items():
         remember(chapter[label], outcome.steps, outcome.agrees, outcome.conclusion)
     return outcomes
 
 
 # ============================================================================ records as data
-def verification_record(d: Derivation, verification: Verification) -> dict[str, Any]:
+def verification_record(
+    d: Derivation, verification: Verification, conclusion: StepCheck | None = None
+) -> dict[str, Any]:
     """The JSON record of one result, as ``morphosym verify --json`` writes it."""
     steps = d.verify_steps()
+    conclusion = conclusion or d.verify_conclusion()
     return {
         "label": d.label,
         "title": d.title,
         "section": d.section,
         "verdict": d.verdict,
-        "printed_agrees": d.agrees_with_printed(),
+        "printed_agrees": None if d.printed is None else d.agrees_with_printed(),
         "steps": [{"index": s.index, "status": s.status} for s in steps],
+        "conclusion": {"status": conclusion.status, "passed": conclusion.passed},
         "checks": [r.as_dict() for r in verification.reports],
     }
 
@@ -511,7 +521,9 @@ def build(
     records = list(chapter)
     result = BuildResult(out=folder)
     say(f"verifying {len(records)} results (steps, printed forms, independent checks)")
-    outcomes = verify_all(jobs, progress=say)
+    from ._progress import progress as _progress
+
+    outcomes = verify_all(jobs, progress=_progress(len(records), "verifying", prefix="morphosym build"))
     verifications = {label: outcome.verification for label, outcome in outcomes.items()}
     json_records = []
     for d in records:
