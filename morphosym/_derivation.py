@@ -386,6 +386,10 @@ class Derivation:
         The quantity whose values a check's ``(closed, reference)`` reference holds: by default
         the result's left side as built (the name the chapter gives it). Kept apart from
         ``result``, so that the check evaluates the record's own left side through it.
+    numerics
+        Evaluation forms of the twin, ``(condition, expression)``: where the condition holds, the
+        float64 twin evaluates this cancellation-free expression, proved equal to the result at
+        30 digits when the twin is built (None: evaluate there in mpmath, at rising precision).
     """
 
     label: str
@@ -404,6 +408,7 @@ class Derivation:
     agreement: Callable[[sp.Basic, sp.Basic], bool] | None = field(default=None, repr=False)
     display: sp.Basic | None = field(default=None, repr=False)
     measured: sp.Basic | None = field(default=None, repr=False)
+    numerics: tuple[tuple[sp.Basic, sp.Basic | None], ...] = field(default=(), repr=False)
 
     def __repr__(self) -> str:
         return f"Derivation({self.label!r}, {self.title!r}, verdict={self.verdict!r})"
@@ -429,7 +434,7 @@ class Derivation:
         """The result's right-hand side lambdified, parameters by name (None for a pure relation)."""
         if not self.parameters and not sp.sympify(self.result.rhs).is_number:
             return None
-        return Twin(self.result.rhs, self.parameters, self.constraints, label=self.label)
+        return Twin(self.result.rhs, self.parameters, self.constraints, label=self.label, forms=self.numerics)
 
     @cached_property
     def lhs_twin(self) -> Twin:

@@ -122,6 +122,8 @@ def _cancellation_free(expr: sp.Basic) -> sp.Basic:
     the float64 twin keeps its digits where x is small."""
     from sympy.codegen.rewriting import optimize, optims_c99
 
+    if not expr.has(sp.exp, sp.log) or sp.count_ops(expr) > 300:
+        return expr  # nothing to rewrite, or too large for the rewriter to be quick
     try:
         return optimize(expr, optims_c99)
     except Exception:  # a rewrite SymPy cannot carry out leaves the expression as it is
@@ -154,7 +156,8 @@ def _hit(twin: Twin, index: int) -> None:
 
 
 #: decimal digits tried in turn by the high-precision evaluation until two agree
-_DIGITS_LADDER = (40, 80, 160, 320)
+_DIGITS_LADDER = (40, 80, 160, 320, 640)
+_HUGE, _SMALL = mpmath.mpf(10) ** 400, mpmath.mpf(10) ** -400  # far beyond float64 either way
 _TINY = sys.float_info.min  # the smallest normal float64
 
 
@@ -175,6 +178,7 @@ class Twin:
         parameters: Sequence[Parameter],
         constraints: Sequence[Constraint] = (),
         label: str = "",
+        forms: Sequence[tuple[sp.Basic, sp.Basic | None]] = (),
     ) -> None:
         # A Piecewise inside an expression (−Piecewise(...), say) is folded to the top, so that
         # its branches are always evaluated on their own masks.
@@ -200,6 +204,19 @@ class Twin:
             self._branches = []
             self._whole = _lambdify(symbols, _cancellation_free(self.expr), "numpy")
         self._constraints = [(_lambdify(symbols, c.condition, "numpy"), c.message) for c in self.constraints]
+        # evaluation forms: where a condition holds, a cancellation-free equal expression (proved
+        # equal to the result below, to 20 digits), or None for the high-precision path
+        self.forms = tuple(forms)
+        for condition, alternative in self.forms:
+            if alternative is not None:
+                _validate_form(self.expr, alternative, condition, self.parameters, label)
+        self._forms = [
+            (
+                _lambdify(symbols, condition, "numpy"),
+                None if alternative is None else _lambdify(symbols, alternative, "numpy"),
+            )
+            for condition, alternative in self.forms
+        ]
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -261,9 +278,23 @@ class Twin:
                     out = np.broadcast_to(value, shape).copy()
             else:
                 out = self._piecewise(full, shape, trouble)
+            precise = np.zeros(shape, dtype=bool)
+            covered = np.zeros(shape, dtype=bool)
+            for condition, alternative in self._forms:
+                with np.errstate(all="ignore"):
+                    mask = np.broadcast_to(np.asarray(condition(*full), dtype=bool), shape)
+                if alternative is None:
+                    precise |= mask
+                elif np.any(mask):
+                    covered |= mask
+                    values = alternative(*(f[mask] for f in full))
+                    out[mask] = np.broadcast_to(np.asarray(values, dtype=float), out[mask].shape)
         out += 0.0  # −0.0 (σ = −E t/(1 + t) at t = 0, say) reads as 0.0 (in place)
+        if np.any(precise):
+            for index in zip(*np.nonzero(precise), strict=True) if out.ndim else [()]:
+                out[index] = self._precise([float(f[index]) for f in full])
         if trouble.any or not np.all(np.isfinite(out)):
-            self._refine(out, full, trouble)
+            self._refine(out, full, trouble, settled=covered if self._forms else None)
         return float(out) if scalar else out
 
     def _piecewise(self, full: list[np.ndarray], shape: tuple[int, ...], trouble: _Trouble) -> np.ndarray:
@@ -304,20 +335,40 @@ class Twin:
         return out
 
     # -- the high-precision fallback --------------------------------------------------------------
-    def _refine(self, out: np.ndarray, full: list[np.ndarray], trouble: _Trouble) -> None:
-        """Evaluate again, in mpmath, the points where float64 failed (in place)."""
+    def _refine(
+        self, out: np.ndarray, full: list[np.ndarray], trouble: _Trouble, settled: np.ndarray | None = None
+    ) -> None:
+        """Evaluate again, in mpmath, the points where float64 failed (in place).
+
+        ``settled`` marks finite points an evaluation form took care of: an underflow there is a
+        negligible term of the form's series, not a lost value.
+        """
         bad = ~np.isfinite(out)
         if trouble.under or trouble.blind:
             bad |= np.abs(out) < _TINY  # an underflow may have zeroed a value that is representable
-        if trouble.over or trouble.invalid or trouble.divide:
+        if trouble.over or trouble.invalid or trouble.divide or trouble.under:
             if out.ndim == 0 or out.size <= 64:
-                bad |= True  # few points: the flag cannot say which, so all are redone
+                redo = np.ones(out.shape, dtype=bool)
+                if settled is not None and not (trouble.over or trouble.invalid or trouble.divide):
+                    redo &= ~settled
+                bad |= redo  # few points: the flag cannot say which, so all are redone
         if out.ndim == 0:
             if bad:
                 out[()] = self._precise([float(f) for f in full])
             return
         for index in zip(*np.nonzero(bad), strict=True):
             out[index] = self._precise([float(f[index]) for f in full])
+
+    def _mp_forms(self) -> list[tuple[Callable[..., Any], Callable[..., Any] | None]]:
+        if not hasattr(self, "_mp_form_functions"):
+            self._mp_form_functions = [
+                (
+                    _lambdify(self._symbols, condition, "mpmath"),
+                    None if alternative is None else _lambdify(self._symbols, alternative, "mpmath"),
+                )
+                for condition, alternative in self.forms
+            ]
+        return self._mp_form_functions
 
     def _mp_functions(self) -> list[tuple[Callable[..., Any], Callable[..., Any] | None]]:
         if not hasattr(self, "_mp_pieces"):
@@ -331,7 +382,13 @@ class Twin:
         return self._mp_pieces
 
     def _mp_value(self, args: Sequence[Any], record: bool = False) -> Any:
-        """The twin in mpmath at the current precision (the first branch whose condition holds)."""
+        """The twin in mpmath at the current precision (the first branch whose condition holds).
+
+        Where an evaluation form applies, the form: it exists because the result cancels there.
+        """
+        for condition, alternative in self._mp_forms():
+            if alternative is not None and bool(condition(*args)):
+                return alternative(*args)
         for index, (value, condition) in enumerate(self._mp_functions()):
             if condition is None or bool(condition(*args)):
                 if record and condition is not None:
@@ -355,9 +412,22 @@ class Twin:
                     value == previous or abs(value - previous) <= mpmath.mpf(10) ** -17 * abs(value)
                 ):
                     break
+                if (
+                    previous is not None
+                    and isinstance(value, mpmath.mpf)
+                    and isinstance(previous, mpmath.mpf)
+                ):
+                    # beyond float64 on the same side at two precisions: its size is settled
+                    if 0 < abs(value) < _SMALL and 0 < abs(previous) < _SMALL:
+                        return 0.0
+                    if abs(value) > _HUGE and abs(previous) > _HUGE and (value > 0) == (previous > 0):
+                        break
                 previous = value
         else:
-            raise ArithmeticError(f"{self.label}: no stable value at {self._point(args)}")
+            raise ValueError(
+                f"{self.label}: no stable value at {self._point(args)} (the result cancels beyond "
+                f"{_DIGITS_LADDER[-1]} digits there)"
+            )
         if isinstance(value, mpmath.mpc):
             if value.imag != 0 and abs(value.imag) > mpmath.mpf(10) ** -25 * abs(value):
                 raise ValueError(f"{self.label}: the result is not real at {self._point(args)}")
@@ -407,6 +477,47 @@ class Twin:
                 self._mp_matrix = _lambdify(self._symbols, self.expr, "mpmath")
             return self._mp_matrix(*(kwargs[n] for n in self.names))
         return self._mp_value([kwargs[n] for n in self.names], record=True)
+
+
+def _validate_form(
+    expr: sp.Basic, alternative: sp.Basic, condition: sp.Basic, parameters: Sequence[Parameter], label: str
+) -> None:
+    """Prove, to 20 digits (at 90) at random admissible points where ``condition`` holds, that an
+    evaluation form equals the result; a form that does not (a mutated result, say) is refused."""
+    import random
+
+    symbols = [p.symbol for p in parameters]
+    value, other = (_lambdify(symbols, e, "mpmath") for e in (expr, alternative))
+    holds = _lambdify(symbols, condition, "math")
+    rng = random.Random(20261215)
+    checked = 0
+    for _ in range(2000):
+        point = []
+        for p in parameters:
+            low = p.lower if math.isfinite(p.lower) else -1e3
+            high = p.upper if math.isfinite(p.upper) else 1e3
+            if low >= 0:
+                point.append(10 ** rng.uniform(math.log10(max(low, 1e-3)), math.log10(max(high, 1e-2))))
+            else:
+                point.append(rng.uniform(max(low, -1e3), min(high, 1e3)))
+        try:
+            if not holds(*point):
+                continue
+        except (ValueError, ZeroDivisionError, OverflowError):
+            continue
+        # at 90 digits, so that the result's own cancellation (the reason for the form) is resolved
+        with mpmath.workdps(90):
+            args = [mpmath.mpf(x) for x in point]
+            first, second = mpmath.mpmathify(value(*args)), mpmath.mpmathify(other(*args))
+            if abs(first - second) > mpmath.mpf(10) ** -20 * max(abs(first), mpmath.mpf(10) ** -300):
+                raise ValueError(
+                    f"{label}: the evaluation form for {condition} does not equal the result "
+                    f"(at {dict(zip((p.name for p in parameters), point, strict=True))})"
+                )
+        checked += 1
+        if checked == 12:
+            return
+    raise ValueError(f"{label}: too few admissible points where {condition} holds to prove the form")
 
 
 class _Trouble:

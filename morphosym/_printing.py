@@ -88,6 +88,8 @@ _PROSE_LATEX = {
     "′": "'",
     "½": r"$\frac{1}{2}$",
     "ω": r"$\omega$",
+    "τ": r"$\tau$",
+    "ν": r"$\nu$",
     "δ": r"$\delta$",
     "Δ": r"$\Delta$",
     "∂": r"$\partial$",

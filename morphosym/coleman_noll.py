@@ -1151,6 +1151,8 @@ def dissipation_sign() -> Derivation:
         ),
         result=sp.Eq(_T_DISSIPATION, ball),
         printed=sp.Eq(_T_DISSIPATION, ball),
+        # the completed square cancels where |T*| ≫ |T|: the twin sums tᵢ (tᵢ − tᵢ*) instead
+        numerics=((sp.true, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),),
         verdict="agrees",
         note="The chapter's reading survives the erratum of (1.64): the dissipation of Ġ = (T − T*) G "
         "without a source is negative exactly when T lies inside the ball of radius |T*|/2 centred at "

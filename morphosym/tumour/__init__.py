@@ -16,7 +16,7 @@ from __future__ import annotations
 from . import between_walls, one_d, sphere  # noqa: F401  (the records register on import)
 from .between_walls import LayeredTumour, layered, neo_hookean_material
 from .one_d import crossover_time, front_1d, timescale_study
-from .sphere import sphere_critical_radius, sphere_growth_rate, sphere_necrotic_radius
+from .sphere import sphere_critical_radius, sphere_growth_rate, sphere_necrotic_radius, sphere_rim_thickness
 
 __all__ = [
     "LayeredTumour",
@@ -27,5 +27,6 @@ __all__ = [
     "sphere_critical_radius",
     "sphere_growth_rate",
     "sphere_necrotic_radius",
+    "sphere_rim_thickness",
     "timescale_study",
 ]

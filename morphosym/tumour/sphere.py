@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -13,7 +14,7 @@ from .. import _nutrient
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
-from .._numeric import ArrayLike, Constraint, Parameter
+from .._numeric import ArrayLike, Constraint, Parameter, Twin
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
     R0,
@@ -60,6 +61,51 @@ _RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
 _RATE_SMALL = k * U_b * b * (1 - 2 * b**2 / (3 * _B_CR**2))
 _RATE_CORE = k * Q / (18 * D) * (b**3 - 9 * b * rho**2 + 8 * rho**3 + 6 * rho**3 * sp.log(b / rho))
 _RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), True))
+
+
+# ----------------------------------------------------------------- cancellation-free evaluation
+# With β = (b_cr/b)², the core is ρ = b ξ with ξ the root in (0, 1) of 2ξ³ − 3ξ² + 1 = β; the rim
+# fraction w = 1 − ξ solves 3w² − 2w³ = β, and so does ξ with 1 − β for β: one root function,
+# w(x) = sin²(φ/2) + (√3/2) sin φ with φ = (2/3) asin √x, free of cancellation for x in (0, 1/2].
+def _rim_root(x: sp.Basic) -> sp.Basic:
+    phi = sp.Rational(2, 3) * sp.asin(sp.sqrt(x))
+    return sp.sin(phi / 2) ** 2 + sp.sqrt(3) / 2 * sp.sin(phi)
+
+
+_BETA = 6 * D * U_b / (Q * b**2)
+_ONE_MINUS_BETA = (Q * b**2 - 6 * D * U_b) / (Q * b**2)
+_NEAR = sp.Rational(1, 10**4)  # within this of b_cr (1 − β), the root is evaluated in mpmath
+_CORE_FORMS = (
+    (_BETA <= sp.Rational(1, 2), b * (1 - _rim_root(_BETA))),
+    ((_BETA > sp.Rational(1, 2)) & (_ONE_MINUS_BETA >= _NEAR), b * _rim_root(_ONE_MINUS_BETA)),
+    (_ONE_MINUS_BETA < _NEAR, None),
+)
+
+
+@cache
+def _rate_forms() -> tuple[tuple[sp.Basic, sp.Basic | None], ...]:
+    """Evaluation forms of (1.16f) for b > b_cr: ḃ = k Q b³ f(ξ)/(18 D) with f(ξ) = 1 − 9ξ² + 8ξ³ +
+    6ξ³ ln(1/ξ) = 3w³ − 3w⁴/2 − … cancelling to third order in w = 1 − ξ; its Taylor series in w for a
+    thin rim (w < 0.05), the closed form with the stable root elsewhere, mpmath next to b_cr."""
+    w = sp.Symbol("w", positive=True)
+    fraction = 1 - 9 * (1 - w) ** 2 + 8 * (1 - w) ** 3 + 6 * (1 - w) ** 3 * sp.log(1 / (1 - w))
+    series = sp.series(fraction, w, 0, 26).removeO()
+    scale = k * Q * b**3 / (18 * D)
+    thin = sp.Rational(29, 4000)  # β = 3w² − 2w³ at w = 1/20
+    rim = _rim_root(_BETA)
+
+    def closed(xi: sp.Basic) -> sp.Basic:
+        return scale * (1 - 9 * xi**2 + 8 * xi**3 + 6 * xi**3 * sp.log(1 / xi))
+
+    core = b > _B_CR
+    return (
+        (core & (_BETA <= thin), scale * series.subs(w, rim)),
+        (core & (_BETA > thin) & (_BETA <= sp.Rational(1, 2)), closed(1 - rim)),
+        (core & (_BETA > sp.Rational(1, 2)) & (_ONE_MINUS_BETA >= _NEAR), closed(_rim_root(_ONE_MINUS_BETA))),
+        (core & (_ONE_MINUS_BETA < _NEAR), None),
+    )
+
+
 _SPHERE_SPACE = {"D": (0.1, 5.0), "Q": (0.1, 5.0), "U_b": (0.1, 5.0)}
 
 
@@ -390,6 +436,7 @@ def necrotic_radius() -> Derivation:
         "= b_cr² b. The rim a = b − ρ falls from b_cr at b = b_cr to √(2 D Ub/Q) as b → ∞ (1.16e).",
         parameters=(P_b, P_D, P_Q, P_Ub),
         constraints=(Constraint(b > _B_CR, "a necrotic core exists only for b > b_cr = sqrt(6 D Ub/Q)"),),
+        numerics=_CORE_FORMS,
         checks=(
             _check(
                 "scipy solve_bvp with u = u' = 0 at a free necrotic radius (an unknown parameter), u(b) = Ub",
@@ -592,10 +639,13 @@ def sphere_growth_law() -> Derivation:
         result=sp.Eq(b_dot, _RATE),
         printed=None,
         verdict="derived",
+        numerics=_rate_forms(),
         note="Not in the chapter, which describes b(t) in words only; derived here from (1.15) as the "
         "chapter states it (radial growth, ∂r/∂R0 = γ). For b <= b_cr it has the form of the 1D law "
-        "(1.11) with a → b_cr. Round-off in the b > b_cr branch grows like (b/a)³ × 1e-16 (about 1e-11 "
-        "at b = 20 b_cr); beyond b ≈ 1000 b_cr use the limiting speed (1.16h).",
+        "(1.11) with a → b_cr. The closed form cancels to third order in the rim fraction for a large "
+        "tumour; the numeric twin evaluates it there by its Taylor series in the rim (proved equal at "
+        "30 digits), so that it keeps its digits up to b = 1e100 b_cr, where it tends to the limiting "
+        "speed (1.16h).",
         parameters=(P_b, P_k, P_D, P_Q, P_Ub),
         checks=(
             _check(
@@ -754,6 +804,39 @@ def sphere_necrotic_radius(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLi
         For b <= b_cr (no necrotic core), naming the parameters.
     """
     return chapter["1.16d"].twin(b=b, D=D, Q=Q, U_b=Ub)
+
+
+def sphere_rim_thickness(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
+    """Width a = b − ρ of the living rim around the necrotic core, free of cancellation (1.16d).
+
+    Parameters
+    ----------
+    b : float or array
+        Tumour radius, b > b_cr.
+    D, Q, Ub : float or array
+        Diffusion coefficient, uptake and bath concentration, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        b − ρ with ρ of (1.16d), evaluated as b w((b_cr/b)²) so that it keeps its digits for b ≫ b_cr
+        (where b − sphere_necrotic_radius(b, ...) would not); it falls from b_cr at b = b_cr to the
+        1D permeation length √(2 D Ub/Q) as b → ∞ (1.16e).
+    """
+    return _rim_twin()(b=b, D=D, Q=Q, U_b=Ub)
+
+
+@cache
+def _rim_twin() -> Twin:
+    record = chapter["1.16d"]
+    forms = (
+        (_BETA <= sp.Rational(1, 2), b * _rim_root(_BETA)),
+        ((_BETA > sp.Rational(1, 2)) & (_ONE_MINUS_BETA >= _NEAR), b * (1 - _rim_root(_ONE_MINUS_BETA))),
+        (_ONE_MINUS_BETA < _NEAR, None),
+    )
+    return Twin(
+        b - record.result.rhs, record.parameters, record.constraints, label="1.16d (rim)", forms=forms
+    )
 
 
 def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
