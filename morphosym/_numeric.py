@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import math
+import re
 import sys
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
@@ -540,6 +541,44 @@ class _Trouble:
             self.divide = True
         else:
             self.invalid = True
+
+
+def call_as(
+    twin: Twin,
+    names: Mapping[str, str],
+    fixed: Mapping[str, Any] | None = None,
+    meanings: Mapping[str, str] | None = None,
+    **values: Any,
+) -> Any:
+    """Call ``twin`` for a public function whose arguments have other names (``{public: twin}``).
+
+    The arguments are validated under their public names first, so that an error names what the
+    caller passed (``kappa_u0``, ``Ub``), never an internal symbol; the twin's own messages are
+    rewritten the same way.
+    """
+    by_name = {p.name: p for p in twin.parameters}
+    inverse = {inner: public for public, inner in names.items()}
+    arguments = dict(fixed or {})
+    for public, value in values.items():
+        inner = names.get(public, public)
+        parameter = by_name[inner]
+        renamed = Parameter(
+            sp.Symbol(public),
+            parameter.lower,
+            parameter.upper,
+            parameter.lower_open,
+            parameter.upper_open,
+            (meanings or {}).get(public, parameter.meaning.replace(inner, public)),
+        )
+        renamed.validate(value)
+        arguments[inner] = value
+    try:
+        return twin(**arguments)
+    except (ValueError, OverflowError) as error:
+        message = str(error)
+        for inner, public in inverse.items():
+            message = re.sub(rf"\b{re.escape(inner)}\b(?==)", public, message)
+        raise type(error)(message) from None
 
 
 def solve_ivp_strict(rhs: Callable[..., Any], span: tuple[float, float], y0: Any, **kwargs: Any) -> Any:

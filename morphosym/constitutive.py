@@ -17,6 +17,7 @@ import re
 from collections.abc import Mapping
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from ._checks import sampled_check as _check
@@ -40,7 +41,36 @@ __all__ = [
 _KINEMATIC = frozenset({alpha, lambda_, gamma, s, l, t, p_lagrange})
 
 
+#: the bounds on a strain energy that keep the symbolic pipeline quick (see :func:`_energy`)
+MAX_DEGREE = 12
+MAX_OPERATIONS = 120
+
+
 # ------------------------------------------------------------------------------------ the energies
+def _constant(value: Any, name: str, default: str, positive: bool = True) -> sp.Expr:
+    """A material constant given to an energy's constructor: a number (finite, > 0 where it must be)
+    or a SymPy expression of constants; never text, which goes through :func:`parse_energy` only."""
+    if value is None:
+        return sp.Symbol(default, positive=True)
+    if isinstance(value, sp.Basic):
+        if not isinstance(value, sp.Expr) or value.free_symbols & {I1, I2, *_KINEMATIC}:
+            raise ValueError(f"parameter {name!r} must be a constant, not an expression of the deformation")
+        if value.is_number:
+            value = float(value)
+        else:
+            return value
+    if isinstance(value, str | bytes) or not isinstance(value, int | float | np.integer | np.floating):
+        raise ValueError(
+            f"parameter {name!r} must be a number or a SymPy expression; got {type(value).__name__} "
+            "(text goes through parse_energy)"
+        )
+    number = float(value)
+    if not math.isfinite(number) or (positive and number <= 0):
+        where = "(0, inf)" if positive else "(-inf, inf)"
+        raise ValueError(f"parameter {name!r} must be finite and in {where}; got {value!r}")
+    return sp.nsimplify(number, rational=True) if number == int(number) else sp.Float(number)
+
+
 def neo_hookean(mu: sp.Expr | float | None = None) -> sp.Expr:
     """Neo-Hookean energy W = µ/2 (I1 − 3), µ the shear modulus; the chapter's is µ (I1 − 3) (1.49).
 
@@ -54,7 +84,7 @@ def neo_hookean(mu: sp.Expr | float | None = None) -> sp.Expr:
     sympy.Expr
         W in I1. Its uniaxial law is σ = µ (α² − 1/α), the law of §1.2.
     """
-    modulus = sp.Symbol("mu", positive=True) if mu is None else sp.sympify(mu)
+    modulus = _constant(mu, "mu", "mu")
     return modulus / 2 * (I1 - 3)
 
 
@@ -71,8 +101,8 @@ def mooney_rivlin(c1: sp.Expr | float | None = None, c2: sp.Expr | float | None 
     sympy.Expr
         W in I1, I2; shear modulus 2 (C1 + C2).
     """
-    first = sp.Symbol("C1", positive=True) if c1 is None else sp.sympify(c1)
-    second = sp.Symbol("C2", positive=True) if c2 is None else sp.sympify(c2)
+    first = _constant(c1, "c1", "C1", positive=False)
+    second = _constant(c2, "c2", "C2", positive=False)
     return first * (I1 - 3) + second * (I2 - 3)
 
 
@@ -89,8 +119,8 @@ def gent(mu: sp.Expr | float | None = None, jm: sp.Expr | float | None = None) -
     sympy.Expr
         W in I1; neo-Hookean as Jm → ∞.
     """
-    modulus = sp.Symbol("mu", positive=True) if mu is None else sp.sympify(mu)
-    limit = sp.Symbol("J_m", positive=True) if jm is None else sp.sympify(jm)
+    modulus = _constant(mu, "mu", "mu")
+    limit = _constant(jm, "jm", "J_m")
     return -modulus * limit / 2 * sp.log(1 - (I1 - 3) / limit)
 
 
@@ -107,8 +137,8 @@ def fung(c: sp.Expr | float | None = None, b: sp.Expr | float | None = None) -> 
     sympy.Expr
         W in I1; shear modulus c, neo-Hookean as b → 0.
     """
-    stiffness = sp.Symbol("c", positive=True) if c is None else sp.sympify(c)
-    rate = sp.Symbol("b_F", positive=True) if b is None else sp.sympify(b)
+    stiffness = _constant(c, "c", "c")
+    rate = _constant(b, "b", "b_F")
     return stiffness / (2 * rate) * (sp.exp(rate * (I1 - 3)) - 1)
 
 
@@ -133,7 +163,43 @@ def _energy(W: Any) -> sp.Expr:
         raise ValueError("parameter 'W' is not a function of the invariants I1, I2 (it contains neither)")
     if W.has(sp.Derivative, sp.Integral):
         raise ValueError("parameter 'W' must be an explicit expression (no derivatives or integrals)")
+    if any(isinstance(x, sp.Float) and not math.isfinite(float(x)) for x in W.atoms(sp.Number)) or W.has(
+        sp.oo, -sp.oo, sp.zoo, sp.nan
+    ):
+        raise ValueError("parameter 'W' must have finite constants (no inf or nan)")
+    operations = sp.count_ops(W)
+    if operations > MAX_OPERATIONS:
+        raise ValueError(
+            f"parameter 'W' is too large: {operations} operations, the limit is {MAX_OPERATIONS}"
+        )
+    degree = _degree(W)
+    if degree > MAX_DEGREE:
+        raise ValueError(
+            f"parameter 'W' has degree {degree} in the invariants I1, I2 (counting powers inside functions); "
+            f"the limit is {MAX_DEGREE}"
+        )
     return W
+
+
+def _degree(expr: sp.Basic) -> int:
+    """The degree of an energy in I1, I2, powers inside functions counted too (exp(I1³) has 3).
+
+    An invariant in an exponent (I1**I2) has no degree: refused.
+    """
+    if not expr.has(I1, I2):
+        return 0
+    if expr in (I1, I2):
+        return 1
+    if isinstance(expr, sp.Pow):
+        base, exponent = expr.args
+        if exponent.has(I1, I2):
+            raise ValueError("parameter 'W' may not have an invariant in an exponent (I1**I2 and the like)")
+        if not exponent.is_number:
+            raise ValueError("parameter 'W' may have only numeric exponents on the invariants")
+        return math.ceil(abs(float(exponent)) * _degree(base))
+    if isinstance(expr, sp.Mul):
+        return sum(_degree(arg) for arg in expr.args)
+    return max(_degree(arg) for arg in expr.args)
 
 
 # ------------------------------------------------------------------------------------- the stress
@@ -167,12 +233,7 @@ def cauchy_stress(W: sp.Expr, A: Any) -> tuple[sp.Matrix, sp.Symbol]:
         with det A ≠ 1.
     """
     energy = _energy(W)
-    try:
-        matrix = sp.Matrix(A)
-    except (TypeError, ValueError, sp.SympifyError):
-        raise ValueError(f"parameter 'A' must be a 3x3 matrix; got {A!r}") from None
-    if matrix.shape != (3, 3):
-        raise ValueError(f"parameter 'A' must be a 3x3 matrix; got shape {matrix.shape}")
+    matrix = _deformation(A)
     determinant = matrix.det()
     if determinant.is_number and abs(complex(determinant) - 1) > 1e-10:
         raise ValueError(f"parameter 'A' must be incompressible, det A = 1 (1.48); got det A = {determinant}")
@@ -182,6 +243,34 @@ def cauchy_stress(W: sp.Expr, A: Any) -> tuple[sp.Matrix, sp.Symbol]:
     w2 = sp.diff(energy, I2).subs({I1: first, I2: second}, simultaneous=True)
     stress = 2 * w1 * B + 2 * w2 * (first * B - B * B) - p_lagrange * sp.eye(3)
     return stress, p_lagrange
+
+
+def _deformation(A: Any) -> sp.Matrix:
+    """``A`` as a 3×3 SymPy matrix: a SymPy matrix of expressions, or numbers validated as numbers
+    (finite, real) before SymPy sees them; never text."""
+    if isinstance(A, sp.MatrixBase):
+        if A.shape != (3, 3):
+            raise ValueError(f"parameter 'A' must be a 3x3 matrix; got shape {A.shape}")
+        if any(not isinstance(x, sp.Expr) for x in A) or any(x.is_number and not x.is_finite for x in A):
+            raise ValueError("parameter 'A' must have finite real entries")
+        return sp.Matrix(A)
+    try:
+        raw = np.asarray(A, dtype=object)
+    except (TypeError, ValueError):
+        raise ValueError("parameter 'A' must be a 3x3 matrix of real numbers") from None
+    if raw.shape != (3, 3):
+        raise ValueError(f"parameter 'A' must be a 3x3 matrix; got shape {raw.shape}")
+    entries = []
+    for x in raw.flat:
+        if isinstance(x, sp.Expr):
+            entries.append(x)
+            continue
+        if isinstance(x, str | bytes | bool) or not isinstance(x, int | float | np.integer | np.floating):
+            raise ValueError(f"parameter 'A' must have real numbers as entries; got {type(x).__name__} {x!r}")
+        if not math.isfinite(float(x)):
+            raise ValueError(f"parameter 'A' must have finite entries; got {x!r}")
+        entries.append(sp.Float(float(x)) if float(x) != int(float(x)) else sp.Integer(int(float(x))))
+    return sp.Matrix(3, 3, entries)
 
 
 def uniaxial_stress(W: sp.Expr) -> sp.Expr:
@@ -200,10 +289,12 @@ def uniaxial_stress(W: sp.Expr) -> sp.Expr:
     """
     energy = _energy(W)
     stress, pressure = cauchy_stress(energy, sp.diag(alpha, 1 / sp.sqrt(alpha), 1 / sp.sqrt(alpha)))
-    lateral = sp.solve(sp.Eq(stress[1, 1], 0), pressure, dict=True)
-    if len(lateral) != 1:
+    # T22 = 0 is linear in p with coefficient −1, so p = T22 + p and σ = T11 − T22, p cancelled
+    axial = stress[0, 0] - stress[1, 1]
+    if axial.has(pressure):
         raise ValueError("the lateral condition T22 = 0 does not determine p for this W")
-    return sp.simplify(stress[0, 0].subs(lateral[0]))
+    # simplify for the printed form, where it is quick; cancel (exact, bounded) otherwise
+    return sp.simplify(axial) if sp.count_ops(axial) <= 60 else sp.cancel(axial)
 
 
 def numeric_uniaxial(W: sp.Expr) -> tuple[sp.Expr, sp.Expr]:

@@ -87,8 +87,13 @@ def _simulate(
     target: float,
     g0: float,
     times: np.ndarray,
+    method: str = "DOP853",
 ) -> dict[str, Any]:
-    """The material point's growth ODE by solve_ivp: ġ = k (drive) g; Taber's ṫ* = b (T − t*) t*."""
+    """The material point's growth ODE by solve_ivp: ġ = k (drive) g; Taber's ṫ* = b (T − t*) t*.
+
+    ``method``: DOP853 (the checks, to 1e-11) or LSODA for the public :func:`material_point`, which
+    may run for many relaxation times (the approach to homeostasis is stiff there).
+    """
     fixed = None
     if control == "load" and model.passive is None:  # the load alone fixes α
         fixed = _elastic_stretch(model, control, value, 1.0)
@@ -111,8 +116,16 @@ def _simulate(
         return out - 3 * math.log(10)
 
     escape.terminal = True  # type: ignore[attr-defined]
+    tolerances = {"rtol": 1e-11} if method == "DOP853" else {"rtol": 1e-10, "atol": 1e-12 * abs(g0)}
     solution = _solve_ivp(
-        rhs, (0.0, float(times[-1])), start, t_eval=times, dense_output=True, rtol=1e-11, events=escape
+        rhs,
+        (0.0, float(times[-1])),
+        start,
+        t_eval=times,
+        dense_output=True,
+        events=escape,
+        method=method,
+        **tolerances,
     )
     states = np.asarray(solution.y, dtype=float).reshape(len(start), -1)  # empty if it escaped early
     reached = states.shape[1]
@@ -317,10 +330,25 @@ def material_point(
         if stretch is not None:
             raise ValueError("parameter 'stretch' is only for displacement control")
         value = _finite("load", load)
+    if not 1e-100 <= start <= 1e100:
+        raise ValueError(f"parameter 'g0' must lie in [1e-100, 1e100]; got {g0!r}")
+    if control == "displacement":
+        if not value <= 1e100:
+            raise ValueError(f"parameter 'stretch' must lie in (0, 1e100]; got {stretch!r}")
+        if not 1e-50 <= value / start <= 1e50:
+            raise ValueError(
+                f"parameters 'stretch' and 'g0': the initial elastic stretch λ/g0 = {value / start:.3g} must "
+                "lie in [1e-50, 1e50], where the stresses are finite"
+            )
     if times is None:
         grid = np.linspace(end / 50, end, 50)
     else:
-        grid = np.atleast_1d(np.asarray(times, dtype=float))
+        try:
+            grid = np.atleast_1d(np.asarray(times, dtype=float))
+        except (TypeError, ValueError):
+            raise ValueError("parameter 'times' must be an array of real numbers") from None
+        if grid.size == 0:
+            raise ValueError("parameter 'times' must hold at least one time")
         if grid.ndim != 1 or not np.all(np.isfinite(grid)) or np.any(grid <= 0) or np.any(np.diff(grid) <= 0):
             raise ValueError("parameter 'times' must be finite, positive and increasing")
         end = float(grid[-1])
@@ -332,7 +360,10 @@ def material_point(
         passive_modulus = _finite("passive_mu", modulus if passive_mu is None else passive_mu, 0.0)
         passive = _uniaxial_model(None, passive_modulus)[0]
     model = _Point(stress, eshelby, passive=passive, fraction=1.0 - fraction)
-    run = _simulate(model, law, control, value, (rate, b), start_target, start, grid)
+    try:
+        run = _simulate(model, law, control, value, (rate, b), start_target, start, grid, method="LSODA")
+    except RuntimeError as error:  # the integrator gave up: say so in terms of the inputs
+        raise ValueError(f"the growth ODE cannot be integrated for these parameters: {error}") from None
     return MaterialPoint(
         times=grid,
         growth=run["g"],

@@ -789,7 +789,7 @@ def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> An
         stress = _walls_energy_stress(law)
         out = np.asarray(stress(time), dtype=float) + 0.0
         return float(out) if time.ndim == 0 else out
-    if law not in LAWS:
+    if not isinstance(law, str) or law not in LAWS:
         raise ValueError(
             f"parameter 'law' must be one of {', '.join(map(repr, LAWS))} or a strain energy W; got {law!r}"
         )

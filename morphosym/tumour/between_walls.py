@@ -754,8 +754,15 @@ class LayeredTumour:
         def phase2(_: float, y: np.ndarray) -> list[float]:
             return [growth2(n=self._stress2(float(y[0])))]
 
+        # an absolute tolerance below L0 itself: a tumour that starts tiny stays positive
         first = _solve_ivp(
-            phase1, (0.0, self.t_end), [self.L0], events=reaches, dense_output=True, rtol=1e-11
+            phase1,
+            (0.0, self.t_end),
+            [self.L0],
+            events=reaches,
+            dense_output=True,
+            rtol=1e-11,
+            atol=min(1e-14, 1e-13 * self.L0),
         )
         self._first = first.sol
         if first.t_events[0].size:

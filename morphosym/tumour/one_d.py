@@ -13,7 +13,7 @@ from .. import _nutrient
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
-from .._numeric import ArrayLike, Constraint
+from .._numeric import ArrayLike, Constraint, call_as
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
     S0,
@@ -893,6 +893,10 @@ def speed_at_crossover() -> Derivation:
 
 
 # ===================================================================== public functions
+_PUBLIC = {"kappa_u0": "kappa"}  # the results depend on κ and u0 through κ u0 only: u0 = 1
+_MEANINGS = {"kappa_u0": "growth rate kappa*u0 > 0"}
+
+
 def _phase1_start(l0: ArrayLike, a: ArrayLike) -> None:
     start, length = P_l0.validate(l0), P_a.validate(a)
     bad = np.broadcast_to(start >= length, np.broadcast_shapes(start.shape, length.shape))
@@ -931,7 +935,7 @@ def front_1d(t: ArrayLike, l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> 
         For l0 >= a (no Phase 1), a non-positive or non-finite parameter, or t < 0.
     """
     _phase1_start(l0, a)
-    return chapter["1.14b"].twin(t=t, l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+    return call_as(chapter["1.14b"].twin, _PUBLIC, {"u0": 1.0}, _MEANINGS, t=t, l0=l0, a=a, kappa_u0=kappa_u0)
 
 
 def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
@@ -952,7 +956,7 @@ def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
         t_cr >= 0.
     """
     _phase1_start(l0, a)
-    return chapter["1.14a"].twin(l0=l0, a=a, kappa=kappa_u0, u0=1.0)
+    return call_as(chapter["1.14a"].twin, _PUBLIC, {"u0": 1.0}, _MEANINGS, l0=l0, a=a, kappa_u0=kappa_u0)
 
 
 def timescale_study(

@@ -14,7 +14,7 @@ from .. import _nutrient
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
-from .._numeric import ArrayLike, Constraint, Parameter, Twin
+from .._numeric import ArrayLike, Constraint, Parameter, Twin, call_as
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
     R0,
@@ -763,6 +763,9 @@ def sphere_linear_growth() -> Derivation:
     )
 
 
+_PUBLIC = {"Ub": "U_b"}  # the public functions' name for U_b
+
+
 def sphere_critical_radius(D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
     """Critical radius b_cr = √(6 D Ub/Q) of the spherical tumour, where u(0) = 0 (1.16b).
 
@@ -780,7 +783,7 @@ def sphere_critical_radius(D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
     float or ndarray
         b_cr; a necrotic core exists for b > b_cr.
     """
-    return chapter["1.16b"].twin(D=D, Q=Q, U_b=Ub)
+    return call_as(chapter["1.16b"].twin, _PUBLIC, D=D, Q=Q, Ub=Ub)
 
 
 def sphere_necrotic_radius(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
@@ -803,7 +806,7 @@ def sphere_necrotic_radius(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLi
     ValueError
         For b <= b_cr (no necrotic core), naming the parameters.
     """
-    return chapter["1.16d"].twin(b=b, D=D, Q=Q, U_b=Ub)
+    return call_as(chapter["1.16d"].twin, _PUBLIC, b=b, D=D, Q=Q, Ub=Ub)
 
 
 def sphere_rim_thickness(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
@@ -823,7 +826,7 @@ def sphere_rim_thickness(b: ArrayLike, D: ArrayLike, Q: ArrayLike, Ub: ArrayLike
         (where b − sphere_necrotic_radius(b, ...) would not); it falls from b_cr at b = b_cr to the
         1D permeation length √(2 D Ub/Q) as b → ∞ (1.16e).
     """
-    return _rim_twin()(b=b, D=D, Q=Q, U_b=Ub)
+    return call_as(_rim_twin(), _PUBLIC, b=b, D=D, Q=Q, Ub=Ub)
 
 
 @cache
@@ -856,4 +859,4 @@ def sphere_growth_rate(b: ArrayLike, k: ArrayLike, D: ArrayLike, Q: ArrayLike, U
     float or ndarray
         ḃ; exponential (ḃ ≈ k Ub b) for b ≪ b_cr (1.16g), tending to k Ub √(2DUb/Q)/3 (1.16h).
     """
-    return chapter["1.16f"].twin(b=b, k=k, D=D, Q=Q, U_b=Ub)
+    return call_as(chapter["1.16f"].twin, _PUBLIC, b=b, k=k, D=D, Q=Q, Ub=Ub)
