@@ -554,7 +554,11 @@ class Derivation:
                 failure,
             )
 
-        twin = self.twin if not isinstance(self.result.rhs, sp.MatrixBase) else None
+        try:
+            twin = self.twin if not isinstance(self.result.rhs, sp.MatrixBase) else None
+        except ValueError as exc:  # a twin that cannot be built (a form that no longer holds, say)
+            failure = f"the numeric twin cannot be built: {exc}"
+            return report(math.inf, False, failure, failure)
         with branch_coverage() as hits:
             for params in sets:
                 try:

@@ -214,8 +214,14 @@ def cmd_verify(args: argparse.Namespace) -> int:
         rows.append((label, verdict, step_text, status, worst, "ok" if outcome.ok else "FAIL"))
         records.append(verification_record(d, verification, outcome.conclusion))
         summary[label] = _summary_row(d, status, outcome.ok)
-    if len(labels) == len(chapter):
-        _cache.store(summary, verified=True)
+    # the cache behind `list`: these records' statuses, merged into what it holds already
+    cached = _cache.load()
+    merged = dict(cached["records"]) if cached else {}
+    if len(merged) != len(chapter):
+        merged = {d.label: _summary_row(d, _status(d, None), True) for d in chapter}
+    merged.update(summary)
+    complete = len(labels) == len(chapter) or bool(cached and cached["verified"])
+    _cache.store(merged, verified=complete)
     table = _table(rows, ("label", "verdict", "steps", "checks", "max rel err", "status"))
     counted = {v: sum(chapter[label].verdict == v for label in labels) for v in sorted(set(_verdicts()))}
     verdicts = ", ".join(f"{n} {v}" for v, n in counted.items() if n)

@@ -454,6 +454,7 @@ class BuildResult:
     failures: int = 0
     pdf: Path | None = None
     message: str = ""
+    outcomes: dict[str, Outcome] = field(default_factory=dict)
 
 
 def _write(path: Path, text: str) -> Path:
@@ -494,6 +495,7 @@ def build(
     pdf: bool = True,
     progress: Callable[[str], None] | None = None,
     jobs: int | None = None,
+    outcomes: dict[str, Outcome] | None = None,
 ) -> BuildResult:
     """Build the derivations document, figures, errata and verification record (1.1–1.64).
 
@@ -507,6 +509,8 @@ def build(
         Called with a line of progress for each long step (default: print to stderr).
     jobs : int, optional
         Worker processes for the verification (default: the CPUs, at most 4).
+    outcomes : dict, optional
+        The verification of every record, where it was done already (:func:`verify_all`).
 
     Returns
     -------
@@ -523,7 +527,14 @@ def build(
     say(f"verifying {len(records)} results (steps, printed forms, independent checks)")
     from ._progress import progress as _progress
 
-    outcomes = verify_all(jobs, progress=_progress(len(records), "verifying", prefix="morphosym build"))
+    if outcomes is None:
+        outcomes = verify_all(jobs, progress=_progress(len(records), "verifying", prefix="morphosym build"))
+    else:
+        from ._derivation import remember
+
+        for label, outcome in outcomes.items():
+            remember(chapter[label], outcome.steps, outcome.agrees, outcome.conclusion)
+    result.outcomes = outcomes
     verifications = {label: outcome.verification for label, outcome in outcomes.items()}
     json_records = []
     for d in records:

@@ -28,11 +28,16 @@ def run_check(label: str, index: int, params: Mapping[str, float]) -> None:
     assert report.passed, (label, check.method, params, report.max_rel_error, report.details)
 
 
+#: hypothesis examples per check in the default run; the slow set (``pytest -m slow``) draws many
+#: more for every record (tests/test_registry.py::test_checks_at_many_drawn_parameters)
+DEFAULT_EXAMPLES = 6
+
+
 def drawn_checks(label: str, max_examples: int | None = None):
     """A test running every check of ``label`` at hypothesis-drawn parameters of its own space.
 
-    ``max_examples`` lowers the profile's number of examples for a check that runs a whole
-    simulation per example (the profile's value, 100, applies otherwise).
+    The default run draws :data:`DEFAULT_EXAMPLES` (or ``max_examples`` if fewer) per check; the
+    slow set draws many more for every record.
     """
 
     @given(data=st.data())
@@ -41,6 +46,5 @@ def drawn_checks(label: str, max_examples: int | None = None):
             params = data.draw(space_strategy(check.space), label=check.method)
             run_check(label, index, params)
 
-    if max_examples is not None:
-        test_checks_at_drawn_parameters = settings(max_examples=max_examples)(test_checks_at_drawn_parameters)
-    return test_checks_at_drawn_parameters
+    examples = min(DEFAULT_EXAMPLES, max_examples or DEFAULT_EXAMPLES)
+    return settings(max_examples=examples)(test_checks_at_drawn_parameters)

@@ -69,7 +69,17 @@ def test_the_pdf_has_pages_and_every_label(built) -> None:
 
 
 def test_two_builds_give_the_same_bytes(built, tmp_path) -> None:
-    again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)  # sequential against parallel
+    # the same verification rendered again: the document, the JSON and the figures byte for byte
+    again = build(tmp_path, pdf=False, progress=lambda line: None, outcomes=built.outcomes)
+    for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
+        assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
+    for name in ("fig-1.3.pdf", "fig-1.5.png"):
+        assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
+
+
+@pytest.mark.slow
+def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(built, tmp_path) -> None:
+    again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)
     for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
         assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
     for name in ("fig-1.3.pdf", "fig-1.5.png"):
@@ -83,9 +93,9 @@ def test_long_sums_are_broken_over_lines() -> None:
     assert broken is not None and broken.count("\\\\") >= 2
 
 
-def test_build_is_a_command() -> None:
-    with pytest.raises(SystemExit):
-        main(["build", "--help"])
+def test_build_is_a_command(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["build", "--help"]) == 0
+    assert "--no-pdf" in capsys.readouterr().out
 
 
 def test_without_tex_the_tex_is_written_and_the_reason_given(tmp_path, monkeypatch) -> None:
