@@ -55,10 +55,13 @@ def _constant(value: Any, name: str, default: str, positive: bool = True) -> sp.
     if isinstance(value, sp.Basic):
         if not isinstance(value, sp.Expr) or value.free_symbols & {I1, I2, *_KINEMATIC}:
             raise ValueError(f"parameter {name!r} must be a constant, not an expression of the deformation")
-        if value.is_number:
-            value = float(value)
-        else:
+        if not value.is_number:
             return value
+        number = complex(value)
+        if number.imag or not math.isfinite(number.real) or (positive and number.real <= 0):
+            where = "(0, inf)" if positive else "(-inf, inf)"
+            raise ValueError(f"parameter {name!r} must be real, finite and in {where}; got {value}")
+        return value  # an exact number stays exact
     if isinstance(value, str | bytes) or not isinstance(value, int | float | np.integer | np.floating):
         raise ValueError(
             f"parameter {name!r} must be a number or a SymPy expression; got {type(value).__name__} "

@@ -90,7 +90,7 @@ class TestCrossoverTime:
         [
             (1.0, 1.0, 1.0, "'l0' must be less than 'a'"),
             (2.0, 1.0, 1.0, "'l0' must be less than 'a'"),
-            (0.5, 1.0, 0.0, "'kappa'"),
+            (0.5, 1.0, 0.0, "'kappa_u0'"),
             (-0.1, 1.0, 1.0, "'l0'"),
             (0.5, math.nan, 1.0, "'a'"),
         ],

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Mapping
 from functools import cache
@@ -94,9 +95,25 @@ def _run_dimensionless_law(d: Derivation, p: Mapping[str, float]) -> tuple[Any, 
     def scaled(tau: float, y: np.ndarray) -> list[float]:
         return [d.twin(alpha=stretch(tau), gamma=float(y[0]), u=nutrient(tau), n=stress(tau))]
 
-    primitive = _solve_ivp(dimensional, (0.0, span / (kappa_ * u0_)), [1.0], t_eval=taus / (kappa_ * u0_))
-    record = _solve_ivp(scaled, (0.0, span), [1.0], t_eval=taus)
-    return record.y[0], primitive.y[0]
+    # the stop H(1 + n) is a kink where n(τ) = −1: integrate smooth pieces between the crossings
+    crossings = []
+    ratio = (-1 - p["n0"]) / p["n1"]
+    if abs(ratio) <= 1:
+        first = math.asin(ratio)
+        for base in (first, math.pi - first):
+            crossings += [base + 2 * math.pi * j for j in range(-1, 3) if 0 < base + 2 * math.pi * j < span]
+    edges = sorted({0.0, span, *crossings})
+
+    def pieces(rhs: Callable[[float, np.ndarray], list[float]], scale: float) -> np.ndarray:
+        state, values = 1.0, []
+        for start, stop in itertools.pairwise(edges):
+            inside = [tau for tau in taus if start <= tau <= stop and (tau > start or start == 0.0)]
+            run = _solve_ivp(rhs, (start / scale, stop / scale), [state], dense_output=True)
+            values += [float(run.sol(tau / scale)[0]) for tau in inside]
+            state = float(run.y[0, -1])
+        return np.array(values)
+
+    return pieces(scaled, 1.0), pieces(dimensional, kappa_ * u0_)
 
 
 @chapter.register("1.22")
@@ -500,7 +517,7 @@ def _run_wall2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
     rim = p["front"] - _unit_state(p["front"], phase=2).necrotic  # the living rim's width (BVP)
     seed = int(1e6 * p["seed"])
-    wall = p["d_over_length"] * (p["L_n"] + rim + p["L_h"])
+    wall = rim + p["d_over_length"] * (p["L_n"] + p["L_h"])  # room for the rim, the rest pressed or pulled
 
     def bar(grown_rim: float) -> tuple[list[tuple[float, float]], np.ndarray]:
         rng = np.random.default_rng(seed)
