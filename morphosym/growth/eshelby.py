@@ -116,6 +116,10 @@ def _run_eshelby_diagonal(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return closed, [E[i, i] - Es[i, i] for i in range(3)]
 
 
+_AP11 = _symbol("AP11", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)_{11}", "(AᵀP_r)11", real=True)
+_AP11_STAR = _symbol("AP11_star", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)^{*}_{11}", "(AᵀP_r)*11", real=True)
+
+
 @chapter.register("1.51b")
 def eshelby_diagonal() -> Derivation:
     """Diagonal incompressible A: E − E* = −(T − T*) + (W − W*) 1, exactly (1.51b)."""
@@ -129,12 +133,15 @@ def eshelby_diagonal() -> Derivation:
         section="1.3.4",
         assumptions=("(1.51a) with A and T diagonal (so G diagonal), J_A = 1; any isotropic W, any p.",),
         steps=(
-            Step(_eq(A.det(), 1), "incompressible diagonal A"),
-            Step(_eq(A.T * P_r, T), "Aᵀ P_r = Aᵀ T A⁻ᵀ = T: diagonal matrices commute"),
+            Step(_eq(sp.Determinant(A), 1), "incompressible diagonal A"),
             Step(
-                _eq(e_diff, (W_ - t_1) - (W_s - t_1s)),
-                "so E = W 1 − T, entry by entry, at the state and at the homeostatic state",
-                premise=True,
+                _eq(sp.MatMul(A.T, P_r, evaluate=False), T),
+                "Aᵀ P_r = Aᵀ T A⁻ᵀ = T: diagonal matrices commute",
+            ),
+            Step(
+                _eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
+                "so E = W 1 − Aᵀ P_r = W 1 − T, entry by entry, at the state and at the homeostatic state",
+                using=((e_diff, (W_ - _AP11) - (W_s - _AP11_STAR)), (_AP11, t_1), (_AP11_STAR, t_1s)),
             ),
         ),
         result=sp.Eq(e_diff, -(t_1 - t_1s) + W_ - W_s),

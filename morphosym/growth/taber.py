@@ -100,18 +100,18 @@ def taber_conserved() -> Derivation:
         assumptions=("(1.50d) on the material point, t* > 0; any material, any control.",),
         steps=(
             Step(
-                _eq(
-                    sp.diff(quantity, t).subs(
-                        {sp.Derivative(g_t, t): k * f * g_t, sp.Derivative(s_t, t): k_target * f * s_t}
-                    ),
-                    0,
-                ),
+                _eq(sp.Derivative(quantity, t), 0),
                 "d/dt (b ln g − a ln t*) = b a f − a b f = 0 with ġ/g = a f, ṫ*/t* = b f",
+                using=((g_t, sp.exp(sp.Integral(k * f, t))), (s_t, sp.exp(sp.Integral(k_target * f, t)))),
             ),
             Step(
                 _eq(conserved, k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)),
                 "so it keeps its initial value, g(0) = g₀, t*(0) = t*₀",
-                premise=True,
+                using=(
+                    (conserved, quantity.subs(t, 0)),
+                    (g_t.subs(t, 0), gamma_0),
+                    (s_t.subs(t, 0), sigma_star0),
+                ),
             ),
         ),
         result=sp.Eq(conserved, k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)),
