@@ -25,3 +25,29 @@ settings.register_profile(
     "thorough", max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.too_slow]
 )
 settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHESIS_PROFILE", "default"))
+
+
+# --------------------------------------------------------------------------- one verification
+import fcntl  # noqa: E402
+import pickle  # noqa: E402
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def outcomes(tmp_path_factory):
+    """Every record verified once for the whole run (``document.verify_all``), shared by the xdist
+    workers through a file: the first to get the lock verifies on both cores, the others wait and
+    read. The registry's per-record tests and the document's build read it, instead of each
+    verifying the registry again."""
+    from morphosym.document import verify_all
+
+    root = tmp_path_factory.getbasetemp().parent
+    with open(root / "outcomes.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        path = root / "outcomes.pkl"
+        if path.exists():
+            return pickle.loads(path.read_bytes())
+        result = verify_all(2)
+        path.write_bytes(pickle.dumps(result))
+        return result

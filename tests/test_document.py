@@ -17,9 +17,9 @@ pytestmark = pytest.mark.xdist_group("document")
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
+def built(tmp_path_factory, outcomes):
     out = tmp_path_factory.mktemp("build")
-    return build(out, pdf=shutil.which("pdflatex") is not None, progress=lambda line: None)
+    return build(out, pdf=shutil.which("pdflatex") is not None, progress=lambda line: None, outcomes=outcomes)
 
 
 def test_build_writes_every_file(built) -> None:

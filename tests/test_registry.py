@@ -109,32 +109,40 @@ def test_renders_to_latex_and_text(label: str) -> None:
 
 
 @pytest.mark.parametrize("label", LABELS)
-def test_every_step_verifies_and_the_last_is_the_result(label: str) -> None:
-    d = chapter[label]
-    checks = d.verify_steps()
-    assert len(checks) == len(d.steps)
-    failed = [(c.index, c.detail) for c in checks if not c.passed]
+def test_every_step_verifies_and_the_last_is_the_result(label: str, outcomes) -> None:
+    d, outcome = chapter[label], outcomes[label]
+    assert len(outcome.steps) == len(d.steps)
+    failed = [(c.index, c.detail) for c in outcome.steps if not c.passed]
     assert not failed
-    assert any(c.status != "premise" for c in checks) or d.verdict == "definition"
-    assert d.verify_conclusion().passed, d.verify_conclusion().detail
+    assert any(c.status != "premise" for c in outcome.steps) or d.verdict == "definition"
+    assert outcome.conclusion.passed, outcome.conclusion.detail
 
 
 @pytest.mark.parametrize("label", LABELS)
-def test_verdict_matches_the_printed_form(label: str) -> None:
+def test_verdict_matches_the_printed_form(label: str, outcomes) -> None:
     d = chapter[label]
+    assert outcomes[label].consistent
     if d.verdict in ("erratum", "derived"):
-        assert not d.agrees_with_printed()
+        assert not outcomes[label].agrees
     else:
-        assert d.agrees_with_printed()
+        assert outcomes[label].agrees
     if d.verdict == "ambiguous":
         assert d.reading is not None
 
 
 @pytest.mark.parametrize("label", CHECKED)
-def test_default_checks_pass(label: str) -> None:
-    verification = chapter[label].check()
+def test_default_checks_pass(label: str, outcomes) -> None:
+    verification = outcomes[label].verification
     assert len(verification) == len(chapter[label].checks)
     assert verification.passed, [(r.method, r.max_rel_error, r.failure) for r in verification]
+
+
+def test_the_verification_in_this_process_agrees_with_the_shared_one(outcomes) -> None:
+    # a few records verified here again: the shared outcomes are this code's
+    for label in ("1.2", "1.21a", "1.47"):
+        d = chapter[label]
+        assert [r.max_rel_error for r in d.check()] == [r.max_rel_error for r in outcomes[label].verification]
+        assert d.verify_conclusion() == outcomes[label].conclusion
 
 
 @pytest.mark.slow

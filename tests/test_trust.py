@@ -70,8 +70,8 @@ def test_every_branch_is_sampled_and_judged() -> None:
     assert not report.passed and "never reach branch 1" in report.failure
 
 
-def test_each_branch_of_1_51f_is_reached() -> None:
-    report = chapter["1.51f"].check().reports[0]
+def test_each_branch_of_1_51f_is_reached(outcomes) -> None:
+    report = outcomes["1.51f"].verification.reports[0]  # its default run requires all nine
     assert report.passed, report.failure
     assert len(sp.piecewise_fold(chapter["1.51f"].result.rhs).args) == 9
 
