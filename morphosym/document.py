@@ -340,7 +340,10 @@ def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | 
         out.append(
             "(In matrix notation; the result is checked written out in the entries of general matrices.)"
         )
-    out += [r"\paragraph{Printed in the chapter}", _display(d.printed, d.label)]
+    if d.printed is None:
+        out += [r"\paragraph{Printed in the chapter} Not printed: derived here (verdict \verdict{derived})."]
+    else:
+        out += [r"\paragraph{Printed in the chapter}", _display(d.printed, d.label)]
     if d.reading is not None:
         out += ["Reading taken:", _display(d.reading, d.label)]
     if d.note:
@@ -392,7 +395,8 @@ def _errata_section(records: list[Derivation]) -> str:
 
 def _summary(records: list[Derivation], verifications: dict[str, Verification]) -> str:
     counts = {
-        v: sum(d.verdict == v for d in records) for v in ("agrees", "erratum", "ambiguous", "definition")
+        v: sum(d.verdict == v for d in records)
+        for v in ("agrees", "erratum", "ambiguous", "definition", "derived")
     }
     steps = [c for d in records for c in d.verify_steps()]
     reports = [r for v in verifications.values() for r in v.reports]
@@ -400,11 +404,14 @@ def _summary(records: list[Derivation], verifications: dict[str, Verification]) 
         "\\begin{center}\\begin{minipage}{0.8\\linewidth}\n"
         f"This document holds {len(records)} results of the chapter: {counts['agrees']} agree with the "
         f"printed form, {counts['erratum']} are errata, {counts['ambiguous']} ambiguous, "
-        f"{counts['definition']} definitions. Of their {len(steps)} derivation steps, "
+        f"{counts['definition']} definitions, and {counts['derived']} are derived here, not printed in "
+        f"the chapter. Of their {len(steps)} derivation steps, "
         f"{sum(c.status == 'symbolic' for c in steps)} are verified symbolically, "
         f"{sum(c.status == 'numeric' for c in steps)} by a 30-digit spot check and "
         f"{sum(c.status == 'premise' for c in steps)} are premises; "
-        f"{sum(not c.passed for c in steps)} fail. {sum(r.passed for r in reports)} of the {len(reports)} "
+        f"{sum(not c.passed for c in steps)} fail; {sum(d.verify_conclusion().passed for d in records)} of "
+        f"the {len(records)} derivations end in their result. "
+        f"{sum(r.passed for r in reports)} of the {len(reports)} "
         "independent numeric checks pass. Each result carries the chapter's equation number; a claim in "
         "running text takes the number of the equation before it and a letter. The errata are listed "
         "in Section~\\ref{sec:errata}.\n"
