@@ -218,6 +218,15 @@ class Twin:
             )
             for condition, alternative in self.forms
         ]
+        if (
+            len(self.forms) == 1
+            and self.forms[0][0] is sp.true
+            and self.forms[0][1] is not None
+            and not isinstance(self.expr, sp.Piecewise)
+        ):
+            # a form that holds everywhere is the float64 twin itself: no second evaluation
+            self._whole = _lambdify(symbols, _cancellation_free(self.forms[0][1]), "numpy")
+            self._forms = []
 
     @property
     def names(self) -> tuple[str, ...]:
