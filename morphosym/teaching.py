@@ -49,13 +49,16 @@ class Shown:
             shown = f"$${math_}$$" if math_ is not None else "*(written out in matrix entries: too long)*"
             lines += [f"{i}. {step.reason} *[{statuses.get(i, '')}]*", "", shown, ""]
         result = _math(_shown(d), d.label) or r"\text{(too long)}"
-        printed = _math(d.printed, d.label) or r"\text{(too long)}"
-        lines += ["Result:", "", f"$$\\boxed{{{result}}}\\tag{{{d.label}}}$$", "", "Printed in the chapter:"]
-        lines += ["", f"$${printed}$$", ""]
+        lines += ["Result:", "", f"$$\\boxed{{{result}}}\\tag{{{d.label}}}$$", ""]
+        if d.printed is None:
+            lines += ["Not printed in the chapter: derived here.", ""]
+        else:
+            printed = _math(d.printed, d.label) or r"\text{(too long)}"
+            lines += ["Printed in the chapter:", "", f"$${printed}$$", ""]
         if d.note:
             lines += [f"*Note.* {d.note}", ""]
         if self.checks:
-            for report in d.check():
+            for report in d.check() if d.checks else ():
                 status = "passed" if report.passed else "FAILED"
                 lines.append(f"- check: {report.method}: {report.max_rel_error:.1e} ({status})")
         return "\n".join(lines)

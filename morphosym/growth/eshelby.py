@@ -529,6 +529,7 @@ def passive_layer_equilibrium() -> Derivation:
                     for active in (-1.4, 0.5, 2.5)
                     for passive in (-1.3, 0.4, 2.6)
                 ),
+                draws=0,  # the nine samples above already span the space; hypothesis draws more in the tests
             ),
         ),
     )
