@@ -65,6 +65,9 @@ class Step:
     spot
         Ranges ``{symbol: (low, high)}`` for the numeric spot check, where the relation holds only
         on part of the symbols' domain (a branch of a ``Piecewise``, say).
+    display
+        The step's compact form for documents (LaTeX, or a SymPy relation in tensor notation) where
+        the relation is checked written out in the entries of general matrices; never checked.
     """
 
     relation: sp.Basic
@@ -74,6 +77,7 @@ class Step:
     solves: sp.Basic | None = None
     ode: tuple[sp.Basic, Mapping[sp.Basic, sp.Basic]] | None = None
     spot: Mapping[sp.Symbol, tuple[float, float]] | None = None
+    display: sp.Basic | str | None = None
 
 
 @dataclass(frozen=True)
@@ -381,7 +385,8 @@ class Derivation:
         relation, its kind and direction included.
     display
         Optional compact form of ``result`` for documents (matrix notation for a result that is
-        checked written out in the entries of general matrices); never used for checking.
+        checked written out in the entries of general matrices, named sub-expressions for a long
+        one); never used for checking. ``printed_display``: the same for the printed form.
     measured
         The quantity whose values a check's ``(closed, reference)`` reference holds: by default
         the result's left side as built (the name the chapter gives it). Kept apart from
@@ -406,7 +411,8 @@ class Derivation:
     checks: tuple[Check, ...] = ()
     reading: sp.Basic | None = None
     agreement: Callable[[sp.Basic, sp.Basic], bool] | None = field(default=None, repr=False)
-    display: sp.Basic | None = field(default=None, repr=False)
+    display: sp.Basic | str | None = field(default=None, repr=False)
+    printed_display: sp.Basic | str | None = field(default=None, repr=False)
     measured: sp.Basic | None = field(default=None, repr=False)
     numerics: tuple[tuple[sp.Basic, sp.Basic | None], ...] = field(default=(), repr=False)
 
@@ -816,8 +822,12 @@ def definition(
     reason: str,
     note: str = "",
     assumptions: tuple[str, ...] | None = None,
+    display: str | None = None,
 ) -> Derivation:
-    """A record the chapter states and nothing derives: one premise step, verdict ``definition``."""
+    """A record the chapter states and nothing derives: one premise step, verdict ``definition``.
+
+    ``display`` is its typeset form where the relation, written out, is no textbook display.
+    """
     return Derivation(
         label=label,
         title=title,
@@ -828,6 +838,7 @@ def definition(
         printed=relation,
         verdict="definition",
         note=note,
+        display=display,
     )
 
 

@@ -591,7 +591,7 @@ def call_as(
 
 
 def solve_ivp_strict(rhs: Callable[..., Any], span: tuple[float, float], y0: Any, **kwargs: Any) -> Any:
-    """scipy ``solve_ivp`` (DOP853, rtol 1e-12 unless overridden) that raises when it fails."""
+    """``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-12 unless overridden) that raises when it fails."""
     from scipy.integrate import solve_ivp
 
     options = {"method": "DOP853", "rtol": 1e-12, "atol": 1e-14}

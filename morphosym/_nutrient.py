@@ -177,7 +177,7 @@ def line_nutrient(length: float, D: float, Q: float, u0: float, phase: int | Non
 
 
 def sphere_nutrient(radius: float, D: float, Q: float, Ub: float, phase: int | None = None) -> NutrientState:
-    """Quasi-static nutrient in a ball of ``radius``: D (r² u')'/r² = Q, u(radius) = Ub.
+    """Quasi-static nutrient in a ball of ``radius``: D (r² u')'/r² = Q, u(radius) = U_b.
 
     Solved for v = r u, for which the spherical operator is v'' = r Q/D: v(0) = 0 (u finite at the
     centre) while u(0) >= 0 (or when ``phase=1`` forces it); else a necrotic core where u = u' = 0

@@ -138,7 +138,7 @@ _PROSE_PATTERN = re.compile(
 
 def latex(expr: sp.Basic) -> str:
     """LaTeX of a SymPy expression in the chapter's notation (σ*, α*, L₀ …)."""
-    return sp.latex(expr, symbol_names=LATEX_NAMES)
+    return sp.latex(expr, symbol_names=LATEX_NAMES, ln_notation=True)
 
 
 def pretty(expr: sp.Basic) -> str:

@@ -497,7 +497,8 @@ def momentum_local() -> Derivation:
         checks=(
             _check(
                 "the integral law (1.40), time-integrated on a material interval of a 1D body moved by "
-                "solve_ivp, random smooth fields, Gauss-Legendre quadrature; against ∫∫ (lhs − rhs) dx dt of "
+                "SciPy ODE integration, random smooth fields, Gauss-Legendre quadrature; against ∫∫ "
+                "(lhs − rhs) dx dt of "
                 "the record",
                 _run_momentum,
                 _BODY_SPACE,
@@ -597,6 +598,9 @@ def angular_momentum() -> Derivation:
                 _eq(_cross(v, v) + _cross(x, v_dot), _cross(x, v_dot)),
                 "(x × v)˙ = ẋ × v + x × v̇ = x × v̇, since ẋ = v: with Reynolds and the mass balance the "
                 "left side is ∫ (ρ x×v̇ + γρ x×v) dV and the compliant term cancels",
+                display=r"\dot{\mathbf{x}} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
+                r" = \mathbf{v} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
+                r" = \mathbf{x} \times \dot{\mathbf{v}}",
             ),
             Step(
                 _eq(moment_flux - _cross(x, divergence)[0], T[2, 1] - T[1, 2]),
@@ -686,7 +690,8 @@ def energy_integral() -> Derivation:
         checks=(
             _check(
                 "a lattice of conducting cells (heat flows from hot to cold, k > 0), growing and heated, "
-                "with its energy bookkept cell by cell (solve_ivp): the change of a segment's energy against "
+                "with its energy bookkept cell by cell (SciPy ODE integration): the change of a "
+                "segment's energy against "
                 "the record integrated in time",
                 _run_energy_lattice,
                 {"seed": (0.0, 1.0), "length": (0.5, 3.0), "k": (0.1, 2.0), "t_end": (0.2, 2.0)},
@@ -694,7 +699,8 @@ def energy_integral() -> Derivation:
             ),
             _check(
                 "consistency with the local laws: 1D body, b from (1.41) and r from (1.44), the integrals of "
-                "(1.43) at each time by Gauss-Legendre on the interval moved by solve_ivp; ∫ d(E+K)/dt dt "
+                "(1.43) at each time by Gauss-Legendre on the interval moved by SciPy ODE "
+                "integration; ∫ d(E+K)/dt dt "
                 "against E + K at the ends",
                 _run_energy_integral,
                 _BODY_SPACE,
@@ -738,6 +744,10 @@ def local_energy_balance() -> Derivation:
                     (vf.T * div_T3)[0] + sum(T_sym[i, j] * grad_v[i, j] for i in range(3) for j in range(3)),
                 ),
                 "∇·(Tv) = v·(∇·T) + T : ∇v for symmetric T, on explicit fields (∮ n·Tv dA = ∫ ∇·(Tv) dV)",
+                display=(
+                    r"\nabla\cdot(\mathbf{T}\mathbf{v}) = \mathbf{v}\cdot(\nabla\cdot\mathbf{T}) + "
+                    r"\mathbf{T} : \nabla\mathbf{v}"
+                ),
             ),
             Step(
                 _eq(_GRAD_V, _F_DOT * _F_INV),
@@ -780,7 +790,8 @@ def local_energy_balance() -> Derivation:
         checks=(
             _check(
                 "1D body, b from (1.41): the residual of the integral law (1.43, outward flux), "
-                "time-integrated on the interval moved by solve_ivp, against ∫∫ (lhs − rhs) dx dt of the "
+                "time-integrated on the interval moved by SciPy ODE integration, against ∫∫ (lhs − "
+                "rhs) dx dt of the "
                 "record",
                 _run_energy_local,
                 _BODY_SPACE,
@@ -855,7 +866,7 @@ def local_entropy_imbalance() -> Derivation:
             _check(
                 "1D body at admissible states (a random positive entropy production, the heat supply it "
                 "needs): the slack of the integral imbalance (1.45), time-integrated on the interval moved "
-                "by solve_ivp, against ∫∫ of the record's slack",
+                "by SciPy ODE integration, against ∫∫ of the record's slack",
                 _run_entropy_local,
                 _BODY_SPACE,
                 tolerance=1e-9,

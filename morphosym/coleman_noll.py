@@ -384,6 +384,10 @@ def chain_rule() -> Derivation:
             Step(
                 _eq(sp.diff(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
                 "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
+                display=(
+                    r"\frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big) = \sum_{k=1}^{13} \frac{"
+                    r"\partial\Psi}{\partial a_k}\,\dot{a}_k"
+                ),
             ),
             Step(
                 sp.Eq(psi_dot, rule),
@@ -495,6 +499,13 @@ def regrouped_left() -> Derivation:
                     _LEFT_56,
                 ),
                 "ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇ with ψ̇ from (1.54), regrouped by rate",
+                display=(
+                    r"\begin{aligned}&\rho_r\dot{\psi} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{"
+                    r"\mathbf{A}} + \rho_r\eta\dot{\theta} \\ &\quad= \Big(\rho_r\frac{\partial\Psi}{\partial"
+                    r"\mathbf{A}} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}} + \rho_r"
+                    r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)\dot{\theta} + \rho_r\frac{\partial"
+                    r"\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}\end{aligned}"
+                ),
                 using=((psi_dot, rule),),
             ),
             Step(
@@ -588,6 +599,11 @@ def regrouped_inequality() -> Derivation:
             Step(
                 _eq(stress_power, power_split),
                 "(1.55) divided by J: T : Ḟ F⁻¹ = T A⁻ᵀ : Ȧ + Aᵀ T A⁻ᵀ : Ġ G⁻¹",
+                display=(
+                    r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1} = \mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{A}} + \mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                ),
                 premise=True,
             ),
             Step(
@@ -597,6 +613,13 @@ def regrouped_inequality() -> Derivation:
                     - (rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot),
                 ),
                 "the slack of (1.53) over J_G is the right side of (1.57) minus Λ (before the chain rule)",
+                display=(
+                    r"\begin{aligned}\frac{s_{(1.53)}}{J_G} &= \mathbf{A}^{\mathsf{T}} J_A\mathbf{T}"
+                    r"\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1} - \frac{J_A}{\theta}\,"
+                    r"\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta} \\ &\quad - \big(\rho_r\dot{\psi} - J_A"
+                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{A}} + \rho_r\eta\dot{\theta}\big)"
+                    r"\end{aligned}"
+                ),
                 using=((stress_power, power_split),),
             ),
             Step(
@@ -691,7 +714,17 @@ def independent_process() -> Derivation:
         note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
         "respect to X.",
         assumptions=(
-            "The underlined values are arbitrary; one entry of A stands for all nine (each is affine in t).",
+            "The underlined values are arbitrary constants; each of the nine entries of A is affine in t "
+            "(checked with one entry standing for all nine).",
+        ),
+        display=(
+            r"\begin{aligned}"
+            r" \mathbf{A}(\mathbf{X}, t) &= \underline{\mathbf{A}}"
+            r" + (t - t_0)\,\underline{\dot{\mathbf{A}}}, \\"
+            r" \theta(\mathbf{X}, t) &= \underline{\theta} + (t - t_0)\,\underline{\dot{\theta}}"
+            r" + \bigl[\underline{\nabla\theta} + (t - t_0)\,\underline{\nabla\dot{\theta}}\bigr]"
+            r" \cdot (\mathbf{X} - \mathbf{X}_0)"
+            r" \end{aligned}"
         ),
     )
 
@@ -725,26 +758,65 @@ def _run_values_59(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return closed, reference
 
 
+#: θ of (1.58), an operator applied and evaluated at (X0, t0), as a display (format op, value)
+_THETA_AT = (
+    r"{op}\big[\underline{{\theta}} + (t - t_0)\,\underline{{\dot{{\theta}}}}"
+    r" + \big(\underline{{\nabla\theta}} + (t - t_0)\,\underline{{\nabla\dot{{\theta}}}}\big)"
+    r" \cdot (\mathbf{{X}} - \mathbf{{X}}_0)\big]_{{(\mathbf{{X}}_0,\, t_0)}} = {value}"
+)
+
+
+_A_AT = (
+    r"{op}\big[\underline{{\mathbf{{A}}}} + (t - t_0)\,\underline{{\dot{{\mathbf{{A}}}}}}\big]"
+    r"_{{(\mathbf{{X}}_0,\, t_0)}} = {value}"
+)
+
+
 @chapter.register("1.59")
 def process_values() -> Derivation:
     """At (X0, t0) the process (1.58) takes the prescribed A, Ȧ, θ, θ̇, ∇θ and ∇θ̇ (1.59)."""
     A_field, theta_field = _fields_58()
     at = {_tt: _t0, **dict(zip(_X, _X0, strict=True))}
     grad = [sp.diff(theta_field, x) for x in _X]
+
+    def _there(expr: sp.Basic) -> sp.Basic:  # the field evaluated at (X0, t0), shown unevaluated
+        return sp.Subs(expr, tuple(at), tuple(at.values()))
+
     return Derivation(
         label="1.59",
         title="The process takes the prescribed values: they are independent",
         section="1.3.5",
         assumptions=("The fields (1.58).",),
         steps=(
-            Step(_eq(A_field.subs(at), _under["A"]), "A(X0, t0) = A"),
-            Step(_eq(sp.diff(A_field, _tt).subs(at), _under["A_dot"]), "Ȧ(X0, t0) = Ȧ"),
-            Step(_eq(theta_field.subs(at), _under["theta"]), "θ(X0, t0) = θ"),
-            Step(_eq(sp.diff(theta_field, _tt).subs(at), _under["theta_dot"]), "θ̇(X0, t0) = θ̇"),
-            Step(_eq(sp.Matrix(grad).subs(at), sp.Matrix(_g_u)), "∇θ(X0, t0) = ∇θ"),
             Step(
-                _eq(sp.Matrix([sp.diff(g, _tt) for g in grad]).subs(at), sp.Matrix(_gd_u)),
+                _eq(_there(A_field), _under["A"]),
+                "A(X0, t0) = A",
+                display=_A_AT.format(op="", value=r"\underline{\mathbf{A}}"),
+            ),
+            Step(
+                _eq(_there(sp.Derivative(A_field, _tt)), _under["A_dot"]),
+                "Ȧ(X0, t0) = Ȧ",
+                display=_A_AT.format(op=r"\partial_t", value=r"\underline{\dot{\mathbf{A}}}"),
+            ),
+            Step(
+                _eq(_there(theta_field), _under["theta"]),
+                "θ(X0, t0) = θ",
+                display=_THETA_AT.format(op="", value=r"\underline{\theta}"),
+            ),
+            Step(
+                _eq(_there(sp.Derivative(theta_field, _tt)), _under["theta_dot"]),
+                "θ̇(X0, t0) = θ̇",
+                display=_THETA_AT.format(op=r"\partial_t", value=r"\underline{\dot{\theta}}"),
+            ),
+            Step(
+                _eq(_there(sp.Matrix(grad)), sp.Matrix(_g_u)),
+                "∇θ(X0, t0) = ∇θ",
+                display=_THETA_AT.format(op=r"\nabla", value=r"\underline{\nabla\theta}"),
+            ),
+            Step(
+                _eq(_there(sp.Matrix([sp.diff(g, _tt) for g in grad])), sp.Matrix(_gd_u)),
                 "∇θ̇(X0, t0) = ∇θ̇",
+                display=_THETA_AT.format(op=r"\partial_t\nabla", value=r"\underline{\nabla\dot{\theta}}"),
             ),
             Step(
                 sp.Eq(_grad_rate_1, _gd_u[0]),
@@ -816,17 +888,20 @@ def coleman_noll() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.diff(_LEFT_56, theta_dot, 2), 0),
+                _eq(sp.Derivative(_LEFT_56, theta_dot, 2), 0),
                 "the inequality is affine in each rate (no second derivative): Λ = c·rates with the right "
                 "side independent of the rates",
+                display=r"\frac{\partial^2 \Lambda}{\partial \dot{\theta}^2} = 0",
             ),
             Step(
-                _eq(slack.subs(x, Ad_choice), -1),
+                _eq(sp.Subs(slack, x, Ad_choice), -1),
                 "if a coefficient c ≠ 0, the rate x = −(d + 1)/c makes the slack d + c x = −1 < 0",
             ),
             Step(
-                _eq(sp.diff(-_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
+                _eq(-sp.Derivative(_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
                 "so every coefficient vanishes; the θ̇ one: −ρ_r(∂Ψ/∂θ + η) = 0",
+                display=r"-\frac{\partial \Lambda}{\partial \dot{\theta}} = -\rho_r"
+                r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)",
             ),
             Step(
                 _eq(
@@ -834,6 +909,10 @@ def coleman_noll() -> Derivation:
                 ),
                 "the Ȧ_ij ones: ρ_r ∂Ψ/∂A_ij = J_A (T A⁻ᵀ)_ij, i.e. P_r = ∂Ψ/∂A (ρ_r = 1); the ∇θ̇ ones: "
                 "∂Ψ/∂∇θ = 0",
+                display=(
+                    r"\frac{\partial\Lambda}{\partial\dot{A}_{ij}} = \rho_r\frac{\partial\Psi}{"
+                    r"\partial A_{ij}} - J_A\big(\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big)_{ij}"
+                ),
             ),
             Step(_eq(eta, -Psi_theta), "solve the θ̇ coefficient for η", solves=sp.Eq(Psi_theta + eta, 0)),
         ),
@@ -898,6 +977,11 @@ def reduced_inequality() -> Derivation:
                     _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad),
                 ),
                 "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
+                display=(
+                    r"\Lambda\Big|_{\eta = -\partial\Psi/\partial\theta,\ \partial\Psi/\partial\nabla"
+                    r"\theta = 0} = \Big(\rho_r\frac{\partial\Psi}{\partial\mathbf{A}} - J_A\mathbf{T}"
+                    r"\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
+                ),
             ),
             Step(
                 _eq(left_56, 0),
@@ -907,6 +991,10 @@ def reduced_inequality() -> Derivation:
             Step(
                 _eq(_double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_M, _L)),
                 "Aᵀ J_A T A⁻ᵀ = Aᵀ P_r = M_r",
+                display=(
+                    r"\mathbf{A}^{\mathsf{T}} J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}"
+                    r"\mathbf{G}^{-1} = \mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                ),
                 using=tuple(zip(M_entries, _A.T * J_A * _T * _A_inv.T, strict=True)),
             ),
             Step(
@@ -992,10 +1080,18 @@ def mandel_stress() -> Derivation:
                 _eq((_A.T * _T * _A_inv.T).trace(), _T.trace()),
                 "M_r is similar to J_A T: tr M_r = J_A tr T, and its eigenvalues are J_A times those of T; "
                 "so M_r = T ≠ 0 forces J_A = 1",
+                display=(
+                    r"\operatorname{tr}\big(\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                    r"\big) = \operatorname{tr}\mathbf{T}"
+                ),
             ),
             Step(
                 _eq((_A.T * T_sym - T_sym * _A.T).T, T_sym * _A - _A * T_sym),
                 "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
+                display=(
+                    r"\big(\mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}"
+                    r"\big)^{\mathsf{T}} = \mathbf{T}\mathbf{A} - \mathbf{A}\mathbf{T}"
+                ),
             ),
             Step(
                 _eq(_MANDEL_MINUS_T, difference),

@@ -23,7 +23,10 @@ import sympy as sp
 from ._checks import sampled_check as _check
 from ._derivation import Derivation, Step, chapter, definition
 from ._numeric import Parameter
-from .symbols import I1, I2, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
+from .symbols import I1, I2, _symbol, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
+
+_T11 = _symbol("T11", "T_{11}", "T₁₁", real=True)  #: the axial entry of the Cauchy stress
+_T22 = _symbol("T22", "T_{22}", "T₂₂", real=True)  #: a lateral entry
 
 __all__ = [
     "ENERGIES",
@@ -434,7 +437,7 @@ def hyperelastic_stress() -> Derivation:
         relation,
         "the constitutive law of an incompressible hyperelastic solid",
         note="For an isotropic W(I1, I2) of B = A Aᵀ the chain rule (∂I1/∂A = 2A, ∂I2/∂A = 2(I1 A − B A)) "
-        "gives T = 2 W₁ B + 2 W₂ (I1 B − B²) − p 1: constitutive.cauchy_stress(W, A).",
+        "gives T = 2 W₁ B + 2 W₂ (I1 B − B²) − p 1, which the constitutive module evaluates for any W.",
         assumptions=(
             "Hyperelastic and isothermal: W = W(A); incompressible, det A = 1, enforced by the "
             "Lagrange multiplier p.",
@@ -503,8 +506,16 @@ def neo_hookean_uniaxial() -> Derivation:
         ),
         steps=(
             Step(sp.Eq(sp.Symbol("det A"), A.det()), "incompressible: det A = 1", premise=True),
-            Step(sp.Eq(stress[0, 0], 2 * mu * alpha**2 - pressure, evaluate=False), "T11 from (1.48)"),
-            Step(sp.Eq(stress[1, 1], lateral - pressure, evaluate=False), "T22 = T33 from (1.48)"),
+            Step(
+                sp.Eq(_T11, 2 * mu * alpha**2 - pressure),
+                "T11 from (1.48)",
+                using=((_T11, stress[0, 0]),),
+            ),
+            Step(
+                sp.Eq(_T22, lateral - pressure),
+                "T22 = T33 from (1.48)",
+                using=((_T22, stress[1, 1]),),
+            ),
             Step(sp.Eq(pressure, lateral), "free lateral faces: T22 = 0", solves=sp.Eq(stress[1, 1], 0)),
             Step(
                 sp.Eq(sigma, law),
@@ -519,7 +530,7 @@ def neo_hookean_uniaxial() -> Derivation:
         "uniaxial tension gives σ = 2µ (α² − 1/α). §1.2 uses σ = µ (α² − α⁻¹) (1.18b, 1.19, 1.21), "
         "which is W = µ/2 (I1 − 3): µ the shear modulus. The Fig 1.5 caption's σ = µ/3 (α² − 1/α) is "
         "W = µ/6 (I1 − 3): its µ is Young's modulus E = 3 × shear modulus (slope dσ/dα = µ at α = 1). "
-        "The three agree if (1.49) reads W = µ/2 (I1 − 3), the usual form, with µ_Fig1.5 = 3µ; as "
+        "The three agree if (1.49) reads W = µ/2 (I1 − 3), the usual form, with Fig 1.5's µ equal to 3µ; as "
         "printed, (1.49) is inconsistent with §1.2 by a factor 2.",
         parameters=(
             Parameter(alpha, 0, math.inf, meaning="stretch alpha > 0"),

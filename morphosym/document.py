@@ -20,10 +20,11 @@ from typing import Any
 
 import sympy as sp
 
-from . import __version__
+from . import __version__, _typeset
 from ._checks import Verification
 from ._derivation import Derivation, StepCheck, chapter
-from ._printing import latex, pretty, prose_latex
+from ._printing import latex, pretty
+from ._prose import prose_latex
 
 __all__ = ["BuildResult", "build", "derivations_tex", "errata_records", "verification_record"]
 
@@ -57,9 +58,6 @@ FIGURE_AFTER: dict[str, tuple[str, str]] = {
 }
 
 _TEMPLATE = Path(__file__).resolve().parents[1] / "docs" / "template" / "derivations.tex"
-_LONG = 150  # LaTeX characters above which a display is broken over lines and fitted
-_TOO_LONG = 1500  # above which a relation written out in entries is not printed at all
-_LINE = 150  # LaTeX characters per broken line
 
 
 # ============================================================================ verifying, in parallel
@@ -183,7 +181,9 @@ def errata_records(records: Iterable[Derivation] | None = None) -> list[dict[str
                 "title": d.title,
                 "section": d.section,
                 "kind": d.verdict,
-                "printed": pretty(d.printed) if len(latex(d.printed)) < _TOO_LONG else "(see the record)",
+                "printed": pretty(d.printed)
+                if len(latex(d.printed)) < _typeset.TOO_LONG
+                else "(see the record)",
                 "printed_latex": latex(d.printed),
                 "derived": pretty(corrected),
                 "derived_latex": latex(corrected),
@@ -227,81 +227,8 @@ def errata_markdown(errata: list[dict[str, str]]) -> str:
 
 
 # ============================================================================ LaTeX
-_RELATIONS = {
-    sp.Equality: "=",
-    sp.LessThan: r"\leq",
-    sp.GreaterThan: r"\geq",
-    sp.StrictLessThan: "<",
-    sp.StrictGreaterThan: ">",
-}
-
-
-def _terms(side: sp.Basic) -> list[str]:
-    """The terms of a sum as signed LaTeX pieces, grouped into lines of about ``_LINE`` characters."""
-    terms = side.as_ordered_terms() if isinstance(side, sp.Add) else [side]
-    lines, current = [], ""
-    for index, term in enumerate(terms):
-        text = latex(term)
-        piece = text if index == 0 else (f"- {text[1:].lstrip()}" if text.startswith("-") else f"+ {text}")
-        if current and len(current) + len(piece) > _LINE:
-            lines.append(current)
-            current = ""
-        current += (" " if current else "") + piece
-    lines.append(current)
-    return lines
-
-
-def _broken(expr: sp.Basic) -> str | None:
-    """A relation with a long sum on either side, broken into aligned lines of terms."""
-    relation = _RELATIONS.get(type(expr))
-    if relation is None or not (isinstance(expr.lhs, sp.Add) or isinstance(expr.rhs, sp.Add)):
-        return None
-    left, right = _terms(expr.lhs), _terms(expr.rhs)
-    if len(left) == 1 and len(right) == 1:
-        return None
-    rows = [f"&{line}" if i == 0 else f"&\\quad {line}" for i, line in enumerate(left)]
-    rows += [f"&{relation} {line}" if i == 0 else f"&\\qquad {line}" for i, line in enumerate(right)]
-    return "\\begin{aligned}\n  " + " \\\\\n  ".join(rows) + "\n\\end{aligned}"
-
-
-def _fit(math: str) -> str:
-    """Display math scaled down to the line width only where it is wider (graphicx)."""
-    return r"\resizebox{\ifdim\width>\linewidth\linewidth\else\width\fi}{!}{$\displaystyle " + math + "$}"
-
-
-def _math(expr: sp.Basic, label: str) -> str | None:
-    """The LaTeX of a displayed relation: as is, broken over lines and fitted to the line width, or
-    None where it is too long to print (a relation written out in the entries of matrices)."""
-    text = latex(expr)
-    if len(text) <= _LONG:
-        return text
-    if len(text) > _TOO_LONG:
-        return None
-    broken = _broken(expr)
-    return _fit(broken if broken is not None else text)
-
-
-def _too_long(expr: sp.Basic, label: str) -> str:
-    size = f"{len(latex(expr)):,}"
-    return (
-        r"\emph{Written out in the entries of general $3\times3$ matrices (" + size + r" characters of "
-        r"LaTeX): too long to print; \texttt{morphosym show " + label + r"} prints it.}"
-    )
-
-
-def _display(expr: sp.Basic, label: str) -> str:
-    math = _math(expr, label)
-    return f"\\[ {math} \\]" if math is not None else _too_long(expr, label)
-
-
-def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
-    out = [r"\paragraph{Derivation}", r"\begin{enumerate}"]
-    for i, step in enumerate(d.steps, start=1):
-        status = checks[i].status if i in checks else ""
-        out.append(f"  \\item {prose_latex(step.reason)} \\hfill{{\\small [{status}]}}")
-        out.append(f"  {_display(step.relation, d.label)}")
-    out.append(r"\end{enumerate}")
-    return out
+def _display(tex: str) -> str:
+    return f"\\[ {tex} \\]"
 
 
 def _fmt(value: float) -> str:
@@ -314,12 +241,36 @@ def _fmt(value: float) -> str:
     return f"{mantissa}\\times 10^{{{int(exponent)}}}"
 
 
+def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
+    """The derivation as numbered steps; the last one, the result, boxed and tagged."""
+    out = [r"\paragraph{Derivation}", r"\begin{enumerate}"]
+    for i, step in enumerate(d.steps, start=1):
+        status = checks[i].status if i in checks else ""
+        out.append(f"  \\item {prose_latex(step.reason, d.section, d.label)} \\hfill{{\\small [{status}]}}")
+        if i == len(d.steps):
+            tex, entrywise = _typeset.result_math(d)
+            out += [
+                r"  \begin{equation}",
+                f"    \\boxed{{{tex}}} \\tag{{{d.label}}}",
+                r"  \end{equation}",
+            ]
+            if entrywise or step.display is not None:
+                out.append(f"  ({_typeset.ENTRYWISE}.)")
+            continue
+        tex, entrywise = _typeset.step_math(step)
+        out.append(f"  {_display(tex)}")
+        if entrywise:
+            out.append(f"  ({_typeset.ENTRYWISE}.)")
+    out.append(r"\end{enumerate}")
+    return out
+
+
 def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | None) -> str:
     checks = {c.index: c for c in d.verify_steps()}
-    result_math = _math(_shown(d), d.label) or r"\text{(too long to print: morphosym show " + d.label + ")}"
+    title = prose_latex(d.title, d.section, d.label)
     out = [
-        f"\\subsubsection*{{({d.label}) {prose_latex(d.title)}}}",
-        f"\\addcontentsline{{toc}}{{subsubsection}}{{({d.label}) {prose_latex(d.title)}}}",
+        f"\\subsubsection*{{({d.label}) {title}}}",
+        f"\\addcontentsline{{toc}}{{subsubsection}}{{({d.label}) {title}}}",
         f"\\label{{eq:{d.label}}}",
         f"Verdict: \\verdict{{{d.verdict}}}"
         + (f" (see the \\hyperref[err:{d.label}]{{errata}})" if d.verdict in ("erratum", "ambiguous") else "")
@@ -327,34 +278,30 @@ def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | 
     ]
     if d.assumptions:
         out += [r"\paragraph{Assumptions}", r"\begin{itemize}"]
-        out += [f"  \\item {prose_latex(a)}" for a in d.assumptions]
+        out += [f"  \\item {prose_latex(a, d.section, d.label)}" for a in d.assumptions]
         out.append(r"\end{itemize}")
     out += _step_lines(d, checks)
-    out += [
-        r"\paragraph{Result}",
-        r"\begin{equation}",
-        f"  \\boxed{{{result_math}}} \\tag{{{d.label}}}",
-        r"\end{equation}",
-    ]
-    if d.display is not None:
-        out.append(
-            "(In matrix notation; the result is checked written out in the entries of general matrices.)"
-        )
-    if d.printed is None:
+    printed = _typeset.printed_math(d)
+    if printed is None:
         out += [r"\paragraph{Printed in the chapter} Not printed: derived here (verdict \verdict{derived})."]
+    elif d.printed == d.result:
+        out += [r"\paragraph{Printed in the chapter} As derived: the same relation."]
     else:
-        out += [r"\paragraph{Printed in the chapter}", _display(d.printed, d.label)]
+        out += [r"\paragraph{Printed in the chapter}", _display(printed[0])]
+        if printed[1]:
+            out.append(f"({_typeset.ENTRYWISE}.)")
     if d.reading is not None:
-        out += ["Reading taken:", _display(d.reading, d.label)]
+        out += ["Reading taken:", _display(_typeset.math(d.reading))]
     if d.note:
-        out.append(f"\\paragraph{{Note}} {prose_latex(d.note)}")
+        out.append(f"\\paragraph{{Note}} {prose_latex(d.note, d.section, d.label)}")
     if verification.reports:
         out += [r"\paragraph{Independent check}", r"\begin{itemize}"]
         for report in verification.reports:
             status = "passed" if report.passed else r"\textbf{FAILED}"
             out.append(
-                f"  \\item {prose_latex(report.method)}: largest relative error "
-                f"${_fmt(report.max_rel_error)}$ (tolerance ${_fmt(report.tolerance)}$), {status}."
+                f"  \\item {prose_latex(report.method, d.section, d.label)}: largest relative error "
+                f"${_fmt(report.max_rel_error)}$ (tolerance ${_fmt(report.tolerance)}$, {report.precision}), "
+                f"{status}."
             )
         out.append(r"\end{itemize}")
     if figure is not None:
@@ -371,7 +318,8 @@ def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | 
 
 def _errata_section(records: list[Derivation]) -> str:
     out = [
-        r"\section{Errata}",
+        r"\section*{Errata}",
+        r"\addcontentsline{toc}{section}{Errata}",
         r"\label{sec:errata}",
         "What the chapter prints wrong (\\verdict{erratum}) or ambiguously (\\verdict{ambiguous}), with the "
         "derived form. Damage done by the text extraction of the chapter (lost parentheses, primes, "
@@ -380,15 +328,21 @@ def _errata_section(records: list[Derivation]) -> str:
     for d in records:
         if d.verdict not in ("erratum", "ambiguous"):
             continue
-        corrected = d.reading if d.verdict == "ambiguous" and d.reading is not None else _shown(d)
+        printed = _typeset.printed_math(d)
+        corrected = (
+            _typeset.math(d.reading)
+            if d.verdict == "ambiguous" and d.reading is not None
+            else _typeset.result_math(d)[0]
+        )
         out += [
-            f"\\subsection*{{\\hyperref[eq:{d.label}]{{({d.label})}} {prose_latex(d.title)}}}",
+            f"\\subsection*{{\\hyperref[eq:{d.label}]{{({d.label})}} "
+            f"{prose_latex(d.title, d.section, d.label)}}}",
             f"\\label{{err:{d.label}}}",
             f"\\verdict{{{d.verdict}}}, section {d.section}. Printed:",
-            _display(d.printed, d.label),
+            _display(printed[0] if printed else ""),
             "Derived:" if d.verdict == "erratum" else "Reading taken:",
-            _display(corrected, d.label),
-            prose_latex(d.note),
+            _display(corrected),
+            prose_latex(d.note, d.section, d.label),
         ]
     return "\n".join(out) + "\n"
 
@@ -428,10 +382,12 @@ def derivations_tex(
     for d in records:
         top = ".".join(d.section.split(".")[:2])
         if top != current_top:
-            body.append(f"\\section{{{prose_latex(SECTIONS.get(top, top))}}}")
+            heading = f"{top} {prose_latex(SECTIONS.get(top, top))}"
+            body += [f"\\section*{{{heading}}}", f"\\addcontentsline{{toc}}{{section}}{{{heading}}}"]
             current_top, current_sub = top, ""
         if d.section != current_sub and d.section != top:
-            body.append(f"\\subsection{{\\S{d.section} {prose_latex(SECTIONS.get(d.section, d.section))}}}")
+            heading = f"{d.section} {prose_latex(SECTIONS.get(d.section, d.section))}"
+            body += [f"\\subsection*{{{heading}}}", f"\\addcontentsline{{toc}}{{subsection}}{{{heading}}}"]
             current_sub = d.section
         body.append(_entry(d, verifications[d.label], FIGURE_AFTER.get(d.label)))
     body.append(_errata_section(records))

@@ -17,41 +17,28 @@ import numpy as np
 
 from . import _nutrient, tumour
 from ._derivation import chapter
+from .style import COLUMN, DOUBLE, MARKERS, PALETTE, house_style, styled
+from .style import figure as house_figure
 
 # fixed metadata: no dates, no version strings, so that the files are reproducible byte for byte
 _PNG_METADATA = {"Software": None}
 _PDF_METADATA = {"Creator": None, "Producer": None, "CreationDate": None}
 
 
-def _pyplot() -> Any:
-    import matplotlib
+@styled
+def figure_1_3() -> Any:
+    """Fig 1.3: u(r)/U_b against r/b_cr for b < b_cr, b = b_cr and b > b_cr (1.16a, 1.16c, 1.16d)."""
+    from matplotlib.patches import Patch
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    plt.rcParams.update(
-        {
-            "svg.hashsalt": "morphosym",
-            "font.size": 10,
-            "axes.grid": True,
-            "grid.alpha": 0.3,
-            "figure.dpi": 100,
-            "savefig.dpi": 150,
-        }
-    )
-    return plt
-
-
-def figure_1_3(plt: Any) -> Any:
-    """Fig 1.3: u(r)/Ub against r/b_cr for b < b_cr, b = b_cr and b > b_cr (1.16a, 1.16c, 1.16d)."""
     D_, Q_, Ub_ = 1.0, 1.0, 1.0
     critical = float(tumour.sphere_critical_radius(D_, Q_, Ub_))
-    figure, axes = plt.subplots(figsize=(8.0, 4.0))
-    for factor, style, name in (
-        (0.6, "-", "(i) b = 0.6 b_cr"),
-        (1.0, "--", "(ii) b = b_cr"),
-        (2.0, "-.", "(iii) b = 2 b_cr"),
-    ):
+    figure, panels = house_figure(DOUBLE, 2.3, 1, 3)
+    cases = (
+        (0.6, r"(i) $b = 0.6\,b_{\mathrm{cr}}$"),
+        (1.0, r"(ii) $b = b_{\mathrm{cr}}$"),
+        (2.0, r"(iii) $b = 2\,b_{\mathrm{cr}}$"),
+    )
+    for axes, colour, (factor, name) in zip(panels, PALETTE[:3], cases, strict=True):
         radius = factor * critical
         where = np.linspace(0.0, radius, 201)
         if factor <= 1.0:
@@ -63,26 +50,29 @@ def figure_1_3(plt: Any) -> Any:
             closed = np.zeros_like(where)
             closed[rim] = chapter["1.16c"].twin(r=where[rim], rho=core, D=D_, Q=Q_)
             numeric = tumour.sphere._bvp_sphere(radius, D_, Q_, Ub_, necrotic=True)
-            axes.axvspan(0.0, core / critical, color="0.85", zorder=0, label="necrotic core of (iii)")
-        line = axes.plot(where / critical, closed / Ub_, style, label=f"{name}: closed form")[0]
+            axes.axvspan(0.0, core / critical, color="0.88", zorder=0, lw=0)
+        axes.plot(where / critical, closed / Ub_, "-", color=colour)
         marks = np.linspace(0.0, radius, 11)
-        axes.plot(
-            marks / critical,
-            numeric(marks) / Ub_,
-            "o",
-            color=line.get_color(),
-            fillstyle="none",
-            label=f"{name}: solve_bvp",
-        )
-    axes.set_xlabel(r"radius $r/b_{cr}$, $b_{cr} = \sqrt{6 D U_b / Q}$")
-    axes.set_ylabel(r"nutrient $u/U_b$")
-    axes.set_title("Fig 1.3: nutrient in spheres of three sizes")
-    axes.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
-    figure.tight_layout()
+        axes.plot(marks / critical, numeric(marks) / Ub_, color=colour, **MARKERS)
+        axes.set_title(name)
+        axes.set_xlim(0.0, factor * 1.02)
+        axes.set_ylim(-0.02, 1.05)
+        axes.set_xlabel(r"$r/b_{\mathrm{cr}}$")
+    panels[0].set_ylabel(r"nutrient $u/U_b$")
+    handles = [
+        panels[0].plot([], [], "-", color="0.2", label="closed form (1.16a, c, d)")[0],
+        panels[0].plot([], [], color="0.2", label="BVP collocation (SciPy)", **MARKERS)[0],
+        Patch(color="0.88", label="necrotic core, $u = 0$"),
+    ]
+    panels[0].legend(handles=handles, loc="lower left")
+    figure.suptitle(
+        r"Fig 1.3: nutrient in spheres of three sizes, $b_{\mathrm{cr}} = \sqrt{6 D U_b / Q}$", fontsize=9
+    )
     return figure
 
 
-def figure_1_5(plt: Any) -> Any:
+@styled
+def figure_1_5() -> Any:
     """Fig 1.5: n(t) and l(t) of the layered tumour, neo-Hookean µ_i = −σ* (1.26)–(1.32)."""
     solution = tumour.layered()
     times = np.linspace(0.0, solution.t_end, 401)
@@ -90,31 +80,34 @@ def figure_1_5(plt: Any) -> Any:
     stress_marks, front_marks = tumour.between_walls._dimensional_model(
         {**tumour.between_walls._DIMENSIONAL, "d": solution.d, "Lh": solution.Lh, "L0": solution.L0}, marks
     )
-    figure, (left, right) = plt.subplots(1, 2, figsize=(9.0, 3.6))
-    left.plot(times, solution.n(times), label="layered(): (1.26)–(1.31)")
-    left.plot(marks, stress_marks, "o", fillstyle="none", label="dimensional model, rescaled")
-    left.axhline(-1.0, color="0.4", ls="--", lw=0.8, label=r"$n = -1$ ($\sigma = \sigma^*$)")
+    figure, (left, right) = house_figure(DOUBLE, 2.6, 1, 2)
+    left.plot(times, solution.n(times), "-", label="closed-form phases (1.26) to (1.31)")
+    left.plot(marks, stress_marks, color=PALETTE[0], label="dimensional model, rescaled", **MARKERS)
+    left.axhline(-1.0, color="0.4", ls="--", lw=0.8, label=r"$n = -1$, that is $\sigma = \sigma^*$")
     left.set_xlabel(r"time $t\,\kappa u_0$")
     left.set_ylabel(r"stress $n = \sigma/|\sigma^*|$")
-    right.plot(times, solution.l(times), label="layered()")
-    right.plot(marks, front_marks, "o", fillstyle="none", label="dimensional model, rescaled")
-    right.axhline(solution.l_inf, color="0.4", ls="--", lw=0.8, label=f"(1.32): l → {solution.l_inf:.4f}")
-    right.axhline(1.0, color="0.6", ls=":", lw=0.8)
+    right.plot(times, solution.l(times), "-", label="closed-form phases (1.26) to (1.31)")
+    right.plot(marks, front_marks, color=PALETTE[0], label="dimensional model, rescaled", **MARKERS)
+    right.axhline(
+        solution.l_inf, color="0.4", ls="--", lw=0.8, label=rf"(1.32): $l \to {solution.l_inf:.4f}\,a$"
+    )
+    right.axhline(1.0, color="0.6", ls="-.", lw=0.8, label=r"$l = a$, the permeation length")
     right.set_xlabel(r"time $t\,\kappa u_0$")
     right.set_ylabel(r"front $l/a$")
     for axes in (left, right):
         if math.isfinite(solution.t_switch):
-            axes.axvline(solution.t_switch, color="0.6", ls=":", lw=0.8)
-        axes.legend(fontsize=7)
+            axes.axvline(solution.t_switch, color="0.6", ls=":", lw=0.9, label=r"end of Phase 1 ($l = a$)")
+        axes.legend(loc="best")
     figure.suptitle(
-        f"Fig 1.5: d = {solution.d:g} a, L_h = {solution.Lh:g} a, L0 = {solution.L0:g} a, µ_i = −σ*",
-        fontsize=10,
+        rf"Fig 1.5: $d = {solution.d:g}\,a$, $L_h = {solution.Lh:g}\,a$, $L_0 = {solution.L0:g}\,a$, "
+        r"$\mu_i = -\sigma^*$",
+        fontsize=9,
     )
-    figure.tight_layout()
     return figure
 
 
-def figure_front_1d(plt: Any) -> Any:
+@styled
+def figure_front_1d() -> Any:
     """The 1D front l(t)/a: closed form (1.14b), quasi-static numerics and the full problem (1.8)."""
     start = 0.2
     switch = float(tumour.crossover_time(start, 1.0, 1.0))
@@ -124,24 +117,31 @@ def figure_front_1d(plt: Any) -> Any:
         {"a": 1.0, "kappa": 1.0, "u0": 1.0, "l0_over_a": start}, t_end=float(marks[-1])
     )
     full = _nutrient.full_problem(start, 0.03, float(marks[-1]), marks, cells=80)
-    figure, axes = plt.subplots(figsize=(6.0, 4.0))
-    axes.plot(times, tumour.front_1d(times, start, 1.0, 1.0), label="closed form (1.11a), (1.14)")
+    figure, axes = house_figure(COLUMN, 2.6)
+    axes.plot(times, tumour.front_1d(times, start, 1.0, 1.0), "-", label="closed form (1.11a), (1.14)")
     axes.plot(
-        marks, numeric(marks), "o", fillstyle="none", label="quasi-static: numeric BVP + event at l = a"
+        marks, numeric(marks), color=PALETTE[0], label="quasi-static: BVP and event at $l = a$", **MARKERS
     )
-    axes.plot(marks, full.front, "x", label=r"full problem (1.8), $\varepsilon = \kappa u_0 a^2/D = 0.03$")
-    axes.plot(times, start * np.exp(times), ":", color="0.5", label=r"$l_0 e^{\kappa u_0 t}$ (1.11b)")
-    axes.axvline(switch, color="0.6", ls="--", lw=0.8, label=f"t_cr = {switch:.3f} (1.14a)")
+    axes.plot(
+        marks, full.front, "x", color=PALETTE[1], ms=4, label=r"full problem (1.8), $\kappa u_0 a^2/D = 0.03$"
+    )
+    axes.plot(times, start * np.exp(times), ":", color="0.4", label=r"$l_0 e^{\kappa u_0 t}$ (1.11b)")
+    axes.axvline(
+        switch,
+        color="0.6",
+        ls="--",
+        lw=0.8,
+        label=rf"$t_{{\mathrm{{cr}}}} = {switch:.3f}/(\kappa u_0)$ (1.14a)",
+    )
     axes.set_ylim(0.0, float(tumour.front_1d(times[-1], start, 1.0, 1.0)) * 1.1)
     axes.set_xlabel(r"time $t\,\kappa u_0$")
     axes.set_ylabel(r"front $l/a$")
-    axes.set_title(f"1D tumour front from l0 = {start:g} a")
-    axes.legend(fontsize=7, loc="upper left")
-    figure.tight_layout()
+    axes.set_title(rf"The 1D tumour front from $l_0 = {start:g}\,a$")
+    axes.legend(loc="upper left")
     return figure
 
 
-FIGURES: dict[str, Callable[[Any], Any]] = {"1.3": figure_1_3, "1.5": figure_1_5, "front-1d": figure_front_1d}
+FIGURES: dict[str, Callable[[], Any]] = {"1.3": figure_1_3, "1.5": figure_1_5, "front-1d": figure_front_1d}
 
 
 def write_figure(label: str, out: str | Path = ".") -> list[Path]:
@@ -161,12 +161,11 @@ def write_figure(label: str, out: str | Path = ".") -> list[Path]:
     """
     if label not in FIGURES:
         raise ValueError(f"unknown figure {label!r}; choose one of {', '.join(FIGURES)}")
-    plt = _pyplot()
     directory = Path(out)
     directory.mkdir(parents=True, exist_ok=True)
-    figure = FIGURES[label](plt)
+    figure = FIGURES[label]()
     paths = [directory / f"fig-{label}.png", directory / f"fig-{label}.pdf"]
-    figure.savefig(paths[0], metadata=_PNG_METADATA)
-    figure.savefig(paths[1], metadata=_PDF_METADATA)
-    plt.close(figure)
+    with house_style():
+        figure.savefig(paths[0], metadata=_PNG_METADATA)
+        figure.savefig(paths[1], metadata=_PDF_METADATA)
     return paths

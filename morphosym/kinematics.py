@@ -94,13 +94,21 @@ def jacobian_product() -> Derivation:
         section="1.3.1",
         assumptions=("F = AG (1.35); J = det F, J_A = det A, J_G = det G; A, G general 3×3.",),
         steps=(
-            Step(_eq((a * g).det(), a.det() * g.det()), "det(AG) = det A det G, every entry its own symbol"),
+            Step(
+                _eq((a * g).det(), a.det() * g.det()),
+                "det(AG) = det A det G, every entry its own symbol",
+                display=r"\det(\mathbf{A}\mathbf{G}) = \det\mathbf{A}\,\det\mathbf{G}",
+            ),
             Step(
                 _eq(
                     sp.diag(*sp.symbols("a1:4", positive=True)).det() * g.det(),
                     sp.Mul(*sp.symbols("a1:4", positive=True)) * g.det(),
                 ),
                 "a diagonal A: J_A is the product of the principal stretches",
+                display=(
+                    r"\det\big(\operatorname{diag}(a_1, a_2, a_3)\big)\det\mathbf{G} = a_1 a_2 a_3\det"
+                    r"\mathbf{G}"
+                ),
             ),
             Step(_eq(J_A * J_G, J_G), "incompressible (J_A = 1): J = J_G", using=((J_A, 1),)),
             Step(
@@ -287,10 +295,21 @@ def growth_rate_from_mass() -> Derivation:
                 ),
                 "Jacobi's formula: d(det G)/dt = tr(adj(G) Ġ)",
             ),
-            Step(_eq((adjugate * _G_DOT).trace() / _G.det(), _RATE), "so J̇_G/J_G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)"),
+            Step(
+                _eq((adjugate * _G_DOT).trace() / _G.det(), _RATE),
+                "so J̇_G/J_G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)",
+                display=(
+                    r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)}"
+                    r"{\det\mathbf{G}} = \operatorname{tr}\big(\mathbf{G}^{-1}\dot{\mathbf{G}}\big)"
+                ),
+            ),
             Step(
                 sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
                 "γ = J̇_G/J_G with Jacobi's formula, in the entries of G and Ġ",
+                display=(
+                    r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}"
+                    r"\big)}{\det\mathbf{G}} = \operatorname{tr}\big(\dot{\mathbf{G}}\mathbf{G}^{-1}\big)"
+                ),
                 using=((growth_rate, (adjugate * _G_DOT).trace() / _G.det()),),
             ),
         ),
@@ -300,7 +319,7 @@ def growth_rate_from_mass() -> Derivation:
         verdict="agrees",
         agreement=_trace_form,
         note="The result is written out in the entries G_ij, Ġ_ij of general 3×3 matrices (its numeric "
-        "twin takes them by name, G11 … Gd33); it is tr(Ġ G⁻¹), the printed form.",
+        "twin takes the entries by name); it is tr(Ġ G⁻¹), the printed form.",
         parameters=tuple(
             Parameter(symbol, meaning=f"entry {symbol.name} (any real)")
             for symbol in (*G_entries, *G_dot_entries)

@@ -81,11 +81,11 @@ Q = _symbol("Q", r"Q", "Q", positive=True)  #: nutrient uptake per unit length o
 x = _symbol("x", r"x", "x", nonnegative=True)  #: current position (integration variable)
 S = _symbol("S", r"S", "S", positive=True)  #: grown (stress-free) reference arc length
 l0 = _symbol("l0", r"l_0", "l₀", positive=True)  #: initial position of the tumour's forefront
-t_cr = _symbol("t_cr", r"t_{cr}", "t_cr", real=True)  #: crossover time, l(t_cr) = a
+t_cr = _symbol("t_cr", r"t_{\mathrm{cr}}", "t_cr", real=True)  #: crossover time, l(t_cr) = a
 r = _symbol("r", r"r", "r", positive=True)  #: current radius
 R0 = _symbol("R0", r"R_0", "R₀", positive=True)  #: initial radius
 b = _symbol("b", r"b", "b", positive=True)  #: current radius of the spherical tumour
-b_cr = _symbol("b_cr", r"b_{cr}", "b_cr", positive=True)  #: critical radius, u(0) = 0
+b_cr = _symbol("b_cr", r"b_{\mathrm{cr}}", "b_cr", positive=True)  #: critical radius, u(0) = 0
 rho = _symbol("rho", r"\rho", "ρ", positive=True)  #: radius of the necrotic core, b - a
 b_dot = _symbol("b_dot", r"\dot{b}", "ḃ", real=True)  #: db/dt
 n = _symbol("n", r"n", "n", real=True)  #: dimensionless stress σ/|σ*| (1.23)

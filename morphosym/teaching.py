@@ -12,6 +12,8 @@ from typing import Any
 import numpy as np
 
 from ._derivation import Derivation, chapter
+from .style import MARKERS, styled
+from .style import figure as house_figure
 
 __all__ = [
     "Shown",
@@ -36,7 +38,7 @@ class Shown:
         self.checks = checks
 
     def _repr_markdown_(self) -> str:
-        from .document import _math, _shown
+        from . import _typeset
 
         d = self.derivation
         statuses = {c.index: c.status for c in d.verify_steps()}
@@ -45,22 +47,30 @@ class Shown:
             lines.append(f"- {a}")
         lines.append("")
         for i, step in enumerate(d.steps, start=1):
-            math_ = _math(step.relation, d.label)
-            shown = f"$${math_}$$" if math_ is not None else "*(written out in matrix entries: too long)*"
+            if i == len(d.steps):
+                tex, entrywise = _typeset.result_math(d)
+                shown = f"$$\\boxed{{{tex}}}\\tag{{{d.label}}}$$"
+            else:
+                tex, entrywise = _typeset.step_math(step)
+                shown = f"$${tex}$$"
             lines += [f"{i}. {step.reason} *[{statuses.get(i, '')}]*", "", shown, ""]
-        result = _math(_shown(d), d.label) or r"\text{(too long)}"
-        lines += ["Result:", "", f"$$\\boxed{{{result}}}\\tag{{{d.label}}}$$", ""]
-        if d.printed is None:
+            if entrywise:
+                lines += [f"*({_typeset.ENTRYWISE}.)*", ""]
+        printed = _typeset.printed_math(d)
+        if printed is None:
             lines += ["Not printed in the chapter: derived here.", ""]
+        elif d.printed == d.result:
+            lines += ["Printed in the chapter: as derived, the same relation.", ""]
         else:
-            printed = _math(d.printed, d.label) or r"\text{(too long)}"
-            lines += ["Printed in the chapter:", "", f"$${printed}$$", ""]
+            lines += ["Printed in the chapter:", "", f"$${printed[0]}$$", ""]
         if d.note:
             lines += [f"*Note.* {d.note}", ""]
         if self.checks:
             for report in d.check() if d.checks else ():
                 status = "passed" if report.passed else "FAILED"
-                lines.append(f"- check: {report.method}: {report.max_rel_error:.1e} ({status})")
+                lines.append(
+                    f"- check: {report.method}: {report.max_rel_error:.1e} ({status}, {report.precision})"
+                )
         return "\n".join(lines)
 
     def __repr__(self) -> str:
@@ -142,14 +152,13 @@ def slider(function: Callable[..., Any], **ranges: tuple[float, float, float]) -
 
 
 def _axes(title: str) -> Any:
-    import matplotlib.pyplot as plt
-
-    figure, axes = plt.subplots(figsize=(6.5, 3.6))
+    """A teaching plot: the house style at a screen's size, built without pyplot (shown once inline)."""
+    figure, axes = house_figure(5.2, 3.0)
     axes.set_title(title)
-    axes.grid(alpha=0.3)
     return figure, axes
 
 
+@styled
 def plot_tip_growth(a: float = 1.0, k: float = 1.0, L0: float = 0.3) -> Any:
     """Tip growth: the closed form (1.5c) against the Lagrangian simulation of its check (1.5c).
 
@@ -171,16 +180,17 @@ def plot_tip_growth(a: float = 1.0, k: float = 1.0, L0: float = 0.3) -> Any:
     check = d.checks[0]  # the Lagrangian simulation of the moving growth zone (1.4)
     span = 4.0
     _, simulated = check.run(d, {"a": a, "k": k, "L0_over_a": L0 / a, "kT": span})
-    axes.plot(np.linspace(0.0, span / k, 13), simulated, "o", label="Lagrangian simulation of (1.4)")
-    axes.set_xlabel("t")
-    axes.set_ylabel("l(t)")
-    axes.axhline(a, color="grey", linestyle=":", label="l = a")
+    axes.plot(np.linspace(0.0, span / k, 13), simulated, label="Lagrangian simulation of (1.4)", **MARKERS)
+    axes.set_xlabel("$t$")
+    axes.set_ylabel("$l(t)$")
+    axes.axhline(a, color="grey", linestyle=":", label="$l = a$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_homeostasis(sigma_star_over_mu: float = 1.0) -> Any:
-    """α* against σ*/µ (1.21a), with the root found by solve_ivp of (1.20) between walls (1.21a).
+    """α* against σ*/µ (1.21a), with the root found by SciPy ODE integration of (1.20) between walls (1.21a).
 
     Parameters
     ----------
@@ -199,14 +209,15 @@ def plot_homeostasis(sigma_star_over_mu: float = 1.0) -> Any:
     marks = np.linspace(-4.5, 4.5, 7)
     d = chapter["1.21a"]
     numeric = [d.checks[0].run(d, {"sigma_star_over_mu": q, "mu": 1.0, "k": 1.0})[1] for q in marks]
-    axes.plot(marks, numeric, "o", label="solve_ivp of (1.20), t → ∞")
-    axes.axvline(sigma_star_over_mu, color="grey", linestyle=":")
-    axes.set_xlabel("σ*/µ")
-    axes.set_ylabel("α*")
+    axes.plot(marks, numeric, label="SciPy ODE integration of (1.20), $t \\to \\infty$", **MARKERS)
+    axes.axvline(sigma_star_over_mu, color="grey", linestyle=":", label="the marked $\\sigma^*/\\mu$")
+    axes.set_xlabel(r"$\\sigma^*/\\mu$")
+    axes.set_ylabel(r"$\\alpha^*$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     """σ(α) of the four energies by (1.48) with free lateral faces (1.49a).
 
@@ -229,13 +240,14 @@ def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     stretches = np.linspace(0.5, stretch_max, 200)
     for name, energy in ENERGIES.items():
         law = sp.lambdify(alpha, uniaxial_stress(energy(*constants[name])), "numpy")
-        axes.plot(stretches, law(stretches), label=f"{name} {constants[name]}")
-    axes.set_xlabel("α")
-    axes.set_ylabel("σ")
+        axes.plot(stretches, law(stretches), label=f"{name}, constants {constants[name]}")
+    axes.set_xlabel(r"stretch $\\alpha$")
+    axes.set_ylabel(r"stress $\\sigma$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_layered(d: float = 3.0, Lh: float = 2.5) -> Any:
     """The layered tumour of Fig 1.5: front l(t) and stress n(t), with the asymptote (1.32).
 
@@ -250,21 +262,22 @@ def plot_layered(d: float = 3.0, Lh: float = 2.5) -> Any:
     """
     from . import tumour
 
-    figure, axes = _axes(f"Layered tumour, d = {d:g}, L_h = {Lh:g} (1.26)-(1.32)")
+    figure, axes = _axes(f"Layered tumour, $d = {d:g}\\,a$, $L_h = {Lh:g}\\,a$ (1.26) to (1.32)")
     try:
         solution = tumour.layered(d=d, Lh=Lh)
     except ValueError as error:  # a slider may reach a start outside Phase 1: say so on the plot
-        axes.text(0.02, 0.5, str(error), transform=axes.transAxes, wrap=True, fontsize=8)
+        axes.text(0.02, 0.5, str(error).replace("_", " "), transform=axes.transAxes, wrap=True, fontsize=7)
         return figure
     times = np.linspace(0.0, solution.t_end, 300)
-    axes.plot(times, solution.l(times), label="front l(t)")
-    axes.plot(times, solution.n(times), label="stress n(t)")
+    axes.plot(times, solution.l(times), label="front $l(t)/a$")
+    axes.plot(times, solution.n(times), label=r"stress $n(t) = \\sigma/|\\sigma^*|$")
     axes.axhline(solution.l_inf, color="grey", linestyle=":", label="asymptote (1.32)")
-    axes.set_xlabel("t κ u0")
+    axes.set_xlabel(r"time $t\\,\\kappa u_0$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_material_point(k: float = 1.0, target: float = -0.3) -> Any:
     """The Cauchy law (1.50) under displacement and under load: homeostasis or none (1.50a).
 
@@ -281,18 +294,19 @@ def plot_material_point(k: float = 1.0, target: float = -0.3) -> Any:
     """
     from .growth import material_point
 
-    figure, axes = _axes("A growing material point: displacement against load control (1.50a-c)")
+    figure, axes = _axes("A growing material point: displacement against load control (1.50a to c)")
     held = material_point("cauchy", "displacement", target=target, stretch=1.0, k=k, t_end=10.0)
     loaded = material_point("cauchy", "load", target=target, load=target + 0.1, k=k, t_end=10.0)
-    axes.plot(held.times, held.growth, label="displacement control: g → λ/α*(t*)")
-    axes.plot(loaded.times, loaded.growth, label="load control: g grows without bound")
+    axes.plot(held.times, held.growth, label=r"displacement control: $g \\to \\lambda/\\alpha^*(t^*)$")
+    axes.plot(loaded.times, loaded.growth, label="load control: $g$ grows without bound")
     axes.set_yscale("log")
-    axes.set_xlabel("t")
-    axes.set_ylabel("g")
+    axes.set_xlabel("$t$")
+    axes.set_ylabel("growth $g$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_eshelby_sign(k_E: float = -1.0) -> Any:
     """The Eshelby law (1.51) under displacement control: attracting only for k_E < 0 (1.51d).
 
@@ -307,15 +321,16 @@ def plot_eshelby_sign(k_E: float = -1.0) -> Any:
     """
     from .growth import material_point
 
-    figure, axes = _axes(f"Eshelby law, displacement control, k_E = {k_E:g} (1.51d)")
+    figure, axes = _axes(f"Eshelby law, displacement control, $k_E = {k_E:g}$ (1.51d)")
     run = material_point("eshelby", "displacement", target=-0.1, k=k_E, stretch=1.2, t_end=8.0)
-    axes.plot(run.times, run.distance, label="|E11 − e*|")
+    axes.plot(run.times, run.distance, label=r"$|E_{11} - e^*|$")
     axes.set_yscale("log")
-    axes.set_xlabel("t")
+    axes.set_xlabel("$t$")
     axes.legend()
     return figure
 
 
+@styled
 def plot_taber(target_rate: float = 1.0) -> Any:
     """Taber's law from two initial targets: different equilibria, as the chapter objects (1.50e).
 
@@ -330,12 +345,12 @@ def plot_taber(target_rate: float = 1.0) -> Any:
     """
     from .growth import material_point
 
-    figure, axes = _axes(f"Taber's law, b = {target_rate:g}: the equilibrium remembers T*(0) (1.50e)")
+    figure, axes = _axes(f"Taber's law, $b = {target_rate:g}$: the equilibrium remembers $t^*(0)$ (1.50e)")
     for initial in (0.3, 0.6):
         run = material_point(
             "taber", "displacement", target=initial, stretch=1.2, target_rate=target_rate, t_end=30.0
         )
-        axes.plot(run.times, run.growth, label=f"g(t), t*(0) = {initial}")
-    axes.set_xlabel("t")
+        axes.plot(run.times, run.growth, label=f"$g(t)$, $t^*(0) = {initial}$")
+    axes.set_xlabel("$t$")
     axes.legend()
     return figure

@@ -134,6 +134,10 @@ def clausius_duhem() -> Derivation:
             Step(
                 _eq(temperature * ratio_divergence, divergence - flux_gradient / temperature),
                 "θ ∇·(q/θ) = ∇·q − q·∇θ/θ, on explicit fields q(x), θ(x)",
+                display=(
+                    r"\theta\,\nabla\cdot\Big(\frac{\mathbf{q}}{\theta}\Big) = \nabla\cdot\mathbf{q} -"
+                    r" \frac{\mathbf{q}\cdot\nabla\theta}{\theta}"
+                ),
             ),
             Step(
                 _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
@@ -242,10 +246,18 @@ def stress_power_split() -> Derivation:
             Step(
                 _eq(_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
                 "T : Ȧ A⁻¹ = T A⁻ᵀ : Ȧ (trace cyclicity)",
+                display=(
+                    r"\mathbf{T} : \dot{\mathbf{A}}\mathbf{A}^{-1} = \mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{A}}"
+                ),
             ),
             Step(
                 _eq(_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
                 "T : A L_G A⁻¹ = Aᵀ T A⁻ᵀ : L_G (trace cyclicity)",
+                display=(
+                    r"\mathbf{T} : \mathbf{A}\mathbf{L}_G\mathbf{A}^{-1} = \mathbf{A}^{\mathsf{T}}"
+                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \mathbf{L}_G"
+                ),
             ),
             Step(
                 sp.Eq(stress_power_J, J * split),
@@ -267,8 +279,8 @@ def stress_power_split() -> Derivation:
             ),
         ),
         verdict="agrees",
-        note="Written out in the entries of general matrices (the numeric twin takes J, T11 … T33, "
-        "A11 … A33, Ad11 … Ad33 and L11 … L33, with L = Ġ G⁻¹). Aᵀ T A⁻ᵀ is the stress conjugate to "
+        note="Checked in the entries of general 3×3 matrices (the numeric twin takes J and the entries "
+        "T_ij, A_ij, Ȧ_ij and L_ij, with L = Ġ G⁻¹, by name). Aᵀ T A⁻ᵀ is the stress conjugate to "
         "growth; it is not symmetric in general.",
         parameters=(
             Parameter(J, 0, math.inf, meaning="J = det F > 0"),
@@ -325,8 +337,21 @@ def growth_law_dissipation() -> Derivation:
             "The growth law (1.63) Ġ = (T − T*) G; G, Ġ, T, T* diagonal; incompressible, J_A = 1.",
         ),
         steps=(
-            Step(_eq(A.det(), 1), "incompressible diagonal A"),
-            Step(_eq(A.T * (A.det() * T * A.inv().T), T), "diagonal A and T commute: M_r = T"),
+            Step(_eq(sp.Determinant(sp.ImmutableMatrix(A)), 1), "incompressible diagonal A: J_A = det A = 1"),
+            Step(
+                _eq(
+                    sp.MatMul(
+                        sp.ImmutableMatrix(A.T),
+                        sp.ImmutableMatrix(A.det() * T * A.inv().T),
+                        evaluate=False,
+                    ),
+                    T,
+                ),
+                "diagonal A and T commute: M_r = Aᵀ (J_A T A⁻ᵀ) = T",
+                display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}"
+                r"\big(J_A\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big) = \mathbf{T}"
+                r" = \operatorname{diag}(t_1, t_2, t_3)",
+            ),
             Step(
                 _eq(_Gd_M * _G_M.I, sp.MatrixSymbol("T", 3, 3) - sp.MatrixSymbol("T^*", 3, 3)),
                 "(1.63): Ġ G⁻¹ = T − T*",

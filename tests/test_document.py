@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
+from pathlib import Path
 
 import pytest
 
-from morphosym import chapter
+from morphosym import _typeset, chapter
 from morphosym.cli import main
-from morphosym.document import _broken, _math, build, errata_markdown, errata_records
+from morphosym.document import build, errata_markdown, errata_records
 
 # one worker builds the document once for the whole module
 pytestmark = pytest.mark.xdist_group("document")
@@ -86,11 +88,13 @@ def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(built, tmp_pa
         assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
 
 
-def test_long_sums_are_broken_over_lines() -> None:
-    d = chapter["1.55"]
-    assert _math(d.result, d.label) is None  # 12k characters: described, not printed
-    broken = _broken(chapter["1.35a"].steps[0].relation)
+def test_long_sums_are_broken_over_lines_and_nothing_is_left_out() -> None:
+    broken = _typeset.broken(chapter["1.35a"].steps[0].relation)
     assert broken is not None and broken.count("\\\\") >= 2
+    # every step, result and printed form has a display a textbook would print: none is "too long"
+    assert [d.label for d in chapter if _typeset.undisplayable(d)] == []
+    tex, _ = _typeset.result_math(chapter["1.55"])
+    assert len(tex) < _typeset.TOO_LONG and "\\mathbf{T}" in tex  # tensor notation, not 3×3 entries
 
 
 def test_build_is_a_command(capsys: pytest.CaptureFixture[str]) -> None:
@@ -104,3 +108,106 @@ def test_without_tex_the_tex_is_written_and_the_reason_given(tmp_path, monkeypat
     monkeypatch.setattr(document.shutil, "which", lambda name: None)
     pdf, message = document._compile(tmp_path, lambda line: None)
     assert pdf is None and "apt-get install" in message and "texlive-latex-base" in message
+
+
+needs_tex = pytest.mark.skipif(
+    shutil.which("pdftotext") is None or shutil.which("pdflatex") is None, reason="TeX is not installed"
+)
+#: what a reader must never meet in the PDF: software names, raw operators, placeholders
+_FORBIDDEN = (
+    "too long",
+    ">=",
+    "<=",
+    "a_prime",
+    "psi_dot",
+    "dotv",
+    "thetad_u",
+    "Ad_u",
+    "gd_u",
+    "theta(X",
+    "L42",
+    "RTT",
+    "solve_ivp",
+    "solve_bvp",
+    "sympy",
+    "Eq(",
+)
+
+
+@needs_tex
+def test_the_pdf_reads_as_mathematics(built) -> None:
+    text = subprocess.run(
+        ["pdftotext", str(built.pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    for word in _FORBIDDEN:
+        assert word not in text, word
+    # typeset math has no underscores: one in the text is an identifier printed raw
+    assert "_" not in text, text[max(0, text.find("_") - 80) : text.find("_") + 80]
+    # no placeholder display "X = X": a line whose two sides are the same
+    same = [line for line in text.splitlines() if re.fullmatch(r"\s*(\S.*?)\s+=\s+\1\s*", line)]
+    assert same == []
+
+
+def test_prose_outside_math_has_no_raw_symbols(built) -> None:
+    # text mode of the LaTeX (all math removed) holds no S0, L0, U_b, log: each symbol has one typeset form
+    tex = (built.out / "derivations.tex").read_text()
+    body = tex[tex.index("\\begin{document}") :]
+    body = re.sub(r"\\begin\{(equation|aligned)\*?\}.*?\\end\{\1\*?\}", "", body, flags=re.S)
+    body = re.sub(r"\\\[.*?\\\]", "", body, flags=re.S)
+    body = re.sub(r"\$[^$]*\$", "", body)
+    body = re.sub(r"\\[A-Za-z]+", "", body)
+    raw = re.findall(r"\b(?:[A-Za-z]{1,2}[0-9]+|log|Ub|[A-Za-z]+_[A-Za-z0-9]+)\b", body)
+    assert raw == []
+
+
+@needs_tex
+def test_the_log_is_clean_and_the_toc_lists_every_result(built) -> None:
+    log = (built.out / "derivations.log").read_text(errors="replace")
+    assert "Overfull" not in log
+    assert "destination with the same identifier" not in log
+    toc = (built.out / "derivations.toc").read_text()
+    missing = [d.label for d in chapter if f"({d.label})" not in toc]
+    assert missing == []
+    assert "\\S" not in toc  # no double numbering "1.1 §1.2.1"
+
+
+@needs_tex
+def test_pages_are_rendered_for_a_reviewer(built) -> None:
+    if shutil.which("pdftoppm") is None:
+        pytest.skip("poppler's pdftoppm is not installed")
+    pages = Path("build") / "pages"
+    pages.mkdir(parents=True, exist_ok=True)
+    for page in (1, 3, 30, 60, 85):
+        subprocess.run(
+            [
+                "pdftoppm",
+                "-r",
+                "60",
+                "-f",
+                str(page),
+                "-l",
+                str(page),
+                "-png",
+                str(built.pdf),
+                str(pages / "page"),
+            ],
+            check=True,
+        )
+    rendered = sorted(pages.glob("page-*.png"))
+    assert len(rendered) >= 5 and all(p.stat().st_size > 5000 for p in rendered)
+
+
+def test_no_step_shows_a_name_equal_to_itself() -> None:
+    import sympy as sp
+
+    same = []
+    for d in chapter:
+        for i, step in enumerate(d.steps, 1):
+            relation = step.relation
+            if isinstance(relation, sp.Equality) and relation.lhs == relation.rhs:
+                same.append(f"{d.label} step {i}")
+            tex, _ = _typeset.step_math(step)
+            sides = tex.split("=")
+            if len(sides) == 2 and sides[0].strip() == sides[1].strip():
+                same.append(f"{d.label} step {i}: {tex}")
+    assert same == []

@@ -8,7 +8,7 @@ import subprocess
 import pytest
 
 from morphosym import chapter, to_latex
-from morphosym._printing import prose_latex
+from morphosym._prose import ProseError, prose_latex
 
 PREAMBLE = r"""\documentclass{article}
 \usepackage[utf8]{inputenc}\usepackage[T1]{fontenc}\usepackage{amsmath,amssymb}
@@ -18,10 +18,15 @@ PREAMBLE = r"""\documentclass{article}
 
 
 def test_prose_becomes_latex() -> None:
-    assert prose_latex("σ* = µ(α² − α⁻¹)") == r"$\sigma^*$ = $\mu$($\alpha^2$ $-$ $\alpha^{-1}$)"
-    assert prose_latex("α*² and 50% of s_i") == r"$\alpha^{*2}$ and 50\% of $s_{i}$"
-    assert prose_latex("rod.uniaxial_stress") == r"rod.uniaxial\_stress"
-    with pytest.raises(ValueError, match="no LaTeX"):
+    assert prose_latex("σ* = µ(α² − α⁻¹)") == r"$\sigma^{*} = \mu(\alpha^{2} - \alpha^{-1})$"
+    assert prose_latex("50% of s_i") == r"50\% of $s_i$"
+    # one typeset form per symbol, taken from symbols.py: t_cr is t_{cr}, never t\_cr
+    assert prose_latex("at t_cr the rim") == r"at $t_{\mathrm{cr}}$ the rim"
+    assert prose_latex("log x") == r"$\ln x$"
+    assert prose_latex("T >= 0") == r"$T \geq 0$"
+    with pytest.raises(ProseError, match="software identifier"):
+        prose_latex("rod.uniaxial_stress")
+    with pytest.raises(ProseError, match="no LaTeX"):
         prose_latex("a snowman ☃")
 
 

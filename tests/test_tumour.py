@@ -339,3 +339,16 @@ class TestLayered:
         solution = tumour.layered(t_end=5.0)
         with pytest.raises(ValueError, match="time in"):
             solution.l(6.0)
+
+
+def test_the_printed_growth_law_of_the_sphere_names_b_cr_and_rho_and_is_the_result() -> None:
+    import sympy as sp
+
+    from morphosym.symbols import D, Q, U_b, b, b_cr, k, rho
+    from morphosym.tumour import sphere
+
+    d = chapter["1.16f"]
+    named = sphere._RATE_NAMED.subs(rho, sphere._RHO_NAMED).subs(b_cr, sp.sqrt(6 * D * U_b / Q))
+    for values in ({b: 0.7, D: 1.1, Q: 0.9, U_b: 1.3, k: 0.8}, {b: 7.5, D: 0.6, Q: 1.4, U_b: 0.7, k: 1.9}):
+        assert abs(complex(named.subs(values)) - complex(d.result.rhs.subs(values))) < 1e-12
+    assert "b_{\\mathrm{cr}}" in d.display and "\\rho &=" in d.display

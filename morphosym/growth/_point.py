@@ -89,7 +89,7 @@ def _simulate(
     times: np.ndarray,
     method: str = "DOP853",
 ) -> dict[str, Any]:
-    """The material point's growth ODE by solve_ivp: ġ = k (drive) g; Taber's ṫ* = b (T − t*) t*.
+    """The material point's growth ODE by SciPy ODE integration: ġ = k (drive) g; Taber's ṫ* = b (T − t*) t*.
 
     ``method``: DOP853 (the checks, to 1e-11) or LSODA for the public :func:`material_point`, which
     may run for many relaxation times (the approach to homeostasis is stiff there).

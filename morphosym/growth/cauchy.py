@@ -46,7 +46,8 @@ def _uniaxial_law_step() -> Step:
 
     return Step(
         _eq(uniaxial_stress(neo_hookean(mu)), _NEO),
-        "T11 = µ(α² − 1/α) from (1.48) with W = µ/2 (I1 − 3), p from T22 = 0 (constitutive.uniaxial_stress)",
+        "T11 = µ(α² − 1/α) from (1.48) with W = µ/2 (I1 − 3), p from T22 = 0 (the uniaxial stress "
+        "of the constitutive module)",
     )
 
 
@@ -134,7 +135,8 @@ def cauchy_displacement_equilibrium() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of ġ = k(T11 − t*)g to 40/(kµ), T11 from complex-step ∂W/∂A of W(A) and p from "
+                "SciPy ODE integration of ġ = k(T11 − t*)g to 40/(kµ), T11 from complex-step ∂W/∂A "
+                "of W(A) and p from "
                 "T22 = 0, α = λ/g",
                 _run_cauchy_equilibrium,
                 _space_displacement(),
@@ -202,7 +204,8 @@ def cauchy_displacement_rate() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of the material point; ln|T11 − t*| at the ends (complex-step stress) against "
+                "SciPy ODE integration of the material point; ln|T11 − t*| at the ends "
+                "(complex-step stress) against "
                 "∫ ω(α(t)) dt by Gauss-Legendre on the dense output",
                 _run_cauchy_rate,
                 _space_displacement(),
@@ -261,7 +264,8 @@ def cauchy_load_growth() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of ġ = k(T11 − t*)g with α from T11(α) = σ by brentq at every step, complex-step "
+                "SciPy ODE integration of ġ = k(T11 − t*)g with α from T11(α) = σ by brentq at "
+                "every step, complex-step "
                 "stress",
                 _run_cauchy_load,
                 {

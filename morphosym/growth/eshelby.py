@@ -229,7 +229,7 @@ def eshelby_small_strain() -> Derivation:
         section="1.3.4",
         assumptions=(
             "(1.51b); A = diag(1 + hε1, 1 + hε2, ·) incompressible, h → 0; neo-Hookean W = µ/2 (I1 − 3) "
-            "for the expansion, µ the shear modulus (any isotropic W with µ = 2(W₁ + W₂) at I = 3 in "
+            "for the expansion, µ the shear modulus (any isotropic W with µ = 2(W₁ + W₂) at I1 = I2 = 3 in "
             "the check).",
         ),
         steps=(
@@ -347,7 +347,8 @@ def eshelby_displacement_rate() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of ġ = k_E(E11 − e*)g with E11 from its definition by complex-step ∂W/∂A; "
+                "SciPy ODE integration of ġ = k_E(E11 − e*)g with E11 from its definition by "
+                "complex-step ∂W/∂A; "
                 "ln|E11 − e*| at the ends against ∫ ω(α(t)) dt",
                 _run_eshelby_rate,
                 {
@@ -406,7 +407,8 @@ def eshelby_load_growth() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of ġ = k_E(E11 − e*)g, α from T11(α) = σ by brentq and E11 from its definition "
+                "SciPy ODE integration of ġ = k_E(E11 − e*)g, α from T11(α) = σ by brentq and E11 "
+                "from its definition "
                 "(complex steps); α for the closed form from (1.2b)",
                 _run_eshelby_load,
                 {
@@ -493,7 +495,7 @@ def passive_layer_equilibrium() -> Derivation:
         note="The chapter reports (after Ambrosi and Guana) that passive layers make homeostasis reachable "
         "under prescribed load. The reason: the load is shared, so when the active layer grows it "
         "unloads itself (T_a falls with g at fixed σ̄), as under displacement control. Checked here for "
-        "the Cauchy law; the public material_point also runs the Eshelby law with a passive layer (a "
+        "the Cauchy law; the public material point also runs the Eshelby law with a passive layer (a "
         "test shows convergence for k_E < 0).",
         parameters=(
             Parameter(load_bar, meaning="mean prescribed stress sigma_bar (any real)"),
@@ -504,7 +506,8 @@ def passive_layer_equilibrium() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of the active layer's ġ = k(T_a − t*)g with λ from the load balance by brentq at "
+                "SciPy ODE integration of the active layer's ġ = k(T_a − t*)g with λ from the load "
+                "balance by brentq at "
                 "every step (complex-step stresses), to late times",
                 _run_layers,
                 {

@@ -129,7 +129,8 @@ def taber_conserved() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of Taber's material point under displacement control (complex-step stress); "
+                "SciPy ODE integration of Taber's material point under displacement control "
+                "(complex-step stress); "
                 "b ln g − a ln t* along the path",
                 _run_taber_conserved,
                 {**_TABER_SPACE, "g0": (0.5, 2.0)},
@@ -197,7 +198,8 @@ def taber_load_equilibrium() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of Taber's material point under load to late times (α by brentq on the "
+                "SciPy ODE integration of Taber's material point under load to late times (α by "
+                "brentq on the "
                 "complex-step stress)",
                 _run_taber_load,
                 # g∞/g₀ = (σ/t*₀)^{a/b} stays within a factor 10 (beyond 1000 the simulation stops)
@@ -280,7 +282,8 @@ def taber_rate() -> Derivation:
         ),
         checks=(
             _check(
-                "solve_ivp of Taber's material point (complex-step stress); ln|T11 − t*| at the ends "
+                "SciPy ODE integration of Taber's material point (complex-step stress); ln|T11 − "
+                "t*| at the ends "
                 "against ∫ ω(α(t), t*(t)) dt on the dense output",
                 _run_taber_rate,
                 {**_TABER_SPACE, "b": (-2.0, 2.0), "g0": (0.5, 2.0)},

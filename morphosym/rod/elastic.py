@@ -68,7 +68,7 @@ def geometric_stretch() -> Derivation:
 
 
 def _hooke_rod_numeric(E_: float, stress: float, positions: np.ndarray) -> np.ndarray:
-    """s(S0): ds/dS0 = α with α from Hooke's law inverted by brentq, s(0) = 0, by solve_ivp."""
+    """s(S0): ds/dS0 = α with α from Hooke's law inverted by brentq, s(0) = 0, by SciPy ODE integration."""
     stretch = _invert_law(lambda x: float(_hooke(x, E_)), stress)
     positions = np.asarray(positions, dtype=float)
     solution = _solve_ivp(lambda _, y: [stretch], (0.0, positions[-1]), [0.0], t_eval=positions)
@@ -116,7 +116,7 @@ def hooke_rod_position() -> Derivation:
         constraints=(Constraint(sigma > -E, "sigma must exceed -E (the stretch 1 + sigma/E > 0)"),),
         checks=(
             _check(
-                "scipy solve_ivp of ds/dS0 = α, α from Hooke's law by brentq",
+                "SciPy ODE integration of ds/dS0 = α, α from Hooke's law by brentq",
                 _run_hooke_position,
                 _HOOKE_SPACE,
             ),
@@ -158,7 +158,7 @@ def hooke_rod_length() -> Derivation:
         constraints=(Constraint(sigma > -E, "sigma must exceed -E (the stretch 1 + sigma/E > 0)"),),
         checks=(
             _check(
-                "scipy solve_ivp of ds/dS0 = α to S0 = L0 over a range of stresses",
+                "SciPy ODE integration of ds/dS0 = α to S0 = L0 over a range of stresses",
                 _run_hooke_length,
                 _HOOKE_SPACE,
             ),

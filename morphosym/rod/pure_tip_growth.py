@@ -45,7 +45,7 @@ _GROWTH_SPACE = {"k": (0.05, 3.0), "T": (0.1, 3.0), "L0": (0.1, 10.0)}
 
 
 def _pure_growth_numeric(rate: Callable[[float], float], times: np.ndarray, length: float) -> np.ndarray:
-    """s(S0 = length, t) for pure growth: solve_ivp of ∂γ/∂t = G(γ), γ(0) = 1; s = ∫ γ dS0 by quad."""
+    """s(S0 = length, t) for pure growth: ODE integration of ∂γ/∂t = G(γ), γ(0) = 1; s = ∫ γ dS0 by quad."""
     from scipy.integrate import quad
 
     solution = _solve_ivp(lambda _, y: [rate(y[0])], (0.0, float(times[-1])), [1.0], dense_output=True)
@@ -126,7 +126,9 @@ def uniform_growth_stretch() -> Derivation:
         "Corrected: γ = 1 + t, as the chapter uses for the same uniform growth in (1.18). γ = t "
         "holds only asymptotically, for t ≫ 1.",
         parameters=(P_t,),
-        checks=(_check("scipy solve_ivp of ∂γ/∂t = 1, γ(0) = 1", _run_uniform_growth, {"T": (0.1, 10.0)}),),
+        checks=(
+            _check("SciPy ODE integration of ∂γ/∂t = 1, γ(0) = 1", _run_uniform_growth, {"T": (0.1, 10.0)}),
+        ),
     )
 
 
@@ -156,7 +158,7 @@ def uniform_growth_position() -> Derivation:
         parameters=(P_t, P_S0),
         checks=(
             _check(
-                "scipy solve_ivp of ∂γ/∂t = 1, then quad of ∂s/∂S0 = γ",
+                "SciPy ODE integration of ∂γ/∂t = 1, then quad of ∂s/∂S0 = γ",
                 _run_uniform_position,
                 {"T": (0.1, 10.0), "L0": (0.1, 10.0)},
             ),
@@ -187,7 +189,7 @@ def exponential_growth_position() -> Derivation:
         parameters=(P_t, P_k, P_S0),
         checks=(
             _check(
-                "scipy solve_ivp of ∂γ/∂t = kγ, then quad of ∂s/∂S0 = γ",
+                "SciPy ODE integration of ∂γ/∂t = kγ, then quad of ∂s/∂S0 = γ",
                 _run_exponential_position,
                 _GROWTH_SPACE,
             ),
@@ -218,7 +220,7 @@ def exponential_growth_length() -> Derivation:
         parameters=(P_t, P_k, P_L0),
         checks=(
             _check(
-                "scipy solve_ivp of ∂γ/∂t = kγ, then quad over the rod",
+                "SciPy ODE integration of ∂γ/∂t = kγ, then quad over the rod",
                 _run_exponential_position,
                 _GROWTH_SPACE,
             ),
@@ -283,7 +285,7 @@ def _tip_continuum(L0_: float, zone: float, rate: float, times: np.ndarray, cell
 
 
 def _zone_increment(rate: float, step: float) -> float:
-    """γ(Δt) − 1 for ∂γ/∂t = kγ, γ(0) = 1: the local law (1.4) solved over one step by solve_ivp."""
+    """γ(Δt) − 1 for ∂γ/∂t = kγ, γ(0) = 1: the local law (1.4) solved over one step (solve_ivp)."""
     solution = _solve_ivp(lambda _, h: rate * (1.0 + h), (0.0, step), [0.0], rtol=1e-13, atol=1e-20)
     return float(solution.y[0, -1])
 
@@ -429,7 +431,7 @@ def tip_step_stretch() -> Derivation:
         parameters=(P_k, P_dt),
         checks=(
             _check(
-                "Lagrangian cells: zone material grown over one step by solve_ivp of ∂γ/∂t = kγ",
+                "Lagrangian cells: zone material grown over one step by SciPy ODE integration of ∂γ/∂t = kγ",
                 _run_step_stretch,
                 _TIP_SPACE,
                 tolerance=1e-11,
@@ -522,7 +524,7 @@ def tip_extension_law() -> Derivation:
         parameters=(P_a, P_k),
         checks=(
             _check(
-                "method of lines on Lagrangian cells for (1.4) with ∂s/∂S0 = γ (solve_ivp)",
+                "method of lines on Lagrangian cells for (1.4) with ∂s/∂S0 = γ (SciPy ODE integration)",
                 _run_tip_rate,
                 _TIP_SPACE,
             ),
@@ -624,7 +626,7 @@ def tip_length_both_phases() -> Derivation:
         parameters=(P_t, P_L0, P_a, P_k),
         checks=(
             _check(
-                "method of lines on Lagrangian cells for (1.4) with ∂s/∂S0 = γ (solve_ivp)",
+                "method of lines on Lagrangian cells for (1.4) with ∂s/∂S0 = γ (SciPy ODE integration)",
                 _run_tip_length,
                 {"a": (0.1, 5.0), "k": (0.1, 3.0), "L0_over_a": (0.05, 4.0), "kT": (0.1, 6.0)},
                 extra=(

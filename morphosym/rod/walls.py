@@ -152,7 +152,7 @@ def walls_hooke_stress() -> Derivation:
         parameters=(P_t, P_E),
         checks=(
             _check(
-                "solve_ivp of ∂γ/∂t = 1, wall constraint α = 1/γ, Hooke's law",
+                "SciPy ODE integration of ∂γ/∂t = 1, wall constraint α = 1/γ, Hooke's law",
                 _run_walls_hooke,
                 {"E": (0.1, 100.0)},
             ),
@@ -186,7 +186,7 @@ def walls_hooke_limit() -> Derivation:
         parameters=(P_E,),
         checks=(
             _check(
-                "the primitive model (solve_ivp, wall constraint, Hooke) at t = 1e10 … 1e12",
+                "the primitive model (SciPy ODE integration, wall constraint, Hooke) at t = 1e10 … 1e12",
                 _run_walls_hooke_limit,
                 {"E": (0.1, 100.0)},
             ),
@@ -280,7 +280,7 @@ def walls_neo_hookean_stress() -> Derivation:
         parameters=(P_t, P_mu),
         checks=(
             _check(
-                "solve_ivp of ∂γ/∂t = 1, wall constraint α = 1/γ, neo-Hookean law",
+                "SciPy ODE integration of ∂γ/∂t = 1, wall constraint α = 1/γ, neo-Hookean law",
                 _run_walls_neo_hookean,
                 {"mu": (0.1, 100.0)},
             ),
@@ -319,7 +319,8 @@ def walls_neo_hookean_limit() -> Derivation:
         parameters=(P_mu,),
         checks=(
             _check(
-                "the primitive model (solve_ivp, wall constraint, neo-Hookean) σ/t at t = 1e10 … 1e12",
+                "the primitive model (SciPy ODE integration, wall constraint, neo-Hookean) σ/t at t "
+                "= 1e10 … 1e12",
                 _run_walls_neo_hookean_rate,
                 {"mu": (0.1, 100.0)},
             ),
@@ -450,7 +451,8 @@ def homeostatic_stretch_rate() -> Derivation:
         parameters=(P_alpha, P_sigma_star, P_mu, P_k),
         checks=(
             _check(
-                "path: solve_ivp of (1.20) in γ against solve_ivp of the derived ODE in α",
+                "path: SciPy ODE integration of (1.20) in γ against SciPy ODE integration of the "
+                "derived ODE in α",
                 _run_alpha_path,
                 _HOMEOSTASIS_SPACE,
                 extra=_HOMEOSTASIS_EDGES,
@@ -484,7 +486,7 @@ def homeostatic_equilibrium() -> Derivation:
         constraints=(_root_range(sigma_star),),
         checks=(
             _check(
-                "limit t → ∞ of (1.20) in γ, scipy solve_ivp (Radau) to t = 40/(kµ)",
+                "limit t → ∞ of (1.20) in γ, SciPy ODE integration (Radau) to t = 40/(kµ)",
                 _run_equilibrium_limit,
                 _HOMEOSTASIS_SPACE,
                 extra=_HOMEOSTASIS_EDGES,
@@ -544,7 +546,7 @@ def homeostatic_equilibrium_side() -> Derivation:
         parameters=(P_sigma_star,),
         checks=(
             _check(
-                "sign of α(∞) − 1 from the long-time solution of (1.20) (solve_ivp, Radau)",
+                "sign of α(∞) − 1 from the long-time solution of (1.20) (SciPy ODE integration, Radau)",
                 _run_equilibrium_side,
                 _HOMEOSTASIS_SPACE,
                 extra=_HOMEOSTASIS_EDGES,
@@ -591,7 +593,7 @@ def homeostatic_growth_direction() -> Derivation:
         parameters=(P_sigma_star,),
         checks=(
             _check(
-                "sign of the increments of γ along the solve_ivp solution of (1.20)",
+                "sign of the increments of γ along the SciPy ODE integration of (1.20)",
                 _run_growth_direction,
                 _HOMEOSTASIS_SPACE,
                 extra=_HOMEOSTASIS_EDGES,
@@ -694,7 +696,7 @@ def homeostatic_any_law() -> Derivation:
         section="1.2.4",
         assumptions=(
             "The rod between walls (γ = 1/α) with the growth law (1.20) and any uniaxial law σ(α), e.g. "
-            "constitutive.uniaxial_stress(W) of a user's strain energy; σ increasing.",
+            "the uniaxial stress of a user's strain energy W; σ increasing.",
         ),
         steps=(
             Step(sp.Eq(alpha_dot, -alpha * gamma_dot / gamma), "α = 1/γ: α̇ = −α γ̇/γ", premise=True),
@@ -728,12 +730,13 @@ def homeostatic_any_law() -> Derivation:
         printed=sp.Eq(omega, -k * alpha_star * sigma_prime),
         verdict="agrees",
         note="Generalises (1.21a)–(1.21d), which the chapter gives for the neo-Hookean law only: for any "
-        "increasing σ(α) the equilibrium σ(α*) = σ* is unique and attracting (ω < 0); rod.homeostasis(W, "
-        "sigma_star, k) evaluates it for a user's W. For µ(α² − 1/α), σ' = µ(2α + 1/α²) gives (1.21d).",
+        "increasing σ(α) the equilibrium σ(α*) = σ* is unique and attracting (ω < 0); the rod "
+        "package's homeostasis function evaluates it for a user's W. For µ(α² − 1/α), σ' = µ(2α + "
+        "1/α²) gives (1.21d).",
         parameters=(
             P_k,
             P_alpha_star,
-            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at alpha_star > 0"),
+            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at α* > 0"),
         ),
         checks=(
             _check(

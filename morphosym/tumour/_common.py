@@ -58,7 +58,7 @@ def _line_state(length: float, p: Mapping[str, float], phase: int | None = None)
 
 
 def _bvp_line(length: float, D_: float, Q_: float, u0_: float, necrotic: bool) -> Callable[[Any], Any]:
-    """scipy ``solve_bvp`` of D u'' = Q on the line: zero flux at 0 (Phase 1), or u = u' = 0 at an
+    """scipy ``SciPy BVP collocation`` of D u'' = Q on the line: zero flux at 0 (Phase 1), or u = u' = 0 at an
     unknown necrotic boundary ρ (Phase 2, ρ a free parameter); u(length) = u0. Returns u(x)."""
     from scipy.integrate import solve_bvp
 

@@ -23,6 +23,7 @@ from ..symbols import (
     L_n,
     L_t,
     S,
+    _symbol,
     a,
     alpha,
     alpha_h,
@@ -62,7 +63,7 @@ P_ahs = Parameter(
     alpha_h_star, 0, _INF, meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0"
 )
 
-_MAGNITUDE = sp.Symbol("|sigma*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
+_MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
 _U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration
 _LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
@@ -168,7 +169,7 @@ def dimensionless_growth_law() -> Derivation:
         assumptions=("(1.22) in the variables (1.23), with a compressive homeostatic stress σ* < 0.",),
         steps=(
             Step(
-                _eq(ratio.subs({sigma: n * _MAGNITUDE, sigma_star: -_MAGNITUDE}), 1 + n),
+                _eq(sp.Subs(ratio, (sigma, sigma_star), (n * _MAGNITUDE, -_MAGNITUDE)), 1 + n),
                 "σ* = −|σ*| < 0: 1 − σ/σ* = 1 + n",
             ),
             Step(
@@ -189,7 +190,8 @@ def dimensionless_growth_law() -> Derivation:
         parameters=(P_alpha, P_gamma, P_u, P_n),
         checks=(
             _check(
-                "solve_ivp of (1.22) in dimensional time, stress and nutrient (σ* < 0), against solve_ivp of "
+                "SciPy ODE integration of (1.22) in dimensional time, stress and nutrient (σ* < 0), "
+                "against SciPy ODE integration of "
                 "the record in the variables (1.23), along prescribed histories n(τ), u(τ), α(τ)",
                 _run_dimensionless_law,
                 {**_DIMLESS_SPACE, "n0": (-1.2, 1.0), "n1": (0.1, 0.8)},
@@ -254,7 +256,7 @@ def dimensionless_profile1() -> Derivation:
 
 
 def _wall_position(stretches: list[float], lengths: list[float]) -> float:
-    """Current position of the wall: solve_ivp of ds/dS = α(S) through the layers, layer by layer."""
+    """Current position of the wall: integration of ds/dS = α(S) through the layers, layer by layer."""
     position = 0.0
     for stretch, length in zip(stretches, lengths, strict=True):
         position = float(_solve_ivp(lambda _, y, c=stretch: [c], (0.0, length), [position]).y[0, -1])

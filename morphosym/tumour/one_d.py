@@ -255,7 +255,7 @@ def phase1_nutrient_profile() -> Derivation:
         constraints=(Constraint(l <= a, "the Phase 1 profile holds only for l <= a (no necrotic core)"),),
         checks=(
             _check(
-                "scipy solve_bvp of D u'' = Q, u'(0) = 0, u(l) = u0 (Q from a = √(2 D u0/Q))",
+                "SciPy BVP collocation of D u'' = Q, u'(0) = 0, u(l) = u0 (Q from a = √(2 D u0/Q))",
                 _run_phase1_profile,
                 {**_LINE_SPACE, "l_over_a": (0.05, 1.0)},
                 extra=({"D": 1.0, "u0": 1.0, "a": 1.0, "l_over_a": 1.0},),
@@ -491,7 +491,7 @@ def phase1_front_solution() -> Derivation:
         ),
         checks=(
             _check(
-                "scipy solve_ivp of l̇ = κ ∫_0^l u, u from the numeric BVP at every instant, stopped by "
+                "SciPy ODE integration of l̇ = κ ∫_0^l u, u from the numeric BVP at every instant, stopped by "
                 "the event l = a",
                 _run_solution1,
                 _START_SPACE,
@@ -539,7 +539,8 @@ def phase1_exponential_growth() -> Derivation:
         parameters=(P_t, P_l0, P_kappa, P_u0),
         checks=(
             _check(
-                "scipy solve_ivp of l̇ = κ ∫_0^l u with the numeric BVP, l0/a ≤ 1e-4, over a tenfold growth",
+                "SciPy ODE integration of l̇ = κ ∫_0^l u with the numeric BVP, l0/a ≤ 1e-4, over a "
+                "tenfold growth",
                 _run_exponential,
                 {**_FRONT_SPACE, "l0_over_a": (1e-5, 1e-4)},
                 tolerance=1e-5,
@@ -611,7 +612,7 @@ def phase2_nutrient_profile() -> Derivation:
         constraints=(Constraint(l >= a, "the Phase 2 profile holds only for l >= a (a necrotic core)"),),
         checks=(
             _check(
-                "scipy solve_bvp of D u'' = Q with u = u' = 0 at a free necrotic boundary (an unknown "
+                "SciPy BVP collocation of D u'' = Q with u = u' = 0 at a free necrotic boundary (an unknown "
                 "parameter) and u(l) = u0",
                 _run_phase2_profile,
                 {**_LINE_SPACE, "l_over_a": (1.05, 5.0)},
@@ -655,7 +656,8 @@ def profiles_meet() -> Derivation:
         parameters=(P_s, P_a, P_u0),
         checks=(
             _check(
-                "scipy solve_bvp at l = a, both as the Phase 1 problem (zero flux at 0) and as the Phase 2 "
+                "SciPy BVP collocation at l = a, both as the Phase 1 problem (zero flux at 0) and "
+                "as the Phase 2 "
                 "free-boundary problem",
                 _run_profiles_meet,
                 _LINE_SPACE,
@@ -738,7 +740,8 @@ def phase2_front_solution() -> Derivation:
         constraints=(Constraint(t >= t_cr, "the Phase 2 law holds only after the crossover: t >= t_cr"),),
         checks=(
             _check(
-                "scipy solve_ivp of l̇ = κ ∫_0^l u from l(t_cr) = a, u from the numeric free-boundary BVP",
+                "SciPy ODE integration of l̇ = κ ∫_0^l u from l(t_cr) = a, u from the numeric "
+                "free-boundary BVP",
                 _run_solution2,
                 {**_FRONT_SPACE, "t_cr": (0.0, 5.0), "T": (0.1, 10.0)},
             ),
@@ -779,7 +782,7 @@ def crossover() -> Derivation:
         constraints=(Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),),
         checks=(
             _check(
-                "the event l = a of scipy solve_ivp of l̇ = κ ∫_0^l u (numeric BVP at every instant)",
+                "the event l = a of SciPy ODE integration of l̇ = κ ∫_0^l u (numeric BVP at every instant)",
                 _run_crossover,
                 _START_SPACE,
             ),
@@ -837,7 +840,7 @@ def front_both_phases() -> Derivation:
         constraints=(Constraint(l0 < a, "Phase 1 starts below the permeation length: l0 must be < a"),),
         checks=(
             _check(
-                "scipy solve_ivp of l̇ = κ ∫_0^l u with the numeric BVP at every instant, the phase "
+                "SciPy ODE integration of l̇ = κ ∫_0^l u with the numeric BVP at every instant, the phase "
                 "switched by the event l = a",
                 _run_front_both,
                 _START_SPACE,
@@ -866,7 +869,7 @@ def speed_at_crossover() -> Derivation:
         steps=(
             Step(_eq(sp.Subs(_FRONT1, l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a"),
             Step(
-                _eq(acceleration1.subs(l, a), -((kappa * u0) ** 2) * a / 3),
+                _eq(sp.Subs(acceleration1, l, a), -((kappa * u0) ** 2) * a / 3),
                 "Phase 1 acceleration l̈ = f'(l) f(l) at l = a",
             ),
             Step(_eq(sp.Derivative(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero"),

@@ -39,7 +39,7 @@ from ._common import _INF, _SLACK, P_D, P_Q, P_t
 
 # ===================================================================== §1.2.3 the spherical tumour
 P_k = Parameter(k, 0, _INF, meaning="growth rate per unit nutrient k > 0")
-P_Ub = Parameter(U_b, 0, _INF, meaning="bath concentration Ub > 0")
+P_Ub = Parameter(U_b, 0, _INF, meaning="bath concentration U_b > 0")
 P_b = Parameter(b, 0, _INF, meaning="tumour radius b > 0")
 P_r = Parameter(r, 0, _INF, lower_open=False, meaning="radius r >= 0")
 P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >= 0")
@@ -61,6 +61,20 @@ _RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
 _RATE_SMALL = k * U_b * b * (1 - 2 * b**2 / (3 * _B_CR**2))
 _RATE_CORE = k * Q / (18 * D) * (b**3 - 9 * b * rho**2 + 8 * rho**3 + 6 * rho**3 * sp.log(b / rho))
 _RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), True))
+#: (1.16f) as a textbook prints it: b_cr and ρ named, ρ given on a line of its own (tests prove it is _RATE)
+_RATE_NAMED = sp.Piecewise((k * U_b * b * (1 - 2 * b**2 / (3 * b_cr**2)), b <= b_cr), (_RATE_CORE, True))
+_RHO_NAMED = b * _ROOT.subs(_beta, b_cr**2 / b**2)
+
+
+def _rate_display() -> str:
+    from .._printing import latex
+
+    return (
+        "\\begin{aligned}\n"
+        f"  {latex(b_dot)} &= {latex(_RATE_NAMED)}, \\\\\n"
+        f"  {latex(rho)} &= {latex(_RHO_NAMED)}, \\qquad {latex(b_cr)} = {latex(_B_CR)}\n"
+        "\\end{aligned}"
+    )
 
 
 # ----------------------------------------------------------------- cancellation-free evaluation
@@ -110,7 +124,7 @@ _SPHERE_SPACE = {"D": (0.1, 5.0), "Q": (0.1, 5.0), "U_b": (0.1, 5.0)}
 
 
 def _scale(p: Mapping[str, float]) -> float:
-    """√(6 D Ub/Q) of a sample: the unit in which its radii are drawn (b_over_bcr, b0_over_bcr)."""
+    """√(6 D U_b/Q) of a sample: the unit in which its radii are drawn (b_over_bcr, b0_over_bcr)."""
     return math.sqrt(6 * p["D"] * p["U_b"] / p["Q"])
 
 
@@ -127,7 +141,7 @@ def _critical(p: Mapping[str, float]) -> float:
 
 
 def _bvp_sphere(radius: float, D_: float, Q_: float, Ub_: float, necrotic: bool) -> Callable[[Any], Any]:
-    """scipy ``solve_bvp`` of D (r² u')'/r² = Q in the ball: regular at the centre (the singular term
+    """``solve_bvp`` of D (r² u')'/r² = Q in the ball: regular at the centre (the singular term
     −2u'/r handled by solve_bvp), or u = u' = 0 at an unknown necrotic radius ρ (a free parameter);
     u(radius) = Ub. Returns u(r), with the found ρ as ``.necrotic``."""
     from scipy.integrate import solve_bvp
@@ -219,7 +233,7 @@ def sphere_nutrient_diffusion() -> Derivation:
         section="1.2.3",
         assumptions=(
             "Radially symmetric nutrient; constant diffusion coefficient D and uptake Q.",
-            "u(b, t) = Ub.",
+            "u(b, t) = U_b.",
         ),
         steps=(Step(relation, "Fick's law with a sink, radially symmetric", premise=True),),
         result=relation,
@@ -237,14 +251,14 @@ def _run_sphere_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.16a")
 def sphere_profile_small() -> Derivation:
-    """Nutrient in a small sphere, u = Ub − Q (b² − r²)/(6D), regime (i) of Fig 1.3 (1.16a)."""
+    """Nutrient in a small sphere, u = U_b − Q (b² − r²)/(6D), regime (i) of Fig 1.3 (1.16a)."""
     return Derivation(
         label="1.16a",
         title="Spherical tumour: the nutrient profile while it reaches the centre",
         section="1.2.3",
         assumptions=(
             "Quasi-static (1.16): D (r² u')'/r² = Q.",
-            "u(b) = Ub and 0 <= u(0) < ∞ (b small enough: no necrotic core).",
+            "u(b) = U_b and 0 <= u(0) < ∞ (b small enough: no necrotic core).",
         ),
         steps=(
             Step(_STEADY_SPH, "quasi-static (1.16)", premise=True),
@@ -252,7 +266,7 @@ def sphere_profile_small() -> Derivation:
             Step(_eq(_B_SPH, 0), "u(0) finite removes the B/r term", premise=True),
             Step(
                 _eq(_A_SPH, U_b - Q * b**2 / (6 * D)),
-                "u(b) = Ub",
+                "u(b) = U_b",
                 solves=sp.Eq(_GENERAL_SPH.subs({_B_SPH: 0, r: b}), U_b),
             ),
             Step(
@@ -265,18 +279,18 @@ def sphere_profile_small() -> Derivation:
         printed=None,
         verdict="derived",
         note="The chapter draws this profile (Fig 1.3 (i)) without a formula; derived here. Its "
-        "centre value Ub − Q b²/(6D) is the chapter's 0 <= u(0) while b <= b_cr (1.16b).",
+        "centre value U_b − Q b²/(6D) is the chapter's 0 <= u(0) while b <= b_cr (1.16b).",
         parameters=(P_r, P_b, P_D, P_Q, P_Ub),
         constraints=(
             Constraint(r <= b, "the profile lives inside the tumour: r <= b"),
             Constraint(
                 b <= _B_CR * (1 + _SLACK),
-                "this profile holds only for b <= b_cr = sqrt(6 D Ub/Q) (no necrotic core)",
+                "this profile holds only for b <= b_cr = sqrt(6 D U_b/Q) (no necrotic core)",
             ),
         ),
         checks=(
             _check(
-                "scipy solve_bvp of D (r² u')'/r² = Q with its singular term at r = 0, u(b) = Ub",
+                "SciPy BVP collocation of D (r² u')'/r² = Q with its singular term at r = 0, u(b) = U_b",
                 _run_sphere_small,
                 {**_SPHERE_SPACE, "b_over_bcr": (0.05, 1.0)},
             ),
@@ -290,7 +304,7 @@ def _run_critical(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.16b")
 def critical_radius() -> Derivation:
-    """Critical radius b_cr = √(6 D Ub/Q) at which u(0) = 0, regime (ii) of Fig 1.3 (1.16b)."""
+    """Critical radius b_cr = √(6 D U_b/Q) at which u(0) = 0, regime (ii) of Fig 1.3 (1.16b)."""
     centre = _SMALL.subs(r, 0)
     return Derivation(
         label="1.16b",
@@ -313,7 +327,8 @@ def critical_radius() -> Derivation:
         printed=sp.Eq(u_of(0), 0),
         verdict="agrees",
         agreement=lambda result, printed: sp.simplify(_SMALL.subs({r: 0, b: result.rhs})) == printed.rhs,
-        note="The chapter names b_cr without a formula; b_cr = √3 times the 1D permeation length √(2DUb/Q).",
+        note="The chapter names b_cr without a formula; b_cr = √3 times the 1D permeation length "
+        "√(2 D U_b/Q).",
         parameters=(P_D, P_Q, P_Ub),
         checks=(
             _check(
@@ -346,7 +361,7 @@ def sphere_necrotic_profile() -> Derivation:
         assumptions=(
             "b > b_cr: the nutrient is exhausted inside a necrotic core r < ρ = b − a, where u = 0.",
             "At r = ρ: u(ρ) = 0, and zero flux u'(ρ) = 0, since the flux −D u' is continuous and vanishes "
-            "in the core. u(ρ) = 0 alone leaves ρ, hence a, undetermined: with u(b) = Ub the second "
+            "in the core. u(ρ) = 0 alone leaves ρ, hence a, undetermined: with u(b) = U_b the second "
             "condition is what fixes the rim width a.",
         ),
         steps=(
@@ -380,8 +395,8 @@ def sphere_necrotic_profile() -> Derivation:
         constraints=(Constraint(r >= rho, "the profile lives in the rim: r >= rho"),),
         checks=(
             _check(
-                "scipy solve_bvp with u = u' = 0 at a free necrotic radius (an unknown parameter), "
-                "u(b) = Ub; the closed form evaluated at the ρ found",
+                "SciPy BVP collocation with u = u' = 0 at a free necrotic radius (an unknown parameter), "
+                "u(b) = U_b; the closed form evaluated at the ρ found",
                 _run_necrotic_profile,
                 _CORE_SPACE,
             ),
@@ -402,12 +417,12 @@ def necrotic_radius() -> Derivation:
         label="1.16d",
         title="Spherical tumour: the radius of the necrotic core",
         section="1.2.3",
-        assumptions=("The profile (1.16c) with u(b) = Ub; b > b_cr.",),
+        assumptions=("The profile (1.16c) with u(b) = U_b; b > b_cr.",),
         steps=(
-            Step(_eq(sp.Subs(_NECROTIC, r, b), U_b), "the bath at the surface: u(b) = Ub", premise=True),
+            Step(_eq(sp.Subs(_NECROTIC, r, b), U_b), "the bath at the surface: u(b) = U_b", premise=True),
             Step(
                 _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
-                "so (b − ρ)² (b + 2ρ) = (6 D Ub/Q) b = b_cr² b",
+                "so (b − ρ)² (b + 2ρ) = (6 D U_b/Q) b = b_cr² b",
                 using=((b_cr, _B_CR), (U_b, _NECROTIC.subs(r, b))),
             ),
             Step(
@@ -423,7 +438,7 @@ def necrotic_radius() -> Derivation:
             Step(_eq(sp.Subs(_ROOT, _beta, 1), 0), "ξ = 0 at b = b_cr (β = 1): the core appears gradually"),
             Step(
                 sp.Eq(rho, _RHO),
-                "ρ = b ξ with β = (b_cr/b)², b_cr = √(6 D Ub/Q)",
+                "ρ = b ξ with β = (b_cr/b)², b_cr = √(6 D U_b/Q)",
                 using=((rho, b * _xi), (_xi, _ROOT), (_beta, (b_cr / b) ** 2), (b_cr, _B_CR)),
                 spot={b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
             ),
@@ -433,13 +448,14 @@ def necrotic_radius() -> Derivation:
         verdict="derived",
         note="The chapter gives no formula for the core; its condition u(b − a) = 0 leaves a free (see "
         "1.16c). With zero flux at the core the radius is the root above of the cubic (b − ρ)² (b + 2ρ) "
-        "= b_cr² b. The rim a = b − ρ falls from b_cr at b = b_cr to √(2 D Ub/Q) as b → ∞ (1.16e).",
+        "= b_cr² b. The rim a = b − ρ falls from b_cr at b = b_cr to √(2 D U_b/Q) as b → ∞ (1.16e).",
         parameters=(P_b, P_D, P_Q, P_Ub),
-        constraints=(Constraint(b > _B_CR, "a necrotic core exists only for b > b_cr = sqrt(6 D Ub/Q)"),),
+        constraints=(Constraint(b > _B_CR, "a necrotic core exists only for b > b_cr = sqrt(6 D U_b/Q)"),),
         numerics=_CORE_FORMS,
         checks=(
             _check(
-                "scipy solve_bvp with u = u' = 0 at a free necrotic radius (an unknown parameter), u(b) = Ub",
+                "SciPy BVP collocation with u = u' = 0 at a free necrotic radius (an unknown "
+                "parameter), u(b) = U_b",
                 _run_necrotic_radius,
                 _CORE_SPACE,
                 extra=({"D": 1.0, "Q": 1.0, "U_b": 1.0, "b_over_bcr": 1.05},),
@@ -467,7 +483,7 @@ def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.16e")
 def rim_thickness_limit() -> Derivation:
-    """The living rim a = b − ρ tends to √(2 D Ub/Q), the 1D permeation length, as b → ∞ (1.16e)."""
+    """The living rim a = b − ρ tends to √(2 D U_b/Q), the 1D permeation length, as b → ∞ (1.16e)."""
     rim, _slope = _RIM, _RIM_SLOPE
     return Derivation(
         label="1.16e",
@@ -476,7 +492,7 @@ def rim_thickness_limit() -> Derivation:
         assumptions=("(1.16d); a = b − ρ is the chapter's penetration length.",),
         steps=(
             Step(
-                _eq(((b - rho) ** 2 * (b + 2 * rho)).subs(rho, b - rim), rim**2 * (3 * b - 2 * rim)),
+                _eq(sp.Subs((b - rho) ** 2 * (b + 2 * rho), rho, b - rim), rim**2 * (3 * b - 2 * rim)),
                 "with ρ = b − a the cubic reads a² (3b − 2a) = b_cr² b",
             ),
             Step(
@@ -489,7 +505,7 @@ def rim_thickness_limit() -> Derivation:
                 "as b → ∞ at bounded a: a² (3 − 2a/b) = b_cr² tends to 3a² = b_cr²",
                 solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
             ),
-            Step(_eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D Ub/Q)"),
+            Step(_eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D U_b/Q)"),
             Step(
                 _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
                 "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
@@ -497,7 +513,7 @@ def rim_thickness_limit() -> Derivation:
             ),
             Step(
                 sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
-                "so the rim b − ρ falls to b_cr/√3 = √(2 D Ub/Q) as b → ∞",
+                "so the rim b − ρ falls to b_cr/√3 = √(2 D U_b/Q) as b → ∞",
                 using=((sp.Limit(b - rho, b, sp.oo), b_cr / sp.sqrt(3)), (b_cr, _B_CR)),
             ),
         ),
@@ -505,7 +521,7 @@ def rim_thickness_limit() -> Derivation:
         printed=None,
         verdict="derived",
         note="Not in the chapter, which treats a as a constant 'penetration length'. The rim falls "
-        "monotonically from b_cr at b = b_cr to the 1D permeation length √(2DUb/Q) = b_cr/√3: for a "
+        "monotonically from b_cr at b = b_cr to the 1D permeation length √(2 D U_b/Q) = b_cr/√3: for a "
         "large tumour the rim is thin and the problem is the 1D one of (1.12).",
         parameters=(P_D, P_Q, P_Ub),
         checks=(
@@ -621,7 +637,7 @@ def sphere_growth_law() -> Derivation:
             ),
             Step(
                 _eq(sp.Subs(_RATE_SMALL, b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
-                "at b = b_cr both branches give k Q b_cr³/(18D) = k Ub b_cr/3 (ρ = 0): ḃ is continuous",
+                "at b = b_cr both branches give k Q b_cr³/(18D) = k U_b b_cr/3 (ρ = 0): ḃ is continuous",
             ),
             Step(
                 sp.Eq(b_dot, _RATE),
@@ -637,6 +653,7 @@ def sphere_growth_law() -> Derivation:
             ),
         ),
         result=sp.Eq(b_dot, _RATE),
+        display=_rate_display(),
         printed=None,
         verdict="derived",
         numerics=_rate_forms(),
@@ -650,7 +667,7 @@ def sphere_growth_law() -> Derivation:
         checks=(
             _check(
                 "Lagrangian simulation of (1.15) on 32 material cells, u from the numeric radial BVP "
-                "(Chebyshev) at every instant, against solve_ivp of ḃ = (the closed form)",
+                "(Chebyshev) at every instant, against SciPy ODE integration of ḃ = (the closed form)",
                 _run_sphere_growth,
                 {**_SPHERE_SPACE, "k": (0.2, 3.0), "b0_over_bcr": (0.2, 3.0), "T": (0.5, 4.0)},
                 extra=({"D": 1.0, "Q": 1.0, "U_b": 1.0, "k": 1.0, "b0_over_bcr": 0.5, "T": 4.0},),
@@ -670,7 +687,7 @@ def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
 
 @chapter.register("1.16g")
 def sphere_exponential_growth() -> Derivation:
-    """A small sphere grows exponentially, b ≈ b(0) e^{k Ub t}, while b ≪ b_cr (1.16g)."""
+    """A small sphere grows exponentially, b ≈ b(0) e^{k U_b t}, while b ≪ b_cr (1.16g)."""
     return Derivation(
         label="1.16g",
         title="Spherical tumour: exponential growth while b ≪ b_cr",
@@ -679,15 +696,15 @@ def sphere_exponential_growth() -> Derivation:
         steps=(
             Step(
                 _eq(sp.Limit(_RATE_SMALL / b, b, 0), k * U_b),
-                "the specific rate ḃ/b tends to k Ub as b/b_cr → 0",
+                "the specific rate ḃ/b tends to k U_b as b/b_cr → 0",
             ),
             Step(
                 _eq(sp.Subs(_RATE_SMALL / b, b, _B_CR), k * U_b / 3),
-                "but at b = b_cr the specific rate is only k Ub/3",
+                "but at b = b_cr the specific rate is only k U_b/3",
             ),
             Step(
                 sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
-                "while b ≪ b_cr, integrate ḃ = k Ub b from b(0) = R0",
+                "while b ≪ b_cr, integrate ḃ = k U_b b from b(0) = R0",
                 ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
             ),
         ),
@@ -695,7 +712,7 @@ def sphere_exponential_growth() -> Derivation:
         printed=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
         verdict="agrees",
         note="The chapter: 'for b < b_c ... the entire sphere grows and so growth is exponential'. True "
-        "in the limit b ≪ b_cr only: the specific rate ḃ/b falls short of k Ub by (2/3)(b/b_cr)². "
+        "in the limit b ≪ b_cr only: the specific rate ḃ/b falls short of k U_b by (2/3)(b/b_cr)². "
         "The chapter's 'b_c' is b_cr.",
         parameters=(P_t, Parameter(R0, 0, _INF, meaning="initial radius R0 > 0"), P_k, P_Ub),
         checks=(
@@ -719,7 +736,7 @@ def _run_sphere_speed(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.16h")
 def sphere_linear_growth() -> Derivation:
-    """A large sphere grows linearly, ḃ → k Ub √(2 D Ub/Q)/3 as b → ∞ (1.16h)."""
+    """A large sphere grows linearly, ḃ → k U_b √(2 D U_b/Q)/3 as b → ∞ (1.16h)."""
     rim = _RIM
     speed = k * U_b * _RIM_LIMIT / 3
     return Derivation(
@@ -734,7 +751,7 @@ def sphere_linear_growth() -> Derivation:
             ),
             Step(
                 _eq(sp.Subs(k * Q * rim**3 / (6 * D), rim, _RIM_LIMIT), speed),
-                "with the limiting rim a = √(2 D Ub/Q) (1.16e)",
+                "with the limiting rim a = √(2 D U_b/Q) (1.16e)",
             ),
             Step(
                 sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
@@ -748,8 +765,8 @@ def sphere_linear_growth() -> Derivation:
         note="Not printed in the chapter, which says in words only that growth 'transitions to a linear "
         "rate'. The chapter: 'growth is restricted to a spherical shell and so is equivalent to the tip "
         "growth problem ... transitions to a linear rate'. True as b → ∞, with the limiting speed above (the "
-        "1D Phase 2 speed (1.13) with κ u0 → k Ub). Unlike the 1D Phase 2, growth for b > b_cr is not "
-        "exactly linear: ḃ falls from k Ub b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
+        "1D Phase 2 speed (1.13) with κ u0 → k U_b). Unlike the 1D Phase 2, growth for b > b_cr is not "
+        "exactly linear: ḃ falls from k U_b b_cr/3 at b = b_cr to this limit, √3 times smaller, so the "
         "caption's 'the growth is linear' in regime (iii) holds only asymptotically.",
         parameters=(P_k, P_D, P_Q, P_Ub),
         checks=(
@@ -767,7 +784,7 @@ _PUBLIC = {"Ub": "U_b"}  # the public functions' name for U_b
 
 
 def sphere_critical_radius(D: ArrayLike, Q: ArrayLike, Ub: ArrayLike) -> Any:
-    """Critical radius b_cr = √(6 D Ub/Q) of the spherical tumour, where u(0) = 0 (1.16b).
+    """Critical radius b_cr = √(6 D U_b/Q) of the spherical tumour, where u(0) = 0 (1.16b).
 
     Parameters
     ----------
