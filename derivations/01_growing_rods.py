@@ -11,33 +11,44 @@
 #     name: python3
 # ---
 
+
 # %% [markdown]
 # # Growing rods (§1.2.1–1.2.2)
 #
-# A rod of initial length $L_0$ is deformed to current length $l$. Its **geometric stretch**
-# $\lambda = \partial s/\partial S_0$ is split into growth and elastic parts, $\lambda = \alpha\gamma$:
-# growth $\gamma$ adds material (a new, stress-free reference length), the elastic stretch $\alpha$
-# alone carries stress. This notebook shows the chapter's first results as morphosym derives them:
-# each step checked by SymPy, each result checked against an independent computation.
+# **The question.** A rod gets longer. How much of that is *growth* (new material, no stress)
+# and how much is *elastic stretching* (the same material, pulled)? The chapter answers with one
+# multiplicative split, and this lesson follows it from an elastic rod to a rod growing at its tip.
 #
-# Nothing here derives anything: the notebook imports the records and displays them.
+# **The physics.** A rod of initial length $L_0$ has material points labelled by $S_0 \in [0, L_0]$;
+# at time $t$ the point $S_0$ sits at $s(S_0, t)$. The *geometric stretch*
+# $\lambda = \partial s/\partial S_0$ is split as $\lambda = \alpha\gamma$: growth $\gamma$ changes
+# the stress-free length of each piece, the *elastic stretch* $\alpha$ alone carries stress. A
+# constitutive law $\sigma(\alpha)$ closes the elastic part; a *growth law* for $\partial\gamma/\partial t$
+# closes the growing part.
+#
+# Nothing in this notebook derives anything: it imports the records of `morphosym` and displays
+# them. Each step you see was checked by SymPy, each result against an independent computation.
 
 # %%
 import numpy as np
 
 from morphosym import rod
-from morphosym.teaching import check_answer, plot_tip_growth, show
+from morphosym.exercises import check, exercise, solution
+from morphosym.teaching import plot_tip_growth, show, slider
 
 # %% [markdown]
-# ## Elastic rods
+# ## 1. The elastic rod
 #
-# A Hookean rod under a uniform stress $\sigma$ has $\alpha = 1 + \sigma/E$ everywhere; a
-# neo-Hookean rod has $\sigma = \mu(\alpha^2 - 1/\alpha)$, a cubic in $\alpha$ with exactly one
-# positive root. The derivation below picks the right branch of Cardano's formula for every
-# $\sigma/\mu$ and checks each step.
+# Without growth, $\gamma = 1$ and $\lambda = \alpha$. A neo-Hookean rod has
+# $\sigma = \mu(\alpha^2 - 1/\alpha)$: for a given stress this is a cubic in $\alpha$ with exactly one
+# positive root. The derivation picks the right branch of Cardano's formula for every $\sigma/\mu$:
 
 # %%
 show("1.2b")
+
+# %% [markdown]
+# **Worked example.** The stretch under $\sigma/\mu = -2, 0, 1, 5$: compression shortens the rod
+# ($\alpha < 1$), no stress leaves it as it is.
 
 # %%
 stresses = np.array([-2.0, 0.0, 1.0, 5.0])
@@ -45,36 +56,94 @@ print("sigma/mu:", stresses)
 print("alpha:   ", rod.neo_hookean_stretch(stresses, 1.0))
 
 # %% [markdown]
-# ## Pure growth, and an erratum
+# ## 2. Pure growth
 #
-# Uniform growth, $\partial\gamma/\partial t = 1$, from $\gamma(0) = 1$: the chapter prints
-# $\gamma = t$, which has a rod of zero length at $t = 0$. morphosym reports it as an erratum and
-# gives the corrected form.
+# Pure growth has no elastic part: $\alpha = 1$, $\lambda = \gamma$. Under exponential growth,
+# $\partial\gamma/\partial t = k\gamma$ from $\gamma(0) = 1$, every piece grows alike and the rod's
+# length is $L_0 e^{kt}$ (1.3d). (Uniform growth at a constant rate is exercise 01.1: derive it
+# yourself, then compare with what the chapter prints.)
 
 # %%
-show("1.3a")
+show("1.3d")
 
 # %% [markdown]
-# ## Tip growth
+# ## 3. Tip growth
 #
-# Growth confined to a zone of length $a$ at the tip: while the rod is shorter than the zone it
-# grows exponentially; once longer, its length grows linearly at the rate $ka$ (1.5b). The line is
-# the closed form (1.5c), derived here across both phases; the dots are an independent Lagrangian
-# simulation of the growth law with a moving zone.
+# Now only a zone of length $a$ at the tip grows, at the rate $\partial\gamma/\partial t = k\gamma$
+# (1.4). The chapter builds the continuum law from a discrete process: in each time step the zone's
+# material is stretched by $e^{k\Delta t}$, and the rod extends by what the zone adds (1.5a). While
+# the rod is shorter than the zone, all of it grows and its length is exponential; once longer,
+# only the zone grows (how fast is exercise 01.5). The line in the plot is the closed form (1.5c),
+# the dots an independent Lagrangian simulation of the growth law with a moving zone.
+
+# %%
+show("1.5a", checks=True)
+
+# %% [markdown]
+# **Parameter study.** The static plot uses $a = 1$, $k = 1$, $L_0 = 0.3$; the slider below changes
+# the zone length and the start (it needs `ipywidgets`; the static plot reads without it).
 
 # %%
 plot_tip_growth(a=1.0, k=1.0, L0=0.3)
 
 # %%
-show("1.5b", checks=True)
+slider(plot_tip_growth, a=(0.5, 2.0, 0.1), k=(0.5, 2.0, 0.1), L0=(0.1, 0.5, 0.05))
 
 # %% [markdown]
-# ## Exercise
+# ## Exercises
 #
-# A rod of length $L_0 = 0.5$ grows in a tip zone of length $a = 2$ at rate $k = 1$. When does it
-# outgrow the zone, and how long is it at $t = 3$? Work it out by hand (the rod is first shorter
-# than the zone), then put your number in `my_length` and run the cell.
+# Four graded exercises of rising difficulty, and a fifth for the keen. Put your answer in the
+# variable and run the cell: `check` says whether it is right (and gives a hint when it is not)
+# without ever printing the answer. Each solution is folded away under its exercise.
 
 # %%
-my_length = None  # your answer for l(3)
-check_answer("l(3) for L0 = 0.5, a = 2, k = 1", my_length, rod.tip_length(3.0, 0.5, 2.0, 1.0))
+exercise("01.1")
+
+# %%
+t = exercise("01.1").symbols["t"]
+my_gamma = None  # a SymPy expression in t
+check("01.1", my_gamma)
+
+# %%
+solution("01.1")
+
+# %%
+exercise("01.2")
+
+# %%
+my_alpha = None  # a number
+check("01.2", my_alpha)
+
+# %%
+solution("01.2")
+
+# %%
+exercise("01.3")
+
+# %%
+my_length = None  # a number
+check("01.3", my_length)
+
+# %%
+solution("01.3")
+
+# %%
+exercise("01.4")
+
+# %%
+my_errata = None  # a list of labels, e.g. ["1.2a"]
+check("01.4", my_errata)
+
+# %%
+solution("01.4")
+
+# %%
+exercise("01.5")
+
+# %%
+symbols = exercise("01.5").symbols
+my_speed = None  # a SymPy expression in symbols["a"], symbols["k"]
+check("01.5", my_speed)
+
+# %%
+solution("01.5")

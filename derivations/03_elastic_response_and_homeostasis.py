@@ -11,29 +11,39 @@
 #     name: python3
 # ---
 
+
 # %% [markdown]
 # # Elastic response and homeostasis (§1.2.4)
 #
-# A rod grows between two walls that keep its length fixed, $\lambda = \alpha\gamma = 1$: all the
-# growth turns into compression. With a growth law that stops at a target stress,
-# $\partial\gamma/\partial t = k\gamma(\sigma - \sigma^*)$ (1.20), the rod settles at a homeostatic
-# state. This notebook shows the derivations, the chapter's errata, and what changes when you
-# bring your own material.
+# **The question.** A rod grows between two fixed walls. It cannot get longer, so what happens to
+# the material it adds? And if growth responds to stress, where does it stop?
+#
+# **The physics.** Between walls the geometric stretch stays $\lambda = 1$, so any growth $\gamma$
+# is compensated by compression, $\alpha = 1/\gamma$: the rod builds up stress, and the material law
+# says how much. If instead growth is *driven* by the stress, $\dot\gamma = k(\sigma - \sigma^*)\gamma$,
+# it stops where the stress reaches the homeostatic value $\sigma^*$: a tissue grows until it
+# "feels right". Whether that equilibrium attracts is a question of stability, and the chapter's
+# answer is yes, for every material whose stress increases with stretch.
 
 # %%
 import numpy as np
 
 from morphosym import constitutive, rod
-from morphosym.teaching import check_answer, plot_homeostasis, show, slider
+from morphosym.exercises import check, exercise, solution
+from morphosym.teaching import plot_homeostasis, show, slider
 
 # %% [markdown]
-# ## Growing between walls
+# ## 1. Growing between walls
 #
 # With uniform growth $\gamma = 1 + t$ the elastic stretch is $\alpha = 1/(1 + t)$, and the stress
-# follows from the material law. The chapter prints the neo-Hookean law with a wrong sign (1.18b):
+# follows from the material law: Hooke's law first (1.18).
 
 # %%
-show("1.18b")
+show("1.18")
+
+# %% [markdown]
+# **Worked example.** The stress at $t = 0, 1, 10$ for a Hookean and a neo-Hookean rod with unit
+# modulus: Hooke's stress saturates at $-E$, the neo-Hookean one grows without bound (1.19a).
 
 # %%
 times = np.array([0.0, 1.0, 10.0])
@@ -41,27 +51,28 @@ print("Hooke:      ", rod.walls_stress(times, "hooke", 1.0))
 print("neo-Hookean:", rod.walls_stress(times, "neo-hookean", 1.0))
 
 # %% [markdown]
-# ## The homeostatic stretch
+# ## 2. The homeostatic stretch
 #
 # Between walls the elastic stretch obeys $\dot\alpha = k[\alpha\sigma^* - \mu(\alpha^3 - 1)]$
-# (the chapter drops the $k$: an erratum, 1.21), and settles at the positive root $\alpha^*$ of
-# $\alpha\sigma^* = \mu(\alpha^3 - 1)$. A tensile target gives $\alpha^* > 1$, a compressive one
-# $\alpha^* < 1$. The line is the closed form; the dots are long-time integrations of (1.20).
+# (1.21: compare it with what the chapter prints in exercise 03.4), and settles at the positive root
+# $\alpha^*$ of $\alpha\sigma^* = \mu(\alpha^3 - 1)$. A tensile target gives $\alpha^* > 1$, a
+# compressive one $\alpha^* < 1$. The closed form takes three branches of Cardano's formula:
 
 # %%
-show("1.21")
+show("1.21c")
+
+# %% [markdown]
+# **Parameter study.** The line is the closed form (1.21a); the circles are long-time integrations
+# of (1.20) itself. The slider marks a value of $\sigma^*/\mu$ (the static plot reads without it).
 
 # %%
 plot_homeostasis(1.0)
-
-# %% [markdown]
-# Move the slider to mark a value of $\sigma^*/\mu$ (the static plot above reads without it).
 
 # %%
 slider(plot_homeostasis, sigma_star_over_mu=(-5.0, 5.0, 0.25))
 
 # %% [markdown]
-# ## Your own material
+# ## 3. Your own material
 #
 # Any strain energy $W(I_1, I_2)$ gives a uniaxial law by (1.48), and the rod between walls
 # reaches $\alpha^* = \sigma^{-1}(\sigma^*)$, attracting at the rate $\omega = -k\alpha^*\sigma'(\alpha^*)$
@@ -73,15 +84,52 @@ state = rod.homeostasis(W, sigma_star=-0.3, k=2.0)
 print(W)
 print(state)
 
+# %%
+show("1.21e")
+
 # %% [markdown]
-# ## Exercise
+# ## Exercises
 #
-# For a neo-Hookean rod with $\mu = 1$ and $\sigma^* = 2$, the equilibrium stretch solves
-# $2\alpha = \alpha^3 - 1$. Find $\alpha^*$ (hint: $\alpha = -1$ is a root of the cubic; the positive
-# root is a famous number). Then change the material: what is $\alpha^*$ for $\mu = 2$?
+# Put your answer in the variable and run the cell; `check` grades it without showing the answer.
+# The solutions are folded away.
 
 # %%
-my_alpha_star = None  # your answer for mu = 1, sigma* = 2
-check_answer("alpha* for mu = 1, sigma* = 2", my_alpha_star, rod.homeostatic_stretch(2.0, 1.0))
-my_alpha_star_stiffer = None  # your answer for mu = 2, sigma* = 2
-check_answer("alpha* for mu = 2, sigma* = 2", my_alpha_star_stiffer, rod.homeostatic_stretch(2.0, 2.0))
+exercise("03.1")
+
+# %%
+my_alpha_star = None  # a number
+check("03.1", my_alpha_star)
+
+# %%
+solution("03.1")
+
+# %%
+exercise("03.2")
+
+# %%
+symbols = exercise("03.2").symbols
+my_omega = None  # a SymPy expression in symbols["k"], symbols["mu"], symbols["alpha_star"]
+check("03.2", my_omega)
+
+# %%
+solution("03.2")
+
+# %%
+exercise("03.3")
+
+# %%
+my_alpha_star_stiffer = None  # a number
+check("03.3", my_alpha_star_stiffer)
+
+# %%
+solution("03.3")
+
+# %%
+exercise("03.4")
+
+# %%
+my_errata = None  # a list of labels
+check("03.4", my_errata)
+
+# %%
+solution("03.4")

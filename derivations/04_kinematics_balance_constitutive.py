@@ -11,30 +11,40 @@
 #     name: python3
 # ---
 
+
 # %% [markdown]
 # # Kinematics, balance laws and constitutive laws (§1.3.1–1.3.3)
 #
-# In three dimensions the deformation gradient splits as $\mathbf{F} = \mathbf{A}\mathbf{G}$: growth
-# $\mathbf{G}$ maps to a virtual, stress-free configuration, and the elastic part $\mathbf{A}$ carries
-# the stress. Mass enters with growth, so momentum, energy and entropy are *balanced*, not
-# conserved. This notebook walks through the chapter's statements, two errata among them.
+# **The question.** How do the rod's ideas survive in three dimensions, where growth can be
+# different in every direction and need not fit together?
+#
+# **The physics.** The deformation gradient splits as $\mathbf{F} = \mathbf{A}\mathbf{G}$: growth
+# $\mathbf{G}$ maps each small piece to a virtual, stress-free state, and the elastic part
+# $\mathbf{A}$ carries the stress. The grown pieces need not fit together (the virtual configuration
+# need not exist in Euclidean space), which is where residual stress comes from. Mass enters with
+# growth, so momentum, energy and entropy are *balanced*, not conserved: each balance law gains a
+# term for what the new mass brings. The chapter states them; this lesson shows them derived, two
+# errata among them.
 
 # %%
-from morphosym import constitutive
-from morphosym.teaching import check_answer, plot_uniaxial_laws, show
+from morphosym.exercises import check, exercise, solution
+from morphosym.teaching import plot_uniaxial_laws, show, slider
 
 # %% [markdown]
-# ## Kinematics and mass
+# ## 1. Kinematics and mass
 #
 # $J = J_A J_G$ (1.35a), and with the new mass at the reference density the growth rate is
 # $\gamma = \mathrm{tr}(\dot{\mathbf{G}}\mathbf{G}^{-1})$ (1.39), derived through Jacobi's formula and
 # checked by integrating $\det\mathbf{G}(t)$ along a random growth history.
 
 # %%
+show("1.35a")
+
+# %%
 show("1.39", checks=True)
 
 # %% [markdown]
-# ## Balance laws
+# ## 2. Balance laws
 #
 # The local forms are derived from the integral statements with Reynolds' transport theorem; the
 # checks integrate the integral statements on a material interval moved by the flow. The angular
@@ -44,37 +54,78 @@ show("1.39", checks=True)
 show("1.42")
 
 # %% [markdown]
-# The energy balance prints the heat flux with the wrong sign: with an outward normal, heat
-# leaving the body is $-\oint \mathbf{q}\cdot\mathbf{n}\,dA$, as its own local form (1.44) and the
-# entropy imbalance (1.45) have it.
+# The energy balance in local form (1.44): with an outward normal, heat leaving the body is
+# $-\oint \mathbf{q}\cdot\mathbf{n}\,dA$, so the heat flux enters as $-\nabla\cdot\mathbf{q}$. (Compare
+# the chapter's integral form (1.43) with it in exercise 04.4.)
 
 # %%
-show("1.43")
+show("1.44")
 
 # %%
 show("1.47")
 
 # %% [markdown]
-# ## Constitutive laws: materials are data
+# ## 3. Constitutive laws: materials are data
 #
 # A strain energy is a SymPy expression in the invariants $I_1, I_2$; (1.48) gives the Cauchy
-# stress with the pressure $p$, and uniaxial tension with free lateral faces eliminates $p$. The
-# chapter's neo-Hookean $W = \mu(I_1 - 3)$ gives $\sigma = 2\mu(\alpha^2 - 1/\alpha)$, twice the law it
-# uses in §1.2 (1.49a):
+# stress with the pressure $p$, and uniaxial tension with free lateral faces eliminates $p$.
 
 # %%
-show("1.49a")
+show("1.48")
+
+# %% [markdown]
+# **Parameter study.** The uniaxial laws of four energies, to a largest stretch the slider sets:
+# they agree for small strains (the same initial shear modulus) and part ways beyond.
 
 # %%
 plot_uniaxial_laws(2.0)
 
+# %%
+slider(plot_uniaxial_laws, stretch_max=(1.2, 4.0, 0.2))
+
 # %% [markdown]
-# ## Exercise
+# ## Exercises
 #
-# For the Mooney–Rivlin energy $W = C_1(I_1 - 3) + C_2(I_2 - 3)$, what is the uniaxial stress at
-# $\alpha = 2$ with $C_1 = 0.3$, $C_2 = 0.2$? (Use $\sigma = 2(W_1 + W_2/\alpha)(\alpha^2 - 1/\alpha)$.)
+# Put your answer in the variable and run the cell; `check` grades it without showing the answer.
+# The solutions are folded away.
 
 # %%
-law = constitutive.uniaxial_stress(constitutive.mooney_rivlin(0.3, 0.2))
-my_sigma = None  # your answer
-check_answer("sigma(2) for C1 = 0.3, C2 = 0.2", my_sigma, float(law.subs(constitutive.alpha, 2)))
+exercise("04.1")
+
+# %%
+symbols = exercise("04.1").symbols
+my_rho_r = None  # a SymPy expression in symbols["J_A"], symbols["rho_t"]
+check("04.1", my_rho_r)
+
+# %%
+solution("04.1")
+
+# %%
+exercise("04.2")
+
+# %%
+my_sigma = None  # a number
+check("04.2", my_sigma)
+
+# %%
+solution("04.2")
+
+# %%
+exercise("04.3")
+
+# %%
+my_rate = None  # a number
+check("04.3", my_rate)
+
+# %%
+solution("04.3")
+
+# %%
+exercise("04.4")
+
+# %%
+my_errata = None  # a list of labels
+check("04.4", my_errata)
+
+# %%
+solution("04.4")

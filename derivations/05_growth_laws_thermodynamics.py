@@ -11,20 +11,27 @@
 #     name: python3
 # ---
 
+
 # %% [markdown]
 # # Growth laws and thermodynamics (§1.3.4–1.3.5)
 #
-# How does growth respond to stress? The chapter reviews three laws: growth driven by the Cauchy
-# stress (1.50), Taber's law with an evolving target stress, and growth driven by the Eshelby
-# stress (1.51). On a single growing material point their behaviour is explicit: which reach
-# homeostasis, which grow without bound, and which remember their initial condition.
+# **The question.** What law should growth obey, and which laws does thermodynamics allow?
+#
+# **The physics.** A growth law gives $\dot{\mathbf{G}}$ from the state. The chapter compares three:
+# the Cauchy law $\dot{\mathbf{G}} = \mathbf{K}(\mathbf{T} - \mathbf{T}^*)\mathbf{G}$, driven by the
+# Cauchy stress; the Eshelby law, driven by the Eshelby stress, which is the natural driving force
+# of a changing reference configuration; and Taber's law, whose target stress itself evolves. A
+# material point (one piece of tissue, held at a fixed stretch or under a fixed load) shows which
+# laws reach a homeostasis, which grow without bound, and which remember their initial condition.
+# The Clausius–Duhem inequality then restricts what the free energy may depend on
+# (Coleman–Noll), and reduces the second law to a statement about growth alone.
 
 # %%
-from morphosym.growth import material_point
-from morphosym.teaching import check_answer, plot_eshelby_sign, plot_material_point, plot_taber, show, slider
+from morphosym.exercises import check, exercise, solution
+from morphosym.teaching import plot_eshelby_sign, plot_material_point, plot_taber, show, slider
 
 # %% [markdown]
-# ## The Cauchy law: displacement against load
+# ## 1. The Cauchy law: displacement against load
 #
 # With the total stretch held, growth unloads the material and the stress settles at the target
 # (1.50a, 1.50b). With the load held, nothing changes the stress, so growth never stops (1.50c).
@@ -36,13 +43,17 @@ plot_material_point(k=1.0, target=-0.3)
 show("1.50b")
 
 # %% [markdown]
-# ## The Eshelby law: the sign matters
+# ## 2. The Eshelby law: the sign matters
 #
 # For small strains the Eshelby stress is minus the Cauchy stress (1.51c), so (1.51) coincides with
-# (1.50) only with $K$ of the opposite sign. With the wrong sign, homeostasis repels (1.51d):
+# (1.50) only with $K$ of the opposite sign. With the wrong sign, homeostasis repels (1.51d).
 
 # %%
 show("1.51c")
+
+# %% [markdown]
+# **Parameter study.** The distance to homeostasis under the Eshelby law for a rate $k_E$ that the
+# slider sets: it decays for every $k_E < 0$, faster for larger $|k_E|$.
 
 # %%
 plot_eshelby_sign(-1.0)
@@ -51,7 +62,7 @@ plot_eshelby_sign(-1.0)
 slider(plot_eshelby_sign, k_E=(-2.0, -0.25, 0.25))
 
 # %% [markdown]
-# ## Taber's law remembers its start
+# ## 3. Taber's law remembers its start
 #
 # $b\ln g - a\ln t^*$ is conserved (1.50e), so the equilibrium depends on the initial target:
 
@@ -62,31 +73,62 @@ plot_taber(1.0)
 show("1.50e")
 
 # %% [markdown]
-# ## Thermodynamic restrictions
+# ## 4. Thermodynamic restrictions
 #
 # The Coleman–Noll procedure gives the Piola stress and the entropy from the free energy (1.60),
-# and reduces the second law to a statement about growth alone. The printed (1.61) has the
-# heat-conduction term with the wrong sign; the dissipation (1.64) of $\dot{\mathbf{G}} =
-# (\mathbf{T} - \mathbf{T}^*)\mathbf{G}$ has its cross terms with the wrong sign, but the chapter's
-# conclusion survives: the dissipation is negative exactly inside a ball (1.64a).
+# and reduces the second law to a statement about growth alone: at uniform temperature, growth
+# must dissipate (1.62). Two of the chapter's printed forms in this section are wrong: finding them
+# is exercise 05.4.
 
 # %%
 show("1.60")
 
 # %%
-show("1.61")
-
-# %%
-show("1.64a")
+show("1.62")
 
 # %% [markdown]
-# ## Exercise
+# ## Exercises
 #
-# Under load control with the Cauchy law, $g(t) = g_0 e^{k(\sigma - t^*)t}$ (1.50c). With $g_0 = 1$,
-# $k = 1$, $\sigma = 0.2$ and $t^* = 0.1$, what is $g(5)$? Compute it by hand, then compare with the
-# simulation.
+# Put your answer in the variable and run the cell; `check` grades it without showing the answer.
+# The solutions are folded away.
 
 # %%
-run = material_point("cauchy", "load", target=0.1, load=0.2, k=1.0, times=[5.0])
-my_g = None  # your answer
-check_answer("g(5)", my_g, float(run.growth[-1]))
+exercise("05.1")
+
+# %%
+symbols = exercise("05.1").symbols
+my_dissipation = None  # a SymPy expression in the principal stresses t1 ... t3_star and eta_bar
+check("05.1", my_dissipation)
+
+# %%
+solution("05.1")
+
+# %%
+exercise("05.2")
+
+# %%
+my_g_inf = None  # a number
+check("05.2", my_g_inf)
+
+# %%
+solution("05.2")
+
+# %%
+exercise("05.3")
+
+# %%
+my_g5 = None  # a number
+check("05.3", my_g5)
+
+# %%
+solution("05.3")
+
+# %%
+exercise("05.4")
+
+# %%
+my_errata = None  # a list of labels
+check("05.4", my_errata)
+
+# %%
+solution("05.4")

@@ -217,7 +217,9 @@ def verify_step(index: int, step: Step) -> StepCheck:
         equation = step.solves
         expr = (equation.lhs - equation.rhs).subs(relation.lhs, relation.rhs)
         status, how = zero_test(_substitute(expr, step.using), step.spot)
-        return StepCheck(index, status, f"satisfies {sp.sstr(equation)}: {how}")
+        from ._printing import one_line
+
+        return StepCheck(index, status, f"satisfies {one_line(equation)}: {how}")
     if isinstance(relation, sp.Equality):
         lhs = _substitute(relation.lhs, step.using).doit()
         rhs = _substitute(relation.rhs, step.using).doit()

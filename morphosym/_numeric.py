@@ -238,7 +238,23 @@ class Twin:
         """The number of branches of a ``Piecewise`` result (0 for a plain one)."""
         return len(self._branches)
 
+    def _product_alias(self, kwargs: Mapping[str, Any]) -> Mapping[str, Any]:
+        """``kappa_u0`` for a result that depends on κ and u0 through their product only: one
+        vocabulary with the public functions (``tumour.front_1d(t, l0, a, kappa_u0)``)."""
+        if "kappa_u0" not in kwargs or "kappa_u0" in self.names:
+            return kwargs
+        if not {"kappa", "u0"} <= set(self.names) or {"kappa", "u0"} & set(kwargs):
+            return kwargs
+        symbols = {p.name: p.symbol for p in self.parameters}
+        product = sp.Symbol("product", positive=True)
+        expr = self.expr.rhs if isinstance(self.expr, sp.Equality) else self.expr
+        if symbols["u0"] in sp.simplify(expr.subs(symbols["kappa"], product / symbols["u0"])).free_symbols:
+            raise ValueError(f"{self.label} depends on kappa and u0 separately: give both, not kappa_u0")
+        rest = {name: value for name, value in kwargs.items() if name != "kappa_u0"}
+        return {**rest, "kappa": kwargs["kappa_u0"], "u0": 1.0}
+
     def _arrays(self, kwargs: Mapping[str, Any]) -> list[np.ndarray]:
+        kwargs = self._product_alias(kwargs)
         unknown = sorted(set(kwargs) - set(self.names))
         if unknown:
             raise ValueError(

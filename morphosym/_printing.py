@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 import textwrap
 
@@ -141,6 +142,25 @@ def latex(expr: sp.Basic) -> str:
     return sp.latex(expr, symbol_names=LATEX_NAMES, ln_notation=True)
 
 
+_SUPERSCRIPT_DIGITS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def one_line(expr: sp.Basic) -> str:
+    """A relation on one line in the chapter's notation, for a terminal's prose: µα*³ − µ − α*σ* = 0."""
+    from .symbols import UNICODE_NAMES
+
+    symbols = sorted((s for s in expr.free_symbols if isinstance(s, sp.Symbol)), key=str)
+    placeholders = {s: sp.Symbol(f"Z{i}Z") for i, s in enumerate(symbols)}
+    shown = expr.xreplace(placeholders)
+    sides = (shown.lhs, shown.rhs) if isinstance(shown, sp.Equality) else (shown,)
+    text = " = ".join(sp.sstr(side) for side in sides)
+    text = re.sub(r"\*\*\(?(-?\d+)\)?", lambda m: m.group(1).translate(_SUPERSCRIPT_DIGITS), text)
+    text = text.replace("sqrt(", "√(").replace("*", " ").replace(" - ", " − ")
+    for s, placeholder in placeholders.items():
+        text = text.replace(placeholder.name, UNICODE_NAMES.get(s, s.name))
+    return text
+
+
 def pretty(expr: sp.Basic) -> str:
     """Unicode rendering of a SymPy expression for a terminal, in the chapter's notation."""
     shown = expr.xreplace(_DISPLAY)
@@ -271,6 +291,14 @@ def to_text(
     return "\n".join(lines) + "\n"
 
 
+def _sci(value: float, digits: int) -> str:
+    """A number in scientific notation as LaTeX: 4.1\\times 10^{-16}."""
+    if value == 0 or not math.isfinite(value):
+        return "0" if value == 0 else r"\infty"
+    mantissa, exponent = f"{value:.{digits}e}".split("e")
+    return rf"{mantissa}\times 10^{{{int(exponent)}}}"
+
+
 def to_latex(
     derivation: Derivation,
     step_checks: tuple[StepCheck, ...] | None = None,
@@ -278,7 +306,14 @@ def to_latex(
 ) -> str:
     """The derivation as a LaTeX fragment (amsmath): numbered steps, the result boxed and tagged,
     and, with ``verification``, the checks with their measured errors."""
+    from . import _typeset
+    from ._prose import prose_latex as _prose_latex
+
     d = derivation
+
+    def prose_latex(text: str) -> str:
+        return _prose_latex(text, d.section, d.label)
+
     checks = {c.index: c for c in step_checks or ()}
     out = [
         f"\\subsection*{{({d.label}) {prose_latex(d.title)}}}",
@@ -296,17 +331,17 @@ def to_latex(
     for i, step in enumerate(d.steps, start=1):
         how = f" \\hfill{{\\small [{checks[i].status}]}}" if i in checks else ""
         out.append(f"  \\item {prose_latex(step.reason)}{how}")
-        out.append(f"  \\[ {latex(step.relation)} \\]")
+        out.append(f"  \\[ {_typeset.step_math(step)[0]} \\]")
     out.append("\\end{enumerate}")
     out.append("\\paragraph{Result}")
     out.append("\\begin{equation}")
-    out.append(f"  \\boxed{{{latex(d.result)}}} \\tag{{{d.label}}}")
+    out.append(f"  \\boxed{{{_typeset.result_math(d)[0]}}} \\tag{{{d.label}}}")
     out.append("\\end{equation}")
     out.append("\\paragraph{Printed in the chapter}")
     if d.printed is None:
         out.append("Not printed: derived here (verdict \\textbf{derived}).")
     else:
-        out.append(f"\\[ {latex(d.printed)} \\]")
+        out.append(f"\\[ {(_typeset.printed_math(d) or ('',))[0]} \\]")
     if d.reading is not None:
         out.append("Reading taken:")
         out.append(f"\\[ {latex(d.reading)} \\]")
@@ -318,8 +353,8 @@ def to_latex(
         for r in verification.reports:
             status = "passed" if r.passed else "\\textbf{FAILED}"
             out.append(
-                f"  \\item {prose_latex(r.method)}: largest relative error ${r.max_rel_error:.1e}$ "
-                f"(tolerance ${r.tolerance:.0e}$, {r.precision}), {status}."
+                f"  \\item {prose_latex(r.method)}: largest relative error ${_sci(r.max_rel_error, 1)}$ "
+                f"(tolerance ${_sci(r.tolerance, 0)}$, {r.precision}), {status}."
             )
         out.append("\\end{itemize}")
     return "\n".join(out) + "\n"

@@ -595,7 +595,7 @@ def angular_momentum() -> Derivation:
                 premise=True,
             ),
             Step(
-                _eq(_cross(v, v) + _cross(x, v_dot), _cross(x, v_dot)),
+                _eq(sp.MatAdd(_cross(v, v), _cross(x, v_dot), evaluate=False), _cross(x, v_dot)),
                 "(x × v)˙ = ẋ × v + x × v̇ = x × v̇, since ẋ = v: with Reynolds and the mass balance the "
                 "left side is ∫ (ρ x×v̇ + γρ x×v) dV and the compliant term cancels",
                 display=r"\dot{\mathbf{x}} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
@@ -765,7 +765,12 @@ def local_energy_balance() -> Derivation:
                 "b·v from (1.41), ρ v·v̇ = b·v + v·∇·T + p̄·v: the kinetic terms and p̄·v cancel",
                 using=((b_v, rho_mass * kinetic - divT_v - pbar_v),),
             ),
-            Step(_eq(sp.diff((v_t.T * v_t)[0] / 2, t), (v_t.T * v_t.diff(t))[0]), "(½|v|²)˙ = v · v̇"),
+            Step(
+                _eq(sp.Derivative((v_t.T * v_t)[0] / 2, t), (v_t.T * v_t.diff(t))[0]),
+                "(½|v|²)˙ = v · v̇",
+                display=r"\frac{\mathrm{d}}{\mathrm{d}t}\,\tfrac{1}{2}|\mathbf{v}|^2"
+                r" = \mathbf{v}\cdot\dot{\mathbf{v}}",
+            ),
             Step(
                 ENERGY_LOCAL,
                 "subtract the kinetic part, ρ v·v̇ = b·v + (∇·T)·v + p̄·v by (1.41)",

@@ -382,7 +382,7 @@ def chain_rule() -> Derivation:
         assumptions=("Ψ̂(A, θ, ∇θ) differentiable; A, θ, ∇θ along a process in time.",),
         steps=(
             Step(
-                _eq(sp.diff(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                _eq(sp.Derivative(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
                 "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
                 display=(
                     r"\frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big) = \sum_{k=1}^{13} \frac{"
@@ -973,7 +973,7 @@ def reduced_inequality() -> Derivation:
         steps=(
             Step(
                 _eq(
-                    _LEFT_56.subs({eta: -Psi_theta, **{s: 0 for s in Psi_g}}),
+                    sp.Subs(_LEFT_56, (eta, *Psi_g), (-Psi_theta, *(0 for _ in Psi_g))),
                     _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad),
                 ),
                 "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
@@ -1086,7 +1086,7 @@ def mandel_stress() -> Derivation:
                 ),
             ),
             Step(
-                _eq((_A.T * T_sym - T_sym * _A.T).T, T_sym * _A - _A * T_sym),
+                _eq(sp.Transpose(sp.ImmutableMatrix(_A.T * T_sym - T_sym * _A.T)), T_sym * _A - _A * T_sym),
                 "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
                 display=(
                     r"\big(\mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}"

@@ -101,7 +101,7 @@ def jacobian_product() -> Derivation:
             ),
             Step(
                 _eq(
-                    sp.diag(*sp.symbols("a1:4", positive=True)).det() * g.det(),
+                    sp.Determinant(sp.ImmutableMatrix(sp.diag(*sp.symbols("a1:4", positive=True)))) * g.det(),
                     sp.Mul(*sp.symbols("a1:4", positive=True)) * g.det(),
                 ),
                 "a diagonal A: J_A is the product of the principal stretches",
@@ -290,10 +290,16 @@ def growth_rate_from_mass() -> Derivation:
             ),
             Step(
                 _eq(
-                    sum(sp.diff(_G.det(), g) * gd for g, gd in zip(G_entries, G_dot_entries, strict=True)),
+                    sum(
+                        sp.Derivative(_G.det(), g) * rate
+                        for g, rate in zip(G_entries, G_dot_entries, strict=True)
+                    ),
                     (adjugate * _G_DOT).trace(),
                 ),
                 "Jacobi's formula: d(det G)/dt = tr(adj(G) Ġ)",
+                display=r"\frac{\mathrm{d}}{\mathrm{d}t}\det\mathbf{G} = \sum_{i,j}"
+                r"\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}"
+                r" = \operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)",
             ),
             Step(
                 _eq((adjugate * _G_DOT).trace() / _G.det(), _RATE),

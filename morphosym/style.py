@@ -95,7 +95,18 @@ def figure(width: float = COLUMN, height: float = 2.4, rows: int = 1, columns: i
     with house_style():
         fig = Figure(figsize=(width, height), layout="constrained")
         axes = fig.subplots(rows, columns)
+    fig._repr_png_ = functools.partial(_png, fig)  # shown once, as a cell's value, under any backend
     return fig, axes
+
+
+def _png(fig: Any) -> bytes:
+    """The figure as PNG bytes in the house style: what a notebook displays."""
+    import io
+
+    buffer = io.BytesIO()
+    with house_style():
+        fig.savefig(buffer, format="png", dpi=110)
+    return buffer.getvalue()
 
 
 def styled(function: _F) -> _F:

@@ -16,17 +16,20 @@ from .style import MARKERS, styled
 from .style import figure as house_figure
 
 __all__ = [
+    "MutantTable",
     "Shown",
     "check_answer",
     "plot_eshelby_sign",
     "plot_homeostasis",
     "plot_layered",
     "plot_material_point",
+    "plot_printed_against_derived",
     "plot_taber",
     "plot_tip_growth",
     "plot_uniaxial_laws",
     "show",
     "slider",
+    "try_to_fool",
 ]
 
 
@@ -98,7 +101,10 @@ def show(label: str, checks: bool = False) -> Shown:
 
 
 def check_answer(name: str, answer: float | None, expected: float, rel: float = 1e-6) -> str:
-    """The verdict on an exercise's answer against the value morphosym computes (1.21a).
+    """The verdict on an answer against the value morphosym computes, which it never shows (1.21a).
+
+    The notebooks grade their exercises with :func:`morphosym.exercises.check`; this is the same for
+    a number of the reader's own.
 
     Parameters
     ----------
@@ -117,11 +123,12 @@ def check_answer(name: str, answer: float | None, expected: float, rel: float = 
         A one-line verdict (also printed).
     """
     if answer is None:
-        message = f"{name}: not answered yet (morphosym computes {expected:.6g})"
+        message = f"{name}: not answered yet"
     elif math.isclose(float(answer), expected, rel_tol=rel, abs_tol=rel):
         message = f"{name}: correct, {float(answer):.6g}"
-    else:
-        message = f"{name}: {float(answer):.6g} is off; morphosym computes {expected:.6g}"
+    else:  # the expected value is never shown: Run All must not give an answer away
+        low = float(answer) < expected
+        message = f"{name}: {float(answer):.6g} is not it; the answer is {'larger' if low else 'smaller'}"
     print(message)
     return message
 
@@ -203,7 +210,7 @@ def plot_homeostasis(sigma_star_over_mu: float = 1.0) -> Any:
     """
     from . import rod
 
-    figure, axes = _axes("Homeostasis between walls: the equilibrium stretch α* (1.21a)")
+    figure, axes = _axes("Homeostasis between walls: the equilibrium stretch $\\alpha^*$ (1.21a)")
     ratios = np.linspace(-5.0, 5.0, 201)
     axes.plot(ratios, rod.homeostatic_stretch(ratios, 1.0), label="closed form (1.21a)")
     marks = np.linspace(-4.5, 4.5, 7)
@@ -211,8 +218,8 @@ def plot_homeostasis(sigma_star_over_mu: float = 1.0) -> Any:
     numeric = [d.checks[0].run(d, {"sigma_star_over_mu": q, "mu": 1.0, "k": 1.0})[1] for q in marks]
     axes.plot(marks, numeric, label="SciPy ODE integration of (1.20), $t \\to \\infty$", **MARKERS)
     axes.axvline(sigma_star_over_mu, color="grey", linestyle=":", label="the marked $\\sigma^*/\\mu$")
-    axes.set_xlabel(r"$\\sigma^*/\\mu$")
-    axes.set_ylabel(r"$\\alpha^*$")
+    axes.set_xlabel(r"$\sigma^*/\mu$")
+    axes.set_ylabel(r"$\alpha^*$")
     axes.legend()
     return figure
 
@@ -241,8 +248,8 @@ def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     for name, energy in ENERGIES.items():
         law = sp.lambdify(alpha, uniaxial_stress(energy(*constants[name])), "numpy")
         axes.plot(stretches, law(stretches), label=f"{name}, constants {constants[name]}")
-    axes.set_xlabel(r"stretch $\\alpha$")
-    axes.set_ylabel(r"stress $\\sigma$")
+    axes.set_xlabel(r"stretch $\alpha$")
+    axes.set_ylabel(r"stress $\sigma$")
     axes.legend()
     return figure
 
@@ -270,9 +277,9 @@ def plot_layered(d: float = 3.0, Lh: float = 2.5) -> Any:
         return figure
     times = np.linspace(0.0, solution.t_end, 300)
     axes.plot(times, solution.l(times), label="front $l(t)/a$")
-    axes.plot(times, solution.n(times), label=r"stress $n(t) = \\sigma/|\\sigma^*|$")
+    axes.plot(times, solution.n(times), label=r"stress $n(t) = \sigma/|\sigma^*|$")
     axes.axhline(solution.l_inf, color="grey", linestyle=":", label="asymptote (1.32)")
-    axes.set_xlabel(r"time $t\\,\\kappa u_0$")
+    axes.set_xlabel(r"time $t\,\kappa u_0$")
     axes.legend()
     return figure
 
@@ -297,7 +304,7 @@ def plot_material_point(k: float = 1.0, target: float = -0.3) -> Any:
     figure, axes = _axes("A growing material point: displacement against load control (1.50a to c)")
     held = material_point("cauchy", "displacement", target=target, stretch=1.0, k=k, t_end=10.0)
     loaded = material_point("cauchy", "load", target=target, load=target + 0.1, k=k, t_end=10.0)
-    axes.plot(held.times, held.growth, label=r"displacement control: $g \\to \\lambda/\\alpha^*(t^*)$")
+    axes.plot(held.times, held.growth, label=r"displacement control: $g \to \lambda/\alpha^*(t^*)$")
     axes.plot(loaded.times, loaded.growth, label="load control: $g$ grows without bound")
     axes.set_yscale("log")
     axes.set_xlabel("$t$")
@@ -354,3 +361,91 @@ def plot_taber(target_rate: float = 1.0) -> Any:
     axes.set_xlabel("$t$")
     axes.legend()
     return figure
+
+
+@styled
+def plot_printed_against_derived(
+    label: str = "1.18b", variable: str = "alpha", low: float = 0.5, high: float = 2.0
+) -> Any:
+    """A record's printed form against its derived result along one variable, the others at 1 (1.18b).
+
+    Parameters
+    ----------
+    label : str
+        A record with a printed form (an erratum shows the difference).
+    variable : str
+        The name of the symbol along the horizontal axis.
+    low, high : float
+        Its range, low < high.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import sympy as sp
+
+    from ._printing import latex
+    from ._typeset import printed_math
+
+    d = chapter[label]
+    if printed_math(d) is None:
+        raise ValueError(f"label {label!r} has no printed form: choose a record the chapter prints")
+    if not low < high:
+        raise ValueError(f"low must be < high, got low={low!r}, high={high!r}")
+    sides = [(d.result.rhs, "derived by morphosym"), (d.printed.rhs, "as printed in the chapter")]
+    symbols = set().union(*(side.free_symbols for side, _ in sides))
+    axis = [s for s in symbols if s.name == variable]
+    if not axis:
+        names = ", ".join(sorted(s.name for s in symbols))
+        raise ValueError(f"variable {variable!r} is not in ({label}); choose one of {names}")
+    rest = {s: 1.0 for s in symbols if s != axis[0]}
+    figure, axes = _axes(f"({label}): the printed form against the derivation, other symbols = 1")
+    where = np.linspace(low, high, 200)
+    for (side, name), style in zip(sides, ("-", "--"), strict=True):
+        values = sp.lambdify(axis[0], side.subs(rest), "numpy")(where)
+        axes.plot(where, np.broadcast_to(values, where.shape), style, label=name)
+    axes.set_xlabel(f"${latex(axis[0])}$")
+    axes.set_ylabel(f"${latex(d.result.lhs)}$")
+    axes.legend()
+    return figure
+
+
+class MutantTable:
+    """The mutants of one record and which check caught each, as a Markdown table (1.1–1.64)."""
+
+    def __init__(self, rows: list[tuple[str, str, str, str]]) -> None:
+        self.rows = rows
+
+    def _repr_markdown_(self) -> str:
+        lines = ["| mutation | mutated result | outcome | caught by |", "|---|---|---|---|"]
+        for operator, result, status, by in self.rows:
+            lines.append(f"| {operator} | ${result}$ | {status} | {by} |")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "\n".join(f"{o}: {s} ({b})" for o, _, s, b in self.rows)
+
+
+def try_to_fool(label: str) -> MutantTable:
+    """Mutate a record's result (flip a sign, scale a side, swap symbols) and run its checks (1.1–1.64).
+
+    Parameters
+    ----------
+    label : str
+        A registered label, e.g. ``"1.18b"``.
+
+    Returns
+    -------
+    MutantTable
+        One row per mutant: ``killed`` when a step, the check or the conclusion catches it,
+        ``equivalent`` when the mutant is the same relation in disguise.
+    """
+    from ._mutation import judge, mutants
+    from ._printing import latex
+
+    d = chapter[label]
+    rows = []
+    for mutant in mutants(d):
+        outcome = judge(d, mutant)
+        rows.append((mutant.operator, latex(mutant.result), outcome.status, outcome.by or ""))
+    return MutantTable(rows)

@@ -235,3 +235,17 @@ def test_every_figure_is_drawn(tmp_path, label: str) -> None:
 def test_unknown_figure_exits_2(capsys) -> None:
     assert main(["figure", "1.4"]) == 2
     assert "1.3, 1.5, front-1d" in capsys.readouterr().err
+
+
+def test_eval_speaks_the_functions_vocabulary(capsys) -> None:
+    from morphosym import tumour
+
+    assert main(["eval", "1.14b", "t=1", "l0=0.2", "a=1", "kappa_u0=1.5"]) == 0
+    value = float(capsys.readouterr().out.split()[-1])
+    assert value == pytest.approx(tumour.front_1d(1.0, 0.2, 1.0, 1.5), rel=1e-14)
+
+
+def test_show_prints_mathematics_not_sympy_code(capsys) -> None:
+    assert main(["show", "1.21a"]) == 0
+    out = capsys.readouterr().out
+    assert "satisfies" in out and "Eq(" not in out and "**" not in out and "alpha_star" not in out

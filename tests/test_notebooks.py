@@ -1,11 +1,17 @@
-"""The teaching notebooks execute from their text form (jupytext + nbclient); a failing cell fails."""
+"""The teaching notebooks execute from their text form (jupytext + nbclient) under the kernel's
+default (inline) backend: each plotting cell shows its own image once, every notebook is a lesson
+with at least four graded exercises, and running all of it reveals no answer."""
 
 from __future__ import annotations
 
-import os
+import re
 from pathlib import Path
 
 import pytest
+import sympy as sp
+
+from morphosym import exercises
+from morphosym._printing import latex
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "derivations").glob("*.py"))
@@ -13,29 +19,107 @@ NOTEBOOKS = sorted((ROOT / "derivations").glob("*.py"))
 pytestmark = pytest.mark.xdist_group("notebooks")
 
 
-def test_one_notebook_per_part_of_the_chapter() -> None:
-    assert len(NOTEBOOKS) == 5
+def _exercise_keys(text: str) -> list[str]:
+    return sorted(set(re.findall(r'check\("(\d\d\.\d)"', text)))
+
+
+def test_one_lesson_per_part_of_the_chapter_and_one_on_the_errata() -> None:
+    assert len(NOTEBOOKS) == 6
     for path in NOTEBOOKS:
         text = path.read_text()
         assert text.startswith("# ---\n# jupyter:") and "# %% [markdown]" in text
-        assert "check_answer(" in text, f"{path.name} has no checked exercise"
+        assert "**The question.**" in text and "show(" in text and "slider(" in text, path.name
+        keys = _exercise_keys(text)
+        assert len(keys) >= 4, f"{path.name} has {len(keys)} graded exercises"
+        kinds = {exercises.exercise(key).kind for key in keys}
+        assert kinds == {"derivation", "numeric", "erratum"}, (path.name, kinds)
+        levels = [exercises.exercise(key).level for key in keys]
+        assert levels[0] < levels[-1], f"{path.name}: difficulty does not rise"
+        for key in keys:
+            assert f'solution("{key}")' in text and f'exercise("{key}")' in text
+
+
+@pytest.mark.parametrize("key", list(exercises.EXERCISES))
+def test_every_exercise_accepts_its_answer_and_refuses_a_wrong_one(key: str) -> None:
+    e = exercises.exercise(key)
+    expected = e.expected()
+    if e.kind == "erratum":
+        right, wrong = sorted(expected), sorted(expected | {"1.1"})
+    elif e.kind == "derivation":
+        right, wrong = sp.expand(expected), expected + sp.Rational(1, 7) * next(iter(expected.free_symbols))
+    else:
+        right, wrong = float(expected) * (1 + 1e-9), float(expected) * 1.01 + 0.01
+    assert exercises.check(key, right).endswith("correct.")
+    verdict = exercises.check(key, wrong)
+    assert "not yet" in verdict and e.hint in verdict
+    assert "not answered yet" in exercises.check(key, None)
+    with pytest.raises(ValueError, match="unknown exercise"):
+        exercises.check("99.9", 1.0)
+
+
+def test_a_derivation_answer_is_never_evaluated_from_text() -> None:
+    with pytest.raises(TypeError, match="never evaluated"):
+        exercises.check("01.1", "__import__('os').system('echo hacked')")
+
+
+def _visible(cell: dict) -> str:
+    """What a reader sees of a cell's outputs, with the folded solutions taken out."""
+    out = []
+    for output in cell.get("outputs", []):
+        if output.get("output_type") == "stream":
+            out.append(output.get("text", ""))
+        data = output.get("data", {})
+        if "text/html" in data:
+            out.append(re.sub(r"<details>.*?</details>", "", data["text/html"], flags=re.S))
+        elif "text/markdown" in data:
+            out.append(data["text/markdown"])
+        elif "text/plain" in data and "image/png" not in data:
+            out.append(data["text/plain"])
+    return "\n".join(out)
+
+
+def _revealing(expected: object) -> list[str]:
+    if isinstance(expected, sp.Basic):
+        return [latex(expected), str(expected)]
+    value = float(expected)  # type: ignore[arg-type]
+    short = f"{value:.6g}"
+    return [f"{value:.6f}", f"{value:.5f}", f"{value:.4f}"] + ([short] if len(short) >= 4 else [])
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
-def test_notebook_executes(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_notebook_runs_under_its_default_backend(path: Path, tmp_path: Path, monkeypatch) -> None:
     jupytext = pytest.importorskip("jupytext")
     nbclient = pytest.importorskip("nbclient")
-    monkeypatch.setenv("MPLBACKEND", "Agg")
+    monkeypatch.delenv("MPLBACKEND", raising=False)  # the kernel's own default: inline
     monkeypatch.setenv("PYDEVD_DISABLE_FILE_VALIDATION", "1")
     notebook = jupytext.read(path)
     client = nbclient.NotebookClient(
         notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
     )
     client.execute()
-    outputs = [o for cell in notebook.cells if cell.cell_type == "code" for o in cell.get("outputs", [])]
-    assert not [o for o in outputs if o.get("output_type") == "error"]
-    rendered = [
-        o for o in outputs if "text/markdown" in o.get("data", {}) or "image/png" in o.get("data", {})
-    ]
-    assert rendered, "a notebook shows at least one record or figure"
-    assert os.environ.get("MPLBACKEND") == "Agg"
+    code = [cell for cell in notebook.cells if cell.cell_type == "code"]
+    errors = [o for cell in code for o in cell.get("outputs", []) if o.get("output_type") == "error"]
+    assert not errors, errors
+    # each plotting cell shows its own figure, exactly once
+    for cell in code:
+        images = [o for o in cell.get("outputs", []) if "image/png" in o.get("data", {})]
+        plots = re.match(r"^(plot_\w+|figures\.figure_\w+)\(", cell.source.strip())
+        if plots:
+            assert len(images) == 1, f"{path.name}: {cell.source!r} shows {len(images)} images"
+        elif "slider(" not in cell.source:
+            assert not images, f"{path.name}: {cell.source!r} shows a figure it did not draw"
+    # Run All reveals no answer: no expected value outside the folded solutions, checks say so
+    visible = "\n".join(_visible(cell) for cell in code)
+    text = path.read_text()
+    for key in _exercise_keys(text):
+        e = exercises.exercise(key)
+        expected = e.expected()
+        assert f"Exercise {key}: not answered yet" in visible
+        if e.kind == "erratum":
+            shown = set(re.findall(r'show\("([0-9a-z.]+)"', text))
+            assert not (shown & set(expected)), f"{path.name} shows the errata exercise {key} asks for"
+        else:
+            for form in _revealing(expected):
+                assert form not in visible, f"{path.name}: the answer of {key} ({form}) is visible"
+    folded = [cell for cell in code if cell.source.startswith("solution(")]
+    assert all("<details>" in o["data"]["text/html"] for cell in folded for o in cell.outputs if "data" in o)

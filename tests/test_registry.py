@@ -7,8 +7,7 @@ import dataclasses
 import pytest
 import sympy as sp
 
-from morphosym import VERDICTS, chapter, to_latex, to_text
-from morphosym._printing import latex
+from morphosym import VERDICTS, _typeset, chapter, to_latex, to_text
 
 LABELS = chapter.labels()
 CHECKED = [label for label in LABELS if chapter[label].checks]
@@ -102,7 +101,7 @@ def test_renders_to_latex_and_text(label: str) -> None:
     d = chapter[label]
     tex = to_latex(d, d.verify_steps())
     assert f"\\tag{{{label}}}" in tex
-    assert latex(d.result) in tex
+    assert _typeset.result_math(d)[0] in tex  # the result as the document prints it
     assert "\\begin{enumerate}" in tex and tex.count("\\item ") == len(d.steps) + len(d.assumptions)
     text = to_text(d)
     assert f"({label})" in text and "True" not in text.split("Steps")[1].split("Result")[0]

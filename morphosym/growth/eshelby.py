@@ -319,7 +319,7 @@ def eshelby_displacement_rate() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO, _NEO_ESHELBY),
+                _eq(mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO, sp.expand(_NEO_ESHELBY)),
                 "E11 = W − T11 (1.51b) on the uniaxial path, W = µ/2 (α² + 2/α − 3)",
             ),
             Step(
