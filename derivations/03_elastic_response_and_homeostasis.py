@@ -54,9 +54,9 @@ print("neo-Hookean:", rod.walls_stress(times, "neo-hookean", 1.0))
 # ## 2. The homeostatic stretch
 #
 # Between walls the elastic stretch obeys $\dot\alpha = k[\alpha\sigma^* - \mu(\alpha^3 - 1)]$
-# (1.21: compare it with what the chapter prints in exercise 03.4), and settles at the positive root
-# $\alpha^*$ of $\alpha\sigma^* = \mu(\alpha^3 - 1)$. A tensile target gives $\alpha^* > 1$, a
-# compressive one $\alpha^* < 1$. The closed form takes three branches of Cardano's formula:
+# (1.21), and settles at the positive root $\alpha^*$ of $\alpha\sigma^* = \mu(\alpha^3 - 1)$. A
+# tensile target gives $\alpha^* > 1$, a compressive one $\alpha^* < 1$; so the rod grows for
+# $\sigma^* < 0$ and contracts for $\sigma^* > 0$ (1.21c):
 
 # %%
 show("1.21c")
@@ -83,9 +83,6 @@ W = constitutive.parse_energy("0.3*(I1 - 3) + 0.2*(I2 - 3)")
 state = rod.homeostasis(W, sigma_star=-0.3, k=2.0)
 print(W)
 print(state)
-
-# %%
-show("1.21e")
 
 # %% [markdown]
 # ## Exercises

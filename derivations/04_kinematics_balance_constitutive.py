@@ -55,8 +55,7 @@ show("1.42")
 
 # %% [markdown]
 # The energy balance in local form (1.44): with an outward normal, heat leaving the body is
-# $-\oint \mathbf{q}\cdot\mathbf{n}\,dA$, so the heat flux enters as $-\nabla\cdot\mathbf{q}$. (Compare
-# the chapter's integral form (1.43) with it in exercise 04.4.)
+# $-\oint \mathbf{q}\cdot\mathbf{n}\,dA$, so the heat flux enters as $-\nabla\cdot\mathbf{q}$.
 
 # %%
 show("1.44")
@@ -94,8 +93,8 @@ exercise("04.1")
 
 # %%
 symbols = exercise("04.1").symbols
-my_rho_r = None  # a SymPy expression in symbols["J_A"], symbols["rho_t"]
-check("04.1", my_rho_r)
+my_momentum = None  # a SymPy expression in symbols["b_f"], symbols["div_T"], symbols["p_bar"]
+check("04.1", my_momentum)
 
 # %%
 solution("04.1")

@@ -28,6 +28,7 @@
 
 # %%
 from morphosym.exercises import check, exercise, solution
+from morphosym.growth import material_point  # noqa: F401  (exercise 05.3 uses it)
 from morphosym.teaching import plot_eshelby_sign, plot_material_point, plot_taber, show, slider
 
 # %% [markdown]
@@ -77,8 +78,7 @@ show("1.50e")
 #
 # The Coleman–Noll procedure gives the Piola stress and the entropy from the free energy (1.60),
 # and reduces the second law to a statement about growth alone: at uniform temperature, growth
-# must dissipate (1.62). Two of the chapter's printed forms in this section are wrong: finding them
-# is exercise 05.4.
+# must dissipate (1.62).
 
 # %%
 show("1.60")

@@ -90,8 +90,8 @@ show("1.5")
 # ## 5. Try to fool the checks
 #
 # A check that cannot fail proves nothing. morphosym mutates each result (negates a side, scales it
-# by 1.1 or by $1 + 10^{-23}$, doubles the left side, swaps two symbols of the same kind) and runs the
-# record's checks on the mutant: each must be caught.
+# by 1.1 or by a relative $10^{-25}$, the precision of the mpmath checks, doubles the left side,
+# swaps two symbols of the same kind) and runs the record's checks on the mutant: each must be caught.
 
 # %%
 try_to_fool("1.18b")
@@ -109,8 +109,8 @@ try_to_fool("1.21d")
 exercise("06.1")
 
 # %%
-my_count = None  # a number
-check("06.1", my_count)
+my_excess = None  # a number
+check("06.1", my_excess)
 
 # %%
 solution("06.1")
@@ -119,8 +119,8 @@ solution("06.1")
 exercise("06.2")
 
 # %%
-my_ambiguous = None  # a list of labels
-check("06.2", my_ambiguous)
+my_errata = None  # a list of labels, possibly []
+check("06.2", my_errata)
 
 # %%
 solution("06.2")

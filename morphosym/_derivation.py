@@ -37,7 +37,8 @@ from ._checks import (
 from ._numeric import Constraint, Parameter, Twin, branch_coverage
 
 VERDICTS = ("agrees", "erratum", "ambiguous", "definition", "derived")
-_LABEL = re.compile(r"^(\d+)\.(\d+)([a-z]?)$")
+#: a chapter label (1.21a), or one of morphosym's tube section (T.3), which the chapter lacks
+_LABEL = re.compile(r"^(\d+|T)\.(\d+)([a-z]?)$")
 
 
 # --------------------------------------------------------------------------------------- steps
@@ -697,11 +698,12 @@ def _spot_ranges(parameters: Sequence[Parameter]) -> dict[sp.Symbol, tuple[float
 
 # --------------------------------------------------------------------------------------- registry
 def label_key(label: str) -> tuple[int, int, str]:
-    """Chapter order: ``1.3 < 1.3a < 1.3b < 1.4 < 1.10``."""
+    """Chapter order: ``1.3 < 1.3a < 1.3b < 1.4 < 1.10``, then the tube's ``T.1 < T.2``."""
     match = _LABEL.match(label)
     if match is None:
         raise ValueError(f"not a chapter label: {label!r}")
-    return int(match.group(1)), int(match.group(2)), match.group(3)
+    part = 99 if match.group(1) == "T" else int(match.group(1))
+    return part, int(match.group(2)), match.group(3)
 
 
 class UnknownLabelError(KeyError):
@@ -854,5 +856,6 @@ RECORD_MODULES = (
     "morphosym.constitutive",
     "morphosym.growth",
     "morphosym.coleman_noll",
+    "morphosym.tube",
 )
 chapter = Chapter(RECORD_MODULES)

@@ -139,7 +139,11 @@ _PROSE_PATTERN = re.compile(
 
 def latex(expr: sp.Basic) -> str:
     """LaTeX of a SymPy expression in the chapter's notation (σ*, α*, L₀ …)."""
-    return sp.latex(expr, symbol_names=LATEX_NAMES, ln_notation=True)
+    text = sp.latex(expr, symbol_names=LATEX_NAMES, ln_notation=True, inv_trig_style="full")
+    text = text.replace(r"\operatorname{sign}", r"\operatorname{sgn}")
+    # an integral over a moving domain: d/dt of ∫ … dV_t (the measure dV_t is the variable, not d dV_t)
+    text = re.sub(r"\bd(d[VAM]_\{?[a-z]\}?)", r"\1", text)
+    return text.replace(r"\frac{\partial}{\partial t} \int", r"\frac{d}{dt} \int")
 
 
 _SUPERSCRIPT_DIGITS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")

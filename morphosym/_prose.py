@@ -34,7 +34,7 @@ _GREEK = {
     "µ": r"\mu", "ν": r"\nu", "ξ": r"\xi", "π": r"\pi", "ρ": r"\rho", "ϱ": r"\rho", "σ": r"\sigma",
     "τ": r"\tau", "φ": r"\varphi", "χ": r"\chi", "ψ": r"\psi", "ω": r"\omega", "Γ": r"\Gamma",
     "Δ": r"\Delta", "Θ": r"\Theta", "Λ": r"\Lambda", "Σ": r"\Sigma", "Φ": r"\Phi", "Ψ": r"\Psi",
-    "Ω": r"\Omega", "ℓ": r"\ell", "𝔸": r"\mathbb{A}", "𝔹": r"\mathbb{B}", "∞": r"\infty",
+    "Ω": r"\Omega", "ℓ": r"\ell", "𝔸": r"\mathbb{A}", "𝔹": r"\mathbb{B}", "𝒢": r"\mathcal{G}", "∞": r"\infty",
 }  # fmt: skip
 _OPERATORS = {
     "=": "=", "<": "<", ">": ">", ">=": r"\geq", "<=": r"\leq", "≤": r"\leq", "≥": r"\geq",
@@ -106,7 +106,7 @@ _TOKEN = re.compile(
     (?P<space>\s+)
   | (?P<number>\d+(?:\.\d+)?(?:e[+-]?\d+\b)?)
   | (?P<word>(?:[A-Za-z][\u0300-\u036f]*)+\d*(?:_(?:[A-Za-z0-9]+|(?=\{)))?)
-  | (?P<greek>[α-ωΓ-Ωµϱℓ𝔸𝔹∞][\u0300-\u036f]*(?:_[A-Za-z0-9]+)?)
+  | (?P<greek>[α-ωΓ-Ωµϱℓ𝔸𝔹𝒢∞][\u0300-\u036f]*(?:_[A-Za-z0-9]+)?)
   | (?P<op>>=|<=|[=<>≤≥≠≈≪≫−+×·⊗∂∇∫∮∑⇔⇒→|~√∛½/∈±])
   | (?P<sup>[⁰¹²³⁴⁻⁺ᵀ]+)
   | (?P<sub>[₀₁₂₃₄ᵢₐₜₙₕᵣ₋₊ⱼ]+)
@@ -157,7 +157,9 @@ def _group(tokens: list[_Item]) -> list[_Item]:
 
 # --- classification -----------------------------------------------------------------------------
 
-_REFERENCE = re.compile(r"^(?:\d\.\d+[a-z]?|§\d(?:\.\d)*)(?:(?:, ?| and | or |–|-)(?:\d\.\d+[a-z]?))*$")
+_REFERENCE = re.compile(
+    r"^(?:[\dT]\.\d+[a-z]?|§\d(?:\.\d)*)(?:(?:, ?| and | or |–|-)(?:[\dT]\.\d+[a-z]?))*$"
+)
 
 
 @dataclass(frozen=True)

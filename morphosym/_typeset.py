@@ -9,6 +9,7 @@ Nothing is ever scaled below the body font, and nothing is left out as "too long
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import sympy as sp
@@ -78,17 +79,30 @@ def is_long(expr: sp.Basic) -> bool:
     return not isinstance(expr, str) and len(latex(expr)) > TOO_LONG
 
 
+_ENTRY = re.compile(r"^[A-Za-z_]+\d\d$")
+
+
+def entrywise(relation: Any) -> bool:
+    """Whether SymPy checked ``relation`` in matrices or in the entries of matrices (G11 … G33)."""
+    if isinstance(relation, str) or not isinstance(relation, sp.Basic):
+        return False
+    if any(isinstance(node, sp.MatrixBase) for node in sp.preorder_traversal(relation)):
+        return True
+    return any(_ENTRY.match(symbol.name) for symbol in relation.free_symbols if isinstance(symbol, sp.Symbol))
+
+
 def step_math(step: Any) -> tuple[str, bool]:
-    """``(LaTeX, entrywise)`` of a step: its display if it has one (then ``entrywise``)."""
+    """``(LaTeX, entrywise)`` of a step: its display if it has one (``entrywise`` where the relation
+    checked behind it is written in matrix entries)."""
     if step.display is not None:
-        return math(step.display), True
+        return math(step.display), entrywise(step.relation)
     return math(step.relation), False
 
 
 def result_math(d: Any) -> tuple[str, bool]:
     """``(LaTeX, entrywise)`` of a record's result: its display if it has one."""
     if d.display is not None:
-        return math(d.display), is_long(d.result)
+        return math(d.display), is_long(d.result) and entrywise(d.result)
     return math(d.result), False
 
 

@@ -368,7 +368,7 @@ def _summary(records: list[Derivation], verifications: dict[str, Verification]) 
         f"{sum(r.passed for r in reports)} of the {len(reports)} "
         "independent numeric checks pass. Each result carries the chapter's equation number; a claim in "
         "running text takes the number of the equation before it and a letter. The errata are listed "
-        "in Section~\\ref{sec:errata}.\n"
+        "in the section \\hyperref[sec:errata]{Errata}, at the end.\n"
         "\\end{minipage}\\end{center}\n"
     )
 

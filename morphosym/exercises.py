@@ -267,7 +267,7 @@ def _rod_exercises() -> list[Exercise]:
             lambda: chapter["1.3a"].result.rhs,
             lambda: (
                 f"γ = t + C, and γ(0) = 1 fixes C = 1: γ = {_m(chapter['1.3a'].result.rhs)}. "
-                "The chapter prints γ = t, which would start from a rod of zero length: an erratum (1.3a)."
+                "Compare it with what the chapter prints (exercise 01.4)."
             ),
         ),
         Exercise(
@@ -336,6 +336,14 @@ def _rod_exercises() -> list[Exercise]:
     ]
 
 
+def _healthy_stretch() -> float:
+    """The positive root of α³ + 3α − 1 (Fig 1.5's healthy layer at σ = σ*), by numpy."""
+    import numpy as np
+
+    roots = np.roots([1.0, 0.0, 3.0, -1.0])
+    return float(min(root.real for root in roots if abs(root.imag) < 1e-12 and root.real > 0))
+
+
 def _tumour_exercises() -> list[Exercise]:
     from . import tumour
 
@@ -386,12 +394,15 @@ def _tumour_exercises() -> list[Exercise]:
             "The tumour between walls (Fig 1.5), with $d = 3.5a$ and $L_h = 2.8a$: its front tends to "
             "$l_\\infty = d - \\alpha_h L_h$, where $\\alpha_h$ is the healthy layer's stretch at "
             "the homeostatic "
-            "stress. The layer is neo-Hookean with $\\mu_h = -\\sigma^*$, so $\\alpha_h$ solves "
-            "$\\alpha^2 - 1/\\alpha = -1$. Find $l_\\infty/a$.",
-            "α_h is the positive root of α³ + α − 1 = 0 (about 0.68); then l∞ = d − α_h L_h.",
+            "stress. Fig 1.5's tissues follow $\\sigma = (\\mu_i/3)(\\alpha^2 - 1/\\alpha)$ (the "
+            "chapter's own "
+            "normalisation of $\\mu$, see (1.49a)) with $\\mu_h = -\\sigma^*$, so at $\\sigma = "
+            "\\sigma^*$ the "
+            "stretch solves $\\alpha^2 - 1/\\alpha = -3$. Find $l_\\infty/a$.",
+            "α_h is the positive root of α³ + 3α − 1 = 0 (about 0.32); then l∞ = d − α_h L_h.",
             lambda: float(tumour.layered(d=3.5, Lh=2.8).l_inf),
             lambda: (
-                "α_h solves α³ + α − 1 = 0: α_h ≈ 0.682328, so l∞ = 3.5 − 2.8 α_h = "
+                f"α_h solves α³ + 3α − 1 = 0: α_h ≈ {_healthy_stretch():.6f}, so l∞ = 3.5 − 2.8 α_h = "
                 f"{float(tumour.layered(d=3.5, Lh=2.8).l_inf):.6f} a (1.32)."
             ),
         ),
@@ -427,13 +438,13 @@ def _homeostasis_exercises() -> list[Exercise]:
             "numeric",
             1,
             "A neo-Hookean rod ($\\mu = 1$) grows between walls towards the homeostatic stress "
-            "$\\sigma^* = 2$. "
+            "$\\sigma^* = 3$. "
             "Find the equilibrium elastic stretch $\\alpha^*$.",
             "solve µ(α² − 1/α) = σ* for its positive root.",
-            lambda: float(rod.homeostatic_stretch(2.0, 1.0)),
+            lambda: float(rod.homeostatic_stretch(3.0, 1.0)),
             lambda: (
-                "α*³ − 2α* − 1 = 0: α* = (1 + √5)/2 = "
-                f"{float(rod.homeostatic_stretch(2.0, 1.0)):.6f}, a tensile target stretches the rod (1.21a)."
+                "α*³ − 3α* − 1 = 0, whose positive root is 2 cos(π/9) = "
+                f"{float(rod.homeostatic_stretch(3.0, 1.0)):.6f}: a tensile target stretches the rod (1.21a)."
             ),
         ),
         Exercise(
@@ -456,13 +467,13 @@ def _homeostasis_exercises() -> list[Exercise]:
             "03.3",
             "numeric",
             3,
-            "The same target $\\sigma^* = 2$ for a stiffer rod, $\\mu = 2$. Find $\\alpha^*$; is it "
+            "The same target $\\sigma^* = 3$ for a stiffer rod, $\\mu = 2$. Find $\\alpha^*$; is it "
             "closer to 1?",
-            "only σ*/µ matters: solve α² − 1/α = 1.",
-            lambda: float(rod.homeostatic_stretch(2.0, 2.0)),
+            "only σ*/µ matters: solve α² − 1/α = 3/2.",
+            lambda: float(rod.homeostatic_stretch(3.0, 2.0)),
             lambda: (
-                "α² − 1/α = σ*/µ = 1 gives α³ − α − 1 = 0, the plastic number α* = "
-                f"{float(rod.homeostatic_stretch(2.0, 2.0)):.6f}: closer to 1 than for µ = 1."
+                "α² − 1/α = σ*/µ = 3/2 gives α³ − 1.5 α − 1 = 0, whose positive root is α* = "
+                f"{float(rod.homeostatic_stretch(3.0, 2.0)):.6f}: closer to 1 than for µ = 1."
             ),
         ),
         Exercise(
@@ -504,12 +515,17 @@ def _balance_exercises() -> list[Exercise]:
             "04.1",
             "derivation",
             1,
-            "Mass is not created by the elastic map $\\mathbf{A}$: $dM_t = dM_r$, $dM_t = \\rho\\,dV_t$, "
-            "$dM_r = \\rho_r\\,dV_r$ and $dV_t = J_A\\,dV_r$. Give $\\rho_r$ as a SymPy expression in `J_A`, "
-            "`rho_t` (its symbols: `exercise(KEY).symbols`).",
-            "divide the two masses by dV_r.",
-            lambda: chapter["1.36"].result.rhs,
-            lambda: f"ρ_r dV_r = ρ dV_t = ρ J_A dV_r, so ρ_r = {_m(chapter['1.36'].result.rhs)} (1.36).",
+            "The balance of linear momentum of a growing body (1.40) in local form: with the mass balance "
+            "(1.37), the new mass's momentum and the momentum flux combine. Give "
+            "$\\rho\\dot{\\mathbf{v}}$ as a "
+            "SymPy expression in the body force $\\mathbf{b}$, the divergence of the stress "
+            "$\\nabla\\cdot\\mathbf{T}$ and the supply $\\bar{\\mathbf{p}}$ (its symbols: "
+            "`exercise(KEY).symbols`).",
+            "apply Reynolds' transport theorem to ∫ρv dV; the mass balance removes the terms in v "
+            "(ρ̇ + ρ∇·v).",
+            lambda: chapter["1.41"].result.rhs,
+            lambda: f"ρ v̇ = {_m(chapter['1.41'].result.rhs)}: the growth terms γρv cancel with the mass "
+            "balance, and the supply p̄ stays (1.41).",
         ),
         Exercise(
             "04.2",
@@ -559,13 +575,13 @@ def _growth_exercises() -> list[Exercise]:
     from .growth import material_point
 
     def cauchy_growth() -> float:
-        run = material_point("cauchy", "displacement", target=-0.3, stretch=1.0, k=1.0, t_end=5.0)
+        run = material_point("cauchy", "displacement", target=-0.5, stretch=1.0, k=1.0, t_end=0.5)
         return float(run.growth[-1])
 
     def equilibrium() -> float:
         from . import rod
 
-        return 1.0 / float(rod.homeostatic_stretch(-0.3, 1.0))
+        return 1.0 / float(rod.homeostatic_stretch(-0.5, 1.0))
 
     return [
         Exercise(
@@ -582,8 +598,7 @@ def _growth_exercises() -> list[Exercise]:
             "A : B = Σ A_ij B_ij; for diagonal tensors only three terms survive.",
             lambda: chapter["1.64"].result.rhs,
             lambda: (
-                f"T : (T − T*) + η̄ = {_m(chapter['1.64'].result.rhs)} (1.64, corrected: the chapter prints "
-                "plus signs on the cross terms)."
+                f"T : (T − T*) + η̄ = {_m(chapter['1.64'].result.rhs)}: compare it with the chapter's (1.64)."
             ),
         ),
         Exercise(
@@ -591,22 +606,22 @@ def _growth_exercises() -> list[Exercise]:
             "numeric",
             2,
             "A material point under displacement control ($\\lambda = 1$), the Cauchy law with $k = 1$, "
-            "$\\mu = 1$ and target $t^* = -0.3$: where does its growth $g$ settle as $t \\to \\infty$?",
+            "$\\mu = 1$ and target $t^* = -0.5$: where does its growth $g$ settle as $t \\to \\infty$?",
             "at equilibrium the elastic stretch α = λ/g is the homeostatic stretch α*(t*).",
             equilibrium,
-            lambda: f"g∞ = λ/α*(t*) with α*(−0.3) from (1.21a): g∞ = {equilibrium():.6f} (1.50a).",
+            lambda: f"g∞ = λ/α*(t*) with α*(−0.5) from (1.21a): g∞ = {equilibrium():.6f} (1.50a).",
         ),
         Exercise(
             "05.3",
             "numeric",
             3,
-            "Integrate the same material point to $t = 5$ (use `material_point`): what is $g(5)$?",
-            "run material_point with the law, the control, the target, the stretch, k and t_end = "
-            "5, and read "
-            "the last entry of its growth.",
+            "Integrate the same material point, from $g(0) = 1$, to $t = 0.5$ (use `material_point`): "
+            "what is $g(0.5)$?",
+            "run material_point with the law, the control, the target, the stretch, k and t_end = 0.5, "
+            "and read the last entry of its growth.",
             cauchy_growth,
             lambda: (
-                f"g(5) = {cauchy_growth():.6f}, already close to g∞: the relaxation rate is ω of (1.21d)."
+                f"g(0.5) = {cauchy_growth():.6f}, on its way to g∞: the relaxation rate is ω of (1.21d)."
             ),
             rel=1e-6,
         ),
@@ -614,8 +629,8 @@ def _growth_exercises() -> list[Exercise]:
             "05.4",
             "erratum",
             4,
-            "Two printed results of §1.3.5 are errata (a sign in the reduced inequality, and the cross terms "
-            "of a dissipation). Which? Answer with the list of labels.",
+            "Two printed results of §1.3.5 are errata of the chapter. Which? Answer with the list of labels "
+            "(derive the printed forms of the section, or compare them with `show(label)`).",
             "check the sign of the heat-flux term after the Mandel stress is introduced, and expand "
             "T : (T − T*).",
             lambda: _errata("1.3.5"),
@@ -633,7 +648,7 @@ def _errata_exercises() -> list[Exercise]:
 
     def overshoot() -> float:
         d = chapter["1.18b"]
-        return float((d.printed.rhs - d.result.rhs).subs({alpha: 1, mu: 1}))
+        return float((d.printed.rhs - d.result.rhs).subs({alpha: 2, mu: 1.5}))
 
     among = ("1.14b", "1.36", "1.49a", "1.50c")
     return [
@@ -641,14 +656,14 @@ def _errata_exercises() -> list[Exercise]:
             "06.1",
             "numeric",
             1,
-            "The chapter's printed (1.18b) and the derived law at $\\alpha = 1$, $\\mu = 1$: by how "
-            "much does "
-            "the printed stress exceed the derived one there?",
-            "evaluate both forms at α = 1; the derived one must vanish (no stretch, no stress).",
+            "The chapter's printed (1.18b) and the derived law at the stretch $\\alpha = 2$ with "
+            "$\\mu = 1.5$: "
+            "by how much does the printed stress exceed the derived one there?",
+            "the two forms differ only in the sign of µ/α.",
             overshoot,
             lambda: (
-                f"At α = 1 the derived σ = µ(α² − 1/α) is 0 and the printed µ(α² + 1/α) is 2µ: the printed "
-                f"form exceeds it by {overshoot():g}."
+                "The printed µ(α² + 1/α) exceeds the derived µ(α² − 1/α) by 2µ/α, which at α = 2, µ = 1.5 is "
+                f"{overshoot():g}; at α = 1 the printed law gives 2µ where the unstretched rod carries none."
             ),
         ),
         Exercise(

@@ -42,12 +42,17 @@ class Shown:
 
     def _repr_markdown_(self) -> str:
         from . import _typeset
+        from ._prose import prose_markdown
 
         d = self.derivation
+
+        def prose(text: str) -> str:
+            return prose_markdown(text, d.section, d.label)
+
         statuses = {c.index: c.status for c in d.verify_steps()}
-        lines = [f"**({d.label}) {d.title}** — §{d.section}, verdict: *{d.verdict}*", ""]
+        lines = [f"**({d.label}) {prose(d.title)}** — §{d.section}, verdict: *{d.verdict}*", ""]
         for a in d.assumptions:
-            lines.append(f"- {a}")
+            lines.append(f"- {prose(a)}")
         lines.append("")
         for i, step in enumerate(d.steps, start=1):
             if i == len(d.steps):
@@ -56,7 +61,7 @@ class Shown:
             else:
                 tex, entrywise = _typeset.step_math(step)
                 shown = f"$${tex}$$"
-            lines += [f"{i}. {step.reason} *[{statuses.get(i, '')}]*", "", shown, ""]
+            lines += [f"{i}. {prose(step.reason)} *[{statuses.get(i, '')}]*", "", shown, ""]
             if entrywise:
                 lines += [f"*({_typeset.ENTRYWISE}.)*", ""]
         printed = _typeset.printed_math(d)
@@ -67,12 +72,13 @@ class Shown:
         else:
             lines += ["Printed in the chapter:", "", f"$${printed[0]}$$", ""]
         if d.note:
-            lines += [f"*Note.* {d.note}", ""]
+            lines += [f"*Note.* {prose(d.note)}", ""]
         if self.checks:
             for report in d.check() if d.checks else ():
                 status = "passed" if report.passed else "FAILED"
                 lines.append(
-                    f"- check: {report.method}: {report.max_rel_error:.1e} ({status}, {report.precision})"
+                    f"- check: {prose(report.method)}: {report.max_rel_error:.1e} ({status}, "
+                    f"{report.precision})"
                 )
         return "\n".join(lines)
 

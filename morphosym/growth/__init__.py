@@ -23,7 +23,7 @@ law) and :mod:`~morphosym.growth.eshelby` (1.51); the material point's numerics 
 
 from __future__ import annotations
 
-from . import cauchy, eshelby, taber  # noqa: F401  (the records register on import)
+from . import cauchy, eshelby, general, taber  # noqa: F401  (the records register on import)
 from ._point import MaterialPoint, material_point
 
 __all__ = ["MaterialPoint", "material_point"]

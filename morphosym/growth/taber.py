@@ -89,7 +89,7 @@ def _run_taber_conserved(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 
 @chapter.register("1.50e")
 def taber_conserved() -> Derivation:
-    """Taber's law conserves b ln g − a ln t*, so its equilibria depend on T*(0) (1.50e)."""
+    """Taber's law conserves b ln g − k ln t*, so its equilibria depend on T*(0) (1.50e)."""
     g_t, s_t = sp.Function("g", positive=True)(t), sp.Function("t^*", positive=True)(t)
     f = sp.Function("f", real=True)(t)  # T11 − t*, any material, any control
     quantity = k_target * sp.log(g_t) - k * sp.log(s_t)
@@ -101,7 +101,7 @@ def taber_conserved() -> Derivation:
         steps=(
             Step(
                 _eq(sp.Derivative(quantity, t), 0),
-                "d/dt (b ln g − a ln t*) = b a f − a b f = 0 with ġ/g = a f, ṫ*/t* = b f",
+                "d/dt (b ln g − k ln t*) = b k f − k b f = 0 with ġ/g = k f, ṫ*/t* = b f",
                 using=((g_t, sp.exp(sp.Integral(k * f, t))), (s_t, sp.exp(sp.Integral(k_target * f, t)))),
             ),
             Step(
@@ -118,11 +118,11 @@ def taber_conserved() -> Derivation:
         printed=sp.Eq(conserved, k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)),
         verdict="agrees",
         note="The chapter's claim, that the equilibrium depends on the initial target T*(0), in one line: "
-        "every equilibrium (T11 = t*) lies on the curve b ln g − a ln t* = b ln g₀ − a ln t*₀, which "
+        "every equilibrium (T11 = t*) lies on the curve b ln g − k ln t* = b ln g₀ − k ln t*₀, which "
         "moves with t*₀. Under load it gives g∞ in closed form (1.50f); under displacement control "
-        "g∞ solves µ(α² − 1/α) = t*₀ (g∞/g₀)^{b/a} with α = λ/g∞, a different g∞ for each t*₀.",
+        "g∞ solves µ(α² − 1/α) = t*₀ (g∞/g₀)^{b/k} with α = λ/g∞, a different g∞ for each t*₀.",
         parameters=(
-            Parameter(k, 0, _INF, meaning="growth rate a > 0"),
+            Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, meaning="target-stress rate b (any real)"),
             Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
             Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
@@ -131,7 +131,7 @@ def taber_conserved() -> Derivation:
             _check(
                 "SciPy ODE integration of Taber's material point under displacement control "
                 "(complex-step stress); "
-                "b ln g − a ln t* along the path",
+                "b ln g − k ln t* along the path",
                 _run_taber_conserved,
                 {**_TABER_SPACE, "g0": (0.5, 2.0)},
                 tolerance=1e-9,
@@ -152,7 +152,7 @@ def _run_taber_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 @chapter.register("1.50f")
 def taber_load_equilibrium() -> Derivation:
-    """Taber's law under load: t* → σ and g∞ = g₀ (σ/t*₀)^{a/b}, which depends on T*(0) (1.50f)."""
+    """Taber's law under load: t* → σ and g∞ = g₀ (σ/t*₀)^{k/b}, which depends on T*(0) (1.50f)."""
     relation = sp.Eq(gamma_inf, gamma_0 * (sigma / sigma_star0) ** (k / k_target))
     return Derivation(
         label="1.50f",
@@ -193,7 +193,7 @@ def taber_load_equilibrium() -> Derivation:
             Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
             Parameter(sigma, 0, _INF, meaning="prescribed axial stress sigma > 0"),
             Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
-            Parameter(k, 0, _INF, meaning="growth rate a > 0"),
+            Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, 0, _INF, meaning="target-stress rate b > 0"),
         ),
         checks=(
@@ -202,7 +202,7 @@ def taber_load_equilibrium() -> Derivation:
                 "brentq on the "
                 "complex-step stress)",
                 _run_taber_load,
-                # g∞/g₀ = (σ/t*₀)^{a/b} stays within a factor 10 (beyond 1000 the simulation stops)
+                # g∞/g₀ = (σ/t*₀)^{k/b} stays within a factor 10 (beyond 1000 the simulation stops)
                 {
                     **_TABER_SPACE,
                     "k": (0.2, 1.0),
@@ -251,7 +251,7 @@ def taber_rate() -> Derivation:
             ),
             Step(
                 _eq((law_prime * (-alpha * k * f) - k_target * f * sigma_star) / f, rate),
-                "α̇ = −α a f and ṫ* = b f t*, so ḟ/f = −(a α σ'(α) + b t*)",
+                "α̇ = −α k f and ṫ* = b f t*, so ḟ/f = −(k α σ'(α) + b t*)",
             ),
             Step(
                 sp.Eq(omega, rate),
@@ -274,7 +274,7 @@ def taber_rate() -> Derivation:
         "occur on one material point (equilibria have T = T*); it needs several coupled parts, as "
         "in Taber's beams.",
         parameters=(
-            Parameter(k, 0, _INF, meaning="growth rate a > 0"),
+            Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, meaning="target-stress rate b (any real)"),
             Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
             Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),

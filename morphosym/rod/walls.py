@@ -714,7 +714,7 @@ def homeostatic_any_law() -> Derivation:
                     slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime),
                     -k * alpha_star * sigma_prime,
                 ),
-                "the first term vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
+                "the term k(σ(α*) − σ*) vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
                 using=((sigma_of(alpha_star), sigma_star),),
             ),
             Step(

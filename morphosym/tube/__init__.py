@@ -1,0 +1,14 @@
+"""The growing cylindrical tube (§1.4, morphosym's addition: the chapter's conclusion names it, its
+text lacks it): residual stress in a grown bilayer, the opening-angle experiment, and buckling.
+
+One module per part: :mod:`~morphosym.tube.layers` (one layer's closed forms, T.1–T.7),
+:mod:`~morphosym.tube.bilayer` (the two-layer tube, :func:`bilayer`), and
+:mod:`~morphosym.tube.buckling` (Euler buckling, :func:`euler_buckling`).
+"""
+
+from __future__ import annotations
+
+from . import layers  # noqa: F401  (the records register on import)
+from .bilayer import Bilayer, bilayer
+
+__all__ = ["Bilayer", "bilayer"]

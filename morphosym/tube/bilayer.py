@@ -1,0 +1,352 @@
+"""The grown bilayer tube: residual stress, the free tube's axial stretch, and the opening angle
+(built on the layer records T.1–T.7; :func:`bilayer` is the public entry point).
+
+Two perfectly bonded layers, A <= R <= H (inner) and H <= R <= B (outer), each with its own constant
+growth (γ_r, γ_θ, γ_z) and neo-Hookean modulus. The current inner radius a solves σ_rr(b) = 0 with
+σ_rr(a) = −P, chaining the layer's radial stress (T.2) through the interface; the free tube's axial
+stretch solves N = 0 with the layers' axial forces (T.6); the ring cut along a radius opens to
+θ = κΘ with σ_rr(b) = 0 and ∫σ_rr r dr = 0 (T.5, T.7), and its opening angle is Φ = 2π(1 − κ).
+Every formula is a record's numeric twin; nothing here is derived twice.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq
+
+from .._derivation import chapter
+from .._numeric import ArrayLike
+from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, sigma0
+
+__all__ = ["Bilayer", "bilayer"]
+
+AXIAL = ("plane-strain", "free")
+
+
+def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
+    try:
+        values = tuple(float(v) for v in value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(
+            f"{name} must be a triple of positive numbers (γ_r, γ_θ, γ_z), got {value!r}"
+        ) from error
+    if len(values) != 3 or not all(math.isfinite(v) and v > 0 for v in values):
+        raise ValueError(f"{name} must be a triple of positive numbers (γ_r, γ_θ, γ_z), got {value!r}")
+    return values  # type: ignore[return-value]
+
+
+def _positive(name: str, value: float) -> float:
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be a positive number, got {value!r}") from error
+    if not (math.isfinite(number) and number > 0):
+        raise ValueError(f"{name} must be a positive number, got {value!r}")
+    return number
+
+
+_AXIAL_STRESS: Callable[..., Any] = sp.lambdify(
+    (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0), axial_stress(), "numpy"
+)
+
+
+@dataclass(frozen=True)
+class Bilayer:
+    """A grown bilayer tube in equilibrium (T.1–T.7): its current radii, axial stretch and stresses.
+
+    Attributes
+    ----------
+    a, h, b : float
+        Current radii of the inner face, the interface and the outer face.
+    axial_stretch : float
+        λ (1 in plane strain; the free tube's, with no resultant axial force, otherwise).
+    kappa : float
+        The opening factor θ = κΘ (1 for the intact tube; the opened sector's otherwise).
+    """
+
+    A: float
+    H: float
+    B: float
+    inner: tuple[float, float, float]
+    outer: tuple[float, float, float]
+    mu_inner: float
+    mu_outer: float
+    axial: str
+    pressure: float
+    a: float
+    h: float
+    b: float
+    axial_stretch: float
+    kappa: float = 1.0
+    _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def _layer(self, which: str, radius: Any) -> dict[str, Any]:
+        inner = which == "inner"
+        gr, gt, gz = self.inner if inner else self.outer
+        values = {
+            "R0": self.A if inner else self.H,
+            "r0": self.a if inner else self.h,
+            "gamma_r": gr,
+            "gamma_theta": gt,
+            "gamma_z": gz,
+            "lambda": self.axial_stretch,
+            "kappa": self.kappa,
+            "mu": self.mu_inner if inner else self.mu_outer,
+            "sigma_0": -self.pressure if inner else _interface_stress(self),
+        }
+        return {"r": radius, **values}
+
+    def stress(self, radius: ArrayLike) -> tuple[Any, Any, Any]:
+        """(σ_rr, σ_θθ, σ_zz) at current radius r in [a, b] (T.2, T.3); at r = h the inner layer's value.
+
+        Parameters
+        ----------
+        radius : float or array
+            Current radius, a <= r <= b.
+
+        Returns
+        -------
+        tuple
+            Floats for a float, arrays for an array.
+        """
+        where = np.asarray(radius, dtype=float)
+        slack = 1e-12 * self.b
+        if np.any(~np.isfinite(where)) or np.any(where < self.a - slack) or np.any(where > self.b + slack):
+            raise ValueError(
+                f"radius must lie in the wall, {self.a:.6g} <= r <= {self.b:.6g}, got {radius!r}"
+            )
+        where = np.clip(where, self.a, self.b)
+        out = [np.empty_like(where) for _ in range(3)]
+        for which, mask in (("inner", where <= self.h), ("outer", where > self.h)):
+            if not np.any(mask):
+                continue
+            values = self._layer(which, where[mask])
+            out[0][mask] = chapter["T.2"].twin(**values)
+            out[1][mask] = chapter["T.3"].twin(**values)
+            out[2][mask] = _AXIAL_STRESS(*(values[name] for name in _ORDER))
+        if np.ndim(radius) == 0:
+            return float(out[0]), float(out[1]), float(out[2])
+        return out[0], out[1], out[2]
+
+    @property
+    def hoop_jump(self) -> float:
+        """The jump of σ_θθ across the interface, outer minus inner side (σ_rr is continuous there)."""
+        inner = chapter["T.3"].twin(**self._layer("inner", self.h))
+        outer = chapter["T.3"].twin(**self._layer("outer", self.h))
+        return float(outer - inner)
+
+    def axial_force(self) -> float:
+        """The resultant axial force 2π ∫ σ_zz r dr over the wall (T.6): zero for the free tube."""
+        return float(
+            chapter["T.6"].twin(**self._layer("inner", self.h))
+            + chapter["T.6"].twin(**self._layer("outer", self.b))
+        )
+
+    def opened(self) -> Bilayer:
+        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain (T.5, T.7).
+
+        Returns
+        -------
+        Bilayer
+            The sector in equilibrium (σ_rr = 0 on both faces, no moment on the cut), with its κ and
+            its residual stress (``stress``).
+        """
+        if "opened" not in self._cache:
+            self._cache["opened"] = _open(self)
+        return self._cache["opened"]
+
+    def opening_angle(self) -> float:
+        """The opening angle Φ = 2π(1 − κ) of the cut ring, in radians, plane strain (T.5, T.7).
+
+        Returns
+        -------
+        float
+            Positive when the ring opens, negative when its ends overlap.
+        """
+        return 2 * math.pi * (1 - self.opened().kappa)
+
+
+_ORDER = ("r", "R0", "r0", "gamma_r", "gamma_theta", "gamma_z", "lambda", "kappa", "mu", "sigma_0")
+
+
+def _interface_stress(t: Bilayer) -> float:
+    return float(
+        chapter["T.2"].twin(
+            r=t.h,
+            R0=t.A,
+            r0=t.a,
+            gamma_r=t.inner[0],
+            gamma_theta=t.inner[1],
+            gamma_z=t.inner[2],
+            **{"lambda": t.axial_stretch},
+            kappa=t.kappa,
+            mu=t.mu_inner,
+            sigma_0=-t.pressure,
+        )
+    )
+
+
+def _radii(
+    a: float,
+    A: float,
+    H: float,
+    B: float,
+    inner: Sequence[float],
+    outer: Sequence[float],
+    lam_: float,
+    kappa: float,
+) -> tuple[float, float]:
+    j_inner, j_outer = math.prod(inner), math.prod(outer)
+    h = math.sqrt(a * a + j_inner * (H * H - A * A) / (kappa * lam_))
+    b = math.sqrt(h * h + j_outer * (B * B - H * H) / (kappa * lam_))
+    return h, b
+
+
+def _state(a: float, spec: dict[str, Any], lam_: float, kappa: float) -> Bilayer:
+    h, b = _radii(a, spec["A"], spec["H"], spec["B"], spec["inner"], spec["outer"], lam_, kappa)
+    return Bilayer(**spec, a=a, h=h, b=b, axial_stretch=lam_, kappa=kappa)
+
+
+def _outer_stress(a: float, spec: dict[str, Any], lam_: float, kappa: float) -> float:
+    t = _state(a, spec, lam_, kappa)
+    values = t._layer("outer", t.b)
+    return float(chapter["T.2"].twin(**values))
+
+
+def _solve_inner_radius(spec: dict[str, Any], lam_: float, kappa: float) -> float:
+    """a from σ_rr(b) = 0 (σ_rr(a) = −P): the chained layer stress (T.2), by a bracketed root."""
+    low, high = 1e-8 * spec["A"], 2.0 * spec["B"]
+    f_low = _outer_stress(low, spec, lam_, kappa)
+    for _ in range(60):
+        if _outer_stress(high, spec, lam_, kappa) > 0:
+            break
+        high *= 2.0
+    else:
+        raise ValueError("no equilibrium: the outer face stays in compression for every inner radius")
+    if not f_low < 0:
+        raise ValueError(
+            "no equilibrium with an open bore: the growth closes the inner face (a → 0); reduce the inner "
+            "layer's growth or the pressure"
+        )
+    return float(
+        brentq(
+            _outer_stress,
+            low,
+            high,
+            args=(spec, lam_, kappa),
+            xtol=1e-15 * spec["B"],
+            rtol=1e-15,
+            maxiter=500,
+        )
+    )
+
+
+def _free_stretch(spec: dict[str, Any]) -> float:
+    def force(lam_: float) -> float:
+        a = _solve_inner_radius(spec, lam_, 1.0)
+        return _state(a, spec, lam_, 1.0).axial_force()
+
+    low, high = 0.9, 1.1
+    for _ in range(60):
+        if force(low) * force(high) < 0:
+            break
+        low, high = low / 1.3, high * 1.3
+    else:
+        raise ValueError("no axial stretch makes the resultant axial force vanish")
+    return float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
+
+
+def _open(t: Bilayer) -> Bilayer:
+    spec = {
+        "A": t.A,
+        "H": t.H,
+        "B": t.B,
+        "inner": t.inner,
+        "outer": t.outer,
+        "mu_inner": t.mu_inner,
+        "mu_outer": t.mu_outer,
+        "axial": "plane-strain",
+        "pressure": 0.0,
+    }
+
+    def moment(kappa: float) -> float:
+        a = _solve_inner_radius(spec, 1.0, kappa)
+        s = _state(a, spec, 1.0, kappa)
+        return float(
+            chapter["T.7"].twin(**s._layer("inner", s.h)) + chapter["T.7"].twin(**s._layer("outer", s.b))
+        )
+
+    low, high = 0.95, 1.05
+    for _ in range(40):
+        if moment(low) * moment(high) < 0:
+            break
+        low, high = max(low - 0.1, low / 1.5), high + 0.1
+    else:
+        raise ValueError("no opened configuration: the cut ring's moment does not vanish for any κ")
+    kappa = float(brentq(moment, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
+    return _state(_solve_inner_radius(spec, 1.0, kappa), spec, 1.0, kappa)
+
+
+def bilayer(
+    A: float,
+    H: float,
+    B: float,
+    inner: Sequence[float],
+    outer: Sequence[float],
+    mu_inner: float = 1.0,
+    mu_outer: float = 1.0,
+    axial: str = "plane-strain",
+    pressure: float = 0.0,
+) -> Bilayer:
+    """The grown bilayer tube in equilibrium, faces traction-free (or an inner pressure) (T.1–T.7).
+
+    Parameters
+    ----------
+    A, H, B : float
+        Reference radii of the inner face, the interface and the outer face, 0 < A < H < B.
+    inner, outer : sequence of three floats
+        Each layer's growth (γ_r, γ_θ, γ_z), all > 0.
+    mu_inner, mu_outer : float
+        Neo-Hookean shear moduli, > 0.
+    axial : str
+        ``"plane-strain"`` (λ = 1) or ``"free"`` (λ with no resultant axial force).
+    pressure : float
+        Pressure on the inner face, σ_rr(a) = −P (default 0).
+
+    Returns
+    -------
+    Bilayer
+        With ``a``, ``h``, ``b``, ``axial_stretch``, ``stress(r)`` and ``opening_angle()``.
+    """
+    A_, H_, B_ = (_positive(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
+    if not A_ < H_:
+        raise ValueError(f"A must be < H (the inner layer A <= R <= H), got A={A!r}, H={H!r}")
+    if not H_ < B_:
+        raise ValueError(f"H must be < B (the outer layer H <= R <= B), got H={H!r}, B={B!r}")
+    if axial not in AXIAL:
+        raise ValueError(f"axial must be one of {', '.join(AXIAL)}, got {axial!r}")
+    try:
+        pressure_ = float(pressure)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"pressure must be a finite number, got {pressure!r}") from error
+    if not math.isfinite(pressure_):
+        raise ValueError(f"pressure must be a finite number, got {pressure!r}")
+    spec = {
+        "A": A_,
+        "H": H_,
+        "B": B_,
+        "inner": _triple("inner", inner),
+        "outer": _triple("outer", outer),
+        "mu_inner": _positive("mu_inner", mu_inner),
+        "mu_outer": _positive("mu_outer", mu_outer),
+        "axial": axial,
+        "pressure": pressure_,
+    }
+    lam_ = 1.0 if axial == "plane-strain" else _free_stretch(spec)
+    return _state(_solve_inner_radius(spec, lam_, 1.0), spec, lam_, 1.0)

@@ -1,0 +1,118 @@
+"""The growing tube (T.1–T.7): the public API, against independent numerics and the identities."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from morphosym import tube
+from morphosym.tube import _energy
+from morphosym.tube.layers import integrate_layer
+
+CASES = [
+    ((1.0, 1.2, 1.0), (1.0, 1.0, 1.0), 1.0, 1.0),  # the inner layer grows in the hoop direction
+    ((1.1, 0.9, 1.05), (0.95, 1.1, 1.0), 1.0, 2.5),  # anisotropic, two moduli
+    ((1.0, 1.0, 1.0), (1.0, 1.15, 1.0), 1.0, 1.0),  # the outer layer grows
+]
+
+
+@pytest.mark.parametrize(("inner", "outer", "mu_i", "mu_o"), CASES)
+def test_closed_forms_agree_with_energy_minimisation(inner, outer, mu_i, mu_o) -> None:
+    radii, growth, moduli = (1.0, 1.5, 2.0), (inner, outer), (mu_i, mu_o)
+    t = tube.bilayer(*radii, inner, outer, mu_i, mu_o)
+    assert t.a == pytest.approx(_energy.inner_radius(radii, growth, moduli), rel=1e-10)
+    free = tube.bilayer(*radii, inner, outer, mu_i, mu_o, axial="free")
+    a, lam = _energy.free_tube(radii, growth, moduli)
+    assert free.a == pytest.approx(a, rel=1e-10) and free.axial_stretch == pytest.approx(lam, rel=1e-10)
+    assert abs(free.axial_force()) < 1e-10
+    assert t.opening_angle() == pytest.approx(_energy.opening_angle(radii, growth, moduli), rel=1e-10)
+
+
+@pytest.mark.parametrize(("inner", "outer", "mu_i", "mu_o"), CASES)
+def test_stresses_agree_with_the_radial_boundary_value_problem(inner, outer, mu_i, mu_o) -> None:
+    # shoot the primitive problem through both layers from the closed form's a: σ_rr(B) must vanish,
+    # and the stresses agree at the same material points
+    t = tube.bilayer(1.0, 1.5, 2.0, inner, outer, mu_i, mu_o)
+    common = {"lambda": 1.0, "kappa": 1.0}
+    first = {
+        "R0": 1.0,
+        "r0": t.a,
+        "gamma_r": inner[0],
+        "gamma_theta": inner[1],
+        "gamma_z": inner[2],
+        "mu": mu_i,
+    }
+    left = integrate_layer(first | common, np.linspace(1.0, 1.5, 6), 0.0)
+    second = {
+        "R0": 1.5,
+        "r0": left["r"][-1],
+        "gamma_r": outer[0],
+        "gamma_theta": outer[1],
+        "gamma_z": outer[2],
+    }
+    right = integrate_layer(second | {"mu": mu_o} | common, np.linspace(1.5, 2.0, 6), left["sigma_rr"][-1])
+    assert right["r"][-1] == pytest.approx(t.b, rel=1e-12)
+    assert abs(right["sigma_rr"][-1]) < 1e-11
+    for fields in (left, right):
+        closed = t.stress(fields["r"][1:-1])
+        for key, values in zip(("sigma_rr", "sigma_tt", "sigma_zz"), closed, strict=True):
+            assert np.allclose(values, fields[key][1:-1], rtol=1e-10, atol=1e-12), key
+
+
+def test_uniform_growth_leaves_no_stress() -> None:
+    for axial, growth in (("free", (1.2, 1.2, 1.2)), ("plane-strain", (1.3, 1.3, 1.0))):
+        t = tube.bilayer(1.0, 1.4, 2.0, growth, growth, 1.0, 3.0, axial=axial)
+        for values in t.stress(np.linspace(t.a, t.b, 7)):
+            assert np.max(np.abs(values)) < 1e-12
+        assert t.a == pytest.approx(1.0 * growth[0] / math.sqrt(t.axial_stretch / growth[2]), rel=1e-12)
+        assert abs(t.opening_angle()) < 1e-9
+
+
+def test_the_residual_hoop_stress_has_no_resultant_and_jumps_at_the_interface() -> None:
+    t = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.2, 1.0), (1.0, 1.0, 1.0))
+    from scipy.integrate import quad
+
+    force = quad(lambda x: t.stress(x)[1], t.a, t.h)[0] + quad(lambda x: t.stress(x)[1], t.h, t.b)[0]
+    assert abs(force) < 1e-10
+    inside, outside = t.stress(t.h)[1], t.stress(t.h * (1 + 1e-13))[1]
+    assert t.hoop_jump == pytest.approx(outside - inside, rel=1e-8)
+    # growth of the inner layer in the hoop direction: compression inside, tension outside, and the cut
+    # ring springs open (Φ > 0)
+    assert t.stress(t.a)[1] < 0 < t.stress(t.b)[1] and t.opening_angle() > 0
+    opened = t.opened()
+    assert abs(opened.stress(opened.b)[0]) < 1e-12 and opened.kappa < 1
+
+
+def test_an_inner_pressure_inflates_the_tube() -> None:
+    t0 = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.0, 1.0), (1.0, 1.0, 1.0))
+    t1 = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.0, 1.0), (1.0, 1.0, 1.0), pressure=0.2)
+    assert t0.a == pytest.approx(1.0, rel=1e-12) and t1.a > 1.0
+    assert t1.stress(t1.a)[0] == pytest.approx(-0.2, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"A": 1.5, "H": 1.5}, "A must be < H"),
+        ({"H": 2.5}, "H must be < B"),
+        ({"A": -1.0}, "A must be a positive"),
+        ({"inner": (1.0, 0.0, 1.0)}, "inner must be a triple of positive"),
+        ({"outer": (1.0, 1.0)}, "outer must be a triple"),
+        ({"mu_inner": 0.0}, "mu_inner must be a positive"),
+        ({"mu_outer": float("nan")}, "mu_outer must be a positive"),
+        ({"axial": "clamped"}, "axial must be one of plane-strain, free"),
+        ({"pressure": "high"}, "pressure must be a finite number"),
+    ],
+)
+def test_bad_input_names_its_parameter(kwargs, message) -> None:
+    arguments = {"A": 1.0, "H": 1.5, "B": 2.0, "inner": (1, 1, 1), "outer": (1, 1, 1)} | kwargs
+    with pytest.raises(ValueError, match=message):
+        tube.bilayer(**arguments)
+
+
+def test_a_radius_outside_the_wall_is_refused() -> None:
+    t = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.2, 1.0), (1.0, 1.0, 1.0))
+    with pytest.raises(ValueError, match="radius must lie in the wall"):
+        t.stress(0.5)
