@@ -157,9 +157,7 @@ def _group(tokens: list[_Item]) -> list[_Item]:
 
 # --- classification -----------------------------------------------------------------------------
 
-_REFERENCE = re.compile(
-    r"^(?:[\dT]\.\d+[a-z]?|§\d(?:\.\d)*)(?:(?:, ?| and | or |–|-)(?:[\dT]\.\d+[a-z]?))*$"
-)
+_REFERENCE = re.compile(r"^(?:[\dT]\.\d+[a-z]?|§\d(?:\.\d)*)(?:(?:, ?| and | or |–|-)(?:[\dT]\.\d+[a-z]?))*$")
 
 
 @dataclass(frozen=True)

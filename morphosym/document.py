@@ -42,10 +42,15 @@ SECTIONS: dict[str, str] = {
     "1.3.3": "Constitutive laws",
     "1.3.4": "Growth laws",
     "1.3.5": "Thermodynamic restrictions of growth laws",
+    "1.4": "The growing cylindrical tube (morphosym's addition: the chapter's conclusion names it, "
+    "its text lacks it)",
+    "1.4.1": "Residual stress in a grown bilayer",
+    "1.4.2": "The opening-angle experiment",
+    "1.4.3": "Stability: Euler buckling of the tube",
 }
 
 #: a figure drawn after the record that completes it
-FIGURE_AFTER: dict[str, tuple[str, str]] = {
+FIGURE_AFTER: dict[str, Any] = {
     "1.14b": (
         "front-1d",
         "The 1D tumour front across the phase switch: closed forms (lines), independent numerics",
@@ -55,6 +60,20 @@ FIGURE_AFTER: dict[str, tuple[str, str]] = {
         "Fig 1.3: the nutrient in spheres smaller than, equal to and larger than the critical radius",
     ),
     "1.32": ("1.5", "Fig 1.5: stress and size of the layered tumour between walls"),
+    "T.3": ("tube-hoop", "The residual hoop stress across the wall of two grown bilayer tubes"),
+    "T.7": ("tube-opening", "The opening angle of the cut ring against the hoop growth of one layer"),
+    "T.8": (
+        (
+            "tube-buckling",
+            "The exact critical strain of the growth-free tube approaches Euler's as (B/L) squared",
+        ),
+        (
+            "tube-growth-buckling",
+            "Growth alters buckling: the grown tube's critical strain, from its natural length, against "
+            "Euler's strain for its grown shape; hoop growth of the inner layer (tension outside) lowers it, "
+            "hoop growth of the outer layer (tension inside) raises it",
+        ),
+    ),
 }
 
 _TEMPLATE = Path(__file__).resolve().parents[1] / "docs" / "template" / "derivations.tex"
@@ -254,7 +273,7 @@ def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
                 f"    \\boxed{{{tex}}} \\tag{{{d.label}}}",
                 r"  \end{equation}",
             ]
-            if entrywise or step.display is not None:
+            if entrywise or _typeset.step_math(step)[1]:
                 out.append(f"  ({_typeset.ENTRYWISE}.)")
             continue
         tex, entrywise = _typeset.step_math(step)
@@ -265,7 +284,11 @@ def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
     return out
 
 
-def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | None) -> str:
+#: the figures drawn at full width (two or three panels); the others are one column wide
+_FULL_WIDTH = frozenset({"1.3", "1.5"})
+
+
+def _entry(d: Derivation, verification: Verification, figure: Any) -> str:
     checks = {c.index: c for c in d.verify_steps()}
     title = prose_latex(d.title, d.section, d.label)
     out = [
@@ -304,12 +327,13 @@ def _entry(d: Derivation, verification: Verification, figure: tuple[str, str] | 
                 f"{status}."
             )
         out.append(r"\end{itemize}")
-    if figure is not None:
-        name, caption = figure
+    figures = [] if figure is None else [figure] if isinstance(figure[0], str) else list(figure)
+    for name, caption in figures:
+        width = r"\linewidth" if name in _FULL_WIDTH else r"0.62\linewidth"  # one column: print at its size
         out += [
             r"\begin{figure}[ht]",
             r"  \centering",
-            f"  \\includegraphics[width=\\linewidth]{{figures/fig-{name}.pdf}}",
+            f"  \\includegraphics[width={width}]{{figures/fig-{name}.pdf}}",
             f"  \\caption{{{prose_latex(caption)}.}}",
             r"\end{figure}",
         ]

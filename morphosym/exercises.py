@@ -524,8 +524,10 @@ def _balance_exercises() -> list[Exercise]:
             "apply Reynolds' transport theorem to ∫ρv dV; the mass balance removes the terms in v "
             "(ρ̇ + ρ∇·v).",
             lambda: chapter["1.41"].result.rhs,
-            lambda: f"ρ v̇ = {_m(chapter['1.41'].result.rhs)}: the growth terms γρv cancel with the mass "
-            "balance, and the supply p̄ stays (1.41).",
+            lambda: (
+                f"ρ v̇ = {_m(chapter['1.41'].result.rhs)}: the growth terms γρv cancel with the mass "
+                "balance, and the supply p̄ stays (1.41)."
+            ),
         ),
         Exercise(
             "04.2",
@@ -620,9 +622,7 @@ def _growth_exercises() -> list[Exercise]:
             "run material_point with the law, the control, the target, the stretch, k and t_end = 0.5, "
             "and read the last entry of its growth.",
             cauchy_growth,
-            lambda: (
-                f"g(0.5) = {cauchy_growth():.6f}, on its way to g∞: the relaxation rate is ω of (1.21d)."
-            ),
+            lambda: f"g(0.5) = {cauchy_growth():.6f}, on its way to g∞: the relaxation rate is ω of (1.21d).",
             rel=1e-6,
         ),
         Exercise(
@@ -708,6 +708,75 @@ def _errata_exercises() -> list[Exercise]:
     ]
 
 
+def _tube_exercises() -> list[Exercise]:
+    from . import tube
+
+    def radius() -> float:
+        return tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.0, 1.0), (1.0, 1.1, 1.0)).a
+
+    def angle() -> float:
+        import math
+
+        return math.degrees(tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.1, 1.0), (1.0, 1.0, 1.0)).opening_angle())
+
+    return [
+        Exercise(
+            "07.1",
+            "derivation",
+            1,
+            "Radial equilibrium says $\\sigma_{\\theta\\theta} = (r\\sigma_{rr})'$. Give the wall's "
+            "hoop force "
+            "$\\int_a^b \\sigma_{\\theta\\theta}\\,dr$ as a SymPy expression in the faces' radii and radial "
+            "stresses (its symbols: `exercise(KEY).symbols`).",
+            "integrate a derivative: the fundamental theorem of calculus.",
+            lambda: chapter["T.4"].result.rhs,
+            lambda: (
+                f"∫σ_θθ dr = [r σ_rr] from a to b = {_m(chapter['T.4'].result.rhs)} (T.4): zero "
+                f"when both "
+                "faces are free, so the residual hoop stress changes sign across the wall."
+            ),
+        ),
+        Exercise(
+            "07.2",
+            "numeric",
+            2,
+            "The tube $A = 1$, $H = 1.5$, $B = 2$ in plane strain, its outer layer grown by "
+            "$\\gamma_\\theta = 1.1$ (everything else 1, equal moduli). Find the current inner radius $a$ "
+            "with `tube.bilayer`.",
+            "tube.bilayer(A, H, B, inner, outer) with the triples (γ_r, γ_θ, γ_z); read .a",
+            radius,
+            lambda: f"a = {radius():.6f}: the outer layer's extra hoop length pulls the bore open.",
+        ),
+        Exercise(
+            "07.3",
+            "numeric",
+            3,
+            "The same tube with the *inner* layer grown by $\\gamma_\\theta = 1.1$ instead: cut it along a "
+            "radius. By how many degrees does it open?",
+            "opening_angle() returns radians.",
+            angle,
+            lambda: (
+                f"Φ = {angle():.4f}°: hoop compression at the bore is released, and the ring springs open."
+            ),
+            rel=1e-6,
+        ),
+        Exercise(
+            "07.4",
+            "erratum",
+            3,
+            "Which of the tube's records (T.1) to (T.8) are errata of the chapter? Answer with a list of "
+            "labels, possibly empty.",
+            "what does the chapter print about the tube?",
+            lambda: {d.label for d in chapter if d.label.startswith("T.") and d.verdict == "erratum"},
+            lambda: (
+                "None: the chapter prints no tube at all (its conclusion only names it), so "
+                "every tube record "
+                "is 'derived', morphosym's own addition."
+            ),
+        ),
+    ]
+
+
 #: every exercise by key, notebook by notebook
 EXERCISES: dict[str, Exercise] = {
     e.key: e
@@ -718,5 +787,6 @@ EXERCISES: dict[str, Exercise] = {
         *_balance_exercises(),
         *_growth_exercises(),
         *_errata_exercises(),
+        *_tube_exercises(),
     )
 }

@@ -141,7 +141,143 @@ def figure_front_1d() -> Any:
     return figure
 
 
-FIGURES: dict[str, Callable[[], Any]] = {"1.3": figure_1_3, "1.5": figure_1_5, "front-1d": figure_front_1d}
+#: the bilayer tube of the tube figures: reference radii, moduli
+_TUBE = (1.0, 1.5, 2.0)
+
+
+@styled
+def figure_tube_hoop() -> Any:
+    """The residual hoop stress across the wall of a grown bilayer tube, closed form and BVP (T.3)."""
+    from .tube import bilayer
+    from .tube.layers import integrate_layer
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    cases = (
+        ((1.0, 1.2, 1.0), (1.0, 1.0, 1.0), r"inner layer grows, $\gamma_\theta = 1.2$"),
+        ((1.0, 1.0, 1.0), (1.0, 1.2, 1.0), r"outer layer grows, $\gamma_\theta = 1.2$"),
+    )
+    for colour, (inner, outer, name) in zip(PALETTE[:2], cases, strict=True):
+        t = bilayer(*_TUBE, inner, outer)
+        for low, high in ((t.a, t.h), (t.h * (1 + 1e-12), t.b)):
+            where = np.linspace(low, high, 100)
+            axes.plot(where, t.stress(where)[1], "-", color=colour, label=name if low == t.a else None)
+        common = {"lambda": 1.0, "kappa": 1.0, "mu": 1.0}
+        first = {"R0": _TUBE[0], "r0": t.a, "gamma_r": inner[0], "gamma_theta": inner[1], "gamma_z": inner[2]}
+        left = integrate_layer(first | common, np.linspace(_TUBE[0], _TUBE[1], 6), 0.0)
+        second = {"R0": _TUBE[1], "r0": left["r"][-1], "gamma_r": outer[0], "gamma_theta": outer[1]}
+        right = integrate_layer(
+            second | {"gamma_z": outer[2]} | common, np.linspace(_TUBE[1], _TUBE[2], 6), left["sigma_rr"][-1]
+        )
+        for fields in (left, right):
+            axes.plot(fields["r"], fields["sigma_tt"], color=colour, **MARKERS)
+    axes.plot([], [], color="0.3", label="shooting the radial BVP (SciPy)", **MARKERS)
+    axes.axhline(0.0, color="0.5", lw=0.6)
+    axes.set_xlabel(r"current radius $r$ ($A = 1$, $H = 1.5$, $B = 2$)")
+    axes.set_ylabel(r"hoop stress $\sigma_{\theta\theta}/\mu$")
+    axes.set_title("Residual hoop stress of a grown bilayer tube (T.3)")
+    axes.legend(loc="center right")
+    return figure
+
+
+@styled
+def figure_tube_opening() -> Any:
+    """The opening angle of the cut ring against the growth mismatch, closed form and energy (T.6, T.7)."""
+    from .tube import _energy, bilayer
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    mismatch = np.linspace(0.8, 1.25, 31)
+    for colour, which, name in (
+        (PALETTE[0], "inner", "inner layer's"),
+        (PALETTE[1], "outer", "outer layer's"),
+    ):
+        angles = []
+        for g in mismatch:
+            growth = (1.0, float(g), 1.0)
+            inner, outer = (growth, (1.0, 1.0, 1.0)) if which == "inner" else ((1.0, 1.0, 1.0), growth)
+            angles.append(bilayer(*_TUBE, inner, outer).opening_angle())
+        axes.plot(mismatch, np.degrees(angles), "-", color=colour, label=f"{name} hoop growth: closed form")
+        marks = mismatch[::6]
+        energy = []
+        for g in marks:
+            growth = (1.0, float(g), 1.0)
+            layers = (growth, (1.0, 1.0, 1.0)) if which == "inner" else ((1.0, 1.0, 1.0), growth)
+            energy.append(_energy.opening_angle(_TUBE, layers, (1.0, 1.0)))
+        axes.plot(marks, np.degrees(energy), color=colour, **MARKERS)
+    axes.plot([], [], color="0.3", label="energy minimisation", **MARKERS)
+    axes.axhline(0.0, color="0.5", lw=0.6)
+    axes.set_xlabel(r"hoop growth $\gamma_\theta$ of one layer (the other: 1)")
+    axes.set_ylabel(r"opening angle $\Phi$ (degrees)")
+    axes.set_title(r"The opening angle $\Phi = 2\pi(1 - \kappa)$ (T.6, T.7)")
+    axes.legend(loc="upper left")
+    return figure
+
+
+@styled
+def figure_tube_buckling() -> Any:
+    """The growth-free tube's critical strain against its slenderness, with Euler's limit (T.8)."""
+    from .tube.buckling import collocation_buckling, euler_buckling, euler_strain
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    slenderness = np.geomspace(5.0, 100.0, 12)
+    for colour, inner in zip(PALETTE[:2], (0.5, 0.9), strict=True):
+        exact = np.array([1 - euler_buckling(inner, 1.0, s) for s in slenderness])
+        euler = np.array([euler_strain(inner, 1.0, s) for s in slenderness])
+        axes.loglog(
+            slenderness, np.abs(exact / euler - 1), "-", color=colour, label=f"$A/B = {inner:g}$: shooting"
+        )
+        colloc = np.array([1 - collocation_buckling(inner, 1.0, s) for s in slenderness[::3]])
+        axes.loglog(slenderness[::3], np.abs(colloc / euler[::3] - 1), color=colour, **MARKERS)
+    axes.loglog(slenderness, 4 / slenderness**2, ":", color="0.4", label=r"slope $-2$: $(B/L)^2$")
+    axes.plot([], [], color="0.3", label="Chebyshev collocation", **MARKERS)
+    axes.set_xlabel(r"slenderness $L/B$")
+    axes.set_ylabel(r"$|\varepsilon_{\mathrm{cr}}/\varepsilon_{\mathrm{Euler}} - 1|$")
+    axes.set_title("Buckling of the tube: the 3D problem against Euler (T.8)")
+    axes.legend(loc="lower left")
+    return figure
+
+
+@styled
+def figure_tube_growth_buckling() -> Any:
+    """How growth alters buckling: the grown tube's critical strain against Euler's for its shape (T.8)."""
+    from .tube import bilayer
+    from .tube.buckling import euler_strain, grown_buckling
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    radii, length = (0.5, 0.75, 1.0), 20.0
+    mismatch = np.linspace(0.85, 1.15, 7)
+    for colour, which, name in ((PALETTE[0], "inner", "inner"), (PALETTE[1], "outer", "outer")):
+        for method, style in (("shooting", "-"), ("collocation", "markers")):
+            marks = mismatch if method == "shooting" else mismatch[::3]
+            ratios = []
+            for g in marks:
+                growth = (1.0, float(g), 1.0)
+                inner, outer = (growth, (1.0, 1.0, 1.0)) if which == "inner" else ((1.0, 1.0, 1.0), growth)
+                free = bilayer(*radii, inner, outer, axial="free")
+                result = grown_buckling(*radii, inner, outer, length, method=method)
+                shape = euler_strain(free.a, free.b, free.axial_stretch * length)
+                ratios.append(result.strain / shape)
+            if style == "-":
+                axes.plot(marks, ratios, "-", color=colour, label=f"hoop growth of the {name} layer")
+            else:
+                axes.plot(marks, ratios, color=colour, **MARKERS)
+    axes.plot([], [], color="0.3", label="Chebyshev collocation (lines: shooting)", **MARKERS)
+    axes.axhline(1.0, color="0.5", lw=0.6)
+    axes.set_xlabel(r"hoop growth $\gamma_\theta$ of one layer (the other: 1)")
+    axes.set_ylabel(r"$\varepsilon_{\mathrm{cr}}\,/\,\varepsilon_{\mathrm{Euler}}$ of the grown shape")
+    axes.set_title(r"Growth alters buckling: $A = 0.5$, $H = 0.75$, $B = 1$, $L = 20$")
+    axes.legend(loc="best")
+    return figure
+
+
+FIGURES: dict[str, Callable[[], Any]] = {
+    "1.3": figure_1_3,
+    "1.5": figure_1_5,
+    "front-1d": figure_front_1d,
+    "tube-hoop": figure_tube_hoop,
+    "tube-opening": figure_tube_opening,
+    "tube-buckling": figure_tube_buckling,
+    "tube-growth-buckling": figure_tube_growth_buckling,
+}
 
 
 def write_figure(label: str, out: str | Path = ".") -> list[Path]:

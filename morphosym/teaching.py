@@ -26,6 +26,7 @@ __all__ = [
     "plot_printed_against_derived",
     "plot_taber",
     "plot_tip_growth",
+    "plot_tube_hoop",
     "plot_uniaxial_laws",
     "show",
     "slider",
@@ -455,3 +456,50 @@ def try_to_fool(label: str) -> MutantTable:
         outcome = judge(d, mutant)
         rows.append((mutant.operator, latex(mutant.result), outcome.status, outcome.by or ""))
     return MutantTable(rows)
+
+
+@styled
+def plot_tube_hoop(inner_hoop: float = 1.2) -> Any:
+    """The residual hoop stress of a bilayer tube whose inner layer grows in the hoop direction (T.3).
+
+    Parameters
+    ----------
+    inner_hoop : float
+        The inner layer's γ_θ (> 0); everything else 1, A = 1, H = 1.5, B = 2, plane strain.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .tube import bilayer
+    from .tube.layers import integrate_layer
+
+    figure, axes = _axes(f"Residual hoop stress, inner layer's hoop growth {inner_hoop:g} (T.3)")
+    inner = (1.0, float(inner_hoop), 1.0)
+    t = bilayer(1.0, 1.5, 2.0, inner, (1.0, 1.0, 1.0))
+    for low, high in ((t.a, t.h), (t.h * (1 + 1e-12), t.b)):
+        where = np.linspace(low, high, 100)
+        axes.plot(
+            where, t.stress(where)[1], "-", color="C0", label="closed form (T.3)" if low == t.a else None
+        )
+    common = {"lambda": 1.0, "kappa": 1.0, "mu": 1.0, "gamma_r": 1.0, "gamma_z": 1.0}
+    left = integrate_layer(
+        common | {"R0": 1.0, "r0": t.a, "gamma_theta": inner[1]}, np.linspace(1.0, 1.5, 6), 0.0
+    )
+    right = integrate_layer(
+        common | {"R0": 1.5, "r0": left["r"][-1], "gamma_theta": 1.0},
+        np.linspace(1.5, 2.0, 6),
+        left["sigma_rr"][-1],
+    )
+    axes.plot(
+        np.hstack([left["r"], right["r"]]),
+        np.hstack([left["sigma_tt"], right["sigma_tt"]]),
+        label="shooting the radial BVP",
+        color="C1",
+        **MARKERS,
+    )
+    axes.axhline(0.0, color="0.5", lw=0.6)
+    axes.set_xlabel("current radius $r$")
+    axes.set_ylabel(r"$\sigma_{\theta\theta}/\mu$")
+    axes.legend()
+    return figure

@@ -23,8 +23,8 @@ def _exercise_keys(text: str) -> list[str]:
     return sorted(set(re.findall(r'check\("(\d\d\.\d)"', text)))
 
 
-def test_one_lesson_per_part_of_the_chapter_and_one_on_the_errata() -> None:
-    assert len(NOTEBOOKS) == 6
+def test_one_lesson_per_part_of_the_chapter_one_on_the_errata_and_one_on_the_tube() -> None:
+    assert len(NOTEBOOKS) == 7
     for path in NOTEBOOKS:
         text = path.read_text()
         assert text.startswith("# ---\n# jupyter:") and "# %% [markdown]" in text

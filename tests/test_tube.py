@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -116,3 +117,81 @@ def test_a_radius_outside_the_wall_is_refused() -> None:
     t = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.2, 1.0), (1.0, 1.0, 1.0))
     with pytest.raises(ValueError, match="radius must lie in the wall"):
         t.stress(0.5)
+
+
+def test_buckling_approaches_euler_as_slenderness_squared() -> None:
+    from morphosym.tube.buckling import collocation_buckling, euler_strain
+
+    errors = []
+    for slenderness in (10.0, 20.0, 40.0, 80.0):
+        exact = 1 - tube.euler_buckling(0.5, 1.0, slenderness)
+        errors.append(abs(exact / euler_strain(0.5, 1.0, slenderness) - 1))
+        # two independent solvers of the incremental problem agree
+        assert collocation_buckling(0.5, 1.0, slenderness) == pytest.approx(1 - exact, rel=1e-8)
+    ratios = [e0 / e1 for e0, e1 in itertools.pairwise(errors)]
+    assert all(3.6 < ratio < 4.4 for ratio in ratios), ratios  # halving B/L quarters the error
+    assert errors[-1] < 1e-3
+    assert tube.euler_buckling(0.5, 1.0, 30.0, mu=7.0) == pytest.approx(
+        tube.euler_buckling(0.5, 1.0, 30.0), rel=1e-10
+    )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((1.0, 1.0, 20.0), "A must be < B"),
+        ((0.5, 1.0, 1.5), "L must be > 2B"),
+        ((0.5, 1.0, 20.0, -1.0), "mu must"),
+    ],
+)
+def test_buckling_refuses_bad_input(args, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        tube.euler_buckling(*args)
+
+
+def test_growth_alters_buckling_and_two_solvers_agree() -> None:
+    from morphosym.tube.buckling import euler_strain, grown_buckling
+
+    radii, length = (0.5, 0.75, 1.0), 20.0
+    plain = grown_buckling(*radii, (1, 1, 1), (1, 1, 1), length)
+    assert plain.stretch == pytest.approx(
+        tube.euler_buckling(0.5, 1.0, length), rel=1e-12
+    )  # no growth: (T.8)
+    ratios = {}
+    for which, layers in (("inner", ((1, 1.1, 1), (1, 1, 1))), ("outer", ((1, 1, 1), (1, 1.1, 1)))):
+        shooting = grown_buckling(*radii, *layers, length)
+        collocation = grown_buckling(*radii, *layers, length, method="collocation")
+        assert collocation.stretch == pytest.approx(shooting.stretch, rel=1e-8)
+        free = tube.bilayer(*radii, *layers, axial="free")
+        ratios[which] = shooting.strain / euler_strain(free.a, free.b, free.axial_stretch * length)
+        assert shooting.force < 0  # compression at buckling
+    baseline = plain.strain / euler_strain(0.5, 1.0, length)
+    # the direction: residual tension outside (inner growth) lowers the critical strain, inside raises it
+    assert ratios["inner"] < baseline < ratios["outer"]
+    with pytest.raises(ValueError, match="method must be"):
+        grown_buckling(*radii, (1, 1, 1), (1, 1, 1), length, method="guess")
+
+
+def test_the_printed_layer_formulas_name_c_k_and_are_the_records() -> None:
+    import random
+
+    import sympy as sp
+
+    from morphosym import chapter
+    from morphosym.tube import _common as c
+
+    G = sp.Function("G")
+    pairs = [
+        (c.named_radial_stress(), chapter["T.2"].result.rhs),
+        (c.named_moment_antiderivative().subs(c.rho_named, c.r), c.moment_antiderivative(c.r)),
+        (
+            c.named_force_antiderivative().subs(c.rho_named, c.r).replace(G, c.moment_antiderivative),
+            c.axial_force_antiderivative(c.r),
+        ),
+    ]
+    draw = random.Random(13)
+    for named, record in pairs:
+        difference = named.subs(c.NAMED) - record
+        for _ in range(3):
+            point = {s: draw.uniform(0.6, 1.4) for s in difference.free_symbols}
+            assert abs(complex(difference.subs(point))) < 1e-12

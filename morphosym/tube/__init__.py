@@ -8,7 +8,8 @@ One module per part: :mod:`~morphosym.tube.layers` (one layer's closed forms, T.
 
 from __future__ import annotations
 
-from . import layers  # noqa: F401  (the records register on import)
+from . import buckling, layers  # noqa: F401  (the records register on import)
 from .bilayer import Bilayer, bilayer
+from .buckling import euler_buckling
 
-__all__ = ["Bilayer", "bilayer"]
+__all__ = ["Bilayer", "bilayer", "euler_buckling"]

@@ -36,17 +36,19 @@ r_of = sp.Function("r", positive=True)
 opening = kappa
 J_G = gamma_r * gamma_theta * gamma_z
 
-P_R = Parameter(R, 0, _INF, meaning="reference radius R > 0")
-P_r = Parameter(r, 0, _INF, meaning="current radius r > 0")
-P_R0 = Parameter(R0, 0, _INF, meaning="reference inner radius of the layer R0 > 0")
-P_r0 = Parameter(r0, 0, _INF, meaning="current inner radius of the layer r0 > 0")
-P_gr = Parameter(gamma_r, 0, _INF, meaning="radial growth γ_r > 0")
-P_gt = Parameter(gamma_theta, 0, _INF, meaning="hoop growth γ_θ > 0")
-P_gz = Parameter(gamma_z, 0, _INF, meaning="axial growth γ_z > 0")
-P_lam = Parameter(lam, 0, _INF, meaning="axial stretch λ > 0")
-P_kappa = Parameter(opening, 0, _INF, meaning="opening factor κ > 0 (1: the intact ring)")
-P_mu = Parameter(mu, 0, _INF, meaning="shear modulus µ > 0")
-P_sigma0 = Parameter(sigma0, meaning="radial stress σ0 at r0 (any real)")
+#: the tube's parameters, bounded where its formulas keep their float64 digits (lengths over six
+#: decades, stretches within two decades of 1, moduli and stresses within three)
+P_R = Parameter(R, 1e-3, 1e3, meaning="reference radius R in (1e-3, 1e3)")
+P_r = Parameter(r, 1e-3, 1e3, meaning="current radius r in (1e-3, 1e3)")
+P_R0 = Parameter(R0, 1e-3, 1e3, meaning="reference inner radius of the layer R0 in (1e-3, 1e3)")
+P_r0 = Parameter(r0, 1e-3, 1e3, meaning="current inner radius of the layer r0 in (1e-3, 1e3)")
+P_gr = Parameter(gamma_r, 0.2, 5.0, meaning="radial growth γ_r in (0.2, 5)")
+P_gt = Parameter(gamma_theta, 0.2, 5.0, meaning="hoop growth γ_θ in (0.2, 5)")
+P_gz = Parameter(gamma_z, 0.2, 5.0, meaning="axial growth γ_z in (0.2, 5)")
+P_lam = Parameter(lam, 0.2, 5.0, meaning="axial stretch λ in (0.2, 5)")
+P_kappa = Parameter(opening, 0.2, 5.0, meaning="opening factor κ in (0.2, 5) (1: the intact ring)")
+P_mu = Parameter(mu, 1e-3, 1e3, meaning="shear modulus µ in (1e-3, 1e3)")
+P_sigma0 = Parameter(sigma0, -1e3, 1e3, meaning="radial stress σ0 at r0, in (−1e3, 1e3)")
 
 
 def radius_squared() -> sp.Expr:
@@ -108,7 +110,94 @@ def moment_antiderivative(at: sp.Expr) -> sp.Expr:
 
 
 def axial_force_antiderivative(at: sp.Expr) -> sp.Expr:
-    """N(ρ) with N' = 2π ρ σ_zz(ρ) in a layer (T.6), at ρ = ``at``."""
+    """N(ρ) with N' = 2π ρ σ_zz(ρ) in a layer (T.5), at ρ = ``at``."""
     c_, k_, axial = _layer_constants()
     radial_squared = gamma_theta**2 / (opening**2 * axial**2) * (c_ * sp.log(at) + k_ * at**2 / 2)
     return 2 * sp.pi * (moment_antiderivative(at) + mu * (axial**2 * at**2 / 2 - radial_squared))
+
+
+# --- the layer formulas as a textbook prints them: c, k, α_z and R named (tests prove them equal) ---
+c_named = _symbol("c_layer", "c", "c", real=True)
+k_named = _symbol("k_layer", "k", "k", positive=True)
+az_named = _symbol("alpha_z", r"\alpha_z", "α_z", positive=True)
+R_named = _symbol("R_of_r", "R", "R", positive=True)
+rho_named = _symbol("rho_layer", r"\rho", "ρ", positive=True)
+
+#: what the named symbols stand for
+NAMED = {
+    c_named: R0**2 - opening * lam / J_G * r0**2,
+    k_named: opening * lam / J_G,
+    az_named: lam / gamma_z,
+    R_named: sp.sqrt(R0**2 + opening * lam / J_G * (r**2 - r0**2)),
+}
+
+
+def named_radial_stress() -> sp.Expr:
+    """(T.2) with R, c, k, α_z named."""
+    return sigma0 + mu * (
+        opening**2 / (2 * k_named * gamma_theta**2) * sp.log(R_named**2 / R0**2)
+        - gamma_theta**2
+        / (opening**2 * az_named**2)
+        * (c_named / 2 * (1 / r0**2 - 1 / r**2) + k_named * sp.log(r / r0))
+    )
+
+
+def named_integrand() -> sp.Expr:
+    """µ(α_θ² − α_r²)/r with R and α_z named."""
+    return mu * (
+        opening**2 * r / (gamma_theta**2 * R_named**2)
+        - gamma_theta**2 * R_named**2 / (opening**2 * az_named**2 * r**3)
+    )
+
+
+def named_moment_parts() -> tuple[sp.Expr, sp.Expr]:
+    """G(ρ) of (T.7), with c, k, α_z named, in two parts: the σ0 and hoop terms, the radial term."""
+    big = c_named + k_named * rho_named**2
+    first = sigma0 * rho_named**2 / 2 + mu * opening**2 / (4 * k_named**2 * gamma_theta**2) * (
+        big * sp.log(big / R0**2) - k_named * rho_named**2
+    )
+    second = (
+        -mu
+        * gamma_theta**2
+        / (opening**2 * az_named**2)
+        * (
+            c_named / 2 * (rho_named**2 / (2 * r0**2) - sp.log(rho_named))
+            + k_named * (rho_named**2 / 2 * sp.log(rho_named / r0) - rho_named**2 / 4)
+        )
+    )
+    return first, second
+
+
+def named_moment_antiderivative() -> sp.Expr:
+    """G(ρ) of (T.7) with c, k, α_z named."""
+    first, second = named_moment_parts()
+    return first + second
+
+
+def named_force_antiderivative() -> sp.Expr:
+    """N(ρ) of (T.5) with G of (T.7) and c, k, α_z named."""
+    G = sp.Function("G")
+    return (
+        2
+        * sp.pi
+        * (
+            G(rho_named)
+            + mu
+            * (
+                az_named**2 * rho_named**2 / 2
+                - gamma_theta**2
+                / (opening**2 * az_named**2)
+                * (c_named * sp.log(rho_named) + k_named * rho_named**2 / 2)
+            )
+        )
+    )
+
+
+def where_line() -> str:
+    """The line that says what the named symbols are."""
+    from .._printing import latex
+
+    return (
+        rf"R^2 = c + k r^2,\quad k = {latex(NAMED[k_named])},\quad c = R_0^2 - k r_0^2,\quad "
+        rf"\alpha_z = {latex(NAMED[az_named])},\quad J_G = \gamma_r\gamma_\theta\gamma_z"
+    )

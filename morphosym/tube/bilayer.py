@@ -4,8 +4,8 @@
 Two perfectly bonded layers, A <= R <= H (inner) and H <= R <= B (outer), each with its own constant
 growth (γ_r, γ_θ, γ_z) and neo-Hookean modulus. The current inner radius a solves σ_rr(b) = 0 with
 σ_rr(a) = −P, chaining the layer's radial stress (T.2) through the interface; the free tube's axial
-stretch solves N = 0 with the layers' axial forces (T.6); the ring cut along a radius opens to
-θ = κΘ with σ_rr(b) = 0 and ∫σ_rr r dr = 0 (T.5, T.7), and its opening angle is Φ = 2π(1 − κ).
+stretch solves N = 0 with the layers' axial forces (T.5); the ring cut along a radius opens to
+θ = κΘ with σ_rr(b) = 0 and ∫σ_rr r dr = 0 (T.6, T.7), and its opening angle is Φ = 2π(1 − κ).
 Every formula is a record's numeric twin; nothing here is derived twice.
 """
 
@@ -51,9 +51,25 @@ def _positive(name: str, value: float) -> float:
     return number
 
 
-_AXIAL_STRESS: Callable[..., Any] = sp.lambdify(
-    (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0), axial_stress(), "numpy"
-)
+_ARGUMENTS = (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0)
+_AXIAL_STRESS: Callable[..., Any] = sp.lambdify(_ARGUMENTS, axial_stress(), "numpy")
+
+
+class _Formula:
+    """A record's result (the same SymPy expression its twin evaluates), compiled once for the solvers,
+    which call it many times inside root finders; the twins validate their inputs, these do not."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self._function: Callable[..., Any] | None = None
+
+    def __call__(self, **values: Any) -> Any:
+        if self._function is None:
+            self._function = sp.lambdify(_ARGUMENTS, chapter[self.label].result.rhs, "numpy")
+        return self._function(*(values[name] for name in _ORDER))
+
+
+_FORMULA = {label: _Formula(label) for label in ("T.2", "T.3", "T.5", "T.7")}
 
 
 @dataclass(frozen=True)
@@ -127,29 +143,32 @@ class Bilayer:
             if not np.any(mask):
                 continue
             values = self._layer(which, where[mask])
-            out[0][mask] = chapter["T.2"].twin(**values)
-            out[1][mask] = chapter["T.3"].twin(**values)
+            out[0][mask] = _FORMULA["T.2"](**values)
+            out[1][mask] = _FORMULA["T.3"](**values)
             out[2][mask] = _AXIAL_STRESS(*(values[name] for name in _ORDER))
         if np.ndim(radius) == 0:
             return float(out[0]), float(out[1]), float(out[2])
         return out[0], out[1], out[2]
 
+    def _stress_in(self, which: str, radius: float) -> float:
+        """σ_rr at ``radius`` in the named layer (its own formula, at the interface too)."""
+        return float(_FORMULA["T.2"](**self._layer(which, radius)))
+
     @property
     def hoop_jump(self) -> float:
         """The jump of σ_θθ across the interface, outer minus inner side (σ_rr is continuous there)."""
-        inner = chapter["T.3"].twin(**self._layer("inner", self.h))
-        outer = chapter["T.3"].twin(**self._layer("outer", self.h))
+        inner = _FORMULA["T.3"](**self._layer("inner", self.h))
+        outer = _FORMULA["T.3"](**self._layer("outer", self.h))
         return float(outer - inner)
 
     def axial_force(self) -> float:
-        """The resultant axial force 2π ∫ σ_zz r dr over the wall (T.6): zero for the free tube."""
+        """The resultant axial force 2π ∫ σ_zz r dr over the wall (T.5): zero for the free tube."""
         return float(
-            chapter["T.6"].twin(**self._layer("inner", self.h))
-            + chapter["T.6"].twin(**self._layer("outer", self.b))
+            _FORMULA["T.5"](**self._layer("inner", self.h)) + _FORMULA["T.5"](**self._layer("outer", self.b))
         )
 
     def opened(self) -> Bilayer:
-        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain (T.5, T.7).
+        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain (T.6, T.7).
 
         Returns
         -------
@@ -162,7 +181,7 @@ class Bilayer:
         return self._cache["opened"]
 
     def opening_angle(self) -> float:
-        """The opening angle Φ = 2π(1 − κ) of the cut ring, in radians, plane strain (T.5, T.7).
+        """The opening angle Φ = 2π(1 − κ) of the cut ring, in radians, plane strain (T.6, T.7).
 
         Returns
         -------
@@ -177,7 +196,7 @@ _ORDER = ("r", "R0", "r0", "gamma_r", "gamma_theta", "gamma_z", "lambda", "kappa
 
 def _interface_stress(t: Bilayer) -> float:
     return float(
-        chapter["T.2"].twin(
+        _FORMULA["T.2"](
             r=t.h,
             R0=t.A,
             r0=t.a,
@@ -216,7 +235,7 @@ def _state(a: float, spec: dict[str, Any], lam_: float, kappa: float) -> Bilayer
 def _outer_stress(a: float, spec: dict[str, Any], lam_: float, kappa: float) -> float:
     t = _state(a, spec, lam_, kappa)
     values = t._layer("outer", t.b)
-    return float(chapter["T.2"].twin(**values))
+    return float(_FORMULA["T.2"](**values))
 
 
 def _solve_inner_radius(spec: dict[str, Any], lam_: float, kappa: float) -> float:
@@ -278,9 +297,7 @@ def _open(t: Bilayer) -> Bilayer:
     def moment(kappa: float) -> float:
         a = _solve_inner_radius(spec, 1.0, kappa)
         s = _state(a, spec, 1.0, kappa)
-        return float(
-            chapter["T.7"].twin(**s._layer("inner", s.h)) + chapter["T.7"].twin(**s._layer("outer", s.b))
-        )
+        return float(_FORMULA["T.7"](**s._layer("inner", s.h)) + _FORMULA["T.7"](**s._layer("outer", s.b)))
 
     low, high = 0.95, 1.05
     for _ in range(40):

@@ -1,5 +1,5 @@
 """One layer of the growing tube: its radius, radial, hoop and axial stresses in closed form (T.1–T.3,
-T.6, T.7), and the identities of the whole wall (T.4, T.5).
+T.5, T.7), and the identities of the whole wall (T.4, T.6).
 
 The independent checks integrate the primitive statement in the *reference* coordinate R with
 scipy (incompressibility r' = J_G R/(κλ r) and equilibrium dσ_rr/dR = µ(α_θ² − α_r²) r'/r, the
@@ -17,7 +17,7 @@ import sympy as sp
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
-from .._numeric import Parameter
+from .._numeric import Constraint, Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import _symbol, mu
 from ._common import (
@@ -43,6 +43,10 @@ from ._common import (
     hoop_stress,
     lam,
     moment_antiderivative,
+    named_force_antiderivative,
+    named_integrand,
+    named_moment_parts,
+    named_radial_stress,
     opening,
     r,
     r0,
@@ -53,6 +57,7 @@ from ._common import (
     sigma_rr,
     sigma_tt,
     stretches,
+    where_line,
 )
 
 _LAYER = {
@@ -68,6 +73,31 @@ _LAYER = {
     "thickness": (0.2, 1.0),
 }
 _LAYER_PARAMETERS = (P_R0, P_r0, P_gr, P_gt, P_gz, P_lam, P_kappa, P_mu)
+#: where the layer formulas hold: the layer from its inner radius outward (r >= r0), its bore
+#: stretch r0/R0 within three decades of 1
+_LAYER_RANGE = (
+    Constraint(
+        sp.And(r >= r0, r <= 10 * r0), "the layer lies outward from its inner radius: r0 <= r <= 10 r0"
+    ),
+    Constraint(sp.And(r0 >= 0.1 * R0, r0 <= 10 * R0), "the stretch r0/R0 lies in [0.1, 10]"),
+)
+#: the integrals over the layer are differences G(r) − G(r0) of an antiderivative, which lose digits for
+#: slices thinner than 2% of r0 (in float64): the twins refuse those (the tube's layers are thicker)
+_INTEGRAL_RANGE = (
+    Constraint(sp.And(r >= 1.02 * r0, r <= 10 * r0), "the layer integral needs 1.02 r0 <= r <= 10 r0"),
+    _LAYER_RANGE[1],
+)
+
+
+def _lines(*rows: str) -> str:
+    """A display of several aligned lines (each row has its own '&')."""
+    return "\\begin{aligned}\n  " + " \\\\\n  ".join(rows) + "\n\\end{aligned}"
+
+
+def _tex(expr: sp.Basic) -> str:
+    from .._printing import latex
+
+    return latex(expr)
 
 
 def _layer_values(p: Mapping[str, float]) -> dict[str, float]:
@@ -240,14 +270,20 @@ def layer_radial_stress() -> Derivation:
                 sp.Eq(mu * (_ALPHA_T**2 - _ALPHA_R**2) / r, sp.factor(integrand)),
                 "with α_θ = κ r/(γ_θ R), α_z = λ/γ_z, α_r = 1/(α_θ α_z) and R² from (T.1)",
                 using=((_ALPHA_T, hoop), (_ALPHA_R, radial)),
+                display=rf"\mu\,\frac{{\alpha_\theta^2 - \alpha_r^2}}{{r}} = {_tex(named_integrand())}",
             ),
             Step(
                 sp.Eq(sp.Derivative(closed, r), integrand),
                 "an antiderivative, in logarithms: R² = c + k r² with k = κλ/J_G, c = R0² − k r0²",
+                display=_lines(
+                    rf"&\frac{{d}}{{dr}}\Big[{_tex(named_radial_stress())}\Big]",
+                    rf"&\quad = {_tex(named_integrand())}",
+                ),
             ),
             Step(
                 sp.Eq(sp.Subs(closed, r, r0), sigma0),
-                "and it starts from σ_rr(r0) = σ0",
+                "and it starts from σ_rr(r0) = σ0 (then R = R0 and both logarithms vanish)",
+                display=r"\sigma_{rr}\big|_{r = r_0} = \sigma_0",
             ),
             Step(
                 sp.Eq(sigma_rr, closed),
@@ -256,12 +292,14 @@ def layer_radial_stress() -> Derivation:
             ),
         ),
         result=sp.Eq(sigma_rr, closed),
+        display=_lines(rf"\sigma_{{rr}} &= {_tex(named_radial_stress())},", rf"&{where_line()}"),
         printed=None,
         verdict="derived",
         note="SymPy integrates (α_θ² − α_r²)/r in closed form: one logarithm from the hoop stretch, a "
         "logarithm and an inverse square from the radial one. The tube's solvers chain it through the "
         "layers.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
+        constraints=_LAYER_RANGE,
         checks=(
             _check(
                 "SciPy ODE integration of incompressibility and radial equilibrium in the reference radius "
@@ -272,6 +310,13 @@ def layer_radial_stress() -> Derivation:
             ),
         ),
     )
+
+
+_HOOP_DISPLAY = _lines(
+    r"\sigma_{\theta\theta} &= \sigma_{rr} + \mu\Big(\frac{\kappa^2 r^2}{\gamma_\theta^2 R^2}"
+    r" - \frac{\gamma_\theta^2 R^2}{\kappa^2 \alpha_z^2 r^2}\Big),",
+    r"&\sigma_{rr} \text{ of (T.2)},\quad " + where_line(),
+)
 
 
 @chapter.register("T.3")
@@ -294,14 +339,17 @@ def layer_hoop_stress() -> Derivation:
                 "with σ_rr from (T.2) and the stretches of (T.1)",
                 using=((sigma_rr, radial_stress()), (_ALPHA_T, hoop), (_ALPHA_R, radial)),
                 solves=sp.Eq(sigma_tt - sigma_rr, mu * (_ALPHA_T**2 - _ALPHA_R**2)),
+                display=_HOOP_DISPLAY,
             ),
         ),
         result=sp.Eq(sigma_tt, hoop_stress()),
+        display=_HOOP_DISPLAY,
         printed=None,
         verdict="derived",
         note="Not in the chapter (its tube is only named). The hoop stress jumps at an interface between "
         "layers, where σ_rr is continuous but µ and the stretches are not.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
+        constraints=_LAYER_RANGE,
         checks=(
             _check(
                 "SciPy ODE integration as for (T.2); σ_θθ = σ_rr + µ(α_θ² − α_r²) from the numeric r(R)",
@@ -313,7 +361,7 @@ def layer_hoop_stress() -> Derivation:
     )
 
 
-# ============================================================================ (T.4), (T.5) identities
+# ============================================================================ (T.4), (T.6) identities
 _a, _b = (_symbol(n, n, n, positive=True) for n in ("a", "b"))
 _sa = _symbol("sigma_a", r"\sigma_{rr}(a)", "σ_rr(a)", real=True)
 _sb = _symbol("sigma_b", r"\sigma_{rr}(b)", "σ_rr(b)", real=True)
@@ -396,13 +444,13 @@ def hoop_force_identity() -> Derivation:
     )
 
 
-@chapter.register("T.5")
+@chapter.register("T.6")
 def hoop_moment_identity() -> Derivation:
-    """The hoop moment ∫σ_θθ r dr = b²σ_rr(b) − a²σ_rr(a) − ∫σ_rr r dr, the opened ring's condition (T.5)."""
+    """The hoop moment ∫σ_θθ r dr = b²σ_rr(b) − a²σ_rr(a) − ∫σ_rr r dr, the opened ring's condition (T.6)."""
     f = sp.Function("sigma_rr")
     rhs = _b**2 * _sb - _a**2 * _sa - _RADIAL_MOMENT
     return Derivation(
-        label="T.5",
+        label="T.6",
         title="The wall's hoop moment, the condition of the opened ring",
         section="1.4.2",
         assumptions=("Radial equilibrium on a <= r <= b, any material (as (T.4)).",),
@@ -449,7 +497,7 @@ def hoop_moment_identity() -> Derivation:
     )
 
 
-# ============================================================================ (T.6), (T.7) integrals
+# ============================================================================ (T.5), (T.7) integrals
 def _run_integral(d: Derivation, p: Mapping[str, float], key: str) -> tuple[Any, Any]:
     fields = _layer_fields(p, 5)
     closed = d.twin(r=fields["r"][1:], sigma_0=p["sigma_0"], **_layer_values(p))
@@ -469,36 +517,50 @@ _FORCE = _symbol("layer_force", r"2\pi\int_{r_0}^{r} \sigma_{zz}\,\rho\,d\rho", 
 _RHO = sp.Symbol("rho", positive=True)
 
 
-@chapter.register("T.6")
+_FORCE_DISPLAY = (
+    _lines(
+        rf"&N(\rho) = {_tex(named_force_antiderivative())},",
+        r"&\frac{dN}{d\rho} = 2\pi\rho\,\sigma_{zz}(\rho),\quad "
+        r"\sigma_{zz} = \sigma_{rr} + \mu(\alpha_z^2 - \alpha_r^2)",
+    ),
+    _lines(r"2\pi\int_{r_0}^{r}\sigma_{zz}\,\rho\,d\rho &= N(r) - N(r_0),", rf"&{where_line()}"),
+)
+
+
+@chapter.register("T.5")
 def layer_axial_force() -> Derivation:
-    """The axial force of a layer, 2π ∫ σ_zz ρ dρ, in closed form (T.6)."""
+    """The axial force of a layer, 2π ∫ σ_zz ρ dρ, in closed form (T.5)."""
     antiderivative = axial_force_antiderivative(_RHO)
     closed = axial_force_antiderivative(r) - axial_force_antiderivative(r0)
     radial, _, axial = stretches()
     integrand = (2 * sp.pi * r * (radial_stress() + mu * (axial**2 - radial**2))).subs(r, _RHO)
     return Derivation(
-        label="T.6",
+        label="T.5",
         title="Tube layer: the axial force",
         section="1.4.1",
         assumptions=("The layer of (T.1)–(T.3); σ_zz = σ_rr + µ(α_z² − α_r²).",),
         steps=(
             Step(
                 sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
-                "an antiderivative of 2π ρ σ_zz, from (T.2) and the stretches",
+                "an antiderivative N of 2π ρ σ_zz, from (T.2) and the stretches, G that of (T.7)",
+                display=_FORCE_DISPLAY[0],
             ),
             Step(
                 sp.Eq(_FORCE, closed),
                 "between r0 and r",
                 using=((_FORCE, sp.Integral(integrand, (_RHO, r0, r))),),
                 spot={r: (0.5, 2.0), r0: (0.4, 0.5)},
+                display=_FORCE_DISPLAY[1],
             ),
         ),
         result=sp.Eq(_FORCE, closed),
+        display=_FORCE_DISPLAY[1],
         printed=None,
         verdict="derived",
         note="The free tube (no resultant axial force) takes the axial stretch λ at which the layers' "
         "forces sum to zero; plane strain holds λ = 1 and carries this force.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
+        constraints=_INTEGRAL_RANGE,
         checks=(
             _check(
                 "2π ∫ σ_zz r dr accumulated along the SciPy ODE integration of the primitive layer problem "
@@ -509,6 +571,17 @@ def layer_axial_force() -> Derivation:
             ),
         ),
     )
+
+
+_MOMENT_PARTS = named_moment_parts()
+_MOMENT_DISPLAY = (
+    _lines(
+        rf"&G(\rho) = {_tex(_MOMENT_PARTS[0])}",
+        rf"&\quad {_tex(_MOMENT_PARTS[1])},",
+        r"&\frac{dG}{d\rho} = \rho\,\sigma_{rr}(\rho)",
+    ),
+    _lines(r"\int_{r_0}^{r}\sigma_{rr}\,\rho\,d\rho &= G(r) - G(r_0),", rf"&{where_line()}"),
+)
 
 
 @chapter.register("T.7")
@@ -526,20 +599,24 @@ def layer_radial_moment() -> Derivation:
             Step(
                 sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
                 "an antiderivative of ρ σ_rr(ρ): ρ ln(c + kρ²), ρ/ρ² and ρ ln ρ integrate in closed form",
+                display=_MOMENT_DISPLAY[0],
             ),
             Step(
                 sp.Eq(_MOMENT, closed),
                 "between r0 and r",
                 using=((_MOMENT, sp.Integral(integrand, (_RHO, r0, r))),),
                 spot={r: (0.5, 2.0), r0: (0.4, 0.5)},
+                display=_MOMENT_DISPLAY[1],
             ),
         ),
         result=sp.Eq(_MOMENT, closed),
+        display=_MOMENT_DISPLAY[1],
         printed=None,
         verdict="derived",
-        note="Not in the chapter. Summed over the layers it is the moment condition (T.5) of the opened "
+        note="Not in the chapter. Summed over the layers it is the moment condition (T.6) of the opened "
         "ring, which fixes the opening angle.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
+        constraints=_INTEGRAL_RANGE,
         checks=(
             _check(
                 "∫ σ_rr r dr accumulated along the SciPy ODE integration of the primitive layer problem",

@@ -1,0 +1,143 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: py:percent,ipynb
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+
+# %% [markdown]
+# # The growing tube (§1.4, morphosym's addition)
+#
+# **The question.** The chapter's conclusion says it "illustrated the process by considering a
+# growing cylindrical tube, demonstrating how growth can alter material properties through a
+# stability analysis" — but its text holds no tube. What happens when the two layers of a tube
+# (an artery's media and adventitia, a plant stem's tissues) grow by different amounts?
+#
+# **The physics.** Each layer grows by its own constant $\mathbf{G} = \mathrm{diag}(\gamma_r,
+# \gamma_\theta, \gamma_z)$; the grown layers no longer fit, and gluing them back together costs
+# elastic deformation $\mathbf{A} = \mathbf{F}\mathbf{G}^{-1}$: a *residual stress* that remains with
+# no load at all. Incompressibility fixes the current radius $r(R)$ in each layer (T.1); radial
+# equilibrium integrates to the radial stress in closed form (T.2); both faces are free. A ring
+# cut along a radius releases the stress and springs open: its *opening angle* is the classic
+# measurement of residual stress in arteries (T.6, T.7).
+
+# %%
+import numpy as np
+
+from morphosym import tube
+from morphosym.exercises import check, exercise, solution
+from morphosym.teaching import plot_tube_hoop, show, slider
+
+# %% [markdown]
+# ## 1. One layer, step by step
+
+# %%
+show("T.1")
+
+# %%
+show("T.2")
+
+# %% [markdown]
+# ## 2. A grown bilayer
+#
+# **Worked example.** An inner layer that grows 20% more in the hoop direction than the outer one,
+# in plane strain. Its inner face is in hoop compression, its outer face in tension, and the hoop
+# force over the wall vanishes (T.4):
+
+# %%
+t = tube.bilayer(1.0, 1.5, 2.0, inner=(1.0, 1.2, 1.0), outer=(1.0, 1.0, 1.0))
+print(f"a = {t.a:.6f}, h = {t.h:.6f}, b = {t.b:.6f}")
+for radius in (t.a, t.h, t.b):
+    rr, tt, zz = t.stress(radius)
+    print(f"r = {radius:.4f}: sigma_rr = {rr:+.5f}, sigma_thetatheta = {tt:+.5f}, sigma_zz = {zz:+.5f}")
+print("jump of the hoop stress at the interface:", round(t.hoop_jump, 6))
+
+# %% [markdown]
+# **Parameter study.** The hoop stress across the wall for a hoop growth of the inner layer that
+# the slider sets; lines are the closed forms, circles the radial boundary-value problem shot
+# numerically from its primitive statement.
+
+# %%
+plot_tube_hoop(1.2)
+
+# %%
+slider(plot_tube_hoop, inner_hoop=(0.8, 1.3, 0.05))
+
+# %% [markdown]
+# ## 3. The opening angle
+#
+# Cut the ring: it opens into a sector $\theta = \kappa\Theta$ with free faces and no moment on the
+# cut, and $\Phi = 2\pi(1 - \kappa)$. The closed-form conditions (T.6, T.7) agree with a direct
+# minimisation of the strain energy to about $10^{-15}$ (the tests hold them to $10^{-10}$).
+
+# %%
+show("T.6")
+
+# %%
+print("opening angle (degrees):", round(float(np.degrees(t.opening_angle())), 4))
+
+# %% [markdown]
+# ## 4. Stability: Euler buckling
+#
+# Compress the tube axially. The exact three-dimensional incremental problem, solved two ways,
+# gives the critical stretch; for a slender tube it tends to Euler's strain (T.8) with an error that
+# falls as $(B/L)^2$.
+
+# %%
+show("T.8")
+
+# %%
+for slenderness in (10, 40, 100):
+    exact = 1 - tube.euler_buckling(0.5, 1.0, slenderness)
+    print(f"L/B = {slenderness:3d}: 1 - lambda_cr = {exact:.6e}")
+
+# %% [markdown]
+# ## Exercises
+
+# %%
+exercise("07.1")
+
+# %%
+symbols = exercise("07.1").symbols
+my_radius = None  # a SymPy expression in the symbols
+check("07.1", my_radius)
+
+# %%
+solution("07.1")
+
+# %%
+exercise("07.2")
+
+# %%
+my_a = None  # a number
+check("07.2", my_a)
+
+# %%
+solution("07.2")
+
+# %%
+exercise("07.3")
+
+# %%
+my_angle = None  # a number, in degrees
+check("07.3", my_angle)
+
+# %%
+solution("07.3")
+
+# %%
+exercise("07.4")
+
+# %%
+my_errata = None  # a list of labels, possibly []
+check("07.4", my_errata)
+
+# %%
+solution("07.4")

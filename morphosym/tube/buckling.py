@@ -1,0 +1,404 @@
+"""Euler buckling of the incompressible neo-Hookean tube under axial compression (T.8), solved from the
+three-dimensional incremental equations, and its slender limit, Euler's formula.
+
+The base state: the tube of reference radii A < B and length L (hinged ends) compressed to λ < 1,
+homogeneous, with lateral stretch λ^{-1/2}, B = diag(1/λ, 1/λ, λ²) and p̄ = µ/λ (faces free). The
+incremental displacement u = (U cos θ sin kz, V sin θ sin kz, W cos θ cos kz), k = π/(λL) (mode
+n = 1, the Euler mode), with the incremental pressure Q cos θ sin kz, satisfies
+µ B_pq u_i,pq = ∂_i ṗ and div u = 0; the incremental traction on r = const is
+ṡ_ri = µ B_rr ∂_r u_i + p̄ (grad u)ᵀ e_r − ṗ e_r. Two independent solvers find the λ at which a
+non-trivial u with traction-free faces exists: shooting (the 3×3 determinant of the face tractions
+of three solutions, SciPy ODE integration) and Chebyshev collocation of the same boundary-value
+problem (the determinant of its matrix); :func:`euler_buckling` returns the shooting root, which
+the tests hold against the collocation root to 1e-8.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cache
+from typing import Any
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+__all__ = ["GrownBuckling", "collocation_buckling", "euler_buckling", "euler_strain", "grown_buckling"]
+
+
+def _system(lam: float, k: float, mu: float) -> Callable[[float, np.ndarray], np.ndarray]:
+    """The incremental equations as y' = M(r) y for y = (U, V, W, V', W', Q) (U' by div u = 0)."""
+
+    def rhs(r: float, y: np.ndarray) -> np.ndarray:
+        U, V, W, dV, dW, Q = y
+        dU = -(U + V) / r + k * W
+        d2U = -(dU + dV) / r + (U + V) / r**2 + k * dW
+        d2V = lam * (-Q / (mu * r) + lam**2 * k**2 * V) - dV / r + 2 * V / r**2 + 2 * U / r**2
+        d2W = lam * (k * Q / mu + lam**2 * k**2 * W) - dW / r + W / r**2
+        dQ = mu * ((d2U + dU / r - 2 * U / r**2 - 2 * V / r**2) / lam - lam**2 * k**2 * U)
+        return np.array([dU, dV, dW, d2V, d2W, dQ])
+
+    return rhs
+
+
+def _tractions(r: float, y: np.ndarray, lam: float, k: float, mu: float) -> np.ndarray:
+    """(ṡ_rr, ṡ_rθ, ṡ_rz) amplitudes on r = const, p̄ = µ/λ."""
+    U, V, W, dV, dW, Q = y
+    dU = -(U + V) / r + k * W
+    return np.array([2 * mu / lam * dU - Q, mu / lam * (dV - (U + V) / r), mu / lam * (dW + k * U)])
+
+
+def _free_face_basis(a: float, lam: float, k: float, mu: float) -> np.ndarray:
+    """Three states at r = a with zero traction, spanning all such states (columns)."""
+    # unknowns (U, V, W, V', W', Q); traction-free rows are linear in them: take its null space
+    rows = np.array([_tractions(a, e, lam, k, mu) for e in np.eye(6)]).T
+    _, _, vt = np.linalg.svd(rows)
+    return vt[3:].T
+
+
+def _shooting_determinant(lam: float, A: float, B: float, L: float, mu: float) -> float:
+    a, b, k = A / math.sqrt(lam), B / math.sqrt(lam), math.pi / (lam * L)
+    rhs = _system(lam, k, mu)
+    columns = []
+    for start in _free_face_basis(a, lam, k, mu).T:
+        end = solve_ivp(rhs, (a, b), start, method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
+        columns.append(_tractions(b, end, lam, k, mu))
+    matrix = np.array(columns).T
+    return float(np.linalg.det(matrix) / np.prod(np.linalg.norm(matrix, axis=0)))
+
+
+def _chebyshev(n: int, a: float, b: float) -> tuple[np.ndarray, np.ndarray]:
+    """Chebyshev–Gauss–Lobatto points on [a, b] and the differentiation matrix (Trefethen)."""
+    x = np.cos(np.pi * np.arange(n + 1) / n)
+    c = np.hstack([2.0, np.ones(n - 1), 2.0]) * (-1.0) ** np.arange(n + 1)
+    dx = x[:, None] - x[None, :]
+    d = np.outer(c, 1.0 / c) / (dx + np.eye(n + 1))
+    d -= np.diag(d.sum(axis=1))
+    scale = 2.0 / (b - a)
+    return a + (b - a) * (1.0 - x) / 2.0, -scale * d
+
+
+def _collocation_determinant(lam: float, A: float, B: float, L: float, mu: float, n: int = 28) -> float:
+    """The same boundary-value problem by Chebyshev collocation of the first-order system y' = M(r) y,
+    the faces' tractions replacing one collocation row per component: its scaled determinant, which
+    changes sign where λ is critical."""
+    a, b, k = A / math.sqrt(lam), B / math.sqrt(lam), math.pi / (lam * L)
+    r, d1 = _chebyshev(n, a, b)
+    rhs = _system(lam, k, mu)
+    m = n + 1
+    size = 6 * m
+    matrix = np.zeros((size, size))
+    for i in range(6):
+        matrix[i * m : (i + 1) * m, i * m : (i + 1) * m] += d1
+    for p, radius in enumerate(r):
+        coefficients = np.array([rhs(radius, e) for e in np.eye(6)]).T  # M(r): y' = M y
+        for i in range(6):
+            for j in range(6):
+                matrix[i * m + p, j * m + p] -= coefficients[i, j]
+    for end, components in ((0, (0, 1, 2)), (n, (3, 4, 5))):
+        faces = np.array([_tractions(r[end], e, lam, k, mu) for e in np.eye(6)]).T  # 3 × 6
+        for row, component in zip(range(3), components, strict=True):
+            line = np.zeros(size)
+            for j in range(6):
+                line[j * m + end] = faces[row, j]
+            matrix[component * m + end] = line
+    scale = np.linalg.norm(matrix, axis=1)
+    sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
+    return float(sign * math.exp(logdet / size))
+
+
+def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0, n: int = 28) -> float:
+    """λ_cr by Chebyshev collocation, the second solver (T.8): the sign change of det nearest Euler's."""
+    A_, B_, L_, mu_ = _validate(A, B, L, mu)
+
+    def f(lam: float) -> float:
+        return _collocation_determinant(lam, A_, B_, L_, mu_, n)
+
+    low, high = _bracket(f, L_, A_, B_)
+    return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
+
+
+def _bracket(f: Callable[[float], float], L: float, A: float, B: float) -> tuple[float, float]:
+    euler = euler_strain(A, B, L)
+    guess = max(1.0 - euler, 0.05)
+    low, high = max(guess - 3 * euler - 0.02, 0.05), min(guess + 0.5 * euler, 0.999999)
+    grid = np.linspace(high, low, 41)
+    values = [f(x) for x in grid]
+    for x0, x1, f0, f1 in zip(grid[:-1], grid[1:], values[:-1], values[1:], strict=True):
+        if f0 == 0 or f0 * f1 < 0:
+            return float(x1), float(x0)
+    raise ValueError("no buckling stretch found between the Euler estimate's bounds")
+
+
+def euler_strain(A: float, B: float, L: float) -> float:
+    """Euler's critical strain of the incompressible tube, π²(A² + B²)/(4L²) (T.8)."""
+    return math.pi**2 * (A**2 + B**2) / (4 * L**2)
+
+
+def _validate(A: float, B: float, L: float, mu: float) -> tuple[float, float, float, float]:
+    values = []
+    for name, value in (("A", A), ("B", B), ("L", L), ("mu", mu)):
+        try:
+            number = float(value)
+        except (TypeError, ValueError) as error:
+            raise ValueError(f"{name} must be a positive number, got {value!r}") from error
+        if not (math.isfinite(number) and number > 0):
+            raise ValueError(f"{name} must be a positive number, got {value!r}")
+        values.append(number)
+    if not values[0] < values[1]:
+        raise ValueError(f"A must be < B (a tube with a bore), got A={A!r}, B={B!r}")
+    if not values[2] > 2 * values[1]:
+        raise ValueError(f"L must be > 2B for Euler buckling of a column, got L={L!r}, B={B!r}")
+    return values[0], values[1], values[2], values[3]
+
+
+def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
+    """The critical axial stretch λ_cr < 1 of the neo-Hookean tube, mode n = 1, hinged ends (T.8).
+
+    Parameters
+    ----------
+    A, B : float
+        Reference inner and outer radii, 0 < A < B.
+    L : float
+        Reference length, L > 2B (a column).
+    mu : float
+        Shear modulus, > 0 (λ_cr does not depend on it).
+
+    Returns
+    -------
+    float
+        The largest λ < 1 at which the compressed tube admits a buckled state.
+    """
+    A_, B_, L_, mu_ = _validate(A, B, L, mu)
+
+    def f(lam: float) -> float:
+        return _shooting_determinant(lam, A_, B_, L_, mu_)
+
+    low, high = _bracket(f, L_, A_, B_)
+    return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
+
+
+# ============================================================================ (T.8) Euler's limit
+def _register() -> None:
+    import sympy as sp
+
+    from .._checks import sampled_check as _check
+    from .._derivation import Derivation, Step, chapter
+    from .._numeric import Parameter
+    from ..symbols import _symbol
+
+    inner, outer, length = (_symbol(n, n, n, positive=True) for n in ("A", "B", "L"))
+    load, modulus, second, area = (
+        _symbol(name, tex, text, positive=True)
+        for name, tex, text in (
+            ("P_cr", r"P_{\mathrm{cr}}", "P_cr"),
+            ("E_young", "E", "E"),
+            ("I_area", "I", "I"),
+            ("S_area", "S", "S"),
+        )
+    )
+    strain = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)
+    euler = sp.pi**2 * (inner**2 + outer**2) / (4 * length**2)
+
+    def run(d: Derivation, p: dict[str, float]) -> tuple[Any, Any]:
+        A_, B_ = p["A_over_B"], 1.0
+        L_ = p["L_over_B"]
+        return d.twin(A=A_, B=B_, L=L_), 1.0 - euler_buckling(A_, B_, L_)
+
+    @chapter.register("T.8")
+    def euler_limit() -> Derivation:
+        """The slender tube buckles at Euler's strain π²(A² + B²)/(4L²), the 3D problem's limit (T.8)."""
+        return Derivation(
+            label="T.8",
+            title="Euler buckling of the tube: the slender limit",
+            section="1.4.3",
+            assumptions=(
+                "An incompressible neo-Hookean tube, reference radii A < B, length L ≫ B, hinged ends, "
+                "compressed axially; no growth.",
+                "Slender limit: Euler's column, P_cr = π² E I/L² with the small-strain Young's modulus "
+                "E = 3µ of an incompressible solid, I = π(B⁴ − A⁴)/4 and the area S = π(B² − A²).",
+            ),
+            steps=(
+                Step(
+                    sp.Eq(load, sp.pi**2 * modulus * second / length**2),
+                    "Euler's critical load",
+                    premise=True,
+                ),
+                Step(
+                    sp.Eq(strain, sp.pi**2 * second / (area * length**2)),
+                    "the critical strain ε_cr = P_cr/(E S)",
+                    using=(
+                        (strain, load / (modulus * area)),
+                        (load, sp.pi**2 * modulus * second / length**2),
+                    ),
+                ),
+                Step(
+                    sp.Eq(strain, euler),
+                    "with I/S = (B⁴ − A⁴)/(4(B² − A²)) = (A² + B²)/4",
+                    using=(
+                        (strain, sp.pi**2 * second / (area * length**2)),
+                        (second, sp.pi * (outer**4 - inner**4) / 4),
+                        (area, sp.pi * (outer**2 - inner**2)),
+                    ),
+                ),
+            ),
+            result=sp.Eq(strain, euler),
+            printed=None,
+            verdict="derived",
+            note="Not in the chapter, whose conclusion says that growth can alter material properties "
+            "through a stability analysis. The exact three-dimensional problem (the incremental "
+            "equations of the "
+            "neo-Hookean tube, solved by shooting and by Chebyshev collocation, which agree to 1e-12) "
+            "reaches this strain with a relative error that falls as (B/L)²; µ drops out.",
+            parameters=(
+                Parameter(inner, 0, _INF, meaning="reference inner radius A > 0"),
+                Parameter(outer, 0, _INF, meaning="reference outer radius B > A"),
+                Parameter(length, 0, _INF, meaning="reference length L > 2B"),
+            ),
+            checks=(
+                _check(
+                    "the three-dimensional incremental problem of the compressed neo-Hookean tube "
+                    "(mode n = 1, hinged ends) solved by shooting with SciPy ODE integration: 1 − "
+                    "λ_cr at L/B from 150 to "
+                    "300, where the slender limit holds to about 4 (B/L)²",
+                    run,
+                    {"A_over_B": (0.2, 0.8), "L_over_B": (150.0, 300.0)},
+                    tolerance=3e-4,
+                ),
+            ),
+        )
+
+
+_INF = math.inf
+_register()
+
+
+# ============================================================================ (T.9) the grown tube
+@dataclass(frozen=True)
+class GrownBuckling:
+    """Euler buckling of a grown bilayer tube (T.9).
+
+    Attributes
+    ----------
+    stretch : float
+        The critical axial stretch λ_cr (relative to the reference length L).
+    free_stretch : float
+        The free tube's axial stretch (no axial force), the natural length after growth.
+    strain : float
+        The critical compressive strain from the natural length, 1 − λ_cr/λ_free.
+    force : float
+        The axial force at buckling, 2π ∫ σ_zz r dr (negative: compression), per µ of the inner layer.
+    """
+
+    stretch: float
+    free_stretch: float
+    strain: float
+    force: float
+
+
+@cache
+def _radial_stress_function() -> Callable[..., Any]:
+    """σ_rr of a layer (T.2's expression) lambdified once, for the base state's many evaluations."""
+    import sympy as sp
+
+    from ._common import R0, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, radial_stress, sigma0
+
+    return sp.lambdify((r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0), radial_stress())
+
+
+def _grown_layers(state: Any) -> list[Any]:
+    """The base state's coefficients b_r, b_r', b_θ, b_z, p̄, p̄' in each layer of a bilayer (T.9)."""
+    from .incremental import Layer
+
+    stress = _radial_stress_function()
+    lam, kappa = state.axial_stretch, state.kappa
+    layers = []
+    for which in ("inner", "outer"):
+        values = state._layer(which, 0.0)
+        gt, modulus = values["gamma_theta"], values["mu"]
+        jacobian = values["gamma_r"] * gt * values["gamma_z"]
+        axial = lam / values["gamma_z"]
+        low, high = (state.a, state.h) if which == "inner" else (state.h, state.b)
+        arguments = tuple(values[name] for name in ("R0", "r0", "gamma_r", "gamma_theta", "gamma_z"))
+        start = (values["lambda"], values["kappa"], modulus, values["sigma_0"])
+
+        def coefficients(
+            r: float, gt=gt, modulus=modulus, jacobian=jacobian, axial=axial, arguments=arguments, start=start
+        ) -> tuple[float, ...]:
+            big2 = arguments[0] ** 2 + kappa * lam * (r**2 - arguments[1] ** 2) / jacobian
+            hoop2 = kappa**2 * r**2 / (gt**2 * big2)
+            radial2 = 1.0 / (hoop2 * axial**2)
+            d_radial2 = gt**2 / (kappa**2 * axial**2) * 2.0 * (kappa * lam / jacobian - big2 / r**2) / r
+            pbar = modulus * radial2 - float(stress(r, *arguments, *start))
+            d_pbar = modulus * d_radial2 - modulus * (hoop2 - radial2) / r
+            return radial2, d_radial2, hoop2, axial**2, pbar, d_pbar
+
+        layers.append(Layer(low, high, modulus, coefficients))
+    return layers
+
+
+def _grown_determinant(lam: float, spec: dict[str, Any], L: float, method: str) -> float:
+    from . import incremental
+    from .bilayer import _solve_inner_radius, _state
+
+    state = _state(_solve_inner_radius(spec, lam, 1.0), spec, lam, 1.0)
+    layers = _grown_layers(state)
+    k = math.pi / (lam * L)
+    if method == "shooting":
+        return incremental.shooting_determinant(layers, k)
+    return incremental.collocation_determinant(layers, k)
+
+
+def grown_buckling(
+    A: float,
+    H: float,
+    B: float,
+    inner: Any,
+    outer: Any,
+    L: float,
+    mu_inner: float = 1.0,
+    mu_outer: float = 1.0,
+    method: str = "shooting",
+) -> GrownBuckling:
+    """Euler buckling (n = 1, hinged ends) of the grown bilayer tube compressed axially (T.9).
+
+    Parameters
+    ----------
+    A, H, B, inner, outer, mu_inner, mu_outer
+        The bilayer of :func:`morphosym.tube.bilayer`.
+    L : float
+        Reference length, L > 2B.
+    method : str
+        ``"shooting"`` or ``"collocation"``: the two solvers of the incremental problem.
+
+    Returns
+    -------
+    GrownBuckling
+    """
+    from .bilayer import _state, bilayer
+
+    if method not in ("shooting", "collocation"):
+        raise ValueError(f"method must be 'shooting' or 'collocation', got {method!r}")
+    free = bilayer(A, H, B, inner, outer, mu_inner, mu_outer, axial="free")
+    _validate(A, B, L, 1.0)
+    spec = {name: getattr(free, name) for name in ("A", "H", "B", "inner", "outer", "mu_inner", "mu_outer")}
+    spec |= {"axial": "free", "pressure": 0.0}
+    estimate = euler_strain(free.a, free.b, free.axial_stretch * L) * free.axial_stretch
+
+    def f(lam: float) -> float:
+        return _grown_determinant(lam, spec, L, method)
+
+    grid = free.axial_stretch - estimate * np.linspace(0.3, 3.0, 28)
+    values = [f(x) for x in grid]
+    for x0, x1, f0, f1 in zip(grid[:-1], grid[1:], values[:-1], values[1:], strict=True):
+        if f0 * f1 < 0:
+            lam = float(brentq(f, x1, x0, xtol=1e-14, rtol=1e-13, maxiter=100))
+            break
+    else:
+        raise ValueError("no buckling stretch found near Euler's estimate for this grown tube")
+    from .bilayer import _solve_inner_radius
+
+    state = _state(_solve_inner_radius(spec, lam, 1.0), spec, lam, 1.0)
+    return GrownBuckling(lam, free.axial_stretch, 1 - lam / free.axial_stretch, state.axial_force())
