@@ -34,6 +34,7 @@ import numpy as np
 from morphosym import tube
 from morphosym.exercises import check, exercise, solution
 from morphosym.teaching import plot_tube_hoop, show, slider
+from morphosym.tube.buckling import euler_strain, grown_buckling
 
 # %% [markdown]
 # ## 1. One layer, step by step
@@ -97,6 +98,18 @@ show("T.8")
 for slenderness in (10, 40, 100):
     exact = 1 - tube.euler_buckling(0.5, 1.0, slenderness)
     print(f"L/B = {slenderness:3d}: 1 - lambda_cr = {exact:.6e}")
+
+# %% [markdown]
+# **Growth alters the stability.** Buckle the grown tube itself: its residual stress is the base
+# state of the incremental problem. Against Euler's strain for its grown shape, hoop growth of the
+# inner layer (tension outside) lowers the critical strain, that of the outer layer raises it.
+
+# %%
+for name, layers in (("inner", ((1, 1.1, 1), (1, 1, 1))), ("outer", ((1, 1, 1), (1, 1.1, 1)))):
+    result = grown_buckling(0.5, 0.75, 1.0, *layers, 20.0)
+    free = tube.bilayer(0.5, 0.75, 1.0, *layers, axial="free")
+    shape = euler_strain(free.a, free.b, free.axial_stretch * 20.0)
+    print(f"hoop growth of the {name} layer: critical strain / Euler's = {result.strain / shape:.5f}")
 
 # %% [markdown]
 # ## Exercises

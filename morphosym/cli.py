@@ -326,6 +326,153 @@ def cmd_figure(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_fe(args: argparse.Namespace) -> int:
+    """``morphosym fe [NAME ...]``: the FE benchmarks on felupe against the closed forms."""
+    try:
+        from . import fe
+
+        fe._felupe()
+    except ImportError:
+        print('morphosym: the FE benchmarks need felupe: pip install -e ".[fe]"', file=sys.stderr)
+        return EXIT_USAGE
+    names = args.names or list(fe.BENCHMARKS)
+    unknown = [n for n in names if n not in fe.BENCHMARKS]
+    if unknown:
+        raise UsageError(f"unknown FE benchmark {unknown[0]!r}; choose one of {', '.join(fe.BENCHMARKS)}")
+    rows = []
+    for name in names:
+        print(f"morphosym fe: {name}", file=sys.stderr)
+        rows.append(fe.run_benchmark(name).row())
+    header = (
+        "benchmark",
+        "record",
+        "quantity",
+        "FE (K = 1e6)",
+        "closed form",
+        "rel. error",
+        "observed order",
+    )
+    OUT.line(_table(rows, header))
+    return EXIT_OK
+
+
+def _grid(items: Sequence[str], names: Sequence[str]) -> dict[str, Any]:
+    import numpy as np
+
+    grid: dict[str, Any] = {}
+    for item in items:
+        name, sep, spec = item.partition("=")
+        if not sep or name not in names:
+            raise UsageError(
+                f"--grid takes name=start:stop:num or name=value with a name of {', '.join(names)}; "
+                f"got {item!r}"
+            )
+        parts = spec.split(":")
+        try:
+            if len(parts) == 3:
+                count = int(parts[2])
+                if count < 1 or count > 100_000:
+                    raise ValueError
+                grid[name] = np.linspace(float(parts[0]), float(parts[1]), count)
+            elif len(parts) == 1:
+                grid[name] = np.array([float(parts[0])])
+            else:
+                raise ValueError
+        except ValueError:
+            raise UsageError(
+                f"--grid {name}: expected start:stop:num (num in 1..100000) or a value, got {spec!r}"
+            ) from None
+    for name in names:  # a parameter left off the grid takes the value 1 (said in the output)
+        grid.setdefault(name, np.array([1.0]))
+    return grid
+
+
+def cmd_reference(args: argparse.Namespace) -> int:
+    """``morphosym reference LABEL --grid name=start:stop:num ... [--format json|csv] [--out FILE]``."""
+    import csv
+    import io
+    import itertools
+    import json
+
+    import numpy as np
+
+    from . import __version__
+    from ._printing import latex
+
+    if args.list:
+        rows = [(d.label, ", ".join(d.twin.names), d.title) for d in chapter if d.twin is not None]
+        OUT.line(_table(rows, ("label", "parameters", "reference solution")))
+        try:
+            from . import fe
+
+            OUT.line("")
+            OUT.line("FE benchmarks (morphosym fe): " + ", ".join(fe.BENCHMARKS))
+        except ImportError:  # pragma: no cover
+            pass
+        return EXIT_OK
+    if not args.label:
+        raise UsageError("reference needs a LABEL (or --list)")
+    d = _lookup(args.label)
+    if d.twin is None:
+        raise UsageError(f"{d.label} is a relation without a numeric twin: no reference values")
+    grid = _grid(args.grid, d.twin.names)
+    names = list(d.twin.names)
+    points = list(itertools.product(*(grid[n] for n in names)))
+    if len(points) > 1_000_000:
+        raise UsageError(f"the grid has {len(points)} points; at most 1000000")
+    columns = {n: np.array([p[i] for p in points]) for i, n in enumerate(names)}
+    try:
+        values = np.asarray(d.twin(**columns), dtype=float).reshape(-1)
+    except (ValueError, OverflowError, ArithmeticError) as error:
+        raise UsageError(str(error)) from None
+    reports = d.check() if d.checks else ()
+    meta = {
+        "label": d.label,
+        "title": d.title,
+        "equation": latex(d.result),
+        "verdict": d.verdict,
+        "quantity": str(d.result.lhs),
+        "parameters": {p.name: p.meaning or p.name for p in d.twin.parameters},
+        "fixed at 1 (not on the grid)": [
+            n for n in names if not any(g.split("=")[0] == n for g in args.grid)
+        ],
+        "units": "any consistent system: the closed form is homogeneous in its parameters' units",
+        "checks": [
+            {
+                "method": r.method,
+                "max_rel_error": float(f"{r.max_rel_error:.3e}"),
+                "precision": r.precision,
+                "passed": r.passed,
+            }
+            for r in reports
+        ],
+        "morphosym": __version__,
+    }
+    if args.format == "json":
+        rows = [
+            {**{n: float(columns[n][i]) for n in names}, "value": float(values[i])}
+            for i in range(len(values))
+        ]
+        text = json.dumps({**meta, "values": rows}, indent=1) + "\n"
+    else:
+        buffer = io.StringIO()
+        for key, value in meta.items():
+            buffer.write(f"# {key}: {json.dumps(value, ensure_ascii=False)}\n")
+        writer = csv.writer(buffer, lineterminator="\n")
+        writer.writerow([*names, "value"])
+        for i in range(len(values)):
+            writer.writerow([repr(float(columns[n][i])) for n in names] + [repr(float(values[i]))])
+        text = buffer.getvalue()
+    if args.out:
+        from pathlib import Path
+
+        Path(args.out).write_text(text, encoding="utf-8")
+        OUT.line(args.out)
+    else:
+        OUT.write(text)
+    return EXIT_OK
+
+
 def cmd_build(args: argparse.Namespace) -> int:
     """``morphosym build [--out DIR] [--no-pdf]``: the derivations document, figures, errata, JSON."""
     from .document import build
@@ -381,6 +528,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("label", help="1.3 (nutrient in spheres), 1.5 (layered tumour), front-1d (1D front)")
     p.add_argument("--out", default=".", metavar="DIR", help="output folder (default: .)")
     p.set_defaults(run=cmd_figure)
+    p = sub.add_parser(
+        "fe", help="the FE benchmarks on felupe (pip install -e '.[fe]') against the closed forms"
+    )
+    p.add_argument("names", nargs="*", help="benchmarks (default: all)")
+    p.set_defaults(run=cmd_fe)
+    p = sub.add_parser(
+        "reference", help="a closed form's values on a grid, with its checks' errors, for FE codes"
+    )
+    p.add_argument("label", nargs="?", help="a registered label, e.g. 1.19")
+    p.add_argument(
+        "--grid", action="append", default=[], help="name=start:stop:num or name=value, per parameter"
+    )
+    p.add_argument("--format", choices=("json", "csv"), default="json")
+    p.add_argument("--out", help="write to FILE instead of stdout")
+    p.add_argument("--list", action="store_true", help="name the reference solutions and FE benchmarks")
+    p.set_defaults(run=cmd_reference)
     p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
     p.add_argument("--out", default="build", metavar="DIR", help="output folder (default: build)")
     p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")

@@ -340,6 +340,58 @@ def _entry(d: Derivation, verification: Verification, figure: Any) -> str:
     return "\n".join(out) + "\n"
 
 
+def _has_felupe() -> bool:
+    try:
+        import felupe  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _fe_section() -> str:
+    """Verifying a growth FE code: the benchmarks on felupe against the closed forms, if installed."""
+    out = [
+        r"\section*{Verifying a growth FE code}",
+        r"\addcontentsline{toc}{section}{Verifying a growth FE code}",
+        "The closed forms are reference solutions for finite-element codes of growing tissue. morphosym "
+        "proves them on a real FE engine, felupe: growth enters as a user material whose neo-Hookean "
+        "energy is evaluated at $\\mathbf{A} = \\mathbf{F}\\mathbf{G}^{-1}$, nearly incompressible with "
+        "a bulk modulus $K \\gg \\mu$, and the FE error is measured against $K$ (the incompressible limit). "
+        "\\texttt{morphosym reference LABEL --grid ...} writes any closed form's values for such a test.",
+    ]
+    try:
+        from . import fe
+
+        fe._felupe()
+    except ImportError:
+        out.append(
+            '\\paragraph{Not run here} felupe is not installed (\\texttt{pip install -e ".[fe]"}); '
+            "\\texttt{morphosym fe} runs the benchmarks."
+        )
+        return "\n".join(out) + "\n"
+    rows = [fe.run_benchmark(name) for name in fe.BENCHMARKS]
+    out += [
+        r"\begin{center}\small",
+        r"\begin{tabular}{llrrrl}",
+        r"benchmark & record & FE ($K = 10^6$) & closed form & rel.\ error & order \\ \hline",
+    ]
+    for b in rows:
+        order = "exact (rounding)" if b.order != b.order else f"{b.order:.2f} in $1/K$"
+        out.append(
+            f"\\texttt{{{b.name}}} & ({b.label}) & ${b.fe:.10g}$ & ${b.closed:.10g}$ & "
+            f"${_fmt(b.error)}$ & {order} \\\\"
+        )
+    out += [r"\end{tabular}", r"\end{center}"]
+    out += [
+        r"\begin{figure}[ht]",
+        r"  \centering",
+        r"  \includegraphics[width=0.62\linewidth]{figures/fig-fe-convergence.pdf}",
+        r"  \caption{FE error against the bulk modulus: first order in $1/K$, the incompressible limit.}",
+        r"\end{figure}",
+    ]
+    return "\n".join(out) + "\n"
+
+
 def _errata_section(records: list[Derivation]) -> str:
     out = [
         r"\section*{Errata}",
@@ -414,6 +466,7 @@ def derivations_tex(
             body += [f"\\subsection*{{{heading}}}", f"\\addcontentsline{{toc}}{{subsection}}{{{heading}}}"]
             current_sub = d.section
         body.append(_entry(d, verifications[d.label], FIGURE_AFTER.get(d.label)))
+    body.append(_fe_section())
     body.append(_errata_section(records))
     source = template or _TEMPLATE
     if not source.is_file():
@@ -538,6 +591,8 @@ def build(
     )
     result.files.append(_write(folder / "errata.md", errata_markdown(errata)))
     for name in FIGURES:
+        if name == "fe-convergence" and not _has_felupe():
+            continue
         say(f"drawing figure {name}")
         result.files += write_figure(name, folder / "figures")
     say("writing derivations.tex")

@@ -269,6 +269,27 @@ def figure_tube_growth_buckling() -> Any:
     return figure
 
 
+@styled
+def figure_fe_convergence() -> Any:
+    """The FE benchmarks' error against the bulk modulus on felupe (1.19, 1.50a)."""
+    from . import fe
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    for colour, name in zip(PALETTE[:2], ("walls-neo-hookean", "homeostasis"), strict=True):
+        b = fe.run_benchmark(name)
+        bulks = np.array([k for k, _ in b.study])
+        errors = np.array([e for _, e in b.study])
+        axes.loglog(bulks, errors, "-", color=colour, label=f"{b.name} ({b.label})")
+        axes.loglog(bulks, errors, color=colour, **MARKERS)
+    bulks = np.array([1e3, 1e6])
+    axes.loglog(bulks, 0.05 / bulks, ":", color="0.4", label=r"slope $-1$")
+    axes.set_xlabel(r"bulk modulus $K/\mu$")
+    axes.set_ylabel("relative FE error")
+    axes.set_title("felupe against the closed forms")
+    axes.legend(loc="upper right")
+    return figure
+
+
 FIGURES: dict[str, Callable[[], Any]] = {
     "1.3": figure_1_3,
     "1.5": figure_1_5,
@@ -277,6 +298,7 @@ FIGURES: dict[str, Callable[[], Any]] = {
     "tube-opening": figure_tube_opening,
     "tube-buckling": figure_tube_buckling,
     "tube-growth-buckling": figure_tube_growth_buckling,
+    "fe-convergence": figure_fe_convergence,
 }
 
 

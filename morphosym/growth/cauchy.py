@@ -156,8 +156,12 @@ def _run_cauchy_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     target = p["sigma_star_over_mu"] * p["mu"]
     point = _fd_point(p["mu"])
     end = 1.0 / (p["k"] * p["mu"])
-    run = _simulate(point, "cauchy", "displacement", p["lambda"], (p["k"], 0.0), target, 1.0, np.array([end]))
-    offset = [abs(point.stress(p["lambda"] / x) - target) for x in (1.0, run["g"][-1])]
+    # a start at homeostasis has no distance to decay (ln 0): start the material off it instead
+    start = 1.0 if abs(point.stress(p["lambda"]) - target) > 1e-6 * p["mu"] else 1.2
+    run = _simulate(
+        point, "cauchy", "displacement", p["lambda"], (p["k"], 0.0), target, start, np.array([end])
+    )
+    offset = [abs(point.stress(p["lambda"] / x) - target) for x in (start, run["g"][-1])]
     reference = math.log(offset[1] / offset[0])
     closed = _along(run["sol"], 0.0, end, lambda y: d.twin(k=p["k"], mu=p["mu"], alpha=p["lambda"] / y[0]))
     return closed, reference

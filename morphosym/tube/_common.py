@@ -201,3 +201,26 @@ def where_line() -> str:
         rf"R^2 = c + k r^2,\quad k = {latex(NAMED[k_named])},\quad c = R_0^2 - k r_0^2,\quad "
         rf"\alpha_z = {latex(NAMED[az_named])},\quad J_G = \gamma_r\gamma_\theta\gamma_z"
     )
+
+
+def moment_difference() -> sp.Expr:
+    """∫_{r0}^{r} ρ σ_rr dρ = G(r) − G(r0) of (T.7), with G(r0)'s terms cancelled by hand: R(r0) = R0,
+    so that no two large terms are subtracted (the form the twin evaluates)."""
+    c_, k_, axial = _layer_constants()
+    big = R0**2 + k_ * (r - r0) * (r + r0)  # R² = c + k r², written without c
+    spread = (r - r0) * (r + r0)
+    hoop_term = opening**2 / (4 * k_**2 * gamma_theta**2) * (big * sp.log(big / R0**2) - k_ * spread)
+    radial_term = (
+        gamma_theta**2
+        / (opening**2 * axial**2)
+        * (c_ / 2 * (spread / (2 * r0**2) - sp.log(r / r0)) + k_ * (r**2 / 2 * sp.log(r / r0) - spread / 4))
+    )
+    return sigma0 * spread / 2 + mu * (hoop_term - radial_term)
+
+
+def force_difference() -> sp.Expr:
+    """2π ∫_{r0}^{r} ρ σ_zz dρ = N(r) − N(r0) of (T.5), in the same cancellation-free way."""
+    c_, k_, axial = _layer_constants()
+    spread = (r - r0) * (r + r0)
+    radial_squared = gamma_theta**2 / (opening**2 * axial**2) * (c_ * sp.log(r / r0) + k_ * spread / 2)
+    return 2 * sp.pi * (moment_difference() + mu * (axial**2 * spread / 2 - radial_squared))

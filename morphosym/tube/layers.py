@@ -37,12 +37,14 @@ from ._common import (
     P_sigma0,
     R,
     axial_force_antiderivative,
+    force_difference,
     gamma_r,
     gamma_theta,
     gamma_z,
     hoop_stress,
     lam,
     moment_antiderivative,
+    moment_difference,
     named_force_antiderivative,
     named_integrand,
     named_moment_parts,
@@ -81,6 +83,9 @@ _LAYER_RANGE = (
     ),
     Constraint(sp.And(r0 >= 0.1 * R0, r0 <= 10 * R0), "the stretch r0/R0 lies in [0.1, 10]"),
 )
+#: the layer integrals cancel between their hoop and radial parts where the strains are small: their
+#: twins evaluate in mpmath (rising precision until two agree), not in float64
+_PRECISE = ((r > 0, None),)
 #: the integrals over the layer are differences G(r) − G(r0) of an antiderivative, which lose digits for
 #: slices thinner than 2% of r0 (in float64): the twins refuse those (the tube's layers are thicker)
 _INTEGRAL_RANGE = (
@@ -531,7 +536,7 @@ _FORCE_DISPLAY = (
 def layer_axial_force() -> Derivation:
     """The axial force of a layer, 2π ∫ σ_zz ρ dρ, in closed form (T.5)."""
     antiderivative = axial_force_antiderivative(_RHO)
-    closed = axial_force_antiderivative(r) - axial_force_antiderivative(r0)
+    closed = force_difference()
     radial, _, axial = stretches()
     integrand = (2 * sp.pi * r * (radial_stress() + mu * (axial**2 - radial**2))).subs(r, _RHO)
     return Derivation(
@@ -561,6 +566,7 @@ def layer_axial_force() -> Derivation:
         "forces sum to zero; plane strain holds λ = 1 and carries this force.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
         constraints=_INTEGRAL_RANGE,
+        numerics=_PRECISE,
         checks=(
             _check(
                 "2π ∫ σ_zz r dr accumulated along the SciPy ODE integration of the primitive layer problem "
@@ -588,7 +594,7 @@ _MOMENT_DISPLAY = (
 def layer_radial_moment() -> Derivation:
     """The radial moment of a layer, ∫ σ_rr ρ dρ, in closed form: the opened ring's equation (T.7)."""
     antiderivative = moment_antiderivative(_RHO)
-    closed = moment_antiderivative(r) - moment_antiderivative(r0)
+    closed = moment_difference()
     integrand = _RHO * radial_stress().subs(r, _RHO)
     return Derivation(
         label="T.7",
@@ -617,6 +623,7 @@ def layer_radial_moment() -> Derivation:
         "ring, which fixes the opening angle.",
         parameters=(P_r, *_LAYER_PARAMETERS, P_sigma0),
         constraints=_INTEGRAL_RANGE,
+        numerics=_PRECISE,
         checks=(
             _check(
                 "∫ σ_rr r dr accumulated along the SciPy ODE integration of the primitive layer problem",
