@@ -106,7 +106,7 @@ _TOKEN = re.compile(
     (?P<space>\s+)
   | (?P<number>\d+(?:\.\d+)?(?:e[+-]?\d+\b)?)
   | (?P<word>(?:[A-Za-z][\u0300-\u036f]*)+\d*(?:_(?:[A-Za-z0-9]+|(?=\{)))?)
-  | (?P<greek>[α-ωΓ-Ωµϱℓ𝔸𝔹𝒢∞][\u0300-\u036f]*(?:_[A-Za-z0-9]+)?)
+  | (?P<greek>[α-ωΓ-Ωµϱℓ𝔸𝔹𝒢∞][\u0300-\u036f]*(?:_[A-Za-zα-ω0-9]+|\d+(?![\d.]))?)
   | (?P<op>>=|<=|[=<>≤≥≠≈≪≫−+×·⊗∂∇∫∮∑⇔⇒→|~√∛½/∈±])
   | (?P<sup>[⁰¹²³⁴⁻⁺ᵀ]+)
   | (?P<sub>[₀₁₂₃₄ᵢₐₜₙₕᵣ₋₊ⱼ]+)
@@ -167,7 +167,8 @@ class _Context:
 
 
 def _subscript(index: str, context: _Context) -> str:
-    if index in _WORD_SUBSCRIPTS or (len(index) > 1 and index.isalpha() and index not in {"ij", "ii"}):
+    tensorial = {"ij", "ii", "rr", "zz", "rz"}  # indices, italic; words (cr, dim) are roman
+    if index in _WORD_SUBSCRIPTS or (len(index) > 1 and index.isalpha() and index not in tensorial):
         return rf"_{{\mathrm{{{index}}}}}"
     return f"_{{{index}}}" if len(index) > 1 else f"_{index}"
 
@@ -230,10 +231,17 @@ def _classify(items: list[_Item], context: _Context) -> None:
                 item.math, item.tex = "strong", tex
         elif item.kind == "greek":
             letter, _, index = item.text.partition("_")
+            digits = re.search(r"\d+$", letter)
+            if digits and not index:  # σ0 is σ₀
+                letter, index = letter[: digits.start()], digits.group(0)
             base = _GREEK[letter[0]]
             for accent in letter[1:]:
                 base = rf"{_ACCENTS[accent]}{{{base}}}"
-            item.math, item.tex = "strong", base + (_subscript(index, context) if index else "")
+            if index and any(c in _GREEK for c in index):  # σ_θθ
+                index = "".join(_GREEK.get(c, c) + (" " if c in _GREEK else "") for c in index).strip()
+                item.math, item.tex = "strong", base + "_{" + index + "}"
+            else:
+                item.math, item.tex = "strong", base + (_subscript(index, context) if index else "")
         elif item.kind == "number":
             mantissa, _, exponent = item.text.partition("e")
             if exponent:

@@ -481,6 +481,19 @@ def cmd_build(args: argparse.Namespace) -> int:
     result = build(out, pdf=not args.no_pdf, jobs=args.jobs)
     for path in result.files:
         OUT.line(str(path))
+    if args.html:
+        try:
+            from .web import build_html
+        except ImportError as error:  # pragma: no cover - without the docs extra
+            raise UsageError(
+                f'the web book needs the docs extra: pip install -e ".[docs]" ({error})'
+            ) from None
+        index = build_html(
+            out / "html",
+            result.outcomes,
+            progress=lambda line: print(f"morphosym build: {line}", file=sys.stderr),
+        )
+        OUT.line(str(index))
     if result.failures:
         print(f"morphosym build: {result.failures} results fail verification", file=sys.stderr)
     return EXIT_FAILED if result.failures else EXIT_OK
@@ -547,6 +560,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
     p.add_argument("--out", default="build", metavar="DIR", help="output folder (default: build)")
     p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")
+    p.add_argument(
+        "--html", action="store_true", help="also the web book in DIR/html (Sphinx, warnings as errors)"
+    )
     p.add_argument("--jobs", **jobs)
     p.set_defaults(run=cmd_build)
     return parser

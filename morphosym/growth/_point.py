@@ -203,7 +203,7 @@ class MaterialPoint:
 
     @property
     def distance(self) -> np.ndarray:
-        """|driving stress − target|: E11 − e* for the Eshelby law, T11 − t* otherwise."""
+        """abs(driving stress − target): E11 − e* for the Eshelby law, T11 − t* otherwise."""
         drive = self.eshelby if self.law == "eshelby" else self.stress
         return np.abs(drive - self.target)
 

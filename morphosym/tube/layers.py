@@ -218,7 +218,8 @@ def layer_radius() -> Derivation:
         printed=None,
         verdict="derived",
         note="The chapter's conclusion names the growing tube; its text has none. Here and in the records "
-        "that follow, morphosym builds it after Vandiver and Goriely (2009) and Goriely's book (2017).",
+        "that follow, morphosym builds it after Vandiver and Goriely's paper of 2009 on "
+        "differential growth in cylindrical structures, and Goriely's book of 2017.",
         parameters=(P_R, *_LAYER_PARAMETERS),
         checks=(
             _check(

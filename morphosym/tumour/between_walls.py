@@ -140,7 +140,7 @@ def stress_growth_law() -> Derivation:
 
 @chapter.register("1.23")
 def layered_scalings() -> Derivation:
-    """Dimensionless variables: t = t*/(κ u0), lengths in a, σ = n |σ*|, u = u0 u* (1.23)."""
+    """Dimensionless variables: t = t*/(κ u0), lengths in a, σ = n abs(σ*), u = u0 u* (1.23)."""
     relation = sp.Eq(sigma, n * _MAGNITUDE)
     return Derivation(
         label="1.23",
@@ -628,17 +628,17 @@ Material = Callable[[float], float]
 
 
 def neo_hookean_material(modulus_ratio: float = 1.0) -> Material:
-    """α(n) of the Fig 1.5 neo-Hookean tissue σ = µ/3 (α² − 1/α), µ = modulus_ratio |σ*| (Fig 1.5).
+    """α(n) of the Fig 1.5 neo-Hookean tissue σ = µ/3 (α² − 1/α), µ = modulus_ratio abs(σ*) (Fig 1.5).
 
     Parameters
     ----------
     modulus_ratio : float
-        µ/|σ*| > 0; Fig 1.5 takes µ_n = µ_t = µ_h = −σ*, i.e. 1.
+        µ/abs(σ*) > 0; Fig 1.5 takes µ_n = µ_t = µ_h = −σ*, i.e. 1.
 
     Returns
     -------
     callable
-        n ↦ α with n = σ/|σ*|, the real positive root of the cubic (1.2b) with modulus µ/3.
+        n ↦ α with n = σ/abs(σ*), the real positive root of the cubic (1.2b) with modulus µ/3.
     """
     ratio = Parameter(sp.Symbol("modulus_ratio", positive=True), 0, _INF, meaning="mu/|sigma*| > 0")
     value = float(ratio.validate(modulus_ratio))
@@ -815,7 +815,7 @@ class LayeredTumour:
         return 2, float(self._second(time)[0])
 
     def n(self, t: ArrayLike) -> Any:
-        """The dimensionless stress n(t) = σ/|σ*| over both phases (Fig 1.5, left)."""
+        """The dimensionless stress n(t) = σ/abs(σ*) over both phases (Fig 1.5, left)."""
         times = self._times(t)
         out = np.array(
             [self._stress1(v) if p == 1 else self._stress2(v) for p, v in map(self._state, times.ravel())]
@@ -865,7 +865,7 @@ def layered(
         End of the solution, in units of 1/(κ u0); default 100.
     materials : mapping, optional
         ``{"n": α_n, "t": α_t, "h": α_h}``, each a monotone increasing stretch α(n) of the
-        dimensionless stress n = σ/|σ*|. Default: the Fig 1.5 neo-Hookean tissues
+        dimensionless stress n = σ/abs(σ*). Default: the Fig 1.5 neo-Hookean tissues
         σ = µ/3 (α² − 1/α) with µ = −σ* (:func:`neo_hookean_material`).
 
     Returns
@@ -912,7 +912,7 @@ def _dimensional_model(p: Mapping[str, float], times: np.ndarray) -> tuple[np.nd
     """The layered tumour in dimensional variables, built from (1.22), the layer constraint and the
     numeric nutrient BVP: σ from the wall constraint with the dimensional neo-Hookean laws
     σ = µ_i/3 (α² − 1/α) inverted by brentq, growth ∂t(grown length) = κ (1 − σ/σ*) H ∫_0^l u,
-    the phase switched by the event l = a. Returns σ/|σ*| and l/a at ``times``·1/(κ u0)."""
+    the phase switched by the event l = a. Returns σ/abs(σ*) and l/a at ``times``·1/(κ u0)."""
     from .._numeric import invert_increasing
 
     kappa_, u0_, a_, star = p["kappa"], p["u0"], p["a"], -p["magnitude"]
