@@ -205,7 +205,7 @@ def _word_tex(word: str, context: _Context) -> str | None:
     if plain in _FUNCTIONS and not digits and not index:
         return None  # decided by what follows
     if re.fullmatch(r"d[A-Za-z]", plain) and plain != "do":  # a differential: dS0, dV_r, dt
-        return "d" + _letter(letters[1], context) + (_subscript(digits, context) if digits else "") + sub
+        return "d" + letters[1][0] + (_subscript(digits, context) if digits else "") + sub  # dV: a measure
     if accented or (plain.isupper() and 2 <= len(plain) <= 3 and plain not in _ACRONYMS):
         return "".join(_letter(c, context) for c in letters) + (_subscript(digits, context) if digits else "")
     if index:
@@ -393,7 +393,7 @@ def _math_tex(items: list[_Item], context: _Context) -> str:
             piece = item.text
         else:
             piece = item.tex
-            if out and out[-1] in {"^", "_"} and item.kind == "word" and len(piece) > 1:
+            if out and out[-1] in {"^", "_"} and item.kind in {"word", "greek"} and len(piece) > 1:
                 piece = "{" + piece + "}"  # ∫_0^S0 is \int_0^{S_0}
         if out and re.search(r"\\[A-Za-z]+$", out[-1]) and re.match(r"[A-Za-z0-9]", piece):
             out.append(" ")
