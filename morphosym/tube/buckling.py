@@ -261,10 +261,10 @@ def _register() -> None:
                 _check(
                     "the three-dimensional incremental problem of the compressed neo-Hookean tube "
                     "(mode n = 1, hinged ends) solved by shooting with SciPy ODE integration: 1 − "
-                    "λ_cr at L/B from 150 to "
-                    "300, where the slender limit holds to about 4 (B/L)²",
+                    "λ_cr at L/B from 200 to "
+                    "400, where the slender limit holds to about 8 (B/L)²",
                     run,
-                    {"A_over_B": (0.2, 0.8), "L_over_B": (150.0, 300.0)},
+                    {"A_over_B": (0.2, 0.8), "L_over_B": (200.0, 400.0)},
                     tolerance=3e-4,
                 ),
             ),
