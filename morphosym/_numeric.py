@@ -114,6 +114,17 @@ class Constraint:
     message: str
 
 
+def positive_number(name: str, value: Any) -> float:
+    """``value`` as a finite float > 0, or a ValueError naming ``name``: the public functions' guard."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be a positive number, got {value!r}") from error
+    if not (math.isfinite(number) and number > 0):
+        raise ValueError(f"{name} must be a positive number, got {value!r}")
+    return number
+
+
 def _lambdify(args: Sequence[sp.Symbol], expr: sp.Basic, module: str) -> Callable[..., Any]:
     return sp.lambdify(list(args), expr, modules=module, cse=True)
 

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from ._derivation import chapter
+from ._numeric import positive_number as _positive
 
 __all__ = ["BENCHMARKS", "Benchmark", "FEMissing", "growth_material", "run_benchmark"]
 
@@ -36,14 +37,6 @@ def _felupe() -> Any:
     return felupe
 
 
-def _positive(name: str, value: float) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be a positive number, got {value!r}") from error
-    if not (math.isfinite(number) and number > 0):
-        raise ValueError(f"{name} must be a positive number, got {value!r}")
-    return number
 
 
 def growth_material(mu: float, bulk: float, growth: Sequence[Sequence[float]] | np.ndarray) -> Any:

@@ -22,6 +22,7 @@ from scipy.optimize import brentq
 
 from .._derivation import chapter
 from .._numeric import ArrayLike
+from .._numeric import positive_number as _positive
 from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, sigma0
 
 __all__ = ["Bilayer", "bilayer"]
@@ -41,14 +42,6 @@ def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
     return values  # type: ignore[return-value]
 
 
-def _positive(name: str, value: float) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be a positive number, got {value!r}") from error
-    if not (math.isfinite(number) and number > 0):
-        raise ValueError(f"{name} must be a positive number, got {value!r}")
-    return number
 
 
 _ARGUMENTS = (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0)

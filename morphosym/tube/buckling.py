@@ -7,10 +7,11 @@ incremental displacement u = (U cos θ sin kz, V sin θ sin kz, W cos θ cos kz)
 n = 1, the Euler mode), with the incremental pressure Q cos θ sin kz, satisfies
 µ B_pq u_i,pq = ∂_i ṗ and div u = 0; the incremental traction on r = const is
 ṡ_ri = µ B_rr ∂_r u_i + p̄ (grad u)ᵀ e_r − ṗ e_r. Two independent solvers find the λ at which a
-non-trivial u with traction-free faces exists: shooting (the 3×3 determinant of the face tractions
-of three solutions, SciPy ODE integration) and Chebyshev collocation of the same boundary-value
-problem (the determinant of its matrix); :func:`euler_buckling` returns the shooting root, which
-the tests hold against the collocation root to 1e-8.
+non-trivial u with traction-free faces exists, both on the one system SymPy derives in
+:mod:`~morphosym.tube.incremental`: shooting (the 3×3 determinant of the face tractions of three
+solutions, SciPy ODE integration) and Chebyshev collocation of the same boundary-value problem (the
+determinant of its matrix); :func:`euler_buckling` returns the shooting root, which the tests hold
+against the collocation root to 1e-8.
 """
 
 from __future__ import annotations
@@ -22,99 +23,28 @@ from functools import cache
 from typing import Any
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 __all__ = ["GrownBuckling", "collocation_buckling", "euler_buckling", "euler_strain", "grown_buckling"]
 
 
-def _system(lam: float, k: float, mu: float) -> Callable[[float, np.ndarray], np.ndarray]:
-    """The incremental equations as y' = M(r) y for y = (U, V, W, V', W', Q) (U' by div u = 0)."""
+def _homogeneous_determinant(lam: float, A: float, B: float, L: float, mu: float, method: str) -> float:
+    """The bifurcation determinant of the growth-free tube compressed to λ, by either solver (T.8)."""
+    from . import incremental
 
-    def rhs(r: float, y: np.ndarray) -> np.ndarray:
-        U, V, W, dV, dW, Q = y
-        dU = -(U + V) / r + k * W
-        d2U = -(dU + dV) / r + (U + V) / r**2 + k * dW
-        d2V = lam * (-Q / (mu * r) + lam**2 * k**2 * V) - dV / r + 2 * V / r**2 + 2 * U / r**2
-        d2W = lam * (k * Q / mu + lam**2 * k**2 * W) - dW / r + W / r**2
-        dQ = mu * ((d2U + dU / r - 2 * U / r**2 - 2 * V / r**2) / lam - lam**2 * k**2 * U)
-        return np.array([dU, dV, dW, d2V, d2W, dQ])
-
-    return rhs
+    layers = incremental.homogeneous(A, B, lam, mu)
+    k = math.pi / (lam * L)
+    if method == "shooting":
+        return incremental.shooting_determinant(layers, k)
+    return incremental.collocation_determinant(layers, k, n=28)
 
 
-def _tractions(r: float, y: np.ndarray, lam: float, k: float, mu: float) -> np.ndarray:
-    """(ṡ_rr, ṡ_rθ, ṡ_rz) amplitudes on r = const, p̄ = µ/λ."""
-    U, V, W, dV, dW, Q = y
-    dU = -(U + V) / r + k * W
-    return np.array([2 * mu / lam * dU - Q, mu / lam * (dV - (U + V) / r), mu / lam * (dW + k * U)])
-
-
-def _free_face_basis(a: float, lam: float, k: float, mu: float) -> np.ndarray:
-    """Three states at r = a with zero traction, spanning all such states (columns)."""
-    # unknowns (U, V, W, V', W', Q); traction-free rows are linear in them: take its null space
-    rows = np.array([_tractions(a, e, lam, k, mu) for e in np.eye(6)]).T
-    _, _, vt = np.linalg.svd(rows)
-    return vt[3:].T
-
-
-def _shooting_determinant(lam: float, A: float, B: float, L: float, mu: float) -> float:
-    a, b, k = A / math.sqrt(lam), B / math.sqrt(lam), math.pi / (lam * L)
-    rhs = _system(lam, k, mu)
-    columns = []
-    for start in _free_face_basis(a, lam, k, mu).T:
-        end = solve_ivp(rhs, (a, b), start, method="DOP853", rtol=1e-12, atol=1e-14).y[:, -1]
-        columns.append(_tractions(b, end, lam, k, mu))
-    matrix = np.array(columns).T
-    return float(np.linalg.det(matrix) / np.prod(np.linalg.norm(matrix, axis=0)))
-
-
-def _chebyshev(n: int, a: float, b: float) -> tuple[np.ndarray, np.ndarray]:
-    """Chebyshev–Gauss–Lobatto points on [a, b] and the differentiation matrix (Trefethen)."""
-    x = np.cos(np.pi * np.arange(n + 1) / n)
-    c = np.hstack([2.0, np.ones(n - 1), 2.0]) * (-1.0) ** np.arange(n + 1)
-    dx = x[:, None] - x[None, :]
-    d = np.outer(c, 1.0 / c) / (dx + np.eye(n + 1))
-    d -= np.diag(d.sum(axis=1))
-    scale = 2.0 / (b - a)
-    return a + (b - a) * (1.0 - x) / 2.0, -scale * d
-
-
-def _collocation_determinant(lam: float, A: float, B: float, L: float, mu: float, n: int = 28) -> float:
-    """The same boundary-value problem by Chebyshev collocation of the first-order system y' = M(r) y,
-    the faces' tractions replacing one collocation row per component: its scaled determinant, which
-    changes sign where λ is critical."""
-    a, b, k = A / math.sqrt(lam), B / math.sqrt(lam), math.pi / (lam * L)
-    r, d1 = _chebyshev(n, a, b)
-    rhs = _system(lam, k, mu)
-    m = n + 1
-    size = 6 * m
-    matrix = np.zeros((size, size))
-    for i in range(6):
-        matrix[i * m : (i + 1) * m, i * m : (i + 1) * m] += d1
-    for p, radius in enumerate(r):
-        coefficients = np.array([rhs(radius, e) for e in np.eye(6)]).T  # M(r): y' = M y
-        for i in range(6):
-            for j in range(6):
-                matrix[i * m + p, j * m + p] -= coefficients[i, j]
-    for end, components in ((0, (0, 1, 2)), (n, (3, 4, 5))):
-        faces = np.array([_tractions(r[end], e, lam, k, mu) for e in np.eye(6)]).T  # 3 × 6
-        for row, component in zip(range(3), components, strict=True):
-            line = np.zeros(size)
-            for j in range(6):
-                line[j * m + end] = faces[row, j]
-            matrix[component * m + end] = line
-    scale = np.linalg.norm(matrix, axis=1)
-    sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
-    return float(sign * math.exp(logdet / size))
-
-
-def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0, n: int = 28) -> float:
+def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
     """λ_cr by Chebyshev collocation, the second solver (T.8): the sign change of det nearest Euler's."""
     A_, B_, L_, mu_ = _validate(A, B, L, mu)
 
     def f(lam: float) -> float:
-        return _collocation_determinant(lam, A_, B_, L_, mu_, n)
+        return _homogeneous_determinant(lam, A_, B_, L_, mu_, "collocation")
 
     low, high = _bracket(f, L_, A_, B_)
     return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
@@ -138,15 +68,9 @@ def euler_strain(A: float, B: float, L: float) -> float:
 
 
 def _validate(A: float, B: float, L: float, mu: float) -> tuple[float, float, float, float]:
-    values = []
-    for name, value in (("A", A), ("B", B), ("L", L), ("mu", mu)):
-        try:
-            number = float(value)
-        except (TypeError, ValueError) as error:
-            raise ValueError(f"{name} must be a positive number, got {value!r}") from error
-        if not (math.isfinite(number) and number > 0):
-            raise ValueError(f"{name} must be a positive number, got {value!r}")
-        values.append(number)
+    from .._numeric import positive_number
+
+    values = [positive_number(name, value) for name, value in (("A", A), ("B", B), ("L", L), ("mu", mu))]
     if not values[0] < values[1]:
         raise ValueError(f"A must be < B (a tube with a bore), got A={A!r}, B={B!r}")
     if not values[2] > 2 * values[1]:
@@ -174,7 +98,7 @@ def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
     A_, B_, L_, mu_ = _validate(A, B, L, mu)
 
     def f(lam: float) -> float:
-        return _shooting_determinant(lam, A_, B_, L_, mu_)
+        return _homogeneous_determinant(lam, A_, B_, L_, mu_, "shooting")
 
     low, high = _bracket(f, L_, A_, B_)
     return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
