@@ -251,7 +251,8 @@ def build_html(out: Path, outcomes: dict[str, Any], progress: Callable[[str], No
 
     source = write_sources(out.parent / "html-src", outcomes, progress)
     progress("sphinx-build -W (the notebooks are executed, cached)")
-    status = build_main(["-W", "-q", "-b", "html", str(source), str(out)])
+    doctrees = out.parent / "html-doctrees"  # Sphinx's pickles hold absolute paths: kept out of the book
+    status = build_main(["-W", "-q", "-b", "html", "-d", str(doctrees), str(source), str(out)])
     if status != 0:
         raise RuntimeError(f"sphinx-build failed with status {status}")
     return out / "index.html"
