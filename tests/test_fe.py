@@ -8,29 +8,117 @@ import sys
 
 import numpy as np
 import pytest
+import sympy as sp
 
-from morphosym import chapter, rod
+from morphosym import chapter, constitutive, rod, tube
 from morphosym.cli import main
+from morphosym.symbols import I1
 
 felupe = pytest.importorskip("felupe")
 
 from morphosym import fe  # noqa: E402  (after the skip: the module needs felupe)
 
 
+def _relative(value: float, closed: float) -> float:
+    return abs(value / closed - 1)
+
+
 def test_walls_benchmark_matches_the_closed_form_and_converges_as_one_over_k() -> None:
     closed = rod.walls_stress(0.5, "neo-hookean", 1.0)
-    errors = [abs(fe._walls_stress(1.5, 1.0, bulk, cells=(3, 2, 2)) / closed - 1) for bulk in (1e3, 1e4)]
+    errors = [_relative(fe.walls_stress(1.5, 1.0, bulk, cells=(3, 2, 2)), closed) for bulk in (1e3, 1e4)]
     assert errors[1] < 1e-5
     assert 8.0 < errors[0] / errors[1] < 12.0  # first order in 1/K, as the convergence study says
 
 
+@pytest.mark.parametrize(
+    "W",
+    [constitutive.mooney_rivlin(0.4, 0.1), constitutive.gent(1.0, 20.0), constitutive.fung(1.0, 0.5)],
+    ids=["mooney-rivlin", "gent", "fung"],
+)
+def test_any_energy_between_walls_matches_rod_walls_stress(W) -> None:
+    closed = rod.walls_stress(0.5, W)
+    errors = [_relative(fe.walls_energy(W, 1.5, bulk, cells=(3, 2, 2)), closed) for bulk in (1e3, 1e4)]
+    assert errors[1] < 2e-5
+    assert 8.0 < errors[0] / errors[1] < 12.0
+
+
+def test_a_wrong_energy_is_told_apart() -> None:
+    # the FE of Mooney-Rivlin is not the neo-Hookean law of the same shear modulus: the check can fail
+    W = constitutive.mooney_rivlin(0.4, 0.1)
+    assert (
+        _relative(fe.walls_energy(W, 1.5, 1e4, cells=(3, 2, 2)), rod.walls_stress(0.5, "neo-hookean", 1.0))
+        > 0.05
+    )
+
+
+def test_small_strain_hooke_agrees_with_1_18_to_first_order_in_t() -> None:
+    for t in (1e-2, 1e-3):
+        difference = _relative(fe.walls_hooke(t, 3.0), chapter["1.18"].twin(t=t, E=3.0))
+        assert 0.9 * t < difference < 1.1 * t  # the additive and the multiplicative law part at O(t²)
+
+
 def test_free_uniform_growth_leaves_no_stress_in_felupe() -> None:
-    assert fe._free_stress(1.3, 1.0, 1e4) < 1e-9
+    assert fe.free_stress(1.3, 1.0, 1e4) < 1e-9
+    assert fe.free_stress(1.3, 1.0, 1e4, cells=(2, 2, 2)) < 1e-9
 
 
 def test_homeostasis_at_the_quadrature_points_reaches_the_closed_form() -> None:
     closed = float(chapter["1.50a"].twin(**{"lambda": 1.0}, sigma_star=-0.3, mu=1.0))
-    assert fe._homeostasis(-0.3, 1.0, 1e4) == pytest.approx(closed, rel=5e-5)
+    assert fe.homeostasis(-0.3, 1.0, 1e4) == pytest.approx(closed, rel=5e-5)
+    assert fe.homeostasis(0.4, 1.0, 1e4) != pytest.approx(closed, rel=1e-2)  # another t*, another g∞
+
+
+def test_load_control_grows_exponentially_at_the_prescribed_stress() -> None:
+    ratio, stress = fe.load_control(0.5, 0.2, 1.0, 1e4, time=1.0, steps=5)
+    closed = chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=0.5, sigma_star=0.2, t=1.0)
+    assert ratio == pytest.approx(closed, rel=1e-10)
+    assert stress == pytest.approx(0.5, rel=1e-8)
+    shrinking, _ = fe.load_control(-0.5, 0.2, 1.0, 1e4, time=1.0, steps=5)  # σ < t*: resorption
+    assert shrinking == pytest.approx(
+        chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=-0.5, sigma_star=0.2, t=1.0)
+    )
+    assert shrinking < 1 < ratio
+
+
+def _tube():
+    return tube.bilayer(**fe.TUBE)
+
+
+def test_the_grown_ring_in_plane_strain_matches_the_bilayer_and_converges_in_h() -> None:
+    closed = _tube()
+    scale = np.max(np.abs(closed.stress(np.linspace(closed.a, closed.b, 101))[1]))
+    errors = []
+    for radial in (4, 8):
+        ring = fe.ring(**fe.TUBE, bulk=1e6, radial=radial)
+        radial_stress, hoop, axial = closed.stress(ring.radius)
+        errors.append(np.max(np.abs(ring.hoop - hoop)) / scale)
+        assert np.max(np.abs(ring.radial - radial_stress)) / scale < 2 * errors[-1]
+        assert np.max(np.abs(ring.axial - axial)) / scale < 2 * errors[-1]
+        assert abs(ring.a / closed.a - 1) < 1e-4 and ring.kappa == pytest.approx(1.0)
+    assert errors[1] < 3e-3
+    assert 3.0 < errors[0] / errors[1] < 5.0  # second order in h
+
+
+def test_the_cut_ring_opens_by_the_closed_form_angle() -> None:
+    angle = _tube().opening_angle()
+    errors = []
+    for radial in (4, 8):
+        ring = fe.ring(**fe.TUBE, bulk=1e6, radial=radial, opened=True)
+        errors.append(abs(2 * np.pi * (1 - ring.kappa) / angle - 1))
+        assert ring.straightness < 1e-4  # far from the cut, a radial line stays straight
+    assert errors[1] < 0.012
+    assert 3.0 < errors[0] / errors[1] < 5.0
+    swapped = tube.bilayer(fe.TUBE["A"], fe.TUBE["H"], fe.TUBE["B"], fe.TUBE["outer"], fe.TUBE["inner"])
+    assert abs(2 * np.pi * (1 - ring.kappa) / swapped.opening_angle() - 1) > 0.1  # a wrong tube fails
+
+
+def test_observed_order_and_the_cache_round_trip() -> None:
+    assert fe.observed_order([(1e3, 1e-4), (1e4, 1e-5), (1e5, 1e-6)], inverse=True) == pytest.approx(1.0)
+    assert fe.observed_order([(0.1, 4e-2), (0.05, 1e-2)]) == pytest.approx(2.0)
+    assert np.isnan(fe.observed_order([(1.0, 1e-17), (2.0, 1e-17)]))
+    b = fe.Benchmark("x", "1.19", "q", 1.0, 1.0, 0.0, ((1e3, 1e-4),), 1.0, ((0.5, 1e-3),), 2.0)
+    assert fe.Benchmark.from_dict(b.as_dict()) == b
+    assert b.order_text() == "1.00 in 1/K; 2.00 in h"
 
 
 @pytest.mark.parametrize(
@@ -40,6 +128,7 @@ def test_homeostasis_at_the_quadrature_points_reaches_the_closed_form() -> None:
         ({"bulk": 10.0}, "bulk must be at least 100 mu"),
         ({"growth": np.diag([1.0, 0.0, 1.0])}, "growth must have positive entries"),
         ({"growth": np.eye(2)}, "growth must be a finite 3×3"),
+        ({"growth": np.diag([1.0, -1.0, -1.0]) @ np.array([[0, 1, 0], [1, 0, 0], [0, 0, 1]])}, "det G > 0"),
     ],
 )
 def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
@@ -48,15 +137,35 @@ def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
         fe.growth_material(**arguments)
 
 
-def test_an_empty_mesh_is_refused() -> None:
-    with pytest.raises(ValueError, match="cells must be integers >= 2"):
-        fe._walls_stress(1.2, 1.0, 1e4, cells=(1, 2, 2))
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: fe.walls_stress(1.2, 1.0, 1e4, cells=(1, 2, 2)), "cells must be"),
+        (lambda: fe.walls_stress(1.2, 1.0, 1e4, cells=(3, 2)), "cells must be"),
+        (lambda: fe.energy_material(constitutive.mooney_rivlin(), 1e4), "numeric constants"),
+        (lambda: fe.energy_material(constitutive.mooney_rivlin(0.4, 0.1), 50.0), "bulk must be at least 100"),
+        (lambda: fe.energy_material(sp.atan(I1 - 3) + I1, 1e4), "may use only"),
+        (lambda: fe.small_strain_material(1.0, 0.5, np.eye(3)), "nu must be"),
+        (lambda: fe.small_strain_material(-1.0, 0.3, np.eye(3)), "E must be"),
+        (lambda: fe.growth_mixed(np.array([[1.0, -1.0]]), 1e4, np.eye(3)), "mu must be positive"),
+        (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, steps=0), "steps must be"),
+        (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, time=float("nan")), "time must be"),
+        (lambda: fe.ring(0.5, 0.4, 1.0, (1, 1, 1), (1, 1, 1)), "0 < A < H < B"),
+        (lambda: fe.ring(0.5, 0.75, 1.0, (1, 0, 1), (1, 1, 1)), "inner must be three positive"),
+        (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), radial=1), "radial must be"),
+        (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), mu_outer=0), "mu_outer must be"),
+        (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), bulk=10), "bulk must be at least"),
+    ],
+)
+def test_bad_input_to_the_benchmarks_is_a_value_error_naming_it(call, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        call()
 
 
 def test_the_fe_command_prints_the_table(capsys) -> None:
     assert main(["fe", "walls-neo-hookean"]) == 0
     out = capsys.readouterr().out
-    assert "walls-neo-hookean" in out and "(1.19)" in out and "in 1/K" in out
+    assert "walls-neo-hookean" in out and "(1.19)" in out and "in 1/K" in out and "mesh-exact" in out
     assert main(["fe", "no-such-benchmark"]) == 2
 
 
