@@ -347,10 +347,10 @@ def cmd_fe(args: argparse.Namespace) -> int:
         "benchmark",
         "record",
         "quantity",
-        "FE (K = 1e6)",
+        "FE (finest mesh, K = 1e6)",
         "closed form",
         "rel. error",
-        "observed order",
+        "observed orders",
     )
     OUT.line(_table(rows, header))
     return EXIT_OK

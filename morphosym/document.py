@@ -348,15 +348,37 @@ def _has_felupe() -> bool:
     return True
 
 
+def _order_latex(b: Any) -> str:
+    """A benchmark's observed orders, typeset."""
+    variable = {"1/K": "$1/K$", "t": "$t$"}[b.variable]
+    first = "exact (rounding)" if b.order != b.order else f"{b.order:.2f} in {variable}"
+    if not b.mesh:
+        return first
+    second = "mesh-exact" if b.mesh_order != b.mesh_order else f"{b.mesh_order:.2f} in $h$"
+    return f"{first}; {second}"
+
+
 def _fe_section() -> str:
     """Verifying a growth FE code: the benchmarks on felupe against the closed forms, if installed."""
     out = [
         r"\section*{Verifying a growth FE code}",
         r"\addcontentsline{toc}{section}{Verifying a growth FE code}",
         "The closed forms are reference solutions for finite-element codes of growing tissue. morphosym "
-        "proves them on a real FE engine, felupe: growth enters as a user material whose neo-Hookean "
-        "energy is evaluated at $\\mathbf{A} = \\mathbf{F}\\mathbf{G}^{-1}$, nearly incompressible with "
-        "a bulk modulus $K \\gg \\mu$, and the FE error is measured against $K$ (the incompressible limit). "
+        "proves them on a real FE engine, felupe: growth enters as a user material whose elastic energy "
+        "is evaluated at $\\mathbf{A} = \\mathbf{F}\\mathbf{G}^{-1}$, so that "
+        "$\\mathbf{P} = J_G \\, \\partial W/\\partial\\mathbf{A} \\, \\mathbf{G}^{-T}$, with its "
+        "consistent tangent. The energy is felupe's neo-Hookean, or any $W(I_1, I_2)$ of the registry "
+        "(differentiated exactly by felupe's automatic differentiation), nearly incompressible with a "
+        "bulk modulus $K \\gg \\mu$; a small-strain Hookean material takes the growth as an eigenstrain. "
+        "Bodies whose deformation is not homogeneous (the tube) and growth laws integrated at the "
+        "quadrature points use a mixed form with a pressure constant in each cell, which does not lock.",
+        "Each benchmark's error is measured against $K$ (the incompressible limit) and against the "
+        "element size $h$. The rod benchmarks are homogeneous, so the elements represent their solution "
+        "exactly: their error does not change with $h$ (mesh-exact) and falls as $1/K$. The tube is a "
+        "quarter ring in plane strain with symmetry conditions (residual stress), or a half ring cut at "
+        "$\\Theta = \\pi$ (opening angle, read off the material line $\\Theta = \\pi/2$, where the cut's end "
+        "effect has decayed); its error falls as $h^2$. Its $K$ study is the change of the FE value per "
+        "decade of $K$ on one mesh. \\texttt{morphosym fe} runs the benchmarks; "
         "\\texttt{morphosym reference LABEL --grid ...} writes any closed form's values for such a test.",
     ]
     try:
@@ -371,25 +393,47 @@ def _fe_section() -> str:
         return "\n".join(out) + "\n"
     rows = [fe.run_benchmark(name) for name in fe.BENCHMARKS]
     out += [
-        r"\begin{center}\small",
-        r"\begin{tabular}{llrrrl}",
-        r"benchmark & record & FE ($K = 10^6$) & closed form & rel.\ error & order \\ \hline",
+        r"\begin{center}\footnotesize",
+        r"\begin{tabular}{@{}llrrrl@{}}",
+        r"benchmark & record & FE & closed form & rel.\ error & observed orders \\ \hline",
     ]
     for b in rows:
-        order = "exact (rounding)" if b.order != b.order else f"{b.order:.2f} in $1/K$"
         out.append(
-            f"\\texttt{{{b.name}}} & ({b.label}) & ${b.fe:.10g}$ & ${b.closed:.10g}$ & "
-            f"${_fmt(b.error)}$ & {order} \\\\"
+            f"\\texttt{{{b.name}}} & ({b.label}) & ${_value(b.fe)}$ & ${_value(b.closed)}$ & "
+            f"${_fmt(b.error)}$ & {_order_latex(b)} \\\\"
         )
     out += [r"\end{tabular}", r"\end{center}"]
-    out += [
-        r"\begin{figure}[ht]",
-        r"  \centering",
-        r"  \includegraphics[width=0.62\linewidth]{figures/fig-fe-convergence.pdf}",
-        r"  \caption{FE error against the bulk modulus: first order in $1/K$, the incompressible limit.}",
-        r"\end{figure}",
-    ]
+    out.append(
+        "FE values on the finest mesh at $K = 10^6\\mu$. What each compares: "
+        + "; ".join(f"\\texttt{{{b.name}}}, {prose_latex(b.quantity, '', b.label)}" for b in rows)
+        + ". For \\texttt{walls-hooke} the error is the difference between the additive small-strain "
+        "model and the multiplicative (1.18): it is $t$ itself, first order, as a small-strain code must "
+        "show."
+    )
+    for name, caption in (
+        (
+            "fe-convergence",
+            "FE error against the bulk modulus: first order in $1/K$, the incompressible limit.",
+        ),
+        ("fe-mesh", "FE error of the grown tube against the element size: second order in $h$."),
+    ):
+        out += [
+            r"\begin{figure}[!htb]",
+            r"  \centering",
+            f"  \\includegraphics[width=0.62\\linewidth]{{figures/fig-{name}.pdf}}",
+            f"  \\caption{{{caption}}}",
+            r"\end{figure}",
+        ]
+    out.append(r"\clearpage")  # the section's figures before the errata
     return "\n".join(out) + "\n"
+
+
+def _value(value: float) -> str:
+    """A benchmark's value as LaTeX math: eight digits, or a power of ten where it is tiny."""
+    if value == 0 or abs(value) >= 1e-3:
+        return f"{value:.8g}"
+    mantissa, exponent = f"{value:.7e}".split("e")
+    return f"{mantissa}\\times 10^{{{int(exponent)}}}"
 
 
 def _errata_section(records: list[Derivation]) -> str:
@@ -557,7 +601,7 @@ def build(
     BuildResult
         The files written, the number of results that fail verification, the PDF (or None and why).
     """
-    from .figures import FIGURES, write_figure
+    from .figures import FE_FIGURES, FIGURES, write_figure
 
     say = progress or (lambda line: print(f"morphosym build: {line}", file=sys.stderr, flush=True))
     folder = Path(out)
@@ -591,7 +635,7 @@ def build(
     )
     result.files.append(_write(folder / "errata.md", errata_markdown(errata)))
     for name in FIGURES:
-        if name == "fe-convergence" and not _has_felupe():
+        if name in FE_FIGURES and not _has_felupe():
             continue
         say(f"drawing figure {name}")
         result.files += write_figure(name, folder / "figures")

@@ -275,7 +275,9 @@ def figure_fe_convergence() -> Any:
     from . import fe
 
     figure, axes = house_figure(COLUMN, 2.6)
-    for colour, name in zip(PALETTE[:2], ("walls-neo-hookean", "homeostasis"), strict=True):
+    for colour, name in zip(
+        PALETTE[:3], ("walls-neo-hookean", "walls-mooney-rivlin", "homeostasis"), strict=True
+    ):
         b = fe.run_benchmark(name)
         bulks = np.array([k for k, _ in b.study])
         errors = np.array([e for _, e in b.study])
@@ -290,6 +292,31 @@ def figure_fe_convergence() -> Any:
     return figure
 
 
+@styled
+def figure_fe_mesh() -> Any:
+    """The grown tube's FE error against the element size on felupe: second order in h (T.3, T.7)."""
+    from . import fe
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    for colour, name in zip(PALETTE[:2], ("tube-residual", "tube-opening"), strict=True):
+        b = fe.run_benchmark(name)
+        sizes = np.array([h for h, _ in b.mesh])
+        errors = np.array([e for _, e in b.mesh])
+        axes.loglog(sizes, errors, "-", color=colour, label=f"{b.name} ({b.label})")
+        axes.loglog(sizes, errors, color=colour, **MARKERS)
+        start = b.mesh[0]
+    sizes = np.array([start[0], start[0] / 4])
+    axes.loglog(sizes, 2 * start[1] * (sizes / sizes[0]) ** 2, ":", color="0.4", label=r"slope $2$")
+    axes.set_xlabel(r"element size $h/B$")
+    axes.set_ylabel("relative FE error")
+    axes.set_title(r"The grown tube on felupe, $K = 10^6\mu$")
+    axes.legend(loc="lower right")
+    return figure
+
+
+#: the figures that need felupe (the FE benchmarks)
+FE_FIGURES = ("fe-convergence", "fe-mesh")
+
 FIGURES: dict[str, Callable[[], Any]] = {
     "1.3": figure_1_3,
     "1.5": figure_1_5,
@@ -299,6 +326,7 @@ FIGURES: dict[str, Callable[[], Any]] = {
     "tube-buckling": figure_tube_buckling,
     "tube-growth-buckling": figure_tube_growth_buckling,
     "fe-convergence": figure_fe_convergence,
+    "fe-mesh": figure_fe_mesh,
 }
 
 

@@ -138,7 +138,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
         ``out``.
     """
     from .document import SECTIONS
-    from .figures import FIGURES, write_figure
+    from .figures import FE_FIGURES, FIGURES, write_figure
 
     if out.exists():
         shutil.rmtree(out)
@@ -146,7 +146,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
     shutil.copy(_ROOT / "docs" / "conf.py", out / "conf.py")
     figures = out / "figures"
     for name in FIGURES:
-        if name == "fe-convergence":
+        if name in FE_FIGURES:
             continue
         progress(f"drawing figure {name}")
         write_figure(name, figures)

@@ -42,8 +42,6 @@ def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
     return values  # type: ignore[return-value]
 
 
-
-
 _ARGUMENTS = (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0)
 _AXIAL_STRESS: Callable[..., Any] = sp.lambdify(_ARGUMENTS, axial_stress(), "numpy")
 
