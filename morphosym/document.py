@@ -348,14 +348,13 @@ def _has_felupe() -> bool:
     return True
 
 
-def _order_latex(b: Any) -> str:
-    """A benchmark's observed orders, typeset."""
+def _order_latex(b: Any) -> tuple[str, str]:
+    """A benchmark's observed orders, typeset: against K (or t), and against h."""
     variable = {"1/K": "$1/K$", "t": "$t$"}[b.variable]
-    first = "exact (rounding)" if b.order != b.order else f"{b.order:.2f} in {variable}"
+    first = "rounding" if b.order != b.order else f"{b.order:.2f} in {variable}"
     if not b.mesh:
-        return first
-    second = "mesh-exact" if b.mesh_order != b.mesh_order else f"{b.mesh_order:.2f} in $h$"
-    return f"{first}; {second}"
+        return first, ""
+    return first, ("mesh-exact" if b.mesh_order != b.mesh_order else f"{b.mesh_order:.2f}")
 
 
 def _fe_section() -> str:
@@ -393,18 +392,20 @@ def _fe_section() -> str:
         return "\n".join(out) + "\n"
     rows = [fe.run_benchmark(name) for name in fe.BENCHMARKS]
     out += [
-        r"\begin{center}\footnotesize",
-        r"\begin{tabular}{@{}llrrrl@{}}",
-        r"benchmark & record & FE & closed form & rel.\ error & observed orders \\ \hline",
+        r"\begin{center}\footnotesize\setlength{\tabcolsep}{3.5pt}",
+        r"\begin{tabular}{@{}llrrrll@{}}",
+        r"benchmark & record & FE & closed form & error & order & in $h$ \\ \hline",
     ]
     for b in rows:
         out.append(
             f"\\texttt{{{b.name}}} & ({b.label}) & ${_value(b.fe)}$ & ${_value(b.closed)}$ & "
-            f"${_fmt(b.error)}$ & {_order_latex(b)} \\\\"
+            f"${_fmt(b.error)}$ & {' & '.join(_order_latex(b))} \\\\"
         )
     out += [r"\end{tabular}", r"\end{center}"]
     out.append(
-        "FE values on the finest mesh at $K = 10^6\\mu$. What each compares: "
+        "FE values on the finest mesh at $K = 10^6\\mu$; the error is relative (absolute where the closed "
+        "form is 0); the orders are observed, \\emph{rounding} where the error is at rounding for every "
+        "$K$. What each compares: "
         + "; ".join(f"\\texttt{{{b.name}}}, {prose_latex(b.quantity, '', b.label)}" for b in rows)
         + ". For \\texttt{walls-hooke} the error is the difference between the additive small-strain "
         "model and the multiplicative (1.18): it is $t$ itself, first order, as a small-strain code must "
