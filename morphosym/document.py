@@ -348,93 +348,15 @@ def _has_felupe() -> bool:
     return True
 
 
-def _order_latex(b: Any) -> tuple[str, str]:
-    """A benchmark's observed orders, typeset: against K (or t), and against h."""
-    variable = {"1/K": "$1/K$", "t": "$t$"}[b.variable]
-    first = "rounding" if b.order != b.order else f"{b.order:.2f} in {variable}"
-    if not b.mesh:
-        return first, ""
-    return first, ("mesh-exact" if b.mesh_order != b.mesh_order else f"{b.mesh_order:.2f}")
-
-
 def _fe_section() -> str:
     """Verifying a growth FE code: the benchmarks on felupe against the closed forms, if installed."""
-    out = [
-        r"\section*{Verifying a growth FE code}",
-        r"\addcontentsline{toc}{section}{Verifying a growth FE code}",
-        "The closed forms are reference solutions for finite-element codes of growing tissue. morphosym "
-        "proves them on a real FE engine, felupe: growth enters as a user material whose elastic energy "
-        "is evaluated at $\\mathbf{A} = \\mathbf{F}\\mathbf{G}^{-1}$, so that "
-        "$\\mathbf{P} = J_G \\, \\partial W/\\partial\\mathbf{A} \\, \\mathbf{G}^{-T}$, with its "
-        "consistent tangent. The energy is felupe's neo-Hookean, or any $W(I_1, I_2)$ of the registry "
-        "(differentiated exactly by felupe's automatic differentiation), nearly incompressible with a "
-        "bulk modulus $K \\gg \\mu$; a small-strain Hookean material takes the growth as an eigenstrain. "
-        "Bodies whose deformation is not homogeneous (the tube) and growth laws integrated at the "
-        "quadrature points use a mixed form with a pressure constant in each cell, which does not lock.",
-        "Each benchmark's error is measured against $K$ (the incompressible limit) and against the "
-        "element size $h$. The rod benchmarks are homogeneous, so the elements represent their solution "
-        "exactly: their error does not change with $h$ (mesh-exact) and falls as $1/K$. The tube is a "
-        "quarter ring in plane strain with symmetry conditions (residual stress), or a half ring cut at "
-        "$\\Theta = \\pi$ (opening angle, read off the material line $\\Theta = \\pi/2$, where the cut's end "
-        "effect has decayed); its error falls as $h^2$. Its $K$ study is the change of the FE value per "
-        "decade of $K$ on one mesh. \\texttt{morphosym fe} runs the benchmarks; "
-        "\\texttt{morphosym reference LABEL --grid ...} writes any closed form's values for such a test.",
-    ]
+    from .fe import BENCHMARKS, _felupe, _report, run_benchmark
+
     try:
-        from . import fe
-
-        fe._felupe()
+        _felupe()
     except ImportError:
-        out.append(
-            '\\paragraph{Not run here} felupe is not installed (\\texttt{pip install -e ".[fe]"}); '
-            "\\texttt{morphosym fe} runs the benchmarks."
-        )
-        return "\n".join(out) + "\n"
-    rows = [fe.run_benchmark(name) for name in fe.BENCHMARKS]
-    out += [
-        r"\begin{center}\footnotesize\setlength{\tabcolsep}{3.5pt}",
-        r"\begin{tabular}{@{}llrrrll@{}}",
-        r"benchmark & record & FE & closed form & error & order & in $h$ \\ \hline",
-    ]
-    for b in rows:
-        out.append(
-            f"\\texttt{{{b.name}}} & ({b.label}) & ${_value(b.fe)}$ & ${_value(b.closed)}$ & "
-            f"${_fmt(b.error)}$ & {' & '.join(_order_latex(b))} \\\\"
-        )
-    out += [r"\end{tabular}", r"\end{center}"]
-    out.append(
-        "FE values on the finest mesh at $K = 10^6\\mu$; the error is relative (absolute where the closed "
-        "form is 0); the orders are observed, \\emph{rounding} where the error is at rounding for every "
-        "$K$. What each compares: "
-        + "; ".join(f"\\texttt{{{b.name}}}, {prose_latex(b.quantity, '', b.label)}" for b in rows)
-        + ". For \\texttt{walls-hooke} the error is the difference between the additive small-strain "
-        "model and the multiplicative (1.18): it is $t$ itself, first order, as a small-strain code must "
-        "show."
-    )
-    for name, caption in (
-        (
-            "fe-convergence",
-            "FE error against the bulk modulus: first order in $1/K$, the incompressible limit.",
-        ),
-        ("fe-mesh", "FE error of the grown tube against the element size: second order in $h$."),
-    ):
-        out += [
-            r"\begin{figure}[!htb]",
-            r"  \centering",
-            f"  \\includegraphics[width=0.62\\linewidth]{{figures/fig-{name}.pdf}}",
-            f"  \\caption{{{caption}}}",
-            r"\end{figure}",
-        ]
-    out.append(r"\clearpage")  # the section's figures before the errata
-    return "\n".join(out) + "\n"
-
-
-def _value(value: float) -> str:
-    """A benchmark's value as LaTeX math: eight digits, or a power of ten where it is tiny."""
-    if value == 0 or abs(value) >= 1e-3:
-        return f"{value:.8g}"
-    mantissa, exponent = f"{value:.7e}".split("e")
-    return f"{mantissa}\\times 10^{{{int(exponent)}}}"
+        return _report.latex_section(None)
+    return _report.latex_section([run_benchmark(name) for name in BENCHMARKS])
 
 
 def _errata_section(records: list[Derivation]) -> str:

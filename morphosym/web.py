@@ -145,8 +145,15 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
     out.mkdir(parents=True)
     shutil.copy(_ROOT / "docs" / "conf.py", out / "conf.py")
     figures = out / "figures"
+    from . import fe
+
+    try:
+        fe._felupe()
+        benchmarks = [fe.run_benchmark(name) for name in fe.BENCHMARKS]
+    except ImportError:
+        benchmarks = None
     for name in FIGURES:
-        if name in FE_FIGURES:
+        if name in FE_FIGURES and benchmarks is None:
             continue
         progress(f"drawing figure {name}")
         write_figure(name, figures)
@@ -200,6 +207,10 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
             "",
         ]
     (out / "errata.md").write_text("\n".join(errata), encoding="utf-8")
+    from .fe import _report
+
+    progress("writing verifying-fe-codes.md")
+    (out / "verifying-fe-codes.md").write_text(_report.markdown_page(benchmarks), encoding="utf-8")
     notebooks = out / "notebooks"
     notebooks.mkdir()
     entries = []

@@ -42,6 +42,17 @@ def test_any_energy_between_walls_matches_rod_walls_stress(W) -> None:
     assert 8.0 < errors[0] / errors[1] < 12.0
 
 
+def test_a_failed_newton_is_a_clear_error_not_a_traceback_from_felupe(monkeypatch) -> None:
+    from felupe.tools._newton import NewtonConvergenceError
+
+    def fail(self, **_):
+        raise NewtonConvergenceError("Maximum number of iterations reached (not converged).")
+
+    monkeypatch.setattr(felupe.Job, "evaluate", fail)
+    with pytest.raises(fe.NotConverged, match=r"walls_stress\(g=1.5.*did not converge"):
+        fe.walls_stress(1.5, 1.0, 1e4, cells=(2, 2, 2))
+
+
 def test_a_wrong_energy_is_told_apart() -> None:
     # the FE of Mooney-Rivlin is not the neo-Hookean law of the same shear modulus: the check can fail
     W = constitutive.mooney_rivlin(0.4, 0.1)
@@ -58,58 +69,116 @@ def test_small_strain_hooke_agrees_with_1_18_to_first_order_in_t() -> None:
 
 
 def test_free_uniform_growth_leaves_no_stress_in_felupe() -> None:
-    assert fe.free_stress(1.3, 1.0, 1e4) < 1e-9
+    G = np.diag([1.3, 1.1, 0.9])
+    stress, F = fe.free_growth(G, 1.0, 1e4)
+    assert stress < 1e-9 and np.allclose(F, G, atol=1e-12)  # stress-free, and grown by G
     assert fe.free_stress(1.3, 1.0, 1e4, cells=(2, 2, 2)) < 1e-9
 
 
+def test_the_patch_test_tells_f_equals_ag_from_agt() -> None:
+    G = np.array(fe.PATCH_GROWTH)
+    stress, mismatch = fe.affine_growth(G, 1.0, 1e4)
+    assert stress < 1e-9 and mismatch < 1e-12
+    # the same boundary with the transposed growth in the material is stressed: the test has teeth
+    material = fe.growth_material(1.0, 1e4, G.T)
+    P = material.gradient([G.reshape(3, 3, 1, 1), np.zeros((0, 1, 1))])[0]
+    assert np.max(np.abs(P)) > 1e-2  # against 1e-9 for the right order
+
+
+def _energy(G: np.ndarray, F: np.ndarray) -> float:
+    """ψ(F) = J_G W(F G⁻¹) with felupe's own energy function: the primitive statement of (1.35)."""
+    elastic = felupe.NeoHooke(mu=1.0, bulk=100.0)
+    A = np.einsum("iJ...,JK->iK...", F, np.linalg.inv(G))
+    return float(np.linalg.det(G) * elastic.function([A, None])[0].item())
+
+
+def test_the_growth_material_is_the_derivative_of_j_g_w_of_f_g_inverse() -> None:
+    rng = np.random.default_rng(7)
+    G = np.array(fe.PATCH_GROWTH)
+    material = fe.growth_material(1.0, 100.0, G)
+    F = G.reshape(3, 3, 1, 1) + 0.1 * rng.standard_normal((3, 3, 1, 1))
+    state = np.zeros((0, 1, 1))
+    P, tangent = material.gradient([F, state])[0], material.hessian([F, state])[0]
+    h = 1e-6
+    for i in range(3):
+        for j in range(3):
+            step = np.zeros((3, 3, 1, 1))
+            step[i, j] = h
+            dpsi = (_energy(G, F + step) - _energy(G, F - step)) / (2 * h)
+            assert P[i, j, 0, 0] == pytest.approx(dpsi, abs=1e-7)
+            dP = (material.gradient([F + step, state])[0] - material.gradient([F - step, state])[0]) / (2 * h)
+            assert np.allclose(tangent[:, :, i, j, 0, 0], dP[..., 0, 0], atol=1e-6)
+
+
 def test_homeostasis_at_the_quadrature_points_reaches_the_closed_form() -> None:
-    closed = float(chapter["1.50a"].twin(**{"lambda": 1.0}, sigma_star=-0.3, mu=1.0))
-    assert fe.homeostasis(-0.3, 1.0, 1e4) == pytest.approx(closed, rel=5e-5)
+    for target in (-0.3, 2.0):
+        closed = float(chapter["1.50a"].twin(**{"lambda": 1.0}, sigma_star=target, mu=1.0))
+        assert fe.homeostasis(target, 1.0, 1e4) == pytest.approx(closed, rel=5e-5)
     assert fe.homeostasis(0.4, 1.0, 1e4) != pytest.approx(closed, rel=1e-2)  # another t*, another g∞
 
 
-def test_load_control_grows_exponentially_at_the_prescribed_stress() -> None:
-    ratio, stress = fe.load_control(0.5, 0.2, 1.0, 1e4, time=1.0, steps=5)
+def test_load_control_grows_as_1_50c_and_heun_converges_at_second_order() -> None:
     closed = chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=0.5, sigma_star=0.2, t=1.0)
-    assert ratio == pytest.approx(closed, rel=1e-10)
-    assert stress == pytest.approx(0.5, rel=1e-8)
-    shrinking, _ = fe.load_control(-0.5, 0.2, 1.0, 1e4, time=1.0, steps=5)  # σ < t*: resorption
-    assert shrinking == pytest.approx(
-        chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=-0.5, sigma_star=0.2, t=1.0)
-    )
-    assert shrinking < 1 < ratio
+    errors = []
+    for steps in (2, 4):
+        ratio, stress = fe.load_control(0.5, 0.2, 1.0, 1e4, time=1.0, steps=steps)
+        errors.append(abs(ratio / closed - 1))
+        assert stress == pytest.approx(0.5, rel=1e-8)  # the follower load is the Cauchy stress
+    assert errors[1] < 3e-4
+    assert 3.0 < errors[0] / errors[1] < 5.0  # Heun's second order: the time step is the only error
+    shrinking, _ = fe.load_control(-0.5, 0.2, 1.0, 1e4, time=1.0, steps=8)  # σ < t*: resorption
+    resorbed = chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=-0.5, sigma_star=0.2, t=1.0)
+    assert shrinking == pytest.approx(resorbed, rel=2e-3)
+    assert shrinking < 1 < closed
 
 
-def _tube():
-    return tube.bilayer(**fe.TUBE)
+def _tube(**changes):
+    return tube.bilayer(**(fe.TUBE | changes))
+
+
+def _richardson(coarse: float, fine: float) -> float:
+    """The h → 0 limit from two meshes (h and h/2) of a second-order method."""
+    return (4 * fine - coarse) / 3
 
 
 def test_the_grown_ring_in_plane_strain_matches_the_bilayer_and_converges_in_h() -> None:
     closed = _tube()
     scale = np.max(np.abs(closed.stress(np.linspace(closed.a, closed.b, 101))[1]))
-    errors = []
+    errors, inner = [], []
     for radial in (4, 8):
         ring = fe.ring(**fe.TUBE, bulk=1e6, radial=radial)
         radial_stress, hoop, axial = closed.stress(ring.radius)
         errors.append(np.max(np.abs(ring.hoop - hoop)) / scale)
         assert np.max(np.abs(ring.radial - radial_stress)) / scale < 2 * errors[-1]
         assert np.max(np.abs(ring.axial - axial)) / scale < 2 * errors[-1]
-        assert abs(ring.a / closed.a - 1) < 1e-4 and ring.kappa == pytest.approx(1.0)
-    assert errors[1] < 3e-3
+        assert abs(ring.a / closed.a - 1) < 1e-3 and ring.kappa == pytest.approx(1.0)
+        inner.append(ring.a)
+    assert errors[1] < 5e-3
     assert 3.0 < errors[0] / errors[1] < 5.0  # second order in h
+    assert abs(_richardson(*inner) / closed.a - 1) < 1e-5  # the h → 0 limit is the closed form's a
+    swapped = _tube(mu_inner=fe.TUBE["mu_outer"], mu_outer=fe.TUBE["mu_inner"])
+    assert abs(_richardson(*inner) / swapped.a - 1) > 1e-3  # the layers' moduli are told apart
 
 
 def test_the_cut_ring_opens_by_the_closed_form_angle() -> None:
     angle = _tube().opening_angle()
-    errors = []
+    angles = []
     for radial in (4, 8):
         ring = fe.ring(**fe.TUBE, bulk=1e6, radial=radial, opened=True)
-        errors.append(abs(2 * np.pi * (1 - ring.kappa) / angle - 1))
+        angles.append(2 * np.pi * (1 - ring.kappa))
         assert ring.straightness < 1e-4  # far from the cut, a radial line stays straight
-    assert errors[1] < 0.012
+    errors = [abs(a / angle - 1) for a in angles]
+    assert errors[1] < 0.01
     assert 3.0 < errors[0] / errors[1] < 5.0
-    swapped = tube.bilayer(fe.TUBE["A"], fe.TUBE["H"], fe.TUBE["B"], fe.TUBE["outer"], fe.TUBE["inner"])
-    assert abs(2 * np.pi * (1 - ring.kappa) / swapped.opening_angle() - 1) > 0.1  # a wrong tube fails
+    limit = _richardson(*angles)
+    assert abs(limit / angle - 1) < 5e-4  # so a closed form 0.1 % off would fail
+    for wrong in (_tube(mu_inner=2.0, mu_outer=1.0), _tube(inner=fe.TUBE["outer"], outer=fe.TUBE["inner"])):
+        assert abs(limit / wrong.opening_angle() - 1) > 5e-3
+
+
+def test_a_w_past_its_locking_stretch_is_refused() -> None:
+    with pytest.raises(ValueError, match="leaves the domain of W"):
+        fe.walls_energy(constitutive.gent(1.0, 0.3), 1.5, 1e4, cells=(2, 2, 2))
 
 
 def test_observed_order_and_the_cache_round_trip() -> None:
@@ -147,7 +216,7 @@ def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
         (lambda: fe.energy_material(sp.atan(I1 - 3) + I1, 1e4), "may use only"),
         (lambda: fe.small_strain_material(1.0, 0.5, np.eye(3)), "nu must be"),
         (lambda: fe.small_strain_material(-1.0, 0.3, np.eye(3)), "E must be"),
-        (lambda: fe.growth_mixed(np.array([[1.0, -1.0]]), 1e4, np.eye(3)), "mu must be positive"),
+        (lambda: fe.growth_mixed(np.array([[1.0, -1.0]]), 1e4, np.eye(3)), "mu must be positive numbers"),
         (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, steps=0), "steps must be"),
         (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, time=float("nan")), "time must be"),
         (lambda: fe.ring(0.5, 0.4, 1.0, (1, 1, 1), (1, 1, 1)), "0 < A < H < B"),
@@ -155,6 +224,21 @@ def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
         (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), radial=1), "radial must be"),
         (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), mu_outer=0), "mu_outer must be"),
         (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), bulk=10), "bulk must be at least"),
+        (lambda: fe.walls_stress(1.5, 1.0, 1e12), r"at most 1e\+08 mu"),
+        (lambda: fe.walls_stress("1.5x", 1.0, 1e4), "g must be a positive"),
+        (lambda: fe.homeostasis(-0.3, 1.0, 1e4, k=0.0), "k must be a positive"),
+        (lambda: fe.homeostasis(-0.3, 1.0, 1e4, k=-1.0), "k must be a positive"),
+        (lambda: fe.homeostasis("x", 1.0, 1e4), "target must be a finite real"),
+        (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, steps=True), "steps must be an integer"),
+        (lambda: fe.load_control(0.5, 0.2, 1.0, 1e4, time="one"), "time must be a positive"),
+        (lambda: fe.load_control(None, 0.2, 1.0, 1e4), "load must be a finite real"),
+        (lambda: fe.growth_material(1.0, 1e4, np.eye(3) * (1 + 1j)), "real tensor"),
+        (lambda: fe.growth_mixed(np.ones((2, 2)), 1e4, np.eye(3)), "shape 1×cells"),
+        (lambda: fe.growth_mixed("a", 1e4, np.eye(3)), "mu must be positive numbers"),
+        (lambda: fe.energy_material(sp.cosh(I1 - 3), 1e4), "may use only"),
+        (lambda: fe.walls_hooke(-1.5, 1.0), "t must be > -1"),
+        (lambda: fe.free_growth(np.array(fe.PATCH_GROWTH), 1.0, 1e4), "diagonal"),
+        (lambda: fe.affine_growth(np.eye(3), 1.0, 1e4, cells=(2, 2, 2)), "interior nodes"),
     ],
 )
 def test_bad_input_to_the_benchmarks_is_a_value_error_naming_it(call, message) -> None:

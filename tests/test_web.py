@@ -148,3 +148,17 @@ def test_in_a_real_browser(book: Path) -> None:
     assert problems == [], "\n".join(problems)
     assert typeset_maths, "the last page shows typeset mathematics"
     assert len(list(shots.glob("*.png"))) >= 4
+
+
+def test_the_fe_page_has_the_benchmark_table_and_its_figures(book: Path) -> None:
+    page = book / "verifying-fe-codes.html"
+    text = page.read_text(encoding="utf-8")
+    from morphosym import fe
+
+    if "Not run here" in text:
+        pytest.skip("felupe is not installed: the page says so")
+    for name in fe.BENCHMARKS:
+        assert f'<code class="docutils literal notranslate"><span class="pre">{name}</span></code>' in text
+    parser = _Page()
+    parser.feed(text)
+    assert len([src for src in parser.images if "fig-fe-" in src]) == 2

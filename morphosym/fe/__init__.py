@@ -22,9 +22,20 @@ from functools import cache
 import numpy as np
 
 from .._derivation import chapter
-from ._block import free_stress, homeostasis, load_control, size, walls_energy, walls_hooke, walls_stress
+from ._block import (
+    affine_growth,
+    free_growth,
+    free_stress,
+    homeostasis,
+    load_control,
+    size,
+    walls_energy,
+    walls_hooke,
+    walls_stress,
+)
 from ._engine import (
     FEMissing,
+    NotConverged,
     energy_material,
     felupe,
     grow,
@@ -41,8 +52,11 @@ __all__ = [
     "TUBE",
     "Benchmark",
     "FEMissing",
+    "NotConverged",
     "RingSolution",
+    "affine_growth",
     "energy_material",
+    "free_growth",
     "free_stress",
     "grow",
     "growth_material",
@@ -67,8 +81,17 @@ BULKS = (1e3, 1e4, 1e5, 1e6)
 BLOCKS = ((2, 2, 2), (3, 2, 2), (5, 3, 3))
 #: the tube's cells across the wall in its mesh studies (K = 1e6: the 1/K part is below 1e-6)
 RADIAL = (4, 8, 16)
-#: the tube of the benchmarks: inner layer A..H grown in the hoop direction, outer layer not
-TUBE = {"A": 0.5, "H": 0.75, "B": 1.0, "inner": (1.0, 1.2, 1.0), "outer": (1.0, 1.0, 1.0)}
+#: the tube of the benchmarks: both layers grown, each differently, with different moduli (so that a
+#: swap of the layers' growth or moduli is seen)
+TUBE = {
+    "A": 0.5,
+    "H": 0.75,
+    "B": 1.0,
+    "inner": (1.05, 1.2, 1.0),
+    "outer": (1.0, 0.95, 1.1),
+    "mu_inner": 1.0,
+    "mu_outer": 2.0,
+}
 
 
 def _block_benchmark(
@@ -89,13 +112,28 @@ def _block_benchmark(
     return Benchmark(name, label, quantity, value, closed, bulks[-1][1], bulks, order, mesh, mesh_order)
 
 
+#: the patch test's growth: uniform and not symmetric (so that F = AG is told from F = AGᵀ)
+PATCH_GROWTH = ((1.3, 0.2, -0.1), (0.05, 1.1, 0.15), (0.1, -0.05, 0.9))
+
+
 def _free() -> Benchmark:
     return _block_benchmark(
         "free-growth",
         "1.35",
-        "max |σ|/µ, G = 1.3·1",
+        "largest absolute stress / µ, G = diag(1.3, 1.1, 0.9)",
         0.0,
-        lambda bulk, cells: free_stress(1.3, 1.0, bulk, cells),
+        lambda bulk, cells: free_stress(np.diag([1.3, 1.1, 0.9]), 1.0, bulk, cells),
+        absolute=True,
+    )
+
+
+def _patch() -> Benchmark:
+    return _block_benchmark(
+        "patch-growth",
+        "1.35",
+        "largest |F − G| inside, boundary u = (G − 1)X, G not symmetric",
+        0.0,
+        lambda bulk, cells: affine_growth(PATCH_GROWTH, 1.0, bulk, (max(cells[0], 3), 3, 3))[1],
         absolute=True,
     )
 
@@ -170,14 +208,33 @@ def _homeostasis() -> Benchmark:
 
 
 def _load_control() -> Benchmark:
+    # the follower load fixes the elastic state, so K and h do not enter: the study is in the time step
     load, target, time = 0.5, 0.2, 1.0
     closed = float(chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=load, sigma_star=target, t=time))
-    return _block_benchmark(
+    pairs = []
+    value = float("nan")
+    for steps in (2, 4, 8):
+        value = load_control(load, target, 1.0, 1e6, time=time, steps=steps, cells=BLOCKS[-1])[0]
+        pairs.append((time / steps, abs(value / closed - 1)))
+    mesh = tuple(
+        (
+            size(cells),
+            abs(load_control(load, target, 1.0, 1e4, time=time, steps=8, cells=cells)[0] / closed - 1),
+        )
+        for cells in BLOCKS
+    )
+    return Benchmark(
         "load-control",
         "1.50c",
-        "L(T)/L(0), σ = 0.5µ, t* = 0.2µ, T = 1/(kµ)",
+        "L(T)/L(0), σ = 0.5µ, t* = 0.2µ, T = 1/(kµ), Heun",
+        value,
         closed,
-        lambda bulk, cells: load_control(load, target, 1.0, bulk, time=time, cells=cells)[0],
+        pairs[-1][1],
+        tuple(pairs),
+        observed_order(pairs),
+        mesh,
+        float("nan") if mesh_exact(mesh) else observed_order(mesh),
+        variable="Δt",
     )
 
 
@@ -196,7 +253,7 @@ def _ring_benchmark(
         h, value, closed = at(1e6, radial)
         mesh_pairs.append((h, abs(value / closed - 1)))
     # the K study on one mesh: the change of the FE value per decade of K (the h part cancels)
-    bulks = (1e2, 1e3, 1e4)
+    bulks = (1e3, 1e4, 1e5)  # from 100 times the larger modulus
     values = [at(bulk, RADIAL[1])[1] for bulk in bulks]
     changes = tuple((bulks[i], abs(values[i] / values[i + 1] - 1)) for i in range(len(bulks) - 1))
     return Benchmark(
@@ -243,6 +300,7 @@ def _tube_opening() -> Benchmark:
 #: the FE benchmarks by name
 BENCHMARKS: dict[str, Callable[[], Benchmark]] = {
     "free-growth": _free,
+    "patch-growth": _patch,
     "walls-hooke": _walls_hooke,
     "walls-neo-hookean": _walls_neo,
     "walls-mooney-rivlin": _walls_any,
@@ -257,12 +315,18 @@ def _cache_file():  # a Path
     from .. import _cache
 
     fem = felupe()
-    return _cache.folder() / f"fe-{_cache.key()}-{fem.__version__}.json"
+    try:
+        import tensortrax
+
+        versions = f"{fem.__version__}-{tensortrax.__version__}"
+    except ImportError:  # pragma: no cover - tensortrax comes with the fe extra
+        versions = fem.__version__
+    return _cache.folder() / f"fe-{_cache.key()}-{versions}.json"
 
 
 @cache
 def run_benchmark(name: str) -> Benchmark:
-    """Run one FE benchmark and compare it with the registry's closed form (1.18, 1.19, 1.50a, T.7).
+    """Run one FE benchmark and compare it with the registry's closed form (1.18–1.50c, T.3, T.7).
 
     The outcome is kept (per process, and on disk in morphosym's cache, keyed by the source and the
     versions of the numerics and of felupe), since the document and its figures ask for it again.

@@ -1,23 +1,38 @@
 """The rod benchmarks on a block of hexahedra (1.18, 1.19, 1.35, 1.50a, 1.50c).
 
-A 2 × 0.5 × 0.5 block (the rod) with symmetry planes y = 0 and z = 0 and free lateral faces: between
-two walls (u_x = 0 at x = 0 and x = 2), free (rigid motions suppressed), or loaded on its end x = 2 by
-a follower pressure (a prescribed Cauchy stress). Growth is stepped in increments from G = 1; the
-growth laws are integrated at the quadrature points, staggered with equilibrium.
+A 2 × 0.5 × 0.5 block (the rod) with free lateral faces: between two walls (u_x = 0 at x = 0 and
+x = 2, symmetry planes y = 0 and z = 0), free (only rigid motions suppressed, by the 3-2-1 rule), or
+loaded on its end x = 2 by a follower pressure (a prescribed Cauchy stress). Growth is stepped in
+increments from G = 1; the growth laws are integrated at the quadrature points, staggered with
+equilibrium.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 import sympy as sp
 
-from ._engine import energy_material, felupe, grow, growth_material, growth_mixed, small_strain_material
+from .._numeric import positive_number as _positive
+from ._engine import (
+    NotConverged,
+    count,
+    energy_material,
+    energy_values,
+    felupe,
+    grow,
+    growth_material,
+    growth_mixed,
+    growth_tensor,
+    real_number,
+    small_strain_material,
+)
 
 __all__ = [
+    "affine_growth",
+    "free_growth",
     "free_stress",
     "homeostasis",
     "load_control",
@@ -40,7 +55,7 @@ def _cells(cells: Sequence[int]) -> tuple[int, int, int]:
 
 
 def size(cells: Sequence[int]) -> float:
-    """The element size h of the block's mesh: its longest cell edge."""
+    """The element size h of the block's mesh (``cells`` points per direction): its longest edge."""
     nx, ny, nz = _cells(cells)
     return max(LENGTH / (nx - 1), WIDTH / (ny - 1), WIDTH / (nz - 1))
 
@@ -63,29 +78,58 @@ def _block(
     return mesh, field, bounds
 
 
-def solve(fem: Any, items: Sequence[Any], bounds: dict[str, Any], bulk: float) -> None:
-    """Newton to a tolerance above the rounding of the bulk term (about K·1e-16)."""
+def solve(fem: Any, items: Sequence[Any], bounds: dict[str, Any], bulk: float, context: str = "") -> None:
+    """Newton to a tolerance above the rounding of the bulk term (about K·1e-16), then one more step.
+
+    Raises
+    ------
+    NotConverged
+        A ValueError naming ``context`` (the call and its inputs) where felupe's Newton fails.
+    """
     tolerance = max(1e-10, 1e-12 * bulk)
     job = fem.Job(steps=[fem.Step(items=list(items), boundaries=bounds)])
-    job.evaluate(tol=tolerance, verbose=0)
-    if tolerance > 1e-10:  # one more Newton step: the error left at that tolerance, squared
-        job.evaluate(tol=tolerance, verbose=0)
+    try:
+        with np.errstate(all="ignore"):  # a failed iterate (J <= 0) is reported below, not warned
+            job.evaluate(tol=tolerance, verbose=0)
+            if tolerance > 1e-10:  # one more Newton step: the error left at that tolerance, squared
+                job.evaluate(tol=tolerance, verbose=0)
+    except ValueError as error:  # felupe's NewtonConvergenceError is a ValueError
+        raise NotConverged(
+            f"{context or 'the FE problem'}: felupe's Newton solver did not converge ({error}); the "
+            "growth or load is too large for its increments, or the state is one the material cannot "
+            "reach"
+        ) from error
 
 
-def _axial_stress(fem: Any, solid: Any, field: Any) -> float:
+def ramp(run: Callable[[int], Any], increments: int) -> Any:
+    """``run(increments)``, and again with twice the increments (up to 64) where Newton fails."""
+    while True:
+        try:
+            return run(increments)
+        except NotConverged:
+            if increments >= 64:
+                raise
+            increments *= 2
+
+
+def _axial_stress(solid: Any, field: Any) -> float:
     return float(np.mean(solid.evaluate.cauchy_stress(field)[0, 0]))
 
 
 def _grown_between_walls(
-    g: float, material: Callable[[np.ndarray], Any], bulk: float, cells: Sequence[int], increments: int = 5
-) -> float:
+    g: float, material: Callable[[np.ndarray], Any], bulk: float, cells: Sequence[int], context: str
+) -> tuple[float, Any, Any]:
     fem = felupe()
-    _, field, bounds = _block(fem, cells)
-    solid = fem.SolidBody(material(np.eye(3)), field)
-    for step in np.linspace(1.0, g, increments + 1)[1:]:
-        solid.umat = material(np.diag([step, 1.0, 1.0]))
-        solve(fem, [solid], bounds, bulk)
-    return _axial_stress(fem, solid, field)
+
+    def run(increments: int) -> tuple[float, Any, Any]:
+        _, field, bounds = _block(fem, cells)
+        solid = fem.SolidBody(material(np.eye(3)), field)
+        for step in np.exp(np.linspace(0.0, np.log(g), increments + 1)[1:]):
+            solid.umat = material(np.diag([step, 1.0, 1.0]))
+            solve(fem, [solid], bounds, bulk, context)
+        return _axial_stress(solid, field), solid, field
+
+    return ramp(run, max(5, int(np.ceil(abs(np.log(g)) / np.log(1.1)))))  # at most 10 % per step
 
 
 def walls_stress(g: float, mu: float, bulk: float, cells: Sequence[int] = (5, 3, 3)) -> float:
@@ -96,7 +140,7 @@ def walls_stress(g: float, mu: float, bulk: float, cells: Sequence[int] = (5, 3,
     g : float
         Axial growth γ = 1 + t, > 0.
     mu, bulk : float
-        Shear and bulk moduli, bulk >= 100 mu.
+        Shear and bulk moduli, 100 mu <= bulk <= 1e8 mu.
     cells : three ints
         Mesh points per direction, each >= 2.
 
@@ -105,7 +149,10 @@ def walls_stress(g: float, mu: float, bulk: float, cells: Sequence[int] = (5, 3,
     float
         The FE Cauchy stress σ_xx, compared with (1.19) at t = g − 1.
     """
-    return _grown_between_walls(g, lambda G: growth_material(mu, bulk, G), bulk, cells)
+    g_ = _positive("g", g)
+    growth_material(mu, bulk, np.eye(3))  # validates mu and bulk before any work
+    context = f"walls_stress(g={g!r}, mu={mu!r}, bulk={bulk!r})"
+    return _grown_between_walls(g_, lambda G: growth_material(mu, bulk, G), float(bulk), cells, context)[0]
 
 
 def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3, 3)) -> float:
@@ -118,7 +165,7 @@ def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3
     g : float
         Axial growth γ = 1 + t, > 0.
     bulk : float
-        Bulk modulus, at least 100 times W's shear modulus.
+        Bulk modulus, from 100 to 1e8 times W's shear modulus.
     cells : three ints
         Mesh points per direction, each >= 2.
 
@@ -126,9 +173,26 @@ def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3
     -------
     float
         The FE Cauchy stress σ_xx.
+
+    Raises
+    ------
+    ValueError
+        Also where the solution leaves W's domain (W not finite and real there, as past a Gent
+        energy's locking stretch): a stationary point of W's formula there is no elastic state.
     """
+    g_ = _positive("g", g)
     elastic = energy_material(W, bulk)
-    return _grown_between_walls(g, lambda G: grow(elastic, G), bulk, cells)
+    context = f"walls_energy(W={W}, g={g!r}, bulk={bulk!r})"
+    sigma, _, field = _grown_between_walls(g_, lambda G: grow(elastic, G), float(bulk), cells, context)
+    F = field.extract()[0]
+    A = np.einsum("iJ...,JK->iK...", F, np.diag([1 / g_, 1.0, 1.0]))
+    values = energy_values(W)(A)
+    if not np.all(np.isfinite(values)) or np.max(np.abs(values.imag)) > 0:
+        raise ValueError(
+            f"{context}: the solution leaves the domain of W (W is not finite and real there, e.g. past "
+            "a locking stretch); choose a smaller growth g"
+        )
+    return sigma
 
 
 def walls_hooke(t: float, E: float, nu: float = 0.3, cells: Sequence[int] = (3, 2, 2)) -> float:
@@ -150,43 +214,145 @@ def walls_hooke(t: float, E: float, nu: float = 0.3, cells: Sequence[int] = (3, 
         order in t.
     """
     fem = felupe()
+    t_ = real_number("t", t)
+    if not t_ > -1:
+        raise ValueError(f"t must be > -1 (a positive growth stretch 1 + t), got {t!r}")
     _, field, bounds = _block(fem, cells)
-    solid = fem.SolidBody(small_strain_material(E, nu, np.diag([1.0 + t, 1.0, 1.0])), field)
-    solve(fem, [solid], bounds, 1.0)
+    solid = fem.SolidBody(small_strain_material(E, nu, np.diag([1.0 + t_, 1.0, 1.0])), field)
+    solve(fem, [solid], bounds, 1.0, f"walls_hooke(t={t!r}, E={E!r}, nu={nu!r})")
     # the small-strain stress itself (felupe's Cauchy stress would push it forward by F)
     return float(np.mean(solid.evaluate.gradient(field)[0][0, 0]))
 
 
-def free_stress(g: float, mu: float, bulk: float, cells: Sequence[int] = (4, 3, 3)) -> float:
-    """max |σ| of a block grown uniformly, G = g 1, with only rigid motions suppressed (1.35).
+def free_growth(
+    growth: Any, mu: float, bulk: float, cells: Sequence[int] = (4, 3, 3)
+) -> tuple[float, np.ndarray]:
+    """A block grown by a uniform diagonal G, free (symmetry planes only): stress-free, F = G (1.35).
 
     Parameters
     ----------
-    g : float
-        Isotropic growth, > 0.
+    growth : float or 3×3 array
+        An isotropic growth g (> 0), or a uniform diagonal growth tensor G with positive entries
+        (a G that is not diagonal: see :func:`affine_growth`).
     mu, bulk : float
-        Moduli, bulk >= 100 mu.
+        Moduli, 100 mu <= bulk <= 1e8 mu.
+    cells : three ints
+        Mesh points per direction, each >= 2.
+
+    Returns
+    -------
+    (float, ndarray)
+        The largest absolute stress component anywhere (0 for compatible growth) and the mean
+        deformation gradient F (G, for the stress-free state).
+    """
+    fem = felupe()
+    G = np.eye(3) * _positive("growth", growth) if np.ndim(growth) == 0 else growth_tensor(growth)[0]
+    if G.ndim != 2 or not np.allclose(G, np.diag(np.diag(G))):
+        raise ValueError(
+            "growth must be a number or a uniform diagonal 3×3 tensor; for any G use affine_growth"
+        )
+    growth_material(mu, bulk, G)
+    context = f"free_growth(growth={growth!r}, mu={mu!r}, bulk={bulk!r})"
+
+    def run(increments: int) -> tuple[float, np.ndarray]:
+        _, field, bounds = _block(fem, cells, walls=False)  # symmetry planes only: free to grow
+        solid = fem.SolidBody(growth_material(mu, bulk, np.eye(3)), field)
+        for step in np.linspace(0.0, 1.0, increments + 1)[1:]:
+            solid.umat = growth_material(mu, bulk, np.eye(3) + step * (G - np.eye(3)))
+            solve(fem, [solid], bounds, float(bulk), context)
+        F = field.extract()[0].mean(axis=(-2, -1))
+        return float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), F
+
+    return ramp(run, 10)
+
+
+def affine_growth(
+    growth: Any, mu: float, bulk: float, cells: Sequence[int] = (5, 3, 3)
+) -> tuple[float, float]:
+    """The patch test of growth: the boundary moved by u = (G − 1)X, G uniform (1.35).
+
+    The stress-free state F = G (A = 1) meets the boundary, so the FE solution must be F = G at every
+    quadrature point, the interior nodes included, with no stress. With a G that is not symmetric
+    this tells F = AG from F = AGᵀ (and P = J_G ∂W/∂A G⁻ᵀ from ∂W/∂A G⁻¹).
+
+    Parameters
+    ----------
+    growth : 3×3 array
+        Any uniform growth tensor with det G > 0.
+    mu, bulk : float
+        Moduli, 100 mu <= bulk <= 1e8 mu.
+    cells : three ints
+        Mesh points per direction, each >= 3 (so that there are interior nodes).
+
+    Returns
+    -------
+    (float, float)
+        The largest absolute stress component, and the largest |F − G| over the quadrature points.
+    """
+    fem = felupe()
+    G, _, _ = growth_tensor(growth)
+    if G.ndim != 2:
+        raise ValueError("growth must be a uniform 3×3 tensor")
+    growth_material(mu, bulk, G)
+    if min(_cells(cells)) < 3:
+        raise ValueError(f"cells must be at least 3 per direction (interior nodes), got {cells!r}")
+    mesh = fem.Cube(b=(LENGTH, WIDTH, WIDTH), n=_cells(cells))
+    points = mesh.points
+    surface = (
+        np.isclose(points[:, 0], 0)
+        | np.isclose(points[:, 0], LENGTH)
+        | np.isclose(points[:, 1], 0)
+        | np.isclose(points[:, 1], WIDTH)
+        | np.isclose(points[:, 2], 0)
+        | np.isclose(points[:, 2], WIDTH)
+    )
+    context = f"affine_growth(growth={growth!r}, mu={mu!r}, bulk={bulk!r})"
+
+    def run(increments: int) -> tuple[float, float]:
+        field = fem.FieldContainer([fem.Field(fem.RegionHexahedron(mesh), dim=3)])
+        boundary = fem.Boundary(field[0], mask=surface)
+        solid = fem.SolidBody(growth_material(mu, bulk, np.eye(3)), field)
+        for step in np.linspace(0.0, 1.0, increments + 1)[1:]:
+            current = np.eye(3) + step * (G - np.eye(3))
+            boundary.update(((points @ (current - np.eye(3)).T).ravel())[boundary.dof])
+            solid.umat = growth_material(mu, bulk, current)
+            solve(fem, [solid], {"surface": boundary}, float(bulk), context)
+        F = field.extract()[0]
+        mismatch = float(np.max(np.abs(F - G.reshape(3, 3, 1, 1))))
+        return float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), mismatch
+
+    return ramp(run, 10)
+
+
+def free_stress(growth: Any, mu: float, bulk: float, cells: Sequence[int] = (4, 3, 3)) -> float:
+    """The largest absolute stress in a block grown by a uniform G, free (1.35): 0, compatible growth.
+
+    Parameters
+    ----------
+    growth : float or 3×3 array
+        As for :func:`free_growth`.
+    mu, bulk : float
+        Moduli, 100 mu <= bulk <= 1e8 mu.
     cells : three ints
         Mesh points per direction, each >= 2.
 
     Returns
     -------
     float
-        The largest stress component anywhere: 0 for compatible growth.
     """
-    fem = felupe()
-    _, field, bounds = _block(fem, cells, walls=False)
-    solid = fem.SolidBody(growth_material(mu, bulk, np.eye(3)), field)
-    for step in np.linspace(1.0, g, 11)[1:]:
-        solid.umat = growth_material(mu, bulk, step * np.eye(3))
-        solve(fem, [solid], bounds, bulk)
-    return float(np.max(np.abs(solid.evaluate.cauchy_stress(field))))
+    return free_growth(growth, mu, bulk, cells)[0]
 
 
 def _growth_field(g: np.ndarray) -> np.ndarray:
     G = np.zeros((3, 3, *g.shape))
     G[0, 0], G[1, 1], G[2, 2] = g, 1.0, 1.0
     return G
+
+
+def _law_inputs(target: Any, mu: Any, bulk: Any, k: Any) -> tuple[float, float, float, float]:
+    target_, mu_, k_ = real_number("target", target), _positive("mu", mu), _positive("k", k)
+    growth_mixed(mu_, bulk, np.eye(3))  # validates bulk
+    return target_, mu_, float(bulk), k_
 
 
 def homeostasis(
@@ -196,14 +362,17 @@ def homeostasis(
     with equilibrium, to its steady state: the final growth g∞ (1.50a).
 
     In the mixed (u, p, J̄) form: in a displacement form, growth that differs between quadrature
-    points meets the bulk modulus, and the staggered update would need steps of 1/(kK).
+    points meets the bulk modulus, and the staggered update would need steps of 1/(kK). The step
+    is 0.5/(k(3µ + 3|t*|)), below the stability limit of the explicit update (the stiffness
+    µ(2α² + 1/α) of the law is at most about 3µ + 3|t*| near the steady state); g∞ does not depend
+    on k.
 
     Parameters
     ----------
     target : float
         Homeostatic stress t*.
     mu, bulk : float
-        Moduli, bulk >= 100 mu.
+        Moduli, 100 mu <= bulk <= 1e8 mu.
     k : float
         Growth rate constant, > 0.
     cells : three ints
@@ -213,21 +382,28 @@ def homeostasis(
     -------
     float
         The mean final growth over the quadrature points.
+
+    Raises
+    ------
+    NotConverged
+        If the growth has not settled (|ġ| < 1e-13 k µ) within 4000 steps.
     """
     fem = felupe()
+    target_, mu_, bulk_, k_ = _law_inputs(target, mu, bulk, k)
     _, field, bounds = _block(fem, cells, mixed=True)
-    solid = fem.SolidBody(growth_mixed(mu, bulk, np.eye(3)), field)
+    solid = fem.SolidBody(growth_mixed(mu_, bulk_, np.eye(3)), field)
     growth = np.ones(field[0].region.dV.shape)
-    dt = 0.2 / (k * mu)
-    for _ in range(400):
-        solid.umat = growth_mixed(mu, bulk, _growth_field(growth))
-        solve(fem, [solid], bounds, bulk)
+    dt = 0.5 / (k_ * (3 * mu_ + 3 * abs(target_)))
+    context = f"homeostasis(target={target!r}, mu={mu!r}, bulk={bulk!r}, k={k!r})"
+    for _ in range(4000):
+        solid.umat = growth_mixed(mu_, bulk_, _growth_field(growth))
+        solve(fem, [solid], bounds, bulk_, context)
         sigma = solid.evaluate.cauchy_stress(field)[0, 0]
-        rate = k * (sigma - target)
+        rate = k_ * (sigma - target_)
+        if np.max(np.abs(rate)) < 1e-13 * k_ * mu_:
+            return float(np.mean(growth))
         growth = growth * np.exp(rate * dt)  # exact over the step for a frozen stress
-        if np.max(np.abs(rate)) < 1e-13:
-            break
-    return float(np.mean(growth))
+    raise NotConverged(f"{context}: the growth did not settle within 4000 steps")
 
 
 def load_control(
@@ -237,16 +413,16 @@ def load_control(
     bulk: float,
     k: float = 1.0,
     time: float = 1.0,
-    steps: int = 10,
+    steps: int = 8,
     cells: Sequence[int] = (3, 2, 2),
 ) -> tuple[float, float]:
     """The Cauchy growth law under a prescribed end stress: the block's length L(T)/L(0) (1.50c).
 
-    The body is in the mixed (u, p, J̄) form, so that growth that differs between quadrature points
-    is resisted at the scale of µ, not K (the staggered update is then stable at steps of 1/(kµ)).
     The end x = 2 carries a follower pressure −σ (a Cauchy traction σ per current area); the law
-    ġ = k(σ_xx − t*) g is integrated at the quadrature points, staggered with equilibrium, and the
-    block's current length is measured from the FE displacements.
+    ġ = k(σ_xx − t*) g is integrated at the quadrature points by Heun's method (explicit,
+    second order, which knows nothing of the exponential), staggered with equilibrium, and the
+    block's current length is measured from the FE displacements. The body is in the mixed
+    (u, p, J̄) form, so that growth that differs between points is resisted at the scale of µ.
 
     Parameters
     ----------
@@ -255,13 +431,13 @@ def load_control(
     target : float
         Homeostatic stress t*.
     mu, bulk : float
-        Moduli, bulk >= 100 mu.
+        Moduli, 100 mu <= bulk <= 1e8 mu.
     k : float
         Growth rate constant, > 0.
     time : float
         The end time T, in units of 1/(k µ), > 0.
     steps : int
-        Growth steps, >= 1.
+        Time steps, >= 1.
     cells : three ints
         Mesh points per direction, each >= 2.
 
@@ -271,28 +447,34 @@ def load_control(
         L(T)/L(0), against g(T)/g₀ of (1.50c); and the FE stress σ_xx at T, against σ.
     """
     fem = felupe()
-    if not (isinstance(steps, int) and steps >= 1):
-        raise ValueError(f"steps must be an integer >= 1, got {steps!r}")
-    if not (math.isfinite(time) and time > 0):
-        raise ValueError(f"time must be a positive number, got {time!r}")
+    load_ = real_number("load", load)
+    target_, mu_, bulk_, k_ = _law_inputs(target, mu, bulk, k)
+    time_ = _positive("time", time)
+    steps_ = count("steps", steps, 1)
     mesh, field, bounds = _block(fem, cells, walls=False, mixed=True)
     end = fem.RegionHexahedronBoundary(mesh, only_surface=True, mask=np.isclose(mesh.points[:, 0], LENGTH))
     boundary = fem.FieldContainer([fem.Field(end, dim=3)])
     boundary.link(field)
-    pressure = fem.SolidBodyPressure(boundary, pressure=-float(load))
-    solid = fem.SolidBody(growth_mixed(mu, bulk, np.eye(3)), field)
+    pressure = fem.SolidBodyPressure(boundary, pressure=-load_)
+    solid = fem.SolidBody(growth_mixed(mu_, bulk_, np.eye(3)), field)
     tip = np.isclose(mesh.points[:, 0], LENGTH)
+    dt = time_ / (k_ * mu_) / steps_
+    context = f"load_control(load={load!r}, target={target!r}, mu={mu!r}, bulk={bulk!r}, time={time!r})"
+
+    def rate(growth: np.ndarray) -> np.ndarray:
+        """ġ at the quadrature points, from the equilibrium of the body grown by ``growth``."""
+        solid.umat = growth_mixed(mu_, bulk_, _growth_field(growth))
+        solve(fem, [solid, pressure], bounds, bulk_, context)
+        return k_ * (solid.evaluate.cauchy_stress(field)[0, 0] - target_) * growth
+
     growth = np.ones(field[0].region.dV.shape)
-    dt = time / (k * mu) / steps
-
-    def length() -> float:
-        return LENGTH + float(np.mean(field[0].values[tip, 0]))
-
-    solve(fem, [solid, pressure], bounds, bulk)
-    start = length()
-    for _ in range(steps):
-        sigma = solid.evaluate.cauchy_stress(field)[0, 0]
-        growth = growth * np.exp(k * (sigma - target) * dt)
-        solid.umat = growth_mixed(mu, bulk, _growth_field(growth))
-        solve(fem, [solid, pressure], bounds, bulk)
-    return length() / start, _axial_stress(fem, solid, field)
+    slope = rate(growth)
+    start = LENGTH + float(np.mean(field[0].values[tip, 0]))
+    for _ in range(steps_):
+        predicted = growth + dt * slope
+        if np.any(predicted <= 0):
+            raise ValueError(f"{context}: the growth would resorb to zero in one step; take more steps")
+        growth = growth + dt / 2 * (slope + rate(predicted))
+        slope = rate(growth)
+    length = LENGTH + float(np.mean(field[0].values[tip, 0]))
+    return length / start, _axial_stress(solid, field)

@@ -31,6 +31,12 @@ __all__ = [
 
 #: the least ratio K/µ accepted: below it the body is not nearly incompressible
 MIN_BULK_RATIO = 100.0
+#: the largest ratio K/µ accepted: above it Newton's residual cannot be resolved in double precision
+MAX_BULK_RATIO = 1e8
+
+
+class NotConverged(ValueError):
+    """felupe's Newton solver did not converge for these inputs (the message names them)."""
 
 
 class FEMissing(ImportError):
@@ -48,12 +54,30 @@ def felupe() -> Any:
 
 def _bulk(mu: float, bulk: Any) -> float:
     value = _positive("bulk", bulk)
-    if value < MIN_BULK_RATIO * mu:
+    if not MIN_BULK_RATIO * mu <= value <= MAX_BULK_RATIO * mu:
         raise ValueError(
-            f"bulk must be at least {MIN_BULK_RATIO:g} mu (nearly incompressible), got bulk={bulk!r}, "
-            f"mu={mu!r}"
+            f"bulk must be at least {MIN_BULK_RATIO:g} mu (nearly incompressible) and at most "
+            f"{MAX_BULK_RATIO:g} mu (Newton's residual in double precision), got bulk={bulk!r}, mu={mu!r}"
         )
     return value
+
+
+def real_number(name: str, value: Any) -> float:
+    """``value`` as a finite real float, or a ValueError naming ``name``."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"{name} must be a finite real number, got {value!r}") from error
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
+    return number
+
+
+def count(name: str, value: Any, least: int) -> int:
+    """``value`` as an integer >= ``least`` (not a bool), or a ValueError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+        raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
+    return int(value)
 
 
 def growth_tensor(growth: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -74,6 +98,8 @@ def growth_tensor(growth: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ValueError
         For a wrong shape, a non-finite entry, a diagonal G with an entry <= 0, or det G <= 0.
     """
+    if np.iscomplexobj(growth):
+        raise ValueError("growth must be a real tensor, got complex entries")
     try:
         G = np.asarray(growth, dtype=float)
     except (TypeError, ValueError) as error:
@@ -170,7 +196,12 @@ def growth_mixed(mu: Any, bulk: float, growth: Any) -> Any:
     felupe.NearlyIncompressible
     """
     fem = felupe()
-    moduli = np.asarray(mu, dtype=float)
+    try:
+        moduli = np.asarray(mu, dtype=float)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"mu must be positive numbers (a scalar or 1×cells), got {mu!r}") from error
+    if moduli.ndim not in (0, 2) or (moduli.ndim == 2 and moduli.shape[0] != 1):
+        raise ValueError(f"mu must be a scalar or an array of shape 1×cells, got shape {moduli.shape}")
     if moduli.size == 0 or not np.all(np.isfinite(moduli)) or np.any(moduli <= 0):
         raise ValueError(f"mu must be positive numbers, got {mu!r}")
     bulk_ = _bulk(float(np.max(moduli)), bulk)
@@ -223,6 +254,12 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
     from ..symbols import I1, I2
 
     numeric_uniaxial(W)  # validates W: a strain energy in I1, I2 with numeric constants
+    unsupported = sorted({type(f).__name__ for f in W.atoms(sp.Function)} - set(_TENSORTRAX))
+    if unsupported:
+        raise ValueError(
+            f"W may use only {', '.join(_TENSORTRAX)} in an FE material (tensortrax differentiates "
+            f"these); it uses {', '.join(unsupported)}"
+        )
     mu = _shear_modulus(W)
     if not (math.isfinite(mu) and mu > 0):
         raise ValueError(f"W must have a positive shear modulus 2 (W1 + W2) at I1 = I2 = 3, got {mu!r}")
@@ -231,12 +268,6 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
         import tensortrax.math as tm
     except ImportError as error:  # pragma: no cover - tensortrax comes with the fe extra
         raise FEMissing('any W needs tensortrax: pip install -e ".[fe]"') from error
-    unsupported = sorted({type(f).__name__ for f in W.atoms(sp.Function)} - set(_TENSORTRAX))
-    if unsupported:
-        raise ValueError(
-            f"W may use only {', '.join(_TENSORTRAX)} in an FE material (tensortrax differentiates "
-            f"these); it uses {', '.join(unsupported)}"
-        )
     modules = [{name: getattr(tm, name) for name in _TENSORTRAX}, "math"]
     energy: Callable[..., Any] = sp.lambdify((I1, I2), W, modules=modules)
 
@@ -244,7 +275,10 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
         J = tm.linalg.det(C) ** 0.5
         first = tm.trace(C)
         second = (first**2 - tm.trace(C @ C)) / 2
-        return energy(J ** (-2 / 3) * first, J ** (-4 / 3) * second) + bulk_ / 2 * (J - 1) ** 2
+        # outside W's domain (past a locking stretch) the value is nan, reported by the caller's check
+        # of the solution; tensortrax may evaluate this in worker threads, so the state is set here
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return energy(J ** (-2 / 3) * first, J ** (-4 / 3) * second) + bulk_ / 2 * (J - 1) ** 2
 
     return fem.Hyperelastic(density)
 
@@ -292,3 +326,21 @@ def small_strain_material(E: float, nu: float, growth: Any) -> Any:
         return [elastic.hessian(x)[0]]
 
     return fem.Material(stress, elasticity)
+
+
+def energy_values(W: sp.Expr) -> Callable[[np.ndarray], np.ndarray]:
+    """W(Ī1, Ī2) evaluated at deformation gradients F (3×3×…), in numpy: for checking that a
+    solution stays inside W's domain (a Gent or log energy is finite only below its locking limit)."""
+    from ..symbols import I1, I2
+
+    energy = sp.lambdify((I1, I2), W, "numpy")
+
+    def values(F: np.ndarray) -> np.ndarray:
+        C = np.einsum("kI...,kJ...->IJ...", F, F)
+        J = np.sqrt(np.linalg.det(np.moveaxis(C, (0, 1), (-2, -1))))
+        first = np.einsum("ii...->...", C)
+        second = (first**2 - np.einsum("ij...,ji...->...", C, C)) / 2
+        with np.errstate(all="ignore"):
+            return np.asarray(energy(J ** (-2 / 3) * first, J ** (-4 / 3) * second), dtype=complex)
+
+    return values

@@ -34,7 +34,8 @@ class Benchmark:
         The observed order in h; nan where the error does not depend on h (a homogeneous
         solution, which the elements represent exactly: mesh-exact).
     variable : str
-        What ``study`` varies: ``"1/K"``, or ``"t"`` for a small-strain limit (error against t).
+        What ``study`` varies: ``"1/K"``; ``"t"`` for a small-strain limit (error against t); ``"Δt"``
+        for a time integration whose error is neither K's nor h's.
     """
 
     name: str

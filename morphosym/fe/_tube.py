@@ -21,7 +21,7 @@ import numpy as np
 
 from .._numeric import positive_number as _positive
 from ._block import solve
-from ._engine import felupe, growth_mixed
+from ._engine import NotConverged, count, felupe, growth_mixed
 
 __all__ = ["RingSolution", "ring"]
 
@@ -91,6 +91,17 @@ def _direction(points: np.ndarray, current: np.ndarray, angle: float) -> tuple[f
     return float(np.arctan2(direction[1], direction[0])), float(singular[1] / singular[0])
 
 
+def _bounds(fem: Any, field: Any, points: np.ndarray, A: float, opened: bool) -> dict[str, Any]:
+    on_axis = np.isclose(points[:, 1], 0.0) & (points[:, 0] > 0)
+    bounds = {"symmetry": fem.Boundary(field[0], mask=on_axis, skip=(1, 0))}
+    if opened:  # the cut face is free: only the translation along the axis is left to fix
+        pin = on_axis & np.isclose(points[:, 0], A)
+        bounds["pin"] = fem.Boundary(field[0], mask=pin, skip=(0, 1))
+    else:
+        bounds["edge"] = fem.Boundary(field[0], mask=np.isclose(points[:, 0], 0.0), skip=(0, 1))
+    return bounds
+
+
 def ring(
     A: float,
     H: float,
@@ -122,7 +133,7 @@ def ring(
     opened : bool
         The intact quarter ring (False) or the half ring cut at Θ = π (True).
     increments : int
-        Growth increments from G = 1, >= 1.
+        Growth increments from G = 1, >= 1; doubled (to 64) where felupe's Newton fails.
 
     Returns
     -------
@@ -134,14 +145,11 @@ def ring(
         raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
     grown = {"inner": _triple("inner", inner), "outer": _triple("outer", outer)}
     moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
-    if not (isinstance(radial, int) and radial >= 2):
-        raise ValueError(f"radial must be an integer >= 2 (cells across the wall), got {radial!r}")
-    if not (isinstance(increments, int) and increments >= 1):
-        raise ValueError(f"increments must be an integer >= 1, got {increments!r}")
+    radial = count("radial", radial, 2)
+    increments = count("increments", increments, 1)
     span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
     mesh = _mesh(fem, A_, H_, B_, radial, angular, span)
     region = fem.RegionQuad(mesh)
-    field = fem.FieldsMixed(region, n=3, planestrain=True)
     X = fem.Field(region, dim=2, values=mesh.points).interpolate()
     R = np.hypot(X[0], X[1])
     c, s = X[0] / R, X[1] / R
@@ -149,13 +157,7 @@ def ring(
     in_inner = np.broadcast_to(centre < H_, R.shape)
     mu = np.where(centre < H_, moduli[0], moduli[1])[None, :]
     points = mesh.points
-    on_axis = np.isclose(points[:, 1], 0.0) & (points[:, 0] > 0)
-    bounds = {"symmetry": fem.Boundary(field[0], mask=on_axis, skip=(1, 0))}
-    if opened:  # the cut face is free: only the translation along the axis is left to fix
-        pin = on_axis & np.isclose(points[:, 0], A_)
-        bounds["pin"] = fem.Boundary(field[0], mask=pin, skip=(0, 1))
-    else:
-        bounds["edge"] = fem.Boundary(field[0], mask=np.isclose(points[:, 0], 0.0), skip=(0, 1))
+    growth_mixed(mu, bulk, np.eye(3))  # validates bulk before any work
 
     def growth(fraction: float) -> np.ndarray:
         def part(i: int) -> np.ndarray:
@@ -171,10 +173,20 @@ def ring(
         G[2, 2] = g_z
         return G
 
-    solid = fem.SolidBody(growth_mixed(mu, bulk, np.eye(3)), field)
-    for fraction in np.linspace(0.0, 1.0, increments + 1)[1:]:
-        solid.umat = growth_mixed(mu, bulk, growth(fraction))
-        solve(fem, [solid], bounds, bulk)
+    context = f"ring(A={A!r}, H={H!r}, B={B!r}, inner={inner!r}, outer={outer!r}, opened={opened!r})"
+    while True:  # growth stepped in increments, halved where Newton fails, down to 1/64
+        field = fem.FieldsMixed(region, n=3, planestrain=True)
+        bounds = _bounds(fem, field, points, A_, opened)
+        solid = fem.SolidBody(growth_mixed(mu, bulk, np.eye(3)), field)
+        try:
+            for fraction in np.linspace(0.0, 1.0, increments + 1)[1:]:
+                solid.umat = growth_mixed(mu, bulk, growth(fraction))
+                solve(fem, [solid], bounds, float(bulk), context)
+            break
+        except NotConverged:
+            if increments >= 64:
+                raise
+            increments *= 2
     sigma = solid.evaluate.cauchy_stress(field)
     x = X + field[0].interpolate()[:2]
     r = np.hypot(x[0], x[1])
