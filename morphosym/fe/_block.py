@@ -287,7 +287,8 @@ def affine_growth(
     Returns
     -------
     (float, float)
-        The largest absolute stress component, and the largest |F − G| over the quadrature points.
+        The largest absolute stress component, and the largest absolute entry of F − G over the
+        quadrature points.
     """
     fem = felupe()
     G, _, _ = growth_tensor(growth)
@@ -363,8 +364,8 @@ def homeostasis(
 
     In the mixed (u, p, J̄) form: in a displacement form, growth that differs between quadrature
     points meets the bulk modulus, and the staggered update would need steps of 1/(kK). The step
-    is 0.5/(k(3µ + 3|t*|)), below the stability limit of the explicit update (the stiffness
-    µ(2α² + 1/α) of the law is at most about 3µ + 3|t*| near the steady state); g∞ does not depend
+    is 0.5/(k(3µ + 3 abs(t*))), below the stability limit of the explicit update (the stiffness
+    µ(2α² + 1/α) of the law is at most about 3µ + 3 abs(t*) near the steady state); g∞ does not depend
     on k.
 
     Parameters
@@ -386,7 +387,7 @@ def homeostasis(
     Raises
     ------
     NotConverged
-        If the growth has not settled (|ġ| < 1e-13 k µ) within 4000 steps.
+        If the growth has not settled (the rate ġ below 1e-13 k µ everywhere) within 4000 steps.
     """
     fem = felupe()
     target_, mu_, bulk_, k_ = _law_inputs(target, mu, bulk, k)

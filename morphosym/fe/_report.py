@@ -40,7 +40,7 @@ PARAGRAPHS = (
     r"symmetry conditions (residual stress), or a half ring cut at $\Theta = \pi$ (opening angle, read "
     r"off the material line $\Theta = \pi/2$, where the cut's end effect has decayed); its error falls as "
     "$h^2$, and its $K$ study is the change of the FE value per decade of $K$ on one mesh. "
-    "`morphosym fe` runs the benchmarks, `benchmarks/fe_mesh` refines the tube to 64 cells across the "
+    "`morphosym fe` runs the benchmarks, `benchmarks/fe-mesh` refines the tube to 64 cells across the "
     "wall, and `morphosym reference LABEL --grid ...` writes any closed form's values for such a test.",
 )
 
