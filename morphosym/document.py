@@ -288,7 +288,13 @@ def _step_lines(d: Derivation, checks: dict[int, StepCheck]) -> list[str]:
 _FULL_WIDTH = frozenset({"1.3", "1.5"})
 
 
-def _entry(d: Derivation, verification: Verification, figure: Any) -> str:
+def figures_after(label: str) -> list[tuple[str, str]]:
+    """The figures drawn after the result ``label``: (name, caption) pairs, for the PDF and the web."""
+    spec = FIGURE_AFTER.get(label)
+    return [] if spec is None else [spec] if isinstance(spec[0], str) else list(spec)
+
+
+def _entry(d: Derivation, verification: Verification) -> str:
     checks = {c.index: c for c in d.verify_steps()}
     title = prose_latex(d.title, d.section, d.label)
     out = [
@@ -327,8 +333,7 @@ def _entry(d: Derivation, verification: Verification, figure: Any) -> str:
                 f"{status}."
             )
         out.append(r"\end{itemize}")
-    figures = [] if figure is None else [figure] if isinstance(figure[0], str) else list(figure)
-    for name, caption in figures:
+    for name, caption in figures_after(d.label):
         width = r"\linewidth" if name in _FULL_WIDTH else r"0.62\linewidth"  # one column: print at its size
         out += [
             r"\begin{figure}[ht]",
@@ -432,7 +437,7 @@ def derivations_tex(
             heading = f"{d.section} {prose_latex(SECTIONS.get(d.section, d.section))}"
             body += [f"\\subsection*{{{heading}}}", f"\\addcontentsline{{toc}}{{subsection}}{{{heading}}}"]
             current_sub = d.section
-        body.append(_entry(d, verifications[d.label], FIGURE_AFTER.get(d.label)))
+        body.append(_entry(d, verifications[d.label]))
     body.append(_fe_section())
     body.append(_errata_section(records))
     source = template or _TEMPLATE

@@ -54,7 +54,7 @@ def anchor(label: str) -> str:
 
 def _page_of(d: Derivation) -> str:
     top = ".".join(d.section.split(".")[:2])
-    return _PAGES.get(top, "other")
+    return _PAGES.get(top, "other-results")
 
 
 def _math(tex: str) -> str:
@@ -111,15 +111,6 @@ def _record(d: Derivation, outcome: Any) -> str:
     return "\n".join(lines)
 
 
-def _figures_after() -> dict[str, list[tuple[str, str]]]:
-    from .document import FIGURE_AFTER
-
-    out: dict[str, list[tuple[str, str]]] = {}
-    for label, spec in FIGURE_AFTER.items():
-        out[label] = [spec] if isinstance(spec[0], str) else list(spec)
-    return out
-
-
 def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str], None] = print) -> Path:
     """Write the Sphinx source tree of the web book into ``out`` (1.1–1.65, T.1–T.8).
 
@@ -137,7 +128,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
     Path
         ``out``.
     """
-    from .document import SECTIONS
+    from .document import SECTIONS, figures_after
     from .figures import FE_FIGURES, FIGURES, write_figure
 
     if out.exists():
@@ -157,21 +148,22 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
             continue
         progress(f"drawing figure {name}")
         write_figure(name, figures)
-    after = _figures_after()
     pages: dict[str, list[str]] = {name: [] for name in _PAGES.values()}
     titles = {
         "growing-rods": "Growing rods (§1.2)",
         "three-dimensional-theory": "The three-dimensional theory (§1.3)",
         "growing-tube": "The growing tube (§1.4, morphosym's addition)",
+        "other-results": "Other results",  # a section outside 1.2–1.4, should the registry grow one
     }
     current: dict[str, str] = {}
     for d in chapter:
         page = _page_of(d)
+        pages.setdefault(page, [])
         if current.get(page) != d.section:
             current[page] = d.section
             pages[page].append(f"## {d.section} {prose_markdown(SECTIONS.get(d.section, d.section))}\n")
         pages[page].append(_record(d, outcomes[d.label]))
-        for name, caption in after.get(d.label, ()):
+        for name, caption in figures_after(d.label):
             pages[page].append(
                 f"```{{figure}} figures/fig-{name}.png\n:width: 90%\n\n{prose_markdown(caption)}.\n```\n"
             )
@@ -237,6 +229,8 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
         ]
     (out / "api.md").write_text("\n".join(api), encoding="utf-8")
     index = (_ROOT / "docs" / "index.md").read_text(encoding="utf-8")
+    if "other-results" in pages:  # a page for sections outside 1.2–1.4, listed with the chapter
+        index = index.replace("verifying-fe-codes\n```", "verifying-fe-codes\nother-results\n```", 1)
     (out / "index.md").write_text(index, encoding="utf-8")
     return out
 

@@ -331,3 +331,11 @@ def test_walls_stress_of_a_float_energy_is_exactly_zero_at_the_start() -> None:
     from morphosym.constitutive import parse_energy
 
     assert rod.walls_stress(0.0, parse_energy("0.3*(I1 - 3) + 0.2*(I2 - 3)")) == 0.0
+
+
+def test_walls_stress_of_a_w_past_its_locking_stretch_is_refused() -> None:
+    from morphosym import constitutive
+
+    assert rod.walls_stress(0.5, constitutive.gent(1.0, 20.0)) < 0  # inside Gent's domain: a stress
+    with pytest.raises(ValueError, match="outside the domain of W"):
+        rod.walls_stress(0.5, constitutive.gent(1.0, 0.3))  # I1 − 3 > Jm: W is not real there

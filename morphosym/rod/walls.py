@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cache
 from typing import Any
 
 import mpmath
@@ -790,6 +791,14 @@ def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> An
             )
         time = _TIME.validate(t)
         stress = _walls_energy_stress(law)
+        energy = _walls_energy_path(law)
+        with np.errstate(all="ignore"):
+            values = np.asarray(energy(1.0 / (1.0 + time)), dtype=complex)
+        if not (np.all(np.isfinite(values)) and np.all(values.imag == 0)):
+            raise ValueError(
+                "parameter 't' takes the rod outside the domain of W (W is not finite and real at "
+                "α = 1/(1 + t), e.g. past a locking stretch); choose a smaller t"
+            )
         out = np.asarray(stress(time), dtype=float) + 0.0
         return float(out) if time.ndim == 0 else out
     if not isinstance(law, str) or law not in LAWS:
@@ -814,6 +823,15 @@ def _numeric_law(W: sp.Basic) -> sp.Expr:
     return numeric_uniaxial(W)[0]
 
 
+@cache
+def _walls_energy_path(W: sp.Basic) -> Callable[[Any], Any]:
+    """W along the uniaxial path, as a function of α: for the domain check of :func:`walls_stress`."""
+    from ..constitutive import numeric_uniaxial
+
+    return sp.lambdify(alpha, numeric_uniaxial(W)[1], "numpy")
+
+
+@cache
 def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
     # float constants as exact rationals, so that the factor t of σ(t) survives: σ(0) = 0 exactly
     _, stress = _walls_sigma(sp.nsimplify(_numeric_law(W), rational=True))
