@@ -340,9 +340,13 @@ def cmd_fe(args: argparse.Namespace) -> int:
     if unknown:
         raise UsageError(f"unknown FE benchmark {unknown[0]!r}; choose one of {', '.join(fe.BENCHMARKS)}")
     rows = []
+    failed = []
     for name in names:
         print(f"morphosym fe: {name}", file=sys.stderr)
-        rows.append(fe.run_benchmark(name).row())
+        outcome = fe.run_benchmark(name)
+        rows.append(outcome.row())
+        if not outcome.passed:
+            failed.append(name)
     header = (
         "benchmark",
         "record",
@@ -351,8 +355,12 @@ def cmd_fe(args: argparse.Namespace) -> int:
         "closed form",
         "rel. error",
         "observed orders",
+        "verdict",
     )
     OUT.line(_table(rows, header))
+    if failed:
+        print(f"morphosym fe: beyond its tolerance: {', '.join(failed)}", file=sys.stderr)
+        return EXIT_FAILED
     return EXIT_OK
 
 

@@ -48,7 +48,7 @@ def test_a_failed_newton_is_a_clear_error_not_a_traceback_from_felupe(monkeypatc
     def fail(self, **_):
         raise NewtonConvergenceError("Maximum number of iterations reached (not converged).")
 
-    monkeypatch.setattr(felupe.Job, "evaluate", fail)
+    monkeypatch.setattr(felupe.Job, "evaluate", fail)  # every re-stepped try fails too
     with pytest.raises(fe.NotConverged, match=r"walls_stress\(g=1.5.*did not converge"):
         fe.walls_stress(1.5, 1.0, 1e4, cells=(2, 2, 2))
 
@@ -151,7 +151,7 @@ def test_the_grown_ring_in_plane_strain_matches_the_bilayer_and_converges_in_h()
         errors.append(np.max(np.abs(ring.hoop - hoop)) / scale)
         assert np.max(np.abs(ring.radial - radial_stress)) / scale < 2 * errors[-1]
         assert np.max(np.abs(ring.axial - axial)) / scale < 2 * errors[-1]
-        assert abs(ring.a / closed.a - 1) < 1e-3 and ring.kappa == pytest.approx(1.0)
+        assert abs(ring.a / closed.a - 1) < 1e-3
         inner.append(ring.a)
     assert errors[1] < 5e-3
     assert 3.0 < errors[0] / errors[1] < 5.0  # second order in h
@@ -181,12 +181,58 @@ def test_a_w_past_its_locking_stretch_is_refused() -> None:
         fe.walls_energy(constitutive.gent(1.0, 0.3), 1.5, 1e4, cells=(2, 2, 2))
 
 
+def test_moduli_in_pascals_give_the_same_relative_answer() -> None:
+    # felupe's residual is relative: Newton's tolerance follows K/µ, not K (a tissue's µ of 1 MPa)
+    closed = rod.walls_stress(0.5, "neo-hookean", 1e6)
+    assert fe.walls_stress(1.5, 1e6, 1e10, cells=(3, 2, 2)) == pytest.approx(closed, rel=1e-5)
+    W = constitutive.mooney_rivlin(4e5, 1e5)
+    assert fe.walls_energy(W, 1.5, 1e10, cells=(3, 2, 2)) == pytest.approx(rod.walls_stress(0.5, W), rel=1e-5)
+    assert fe.free_stress(1.3, 1e6, 1e10, cells=(2, 2, 2)) < 1e-9 * 1e6
+
+
+def test_a_stress_near_the_bulk_modulus_is_refused() -> None:
+    with pytest.raises(ValueError, match="not nearly incompressible"):
+        fe.walls_stress(0.01, 1.0, 1e3, cells=(2, 2, 2))  # α = 100: σ = µ(α² − 1/α) ≈ 1e4 µ > K/100
+
+
+def test_a_thin_outer_layer_keeps_its_cells() -> None:
+    ring = fe.ring(0.5, 0.95, 1.0, (1.0, 1.1, 1.0), (1.0, 1.0, 1.0), radial=2, bulk=1e4)
+    closed = tube.bilayer(0.5, 0.95, 1.0, (1.0, 1.1, 1.0), (1.0, 1.0, 1.0))
+    assert abs(ring.a / closed.a - 1) < 1e-2 and ring.size == pytest.approx(0.45)  # the inner cell: 0.45
+
+
+def test_the_published_benchmarks_compare_with_the_registry_and_pass() -> None:
+    # the table of `morphosym fe` and the document: its closed forms recomputed here, independently
+    W = constitutive.mooney_rivlin(0.4, 0.1)
+    expected = {
+        "walls-hooke": chapter["1.18"].twin(t=1e-4, E=3.0),
+        "walls-neo-hookean": rod.walls_stress(0.5, "neo-hookean", 1.0),
+        "walls-mooney-rivlin": rod.walls_stress(0.5, W),
+        "homeostasis": chapter["1.50a"].twin(**{"lambda": 1.0}, sigma_star=-0.3, mu=1.0),
+        "load-control": chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=0.5, sigma_star=0.2, t=1.0),
+        "tube-opening": _tube().opening_angle(),
+    }
+    for name in fe.BENCHMARKS:
+        b = fe.run_benchmark(name)
+        assert b.passed, (name, b.error, b.tolerance)
+        assert b.tolerance == fe.TOLERANCES[name] < 1e-2
+        if name in expected:
+            assert b.closed == pytest.approx(float(expected[name]), rel=1e-12), name
+        assert abs(b.fe - b.closed) <= b.tolerance * max(1.0, abs(b.closed)) * 1.0000001
+
+
 def test_observed_order_and_the_cache_round_trip() -> None:
     assert fe.observed_order([(1e3, 1e-4), (1e4, 1e-5), (1e5, 1e-6)], inverse=True) == pytest.approx(1.0)
     assert fe.observed_order([(0.1, 4e-2), (0.05, 1e-2)]) == pytest.approx(2.0)
     assert np.isnan(fe.observed_order([(1.0, 1e-17), (2.0, 1e-17)]))
-    b = fe.Benchmark("x", "1.19", "q", 1.0, 1.0, 0.0, ((1e3, 1e-4),), 1.0, ((0.5, 1e-3),), 2.0)
-    assert fe.Benchmark.from_dict(b.as_dict()) == b
+    assert np.isnan(fe.observed_order([(1.0, 1e-3), (1.0, 2e-3)]))  # one parameter: no slope
+    with pytest.raises(ValueError, match="finite"):
+        fe.observed_order([(1.0, float("nan")), (2.0, 1e-3)])
+    b = fe.Benchmark(
+        "x", "1.19", "q", 1.0, 1.0, 0.0, ((1e3, 1e-4),), 1.0, ((0.5, 1e-3),), 2.0, tolerance=1e-3
+    )
+    assert fe.Benchmark.from_dict(b.as_dict()) == b and b.passed
+    assert not fe.Benchmark("x", "1.19", "q", 1.0, 1.0, 1e-2, (), 1.0, tolerance=1e-3).passed
     assert b.order_text() == "1.00 in 1/K; 2.00 in h"
 
 
@@ -239,6 +285,13 @@ def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
         (lambda: fe.walls_hooke(-1.5, 1.0), "t must be > -1"),
         (lambda: fe.free_growth(np.array(fe.PATCH_GROWTH), 1.0, 1e4), "diagonal"),
         (lambda: fe.affine_growth(np.eye(3), 1.0, 1e4, cells=(2, 2, 2)), "interior nodes"),
+        (lambda: fe.growth_material(1.0, 1e4, 1e150 * np.eye(3)), "entries below 1e6"),
+        (lambda: fe.growth_material(1.0, 1e4, [[1, 0], [0, 1, 0], [0, 0, 1]]), "growth must be a finite"),
+        (lambda: fe.growth_material(1.0, 1e4, np.diag([1.0, np.nan, 1.0])), "non-finite entry"),
+        (lambda: fe.grow("neo", np.eye(3)), "elastic must be a felupe material"),
+        (lambda: fe.ring(0.5, 0.75, 1.0, (1, 1, 1), (1, 1, 1), opened="no"), "opened must be True or False"),
+        (lambda: fe.run_benchmark(["walls-hooke"]), "unknown FE benchmark"),
+        (lambda: fe.walls_stress(1.5, 1.0, 1e4, cells=(3.0, 2, 2)), "cells must be three integers"),
     ],
 )
 def test_bad_input_to_the_benchmarks_is_a_value_error_naming_it(call, message) -> None:
@@ -250,6 +303,7 @@ def test_the_fe_command_prints_the_table(capsys) -> None:
     assert main(["fe", "walls-neo-hookean"]) == 0
     out = capsys.readouterr().out
     assert "walls-neo-hookean" in out and "(1.19)" in out and "in 1/K" in out and "mesh-exact" in out
+    assert "passed (<= 1e-06)" in out
     assert main(["fe", "no-such-benchmark"]) == 2
 
 

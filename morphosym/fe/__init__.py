@@ -14,6 +14,7 @@ h. Install with ``pip install -e ".[fe]"``.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from collections.abc import Callable
@@ -49,6 +50,7 @@ from ._tube import RingSolution, ring
 
 __all__ = [
     "BENCHMARKS",
+    "TOLERANCES",
     "TUBE",
     "Benchmark",
     "FEMissing",
@@ -311,6 +313,21 @@ BENCHMARKS: dict[str, Callable[[], Benchmark]] = {
 }
 
 
+#: the largest error each benchmark accepts, from its convergence study (``benchmarks/fe-mesh``): about
+#: ten times the error observed at the finest mesh and largest K, or 2t and 3Δt² where those rule
+TOLERANCES: dict[str, float] = {
+    "free-growth": 1e-8,  # absolute, rounding: about 1e-16 K/µ
+    "patch-growth": 1e-12,  # absolute, rounding
+    "walls-hooke": 2e-4,  # the model difference t = 1e-4 itself, first order
+    "walls-neo-hookean": 1e-6,
+    "walls-mooney-rivlin": 1e-6,
+    "homeostasis": 1e-6,
+    "load-control": 2e-4,  # Heun at 8 steps: 6.8e-5
+    "tube-residual": 2e-3,  # 16 cells across the wall: 6.2e-4
+    "tube-opening": 4e-3,  # 16 cells across the wall: 1.1e-3
+}
+
+
 def _cache_file():  # a Path
     from .. import _cache
 
@@ -324,7 +341,6 @@ def _cache_file():  # a Path
     return _cache.folder() / f"fe-{_cache.key()}-{versions}.json"
 
 
-@cache
 def run_benchmark(name: str) -> Benchmark:
     """Run one FE benchmark and compare it with the registry's closed form (1.18–1.50c, T.3, T.7).
 
@@ -339,9 +355,15 @@ def run_benchmark(name: str) -> Benchmark:
     Returns
     -------
     Benchmark
+        With its tolerance from :data:`TOLERANCES` (``.passed``).
     """
-    if name not in BENCHMARKS:
+    if not isinstance(name, str) or name not in BENCHMARKS:
         raise ValueError(f"unknown FE benchmark {name!r}; choose one of {', '.join(BENCHMARKS)}")
+    return _run(name)
+
+
+@cache
+def _run(name: str) -> Benchmark:
     path = None
     stored: dict = {}
     try:
@@ -351,7 +373,7 @@ def run_benchmark(name: str) -> Benchmark:
         stored = {}
     if name in stored:
         return Benchmark.from_dict(stored[name])
-    outcome = BENCHMARKS[name]()
+    outcome = dataclasses.replace(BENCHMARKS[name](), tolerance=TOLERANCES[name])
     if path is not None:
         try:
             stored[name] = outcome.as_dict()

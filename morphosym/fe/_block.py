@@ -17,6 +17,7 @@ import sympy as sp
 
 from .._numeric import positive_number as _positive
 from ._engine import (
+    MIN_BULK_RATIO,
     NotConverged,
     count,
     energy_material,
@@ -27,6 +28,7 @@ from ._engine import (
     growth_mixed,
     growth_tensor,
     real_number,
+    shear_modulus,
     small_strain_material,
 )
 
@@ -45,6 +47,10 @@ LENGTH, WIDTH = 2.0, 0.5
 
 
 def _cells(cells: Sequence[int]) -> tuple[int, int, int]:
+    if isinstance(cells, (str, bytes)) or not all(
+        isinstance(n, (int, np.integer)) and not isinstance(n, bool) for n in cells
+    ):
+        raise ValueError(f"cells must be three integers >= 2 (a non-empty mesh), got {cells!r}")
     try:
         values = tuple(int(n) for n in cells)
     except (TypeError, ValueError) as error:
@@ -78,15 +84,18 @@ def _block(
     return mesh, field, bounds
 
 
-def solve(fem: Any, items: Sequence[Any], bounds: dict[str, Any], bulk: float, context: str = "") -> None:
-    """Newton to a tolerance above the rounding of the bulk term (about K·1e-16), then one more step.
+def solve(fem: Any, items: Sequence[Any], bounds: dict[str, Any], ratio: float, context: str = "") -> None:
+    """Newton to a tolerance above the rounding of the bulk term, then one more step.
+
+    felupe's residual norm is relative to the forces, so the rounding it can reach grows with the
+    ratio K/µ (about 1e-16 K/µ), not with K itself: ``ratio`` is K/µ (1 for a compressible material).
 
     Raises
     ------
     NotConverged
         A ValueError naming ``context`` (the call and its inputs) where felupe's Newton fails.
     """
-    tolerance = max(1e-10, 1e-12 * bulk)
+    tolerance = max(1e-10, 1e-12 * ratio)
     job = fem.Job(steps=[fem.Step(items=list(items), boundaries=bounds)])
     try:
         with np.errstate(all="ignore"):  # a failed iterate (J <= 0) is reported below, not warned
@@ -116,9 +125,21 @@ def _axial_stress(solid: Any, field: Any) -> float:
     return float(np.mean(solid.evaluate.cauchy_stress(field)[0, 0]))
 
 
+def incompressible_enough(solid: Any, field: Any, bulk: float, context: str) -> None:
+    """A ValueError where the stress reaches K/100: the body is then far from incompressible, and
+    the FE value no longer approximates the chapter's incompressible closed form."""
+    largest = float(np.max(np.abs(solid.evaluate.cauchy_stress(field))))
+    if largest > bulk / MIN_BULK_RATIO:
+        raise ValueError(
+            f"{context}: the stress reaches {largest:.3g}, more than bulk/{MIN_BULK_RATIO:g}: the body is "
+            "not nearly incompressible at this growth; raise bulk or take a smaller growth"
+        )
+
+
 def _grown_between_walls(
-    g: float, material: Callable[[np.ndarray], Any], bulk: float, cells: Sequence[int], context: str
+    g: float, material: Callable[[np.ndarray], Any], ratio: float, cells: Sequence[int], context: str
 ) -> tuple[float, Any, Any]:
+    """σ_xx (in units of µ) of the block grown by diag(g, 1, 1) between the walls; ``ratio`` = K/µ."""
     fem = felupe()
 
     def run(increments: int) -> tuple[float, Any, Any]:
@@ -126,7 +147,8 @@ def _grown_between_walls(
         solid = fem.SolidBody(material(np.eye(3)), field)
         for step in np.exp(np.linspace(0.0, np.log(g), increments + 1)[1:]):
             solid.umat = material(np.diag([step, 1.0, 1.0]))
-            solve(fem, [solid], bounds, bulk, context)
+            solve(fem, [solid], bounds, ratio, context)
+        incompressible_enough(solid, field, ratio, context)
         return _axial_stress(solid, field), solid, field
 
     return ramp(run, max(5, int(np.ceil(abs(np.log(g)) / np.log(1.1)))))  # at most 10 % per step
@@ -152,7 +174,11 @@ def walls_stress(g: float, mu: float, bulk: float, cells: Sequence[int] = (5, 3,
     g_ = _positive("g", g)
     growth_material(mu, bulk, np.eye(3))  # validates mu and bulk before any work
     context = f"walls_stress(g={g!r}, mu={mu!r}, bulk={bulk!r})"
-    return _grown_between_walls(g_, lambda G: growth_material(mu, bulk, G), float(bulk), cells, context)[0]
+    scale = float(mu)  # solved in units of µ (felupe's residual is scaled by forces of order µ)
+    ratio = float(bulk) / scale
+    return (
+        scale * _grown_between_walls(g_, lambda G: growth_material(1.0, ratio, G), ratio, cells, context)[0]
+    )
 
 
 def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3, 3)) -> float:
@@ -181,9 +207,12 @@ def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3
         energy's locking stretch): a stationary point of W's formula there is no elastic state.
     """
     g_ = _positive("g", g)
-    elastic = energy_material(W, bulk)
+    energy_material(W, bulk)  # validates W and bulk
     context = f"walls_energy(W={W}, g={g!r}, bulk={bulk!r})"
-    sigma, _, field = _grown_between_walls(g_, lambda G: grow(elastic, G), float(bulk), cells, context)
+    scale = shear_modulus(W)  # solved in units of W's shear modulus
+    ratio = float(bulk) / scale
+    elastic = energy_material(sp.nsimplify(1 / scale, rational=False) * W, ratio)
+    sigma, _, field = _grown_between_walls(g_, lambda G: grow(elastic, G), ratio, cells, context)
     F = field.extract()[0]
     A = np.einsum("iJ...,JK->iK...", F, np.diag([1 / g_, 1.0, 1.0]))
     values = energy_values(W)(A)
@@ -192,7 +221,7 @@ def walls_energy(W: sp.Expr, g: float, bulk: float, cells: Sequence[int] = (5, 3
             f"{context}: the solution leaves the domain of W (W is not finite and real there, e.g. past "
             "a locking stretch); choose a smaller growth g"
         )
-    return sigma
+    return scale * sigma
 
 
 def walls_hooke(t: float, E: float, nu: float = 0.3, cells: Sequence[int] = (3, 2, 2)) -> float:
@@ -217,11 +246,12 @@ def walls_hooke(t: float, E: float, nu: float = 0.3, cells: Sequence[int] = (3, 
     t_ = real_number("t", t)
     if not t_ > -1:
         raise ValueError(f"t must be > -1 (a positive growth stretch 1 + t), got {t!r}")
+    small_strain_material(E, nu, np.eye(3))  # validates E and nu
     _, field, bounds = _block(fem, cells)
-    solid = fem.SolidBody(small_strain_material(E, nu, np.diag([1.0 + t_, 1.0, 1.0])), field)
+    solid = fem.SolidBody(small_strain_material(1.0, nu, np.diag([1.0 + t_, 1.0, 1.0])), field)  # units of E
     solve(fem, [solid], bounds, 1.0, f"walls_hooke(t={t!r}, E={E!r}, nu={nu!r})")
     # the small-strain stress itself (felupe's Cauchy stress would push it forward by F)
-    return float(np.mean(solid.evaluate.gradient(field)[0][0, 0]))
+    return float(E) * float(np.mean(solid.evaluate.gradient(field)[0][0, 0]))
 
 
 def free_growth(
@@ -253,15 +283,17 @@ def free_growth(
         )
     growth_material(mu, bulk, G)
     context = f"free_growth(growth={growth!r}, mu={mu!r}, bulk={bulk!r})"
+    scale = float(mu)  # solved in units of µ
+    ratio = float(bulk) / scale
 
     def run(increments: int) -> tuple[float, np.ndarray]:
         _, field, bounds = _block(fem, cells, walls=False)  # symmetry planes only: free to grow
-        solid = fem.SolidBody(growth_material(mu, bulk, np.eye(3)), field)
+        solid = fem.SolidBody(growth_material(1.0, ratio, np.eye(3)), field)
         for step in np.linspace(0.0, 1.0, increments + 1)[1:]:
-            solid.umat = growth_material(mu, bulk, np.eye(3) + step * (G - np.eye(3)))
-            solve(fem, [solid], bounds, float(bulk), context)
+            solid.umat = growth_material(1.0, ratio, np.eye(3) + step * (G - np.eye(3)))
+            solve(fem, [solid], bounds, ratio, context)
         F = field.extract()[0].mean(axis=(-2, -1))
-        return float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), F
+        return scale * float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), F
 
     return ramp(run, 10)
 
@@ -273,7 +305,8 @@ def affine_growth(
 
     The stress-free state F = G (A = 1) meets the boundary, so the FE solution must be F = G at every
     quadrature point, the interior nodes included, with no stress. With a G that is not symmetric
-    this tells F = AG from F = AGᵀ (and P = J_G ∂W/∂A G⁻ᵀ from ∂W/∂A G⁻¹).
+    this tells F = AG from F = AGᵀ. (It cannot test how P is pulled back, since ∂W/∂A = 0 there:
+    the tests check P and its tangent against finite differences of J_G W(F G⁻¹).)
 
     Parameters
     ----------
@@ -308,19 +341,21 @@ def affine_growth(
         | np.isclose(points[:, 2], WIDTH)
     )
     context = f"affine_growth(growth={growth!r}, mu={mu!r}, bulk={bulk!r})"
+    scale = float(mu)  # solved in units of µ
+    ratio = float(bulk) / scale
 
     def run(increments: int) -> tuple[float, float]:
         field = fem.FieldContainer([fem.Field(fem.RegionHexahedron(mesh), dim=3)])
         boundary = fem.Boundary(field[0], mask=surface)
-        solid = fem.SolidBody(growth_material(mu, bulk, np.eye(3)), field)
+        solid = fem.SolidBody(growth_material(1.0, ratio, np.eye(3)), field)
         for step in np.linspace(0.0, 1.0, increments + 1)[1:]:
             current = np.eye(3) + step * (G - np.eye(3))
             boundary.update(((points @ (current - np.eye(3)).T).ravel())[boundary.dof])
-            solid.umat = growth_material(mu, bulk, current)
-            solve(fem, [solid], {"surface": boundary}, float(bulk), context)
+            solid.umat = growth_material(1.0, ratio, current)
+            solve(fem, [solid], {"surface": boundary}, ratio, context)
         F = field.extract()[0]
         mismatch = float(np.max(np.abs(F - G.reshape(3, 3, 1, 1))))
-        return float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), mismatch
+        return scale * float(np.max(np.abs(solid.evaluate.cauchy_stress(field)))), mismatch
 
     return ramp(run, 10)
 
@@ -351,9 +386,10 @@ def _growth_field(g: np.ndarray) -> np.ndarray:
 
 
 def _law_inputs(target: Any, mu: Any, bulk: Any, k: Any) -> tuple[float, float, float, float]:
+    """The growth law's inputs validated and in units of µ (stresses /µ, rates kµ): t*, µ, K/µ, kµ."""
     target_, mu_, k_ = real_number("target", target), _positive("mu", mu), _positive("k", k)
     growth_mixed(mu_, bulk, np.eye(3))  # validates bulk
-    return target_, mu_, float(bulk), k_
+    return target_ / mu_, mu_, float(bulk) / mu_, k_ * mu_
 
 
 def homeostasis(
@@ -390,7 +426,8 @@ def homeostasis(
         If the growth has not settled (the rate ġ below 1e-13 k µ everywhere) within 4000 steps.
     """
     fem = felupe()
-    target_, mu_, bulk_, k_ = _law_inputs(target, mu, bulk, k)
+    target_, _, bulk_, k_ = _law_inputs(target, mu, bulk, k)  # units of µ: µ = 1
+    mu_ = 1.0
     _, field, bounds = _block(fem, cells, mixed=True)
     solid = fem.SolidBody(growth_mixed(mu_, bulk_, np.eye(3)), field)
     growth = np.ones(field[0].region.dV.shape)
@@ -398,7 +435,7 @@ def homeostasis(
     context = f"homeostasis(target={target!r}, mu={mu!r}, bulk={bulk!r}, k={k!r})"
     for _ in range(4000):
         solid.umat = growth_mixed(mu_, bulk_, _growth_field(growth))
-        solve(fem, [solid], bounds, bulk_, context)
+        solve(fem, [solid], bounds, bulk_ / mu_, context)
         sigma = solid.evaluate.cauchy_stress(field)[0, 0]
         rate = k_ * (sigma - target_)
         if np.max(np.abs(rate)) < 1e-13 * k_ * mu_:
@@ -448,8 +485,8 @@ def load_control(
         L(T)/L(0), against g(T)/g₀ of (1.50c); and the FE stress σ_xx at T, against σ.
     """
     fem = felupe()
-    load_ = real_number("load", load)
-    target_, mu_, bulk_, k_ = _law_inputs(target, mu, bulk, k)
+    target_, scale, bulk_, k_ = _law_inputs(target, mu, bulk, k)  # units of µ: µ = 1
+    load_, mu_ = real_number("load", load) / scale, 1.0
     time_ = _positive("time", time)
     steps_ = count("steps", steps, 1)
     mesh, field, bounds = _block(fem, cells, walls=False, mixed=True)
@@ -465,7 +502,7 @@ def load_control(
     def rate(growth: np.ndarray) -> np.ndarray:
         """ġ at the quadrature points, from the equilibrium of the body grown by ``growth``."""
         solid.umat = growth_mixed(mu_, bulk_, _growth_field(growth))
-        solve(fem, [solid, pressure], bounds, bulk_, context)
+        solve(fem, [solid, pressure], bounds, bulk_ / mu_, context)
         return k_ * (solid.evaluate.cauchy_stress(field)[0, 0] - target_) * growth
 
     growth = np.ones(field[0].region.dV.shape)
@@ -478,4 +515,4 @@ def load_control(
         growth = growth + dt / 2 * (slope + rate(predicted))
         slope = rate(growth)
     length = LENGTH + float(np.mean(field[0].values[tip, 0]))
-    return length / start, _axial_stress(solid, field)
+    return length / start, scale * _axial_stress(solid, field)

@@ -98,21 +98,30 @@ def growth_tensor(growth: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     ValueError
         For a wrong shape, a non-finite entry, a diagonal G with an entry <= 0, or det G <= 0.
     """
-    if np.iscomplexobj(growth):
-        raise ValueError("growth must be a real tensor, got complex entries")
     try:
-        G = np.asarray(growth, dtype=float)
+        raw = np.asarray(growth)
+        if np.iscomplexobj(raw):
+            raise ValueError("growth must be a real tensor, got complex entries")
+        G = np.asarray(raw, dtype=float)
     except (TypeError, ValueError) as error:
-        raise ValueError(f"growth must be a finite 3×3 tensor, got {growth!r}") from error
-    if G.shape[:2] != (3, 3) or G.ndim not in (2, 4) or not np.all(np.isfinite(G)):
+        if "complex" in str(error):
+            raise
+        raise ValueError(f"growth must be a finite 3×3 tensor of numbers, got {growth!r}") from error
+    if G.shape[:2] != (3, 3) or G.ndim not in (2, 4):
         raise ValueError(f"growth must be a finite 3×3 tensor (or 3×3×points×cells), got shape {G.shape}")
+    if not np.all(np.isfinite(G)):
+        raise ValueError("growth must be a finite 3×3 tensor, got a non-finite entry")
     diagonal = np.einsum("ii...->i...", G)
     if np.allclose(G, np.einsum("i...,ij->ij...", diagonal, np.eye(3))) and np.any(diagonal <= 0):
         raise ValueError(f"growth must have positive entries on its diagonal, got {diagonal.min()!r}")
+    if np.max(np.abs(G)) > 1e6:
+        raise ValueError("growth must have entries below 1e6 in size (floating point)")
     moved = np.moveaxis(G, (0, 1), (-2, -1))
     J_G = np.linalg.det(moved)
     if not np.all(J_G > 0):
         raise ValueError(f"growth must have det G > 0, got {float(np.min(J_G))!r}")
+    if np.min(J_G) < 1e-12:
+        raise ValueError(f"growth must have det G above 1e-12 (floating point), got {float(np.min(J_G))!r}")
     inverse = np.moveaxis(np.linalg.inv(moved), (-2, -1), (0, 1))
     return G, inverse, J_G
 
@@ -133,6 +142,8 @@ def grow(elastic: Any, growth: Any) -> Any:
         Evaluated on all cells at once (a per-point G is not split into chunks).
     """
     fem = felupe()
+    if not (callable(getattr(elastic, "gradient", None)) and callable(getattr(elastic, "hessian", None))):
+        raise ValueError(f"elastic must be a felupe material (with gradient and hessian), got {elastic!r}")
     _, inverse, J_G = growth_tensor(growth)
 
     def stress(x: list[Any], **_: Any) -> list[Any]:
@@ -223,7 +234,7 @@ def growth_mixed(mu: Any, bulk: float, growth: Any) -> Any:
 _TENSORTRAX = ("exp", "log", "sqrt")  # the functions of a W that tensortrax differentiates
 
 
-def _shear_modulus(W: sp.Expr) -> float:
+def shear_modulus(W: sp.Expr) -> float:
     """µ = 2 (W₁ + W₂) at the reference state, the small-strain shear modulus of W(I1, I2)."""
     from ..symbols import I1, I2
 
@@ -260,7 +271,7 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
             f"W may use only {', '.join(_TENSORTRAX)} in an FE material (tensortrax differentiates "
             f"these); it uses {', '.join(unsupported)}"
         )
-    mu = _shear_modulus(W)
+    mu = shear_modulus(W)
     if not (math.isfinite(mu) and mu > 0):
         raise ValueError(f"W must have a positive shear modulus 2 (W1 + W2) at I1 = I2 = 3, got {mu!r}")
     bulk_ = _bulk(mu, bulk)

@@ -113,6 +113,17 @@ def _markdown_number(parts: tuple[str, str]) -> str:
     return f"${mantissa} \\times 10^{{{exponent}}}$" if exponent else mantissa
 
 
+def _verdicts(benchmarks: Sequence[Benchmark]) -> str:
+    """Whether every error is within its tolerance, in the neutral markup (computed, not claimed)."""
+    failed = [b.name for b in benchmarks if not b.passed]
+    if failed:
+        return "Beyond its tolerance: " + ", ".join(f"`{name}`" for name in failed) + "."
+    return (
+        "Every error is within its tolerance, set from the convergence studies (about ten times the error "
+        "observed at the finest mesh and the largest $K$)."
+    )
+
+
 def latex_section(benchmarks: Sequence[Benchmark] | None) -> str:
     """The section for the PDF; ``None`` where felupe is not installed (the text says so)."""
     out = [
@@ -138,7 +149,10 @@ def latex_section(benchmarks: Sequence[Benchmark] | None) -> str:
         )
     table += [r"\end{tabular}", r"\end{center}"]
     compared = "; ".join(f"{_texttt(b.name)}, {prose_latex(b.quantity, '', b.label)}" for b in benchmarks)
-    out += ["\n".join(table), latex(_NOTE) + " What each compares: " + compared + "."]
+    out += [
+        "\n".join(table),
+        latex(_NOTE + " " + _verdicts(benchmarks)) + " What each compares: " + compared + ".",
+    ]
     for name, caption in FIGURES:
         out.append(
             "\n".join(
@@ -186,7 +200,7 @@ def markdown_page(benchmarks: Sequence[Benchmark] | None) -> str:
             *orders(b),
         )
         out.append("| " + " | ".join(cells) + " |")
-    out += ["", markdown(_NOTE), ""]
+    out += ["", markdown(_NOTE + " " + _verdicts(benchmarks)), ""]
     for name, caption in FIGURES:
         out += [f"```{{figure}} figures/fig-{name}.png\n:width: 90%\n\n{markdown(caption)}\n```", ""]
     return "\n".join(out)

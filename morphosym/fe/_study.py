@@ -33,6 +33,8 @@ class Benchmark:
     mesh_order : float
         The observed order in h; nan where the error does not depend on h (a homogeneous
         solution, which the elements represent exactly: mesh-exact).
+    tolerance : float
+        The largest error accepted, set from the convergence study (``passed`` compares).
     variable : str
         What ``study`` varies: ``"1/K"``; ``"t"`` for a small-strain limit (error against t); ``"Δt"``
         for a time integration whose error is neither K's nor h's.
@@ -49,6 +51,12 @@ class Benchmark:
     mesh: tuple[tuple[float, float], ...] = ()
     mesh_order: float = float("nan")
     variable: str = "1/K"
+    tolerance: float = float("inf")
+
+    @property
+    def passed(self) -> bool:
+        """Whether the error is within the tolerance that the convergence study supports."""
+        return bool(self.error <= self.tolerance)
 
     def order_text(self) -> str:
         """The observed orders in words."""
@@ -68,6 +76,7 @@ class Benchmark:
             f"{self.closed:.10g}",
             f"{self.error:.1e}",
             self.order_text(),
+            f"passed (<= {self.tolerance:.0e})" if self.passed else f"FAILED (> {self.tolerance:.0e})",
         )
 
     def as_dict(self) -> dict[str, object]:
@@ -84,6 +93,7 @@ class Benchmark:
             "mesh": [list(p) for p in self.mesh],
             "mesh_order": self.mesh_order,
             "variable": self.variable,
+            "tolerance": self.tolerance,
         }
 
     @classmethod
@@ -101,6 +111,7 @@ class Benchmark:
             mesh=tuple((float(a), float(b)) for a, b in data["mesh"]),
             mesh_order=float(data["mesh_order"]),
             variable=data["variable"],
+            tolerance=float(data["tolerance"]),
         )
 
 
@@ -119,6 +130,8 @@ def observed_order(pairs: Sequence[tuple[float, float]], inverse: bool = False) 
     float
         The observed order; nan with fewer than two errors above rounding.
     """
+    if any(not (math.isfinite(p) and math.isfinite(e)) for p, e in pairs):
+        raise ValueError(f"pairs must hold finite (parameter, error) values, got {list(pairs)!r}")
     usable = [(p, e) for p, e in pairs if e > ROUNDING and p > 0]
     if len(usable) < 2:
         return float("nan")
@@ -126,6 +139,8 @@ def observed_order(pairs: Sequence[tuple[float, float]], inverse: bool = False) 
     ys = [math.log(e) for _, e in usable]
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
     denominator = sum((x - mx) ** 2 for x in xs)
+    if denominator == 0:  # one parameter value only: no slope to observe
+        return float("nan")
     return sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / denominator
 
 

@@ -58,7 +58,7 @@ class RingSolution:
 
 
 def _mesh(fem: Any, A: float, H: float, B: float, radial: int, angular: int, span: float) -> Any:
-    inner = max(1, round(radial * (H - A) / (B - A)))
+    inner = min(max(1, round(radial * (H - A) / (B - A))), radial - 1)  # each layer at least one cell
     radii = np.concatenate([np.linspace(A, H, inner + 1), np.linspace(H, B, radial - inner + 1)[1:]])
     angles = np.linspace(0.0, span, angular + 1)
     R, T = np.meshgrid(radii, angles, indexing="ij")
@@ -146,6 +146,8 @@ def ring(
     grown = {"inner": _triple("inner", inner), "outer": _triple("outer", outer)}
     moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
     radial = count("radial", radial, 2)
+    if not isinstance(opened, (bool, np.bool_)):
+        raise ValueError(f"opened must be True or False, got {opened!r}")
     increments = count("increments", increments, 1)
     span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
     mesh = _mesh(fem, A_, H_, B_, radial, angular, span)
@@ -155,9 +157,11 @@ def ring(
     c, s = X[0] / R, X[1] / R
     centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
     in_inner = np.broadcast_to(centre < H_, R.shape)
-    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :]
+    scale = max(moduli)  # solved in units of the larger modulus
+    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :] / scale
     points = mesh.points
-    growth_mixed(mu, bulk, np.eye(3))  # validates bulk before any work
+    growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk before any work
+    ratio = float(bulk) / scale
 
     def growth(fraction: float) -> np.ndarray:
         def part(i: int) -> np.ndarray:
@@ -177,17 +181,17 @@ def ring(
     while True:  # growth stepped in increments, halved where Newton fails, down to 1/64
         field = fem.FieldsMixed(region, n=3, planestrain=True)
         bounds = _bounds(fem, field, points, A_, opened)
-        solid = fem.SolidBody(growth_mixed(mu, bulk, np.eye(3)), field)
+        solid = fem.SolidBody(growth_mixed(mu, ratio, np.eye(3)), field)
         try:
             for fraction in np.linspace(0.0, 1.0, increments + 1)[1:]:
-                solid.umat = growth_mixed(mu, bulk, growth(fraction))
-                solve(fem, [solid], bounds, float(bulk), context)
+                solid.umat = growth_mixed(mu, ratio, growth(fraction))
+                solve(fem, [solid], bounds, ratio, context)
             break
         except NotConverged:
             if increments >= 64:
                 raise
             increments *= 2
-    sigma = solid.evaluate.cauchy_stress(field)
+    sigma = scale * solid.evaluate.cauchy_stress(field)
     x = X + field[0].interpolate()[:2]
     r = np.hypot(x[0], x[1])
     cc, ss = x[0] / r, x[1] / r
@@ -196,7 +200,8 @@ def ring(
     current = points + field[0].values[:, :2]
     inner_face = np.isclose(np.hypot(points[:, 0], points[:, 1]), A_)
     turn, straightness = _direction(points, current, math.pi / 2)
-    h = max((B_ - A_) / radial, B_ * span / angular)
+    radii = np.unique(np.round(np.hypot(points[:, 0], points[:, 1]), 12))
+    h = max(float(np.max(np.diff(radii))), B_ * span / angular)  # the longest cell edge
     return RingSolution(
         a=float(np.mean(np.hypot(current[inner_face, 0], current[inner_face, 1]))),
         radius=r.mean(axis=0),
