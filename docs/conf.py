@@ -21,6 +21,9 @@ nb_execution_cache_path = "../html-cache"
 nb_execution_timeout = 600
 nb_execution_raise_on_error = True
 nb_merge_streams = True
+# a Markdown output (a record shown by teaching.show) is parsed as MyST, so that its $$ blocks and amsmath
+# environments are mathematics, as on the chapter pages (the default, CommonMark, leaves them raw TeX)
+nb_render_markdown_format = "myst"
 # no widget JavaScript from a CDN: the static book shows each slider's static twin beside it
 nb_ipywidgets_js = {}
 html_theme = "furo"

@@ -22,7 +22,9 @@ from ._derivation import (
     chapter,
 )
 from ._numeric import Constraint, Parameter, Twin
-from ._printing import latex, pretty, to_latex, to_text
+from .faces.tex import to_latex
+from .faces.text import to_text
+from .notation import latex, pretty
 
 __version__ = "0.1.0"
 
@@ -30,7 +32,8 @@ __version__ = "0.1.0"
 #: are derived lazily, so that ``import morphosym`` costs little more than ``import sympy``
 _LAZY = frozenset(
     {"balance", "coleman_noll", "constitutive", "document", "figures", "growth", "kinematics", "rod"}
-    | {"teaching", "thermodynamics", "tumour", "cli"}
+    | {"teaching", "thermodynamics", "tumour", "cli", "verification", "contents", "faces", "tube", "fe"}
+    | {"exercises", "web", "style", "notation"}
 )
 
 

@@ -35,6 +35,8 @@ from ._checks import (
     smallest,
 )
 from ._numeric import Constraint, Parameter, Twin, branch_coverage
+from .contents import RECORD_MODULES
+from .notation import one_line
 
 VERDICTS = ("agrees", "erratum", "ambiguous", "definition", "derived")
 #: a chapter label (1.21a), or one of morphosym's tube section (T.3), which the chapter lacks
@@ -218,8 +220,6 @@ def verify_step(index: int, step: Step) -> StepCheck:
         equation = step.solves
         expr = (equation.lhs - equation.rhs).subs(relation.lhs, relation.rhs)
         status, how = zero_test(_substitute(expr, step.using), step.spot)
-        from ._printing import one_line
-
         return StepCheck(index, status, f"satisfies {one_line(equation)}: {how}")
     if isinstance(relation, sp.Equality):
         lhs = _substitute(relation.lhs, step.using).doit()
@@ -846,16 +846,5 @@ def definition(
     )
 
 
-#: the modules whose records make up the chapter, imported on the registry's first use
-RECORD_MODULES = (
-    "morphosym.rod",
-    "morphosym.tumour",
-    "morphosym.kinematics",
-    "morphosym.balance",
-    "morphosym.thermodynamics",
-    "morphosym.constitutive",
-    "morphosym.growth",
-    "morphosym.coleman_noll",
-    "morphosym.tube",
-)
+#: the registry; its modules are those of the table of contents (morphosym.contents)
 chapter = Chapter(RECORD_MODULES)

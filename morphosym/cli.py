@@ -18,9 +18,10 @@ from typing import Any
 
 from ._checks import Verification
 from ._derivation import Derivation, UnknownLabelError, chapter
-from ._printing import to_latex, to_text
 from ._progress import progress as _progress
-from .document import verification_record
+from .faces.tex import to_latex
+from .faces.text import to_text
+from .verification import verification_record
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -140,7 +141,7 @@ def cmd_list(args: argparse.Namespace) -> int:
     from . import _cache
 
     if args.check:
-        from .document import verify_all
+        from .verification import verify_all
 
         labels = list(chapter.labels())
         outcomes = verify_all(args.jobs, progress=_progress(len(labels), "verifying"))
@@ -184,7 +185,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     if args.mutants:
         return _verify_mutants(args, labels)
     from . import _cache
-    from .document import verify_all
+    from .verification import verify_all
 
     outcomes = verify_all(args.jobs, progress=_progress(len(labels), "verifying"), labels=labels)
     rows, records, summary = [], [], {}
@@ -316,7 +317,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 def cmd_figure(args: argparse.Namespace) -> int:
     """``morphosym figure LABEL [--out DIR]``: write a figure as PNG and PDF."""
-    from .figures import FIGURES, write_figure
+    from .faces.figures import FIGURES, write_figure
 
     if args.label not in FIGURES:
         raise UsageError(f"unknown figure {args.label!r}; choose one of {', '.join(FIGURES)}")
@@ -405,7 +406,7 @@ def cmd_reference(args: argparse.Namespace) -> int:
     import numpy as np
 
     from . import __version__
-    from ._printing import latex
+    from .notation import latex
 
     if args.list:
         rows = [(d.label, ", ".join(d.twin.names), d.title) for d in chapter if d.twin is not None]
@@ -483,7 +484,7 @@ def cmd_reference(args: argparse.Namespace) -> int:
 
 def cmd_build(args: argparse.Namespace) -> int:
     """``morphosym build [--out DIR] [--no-pdf]``: the derivations document, figures, errata, JSON."""
-    from .document import build
+    from .faces.document import build
 
     out = _output_dir(args.out, "--out")
     result = build(out, pdf=not args.no_pdf, jobs=args.jobs)
@@ -491,7 +492,7 @@ def cmd_build(args: argparse.Namespace) -> int:
         OUT.line(str(path))
     if args.html:
         try:
-            from .web import build_html
+            from .faces.web import build_html
         except ImportError as error:  # pragma: no cover - without the docs extra
             raise UsageError(
                 f'the web book needs the docs extra: pip install -e ".[docs]" ({error})'

@@ -40,7 +40,7 @@ def outcomes(tmp_path_factory):
     workers through a file: the first to get the lock verifies on both cores, the others wait and
     read. The registry's per-record tests and the document's build read it, instead of each
     verifying the registry again."""
-    from morphosym.document import verify_all
+    from morphosym.verification import verify_all
 
     root = tmp_path_factory.getbasetemp().parent
     with open(root / "outcomes.lock", "w") as lock:

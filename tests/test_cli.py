@@ -37,7 +37,9 @@ def run(*args: str, cache: Path | None = None) -> subprocess.CompletedProcess[st
 
 
 def test_list_has_a_row_per_result_without_running_checks(capsys, monkeypatch) -> None:
-    monkeypatch.setattr("morphosym.document.verify_all", lambda *a, **k: pytest.fail("list ran the checks"))
+    monkeypatch.setattr(
+        "morphosym.verification.verify_all", lambda *a, **k: pytest.fail("list ran the checks")
+    )
     assert main(["list"]) == 0
     out = capsys.readouterr().out
     rows = [row for row in out.splitlines()[2:] if row and not row.startswith("(")]
@@ -105,9 +107,9 @@ def test_json_to_standard_output(capsys) -> None:
 
 
 def test_a_failing_check_exits_1(monkeypatch, capsys) -> None:
-    from morphosym import document
+    from morphosym import verification
 
-    real = document._outcome
+    real = verification.outcome
 
     def failing(label: str):
         outcome = real(label)
@@ -116,7 +118,7 @@ def test_a_failing_check_exits_1(monkeypatch, capsys) -> None:
         verification = type(outcome.verification)(label, (broken,))
         return type(outcome)(label, outcome.steps, verification, outcome.agrees, outcome.conclusion)
 
-    monkeypatch.setattr(document, "_outcome", failing)
+    monkeypatch.setattr(verification, "outcome", failing)
     assert main(["verify", "1.2", "--jobs", "1"]) == 1
     assert "FAILED" in capsys.readouterr().out
 
@@ -166,7 +168,7 @@ def test_jobs_must_be_positive(jobs: str, capsys) -> None:
 
 
 def test_output_paths_are_checked_before_any_work(tmp_path, monkeypatch, capsys) -> None:
-    monkeypatch.setattr("morphosym.document.verify_all", lambda *a, **k: pytest.fail("it verified first"))
+    monkeypatch.setattr("morphosym.verification.verify_all", lambda *a, **k: pytest.fail("it verified first"))
     afile = tmp_path / "afile"
     afile.write_text("")
     for args in (

@@ -10,9 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from morphosym import _typeset, chapter
+from morphosym import chapter
 from morphosym.cli import main
 from morphosym.document import build, errata_markdown, errata_records
+from morphosym.faces import _typeset
 
 # one worker builds the document once for the whole module
 pytestmark = pytest.mark.xdist_group("document")

@@ -8,7 +8,7 @@ import subprocess
 import pytest
 
 from morphosym import chapter, to_latex
-from morphosym._prose import ProseError, prose_latex
+from morphosym.faces._prose import ProseError, prose_latex
 
 PREAMBLE = r"""\documentclass{article}
 \usepackage[utf8]{inputenc}\usepackage[T1]{fontenc}\usepackage{amsmath,amssymb}

@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 
 from morphosym import exercises
-from morphosym._printing import latex
+from morphosym.notation import latex
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "derivations").glob("*.py"))

@@ -7,7 +7,8 @@ import dataclasses
 import pytest
 import sympy as sp
 
-from morphosym import VERDICTS, _typeset, chapter, to_latex, to_text
+from morphosym import VERDICTS, chapter, to_latex, to_text
+from morphosym.faces import _typeset
 
 LABELS = chapter.labels()
 CHECKED = [label for label in LABELS if chapter[label].checks]

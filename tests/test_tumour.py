@@ -15,7 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from morphosym import chapter, tumour
-from morphosym._nutrient import full_problem, line_nutrient, sphere_nutrient
+from morphosym.tumour._nutrient import full_problem, line_nutrient, sphere_nutrient
 
 from ._helpers import drawn_checks
 
@@ -287,9 +287,9 @@ class TestLayered:
         materials = dict(zip("nth", (tumour.neo_hookean_material(m) for m in moduli), strict=True))
         solution = tumour.layered(d=start + healthy, Lh=healthy, t_end=30.0, materials=materials)
         times = np.linspace(0.0, 30.0, 7)
-        sample = {**tumour.between_walls._DIMENSIONAL, "d": start + healthy, "Lh": healthy, "L0": start}
+        sample = {**tumour._walls_model._DIMENSIONAL, "d": start + healthy, "Lh": healthy, "L0": start}
         sample.update(zip(("mu_n", "mu_t", "mu_h"), moduli, strict=True))
-        stress, front = tumour.between_walls._dimensional_model(sample, times)
+        stress, front = tumour._walls_model._dimensional_model(sample, times)
         assert np.max(np.abs(solution.n(times) - stress)) < 1e-8
         assert np.max(np.abs(solution.l(times) / front - 1)) < 1e-8
 

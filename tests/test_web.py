@@ -9,6 +9,7 @@ The book is built by ``morphosym build --html`` (CI runs it as its main job and 
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from html.parser import HTMLParser
 from pathlib import Path
@@ -101,6 +102,26 @@ def test_links_anchors_images_and_titles(book: Path) -> None:
     assert missing == []
 
 
+#: TeX a reader should never see as text: a command of the records' mathematics, or a $$ delimiter
+_RAW_TEX = re.compile(
+    r"\\(?:frac|boxed|begin|end|mathrm|mathbf|mathsf|left|right|sqrt|tag|cdot|partial|operatorname"
+    r"|alpha|gamma|sigma|mu|lambda|kappa|theta|rho|times|quad|dot|bar|hat)(?![A-Za-z])|\$\$"
+)
+#: the page's visible text after typesetting, less the typeset maths and the code (cells, literals)
+_VISIBLE_TEXT = (
+    "const copy = document.body.cloneNode(true);"
+    "copy.querySelectorAll('mjx-container, pre, code, script, style, .highlight, mjx-assistive-mml')"
+    ".forEach(e => e.remove());"
+    "return copy.innerText || copy.textContent;"
+)
+
+
+def test_raw_tex_is_found_in_visible_text() -> None:
+    """The scan itself: raw TeX left as text is caught, typeset prose is not."""
+    assert _RAW_TEX.findall(r"the law $$\frac{\kappa \lambda r}{2}$$ and \boxed{x}")
+    assert not _RAW_TEX.findall("σ = µ(α² − 1/α), a fraction of the frame")
+
+
 def test_in_a_real_browser(book: Path) -> None:
     webdriver = pytest.importorskip("selenium.webdriver")
     if shutil.which("chromium") is None or shutil.which("chromedriver") is None:
@@ -132,6 +153,9 @@ def test_in_a_real_browser(book: Path) -> None:
             errors = driver.find_elements("css selector", "mjx-merror")
             if errors or "Math input error" in driver.page_source:
                 problems.append(f"{path.name}: {len(errors)} MathJax errors")
+            raw = _RAW_TEX.findall(driver.execute_script(_VISIBLE_TEXT))
+            if raw:
+                problems.append(f"{path.name}: {len(raw)} fragments of raw TeX shown as text: {raw[:5]}")
             broken_images = driver.execute_script(
                 "return Array.from(document.images).filter(i => !i.complete || i.naturalWidth === 0).length"
             )

@@ -195,7 +195,7 @@ def named_force_antiderivative() -> sp.Expr:
 
 def where_line() -> str:
     """The line that says what the named symbols are."""
-    from .._printing import latex
+    from ..notation import latex
 
     return (
         rf"R^2 = c + k r^2,\quad k = {latex(NAMED[k_named])},\quad c = R_0^2 - k r_0^2,\quad "

@@ -100,7 +100,7 @@ def _lines(*rows: str) -> str:
 
 
 def _tex(expr: sp.Basic) -> str:
-    from .._printing import latex
+    from ..notation import latex
 
     return latex(expr)
 

@@ -14,7 +14,7 @@ and from the full time-dependent problem solved by the method of lines.
 from __future__ import annotations
 
 from . import between_walls, one_d, sphere  # noqa: F401  (the records register on import)
-from .between_walls import LayeredTumour, layered, neo_hookean_material
+from ._layered import LayeredTumour, layered, neo_hookean_material
 from .one_d import crossover_time, front_1d, timescale_study
 from .sphere import sphere_critical_radius, sphere_growth_rate, sphere_necrotic_radius, sphere_rim_thickness
 

@@ -9,7 +9,6 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .. import _nutrient
 from .._numeric import Parameter
 from ..symbols import (
     D,
@@ -28,6 +27,7 @@ from ..symbols import (
     u0,
     x,
 )
+from . import _nutrient
 
 _INF = math.inf
 _X = sp.Symbol("X", positive=True)  # a dummy reference position under an integral

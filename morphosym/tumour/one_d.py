@@ -9,7 +9,6 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from .. import _nutrient
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
@@ -41,6 +40,7 @@ from ..symbols import (
     u_of,
     x,
 )
+from . import _nutrient
 from ._common import (
     _SLACK,
     _X,

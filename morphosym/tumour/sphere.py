@@ -10,7 +10,6 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .. import _nutrient
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
@@ -35,6 +34,7 @@ from ..symbols import (
     u,
     u_of,
 )
+from . import _nutrient
 from ._common import _INF, _SLACK, P_D, P_Q, P_t
 
 # ===================================================================== §1.2.3 the spherical tumour
@@ -67,7 +67,7 @@ _RHO_NAMED = b * _ROOT.subs(_beta, b_cr**2 / b**2)
 
 
 def _rate_display() -> str:
-    from .._printing import latex
+    from ..notation import latex
 
     return (
         "\\begin{aligned}\n"

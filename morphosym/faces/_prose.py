@@ -24,7 +24,7 @@ import re
 import unicodedata
 from dataclasses import dataclass
 
-from .symbols import LATEX_NAMES
+from ..symbols import LATEX_NAMES
 
 # --- the vocabulary -----------------------------------------------------------------------------
 

@@ -14,12 +14,10 @@ from typing import Any
 
 import sympy as sp
 
-from ._printing import latex
+from ..notation import TOO_LONG, latex
 
 #: LaTeX characters of one displayed line (about the text width at 11pt)
 LINE = 88
-#: above this a relation without a compact display is an error (see :func:`require_display`)
-TOO_LONG = 1200
 
 _RELATIONS = {
     sp.Equality: "=",
