@@ -22,11 +22,10 @@ from ._derivation import (
     chapter,
 )
 from ._numeric import Constraint, Parameter, Twin
+from ._version import __version__
 from .faces.tex import to_latex
 from .faces.text import to_text
 from .notation import latex, pretty
-
-__version__ = "0.1.0"
 
 #: submodules imported on first use (``morphosym.rod``, ``from morphosym import tumour``): the records
 #: are derived lazily, so that ``import morphosym`` costs little more than ``import sympy``

@@ -24,13 +24,14 @@ import random
 import zlib
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import mpmath
 import numpy as np
 
-if TYPE_CHECKING:  # pragma: no cover
-    from ._derivation import Derivation
+#: a record (:class:`morphosym.Derivation`): a check is below the record it checks, so it names it only
+#: in words (importing it would make the two modules a circle)
+Derivation = Any
 
 #: working precision of the ``"mpmath"`` checks, in decimal digits
 MPMATH_DIGITS = 30

@@ -9,13 +9,14 @@ the model's primitive statement. Records are built lazily, on first use, and cac
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import math
 import random
 import re
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import cache, cached_property
+from functools import cache, cached_property, wraps
 from typing import Any
 
 import mpmath
@@ -349,7 +350,7 @@ def concludes(step: Step, result: sp.Basic, spot: Mapping[sp.Symbol, tuple[float
 
 
 # --------------------------------------------------------------------------------------- record
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, kw_only=True)
 class Derivation:
     """One chapter result, derived step by step and checked against independent numerics.
 
@@ -357,7 +358,8 @@ class Derivation:
     ----------
     label
         The chapter's equation number (``"1.21"``); a claim in running text takes the number of
-        the equation before it plus a letter (``"1.21a"``).
+        the equation before it plus a letter (``"1.21a"``). Given once, to the registry
+        (``@chapter.register("1.21")``), which stamps it on the record its builder returns.
     title, section
         What the result is; the chapter section (``"1.2.4"``).
     assumptions
@@ -400,7 +402,6 @@ class Derivation:
         30 digits when the twin is built (None: evaluate there in mpmath, at rising precision).
     """
 
-    label: str
     title: str
     section: str
     assumptions: tuple[str, ...]
@@ -408,6 +409,7 @@ class Derivation:
     result: sp.Basic
     printed: sp.Basic | None
     verdict: str
+    label: str = ""
     note: str = ""
     parameters: tuple[Parameter, ...] = ()
     constraints: tuple[Constraint, ...] = ()
@@ -425,7 +427,7 @@ class Derivation:
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict of {self.label} must be one of {VERDICTS}: {self.verdict!r}")
-        if not _LABEL.match(self.label):
+        if self.label and not _LABEL.match(self.label):  # "": not yet stamped by the registry
             raise ValueError(f"label must look like '1.21' or '1.21a': {self.label!r}")
         if self.verdict in ("erratum", "ambiguous") and not self.note:
             raise ValueError(f"{self.label}: an {self.verdict} needs a note")
@@ -756,11 +758,24 @@ class Chapter:
         def decorate(builder: Callable[[], Derivation]) -> Callable[[], Derivation]:
             if label in self._registered:
                 raise ValueError(f"label {label} registered twice")
-            cached = cache(builder)
+
+            @wraps(builder)
+            def build() -> Derivation:
+                record = builder()
+                return dataclasses.replace(record, label=label) if not record.label else record
+
+            cached = cache(build)
             self._registered[label] = _Entry(label, cached)
             return cached
 
         return decorate
+
+    def builder(self, label: str) -> Callable[[], Derivation]:
+        """The registered builder of ``label`` (its docstring cites the label)."""
+        entry = self._entries.get(label)
+        if entry is None:
+            raise UnknownLabelError(label, self.nearest(label))
+        return entry.build
 
     def labels(self) -> tuple[str, ...]:
         """Every registered label in chapter order."""
@@ -819,7 +834,6 @@ class Chapter:
 
 
 def definition(
-    label: str,
     title: str,
     section: str,
     relation: sp.Basic,
@@ -827,6 +841,8 @@ def definition(
     note: str = "",
     assumptions: tuple[str, ...] | None = None,
     display: str | None = None,
+    *,
+    label: str = "",
 ) -> Derivation:
     """A record the chapter states and nothing derives: one premise step, verdict ``definition``.
 

@@ -49,6 +49,27 @@ class Parameter:
     upper_open: bool = True
     meaning: str = ""
 
+    @classmethod
+    def of(cls, symbol: sp.Symbol) -> Parameter:
+        """The parameter a chapter symbol declares: its range from its assumptions (positive: (0, inf),
+        nonnegative: [0, inf), otherwise any real), its meaning from :data:`morphosym.symbols.MEANINGS`.
+
+        Raises
+        ------
+        ValueError
+            The symbol declares no meaning (give it one in ``symbols.py``, or build the Parameter).
+        """
+        from .symbols import MEANINGS
+
+        meaning = MEANINGS.get(symbol)
+        if meaning is None:
+            raise ValueError(f"the symbol {symbol.name} declares no meaning in morphosym.symbols")
+        if symbol.is_positive:
+            return cls(symbol, 0, math.inf, meaning=meaning)
+        if symbol.is_nonnegative:
+            return cls(symbol, 0, math.inf, lower_open=False, meaning=meaning)
+        return cls(symbol, meaning=meaning)
+
     @property
     def name(self) -> str:
         """The keyword under which the twin takes this parameter."""

@@ -405,7 +405,7 @@ def cmd_reference(args: argparse.Namespace) -> int:
 
     import numpy as np
 
-    from . import __version__
+    from ._version import __version__
     from .notation import latex
 
     if args.list:

@@ -11,12 +11,19 @@ import sympy as sp
 
 LATEX_NAMES: dict[sp.Symbol, str] = {}
 UNICODE_NAMES: dict[sp.Symbol, str] = {}
+#: what a symbol means, in a few words, for the error messages of the parameters it becomes
+MEANINGS: dict[sp.Symbol, str] = {}
 
 
-def _symbol(name: str, latex: str, unicode: str, **assumptions: bool) -> sp.Symbol:
+def _symbol(name: str, latex: str, unicode: str, *, meaning: str = "", **assumptions: bool) -> sp.Symbol:
+    """A chapter symbol with its assumptions, its typeset names and (optionally) its meaning: the
+    assumptions give the admissible range of a parameter made from it (positive: (0, inf),
+    nonnegative: [0, inf), real: any), the meaning its words (:meth:`morphosym.Parameter.of`)."""
     symbol = sp.Symbol(name, **assumptions)
     LATEX_NAMES[symbol] = latex
     UNICODE_NAMES[symbol] = unicode
+    if meaning:
+        MEANINGS[symbol] = meaning
     return symbol
 
 
@@ -36,7 +43,7 @@ S_a = _symbol("S_a", r"S_{a}", "Sₐ", positive=True)  #: material point at the 
 L0 = _symbol("L0", r"L_0", "L₀", positive=True)  #: initial length of the rod
 l = _symbol("l", r"l", "l", positive=True)  # noqa: E741 (the chapter's name) current length
 a = _symbol("a", r"a", "a", positive=True)  #: length of the growth zone (tip growth)
-t = _symbol("t", r"t", "t", nonnegative=True)  #: time
+t = _symbol("t", r"t", "t", nonnegative=True, meaning="time t >= 0")  #: time
 dt = _symbol("dt", r"\Delta t", "Δt", positive=True)  #: time step of the discrete process
 t_a = _symbol("t_a", r"t_{a}", "tₐ", real=True)  #: time at which the rod outgrows the growth zone
 t_i = _symbol("t_i", r"t_{i}", "tᵢ", nonnegative=True)  #: time of step i
@@ -45,7 +52,8 @@ dl = _symbol("dl", r"\Delta l", "Δl", real=True)  #: extension of the rod in on
 
 # --- stretches -----------------------------------------------------------------------------------
 lambda_ = _symbol("lambda", r"\lambda", "λ", positive=True)  #: geometric stretch (1.1)
-alpha = _symbol("alpha", r"\alpha", "α", positive=True)  #: elastic stretch
+#: elastic stretch
+alpha = _symbol("alpha", r"\alpha", "α", positive=True, meaning="elastic stretch alpha > 0")
 gamma = _symbol("gamma", r"\gamma", "γ", positive=True)  #: growth stretch
 alpha_star = _symbol("alpha_star", r"\alpha^{*}", "α*", positive=True)  #: equilibrium stretch
 gamma_star = _symbol("gamma_star", r"\gamma^{*}", "γ*", positive=True)  #: equilibrium growth
@@ -58,7 +66,7 @@ step_stretch = _symbol("step_stretch", r"\frac{\partial s_{i+1}}{\partial s_{i}}
 sigma = _symbol("sigma", r"\sigma", "σ", real=True)  #: Cauchy stress of the rod
 sigma_star = _symbol("sigma_star", r"\sigma^{*}", "σ*", real=True)  #: homeostatic stress (1.20)
 E = _symbol("E", r"E", "E", positive=True)  #: Young's modulus
-mu = _symbol("mu", r"\mu", "µ", positive=True)  #: neo-Hookean modulus
+mu = _symbol("mu", r"\mu", "µ", positive=True, meaning="modulus mu > 0")  #: neo-Hookean modulus
 k = _symbol("k", r"k", "k", positive=True)  #: growth rate constant
 
 # --- rates ---------------------------------------------------------------------------------------
@@ -107,10 +115,12 @@ p_lagrange = _symbol("p", r"p", "p", real=True)  #: the Lagrange multiplier of i
 
 # --- 3D kinematics (§1.3.1, §1.3.2) ---------------------------------------------------------------
 J = _symbol("J", r"J", "J", positive=True)  #: det F
-J_A = _symbol("J_A", r"J_A", "J_A", positive=True)  #: det A
-J_G = _symbol("J_G", r"J_G", "J_G", positive=True)  #: det G
-rho_mass = _symbol("rho_t", r"\rho", "ϱ", positive=True)  #: current mass density (ρ in the chapter)
-rho_r = _symbol("rho_r", r"\rho_r", "ϱ_r", positive=True)  #: virtual reference mass density
+J_A = _symbol("J_A", r"J_A", "J_A", positive=True, meaning="det A > 0")  #: det A
+J_G = _symbol("J_G", r"J_G", "J_G", positive=True, meaning="det G > 0")  #: det G
+#: current mass density (ρ in the chapter)
+rho_mass = _symbol("rho_t", r"\rho", "ϱ", positive=True, meaning="density rho > 0")
+#: virtual reference mass density
+rho_r = _symbol("rho_r", r"\rho_r", "ϱ_r", positive=True, meaning="reference density rho_r > 0")
 growth_rate = _symbol("gamma_m", r"\gamma", "γ", real=True)  #: volumetric growth rate of (1.37)
 #: entries G_ij of the growth deformation gradient and of its rate, for identities on general matrices
 G_entries = _entries("G", "G", "G")
@@ -130,18 +140,27 @@ dissipation = _symbol(
 )
 
 # --- balance laws and the second law (§1.3.2) -----------------------------------------------------
-theta = _symbol("theta", r"\theta", "θ", positive=True)  #: absolute temperature
-theta_dot = _symbol("theta_dot", r"\dot{\theta}", "θ̇", real=True)  #: dθ/dt
-eta = _symbol("eta", r"\eta", "η", real=True)  #: entropy density
+#: absolute temperature
+theta = _symbol("theta", r"\theta", "θ", positive=True, meaning="temperature theta > 0")
+#: dθ/dt
+theta_dot = _symbol("theta_dot", r"\dot{\theta}", "θ̇", real=True, meaning="temperature rate (any real)")
+eta = _symbol("eta", r"\eta", "η", real=True, meaning="entropy density (any real)")  #: entropy density
 eta_dot = _symbol("eta_dot", r"\dot{\eta}", "η̇", real=True)  #: dη/dt
 eps_dot = _symbol("eps_dot", r"\dot{\varepsilon}", "ε̇", real=True)  #: rate of the internal energy density
 psi_dot = _symbol("psi_dot", r"\dot{\psi}", "ψ̇", real=True)  #: rate of the free energy density ψ = ε − θη
-stress_power = _symbol("P_T", r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "T:ḞF⁻¹", real=True)
-r_heat = _symbol("r_heat", r"r", "r", real=True)  #: volumetric heat source (radiation)
+stress_power = _symbol("P_T", r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "T:ḞF⁻¹", real=True,
+    meaning="stress power T:F'F^-1 (any real)")
+#: volumetric heat source (radiation)
+r_heat = _symbol("r_heat", r"r", "r", real=True, meaning="heat source r (any real)")
 div_q = _symbol("div_q", r"\nabla\cdot\mathbf{q}", "∇·q", real=True)  #: divergence of the heat flux
-q_grad_theta = _symbol("q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True)
-eps_bar = _symbol("eps_bar", r"\bar{\varepsilon}", "ε̄", real=True)  #: non-compliant energy source
-eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True)  #: non-compliant entropy source
+q_grad_theta = _symbol("q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True,
+    meaning="q . grad theta (any real)")
+#: non-compliant energy source
+eps_bar = _symbol("eps_bar", r"\bar{\varepsilon}", "ε̄", real=True,
+    meaning="non-compliant energy source (any real)")
+#: non-compliant entropy source
+eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True,
+    meaning="non-compliant entropy source (any real)")
 
 # --- the local balance laws (§1.3.2): one component of the vector laws --------------------------
 velocity = _symbol("v", r"v", "v", real=True)  #: a component of the velocity v
@@ -153,6 +172,16 @@ div_T = _symbol("div_T", r"(\nabla\cdot\mathbf{T})", "(∇·T)", real=True)  #: 
 p_bar = _symbol("p_bar", r"\bar{p}", "p̄", real=True)  #: non-compliant momentum source (a component)
 angular_residual = _symbol("m_1", r"m_1", "m₁", real=True)  #: first component of the local (1.42) residual
 div_q_over_theta = _symbol("div_q_over_theta", r"\nabla\cdot(\mathbf{q}/\theta)", "∇·(q/θ)", real=True)
+
+# --- the growing tube (§1.4): Euler's column (T.8) ------------------------------------------------
+A_tube = _symbol("A", "A", "A", positive=True, meaning="reference inner radius A > 0")
+B_tube = _symbol("B", "B", "B", positive=True, meaning="reference outer radius B > A")
+L_tube = _symbol("L", "L", "L", positive=True)  #: reference length of the tube (the same symbol as L)
+P_cr = _symbol("P_cr", r"P_{\mathrm{cr}}", "P_cr", positive=True)  #: Euler's critical load
+E_young = _symbol("E_young", "E", "E", positive=True)  #: small-strain Young's modulus, E = 3µ
+I_area = _symbol("I_area", "I", "I", positive=True)  #: second moment of area of the section
+S_area = _symbol("S_area", "S", "S", positive=True)  #: area of the section
+epsilon_cr = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)  #: critical strain
 
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
@@ -168,6 +197,7 @@ b_of = sp.Function("b", positive=True)  #: b(t): the radius of the spherical tum
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)] + [
     "LATEX_NAMES",
     "UNICODE_NAMES",
+    "MEANINGS",
     "shown",
     "s_of",
     "gamma_of",

@@ -62,7 +62,7 @@ class Outcome:
 
 
 def outcome(label: str) -> Outcome:
-    """Verify one record: steps, conclusion, printed form and numeric checks (1.1–1.65, T.1–T.8)."""
+    """Verify one record: steps, conclusion, printed form and numeric checks."""
     d = chapter[label]
     verification = d.check() if d.checks else Verification(label, ())
     return Outcome(label, d.verify_steps(), verification, d.agrees_with_printed(), d.verify_conclusion())

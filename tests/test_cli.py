@@ -66,9 +66,12 @@ def test_show_text_and_latex(capsys) -> None:
     assert main(["show", "1.21a", "--latex"]) == 0
     tex = capsys.readouterr().out
     assert "\\tag{1.21a}" in tex and "\\boxed{" in tex and "\\alpha^{*}" in tex
-    assert "Independent checks" not in tex
+    # without --check the checks are named, as on every face, but not run
+    assert "not run here" in tex and "largest relative error" not in tex
     assert main(["show", "1.21a", "--latex", "--check"]) == 0
-    assert "Independent checks" in capsys.readouterr().out
+    checked = capsys.readouterr().out
+    assert "Independent checks" in checked and "largest relative error" in checked
+    assert "not run here" not in checked
 
 
 def test_show_with_checks(capsys) -> None:

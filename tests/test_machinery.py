@@ -149,26 +149,32 @@ class TestRegistry:
         @registry.register("1.2")
         def build() -> Derivation:
             return Derivation(
-                "1.2",
-                "t",
-                "1.2",
-                (),
-                (Step(sp.Eq(x, 1), "g", premise=True),),
-                sp.Eq(x, 1),
-                sp.Eq(x, 1),
-                "definition",
+                title="t",
+                section="1.2",
+                assumptions=(),
+                steps=(Step(sp.Eq(x, 1), "g", premise=True),),
+                result=sp.Eq(x, 1),
+                printed=sp.Eq(x, 1),
+                verdict="definition",
             )
 
         with pytest.raises(ValueError, match="registered twice"):
             registry.register("1.2")(build)
         assert registry["1.2"] is registry["1.2"]  # cached
+        assert registry["1.2"].label == "1.2"  # the label is given once, to the registry
 
     def test_verdict_and_note_are_enforced(self) -> None:
         step = (Step(sp.Eq(x, 1), "g", premise=True),)
         with pytest.raises(ValueError, match="verdict"):
-            Derivation("1.2", "t", "1.2", (), step, sp.Eq(x, 1), sp.Eq(x, 1), "fine")
+            Derivation(
+                label="1.2", title="t", section="1.2", assumptions=(), steps=step, result=sp.Eq(x, 1),
+                printed=sp.Eq(x, 1), verdict="fine",
+            )
         with pytest.raises(ValueError, match="needs a note"):
-            Derivation("1.2", "t", "1.2", (), step, sp.Eq(x, 1), sp.Eq(x, 2), "erratum")
+            Derivation(
+                label="1.2", title="t", section="1.2", assumptions=(), steps=step, result=sp.Eq(x, 1),
+                printed=sp.Eq(x, 2), verdict="erratum",
+            )
 
     def test_nearest_labels(self) -> None:
         assert chapter.nearest("1.21z")[0] == "1.21"

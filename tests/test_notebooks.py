@@ -72,7 +72,7 @@ def _visible(cell: dict) -> str:
         if "text/html" in data:
             out.append(re.sub(r"<details>.*?</details>", "", data["text/html"], flags=re.S))
         elif "text/markdown" in data:
-            out.append(data["text/markdown"])
+            out.append(re.sub(r"<details>.*?</details>", "", data["text/markdown"], flags=re.S))
         elif "text/plain" in data and "image/png" not in data:
             out.append(data["text/plain"])
     return "\n".join(out)
@@ -122,4 +122,5 @@ def test_notebook_runs_under_its_default_backend(path: Path, tmp_path: Path, mon
             for form in _revealing(expected):
                 assert form not in visible, f"{path.name}: the answer of {key} ({form}) is visible"
     folded = [cell for cell in code if cell.source.startswith("solution(")]
-    assert all("<details>" in o["data"]["text/html"] for cell in folded for o in cell.outputs if "data" in o)
+    shown = [o["data"]["text/markdown"] for cell in folded for o in cell.outputs if "data" in o]
+    assert shown and all(markdown.startswith("<details>") for markdown in shown)

@@ -17,9 +17,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .. import __version__
 from .._checks import Verification
 from .._derivation import Derivation, chapter
+from .._version import __version__
 from ..contents import FIGURE_AFTER, SECTIONS, figures_after
 from ..verification import (
     Outcome,
@@ -62,7 +62,8 @@ def _has_felupe() -> bool:
 
 def _fe_section() -> str:
     """Verifying a growth FE code: the benchmarks on felupe against the closed forms, if installed."""
-    from ..fe import BENCHMARKS, _felupe, _report, run_benchmark
+    from ..fe import BENCHMARKS, _felupe, run_benchmark
+    from . import fe_report as _report
 
     try:
         _felupe()
@@ -211,7 +212,7 @@ def build(
     jobs: int | None = None,
     outcomes: dict[str, Outcome] | None = None,
 ) -> BuildResult:
-    """Build the derivations document, figures, errata and verification record (1.1–1.64).
+    """Build the derivations document, figures, errata and verification record.
 
     Parameters
     ----------

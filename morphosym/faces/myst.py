@@ -65,7 +65,7 @@ def to_markdown(
     *,
     page: bool = False,
 ) -> str:
-    """The record ``derivation`` as MyST Markdown (1.1–1.65, T.1–T.8).
+    """The record ``derivation`` as MyST Markdown.
 
     Parameters
     ----------

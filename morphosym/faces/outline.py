@@ -1,4 +1,4 @@
-"""The outline of a record: its parts, in order, for every face to write (1.1–1.65, T.1–T.8).
+"""The outline of a record: its parts, in order, for every face to write.
 
 One record is shown in four places: the terminal (``morphosym show``), the derivations PDF, the web
 book and the teaching notebooks. What is shown, and in which order, is decided here, once; a writer
@@ -136,7 +136,7 @@ def outline(
     verification: Verification | None = None,
     conclusion: StepCheck | None = None,
 ) -> tuple[Part, ...]:
-    """The parts of record ``d`` in the order every face shows them (1.1–1.65, T.1–T.8).
+    """The parts of record ``d`` in the order every face shows them.
 
     Parameters
     ----------

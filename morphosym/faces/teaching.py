@@ -5,7 +5,6 @@ exercises. The notebooks import and display only; every formula lives in the reg
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import Any
 
@@ -18,7 +17,6 @@ from .style import figure as house_figure
 __all__ = [
     "MutantTable",
     "Shown",
-    "check_answer",
     "plot_eshelby_sign",
     "plot_homeostasis",
     "plot_layered",
@@ -56,7 +54,7 @@ class Shown:
 
 
 def show(label: str, checks: bool = False) -> Shown:
-    """Show record ``label`` step by step in a notebook (every result, 1.1–1.64).
+    """Show record ``label`` step by step in a notebook.
 
     Parameters
     ----------
@@ -71,39 +69,6 @@ def show(label: str, checks: bool = False) -> Shown:
         Renders as Markdown with LaTeX in Jupyter, as text elsewhere.
     """
     return Shown(chapter[label], checks=checks)
-
-
-def check_answer(name: str, answer: float | None, expected: float, rel: float = 1e-6) -> str:
-    """The verdict on an answer against the value morphosym computes, which it never shows (1.21a).
-
-    The notebooks grade their exercises with :func:`morphosym.exercises.check`; this is the same for
-    a number of the reader's own.
-
-    Parameters
-    ----------
-    name : str
-        What is asked, for the message.
-    answer : float or None
-        The reader's answer (None: not answered yet).
-    expected : float
-        The value computed by morphosym.
-    rel : float
-        Relative tolerance.
-
-    Returns
-    -------
-    str
-        A one-line verdict (also printed).
-    """
-    if answer is None:
-        message = f"{name}: not answered yet"
-    elif math.isclose(float(answer), expected, rel_tol=rel, abs_tol=rel):
-        message = f"{name}: correct, {float(answer):.6g}"
-    else:  # the expected value is never shown: Run All must not give an answer away
-        low = float(answer) < expected
-        message = f"{name}: {float(answer):.6g} is not it; the answer is {'larger' if low else 'smaller'}"
-    print(message)
-    return message
 
 
 def slider(function: Callable[..., Any], **ranges: tuple[float, float, float]) -> Any:
@@ -212,8 +177,8 @@ def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     """
     import sympy as sp
 
-    from ..constitutive import ENERGIES, uniaxial_stress
     from ..symbols import alpha
+    from ..theory.constitutive import ENERGIES, uniaxial_stress
 
     constants = {"neo-hookean": (1.0,), "mooney-rivlin": (0.3, 0.2), "gent": (1.0, 5.0), "fung": (1.0, 1.0)}
     figure, axes = _axes("Uniaxial tension from the strain energy, (1.48) with p eliminated")
@@ -272,7 +237,7 @@ def plot_material_point(k: float = 1.0, target: float = -0.3) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    from ..growth import material_point
+    from ..theory.growth import material_point
 
     figure, axes = _axes("A growing material point: displacement against load control (1.50a to c)")
     held = material_point("cauchy", "displacement", target=target, stretch=1.0, k=k, t_end=10.0)
@@ -299,7 +264,7 @@ def plot_eshelby_sign(k_E: float = -1.0) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    from ..growth import material_point
+    from ..theory.growth import material_point
 
     figure, axes = _axes(f"Eshelby law, displacement control, $k_E = {k_E:g}$ (1.51d)")
     run = material_point("eshelby", "displacement", target=-0.1, k=k_E, stretch=1.2, t_end=8.0)
@@ -323,7 +288,7 @@ def plot_taber(target_rate: float = 1.0) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    from ..growth import material_point
+    from ..theory.growth import material_point
 
     figure, axes = _axes(f"Taber's law, $b = {target_rate:g}$: the equilibrium remembers $t^*(0)$ (1.50e)")
     for initial in (0.3, 0.6):
@@ -384,7 +349,7 @@ def plot_printed_against_derived(
 
 
 class MutantTable:
-    """The mutants of one record and which check caught each, as a Markdown table (1.1–1.64)."""
+    """The mutants of one record and which check caught each, as a Markdown table."""
 
     def __init__(self, rows: list[tuple[str, str, str, str]]) -> None:
         self.rows = rows
@@ -400,7 +365,7 @@ class MutantTable:
 
 
 def try_to_fool(label: str) -> MutantTable:
-    """Mutate a record's result (flip a sign, scale a side, swap symbols) and run its checks (1.1–1.64).
+    """Mutate a record's result (flip a sign, scale a side, swap symbols) and run its checks.
 
     Parameters
     ----------

@@ -59,7 +59,7 @@ def to_latex(
     verification: Verification | None = None,
     conclusion: StepCheck | None = None,
 ) -> str:
-    """The record ``derivation`` as its entry in the derivations document (1.1–1.65, T.1–T.8).
+    """The record ``derivation`` as its entry in the derivations document.
 
     Parameters
     ----------
@@ -119,7 +119,7 @@ def to_latex(
             case Note(text):
                 out.append(f"\\paragraph{{Note}} {prose(text)}")
             case Checks(reports, planned):
-                out += [r"\paragraph{Independent check}", r"\begin{itemize}"]
+                out += [r"\paragraph{Independent checks}", r"\begin{itemize}"]
                 for method, tolerance in planned:
                     tolerance_tex = error_tex(tolerance)
                     out.append(f"  \\item {prose(method)} (tolerance ${tolerance_tex}$; not run here).")

@@ -90,7 +90,7 @@ def to_text(
     step_checks: tuple[StepCheck, ...] | None = None,
     verification: Verification | None = None,
 ) -> str:
-    """The record ``derivation`` step by step, readable in a terminal (1.1–1.65, T.1–T.8).
+    """The record ``derivation`` step by step, readable in a terminal.
 
     Parameters
     ----------

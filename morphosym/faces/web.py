@@ -1,4 +1,4 @@
-"""The chapter as a web book (Sphinx, MyST, myst-nb): ``morphosym build --html`` (1.1–1.65, T.1–T.8).
+"""The chapter as a web book (Sphinx, MyST, myst-nb): ``morphosym build --html``.
 
 The HTML face is built from the same objects as the PDF: a page per chapter section generated from
 the registry (each result with its assumptions, steps and how each was verified, the boxed result
@@ -35,7 +35,7 @@ def _page_of(d: Derivation) -> str:
 
 
 def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str], None] = print) -> Path:
-    """Write the Sphinx source tree of the web book into ``out`` (1.1–1.65, T.1–T.8).
+    """Write the Sphinx source tree of the web book into ``out``.
 
     Parameters
     ----------
@@ -112,7 +112,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
             "",
         ]
     (out / "errata.md").write_text("\n".join(errata), encoding="utf-8")
-    from ..fe import _report
+    from . import fe_report as _report
 
     progress("writing verifying-fe-codes.md")
     (out / "verifying-fe-codes.md").write_text(_report.markdown_page(benchmarks), encoding="utf-8")
@@ -149,7 +149,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
 
 
 def build_html(out: Path, outcomes: dict[str, Any], progress: Callable[[str], None] = print) -> Path:
-    """Build the web book into ``out`` (build/html) with Sphinx, warnings as errors (1.1–1.65).
+    """Build the web book into ``out`` (build/html) with Sphinx, warnings as errors.
 
     Parameters
     ----------

@@ -152,7 +152,7 @@ def _walls_neo() -> Benchmark:
 
 
 def _mooney_rivlin():  # a SymPy expression
-    from ..constitutive import mooney_rivlin
+    from ..theory.constitutive import mooney_rivlin
 
     return mooney_rivlin(0.4, 0.1)
 

@@ -261,8 +261,8 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
     felupe.Hyperelastic
     """
     fem = felupe()
-    from ..constitutive import numeric_uniaxial
     from ..symbols import I1, I2
+    from ..theory.constitutive import numeric_uniaxial
 
     numeric_uniaxial(W)  # validates W: a strain energy in I1, I2 with numeric constants
     unsupported = sorted({type(f).__name__ for f in W.atoms(sp.Function)} - set(_TENSORTRAX))

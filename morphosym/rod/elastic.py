@@ -49,7 +49,6 @@ def geometric_stretch() -> Derivation:
     """Geometric stretch λ = ∂s/∂S0 of the rod (1.1)."""
     relation = sp.Eq(lambda_, sp.Derivative(s_of(S0), S0))
     return Derivation(
-        label="1.1",
         title="Geometric stretch",
         section="1.2",
         assumptions=(
@@ -90,7 +89,6 @@ def hooke_rod_position() -> Derivation:
     """Position s(S0) = (σ/E + 1) S0 in a Hookean rod under uniform stress (1.2)."""
     solved = sp.Eq(alpha, sigma / E + 1)
     return Derivation(
-        label="1.2",
         title="Hookean rod: position under uniform stress",
         section="1.2.1",
         assumptions=(
@@ -135,7 +133,6 @@ def hooke_rod_length() -> Derivation:
     """Length l = (σ/E + 1) L0 of a Hookean rod: linear in the stress (1.2a)."""
     length = (sigma / E + 1) * L0
     return Derivation(
-        label="1.2a",
         title="Hookean rod: length linear in the stress",
         section="1.2.1",
         assumptions=("As for (1.2).",),
@@ -303,7 +300,6 @@ def _stretch_checks() -> tuple[Check, ...]:
 def neo_hookean_rod_stretch() -> Derivation:
     """Stretch α(σ) of the neo-Hookean rod σ = µ(α² − α⁻¹): the real positive root (1.2b)."""
     return Derivation(
-        label="1.2b",
         title="Neo-Hookean rod: stretch as a function of the stress",
         section="1.2.1",
         assumptions=(

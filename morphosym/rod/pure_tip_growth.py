@@ -94,7 +94,6 @@ def pure_growth_law() -> Derivation:
     """The constitutive law of pure growth, ∂γ/∂t = G(γ, s, S0) (1.3)."""
     law = sp.Eq(sp.Derivative(gamma_of(t), t), G_of(gamma, s, S0))
     return Derivation(
-        label="1.3",
         title="Pure growth: the growth law",
         section="1.2.2",
         assumptions=(
@@ -113,7 +112,6 @@ def uniform_growth_stretch() -> Derivation:
     """Uniform growth G = 1: γ(t) = 1 + t with γ(0) = 1 (1.3a)."""
     step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = G = 1 with γ(0) = 1")
     return Derivation(
-        label="1.3a",
         title="Uniform growth: growth stretch",
         section="1.2.2",
         assumptions=("Uniform growth G = 1.", "The initial configuration is the reference: γ(0) = 1."),
@@ -139,7 +137,6 @@ def uniform_growth_position() -> Derivation:
     x = sp.Symbol("x", positive=True)
     position = sp.Integral(solution, (x, 0, S0))
     return Derivation(
-        label="1.3b",
         title="Uniform growth: current position",
         section="1.2.2",
         assumptions=("Uniform growth G = 1, γ(0) = 1.", "Pure growth: ∂s/∂S0 = λ = γ, s(0, t) = 0."),
@@ -173,7 +170,6 @@ def exponential_growth_position() -> Derivation:
     x = sp.Symbol("x", positive=True)
     position = sp.Integral(solution, (x, 0, S0))
     return Derivation(
-        label="1.3c",
         title="Exponential growth: current position",
         section="1.2.2",
         assumptions=("Exponential growth G = kγ, k > 0, γ(0) = 1.", "∂s/∂S0 = γ, s(0, t) = 0."),
@@ -201,7 +197,6 @@ def exponential_growth_position() -> Derivation:
 def exponential_growth_length() -> Derivation:
     """Exponential growth: the rod length l(t) = L0 e^{kt} (1.3d)."""
     return Derivation(
-        label="1.3d",
         title="Exponential growth: rod length",
         section="1.2.2",
         assumptions=("As for (1.3c).",),
@@ -371,7 +366,6 @@ def tip_growth_law() -> Derivation:
         sp.Piecewise((k * gamma_of(t), (s > 0) & (s < a)), (0, (s > a) & (s < l))),
     )
     return Derivation(
-        label="1.4",
         title="Tip growth: the growth law",
         section="1.2.2",
         assumptions=("Growth only in a zone of current length a; ∂s/∂S0 = γ; s(S0, 0) = S0, γ(0) = 1.",),
@@ -391,7 +385,6 @@ def tip_step_stretch() -> Derivation:
     """Per-step stretch of the growth zone, ∂s_{i+1}/∂s_i = e^{kΔt} (1.5)."""
     ratio = gamma_i / gamma_prev
     return Derivation(
-        label="1.5",
         title="Tip growth: stretch of the zone in one time step",
         section="1.2.2",
         assumptions=(
@@ -445,7 +438,6 @@ def tip_step_extension() -> Derivation:
     """Per-step extension Δl = a(e^{kΔt} − 1), the same at every step (1.5a)."""
     extension = a * (sp.exp(k * dt) - 1)
     return Derivation(
-        label="1.5a",
         title="Tip growth: extension of the rod in one time step",
         section="1.2.2",
         assumptions=("The discrete process of (1.5), with the rod longer than the zone: l ≥ a.",),
@@ -488,7 +480,6 @@ def tip_extension_law() -> Derivation:
     """Continuum extension rate dl/dt = k a: linear growth of the rod (1.5b)."""
     x = sp.Symbol("x", positive=True)
     return Derivation(
-        label="1.5b",
         title="Tip growth: the rod grows linearly, dl/dt = k a",
         section="1.2.2",
         assumptions=("Tip growth (1.4) with ∂s/∂S0 = γ, and l ≥ a.",),
@@ -560,7 +551,6 @@ def tip_length_both_phases() -> Derivation:
     x = sp.Symbol("x", positive=True)
     velocity = sp.Eq(sp.Derivative(s_of(S0, t), t), sp.Integral(sp.Derivative(gamma_of(x, t), t), (x, 0, S0)))
     return Derivation(
-        label="1.5c",
         title="Tip growth: the rod length, exponential then linear",
         section="1.2.2",
         assumptions=(

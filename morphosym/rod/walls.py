@@ -64,7 +64,6 @@ def growth_decomposition() -> Derivation:
     """The fundamental assumption of morphoelasticity, λ = α γ (1.17)."""
     relation = sp.Eq(lambda_, alpha * gamma)
     return Derivation(
-        label="1.17",
         title="Decomposition of the stretch into elastic and growth parts",
         section="1.2.4",
         assumptions=("α satisfies a constitutive law H(α, σ) = 0; γ a growth law ∂tγ = G(α, γ, σ).",),
@@ -139,7 +138,6 @@ def walls_hooke_stress() -> Derivation:
     """Stress σ = −E t/(1 + t) in a Hookean rod growing between two walls (1.18)."""
     steps, stress = _walls_sigma(HOOKE)
     return Derivation(
-        label="1.18",
         title="Rod between walls, Hookean: compressive stress",
         section="1.2.4",
         assumptions=(
@@ -166,7 +164,6 @@ def walls_hooke_limit() -> Derivation:
     """As t → ∞ the Hookean wall stress tends to −E: finite (1.18a)."""
     _, stress = _walls_sigma(HOOKE)
     return Derivation(
-        label="1.18a",
         title="Rod between walls, Hookean: the stress stays finite",
         section="1.2.4",
         assumptions=("As for (1.18).",),
@@ -212,7 +209,6 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 def walls_neo_hookean_law() -> Derivation:
     """The neo-Hookean law σ = µ(α² − α⁻¹) behind (1.19), misprinted before it (1.18b)."""
     return Derivation(
-        label="1.18b",
         title="The neo-Hookean law introduced before (1.19)",
         section="1.2.4",
         assumptions=(
@@ -259,7 +255,6 @@ def walls_neo_hookean_stress() -> Derivation:
     steps, stress = _walls_sigma(NEO_HOOKEAN)
     reading = sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - (t + 1)))
     return Derivation(
-        label="1.19",
         title="Rod between walls, neo-Hookean: compressive stress",
         section="1.2.4",
         assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
@@ -299,7 +294,6 @@ def walls_neo_hookean_limit() -> Derivation:
     """The neo-Hookean wall stress is unbounded: σ/t → −µ, σ → −∞ (1.19a)."""
     _, stress = _walls_sigma(NEO_HOOKEAN)
     return Derivation(
-        label="1.19a",
         title="Rod between walls, neo-Hookean: the stress grows without bound",
         section="1.2.4",
         assumptions=("As for (1.19).",),
@@ -391,7 +385,6 @@ def homeostatic_growth_law() -> Derivation:
     """Growth towards a homeostatic stress, ∂γ/∂t = kγ(σ − σ*) (1.20)."""
     law = sp.Eq(gamma_dot, k * gamma * (sigma - sigma_star))
     return Derivation(
-        label="1.20",
         title="Stress-driven growth towards a homeostatic stress",
         section="1.2.4",
         assumptions=("The body grows until a target (homeostatic) stress σ* is reached.",),
@@ -408,7 +401,6 @@ def homeostatic_stretch_rate() -> Derivation:
     derivative = sp.Derivative(1 / gamma_of(t), t)
     rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
     return Derivation(
-        label="1.21",
         title="Homeostasis between walls: evolution of the elastic stretch",
         section="1.2.4",
         assumptions=(
@@ -466,7 +458,6 @@ def homeostatic_stretch_rate() -> Derivation:
 def homeostatic_equilibrium() -> Derivation:
     """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (1.21a)."""
     return Derivation(
-        label="1.21a",
         title="Homeostasis between walls: the equilibrium stretch α*",
         section="1.2.4",
         assumptions=("As for (1.21); equilibrium: the right-hand side of (1.21) vanishes.",),
@@ -526,7 +517,6 @@ def homeostatic_equilibrium_side() -> Derivation:
     """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (1.21b)."""
     law_at = NEO_HOOKEAN.subs(alpha, alpha_star)
     return Derivation(
-        label="1.21b",
         title="Homeostasis between walls: a tensile target gives α* > 1, a compressive one α* < 1",
         section="1.2.4",
         assumptions=("As for (1.21a).",),
@@ -562,7 +552,6 @@ def homeostatic_growth_direction() -> Derivation:
     """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (1.21c)."""
     rate_at_start = sp.Subs(k * (alpha * sigma_star - mu * (alpha**3 - 1)), alpha, 1)
     return Derivation(
-        label="1.21c",
         title="Homeostasis between walls: the rod grows for σ* < 0 and contracts for σ* > 0",
         section="1.2.4",
         assumptions=("As for (1.21), starting stress free: α(0) = 1.",),
@@ -623,7 +612,6 @@ def homeostatic_stability() -> Derivation:
     slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
     eigen = -k * mu * (2 * alpha_star**2 + 1 / alpha_star)
     return Derivation(
-        label="1.21d",
         title="Homeostasis between walls: α* is linearly stable",
         section="1.2.4",
         assumptions=("As for (1.21a).",),
@@ -692,7 +680,6 @@ def homeostatic_any_law() -> Derivation:
     rate = -k * alpha * (law - sigma_star)
     slope = sp.diff(rate, alpha).subs(alpha, alpha_star)
     return Derivation(
-        label="1.21e",
         title="Homeostasis between walls for any material: the equilibrium and its rate",
         section="1.2.4",
         assumptions=(
@@ -818,7 +805,7 @@ def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> An
 
 def _numeric_law(W: sp.Basic) -> sp.Expr:
     """The uniaxial law σ(α) of a strain energy with numeric constants (1.48), validated."""
-    from ..constitutive import numeric_uniaxial
+    from ..theory.constitutive import numeric_uniaxial
 
     return numeric_uniaxial(W)[0]
 
@@ -826,7 +813,7 @@ def _numeric_law(W: sp.Basic) -> sp.Expr:
 @cache
 def _walls_energy_path(W: sp.Basic) -> Callable[[Any], Any]:
     """W along the uniaxial path, as a function of α: for the domain check of :func:`walls_stress`."""
-    from ..constitutive import numeric_uniaxial
+    from ..theory.constitutive import numeric_uniaxial
 
     return sp.lambdify(alpha, numeric_uniaxial(W)[1], "numpy")
 

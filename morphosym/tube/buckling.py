@@ -23,7 +23,13 @@ from functools import cache
 from typing import Any
 
 import numpy as np
+import sympy as sp
 from scipy.optimize import brentq
+
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from .._numeric import Parameter
+from ..symbols import A_tube, B_tube, E_young, I_area, L_tube, P_cr, S_area, epsilon_cr
 
 __all__ = ["GrownBuckling", "collocation_buckling", "euler_buckling", "euler_strain", "grown_buckling"]
 
@@ -105,98 +111,76 @@ def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
 
 
 # ============================================================================ (T.8) Euler's limit
-def _register() -> None:
-    import sympy as sp
+_EULER = sp.pi**2 * (A_tube**2 + B_tube**2) / (4 * L_tube**2)
 
-    from .._checks import sampled_check as _check
-    from .._derivation import Derivation, Step, chapter
-    from .._numeric import Parameter
-    from ..symbols import _symbol
 
-    inner, outer, length = (_symbol(n, n, n, positive=True) for n in ("A", "B", "L"))
-    load, modulus, second, area = (
-        _symbol(name, tex, text, positive=True)
-        for name, tex, text in (
-            ("P_cr", r"P_{\mathrm{cr}}", "P_cr"),
-            ("E_young", "E", "E"),
-            ("I_area", "I", "I"),
-            ("S_area", "S", "S"),
-        )
+def _run_euler_limit(d: Derivation, p: dict[str, float]) -> tuple[Any, Any]:
+    A_, B_ = p["A_over_B"], 1.0
+    L_ = p["L_over_B"]
+    return d.twin(A=A_, B=B_, L=L_), 1.0 - euler_buckling(A_, B_, L_)
+
+
+@chapter.register("T.8")
+def euler_limit() -> Derivation:
+    """The slender tube buckles at Euler's strain π²(A² + B²)/(4L²), the 3D problem's limit (T.8)."""
+    return Derivation(
+        title="Euler buckling of the tube: the slender limit",
+        section="1.4.3",
+        assumptions=(
+            "An incompressible neo-Hookean tube, reference radii A < B, length L ≫ B, hinged ends, "
+            "compressed axially; no growth.",
+            "Slender limit: Euler's column, P_cr = π² E I/L² with the small-strain Young's modulus "
+            "E = 3µ of an incompressible solid, I = π(B⁴ − A⁴)/4 and the area S = π(B² − A²).",
+        ),
+        steps=(
+            Step(
+                sp.Eq(P_cr, sp.pi**2 * E_young * I_area / L_tube**2),
+                "Euler's critical load",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(epsilon_cr, sp.pi**2 * I_area / (S_area * L_tube**2)),
+                "the critical strain ε_cr = P_cr/(E S)",
+                using=(
+                    (epsilon_cr, P_cr / (E_young * S_area)),
+                    (P_cr, sp.pi**2 * E_young * I_area / L_tube**2),
+                ),
+            ),
+            Step(
+                sp.Eq(epsilon_cr, _EULER),
+                "with I/S = (B⁴ − A⁴)/(4(B² − A²)) = (A² + B²)/4",
+                using=(
+                    (epsilon_cr, sp.pi**2 * I_area / (S_area * L_tube**2)),
+                    (I_area, sp.pi * (B_tube**4 - A_tube**4) / 4),
+                    (S_area, sp.pi * (B_tube**2 - A_tube**2)),
+                ),
+            ),
+        ),
+        result=sp.Eq(epsilon_cr, _EULER),
+        printed=None,
+        verdict="derived",
+        note="Not in the chapter, whose conclusion says that growth can alter material properties "
+        "through a stability analysis. The exact three-dimensional problem (the incremental "
+        "equations of the "
+        "neo-Hookean tube, solved by shooting and by Chebyshev collocation, which agree to 1e-12) "
+        "reaches this strain with a relative error that falls as (B/L)²; µ drops out.",
+        parameters=(
+            Parameter.of(A_tube),
+            Parameter.of(B_tube),
+            Parameter(L_tube, 0, math.inf, meaning="reference length L > 2B"),
+        ),
+        checks=(
+            _check(
+                "the three-dimensional incremental problem of the compressed neo-Hookean tube "
+                "(mode n = 1, hinged ends) solved by shooting with SciPy ODE integration: 1 − "
+                "λ_cr at L/B from 200 to "
+                "400, where the slender limit holds to about 8 (B/L)²",
+                _run_euler_limit,
+                {"A_over_B": (0.2, 0.8), "L_over_B": (200.0, 400.0)},
+                tolerance=3e-4,
+            ),
+        ),
     )
-    strain = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)
-    euler = sp.pi**2 * (inner**2 + outer**2) / (4 * length**2)
-
-    def run(d: Derivation, p: dict[str, float]) -> tuple[Any, Any]:
-        A_, B_ = p["A_over_B"], 1.0
-        L_ = p["L_over_B"]
-        return d.twin(A=A_, B=B_, L=L_), 1.0 - euler_buckling(A_, B_, L_)
-
-    @chapter.register("T.8")
-    def euler_limit() -> Derivation:
-        """The slender tube buckles at Euler's strain π²(A² + B²)/(4L²), the 3D problem's limit (T.8)."""
-        return Derivation(
-            label="T.8",
-            title="Euler buckling of the tube: the slender limit",
-            section="1.4.3",
-            assumptions=(
-                "An incompressible neo-Hookean tube, reference radii A < B, length L ≫ B, hinged ends, "
-                "compressed axially; no growth.",
-                "Slender limit: Euler's column, P_cr = π² E I/L² with the small-strain Young's modulus "
-                "E = 3µ of an incompressible solid, I = π(B⁴ − A⁴)/4 and the area S = π(B² − A²).",
-            ),
-            steps=(
-                Step(
-                    sp.Eq(load, sp.pi**2 * modulus * second / length**2),
-                    "Euler's critical load",
-                    premise=True,
-                ),
-                Step(
-                    sp.Eq(strain, sp.pi**2 * second / (area * length**2)),
-                    "the critical strain ε_cr = P_cr/(E S)",
-                    using=(
-                        (strain, load / (modulus * area)),
-                        (load, sp.pi**2 * modulus * second / length**2),
-                    ),
-                ),
-                Step(
-                    sp.Eq(strain, euler),
-                    "with I/S = (B⁴ − A⁴)/(4(B² − A²)) = (A² + B²)/4",
-                    using=(
-                        (strain, sp.pi**2 * second / (area * length**2)),
-                        (second, sp.pi * (outer**4 - inner**4) / 4),
-                        (area, sp.pi * (outer**2 - inner**2)),
-                    ),
-                ),
-            ),
-            result=sp.Eq(strain, euler),
-            printed=None,
-            verdict="derived",
-            note="Not in the chapter, whose conclusion says that growth can alter material properties "
-            "through a stability analysis. The exact three-dimensional problem (the incremental "
-            "equations of the "
-            "neo-Hookean tube, solved by shooting and by Chebyshev collocation, which agree to 1e-12) "
-            "reaches this strain with a relative error that falls as (B/L)²; µ drops out.",
-            parameters=(
-                Parameter(inner, 0, _INF, meaning="reference inner radius A > 0"),
-                Parameter(outer, 0, _INF, meaning="reference outer radius B > A"),
-                Parameter(length, 0, _INF, meaning="reference length L > 2B"),
-            ),
-            checks=(
-                _check(
-                    "the three-dimensional incremental problem of the compressed neo-Hookean tube "
-                    "(mode n = 1, hinged ends) solved by shooting with SciPy ODE integration: 1 − "
-                    "λ_cr at L/B from 200 to "
-                    "400, where the slender limit holds to about 8 (B/L)²",
-                    run,
-                    {"A_over_B": (0.2, 0.8), "L_over_B": (200.0, 400.0)},
-                    tolerance=3e-4,
-                ),
-            ),
-        )
-
-
-_INF = math.inf
-_register()
 
 
 # ============================================================================ (T.9) the grown tube

@@ -196,7 +196,6 @@ def layer_radius() -> Derivation:
     ode = sp.Eq(r_of(R) * sp.Derivative(r_of(R), R), J_G * R / (opening * lam))
     solution = sp.sqrt(radius_squared())
     return Derivation(
-        label="T.1",
         title="Tube layer: the current radius from incompressibility",
         section="1.4.1",
         assumptions=(
@@ -259,7 +258,6 @@ def layer_radial_stress() -> Derivation:
     integrand = mu * (hoop**2 - radial**2) / r
     closed = radial_stress()
     return Derivation(
-        label="T.2",
         title="Tube layer: the radial stress",
         section="1.4.1",
         assumptions=(
@@ -330,7 +328,6 @@ def layer_hoop_stress() -> Derivation:
     """The hoop stress σ_θθ = σ_rr + µ(α_θ² − α_r²) of a neo-Hookean layer (T.3)."""
     radial, hoop, _ = stretches()
     return Derivation(
-        label="T.3",
         title="Tube layer: the hoop stress",
         section="1.4.1",
         assumptions=("The layer of (T.1) and (T.2).",),
@@ -411,7 +408,6 @@ def hoop_force_identity() -> Derivation:
     """The hoop force of the wall, ∫_a^b σ_θθ dr = b σ_rr(b) − a σ_rr(a): zero for free faces (T.4)."""
     f = sp.Function("sigma_rr")
     return Derivation(
-        label="T.4",
         title="The wall's hoop force: zero when both faces are free",
         section="1.4.1",
         assumptions=("Radial equilibrium dσ_rr/dr = (σ_θθ − σ_rr)/r on a <= r <= b, any material.",),
@@ -456,7 +452,6 @@ def hoop_moment_identity() -> Derivation:
     f = sp.Function("sigma_rr")
     rhs = _b**2 * _sb - _a**2 * _sa - _RADIAL_MOMENT
     return Derivation(
-        label="T.6",
         title="The wall's hoop moment, the condition of the opened ring",
         section="1.4.2",
         assumptions=("Radial equilibrium on a <= r <= b, any material (as (T.4)).",),
@@ -541,7 +536,6 @@ def layer_axial_force() -> Derivation:
     radial, _, axial = stretches()
     integrand = (2 * sp.pi * r * (radial_stress() + mu * (axial**2 - radial**2))).subs(r, _RHO)
     return Derivation(
-        label="T.5",
         title="Tube layer: the axial force",
         section="1.4.1",
         assumptions=("The layer of (T.1)–(T.3); σ_zz = σ_rr + µ(α_z² − α_r²).",),
@@ -598,7 +592,6 @@ def layer_radial_moment() -> Derivation:
     closed = moment_difference()
     integrand = _RHO * radial_stress().subs(r, _RHO)
     return Derivation(
-        label="T.7",
         title="Tube layer: the moment of the radial stress",
         section="1.4.2",
         assumptions=("The layer of (T.1) and (T.2).",),

@@ -122,7 +122,6 @@ def stress_growth_law() -> Derivation:
     ratio = 1 - sigma / sigma_star
     law = sp.Eq(gamma_dot, kappa * alpha * gamma * u * ratio * sp.Heaviside(ratio))
     return Derivation(
-        label="1.22",
         title="Layered tumour: growth stopped at the homeostatic stress",
         section="1.2.5",
         assumptions=(
@@ -142,7 +141,6 @@ def layered_scalings() -> Derivation:
     """Dimensionless variables: t = t*/(κ u0), lengths in a, σ = n abs(σ*), u = u0 u* (1.23)."""
     relation = sp.Eq(sigma, n * _MAGNITUDE)
     return Derivation(
-        label="1.23",
         title="Layered tumour: the dimensionless variables",
         section="1.2.5",
         assumptions=(
@@ -162,7 +160,6 @@ def dimensionless_growth_law() -> Derivation:
     """Dimensionless growth law ∂t γ = α γ u (1 + n) H(1 + n), for σ* < 0 (1.24)."""
     ratio = 1 - sigma / sigma_star
     return Derivation(
-        label="1.24",
         title="Layered tumour: the dimensionless growth law",
         section="1.2.5",
         assumptions=("(1.22) in the variables (1.23), with a compressive homeostatic stress σ* < 0.",),
@@ -217,7 +214,6 @@ def dimensionless_profile1() -> Derivation:
     """Dimensionless Phase 1 profile u = x² + 1 − l² for x ≤ l (1.25)."""
     profile = x**2 + 1 - l**2
     return Derivation(
-        label="1.25",
         title="Layered tumour, Phase 1: the dimensionless nutrient profile",
         section="1.2.5",
         assumptions=("(1.9) in the variables (1.23).",),
@@ -271,7 +267,6 @@ _LAYER_SPACE = {"L_h": (0.1, 5.0), "mu_h": (0.3, 3.0), "d_over_length": (0.4, 1.
 def wall_constraint_phase1() -> Derivation:
     """Phase 1 wall constraint d = L α_t(n) + L_h α_h(n), an implicit equation for n (1.26)."""
     return Derivation(
-        label="1.26",
         title="Layered tumour, Phase 1: the wall constraint",
         section="1.2.5",
         assumptions=(
@@ -328,7 +323,6 @@ def phase1_tumour_growth() -> Derivation:
     """Phase 1 growth ∂t L = H(1 + n)(1 + n) α_t L (1 − (2/3) α_t² L²) (1.27)."""
     front = alpha_t * L
     return Derivation(
-        label="1.27",
         title="Layered tumour, Phase 1: growth of the tumour",
         section="1.2.5",
         assumptions=("(1.24) integrated over the tumour's material; the profile (1.25) with l = α_t L.",),
@@ -381,7 +375,6 @@ def dimensionless_profile2() -> Derivation:
     """Dimensionless Phase 2 profile u = (x + 1 − l)² on [l − 1, l], 0 below (1.28)."""
     profile = (x + 1 - l) ** 2
     return Derivation(
-        label="1.28",
         title="Layered tumour, Phase 2: the dimensionless nutrient profile",
         section="1.2.5",
         assumptions=("(1.12) in the variables (1.23).",),
@@ -435,7 +428,6 @@ def phase2_tumour_growth() -> Derivation:
     core = alpha_n * L_n
     total = sp.Derivative(_L_of(t), t)
     return Derivation(
-        label="1.29",
         title="Layered tumour, Phase 2: growth of necrotic plus tumorous tissue",
         section="1.2.5",
         assumptions=("As (1.27), with the Phase 2 profile (1.28); the core ends at α_n L_n = l − 1.",),
@@ -501,7 +493,6 @@ def _run_wall2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def wall_constraint_phase2() -> Derivation:
     """Phase 2 wall constraint d = L_n α_n + 1 + α_h L_h (1.30)."""
     return Derivation(
-        label="1.30",
         title="Layered tumour, Phase 2: the wall constraint",
         section="1.2.5",
         assumptions=("Three layers: necrotic L_n, tumorous L_t, healthy L_h; α_t L_t = 1 (1.31).",),
@@ -550,7 +541,6 @@ def _run_rim(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def rim_current_length() -> Derivation:
     """The tumorous tissue spans a current length α_t L_t = 1, the permeation length (1.31)."""
     return Derivation(
-        label="1.31",
         title="Layered tumour, Phase 2: the tumorous rim has current length 1",
         section="1.2.5",
         assumptions=("Tissue is tumorous where it receives nutrient, necrotic where u = 0 (1.28).",),
@@ -592,7 +582,6 @@ def _run_asymptote(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def layered_asymptote() -> Derivation:
     """Asymptote of the front, l → d − α_h(σ*) L_h as t → ∞ (1.32)."""
     return Derivation(
-        label="1.32",
         title="Layered tumour: the asymptotic size",
         section="1.2.5",
         assumptions=(

@@ -71,7 +71,6 @@ def nutrient_growth_law() -> Derivation:
     """Growth in proportion to the nutrient intake, ∂t S = κ ∫_0^s u dx (1.6)."""
     relation = sp.Eq(sp.Derivative(S_of(S0, t), t), kappa * sp.Integral(u_of(x, t), (x, 0, s_of(S0, t))))
     return Derivation(
-        label="1.6",
         title="Tumour growth driven by the nutrient intake",
         section="1.2.3",
         assumptions=(
@@ -120,7 +119,6 @@ def local_growth_law() -> Derivation:
     intake = kappa * sp.Integral(u_of(x, t), (x, 0, position))
     leibniz = kappa * u_of(position, t) * sp.Derivative(position, S0)
     return Derivation(
-        label="1.7",
         title="Local growth law of the tumour",
         section="1.2.3",
         assumptions=(
@@ -181,7 +179,6 @@ def nutrient_diffusion() -> Derivation:
     """Fick's law with uptake, u_t = D u_ss − Q (1.8)."""
     relation = sp.Eq(sp.Derivative(u_of(s, t), t), D * sp.Derivative(u_of(s, t), (s, 2)) - Q)
     return Derivation(
-        label="1.8",
         title="Nutrient diffusion with uptake",
         section="1.2.3",
         assumptions=("Fick's law with a constant sink Q, the nutrient consumed by the tumour.",),
@@ -218,7 +215,6 @@ def phase1_nutrient_profile() -> Derivation:
     """Phase 1 nutrient profile u = u0 (s² + a² − l²)/a² for s ≤ l (1.9)."""
     general = Q * s**2 / (2 * D) + u0 - Q * l**2 / (2 * D)
     return Derivation(
-        label="1.9",
         title="1D tumour, Phase 1: the quasi-static nutrient profile",
         section="1.2.3",
         assumptions=(
@@ -281,7 +277,6 @@ def permeation_length() -> Derivation:
     """Permeation length a = √(2 D u0/Q): the longest tumour the nutrient still reaches (1.9a)."""
     centre = u0 - Q * l**2 / (2 * D)
     return Derivation(
-        label="1.9a",
         title="1D tumour: the permeation length of the nutrient",
         section="1.2.3",
         assumptions=("The Phase 1 profile (1.9) before a is named: u = u0 + Q (s² − l²)/(2D).",),
@@ -329,7 +324,6 @@ _FRONT_SPACE = {"a": (0.2, 5.0), "kappa": (0.1, 3.0), "u0": (0.1, 3.0)}
 def phase1_material_velocity() -> Derivation:
     """Phase 1 growth ∂t S = κ u0/a² (S³/3 + (a² − l²) S) (1.10)."""
     return Derivation(
-        label="1.10",
         title="1D tumour, Phase 1: growth of the material below S",
         section="1.2.3",
         assumptions=("(1.6) with the Phase 1 profile (1.9); α = 1, so S and s coincide.",),
@@ -378,7 +372,6 @@ def _run_front1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def phase1_front_law() -> Derivation:
     """Phase 1 front law ∂t l = κ u0 l (1 − 2 l²/(3 a²)) (1.11)."""
     return Derivation(
-        label="1.11",
         title="1D tumour, Phase 1: the front law",
         section="1.2.3",
         assumptions=("(1.10) at the front, S = l.",),
@@ -459,7 +452,6 @@ def phase1_front_solution() -> Derivation:
     w_solution = 2 / (3 * a**2) + (1 / l0**2 - 2 / (3 * a**2)) * sp.exp(-2 * kappa * u0 * t)
     ode = sp.Eq(sp.Derivative(l_of(t), t), _FRONT1.subs(l, l_of(t)))
     return Derivation(
-        label="1.11a",
         title="1D tumour, Phase 1: the front in closed form",
         section="1.2.3",
         assumptions=("(1.11) from l(0) = l0 < a, until the front reaches a.",),
@@ -511,7 +503,6 @@ def _run_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def phase1_exponential_growth() -> Derivation:
     """Phase 1 grows exponentially, l ≈ l0 e^{κ u0 t}, only while l ≪ a (1.11b)."""
     return Derivation(
-        label="1.11b",
         title="1D tumour, Phase 1: exponential growth while l ≪ a",
         section="1.2.3",
         assumptions=("The closed form (1.11a); the claim below (1.11) that Phase 1 grows exponentially.",),
@@ -567,7 +558,6 @@ def phase2_nutrient_profile() -> Derivation:
     quadratic = Q * (x - rho) ** 2 / (2 * D)
     steady = sp.Eq(D * sp.Derivative(u_of(x), (x, 2)), Q)
     return Derivation(
-        label="1.12",
         title="1D tumour, Phase 2: the nutrient profile with a necrotic core",
         section="1.2.3",
         assumptions=(
@@ -636,7 +626,6 @@ def profiles_meet() -> Derivation:
     """At l = a the Phase 1 and Phase 2 profiles coincide, u = u0 s²/a² (1.12a)."""
     meeting = u0 * s**2 / a**2
     return Derivation(
-        label="1.12a",
         title="1D tumour: the two profiles coincide at l = a",
         section="1.2.3",
         assumptions=("(1.9) and (1.12) at the crossover l = a.",),
@@ -676,7 +665,6 @@ def _run_front2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def phase2_front_law() -> Derivation:
     """Phase 2 front law ∂t l = κ u0 a/3, independent of l (1.13)."""
     return Derivation(
-        label="1.13",
         title="1D tumour, Phase 2: the front law",
         section="1.2.3",
         assumptions=("(1.6) at the front with the Phase 2 profile (1.12).",),
@@ -721,7 +709,6 @@ def _run_solution2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def phase2_front_solution() -> Derivation:
     """Phase 2 front l(t) = a + κ u0 a (t − t_cr)/3: linear growth (1.14)."""
     return Derivation(
-        label="1.14",
         title="1D tumour, Phase 2: linear growth of the front",
         section="1.2.3",
         assumptions=("(1.13) from l(t_cr) = a.",),
@@ -758,7 +745,6 @@ def _run_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def crossover() -> Derivation:
     """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the Phase 1 front reaches a (1.14a)."""
     return Derivation(
-        label="1.14a",
         title="1D tumour: the crossover time t_cr",
         section="1.2.3",
         assumptions=(
@@ -805,7 +791,6 @@ def _run_front_both(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def front_both_phases() -> Derivation:
     """The 1D front across both phases: (1.11a) until t_cr, then the linear law (1.14) (1.14b)."""
     return Derivation(
-        label="1.14b",
         title="1D tumour: the front across both phases",
         section="1.2.3",
         assumptions=("l(0) = l0 < a; Phase 1 (1.11a) until t_cr (1.14a), Phase 2 (1.14) after.",),
@@ -862,7 +847,6 @@ def speed_at_crossover() -> Derivation:
     """At l = a the front speed is continuous, κ u0 a/3; its acceleration jumps to 0 (1.14c)."""
     acceleration1 = sp.diff(_FRONT1, l) * _FRONT1
     return Derivation(
-        label="1.14c",
         title="1D tumour: what happens at l = a",
         section="1.2.3",
         assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),

@@ -197,7 +197,6 @@ def sphere_growth_kinematics() -> Derivation:
     """Growth of the spherical tumour, ∂t γ = k γ u(r) with ∂r/∂R0 = γ (1.15)."""
     law = sp.Eq(sp.Derivative(gamma_of(R0, t), t), k * gamma_of(R0, t) * u_of(r))
     return Derivation(
-        label="1.15",
         title="Spherical tumour: growth proportional to the nutrient",
         section="1.2.3",
         assumptions=(
@@ -228,7 +227,6 @@ def sphere_nutrient_diffusion() -> Derivation:
         D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r, t), r), r) - Q,
     )
     return Derivation(
-        label="1.16",
         title="Spherical tumour: nutrient diffusion with uptake",
         section="1.2.3",
         assumptions=(
@@ -253,7 +251,6 @@ def _run_sphere_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def sphere_profile_small() -> Derivation:
     """Nutrient in a small sphere, u = U_b − Q (b² − r²)/(6D), regime (i) of Fig 1.3 (1.16a)."""
     return Derivation(
-        label="1.16a",
         title="Spherical tumour: the nutrient profile while it reaches the centre",
         section="1.2.3",
         assumptions=(
@@ -307,7 +304,6 @@ def critical_radius() -> Derivation:
     """Critical radius b_cr = √(6 D U_b/Q) at which u(0) = 0, regime (ii) of Fig 1.3 (1.16b)."""
     centre = _SMALL.subs(r, 0)
     return Derivation(
-        label="1.16b",
         title="Spherical tumour: the critical radius b_cr",
         section="1.2.3",
         assumptions=("The regular profile (1.16a); 'for some b_cr the diffusion will satisfy u(0) = 0'.",),
@@ -355,7 +351,6 @@ _CORE_SPACE = {**_SPHERE_SPACE, "b_over_bcr": (1.05, 20.0)}
 def sphere_necrotic_profile() -> Derivation:
     """Nutrient around a necrotic core of radius ρ, u = Q (r − ρ)² (r + 2ρ)/(6 D r), regime (iii) (1.16c)."""
     return Derivation(
-        label="1.16c",
         title="Spherical tumour: the nutrient profile around a necrotic core",
         section="1.2.3",
         assumptions=(
@@ -414,7 +409,6 @@ def _run_necrotic_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 def necrotic_radius() -> Derivation:
     """Necrotic radius ρ = b (1/2 + cos((π + arccos(1 − 2 b_cr²/b²))/3)), the root of a cubic (1.16d)."""
     return Derivation(
-        label="1.16d",
         title="Spherical tumour: the radius of the necrotic core",
         section="1.2.3",
         assumptions=("The profile (1.16c) with u(b) = U_b; b > b_cr.",),
@@ -486,7 +480,6 @@ def rim_thickness_limit() -> Derivation:
     """The living rim a = b − ρ tends to √(2 D U_b/Q), the 1D permeation length, as b → ∞ (1.16e)."""
     rim, _slope = _RIM, _RIM_SLOPE
     return Derivation(
-        label="1.16e",
         title="Spherical tumour: the rim thickness, from b_cr down to the 1D permeation length",
         section="1.2.3",
         assumptions=("(1.16d); a = b − ρ is the chapter's penetration length.",),
@@ -613,7 +606,6 @@ def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
 def sphere_growth_law() -> Derivation:
     """Growth law of the sphere, ḃ = k ∫_0^b u dr, in closed form on both sides of b_cr (1.16f)."""
     return Derivation(
-        label="1.16f",
         title="Spherical tumour: the growth law for b(t)",
         section="1.2.3",
         assumptions=(
@@ -689,7 +681,6 @@ def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
 def sphere_exponential_growth() -> Derivation:
     """A small sphere grows exponentially, b ≈ b(0) e^{k U_b t}, while b ≪ b_cr (1.16g)."""
     return Derivation(
-        label="1.16g",
         title="Spherical tumour: exponential growth while b ≪ b_cr",
         section="1.2.3",
         assumptions=("(1.16f) for b <= b_cr; b(0) = R0.",),
@@ -740,7 +731,6 @@ def sphere_linear_growth() -> Derivation:
     rim = _RIM
     speed = k * U_b * _RIM_LIMIT / 3
     return Derivation(
-        label="1.16h",
         title="Spherical tumour: the limiting linear speed",
         section="1.2.3",
         assumptions=("(1.16f) for b > b_cr with the rim a = b − ρ (1.16e).",),

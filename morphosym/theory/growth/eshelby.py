@@ -9,11 +9,11 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .._checks import sampled_check as _check
-from .._derivation import Derivation, Step, chapter, definition
-from .._derivation import unevaluated_eq as _eq
-from .._numeric import Parameter
-from ..symbols import (
+from ..._checks import sampled_check as _check
+from ..._derivation import Derivation, Step, chapter, definition
+from ..._derivation import unevaluated_eq as _eq
+from ..._numeric import Parameter
+from ...symbols import (
     _symbol,
     alpha,
     alpha_dot,
@@ -67,7 +67,6 @@ def eshelby_growth_law() -> Derivation:
     """The Eshelby-stress growth law Ġ = K (E − E*) G (1.51)."""
     relation = _eq(_Gd, _K * (_E - _Es) * _G)
     return definition(
-        "1.51",
         "Growth driven by the Eshelby stress",
         "1.3.4",
         relation,
@@ -83,7 +82,6 @@ def eshelby_stress() -> Derivation:
     W_A = sp.MatrixSymbol("W_A", 3, 3)
     relation = _eq(_E, W_ * sp.Identity(3) - _A.T * (W_A - sp.Symbol("p") * _A.inverse().T))
     return definition(
-        "1.51a",
         "The Eshelby stress and its sign convention",
         "1.3.4",
         relation,
@@ -128,7 +126,6 @@ def eshelby_diagonal() -> Derivation:
     T = sp.diag(*sp.symbols("T1:4", real=True))
     P_r = T * A.inv().T  # T = P_r Aᵀ
     return Derivation(
-        label="1.51b",
         title="Eshelby against Cauchy stress for diagonal incompressible growth",
         section="1.3.4",
         assumptions=("(1.51a) with A and T diagonal (so G diagonal), J_A = 1; any isotropic W, any p.",),
@@ -224,7 +221,6 @@ def eshelby_small_strain() -> Derivation:
     quadratic_s = quadratic.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True)
     stress = mu * (B - B[2, 2] * sp.eye(3))  # (1.48), neo-Hookean, p fixed by T33 = 0
     return Derivation(
-        label="1.51c",
         title="Small deformations: the Eshelby law is the Cauchy law with the opposite sign",
         section="1.3.4",
         assumptions=(
@@ -311,7 +307,6 @@ def eshelby_displacement_rate() -> Derivation:
     """Displacement control, (1.51): d ln|E11 − e*|/dt = k_E µ(α² + 2/α), stable only for k_E < 0 (1.51d)."""
     f = sp.Symbol("f", real=True)
     return Derivation(
-        label="1.51d",
         title="Eshelby law, displacement control: homeostasis attracts only with the opposite sign of K",
         section="1.3.4",
         assumptions=(
@@ -342,8 +337,8 @@ def eshelby_displacement_rate() -> Derivation:
         "two rates agree to first order: 3k_E µ against −3kµ.",
         parameters=(
             Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
-            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
-            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),
+            Parameter.of(mu),
+            Parameter.of(alpha),
         ),
         checks=(
             _check(
@@ -365,13 +360,11 @@ def eshelby_displacement_rate() -> Derivation:
 
 
 def _run_eshelby_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    from ..rod import neo_hookean_stretch
-
     load, target = p["sigma_over_mu"] * p["mu"], p["e_star_over_mu"] * p["mu"]
     rate = math.copysign(p["k_abs"], p["k_sign"])
     times = np.array([0.3, 1.0]) / (p["k_abs"] * p["mu"])
     run = _simulate(_fd_point(p["mu"]), "eshelby", "load", load, (rate, 0.0), target, p["g0"], times)
-    a = neo_hookean_stretch(load, p["mu"])
+    a = chapter["1.2b"].twin(sigma=load, mu=p["mu"])  # the elastic stretch under the load (1.2b)
     closed = d.twin(gamma_0=p["g0"], k_E=rate, mu=p["mu"], alpha=a, e_star=target, t=times)
     return closed, run["g"]
 
@@ -384,7 +377,6 @@ def eshelby_load_growth() -> Derivation:
     law = sp.Eq(sp.Derivative(g_t, t), k_E * drive * g_t)
     solution = gamma_0 * sp.exp(k_E * drive * t)
     return Derivation(
-        label="1.51e",
         title="Eshelby law, load control: ever-growing or vanishing",
         section="1.3.4",
         assumptions=("The material point of (1.51d), but T11 = σ prescribed: α = α(σ) is constant.",),
@@ -398,12 +390,12 @@ def eshelby_load_growth() -> Derivation:
         note="The chapter's divergent (ever-growing) case under prescribed load: unless e(α(σ)) = e* "
         "exactly, g grows or resorbs exponentially, for either sign of k_E.",
         parameters=(
-            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter.of(gamma_0),
             Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
-            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+            Parameter.of(mu),
             Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0 set by the load"),
             Parameter(e_star, meaning="homeostatic Eshelby stress e* (any real)"),
-            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
+            Parameter.of(t),
         ),
         checks=(
             _check(
@@ -448,7 +440,6 @@ def passive_layer_equilibrium() -> Derivation:
     lam = _symbol("lambda_inf", r"\lambda_{\infty}", "λ∞", positive=True)
     passive_load = _symbol("T_p", r"T_p", "T_p", real=True)
     return Derivation(
-        label="1.51f",
         title="An active and a passive layer in parallel under load: homeostasis is reached",
         section="1.3.4",
         assumptions=(

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .._derivation import Derivation, chapter, definition
-from ..symbols import _symbol
+from ..._derivation import Derivation, chapter, definition
+from ...symbols import _symbol
 
 _G_RATE = _symbol("G_dot", r"\dot{\mathbf{G}}", "Ġ", commutative=True)
 _G_, _A_, _T_, _X_ = (
@@ -25,7 +25,6 @@ def general_growth_law() -> Derivation:
     """The general growth law Ġ = 𝒢(G, A, T, …; X, t) of the chapter's conclusions (1.65)."""
     law = sp.Function("calG")
     return definition(
-        "1.65",
         "The general growth law: the rate of growth as a function of the state",
         "1.3.4",
         sp.Eq(_G_RATE, law(_G_, _A_, _T_, _X_, _TIME)),

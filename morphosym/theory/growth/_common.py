@@ -7,8 +7,8 @@ from functools import cache
 
 import sympy as sp
 
-from .._derivation import chapter
-from ..symbols import (
+from ..._derivation import chapter
+from ...symbols import (
     _symbol,
     alpha,
     mu,
@@ -21,7 +21,8 @@ _INF = math.inf
 gamma = _symbol("g", r"g", "g", positive=True)  #: growth stretch of the material point, G = diag(g, 1, 1)
 g_dot = _symbol("g_dot", r"\dot{g}", "ġ", real=True)  #: its rate
 T11 = _symbol("T11", r"T_{11}", "T11", real=True)  #: the axial Cauchy stress
-gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True)  #: initial growth stretch
+#: initial growth stretch
+gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True, meaning="initial growth stretch g0 > 0")
 gamma_inf = _symbol("gamma_inf", r"g_{\infty}", "g∞", positive=True)  #: growth stretch at t → ∞
 sigma_inf = _symbol("sigma_inf", r"T_{11}(\infty)", "T11(∞)", real=True)  #: axial stress at t → ∞
 sigma_star0 = _symbol("sigma_star0", r"t^{*}_0", "t*₀", positive=True)  #: initial target stress (Taber)

@@ -11,7 +11,7 @@ import math
 import re
 from collections.abc import Sequence
 
-from ._study import Benchmark
+from ..fe._study import Benchmark
 
 __all__ = ["FIGURES", "PARAGRAPHS", "TITLE", "latex_section", "markdown_page"]
 
@@ -134,7 +134,7 @@ def latex_section(benchmarks: Sequence[Benchmark] | None) -> str:
     if benchmarks is None:
         out.append(r"\paragraph{Not run here} " + latex(_MISSING))
         return "\n\n".join(out) + "\n"
-    from ..faces._prose import prose_latex
+    from ._prose import prose_latex
 
     table = [
         r"\begin{center}\footnotesize\setlength{\tabcolsep}{3.5pt}",
@@ -183,7 +183,7 @@ def markdown_page(benchmarks: Sequence[Benchmark] | None) -> str:
     if benchmarks is None:
         out += ["**Not run here.** " + markdown(_MISSING), ""]
         return "\n".join(out)
-    from ..faces._prose import prose_markdown
+    from ._prose import prose_markdown
 
     out += [
         "| benchmark | record | quantity | FE | closed form | error | order | in $h$ |",

@@ -10,9 +10,9 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .._numeric import invert_increasing as _invert_law
-from .._numeric import solve_ivp_strict as _solve_ivp
-from ..symbols import (
+from ..._numeric import invert_increasing as _invert_law
+from ..._numeric import solve_ivp_strict as _solve_ivp
+from ...symbols import (
     alpha,
 )
 from ._common import _INF

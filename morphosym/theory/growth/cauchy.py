@@ -9,11 +9,11 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .._checks import sampled_check as _check
-from .._derivation import Derivation, Step, chapter, definition
-from .._derivation import unevaluated_eq as _eq
-from .._numeric import Parameter
-from ..symbols import (
+from ..._checks import sampled_check as _check
+from ..._derivation import Derivation, Step, chapter, definition
+from ..._derivation import unevaluated_eq as _eq
+from ..._numeric import Parameter
+from ...symbols import (
     alpha,
     alpha_dot,
     k,
@@ -56,7 +56,6 @@ def cauchy_growth_law() -> Derivation:
     """The Cauchy-stress growth law Ġ = K (T − T*) G (1.50)."""
     relation = _eq(_Gd, _K * (_T - _Ts) * _G)
     return definition(
-        "1.50",
         "Growth driven by the Cauchy stress",
         "1.3.4",
         relation,
@@ -98,7 +97,6 @@ def cauchy_displacement_equilibrium() -> Derivation:
     """Displacement control: (1.50) brings the material point to g∞ = λ/α*(t*), T11 → t* (1.50a)."""
     root = _root(sigma_star)
     return Derivation(
-        label="1.50a",
         title="Cauchy law, displacement control: homeostasis",
         section="1.3.4",
         assumptions=(
@@ -131,7 +129,7 @@ def cauchy_displacement_equilibrium() -> Derivation:
         parameters=(
             Parameter(lambda_, 0, _INF, meaning="prescribed total stretch lambda > 0"),
             Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
-            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
+            Parameter.of(mu),
         ),
         checks=(
             _check(
@@ -173,7 +171,6 @@ def cauchy_displacement_rate() -> Derivation:
     f = sp.Symbol("f", real=True)  # T11 − t*
     law_prime = sp.diff(_NEO, alpha)
     return Derivation(
-        label="1.50b",
         title="Cauchy law, displacement control: the distance from homeostasis decays",
         section="1.3.4",
         assumptions=("The material point of (1.50a); k > 0.",),
@@ -203,8 +200,8 @@ def cauchy_displacement_rate() -> Derivation:
         "ω(α(t)) < 0; at the equilibrium ω is the rate (1.21d) of the rod between walls.",
         parameters=(
             Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
-            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
-            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),
+            Parameter.of(mu),
+            Parameter.of(alpha),
         ),
         checks=(
             _check(
@@ -235,7 +232,6 @@ def cauchy_load_growth() -> Derivation:
     law = sp.Eq(sp.Derivative(g_t, t), k * (sigma - sigma_star) * g_t)
     solution = gamma_0 * sp.exp(k * (sigma - sigma_star) * t)
     return Derivation(
-        label="1.50c",
         title="Cauchy law, load control: exponential growth or decay",
         section="1.3.4",
         assumptions=("The material point of (1.50a), but the axial stress T11 = σ is prescribed.",),
@@ -260,11 +256,11 @@ def cauchy_load_growth() -> Derivation:
         "that no perturbation of the load returns to. A prescribed force instead of a Cauchy stress "
         "gives the same conclusion: the force also fixes α.",
         parameters=(
-            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter.of(gamma_0),
             Parameter(k, 0, _INF, meaning="growth rate constant k > 0"),
             Parameter(sigma, meaning="prescribed axial stress sigma (any real)"),
             Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
-            Parameter(t, 0, _INF, lower_open=False, meaning="time t >= 0"),
+            Parameter.of(t),
         ),
         checks=(
             _check(

@@ -9,11 +9,11 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from .._checks import sampled_check as _check
-from .._derivation import Derivation, Step, chapter, definition
-from .._derivation import unevaluated_eq as _eq
-from .._numeric import Parameter
-from ..symbols import (
+from ..._checks import sampled_check as _check
+from ..._derivation import Derivation, Step, chapter, definition
+from ..._derivation import unevaluated_eq as _eq
+from ..._numeric import Parameter
+from ...symbols import (
     alpha,
     alpha_dot,
     k,
@@ -50,7 +50,6 @@ def taber_law() -> Derivation:
         sp.Matrix([k * (T11 - sigma_star), k_target * (T11 - sigma_star)]),
     )
     return definition(
-        "1.50d",
         "Taber's law with an evolving target stress",
         "1.3.4",
         relation,
@@ -94,7 +93,6 @@ def taber_conserved() -> Derivation:
     f = sp.Function("f", real=True)(t)  # T11 − t*, any material, any control
     quantity = k_target * sp.log(g_t) - k * sp.log(s_t)
     return Derivation(
-        label="1.50e",
         title="Taber's law: a conserved quantity, and equilibria that remember T*(0)",
         section="1.3.4",
         assumptions=("(1.50d) on the material point, t* > 0; any material, any control.",),
@@ -124,7 +122,7 @@ def taber_conserved() -> Derivation:
         parameters=(
             Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, meaning="target-stress rate b (any real)"),
-            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter.of(gamma_0),
             Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
         ),
         checks=(
@@ -155,7 +153,6 @@ def taber_load_equilibrium() -> Derivation:
     """Taber's law under load: t* → σ and g∞ = g₀ (σ/t*₀)^{k/b}, which depends on T*(0) (1.50f)."""
     relation = sp.Eq(gamma_inf, gamma_0 * (sigma / sigma_star0) ** (k / k_target))
     return Derivation(
-        label="1.50f",
         title="Taber's law, load control: the equilibrium depends on the initial target",
         section="1.3.4",
         assumptions=("(1.50d) with T11 = σ > 0 prescribed, t*₀ > 0, b > 0 (so that t* → σ).",),
@@ -190,7 +187,7 @@ def taber_load_equilibrium() -> Derivation:
         note="Growth stops (T = T* = σ) at a size set by t*₀: two tissues under the same load, differing "
         "only in their initial target, settle at different sizes, the chapter's objection to this model.",
         parameters=(
-            Parameter(gamma_0, 0, _INF, meaning="initial growth stretch g0 > 0"),
+            Parameter.of(gamma_0),
             Parameter(sigma, 0, _INF, meaning="prescribed axial stress sigma > 0"),
             Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
             Parameter(k, 0, _INF, meaning="growth rate k > 0"),
@@ -239,7 +236,6 @@ def taber_rate() -> Derivation:
     law_prime = sp.diff(_NEO, alpha)
     rate = -(k * mu * (2 * alpha**2 + 1 / alpha) + k_target * sigma_star)
     return Derivation(
-        label="1.50g",
         title="Taber's law, displacement control: convergence or divergence",
         section="1.3.4",
         assumptions=("(1.50d) on the material point of (1.50a), λ prescribed.",),
@@ -276,8 +272,8 @@ def taber_rate() -> Derivation:
         parameters=(
             Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, meaning="target-stress rate b (any real)"),
-            Parameter(mu, 0, _INF, meaning="modulus mu > 0"),
-            Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0"),
+            Parameter.of(mu),
+            Parameter.of(alpha),
             Parameter(sigma_star, meaning="current target stress t* (any real)"),
         ),
         checks=(

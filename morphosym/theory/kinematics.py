@@ -1,0 +1,333 @@
+"""Kinematics and mass of 3D morphoelasticity (§1.3.1, §1.3.2): F = AG, J = J_A J_G, γ = tr(Ġ G⁻¹).
+
+Identities on general 3×3 matrices are verified on matrices of independent symbols (every entry its
+own symbol), so that nothing is assumed about symmetry or diagonality; the independent checks use
+numpy's determinants and scipy's quadrature on random matrices and a random time-dependent G(t).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import zlib
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter, definition, zero_test
+from .._derivation import unevaluated_eq as _eq
+from .._numeric import Parameter
+from ..symbols import J_A, J_G, A_entries, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t
+
+__all__: list[str] = []
+
+_INF = math.inf
+_G = sp.Matrix(3, 3, G_entries)
+_G_DOT = sp.Matrix(3, 3, G_dot_entries)
+_A_GENERAL = sp.Matrix(3, 3, A_entries)
+_X, _x = sp.Symbol("X"), sp.Symbol("x_t")
+_phi = sp.Function("varphi")
+_F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
+_GD_M = sp.MatrixSymbol("Gdot", 3, 3)
+
+
+@chapter.register("1.33")
+def deformation_map() -> Derivation:
+    """The deformation map x = φ(X, t) from the initial to the current configuration (1.33)."""
+    return definition(
+        "Deformation map",
+        "1.3.1",
+        _eq(_x, _phi(_X, t)),
+        "B0 (initial, stress-free) is mapped to Bt (current); φ is assumed invertible.",
+        note="Stated; agrees with the printed form. Everything in §1.3 is built on it.",
+    )
+
+
+@chapter.register("1.34")
+def deformation_gradient() -> Derivation:
+    """The deformation gradient F = ∇_X φ = ∂x/∂X (1.34)."""
+    return definition(
+        "Deformation gradient",
+        "1.3.1",
+        _eq(sp.Symbol("F"), sp.Derivative(_phi(_X, t), _X)),
+        "F is the gradient of the deformation map with respect to the initial coordinates.",
+        note="Stated; agrees with the printed form. F = AG (1.35) splits it.",
+    )
+
+
+@chapter.register("1.35")
+def multiplicative_decomposition() -> Derivation:
+    """The multiplicative decomposition F = A G into elastic and growth parts (1.35)."""
+    return definition(
+        "F = AG",
+        "1.3.1",
+        _eq(_F_M, _A_M * _G_M),
+        "G maps B0 to the virtual reference configuration Br, A maps Br to Bt.",
+        note="G is in general not the gradient of a map: Br need not fit into Euclidean space.",
+    )
+
+
+def _random_matrices(p: Mapping[str, float], *scales: str) -> list[np.ndarray]:
+    """General (non-symmetric) random 3×3 matrices, scale × 1 plus noise, seeded by the sample."""
+    rng = np.random.default_rng(zlib.crc32(repr(sorted(p.items())).encode()))
+    return [np.eye(3) * p[scale] + 0.5 * rng.standard_normal((3, 3)) for scale in scales]
+
+
+def _run_jacobian(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    A, G = _random_matrices(p, "scale_A", "scale_G")
+    return d.twin(J_A=abs(np.linalg.det(A)), J_G=abs(np.linalg.det(G))), abs(np.linalg.det(A @ G))
+
+
+@chapter.register("1.35a")
+def jacobian_product() -> Derivation:
+    """The determinants multiply, J = J_A J_G; J = J_G when incompressible (1.35a)."""
+    a, g = _A_GENERAL, _G
+    return Derivation(
+        title="J = J_A J_G",
+        section="1.3.1",
+        assumptions=("F = AG (1.35); J = det F, J_A = det A, J_G = det G; A, G general 3×3.",),
+        steps=(
+            Step(
+                _eq((a * g).det(), a.det() * g.det()),
+                "det(AG) = det A det G, every entry its own symbol",
+                display=r"\det(\mathbf{A}\mathbf{G}) = \det\mathbf{A}\,\det\mathbf{G}",
+            ),
+            Step(
+                _eq(
+                    sp.Determinant(sp.ImmutableMatrix(sp.diag(*sp.symbols("a1:4", positive=True)))) * g.det(),
+                    sp.Mul(*sp.symbols("a1:4", positive=True)) * g.det(),
+                ),
+                "a diagonal A: J_A is the product of the principal stretches",
+                display=(
+                    r"\det\big(\operatorname{diag}(a_1, a_2, a_3)\big)\det\mathbf{G} = a_1 a_2 a_3\det"
+                    r"\mathbf{G}"
+                ),
+            ),
+            Step(_eq(J_A * J_G, J_G), "incompressible (J_A = 1): J = J_G", using=((J_A, 1),)),
+            Step(
+                sp.Eq(J, J_A * J_G),
+                "so J = det F = det(AG) = det A det G",
+                using=((J, (a * g).det()), (J_A, a.det()), (J_G, g.det())),
+            ),
+        ),
+        result=sp.Eq(J, J_A * J_G),
+        printed=sp.Eq(J, J_A * J_G),
+        verdict="agrees",
+        parameters=(
+            Parameter.of(J_A),
+            Parameter.of(J_G),
+        ),
+        checks=(
+            _check(
+                "numpy det of the product of random 3×3 matrices A, G",
+                _run_jacobian,
+                {"scale_A": (0.5, 3.0), "scale_G": (0.5, 3.0)},
+            ),
+        ),
+    )
+
+
+def _tetrahedron_volume(vertices: np.ndarray) -> float:
+    """The volume of a tetrahedron from its six edge lengths alone (the Cayley-Menger determinant)."""
+    squared = np.array([[float(np.sum((u - w) ** 2)) for w in vertices] for u in vertices])
+    menger = np.ones((5, 5))
+    menger[0, 0] = 0.0
+    menger[1:, 1:] = squared
+    return math.sqrt(np.linalg.det(menger) / 288.0)
+
+
+def _run_mass(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    (A,) = _random_matrices(p, "scale_A")
+    rng = np.random.default_rng(zlib.crc32(repr(sorted(p.items())).encode()) + 1)
+    # a reference density field, affine in X, and a small tetrahedron of Br carrying its mass
+    slope = rng.uniform(-0.3, 0.3, 3) * p["rho_r"]
+    vertices = rng.uniform(-1.0, 1.0, 3) + 1e-2 * rng.uniform(-1.0, 1.0, (4, 3))
+    centroid = vertices.mean(axis=0)
+    density_r = p["rho_r"] + slope @ centroid  # the field's mean over the tetrahedron, exactly
+    mass = density_r * _tetrahedron_volume(vertices)  # dM_r = ρ_r dV_r
+    # the same material in Bt (an affine map keeps it a tetrahedron): ρ = dM_t/dV_t with dM_t = dM_r,
+    # the current volume measured from the current edge lengths, never from A
+    density_t = mass / _tetrahedron_volume(vertices @ A.T)
+    return d.twin(J_A=abs(np.linalg.det(A)), rho_t=density_t), density_r
+
+
+@chapter.register("1.36")
+def reference_density() -> Derivation:
+    """No mass is added by the elastic deformation, so J_A ρ = ρ_r (1.36)."""
+    dV_r = sp.Symbol("dV_r", positive=True)
+    return Derivation(
+        title="Mass from the virtual reference to the current configuration",
+        section="1.3.2",
+        assumptions=(
+            "dM_t = dM_r (no mass added from Br to Bt), dM_t = ρ dV_t, dM_r = ρ_r dV_r, dV_t = J_A dV_r.",
+        ),
+        steps=(
+            Step(_eq(rho_mass * J_A * dV_r, rho_r * dV_r), "dM_t = dM_r with dV_t = J_A dV_r", premise=True),
+            Step(
+                _eq(J_A * rho_mass, rho_r),
+                "divide by dV_r",
+                solves=sp.Eq(rho_mass * J_A * dV_r, rho_r * dV_r),
+            ),
+        ),
+        result=sp.Eq(rho_r, J_A * rho_mass),
+        printed=sp.Eq(J_A * rho_mass, rho_r),
+        verdict="agrees",
+        note="Agrees. The chapter then takes ρ_r constant in time (and later ρ_r = 1): the new mass "
+        "comes in at the reference density, which is what makes (1.39) a statement about G alone.",
+        parameters=(
+            Parameter.of(J_A),
+            Parameter(rho_mass, 0, _INF, meaning="current density rho > 0"),
+        ),
+        checks=(
+            _check(
+                "the mass of a small tetrahedron of Br (an affine density field) carried by a random A: "
+                "ρ = mass over the current volume, both volumes from edge lengths (Cayley-Menger); J_A = "
+                "det A by numpy",
+                _run_mass,
+                {"scale_A": (0.5, 3.0), "rho_r": (0.1, 10.0)},
+                tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+@chapter.register("1.37")
+def mass_balance() -> Derivation:
+    """Mass balance with a volumetric source, d/dt ∫_Ωt ρ dV_t = ∫_Ωt ρ γ dV_t (1.37)."""
+    dV = sp.Symbol("dV_t", positive=True)
+    return definition(
+        "Mass balance",
+        "1.3.2",
+        _eq(sp.Derivative(sp.Integral(rho_mass, dV), t), sp.Integral(rho_mass * growth_rate, dV)),
+        "Nutrient uptake is a volumetric source ρ γ; no mass flux through the boundary.",
+        note="Stated, the primitive statement of mass balance; (1.39) and the local mass balance used "
+        "in (1.41), (1.44), (1.46) follow from it.",
+    )
+
+
+@chapter.register("1.38")
+def volume_transform() -> Derivation:
+    """Volume elements transform as dV_t = J dV_0 (1.38)."""
+    return definition(
+        "Volume elements",
+        "1.3.2",
+        _eq(sp.Symbol("dV_t"), J * sp.Symbol("dV_0")),
+        "Change of variables from Ω0 to Ωt.",
+        note="Stated; agrees with the printed form. Used to pull (1.37) back to Ω0 in (1.39).",
+    )
+
+
+_RATE = (_G_DOT * _G.inv()).trace()
+
+
+def _run_growth_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from scipy.integrate import quad
+
+    rng = random.Random(zlib.crc32(repr(sorted(p.items())).encode()))
+    first = np.array([[rng.uniform(-1, 1) for _ in range(3)] for _ in range(3)])
+    second = np.array([[rng.uniform(-1, 1) for _ in range(3)] for _ in range(3)])
+
+    def growth(time: float) -> np.ndarray:
+        return np.eye(3) + p["c1"] * time * first + p["c2"] * time**2 * second
+
+    def rate(time: float) -> np.ndarray:
+        return p["c1"] * first + 2 * p["c2"] * time * second
+
+    def gamma(time: float) -> float:
+        entries = dict(zip((s.name for s in G_entries), growth(time).ravel(), strict=True))
+        entries.update(zip((s.name for s in G_dot_entries), rate(time).ravel(), strict=True))
+        return float(d.twin(**entries))
+
+    ends = [p["T"] * j / 3 for j in range(1, 4)]
+    closed = [quad(gamma, 0.0, end, epsabs=1e-15, epsrel=1e-12, limit=200)[0] for end in ends]
+    # det G(t) itself: ln J_G(T) − ln J_G(0) is the integral of the growth rate γ = J̇_G/J_G
+    reference = [math.log(abs(np.linalg.det(growth(end)))) for end in ends]
+    return closed, reference
+
+
+def _trace_form(result: sp.Basic, printed: sp.Basic) -> bool:
+    status, _ = zero_test(result.rhs - _RATE)
+    return status != "failed"
+
+
+@chapter.register("1.39")
+def growth_rate_from_mass() -> Derivation:
+    """The growth rate is γ = tr(Ġ G⁻¹), from (1.37) with J_A ρ = ρ_r constant (1.39)."""
+    JG_t = sp.Function("J_G", positive=True)(t)
+    adjugate = _G.adjugate()
+    return Derivation(
+        title="Growth rate from the mass balance",
+        section="1.3.2",
+        assumptions=(
+            "(1.37) pulled back to the fixed Ω0 with (1.38); Ω0 arbitrary, so the integrands agree.",
+            "(1.36) J_A ρ = ρ_r with ρ_r constant in time.",
+        ),
+        steps=(
+            Step(
+                _eq(sp.Derivative(rho_mass * J, t), rho_mass * growth_rate * J),
+                "d/dt ∫_Ω0 ρ J dV0 = ∫_Ω0 ρ γ J dV0 for every Ω0",
+                premise=True,
+            ),
+            Step(
+                _eq(rho_mass * J, rho_r * J_G),
+                "ρ J = ρ J_A J_G = ρ_r J_G",
+                using=((J, J_A * J_G), (rho_mass, rho_r / J_A)),
+            ),
+            Step(
+                _eq(sp.Derivative(rho_r * JG_t, t) / (rho_r * JG_t), sp.Derivative(JG_t, t) / JG_t),
+                "ρ_r is constant: γ = J̇_G/J_G",
+            ),
+            Step(
+                _eq(
+                    sum(
+                        sp.Derivative(_G.det(), g) * rate
+                        for g, rate in zip(G_entries, G_dot_entries, strict=True)
+                    ),
+                    (adjugate * _G_DOT).trace(),
+                ),
+                "Jacobi's formula: d(det G)/dt = tr(adj(G) Ġ)",
+                display=r"\frac{\mathrm{d}}{\mathrm{d}t}\det\mathbf{G} = \sum_{i,j}"
+                r"\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}"
+                r" = \operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)",
+            ),
+            Step(
+                _eq((adjugate * _G_DOT).trace() / _G.det(), _RATE),
+                "so J̇_G/J_G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)",
+                display=(
+                    r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)}"
+                    r"{\det\mathbf{G}} = \operatorname{tr}\big(\mathbf{G}^{-1}\dot{\mathbf{G}}\big)"
+                ),
+            ),
+            Step(
+                sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
+                "γ = J̇_G/J_G with Jacobi's formula, in the entries of G and Ġ",
+                display=(
+                    r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}"
+                    r"\big)}{\det\mathbf{G}} = \operatorname{tr}\big(\dot{\mathbf{G}}\mathbf{G}^{-1}\big)"
+                ),
+                using=((growth_rate, (adjugate * _G_DOT).trace() / _G.det()),),
+            ),
+        ),
+        result=sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
+        printed=sp.Eq(growth_rate, sp.Trace(_GD_M * _G_M.inverse())),
+        display=sp.Eq(growth_rate, sp.Trace(_GD_M * _G_M.inverse())),
+        verdict="agrees",
+        agreement=_trace_form,
+        note="The result is written out in the entries G_ij, Ġ_ij of general 3×3 matrices (its numeric "
+        "twin takes the entries by name); it is tr(Ġ G⁻¹), the printed form.",
+        parameters=tuple(
+            Parameter(symbol, meaning=f"entry {symbol.name} (any real)")
+            for symbol in (*G_entries, *G_dot_entries)
+        ),
+        checks=(
+            _check(
+                "scipy quad of the formula along G(t) = 1 + c1 t M1 + c2 t² M2 (random M1, M2) against "
+                "ln det G(t) by numpy",
+                _run_growth_rate,
+                {"c1": (0.05, 0.5), "c2": (0.0, 0.2), "T": (0.2, 1.0)},
+            ),
+        ),
+    )

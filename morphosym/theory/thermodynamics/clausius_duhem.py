@@ -1,0 +1,390 @@
+"""The Clausius-Duhem inequality (1.47) in terms of the free energy ψ = ε − θη (§1.3.2); the split of
+the stress power for F = AG (1.55) on general matrices, and the dissipation (1.64) of the growth law
+(1.63) (§1.3.5).
+
+(1.47) is derived from the local laws (1.44) and (1.46) (themselves derived from the integral
+balances in :mod:`morphosym.balance`), symbolically, with the divergence identity θ ∇·(q/θ) = ∇·q −
+q·∇θ/θ verified on explicit fields. Its independent check evaluates (1.46) and (1.44) at random
+states, with the divergence of q/θ taken by finite differences of random smooth fields, never from
+the identity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from ..._checks import Slack
+from ..._checks import sampled_check as _check
+from ..._derivation import Derivation, Step, chapter
+from ..._derivation import unevaluated_eq as _eq
+from ..._numeric import Parameter
+from ...symbols import (
+    A_dot_entries,
+    A_entries,
+    J,
+    L_entries,
+    T_entries,
+    dissipation,
+    div_q,
+    div_q_over_theta,
+    eps_dot,
+    eta,
+    eta_bar,
+    eta_dot,
+    principal_stresses,
+    psi_dot,
+    q_grad_theta,
+    rho_mass,
+    shown,
+    stress_power,
+    stress_power_J,
+    target_stresses,
+    theta,
+    theta_dot,
+)
+from ..balance import _ENTROPY_SLACK, ENERGY_LOCAL, ENTROPY_LOCAL
+
+__all__: list[str] = []
+
+_ENERGY_LOCAL, _ENTROPY_LOCAL, _DIV_Q_OVER_THETA = ENERGY_LOCAL, ENTROPY_LOCAL, div_q_over_theta
+_FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
+
+
+_X_REF = sp.Symbol("X", real=True)
+_T_TIME = sp.Symbol("t", real=True)
+
+
+@cache
+def _thermoelastic_bar(seed: float) -> dict[str, Any]:
+    """A 1D thermoelastic bar with Fourier conduction, in a random smooth motion and temperature.
+
+    ψ(λ, θ) = (µ/ρ0)(λ²/2 − ln λ − 1/2) + c (θ − θr − θ ln(θ/θr)) − (β/ρ0)(θ − θr) ln λ per unit mass,
+    the stress σ = ρ λ ∂ψ/∂λ and the entropy η = −∂ψ/∂θ (a material that obeys Coleman-Noll), the
+    heat flux q = −k ∂θ/∂x with k > 0 and a non-compliant entropy source η̄ > 0: an admissible
+    material, whose dissipation η̄ + k |∂θ/∂x|²/θ is known. Every rate is a derivative in time at
+    fixed X of the fields themselves (SymPy, then lambdified), never the chain rule of the record.
+    """
+    rng = np.random.default_rng(int(1e6 * seed))
+    mu_, c_, beta_, k_, theta_r, rho0 = rng.uniform(0.5, 2.0, 6)
+    w = rng.uniform(-1.5, 1.5, 4)
+    phase = rng.uniform(0, 2 * math.pi, 4)
+    X, t_ = _X_REF, _T_TIME
+    position = X + 0.15 * sp.sin(1.3 * X + w[0] * t_ + phase[0]) + 0.1 * t_ * sp.cos(X + phase[1])
+    temperature = 1.2 + 0.4 * sp.sin(2.1 * X + w[1] * t_ + phase[2]) + 0.2 * sp.cos(w[2] * t_ + phase[3])
+    stretch = sp.diff(position, X)
+    lam, th = sp.Symbol("lam", positive=True), sp.Symbol("th", positive=True)
+    psi = (
+        mu_ / rho0 * (lam**2 / 2 - sp.log(lam) - sp.Rational(1, 2))
+        + c_ * (th - theta_r - th * sp.log(th / theta_r))
+        - beta_ / rho0 * (th - theta_r) * sp.log(lam)
+    )
+    density = rho0 / stretch
+    fields = {lam: stretch, th: temperature}
+    stress = (density * lam * sp.diff(psi, lam)).subs(fields)
+    entropy = (-sp.diff(psi, th)).subs(fields)
+    gradient = sp.diff(temperature, X) / stretch  # ∂θ/∂x
+    flux = -k_ * gradient
+    source = 0.1 + 0.3 * sp.sin(X + 3 * t_ + phase[1]) ** 2
+    exprs = {
+        "P_T": stress * sp.diff(stretch, t_) / stretch,  # σ ∂v/∂x, with ∂v/∂x = λ̇/λ
+        "rho_t": density,
+        "theta_dot": sp.diff(temperature, t_),
+        "eta": entropy,
+        "q_grad_theta": flux * gradient,
+        "theta": temperature,
+        "eta_bar": source,
+        "psi_dot": sp.diff(psi.subs(fields), t_),
+        "dissipation": source + k_ * gradient**2 / temperature,
+    }
+    return {name: sp.lambdify((X, t_), e, "numpy") for name, e in exprs.items()}
+
+
+def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> Slack:
+    bar = _thermoelastic_bar(p["seed"])
+    X, t_ = np.meshgrid(np.linspace(0.0, 1.0, 7), np.linspace(0.0, p["t_end"], 5))
+    values = {name: np.broadcast_to(fn(X, t_), X.shape) for name, fn in bar.items()}
+    lhs = d.lhs_twin(rho_t=values["rho_t"], psi_dot=values["psi_dot"])
+    rhs = d.twin(**{name: values[name] for name in d.twin.names})
+    return Slack(d.slack(lhs, rhs), values["dissipation"])
+
+
+@chapter.register("1.47")
+def clausius_duhem() -> Derivation:
+    """Clausius-Duhem inequality ρ ψ̇ ≤ T : Ḟ F⁻¹ − ρ θ̇ η − q·∇θ/θ + η̄, from (1.44), (1.46) (1.47)."""
+    x1, x2, x3 = sp.symbols("x1:4", real=True)
+    fields = [sp.Function(f"q{i}")(x1, x2, x3) for i in range(1, 4)]
+    temperature = sp.Function("theta", positive=True)(x1, x2, x3)
+    coordinates = (x1, x2, x3)
+    divergence = sum(sp.diff(f, c) for f, c in zip(fields, coordinates, strict=True))
+    ratio_divergence = sum(sp.diff(f / temperature, c) for f, c in zip(fields, coordinates, strict=True))
+    flux_gradient = sum(f * sp.diff(temperature, c) for f, c in zip(fields, coordinates, strict=True))
+    slack_46 = theta * (_ENTROPY_LOCAL.lhs - _ENTROPY_LOCAL.rhs)
+    return Derivation(
+        title="The free-energy imbalance (Clausius-Duhem)",
+        section="1.3.2",
+        assumptions=("The local laws (1.44) and (1.46); θ > 0; the free energy density ψ = ε − θη.",),
+        steps=(
+            Step(
+                _eq(temperature * ratio_divergence, divergence - flux_gradient / temperature),
+                "θ ∇·(q/θ) = ∇·q − q·∇θ/θ, on explicit fields q(x), θ(x)",
+                display=(
+                    r"\theta\,\nabla\cdot\Big(\frac{\mathbf{q}}{\theta}\Big) = \nabla\cdot\mathbf{q} -"
+                    r" \frac{\mathbf{q}\cdot\nabla\theta}{\theta}"
+                ),
+            ),
+            Step(
+                _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                "ψ = ε − θη, differentiated",
+                premise=True,
+            ),
+            Step(
+                _eq(_FREE_ENERGY_RHS - rho_mass * psi_dot, slack_46),
+                "the slack of (1.47) is θ times the slack of (1.46), by (1.44) and the identity above",
+                using=(
+                    (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                    (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
+                    (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                ),
+            ),
+            Step(
+                sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+                "so with the slack s >= 0 of (1.46), the slack of (1.47) is θ s >= 0 (θ > 0)",
+                using=(
+                    (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                    (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
+                    (eta_dot, (_ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),
+                    (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                ),
+            ),
+        ),
+        result=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+        printed=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
+        verdict="agrees",
+        note="Since θ > 0, (1.47) holds exactly when (1.46) does: they are the same statement. The "
+        "extraction drops the bar of the last term, the non-compliant entropy source η̄.",
+        parameters=(
+            Parameter.of(stress_power),
+            Parameter.of(rho_mass),
+            Parameter.of(theta_dot),
+            Parameter.of(eta),
+            Parameter.of(q_grad_theta),
+            Parameter.of(theta),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "admissible states of a 1D thermoelastic bar with Fourier conduction (σ = ρλ ∂ψ/∂λ, η = "
+                "−∂ψ/∂θ, q = −k ∂θ/∂x, η̄ > 0) in a random motion and temperature, every rate a derivative "
+                "at fixed X: the record's slack against the dissipation η̄ + k |∂θ/∂x|²/θ",
+                _run_free_energy,
+                {"seed": (0.0, 1.0), "t_end": (0.2, 2.0)},
+                tolerance=1e-12,
+            ),
+        ),
+    )
+
+
+# ===================================================================== §1.3.5 the stress power of F = AG
+def _double_dot(left: sp.Matrix, right: sp.Matrix) -> sp.Expr:
+    """X : Y = tr(Xᵀ Y) = Σ X_ij Y_ij."""
+    return sum(left[i, j] * right[i, j] for i in range(3) for j in range(3))
+
+
+_A_M, _G_M, _Ad_M, _Gd_M = (sp.MatrixSymbol(name, 3, 3) for name in ("A", "G", "Adot", "Gdot"))
+
+
+def _run_power_split(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    A = np.eye(3) * p["scale"] + 0.4 * rng.standard_normal((3, 3))
+    G = np.eye(3) / p["scale"] + 0.4 * rng.standard_normal((3, 3))
+    A_dot, G_dot, T = (rng.standard_normal((3, 3)) for _ in range(3))
+    F = A @ G
+    F_dot = A_dot @ G + A @ G_dot  # the product rule on F = AG
+    J_ = abs(np.linalg.det(F))
+    reference = J_ * np.sum(T * (F_dot @ np.linalg.inv(F)))  # J T : Ḟ F⁻¹, primitive
+    values = {"J": J_}
+    for symbols, matrix in (
+        (T_entries, T),
+        (A_entries, A),
+        (A_dot_entries, A_dot),
+        (L_entries, G_dot @ np.linalg.inv(G)),
+    ):
+        values.update({s.name: float(v) for s, v in zip(symbols, matrix.ravel(), strict=True)})
+    return d.twin(**values), reference
+
+
+@chapter.register("1.55")
+def stress_power_split() -> Derivation:
+    """The stress power of F = AG splits, J T : Ḟ F⁻¹ = J T A⁻ᵀ : Ȧ + J Aᵀ T A⁻ᵀ : Ġ G⁻¹ (1.55)."""
+    A, A_dot, T = (sp.Matrix(3, 3, entries) for entries in (A_entries, A_dot_entries, T_entries))
+    L = sp.Matrix(3, 3, L_entries)
+    A_inv = A.adjugate() / A.det()
+    split = _double_dot(T * A_inv.T, A_dot) + _double_dot(A.T * T * A_inv.T, L)
+    return Derivation(
+        title="The stress power of F = AG: elastic and growth parts",
+        section="1.3.5",
+        assumptions=(
+            "F = AG (1.35), so Ḟ = ȦG + AĠ; A, G, T general 3×3 (not symmetric, not diagonal); "
+            "L_G = Ġ G⁻¹ the growth velocity gradient.",
+        ),
+        steps=(
+            Step(
+                _eq(
+                    (_Ad_M * _G_M + _A_M * _Gd_M) * (_A_M * _G_M).I,
+                    _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I,
+                ),
+                "Ḟ F⁻¹ = Ȧ A⁻¹ + A Ġ G⁻¹ A⁻¹, since Ḟ = ȦG + AĠ and (AG)⁻¹ = G⁻¹ A⁻¹ (matrix algebra)",
+            ),
+            Step(
+                _eq(_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
+                "T : Ȧ A⁻¹ = T A⁻ᵀ : Ȧ (trace cyclicity)",
+                display=(
+                    r"\mathbf{T} : \dot{\mathbf{A}}\mathbf{A}^{-1} = \mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{A}}"
+                ),
+            ),
+            Step(
+                _eq(_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
+                "T : A L_G A⁻¹ = Aᵀ T A⁻ᵀ : L_G (trace cyclicity)",
+                display=(
+                    r"\mathbf{T} : \mathbf{A}\mathbf{L}_G\mathbf{A}^{-1} = \mathbf{A}^{\mathsf{T}}"
+                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \mathbf{L}_G"
+                ),
+            ),
+            Step(
+                sp.Eq(stress_power_J, J * split),
+                "so J T : Ḟ F⁻¹ = J T : (Ȧ A⁻¹ + A L_G A⁻¹) splits into the two parts",
+                using=(
+                    (stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
+                ),
+            ),
+        ),
+        result=sp.Eq(stress_power_J, J * split),
+        printed=sp.Eq(stress_power_J, J * split),
+        display=sp.Eq(
+            stress_power_J,
+            shown(
+                "split_55",
+                r"J\,\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{A}} + J\,\mathbf{A}^{\mathsf{T}}"
+                r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}",
+                "J T A⁻ᵀ : Ȧ + J Aᵀ T A⁻ᵀ : Ġ G⁻¹",
+            ),
+        ),
+        verdict="agrees",
+        note="Checked in the entries of general 3×3 matrices (the numeric twin takes J and the entries "
+        "T_ij, A_ij, Ȧ_ij and L_ij, with L = Ġ G⁻¹, by name). Aᵀ T A⁻ᵀ is the stress conjugate to "
+        "growth; it is not symmetric in general.",
+        parameters=(
+            Parameter(J, 0, math.inf, meaning="J = det F > 0"),
+            *(
+                Parameter(s, meaning=f"entry {s.name} (any real)")
+                for s in (*T_entries, *A_entries, *A_dot_entries, *L_entries)
+            ),
+        ),
+        checks=(
+            _check(
+                "numpy: J tr(Tᵀ Ḟ F⁻¹) with F = AG, Ḟ = ȦG + AĠ for random general A, G, Ȧ, Ġ, T",
+                _run_power_split,
+                {"seed": (0.0, 1.0), "scale": (0.6, 2.0)},
+                tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+# ===================================================================== §1.3.5 the growth law (1.63)
+def _run_dissipation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    stretches = rng.uniform(0.5, 2.0, 2)
+    A = np.diag([stretches[0], stretches[1], 1.0 / (stretches[0] * stretches[1])])  # J_A = 1
+    G = np.diag(rng.uniform(0.5, 2.0, 3))
+    T, T_star = np.diag(rng.uniform(-2.0, 2.0, 3)), np.diag(rng.uniform(-2.0, 2.0, 3))
+    source = rng.uniform(-1.0, 1.0)
+    G_dot = (T - T_star) @ G  # the growth law (1.63)
+    P_r = np.linalg.det(A) * T @ np.linalg.inv(A).T  # (1.60) with ρ_r = 1
+    mandel = A.T @ P_r
+    reference = np.sum(mandel * (G_dot @ np.linalg.inv(G))) + np.linalg.det(A) * source
+    values = {s.name: float(v) for s, v in zip(principal_stresses, np.diag(T), strict=True)}
+    values.update({s.name: float(v) for s, v in zip(target_stresses, np.diag(T_star), strict=True)})
+    return d.twin(eta_bar=source, **values), reference
+
+
+@chapter.register("1.64")
+def growth_law_dissipation() -> Derivation:
+    """The dissipation of Ġ = (T − T*) G for diagonal, incompressible growth, Σ tᵢ² − Σ tᵢ tᵢ* + η̄ (1.64)."""
+    t_i, s_i = principal_stresses, target_stresses
+    T, T_star = sp.diag(*t_i), sp.diag(*s_i)
+    stretches = sp.symbols("a1:3", positive=True)
+    A = sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1]))
+    result = sum(x**2 for x in t_i) - sum(x * y for x, y in zip(t_i, s_i, strict=True)) + eta_bar
+    plane = {t_i[2]: 0, s_i[2]: 0}
+    printed = t_i[0] ** 2 + t_i[1] ** 2 + t_i[0] * s_i[0] + t_i[1] * s_i[1] + eta_bar
+    return Derivation(
+        title="Dissipation of the growth law Ġ = (T − T*) G, diagonal and incompressible",
+        section="1.3.5",
+        assumptions=(
+            "(1.62) M_r : Ġ G⁻¹ + J_A η̄ >= 0 with the Mandel stress M_r = Aᵀ P_r, P_r = J_A T A⁻ᵀ "
+            "(1.60), ρ_r = 1.",
+            "The growth law (1.63) Ġ = (T − T*) G; G, Ġ, T, T* diagonal; incompressible, J_A = 1.",
+        ),
+        steps=(
+            Step(_eq(sp.Determinant(sp.ImmutableMatrix(A)), 1), "incompressible diagonal A: J_A = det A = 1"),
+            Step(
+                _eq(
+                    sp.MatMul(
+                        sp.ImmutableMatrix(A.T),
+                        sp.ImmutableMatrix(A.det() * T * A.inv().T),
+                        evaluate=False,
+                    ),
+                    T,
+                ),
+                "diagonal A and T commute: M_r = Aᵀ (J_A T A⁻ᵀ) = T",
+                display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}"
+                r"\big(J_A\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big) = \mathbf{T}"
+                r" = \operatorname{diag}(t_1, t_2, t_3)",
+            ),
+            Step(
+                _eq(_Gd_M * _G_M.I, sp.MatrixSymbol("T", 3, 3) - sp.MatrixSymbol("T^*", 3, 3)),
+                "(1.63): Ġ G⁻¹ = T − T*",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(dissipation, result),
+                "the dissipation M_r : Ġ G⁻¹ + J_A η̄ = T : (T − T*) + η̄",
+                using=((dissipation, _double_dot(T, T - T_star) + eta_bar),),
+            ),
+        ),
+        result=sp.Eq(dissipation, result),
+        printed=sp.Eq(dissipation, printed),
+        verdict="erratum",
+        agreement=lambda res, prn: sp.simplify(res.rhs.subs(plane) - prn.rhs) == 0,
+        note="T : (T − T*) = Σ tᵢ² − Σ tᵢ tᵢ*: the cross terms enter with a minus sign. The extracted "
+        "(1.64) has t1² + t2² + t1 t1* + t2 t2* (two components: the plane case t3 = t3* = 0), while "
+        "its left-hand side, T : (T − T*), keeps the minus. The chapter's conclusion survives the "
+        "correction: Σ tᵢ² >= 0 cannot violate the inequality, while −Σ tᵢ tᵢ* is negative wherever "
+        "T and T* are aligned, and there an entropy source η̄ is needed. The last term is the "
+        "non-compliant entropy source η̄ (the extraction drops its bar and J_A = 1). Why an erratum and "
+        "not extraction damage: the extraction keeps every other minus sign of this line, and the "
+        "chapter's next sentence ('t1 t1* + t2 t2* can potentially become negative') reads the cross "
+        "terms with a plus.",
+        parameters=(
+            *(Parameter(s, meaning=f"principal stress {s.name} (any real)") for s in t_i),
+            *(Parameter(s, meaning=f"target stress {s.name} (any real)") for s in s_i),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "numpy: M_r = Aᵀ (J_A T A⁻ᵀ) for a random incompressible diagonal A, Ġ from (1.63) for a "
+                "random diagonal G, then M_r : Ġ G⁻¹ + J_A η̄",
+                _run_dissipation,
+                {"seed": (0.0, 1.0)},
+                tolerance=1e-12,
+            ),
+        ),
+    )

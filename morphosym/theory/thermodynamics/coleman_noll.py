@@ -1,0 +1,1096 @@
+"""The Coleman–Noll procedure for a growing body (§1.3.5): (1.52)–(1.54), (1.56)–(1.63), the Mandel
+stress, and the sign analysis after (1.64).
+
+The symbolic side works on the entries of general 3×3 matrices (A, Ȧ, T, Ġ G⁻¹ and ∂Ψ/∂A), so that
+nothing assumes symmetry or diagonality unless the chapter does. The independent checks use a
+concrete thermoelastic free energy (a compressible neo-Hookean solid with thermal terms, random
+constants), evaluate it along the chapter's own process (1.58) at 30 digits with mpmath, and take
+every rate as a derivative in time along that process (``mpmath.diff``), every partial derivative
+separately: the chain rule and the regrouping are never used to build a reference.
+
+Findings: the printed (1.61) has the heat-conduction term with a plus sign, + J_A q·∇θ/θ, where
+(1.57) and (1.60) give − J_A q·∇θ/θ (an erratum; (1.62) drops the term, so nothing downstream is
+affected). The Mandel stress equals the Cauchy stress exactly when J_A = 1 and A commutes with T
+(or T = 0), which holds in the chapter's diagonal incompressible case.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+from ..._checks import Slack
+from ..._checks import sampled_check as _check
+from ..._derivation import Derivation, Step, chapter, definition, same_relation
+from ..._derivation import unevaluated_eq as _eq
+from ..._numeric import Parameter
+from ...symbols import (
+    J_A,
+    J_G,
+    A_dot_entries,
+    A_entries,
+    J,
+    L_entries,
+    T_entries,
+    _entries,
+    _symbol,
+    dissipation,
+    eta,
+    eta_bar,
+    principal_stresses,
+    psi_dot,
+    q_grad_theta,
+    rho_mass,
+    rho_r,
+    shown,
+    stress_power,
+    target_stresses,
+    theta,
+    theta_dot,
+)
+from ._process import _PROCESS_SPACE, _ddot, _names, _Process
+from .clausius_duhem import _double_dot
+
+__all__: list[str] = []
+
+_INF = math.inf
+
+PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
+M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
+Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
+Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
+grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
+left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
+
+#: the slack of an inequality of the chain, non-negative: what the next inequality inherits
+_SLACKS = {
+    label: _symbol(f"s_{label}", rf"s_{{({label})}}", f"s({label})", nonnegative=True)
+    for label in ("1.47", "1.53", "1.57", "1.61")
+}
+
+_A = sp.Matrix(3, 3, A_entries)
+_Ad = sp.Matrix(3, 3, A_dot_entries)
+_T = sp.Matrix(3, 3, T_entries)
+_L = sp.Matrix(3, 3, L_entries)
+_PsiA = sp.Matrix(3, 3, PsiA_entries)
+_M = sp.Matrix(3, 3, M_entries)
+_A_inv = _A.adjugate() / _A.det()
+
+
+def _entry_parameters(*groups: tuple[sp.Symbol, ...], what: str = "entry") -> tuple[Parameter, ...]:
+    return tuple(Parameter(s, meaning=f"{what} {s.name} (any real)") for group in groups for s in group)
+
+
+# ======================================================================= (1.52)–(1.54)
+@chapter.register("1.52")
+def constitutive_assumptions() -> Derivation:
+    """The constitutive relations Ψ̂, η̂, T̂, q̂ of (A, θ, ∇θ) to be restricted (1.52)."""
+    A, g = sp.Symbol("A"), sp.Symbol("grad_theta")
+    names = ("Psi", "eta", "T", "q")
+    relation = _eq(
+        sp.Matrix([sp.Symbol(n) for n in names]),
+        sp.Matrix([sp.Function(n + "_hat")(A, theta, g) for n in names]),
+    )
+    return definition(
+        "Constitutive relations and their arguments",
+        "1.3.5",
+        relation,
+        "the constitutive assumptions of rational thermodynamics",
+        note="Stated. (1.60) shows that Ψ̂ cannot depend on ∇θ.",
+        assumptions=("Truesdell's equipresence: all four depend on the same arguments A, θ, ∇θ.",),
+    )
+
+
+def _run_pulled_back(d: Derivation, p: Mapping[str, float]) -> Slack:
+    process = _Process(p)
+    dissipation_ = process.make_admissible(viscous=True)
+    J_A_, J_G_ = mpmath.det(process.A), mpmath.det(process.G)
+    lhs = d.lhs_twin.mp(J_G=J_G_, rho_r=process.rho_r, psi_dot=process.psi_rate())
+    rhs = d.twin.mp(
+        J_A=J_A_,
+        J_G=J_G_,
+        rho_r=process.rho_r,
+        P_T=_ddot(process.T, process.velocity_gradient()),
+        theta_dot=process.theta_dot,
+        eta=process.eta,
+        q_grad_theta=process.q_grad(),
+        theta=process.theta,
+        eta_bar=process.eta_bar,
+    )
+    return Slack(d.slack(lhs, rhs), J_G_ * dissipation_)
+
+
+@chapter.register("1.53")
+def clausius_duhem_times_J() -> Derivation:
+    """The Clausius–Duhem inequality (1.47) times J, per unit initial volume (1.53)."""
+    rhs_47 = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
+    rhs = J_A * J_G * (stress_power - q_grad_theta / theta + eta_bar) - J_G * rho_r * theta_dot * eta
+    printed = sp.LessThan(J * rho_mass * psi_dot, J * rhs_47)
+    pulled = {J: J_A * J_G, rho_mass: rho_r / J_A}
+    return Derivation(
+        title="The Clausius-Duhem inequality with the constitutive relations, times J",
+        section="1.3.5",
+        assumptions=(
+            "(1.47) with Ψ̂, η̂, T̂, q̂ of (1.52) inserted; J > 0; J = J_A J_G (1.35a), J_A ρ = ρ_r (1.36).",
+        ),
+        steps=(
+            Step(
+                _eq(J * (rhs_47 - rho_mass * psi_dot), J * rhs_47 - J * rho_mass * psi_dot),
+                "multiply (1.47) by J > 0: the inequality keeps its direction",
+            ),
+            Step(
+                _eq(J * rho_mass, J_G * rho_r),
+                "J ρ = J_A J_G ρ = J_G ρ_r",
+                using=tuple(pulled.items()),
+            ),
+            Step(
+                _eq(J * rhs_47, rhs),
+                "the right side per unit initial volume",
+                using=tuple(pulled.items()),
+            ),
+            Step(
+                sp.LessThan(J_G * rho_r * psi_dot, rhs),
+                "so with the slack s >= 0 of (1.47), the slack here is J s >= 0",
+                using=((psi_dot, (rhs_47 - _SLACKS["1.47"]) / rho_mass), *pulled.items()),
+            ),
+        ),
+        result=sp.LessThan(J_G * rho_r * psi_dot, rhs),
+        printed=printed,
+        verdict="agrees",
+        agreement=lambda res, prn: same_relation(res, prn.subs(pulled)),
+        note="The extraction drops the dot of Ḟ and the bar of η̄. Jρ = J_G ρ_r is the mass per unit "
+        "initial volume: it grows with J_G, and is what (1.56) divides by.",
+        parameters=(
+            Parameter.of(J_A),
+            Parameter.of(J_G),
+            Parameter.of(rho_r),
+            Parameter.of(stress_power),
+            Parameter.of(theta_dot),
+            Parameter.of(eta),
+            Parameter.of(q_grad_theta),
+            Parameter.of(theta),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "mpmath: admissible states of a growing thermo-viscoelastic material (Coleman-Noll stress "
+                "plus 2ν sym(Ȧ A⁻¹), Fourier's q = −k∇θ, Ġ G⁻¹ = c M_r, η̄ > 0) along the process (1.58), "
+                "ψ̇ and Ḟ by mpmath.diff: the record's slack against J_G times the material's dissipation",
+                _run_pulled_back,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _run_chain_rule(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p, gradient_energy=True)
+    grad_A, grad_theta, grad_g = process.partials()
+    values = _names(PsiA_entries, grad_A) | _names(A_dot_entries, process.A_dot)
+    values |= {s.name: v for s, v in zip(Psi_g, grad_g, strict=True)}
+    values |= {s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)}
+    closed = d.twin.mp(Psi_theta=grad_theta, theta_dot=process.theta_dot, **values)
+    return closed, process.psi_rate()
+
+
+@chapter.register("1.54")
+def chain_rule() -> Derivation:
+    """The chain rule Ψ̇ = ∂Ψ/∂A : Ȧ + ∂Ψ/∂θ θ̇ + ∂Ψ/∂∇θ · ∇θ̇ (1.54)."""
+    tt = sp.Symbol("t", real=True)
+    args = [sp.Function(f"a{i}")(tt) for i in range(13)]
+    composed = sp.Function("Psi")(*args)
+    rule = (
+        _double_dot(_PsiA, _Ad)
+        + Psi_theta * theta_dot
+        + sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+    )
+    return Derivation(
+        title="The chain rule for the free energy",
+        section="1.3.5",
+        assumptions=("Ψ̂(A, θ, ∇θ) differentiable; A, θ, ∇θ along a process in time.",),
+        steps=(
+            Step(
+                _eq(sp.Derivative(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
+                display=(
+                    r"\frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big) = \sum_{k=1}^{13} \frac{"
+                    r"\partial\Psi}{\partial a_k}\,\dot{a}_k"
+                ),
+            ),
+            Step(
+                sp.Eq(psi_dot, rule),
+                "with the arguments the entries of A, then θ, then ∇θ",
+                using=(
+                    (psi_dot, sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                    *(
+                        (sp.diff(composed, a), partial)
+                        for a, partial in zip(args, (*PsiA_entries, Psi_theta, *Psi_g), strict=True)
+                    ),
+                    *(
+                        (sp.diff(a, tt), rate)
+                        for a, rate in zip(args, (*A_dot_entries, theta_dot, *grad_rate), strict=True)
+                    ),
+                ),
+            ),
+        ),
+        result=sp.Eq(psi_dot, rule),
+        printed=sp.Eq(psi_dot, rule),
+        verdict="agrees",
+        note="The extraction loses the dot of the last factor (∇θ̇) and writes ':' before θ̇, a scalar.",
+        parameters=(
+            *_entry_parameters(PsiA_entries, A_dot_entries),
+            Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+            Parameter.of(theta_dot),
+            *_entry_parameters(Psi_g, grad_rate),
+        ),
+        checks=(
+            _check(
+                "mpmath (30 digits): d/dt Ψ along the process (1.58) through a random state, against the "
+                "13 partial derivatives of a thermoelastic Ψ, each by its own mpmath.diff",
+                _run_chain_rule,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.56), (1.57)
+_LEFT_56 = (
+    _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad)
+    + rho_r * (Psi_theta + eta) * theta_dot
+    + rho_r * sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+)
+_RIGHT_57 = _double_dot(_A.T * J_A * _T * _A_inv.T, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
+
+
+def _run_left_56(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p, gradient_energy=True)
+    grad_A, grad_theta, grad_g = process.partials()
+    J_A_ = mpmath.det(process.A)
+    A_inv = process.A**-1
+    # ρ_r ψ̇ − (J_A T : Ḟ F⁻¹ − J_A Aᵀ T A⁻ᵀ : Ġ G⁻¹) + ρ_r η θ̇, every rate along the process
+    elastic_power = J_A_ * (
+        _ddot(process.T, process.velocity_gradient())
+        - _ddot(process.A.T * process.T * A_inv.T, process.growth_gradient())
+    )
+    reference = (
+        process.rho_r * process.psi_rate() - elastic_power + process.rho_r * process.eta * process.theta_dot
+    )
+    values = _names(PsiA_entries, grad_A) | _names(A_dot_entries, process.A_dot)
+    values |= _names(T_entries, process.T) | _names(A_entries, process.A)
+    values |= {s.name: v for s, v in zip(Psi_g, grad_g, strict=True)}
+    values |= {s.name: v for s, v in zip(grad_rate, process.g_dot, strict=True)}
+    closed = d.twin.mp(
+        Psi_theta=grad_theta,
+        theta_dot=process.theta_dot,
+        rho_r=process.rho_r,
+        J_A=J_A_,
+        eta=process.eta,
+        **values,
+    )
+    return closed, reference
+
+
+def _process_parameters() -> tuple[Parameter, ...]:
+    return (
+        *_entry_parameters(PsiA_entries, A_dot_entries, T_entries, A_entries),
+        Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+        Parameter.of(theta_dot),
+        *_entry_parameters(Psi_g, grad_rate),
+        Parameter.of(rho_r),
+        Parameter.of(J_A),
+        Parameter.of(eta),
+    )
+
+
+@chapter.register("1.56")
+def regrouped_left() -> Derivation:
+    """The terms of (1.53)/J_G in Ȧ, θ̇ and ∇θ̇, collected: the left side of (1.56)."""
+    rule = (
+        _double_dot(_PsiA, _Ad)
+        + Psi_theta * theta_dot
+        + sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
+    )
+    return Derivation(
+        title="Coleman-Noll: the terms in the rates Ȧ, θ̇, ∇θ̇",
+        section="1.3.5",
+        assumptions=(
+            "(1.53) divided by J_G > 0, with (1.54) for ψ̇ and the elastic part J_A T A⁻ᵀ : Ȧ of (1.55).",
+        ),
+        steps=(
+            Step(
+                _eq(
+                    rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    _LEFT_56,
+                ),
+                "ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇ with ψ̇ from (1.54), regrouped by rate",
+                display=(
+                    r"\begin{aligned}&\rho_r\dot{\psi} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{"
+                    r"\mathbf{A}} + \rho_r\eta\dot{\theta} \\ &\quad= \Big(\rho_r\frac{\partial\Psi}{\partial"
+                    r"\mathbf{A}} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}} + \rho_r"
+                    r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)\dot{\theta} + \rho_r\frac{\partial"
+                    r"\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}\end{aligned}"
+                ),
+                using=((psi_dot, rule),),
+            ),
+            Step(
+                sp.Eq(left_56, _LEFT_56),
+                "Λ, the terms of (1.53)/J_G in the rates, so regrouped",
+                using=(
+                    (
+                        left_56,
+                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    ),
+                    (psi_dot, rule),
+                ),
+            ),
+        ),
+        result=sp.Eq(left_56, _LEFT_56),
+        printed=sp.Eq(left_56, _LEFT_56),
+        display=sp.Eq(
+            left_56,
+            shown(
+                "left_56",
+                r"\Big(\rho_r \frac{\partial\Psi}{\partial\mathbf{A}}"
+                r" - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
+                r" + \rho_r\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)\dot{\theta}"
+                r" + \rho_r \frac{\partial\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}",
+                "(ρ_r ∂Ψ/∂A − J_A T A⁻ᵀ) : Ȧ + ρ_r(∂Ψ/∂θ + η) θ̇ + ρ_r ∂Ψ/∂∇θ · ∇θ̇",
+            ),
+        ),
+        verdict="agrees",
+        note="(1.56) and (1.57) are one inequality printed over two lines: Λ ≤ right side of (1.57). "
+        "Written out in the entries of general A, T (not symmetric, not diagonal). The extraction drops "
+        "the dot of ∇θ̇.",
+        parameters=_process_parameters(),
+        checks=(
+            _check(
+                "mpmath: ρ_r ψ̇ along the process (1.58) minus J_A (T : Ḟ F⁻¹ − Aᵀ T A⁻ᵀ : Ġ G⁻¹), Ḟ by "
+                "mpmath.diff of A(t) G(t), plus ρ_r η θ̇; partials of Ψ each by mpmath.diff",
+                _run_left_56,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _left_side(process: _Process) -> Any:
+    """Λ from its definition, ρ_r ψ̇ − J_A (T : Ḟ F⁻¹ − Aᵀ T A⁻ᵀ : Ġ G⁻¹) + ρ_r η θ̇, every rate along
+    the process (mpmath.diff): the terms of (1.53)/J_G in the rates, without the chain rule."""
+    J_A_ = mpmath.det(process.A)
+    A_inv = process.A**-1
+    elastic_power = J_A_ * (
+        _ddot(process.T, process.velocity_gradient())
+        - _ddot(process.A.T * process.T * A_inv.T, process.growth_gradient())
+    )
+    return (
+        process.rho_r * process.psi_rate() - elastic_power + process.rho_r * process.eta * process.theta_dot
+    )
+
+
+def _run_inequality_57(d: Derivation, p: Mapping[str, float]) -> Slack:
+    process = _Process(p)
+    dissipation_ = process.make_admissible(viscous=True)  # viscous: Λ ≠ 0
+    lhs = d.lhs_twin.mp(Lambda_56=_left_side(process))
+    rhs = d.twin.mp(
+        J_A=mpmath.det(process.A),
+        q_grad_theta=process.q_grad(),
+        theta=process.theta,
+        eta_bar=process.eta_bar,
+        **_names(T_entries, process.T),
+        **_names(A_entries, process.A),
+        **_names(L_entries, process.growth_gradient()),
+    )
+    return Slack(d.slack(lhs, rhs), dissipation_)
+
+
+@chapter.register("1.57")
+def regrouped_inequality() -> Derivation:
+    """(1.53)/J_G regrouped: Λ ≤ Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄ (1.57)."""
+    power_split = _double_dot(_T * _A_inv.T, _Ad) + _double_dot(_A.T * _T * _A_inv.T, _L)
+    slack_53 = (
+        J_A * J_G * (stress_power - q_grad_theta / theta + eta_bar)
+        - J_G * rho_r * theta_dot * eta
+        - J_G * rho_r * psi_dot
+    )
+    return Derivation(
+        title="Coleman-Noll: the regrouped inequality",
+        section="1.3.5",
+        assumptions=("(1.53); J_G > 0; the split (1.55) of the stress power; Λ the left side (1.56).",),
+        steps=(
+            Step(
+                _eq(stress_power, power_split),
+                "(1.55) divided by J: T : Ḟ F⁻¹ = T A⁻ᵀ : Ȧ + Aᵀ T A⁻ᵀ : Ġ G⁻¹",
+                display=(
+                    r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1} = \mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{A}} + \mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-"
+                    r"\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                ),
+                premise=True,
+            ),
+            Step(
+                _eq(
+                    slack_53 / J_G,
+                    _RIGHT_57
+                    - (rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot),
+                ),
+                "the slack of (1.53) over J_G is the right side of (1.57) minus Λ (before the chain rule)",
+                display=(
+                    r"\begin{aligned}\frac{s_{(1.53)}}{J_G} &= \mathbf{A}^{\mathsf{T}} J_A\mathbf{T}"
+                    r"\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1} - \frac{J_A}{\theta}\,"
+                    r"\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta} \\ &\quad - \big(\rho_r\dot{\psi} - J_A"
+                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{A}} + \rho_r\eta\dot{\theta}\big)"
+                    r"\end{aligned}"
+                ),
+                using=((stress_power, power_split),),
+            ),
+            Step(
+                sp.LessThan(left_56, _RIGHT_57),
+                "so with the slack s >= 0 of (1.53), the slack here is s/J_G >= 0",
+                using=(
+                    (
+                        left_56,
+                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
+                    ),
+                    (psi_dot, (slack_53 + J_G * rho_r * psi_dot - _SLACKS["1.53"]) / (J_G * rho_r)),
+                    (stress_power, power_split),
+                ),
+            ),
+        ),
+        result=sp.LessThan(left_56, _RIGHT_57),
+        printed=sp.LessThan(left_56, _RIGHT_57),
+        display=sp.LessThan(
+            left_56,
+            shown(
+                "right_57",
+                r"\mathbf{A}^{\mathsf{T}} J_A \mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                r" : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                r" - \frac{J_A}{\theta}\,\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta}",
+                "Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄",
+            ),
+        ),
+        verdict="agrees",
+        note="In the entries of general matrices. The growth term is the Mandel-type stress Aᵀ J_A T A⁻ᵀ "
+        "against Ġ G⁻¹; ρ_r is kept (the chapter then sets ρ_r = 1).",
+        parameters=(
+            *_entry_parameters(T_entries, A_entries, L_entries),
+            Parameter.of(J_A),
+            Parameter.of(q_grad_theta),
+            Parameter.of(theta),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "mpmath: admissible states of a growing thermo-viscoelastic material (as for (1.53)), Λ from "
+                "its definition along the process (ψ̇ and Ḟ by mpmath.diff): the record's slack against the "
+                "material's dissipation",
+                _run_inequality_57,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.58), (1.59)
+_X, _X0 = sp.symbols("X1:4", real=True), sp.symbols("X0_1:4", real=True)
+_tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
+#: the prescribed (underlined) values of the process (1.58)
+_under = {
+    "A": _symbol("A_u", r"\underline{A}", "A̲", real=True),
+    "A_dot": _symbol("Ad_u", r"\underline{\dot{A}}", "Ȧ̲", real=True),
+    "theta": _symbol("theta_u", r"\underline{\theta}", "θ̲", positive=True),
+    "theta_dot": _symbol("thetad_u", r"\underline{\dot{\theta}}", "θ̲̇", real=True),
+}
+_g_u = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
+_gd_u = tuple(_symbol(f"gd_u{i}", rf"\underline{{\dot{{g}}}}_{i}", f"ġ̲{i}", real=True) for i in range(1, 4))
+#: the first component of ∇θ̇ at (X0, t0), the value (1.59) records
+_grad_rate_1 = _symbol("grad_theta_dot_1", r"(\nabla\dot{\theta})_1", "(∇θ̇)₁", real=True)
+
+
+def _fields_58() -> tuple[sp.Expr, sp.Expr]:
+    A_field = _under["A"] + (_tt - _t0) * _under["A_dot"]
+    theta_field = (
+        _under["theta"]
+        + (_tt - _t0) * _under["theta_dot"]
+        + sum((g + (_tt - _t0) * gd) * (x - x0) for g, gd, x, x0 in zip(_g_u, _gd_u, _X, _X0, strict=True))
+    )
+    return A_field, theta_field
+
+
+@chapter.register("1.58")
+def independent_process() -> Derivation:
+    """The process A = A + (t − t0)Ȧ, θ = θ + (t − t0)θ̇ + [∇θ + (t − t0)∇θ̇]·(X − X0) (1.58)."""
+    A_field, theta_field = _fields_58()
+    relation = _eq(
+        sp.Matrix([sp.Function("A")(*_X, _tt), sp.Function("theta")(*_X, _tt)]),
+        sp.Matrix([A_field, theta_field]),
+    )
+    return definition(
+        "A process through arbitrary values of A, Ȧ, θ, θ̇, ∇θ, ∇θ̇",
+        "1.3.5",
+        relation,
+        "the chapter's construction (footnote 4)",
+        note="A need not be compatible (it is the elastic part, not a gradient). The gradient is with "
+        "respect to X.",
+        assumptions=(
+            "The underlined values are arbitrary constants; each of the nine entries of A is affine in t "
+            "(checked with one entry standing for all nine).",
+        ),
+        display=(
+            r"\begin{aligned}"
+            r" \mathbf{A}(\mathbf{X}, t) &= \underline{\mathbf{A}}"
+            r" + (t - t_0)\,\underline{\dot{\mathbf{A}}}, \\"
+            r" \theta(\mathbf{X}, t) &= \underline{\theta} + (t - t_0)\,\underline{\dot{\theta}}"
+            r" + \bigl[\underline{\nabla\theta} + (t - t_0)\,\underline{\nabla\dot{\theta}}\bigr]"
+            r" \cdot (\mathbf{X} - \mathbf{X}_0)"
+            r" \end{aligned}"
+        ),
+    )
+
+
+def _run_values_59(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    values = {
+        s: float(v) for s, v in zip((*_under.values(), *_g_u, *_gd_u), rng.uniform(0.2, 2.0, 10), strict=True)
+    }
+    point = {x0: float(v) for x0, v in zip(_X0, rng.uniform(-1, 1, 3), strict=True)}
+    start = float(rng.uniform(-1, 1))
+    A_field, theta_field = (
+        sp.lambdify((*_X, _tt), f.subs(values).subs(point).subs(_t0, start), "mpmath") for f in _fields_58()
+    )
+    X0 = [mpmath.mpf(point[x]) for x in _X0]
+    t0 = mpmath.mpf(start)
+    theta_at = lambda *args: theta_field(*args)  # noqa: E731
+    reference = [
+        A_field(*X0, t0),
+        mpmath.diff(lambda s: A_field(*X0, s), t0),
+        theta_at(*X0, t0),
+        mpmath.diff(lambda s: theta_at(*X0, s), t0),
+        mpmath.diff(lambda x: theta_at(x, X0[1], X0[2], t0), X0[0]),
+        mpmath.diff(lambda x, s: theta_at(x, X0[1], X0[2], s), (X0[0], t0), (1, 1)),
+    ]
+    prescribed = [
+        mpmath.mpf(values[key])
+        for key in (_under["A"], _under["A_dot"], _under["theta"], _under["theta_dot"], _g_u[0])
+    ]
+    closed = [*prescribed, d.twin.mp(gd_u1=mpmath.mpf(values[_gd_u[0]]))]
+    return closed, reference
+
+
+#: θ of (1.58), an operator applied and evaluated at (X0, t0), as a display (format op, value)
+_THETA_AT = (
+    r"{op}\big[\underline{{\theta}} + (t - t_0)\,\underline{{\dot{{\theta}}}}"
+    r" + \big(\underline{{\nabla\theta}} + (t - t_0)\,\underline{{\nabla\dot{{\theta}}}}\big)"
+    r" \cdot (\mathbf{{X}} - \mathbf{{X}}_0)\big]_{{(\mathbf{{X}}_0,\, t_0)}} = {value}"
+)
+
+
+_A_AT = (
+    r"{op}\big[\underline{{\mathbf{{A}}}} + (t - t_0)\,\underline{{\dot{{\mathbf{{A}}}}}}\big]"
+    r"_{{(\mathbf{{X}}_0,\, t_0)}} = {value}"
+)
+
+
+@chapter.register("1.59")
+def process_values() -> Derivation:
+    """At (X0, t0) the process (1.58) takes the prescribed A, Ȧ, θ, θ̇, ∇θ and ∇θ̇ (1.59)."""
+    A_field, theta_field = _fields_58()
+    at = {_tt: _t0, **dict(zip(_X, _X0, strict=True))}
+    grad = [sp.diff(theta_field, x) for x in _X]
+
+    def _there(expr: sp.Basic) -> sp.Basic:  # the field evaluated at (X0, t0), shown unevaluated
+        return sp.Subs(expr, tuple(at), tuple(at.values()))
+
+    return Derivation(
+        title="The process takes the prescribed values: they are independent",
+        section="1.3.5",
+        assumptions=("The fields (1.58).",),
+        steps=(
+            Step(
+                _eq(_there(A_field), _under["A"]),
+                "A(X0, t0) = A",
+                display=_A_AT.format(op="", value=r"\underline{\mathbf{A}}"),
+            ),
+            Step(
+                _eq(_there(sp.Derivative(A_field, _tt)), _under["A_dot"]),
+                "Ȧ(X0, t0) = Ȧ",
+                display=_A_AT.format(op=r"\partial_t", value=r"\underline{\dot{\mathbf{A}}}"),
+            ),
+            Step(
+                _eq(_there(theta_field), _under["theta"]),
+                "θ(X0, t0) = θ",
+                display=_THETA_AT.format(op="", value=r"\underline{\theta}"),
+            ),
+            Step(
+                _eq(_there(sp.Derivative(theta_field, _tt)), _under["theta_dot"]),
+                "θ̇(X0, t0) = θ̇",
+                display=_THETA_AT.format(op=r"\partial_t", value=r"\underline{\dot{\theta}}"),
+            ),
+            Step(
+                _eq(_there(sp.Matrix(grad)), sp.Matrix(_g_u)),
+                "∇θ(X0, t0) = ∇θ",
+                display=_THETA_AT.format(op=r"\nabla", value=r"\underline{\nabla\theta}"),
+            ),
+            Step(
+                _eq(_there(sp.Matrix([sp.diff(g, _tt) for g in grad])), sp.Matrix(_gd_u)),
+                "∇θ̇(X0, t0) = ∇θ̇",
+                display=_THETA_AT.format(op=r"\partial_t\nabla", value=r"\underline{\nabla\dot{\theta}}"),
+            ),
+            Step(
+                sp.Eq(_grad_rate_1, _gd_u[0]),
+                "in particular the mixed derivative ∂²θ/∂X1∂t at (X0, t0)",
+                using=((_grad_rate_1, sp.diff(grad[0], _tt).subs(at)),),
+            ),
+        ),
+        result=sp.Eq(_grad_rate_1, _gd_u[0]),
+        printed=sp.Eq(_grad_rate_1, _gd_u[0]),
+        verdict="agrees",
+        note="All six values are verified symbolically (steps); the result records the least obvious, "
+        "∇θ̇ (first component), a mixed derivative.",
+        parameters=(Parameter(_gd_u[0], meaning="prescribed rate of the temperature gradient (any real)"),),
+        checks=(
+            _check(
+                "mpmath.diff of the fields (1.58) at (X0, t0), random prescribed values (the mixed "
+                "∂²θ/∂X∂t for ∇θ̇)",
+                _run_values_59,
+                _PROCESS_SPACE,
+                tolerance=1e-13,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.60)
+def _run_coleman_noll(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    process = _Process(p)
+    grad_A, grad_theta, _ = process.partials()
+    q_grad = sum(x * y for x, y in zip(process.q, process.g, strict=True))
+
+    def slack(theta_rate: Any = 0, A_rate: mpmath.matrix | None = None) -> Any:
+        """The slack of (1.53)/J_G from primitives, for the process with these rates."""
+        trial = _Process(p)
+        trial.theta_dot = mpmath.mpf(theta_rate)
+        trial.A_dot = A_rate if A_rate is not None else mpmath.matrix(3, 3)
+        return trial.slack_53_over_JG(trial.T, trial.eta, q_grad, trial.psi_rate())
+
+    base = slack()
+    # the η that makes the slack independent of θ̇ (its θ̇-coefficient is −ρ_r(∂Ψ/∂θ + η))
+    eta_star = process.eta + (slack(theta_rate=1) - base) / process.rho_r
+    # the P_r that makes it independent of Ȧ (coefficient J_A (T A⁻ᵀ)_ij − ρ_r ∂Ψ/∂A_ij)
+    J_A_ = mpmath.det(process.A)
+    trial_P = J_A_ * process.T * (process.A**-1).T
+    P_star = []
+    for i in range(3):
+        for j in range(3):
+            unit = mpmath.matrix(3, 3)
+            unit[i, j] = 1
+            P_star.append(trial_P[i, j] - (slack(A_rate=unit) - base))
+    closed = [d.twin.mp(Psi_theta=grad_theta)] + [process.rho_r * grad_A[i // 3, i % 3] for i in range(9)]
+    return closed, [eta_star, *P_star]
+
+
+@chapter.register("1.60")
+def coleman_noll() -> Derivation:
+    """Coleman–Noll: P_r = J_A T A⁻ᵀ = ∂Ψ/∂A, η = −∂Ψ/∂θ, ∂Ψ/∂∇θ = 0 (1.60)."""
+    x, c, d0 = (sp.Symbol(n, real=True) for n in ("x", "c", "d"))
+    slack = d0 + c * x  # the inequality in one rate: d + c x >= 0 for every x
+    Ad_choice = -(d0 + 1) / c
+    return Derivation(
+        title="Coleman-Noll: the Piola stress, the entropy and no dependence on ∇θ",
+        section="1.3.5",
+        assumptions=(
+            "(1.56)–(1.57) for every process; by (1.58)–(1.59) Ȧ, θ̇ and ∇θ̇ take arbitrary values at "
+            "(X0, t0) while A, θ, ∇θ, Ġ stay fixed; ρ_r = 1 as in the chapter (kept here).",
+        ),
+        steps=(
+            Step(
+                _eq(sp.Derivative(_LEFT_56, theta_dot, 2), 0),
+                "the inequality is affine in each rate (no second derivative): Λ = c·rates with the right "
+                "side independent of the rates",
+                display=r"\frac{\partial^2 \Lambda}{\partial \dot{\theta}^2} = 0",
+            ),
+            Step(
+                _eq(sp.Subs(slack, x, Ad_choice), -1),
+                "if a coefficient c ≠ 0, the rate x = −(d + 1)/c makes the slack d + c x = −1 < 0",
+            ),
+            Step(
+                _eq(-sp.Derivative(_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
+                "so every coefficient vanishes; the θ̇ one: −ρ_r(∂Ψ/∂θ + η) = 0",
+                display=r"-\frac{\partial \Lambda}{\partial \dot{\theta}} = -\rho_r"
+                r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)",
+            ),
+            Step(
+                _eq(
+                    sp.diff(_LEFT_56, A_dot_entries[0]), rho_r * PsiA_entries[0] - J_A * (_T * _A_inv.T)[0, 0]
+                ),
+                "the Ȧ_ij ones: ρ_r ∂Ψ/∂A_ij = J_A (T A⁻ᵀ)_ij, i.e. P_r = ∂Ψ/∂A (ρ_r = 1); the ∇θ̇ ones: "
+                "∂Ψ/∂∇θ = 0",
+                display=(
+                    r"\frac{\partial\Lambda}{\partial\dot{A}_{ij}} = \rho_r\frac{\partial\Psi}{"
+                    r"\partial A_{ij}} - J_A\big(\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big)_{ij}"
+                ),
+            ),
+            Step(_eq(eta, -Psi_theta), "solve the θ̇ coefficient for η", solves=sp.Eq(Psi_theta + eta, 0)),
+        ),
+        result=sp.Eq(eta, -Psi_theta),
+        printed=sp.Eq(eta, -Psi_theta),
+        verdict="agrees",
+        note="All three results are derived; the recorded result is the entropy, and the check also "
+        "recovers P_r. The check runs the argument itself: for a thermoelastic Ψ and a trial T, η, it "
+        "finds from the primitive slack of (1.53) the η and P_r that make the slack independent of θ̇ "
+        "and Ȧ, and compares them with −∂Ψ/∂θ and ∂Ψ/∂A.",
+        parameters=(Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),),
+        checks=(
+            _check(
+                "mpmath: the slack of (1.53)/J_G from primitives along (1.58) at θ̇ = 0, 1 and Ȧ = 0, E_ij; "
+                "the η and P_r that cancel the dependence, against −∂Ψ/∂θ and ρ_r ∂Ψ/∂A by mpmath.diff",
+                _run_coleman_noll,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+# ======================================================================= (1.61), the Mandel stress, (1.62)
+_MANDEL_MINUS_T = _symbol("M_r - T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T", real=True)
+_RIGHT_61 = _double_dot(_M, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
+_RIGHT_61_PRINTED = _double_dot(_M, _L) + J_A * q_grad_theta / theta + J_A * eta_bar
+
+
+def _coleman_noll_state(p: Mapping[str, float], isothermal: bool) -> tuple[dict[str, Any], Any]:
+    """An admissible state of a material that obeys (1.60) exactly (no viscosity): the values the
+    reduced inequality takes, and the material's dissipation."""
+    process = _Process(p)
+    dissipation_ = process.make_admissible(viscous=False, isothermal=isothermal)
+    grad_A = process.partials()[0]
+    mandel = process.A.T * (process.rho_r * grad_A)  # M_r = Aᵀ P_r, P_r = ρ_r ∂Ψ/∂A
+    values = _names(M_entries, mandel) | _names(L_entries, process.growth_gradient())
+    values |= {"J_A": mpmath.det(process.A), "eta_bar": process.eta_bar}
+    if not isothermal:
+        values |= {"q_grad_theta": process.q_grad(), "theta": process.theta}
+    return values, dissipation_
+
+
+def _run_61(d: Derivation, p: Mapping[str, float]) -> Slack:
+    values, dissipation_ = _coleman_noll_state(p, isothermal=False)
+    return Slack(d.slack(mpmath.mpf(0), d.twin.mp(**values)), dissipation_)
+
+
+@chapter.register("1.61")
+def reduced_inequality() -> Derivation:
+    """With (1.60), (1.57) reduces to 0 ≤ M_r : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄ (1.61)."""
+    return Derivation(
+        title="The reduced dissipation inequality",
+        section="1.3.5",
+        assumptions=("(1.57) with (1.60): the left side Λ vanishes; ρ_r = 1; M_r := Aᵀ P_r (1.61a).",),
+        steps=(
+            Step(
+                _eq(
+                    sp.Subs(_LEFT_56, (eta, *Psi_g), (-Psi_theta, *(0 for _ in Psi_g))),
+                    _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad),
+                ),
+                "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
+                display=(
+                    r"\Lambda\Big|_{\eta = -\partial\Psi/\partial\theta,\ \partial\Psi/\partial\nabla"
+                    r"\theta = 0} = \Big(\rho_r\frac{\partial\Psi}{\partial\mathbf{A}} - J_A\mathbf{T}"
+                    r"\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
+                ),
+            ),
+            Step(
+                _eq(left_56, 0),
+                "and J_A T A⁻ᵀ = ρ_r ∂Ψ/∂A removes the Ȧ terms: Λ = 0",
+                premise=True,
+            ),
+            Step(
+                _eq(_double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_M, _L)),
+                "Aᵀ J_A T A⁻ᵀ = Aᵀ P_r = M_r",
+                display=(
+                    r"\mathbf{A}^{\mathsf{T}} J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}"
+                    r"\mathbf{G}^{-1} = \mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                ),
+                using=tuple(zip(M_entries, _A.T * J_A * _T * _A_inv.T, strict=True)),
+            ),
+            Step(
+                sp.LessThan(0, _RIGHT_61),
+                "so (1.57) with Λ = 0 and its slack s >= 0: the right side is s >= 0",
+                using=(
+                    (eta_bar, (_SLACKS["1.57"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
+                ),
+            ),
+        ),
+        result=sp.LessThan(0, _RIGHT_61),
+        printed=sp.LessThan(0, _RIGHT_61_PRINTED),
+        display=sp.LessThan(
+            0,
+            shown(
+                "right_61",
+                r"\mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                r" - \frac{J_A}{\theta}\,\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta}",
+                "M_r : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄",
+            ),
+        ),
+        verdict="erratum",
+        note="The printed (1.61) has + J_A q·∇θ/θ. From (1.57), whose heat term is printed − J_A q·∇θ/θ, "
+        "and Λ = 0 the term keeps its minus: 0 ≤ M_r : Ġ G⁻¹ − (J_A/θ) q·∇θ + J_A η̄. The minus is "
+        "the physical sign: Fourier's q = −k∇θ makes −q·∇θ/θ = k|∇θ|²/θ ≥ 0, a dissipation. Why an "
+        "erratum and not extraction damage: the plus is printed explicitly, and the extraction keeps "
+        "the minus of (1.57). (1.62) assumes ∇θ = 0, so the error does not propagate.",
+        parameters=(
+            *_entry_parameters(M_entries, L_entries),
+            Parameter.of(J_A),
+            Parameter.of(q_grad_theta),
+            Parameter.of(theta),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "mpmath: admissible states of a material obeying (1.60) (T, η from Ψ, Fourier's q = −k∇θ, "
+                "Ġ G⁻¹ = c M_r, η̄ > 0), M_r = Aᵀ ρ_r ∂Ψ/∂A by mpmath.diff: the record's slack against the "
+                "material's dissipation",
+                _run_61,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+def _run_mandel(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from ..growth._point import _complex_step_gradient
+
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    shear, bulk = rng.uniform(0.3, 3.0, 2)
+    A = np.eye(3) * p["scale"] + 0.3 * rng.standard_normal((3, 3))
+    if np.linalg.det(A) < 0:
+        A[0] *= -1
+
+    def energy(M: np.ndarray) -> Any:  # compressible neo-Hookean, for a matrix or a stack
+        log_j = np.log(np.linalg.det(M))
+        return shear / 2 * (np.einsum("...ij,...ij->...", M, M) - 3) - shear * log_j + bulk / 2 * log_j**2
+
+    P_r = _complex_step_gradient(energy, A)  # ∂Ψ/∂A, ρ_r = 1
+    J_A_ = np.linalg.det(A)
+    B = A @ A.T
+    T = shear / J_A_ * (B - np.eye(3)) + bulk * np.log(J_A_) / J_A_ * np.eye(3)  # the spatial formula
+    values = {s.name: float(v) for s, v in zip(T_entries, T.ravel(), strict=True)}
+    values |= {s.name: float(v) for s, v in zip(A_entries, A.ravel(), strict=True)}
+    return d.twin(J_A=J_A_, **values), A.T @ P_r - T
+
+
+@chapter.register("1.61a")
+def mandel_stress() -> Derivation:
+    """The Mandel stress M_r = Aᵀ P_r = J_A Aᵀ T A⁻ᵀ; M_r − T = (J_A Aᵀ T − T Aᵀ) A⁻ᵀ (1.61a)."""
+    difference = (J_A * _A.T * _T - _T * _A.T) * _A_inv.T
+    T_sym = sp.Matrix(3, 3, lambda i, j: T_entries[3 * min(i, j) + max(i, j)])
+    return Derivation(
+        title="The Mandel stress, and exactly when it is the Cauchy stress",
+        section="1.3.5",
+        assumptions=("M_r := Aᵀ P_r (1.61) with P_r = J_A T A⁻ᵀ (1.60); T symmetric (1.42).",),
+        steps=(
+            Step(
+                _eq((_A.T * _T * _A_inv.T).trace(), _T.trace()),
+                "M_r is similar to J_A T: tr M_r = J_A tr T, and its eigenvalues are J_A times those of T; "
+                "so M_r = T ≠ 0 forces J_A = 1",
+                display=(
+                    r"\operatorname{tr}\big(\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                    r"\big) = \operatorname{tr}\mathbf{T}"
+                ),
+            ),
+            Step(
+                _eq(sp.Transpose(sp.ImmutableMatrix(_A.T * T_sym - T_sym * _A.T)), T_sym * _A - _A * T_sym),
+                "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
+                display=(
+                    r"\big(\mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}"
+                    r"\big)^{\mathsf{T}} = \mathbf{T}\mathbf{A} - \mathbf{A}\mathbf{T}"
+                ),
+            ),
+            Step(
+                _eq(_MANDEL_MINUS_T, difference),
+                "M_r − T = J_A Aᵀ T A⁻ᵀ − T Aᵀ A⁻ᵀ",
+                using=((_MANDEL_MINUS_T, J_A * _A.T * _T * _A_inv.T - _T),),
+            ),
+        ),
+        result=_eq(_MANDEL_MINUS_T, difference),
+        printed=_eq(_MANDEL_MINUS_T, difference),
+        display=sp.Eq(
+            shown("mandel_minus_T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T"),
+            shown(
+                "mandel_61a",
+                r"\big(J_A \mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}\big)"
+                r"\mathbf{A}^{-\mathsf{T}}",
+                "(J_A Aᵀ T − T Aᵀ) A⁻ᵀ",
+            ),
+        ),
+        verdict="agrees",
+        note="Exactly when M_r = T: T = 0, or J_A = 1 and A commutes with T. Cases: diagonal A and T "
+        "with J_A = 1 (the chapter's case before (1.64), true); A = V symmetric (no rotation) with an "
+        "isotropic material, J_A = 1 (true: T is a function of B = V²); A = VR with a rotation R that "
+        "does not commute with T (false: M_r = Rᵀ T R for isotropic materials); J_A ≠ 1 (false: M_r "
+        "= J_A T for diagonal A). M_r is in general not symmetric. The chapter states the diagonal "
+        "case only.",
+        parameters=(*_entry_parameters(T_entries, A_entries), Parameter.of(J_A)),
+        checks=(
+            _check(
+                "numpy: P_r = ∂Ψ/∂A by complex steps of a compressible neo-Hookean Ψ(A) at a random A; T "
+                "by the spatial formula µ/J (B − 1) + λ ln J/J 1; Aᵀ P_r − T against the result",
+                _run_mandel,
+                {"seed": (0.0, 1.0), "scale": (0.7, 1.5)},
+                tolerance=1e-9,
+            ),
+        ),
+    )
+
+
+def _run_62(d: Derivation, p: Mapping[str, float]) -> Slack:
+    values, dissipation_ = _coleman_noll_state(p, isothermal=True)
+    return Slack(d.slack(mpmath.mpf(0), d.twin.mp(**values)), dissipation_)
+
+
+@chapter.register("1.62")
+def isothermal_inequality() -> Derivation:
+    """Homogeneous temperature: M_r : Ġ G⁻¹ + J_A η̄ >= 0 (1.62)."""
+    return Derivation(
+        title="The dissipation inequality of growth at uniform temperature",
+        section="1.3.5",
+        assumptions=("(1.61) with ∇θ = 0.",),
+        steps=(
+            Step(
+                _eq(_RIGHT_61.subs(q_grad_theta, 0), dissipation),
+                "the heat-conduction term vanishes (whatever its sign)",
+                using=((dissipation, _double_dot(_M, _L) + J_A * eta_bar),),
+            ),
+            Step(
+                sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+                "so (1.61) with ∇θ = 0 and its slack s >= 0: the right side is s >= 0",
+                using=(
+                    (eta_bar, (_SLACKS["1.61"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
+                    (q_grad_theta, 0),
+                ),
+            ),
+        ),
+        result=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+        printed=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
+        display=sp.LessThan(0, dissipation),
+        verdict="agrees",
+        note="Agrees; the extraction drops the bar of η̄. Growth must dissipate: M_r : Ġ G⁻¹ >= −J_A η̄.",
+        parameters=(
+            *_entry_parameters(M_entries, L_entries),
+            Parameter.of(J_A),
+            Parameter.of(eta_bar),
+        ),
+        checks=(
+            _check(
+                "mpmath: as for (1.61), at uniform temperature (∇θ = 0)",
+                _run_62,
+                _PROCESS_SPACE,
+                tolerance=1e-20,
+                precision="mpmath",
+            ),
+        ),
+    )
+
+
+@chapter.register("1.63")
+def simple_growth_law() -> Derivation:
+    """The simple growth law Ġ = (T − T*) G (1.63)."""
+    Gd, G, T, Ts = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*"))
+    relation = _eq(Gd, (T - Ts) * G)
+    return definition(
+        "A simple stress-driven growth law",
+        "1.3.5",
+        relation,
+        "the illustration of §1.3.5",
+        note="Its dissipation is (1.64); its sign analysis (1.64a).",
+        assumptions=("(1.50) with K = 1.",),
+    )
+
+
+def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from ..growth._point import _complex_step_gradient, _neo_energy
+
+    rng = np.random.default_rng(int(1e6 * p["seed"]))
+    s1, s2 = rng.uniform(0.6, 1.6, 2)
+    A = np.diag([s1, s2, 1 / (s1 * s2)])
+    pressure = rng.uniform(-2, 2)
+    P_r = _complex_step_gradient(_neo_energy(p["mu"]), A) - pressure * np.linalg.inv(A).T
+    T = P_r @ A.T  # (1.48)
+    T_star = np.diag(rng.uniform(-2, 2, 3))
+    G = np.diag(rng.uniform(0.5, 2.0, 3))
+    G_dot = (T - T_star) @ G  # (1.63)
+    reference = float(np.sum((A.T @ P_r) * (G_dot @ np.linalg.inv(G))))  # M_r : Ġ G⁻¹, η̄ = 0
+    values = {s.name: T[i, i] for i, s in enumerate(principal_stresses)}
+    values |= {s.name: T_star[i, i] for i, s in enumerate(target_stresses)}
+    return d.twin(**values), reference
+
+
+_T_DISSIPATION = _symbol(
+    "T:(T - T^*)", r"\mathbf{T} : (\mathbf{T} - \mathbf{T}^{*})", "T : (T − T*)", real=True
+)
+
+
+@chapter.register("1.64a")
+def dissipation_sign() -> Derivation:
+    """T : (T − T*) = |T − T*/2|² − |T*|²/4: negative exactly inside a ball, where η̄ > 0 is needed (1.64a)."""
+    t_i, s_i = principal_stresses, target_stresses
+    ball = sum((x - y / 2) ** 2 for x, y in zip(t_i, s_i, strict=True)) - sum(y**2 for y in s_i) / 4
+    growth_part = sum(x**2 for x in t_i)
+    return Derivation(
+        title="Where the growth law (1.63) needs an entropy source",
+        section="1.3.5",
+        assumptions=("(1.64) corrected: M_r : Ġ G⁻¹ = T : (T − T*), diagonal, J_A = 1.",),
+        steps=(
+            Step(
+                sp.GreaterThan(growth_part, 0, evaluate=False),
+                "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
+            ),
+            Step(
+                _eq(sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True)), ball),
+                "complete the square",
+            ),
+            Step(
+                sp.Eq(_T_DISSIPATION, ball),
+                "so T : (T − T*) is the square of the distance to T*/2, less |T*|²/4",
+                using=((_T_DISSIPATION, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),),
+            ),
+        ),
+        result=sp.Eq(_T_DISSIPATION, ball),
+        printed=sp.Eq(_T_DISSIPATION, ball),
+        # the completed square cancels where |T*| ≫ |T|: the twin sums tᵢ (tᵢ − tᵢ*) instead
+        numerics=((sp.true, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),),
+        verdict="agrees",
+        note="The chapter's reading survives the erratum of (1.64): the dissipation of Ġ = (T − T*) G "
+        "without a source is negative exactly when T lies inside the ball of radius |T*|/2 centred at "
+        "T*/2 (between the stress-free state and the target), so there η̄ > −T : (T − T*) > 0 is "
+        "required; Ġ = T G alone dissipates T : T >= 0. The extraction's plus sign would instead make "
+        "the sum negative only where T and T* are anti-aligned: the sign decides where.",
+        parameters=(
+            *(Parameter(s, meaning=f"principal stress {s.name} (any real)") for s in t_i),
+            *(Parameter(s, meaning=f"target stress {s.name} (any real)") for s in s_i),
+        ),
+        checks=(
+            _check(
+                "numpy: T from (1.48) by complex-step ∂W/∂A at a random diagonal incompressible A and "
+                "pressure, Ġ from (1.63), then M_r : Ġ G⁻¹ with M_r = Aᵀ P_r",
+                _run_sign,
+                {"seed": (0.0, 1.0), "mu": (0.3, 3.0)},
+                tolerance=1e-12,
+            ),
+        ),
+    )
