@@ -35,7 +35,7 @@ from ._checks import (
     scale_of,
     smallest,
 )
-from ._numeric import Constraint, Parameter, Twin, branch_coverage
+from ._numeric import Constraint, Parameter, Twin, branch_coverage, lambdified
 from .contents import RECORD_MODULES
 from .notation import one_line
 
@@ -483,7 +483,7 @@ class Derivation:
                 f"the left side {sp.sstr(lhs)} is not a function of the measured quantity "
                 f"{sp.sstr(self.measured)}: the check cannot evaluate it"
             )
-        fn = sp.lambdify([zeta], expr, "mpmath" if mp else "numpy")
+        fn = lambdified([zeta], expr, "mpmath" if mp else "numpy")
         if mp:
             if isinstance(reference, list | tuple):
                 return [

@@ -146,8 +146,15 @@ def positive_number(name: str, value: Any) -> float:
     return number
 
 
-def _lambdify(args: Sequence[sp.Symbol], expr: sp.Basic, module: str) -> Callable[..., Any]:
-    return sp.lambdify(list(args), expr, modules=module, cse=True)
+def lambdified(args: Any, expr: Any, module: Any = "numpy") -> Callable[..., Any]:
+    """The one place that compiles a SymPy expression (or a whole Matrix, at once) into a function:
+    ``sympy.lambdify`` with common subexpressions eliminated, ``module`` ``"numpy"``, ``"math"``,
+    ``"mpmath"`` or a list of namespaces. ``args`` is a symbol or a sequence of them."""
+    arguments = list(args) if isinstance(args, list | tuple) else args
+    return sp.lambdify(arguments, expr, modules=module, cse=True)
+
+
+_lambdify = lambdified
 
 
 def _cancellation_free(expr: sp.Basic) -> sp.Basic:

@@ -183,6 +183,107 @@ I_area = _symbol("I_area", "I", "I", positive=True)  #: second moment of area of
 S_area = _symbol("S_area", "S", "S", positive=True)  #: area of the section
 epsilon_cr = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)  #: critical strain
 
+# --- the growth laws on a material point (§1.3.4) ----------------------------------------------------
+g_dot = _symbol("g_dot", r"\dot{g}", "ġ", real=True)  #: its rate
+T11 = _symbol("T11", r"T_{11}", "T11", real=True)  #: the axial Cauchy stress
+#: initial growth stretch
+gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True, meaning="initial growth stretch g0 > 0")
+gamma_inf = _symbol("gamma_inf", r"g_{\infty}", "g∞", positive=True)  #: growth stretch at t → ∞
+sigma_inf = _symbol("sigma_inf", r"T_{11}(\infty)", "T11(∞)", real=True)  #: axial stress at t → ∞
+sigma_star0 = _symbol("sigma_star0", r"t^{*}_0", "t*₀", positive=True)  #: initial target stress (Taber)
+k_target = _symbol("k_target", r"b", "b", real=True)  #: rate of the target stress (Taber's 𝔹)
+k_E = _symbol("k_E", r"k_E", "k_E", real=True)  #: rate constant of the Eshelby law (any sign)
+e_star = _symbol("e_star", r"e^{*}", "e*", real=True)  #: homeostatic Eshelby stress E*11
+conserved = _symbol("C_T", r"C_T", "C_T", real=True)  #: Taber's conserved quantity
+phi_p = _symbol("phi_p", r"\phi", "φ", positive=True)  #: area fraction of the active layer
+mu_p = _symbol("mu_p", r"\mu_p", "µ_p", positive=True)  #: modulus of the passive layer
+load_bar = _symbol("sigma_bar", r"\bar{\sigma}", "σ̄", real=True)  #: mean axial stress carried by the layers
+e_diff = _symbol("dE11", r"E_{11} - E^{*}_{11}", "E11 − E*11", real=True)
+t_1, t_1s = _symbol("t1", "t_1", "t1", real=True), _symbol("t1_star", r"t^{*}_1", "t1*", real=True)
+W_, W_s = _symbol("W", "W", "W", real=True), _symbol("W_star", r"W^{*}", "W*", real=True)
+remainder = _symbol("R_E", r"R_E", "R", real=True)  #: (E − E*) + (T − T*) per diagonal entry
+_h = sp.Symbol("h", positive=True)
+_T_STAR_DOT = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)  #: rate of the target stress
+_F_DOT = _symbol("f_dot", r"\dot{f}", "ḟ", real=True)  #: rate of f = T11 − t*
+
+# --- the growing tube (§1.4) -------------------------------------------------------------------------
+R = _symbol("R", "R", "R", positive=True)  #: reference radius
+r0 = _symbol("r0", "r_0", "r₀", positive=True)  #: its current inner radius
+gamma_r = _symbol("gamma_r", r"\gamma_r", "γ_r", positive=True)
+gamma_theta = _symbol("gamma_theta", r"\gamma_\theta", "γ_θ", positive=True)
+gamma_z = _symbol("gamma_z", r"\gamma_z", "γ_z", positive=True)
+lam = _symbol("lambda", r"\lambda", "λ", positive=True)  #: axial stretch
+sigma0 = _symbol("sigma_0", r"\sigma_0", "σ₀", real=True)  #: radial stress at r0
+sigma_rr = _symbol("sigma_rr", r"\sigma_{rr}", "σ_rr", real=True)
+sigma_tt = _symbol("sigma_thetatheta", r"\sigma_{\theta\theta}", "σ_θθ", real=True)
+sigma_zz = _symbol("sigma_zz", r"\sigma_{zz}", "σ_zz", real=True)
+c_named = _symbol("c_layer", "c", "c", real=True)
+k_named = _symbol("k_layer", "k", "k", positive=True)
+az_named = _symbol("alpha_z", r"\alpha_z", "α_z", positive=True)
+R_named = _symbol("R_of_r", "R", "R", positive=True)
+rho_named = _symbol("rho_layer", r"\rho", "ρ", positive=True)
+
+# --- the Coleman–Noll procedure (§1.3.5) -------------------------------------------------------------
+PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
+M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
+Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
+left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
+_tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
+#: the prescribed (underlined) values of the process (1.58)
+_under = {
+    "A": _symbol("A_u", r"\underline{A}", "A̲", real=True),
+    "A_dot": _symbol("Ad_u", r"\underline{\dot{A}}", "Ȧ̲", real=True),
+    "theta": _symbol("theta_u", r"\underline{\theta}", "θ̲", positive=True),
+    "theta_dot": _symbol("thetad_u", r"\underline{\dot{\theta}}", "θ̲̇", real=True),
+}
+#: the first component of ∇θ̇ at (X0, t0), the value (1.59) records
+_grad_rate_1 = _symbol("grad_theta_dot_1", r"(\nabla\dot{\theta})_1", "(∇θ̇)₁", real=True)
+_MANDEL_MINUS_T = _symbol("M_r - T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T", real=True)
+_T_DISSIPATION = _symbol(
+    "T:(T - T^*)", r"\mathbf{T} : (\mathbf{T} - \mathbf{T}^{*})", "T : (T − T*)", real=True
+)
+
+# --- the balance laws in integral form (§1.3.2) ------------------------------------------------------
+_dV, _dA = sp.Symbol("dV_t", positive=True), sp.Symbol("dA_t", positive=True)
+_PHI = _symbol("phi_any", r"\varphi", "φ", real=True)  #: any density per unit current volume
+_PHI_DOT = _symbol("phi_any_dot", r"\dot{\varphi}", "φ̇", real=True)
+_F_MASS = _symbol("f_mass", "f", "f", real=True)  #: any quantity per unit mass
+_F_MASS_DOT = _symbol("f_mass_dot", r"\dot{f}", "ḟ", real=True)
+_TRACTION = _symbol("Tn", r"\mathbf{T}\mathbf{n}", "Tn", real=True)
+_Q_NORMAL = _symbol("q_n", r"\mathbf{q}\cdot\mathbf{n}", "q·n", real=True)
+_GRAD_V = _symbol("grad_v", r"\nabla\mathbf{v}", "∇v", commutative=False)
+_F_INV = _symbol("F_inv", r"\mathbf{F}^{-1}", "F⁻¹", commutative=False)
+#: the slack of the entropy imbalance, a name for the integrand that (1.45) makes non-negative
+_ENTROPY_SLACK = _symbol("s_eta", "s", "s", nonnegative=True)
+_ENERGY_RATE = _symbol("dEK", r"\frac{d}{dt}(E + K)", "d(E+K)/dt", real=True)
+_POWER = _symbol("P_mech", r"\mathcal{P}", "P", real=True)
+_HEAT_VOLUME = _symbol("H_r", r"\int \rho r\,dV_t", "∫ρr dV", real=True)
+_HEAT_OUT = _symbol("H_q", r"\oint \mathbf{q}\cdot\mathbf{n}\,dA_t", "∮q·n dA", real=True)
+_COMPLIANT = _symbol(
+    "C_e", r"\int \gamma\rho(\varepsilon + \frac{1}{2}|v|^2)dV_t", "∫γρ(ε+½|v|²)dV", real=True
+)
+_NONCOMPLIANT = _symbol("N_e", r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t", "∫(ε̄+p̄·v)dV", real=True)
+
+# --- the tube's layers (§1.4, T.1–T.7) ---------------------------------------------------------------
+_ALPHA_R = _symbol("alpha_r", r"\alpha_r", "α_r", positive=True)
+_ALPHA_T = _symbol("alpha_theta", r"\alpha_\theta", "α_θ", positive=True)
+_a, _b = (_symbol(n, n, n, positive=True) for n in ("a", "b"))
+_sa = _symbol("sigma_a", r"\sigma_{rr}(a)", "σ_rr(a)", real=True)
+_sb = _symbol("sigma_b", r"\sigma_{rr}(b)", "σ_rr(b)", real=True)
+_HOOP_FORCE = _symbol("hoop_force", r"\int_a^b \sigma_{\theta\theta}\,dr", "∫σ_θθ dr", real=True)
+_HOOP_MOMENT = _symbol("hoop_moment", r"\int_a^b \sigma_{\theta\theta}\,r\,dr", "∫σ_θθ r dr", real=True)
+_RADIAL_MOMENT = _symbol("radial_moment", r"\int_a^b \sigma_{rr}\,r\,dr", "∫σ_rr r dr", real=True)
+_MOMENT = _symbol("layer_moment", r"\int_{r_0}^{r} \sigma_{rr}\,\rho\,d\rho", "∫σ_rr ρ dρ", real=True)
+_FORCE = _symbol("layer_force", r"2\pi\int_{r_0}^{r} \sigma_{zz}\,\rho\,d\rho", "2π∫σ_zz ρ dρ", real=True)
+_RHO = sp.Symbol("rho", positive=True)
+
+# --- kinematics (§1.3.1) -----------------------------------------------------------------------------
+_X, _x = sp.Symbol("X"), sp.Symbol("x_t")
+
+# --- the Eshelby law (§1.3.4) ------------------------------------------------------------------------
+_AP11 = _symbol("AP11", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)_{11}", "(AᵀP_r)11", real=True)
+_AP11_STAR = _symbol("AP11_star", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)^{*}_{11}", "(AᵀP_r)*11", real=True)
+
 # --- unknown functions used inside derivations ---------------------------------------------------
 s_of = sp.Function("s", positive=True)  #: s(S0) or s(S0, t)
 gamma_of = sp.Function("gamma", positive=True)  #: γ(t)

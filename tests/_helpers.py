@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from morphosym import Derivation, chapter
@@ -28,23 +27,6 @@ def run_check(label: str, index: int, params: Mapping[str, float]) -> None:
     assert report.passed, (label, check.method, params, report.max_rel_error, report.details)
 
 
-#: hypothesis examples per check in the default run; the slow set (``pytest -m slow``) draws many
-#: more for every record (tests/test_registry.py::test_checks_at_many_drawn_parameters)
+#: hypothesis examples per check in the default run (tests/test_registry.py::test_checks_at_drawn_parameters);
+#: the slow set (``pytest -m slow``) draws many more for every record
 DEFAULT_EXAMPLES = 6
-
-
-def drawn_checks(label: str, max_examples: int | None = None):
-    """A test running every check of ``label`` at hypothesis-drawn parameters of its own space.
-
-    The default run draws :data:`DEFAULT_EXAMPLES` (or ``max_examples`` if fewer) per check; the
-    slow set draws many more for every record.
-    """
-
-    @given(data=st.data())
-    def test_checks_at_drawn_parameters(self, data: st.DataObject) -> None:
-        for index, check in enumerate(chapter[label].checks):
-            params = data.draw(space_strategy(check.space), label=check.method)
-            run_check(label, index, params)
-
-    examples = min(DEFAULT_EXAMPLES, max_examples or DEFAULT_EXAMPLES)
-    return settings(max_examples=examples)(test_checks_at_drawn_parameters)

@@ -12,14 +12,10 @@ from hypothesis import strategies as st
 
 from morphosym import chapter
 
-from ._helpers import drawn_checks
-
 REALS = st.floats(-5.0, 5.0)
 
 
 class TestMomentumLocal:
-    test_checks_at_drawn_parameters = drawn_checks("1.41", max_examples=30)
-
     def test_the_compliant_source_cancels_with_the_mass_balance(self) -> None:
         steps = chapter["1.41"].verify_steps()
         assert steps[0].status == "symbolic"  # the 1D Leibniz rule on a material interval
@@ -27,8 +23,6 @@ class TestMomentumLocal:
 
 
 class TestAngularMomentum:
-    test_checks_at_drawn_parameters = drawn_checks("1.42")
-
     @given(REALS)
     def test_a_symmetric_stress_has_no_residual(self, value: float) -> None:
         assert chapter["1.42"].twin(T23=value, T32=value) == 0.0
@@ -38,8 +32,6 @@ class TestAngularMomentum:
 
 
 class TestEnergyIntegral:
-    test_checks_at_drawn_parameters = drawn_checks("1.43", max_examples=30)
-
     def test_the_printed_sign_of_the_heat_flux_fails_the_check(self) -> None:
         d = chapter["1.43"]
         printed = dataclasses.replace(d, result=d.printed)
@@ -55,14 +47,8 @@ class TestEnergyIntegral:
 
 
 class TestEnergyLocal:
-    test_checks_at_drawn_parameters = drawn_checks("1.44", max_examples=30)
-
     def test_no_momentum_source_survives(self) -> None:
         assert "p_bar" not in {s.name for s in chapter["1.44"].result.free_symbols}
-
-
-class TestEntropyLocal:
-    test_checks_at_drawn_parameters = drawn_checks("1.46", max_examples=30)
 
 
 @pytest.mark.parametrize("label", ["1.40", "1.45"])

@@ -14,8 +14,6 @@ from scipy.spatial.transform import Rotation
 from morphosym import chapter
 from morphosym.symbols import A_entries, T_entries, principal_stresses, target_stresses
 
-from ._helpers import drawn_checks
-
 STRESSES = st.lists(st.floats(-3.0, 3.0), min_size=6, max_size=6)
 
 
@@ -25,33 +23,7 @@ def _mandel_minus_cauchy(A: np.ndarray, T: np.ndarray) -> np.ndarray:
     return chapter["1.61a"].twin(J_A=float(np.linalg.det(A)), **values)
 
 
-class TestPulledBack:
-    test_checks_at_drawn_parameters = drawn_checks("1.53")
-
-
-class TestChainRule:
-    test_checks_at_drawn_parameters = drawn_checks("1.54")
-
-
-class TestRegroupedLeft:
-    test_checks_at_drawn_parameters = drawn_checks("1.56")
-
-
-class TestRegroupedInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.57")
-
-
-class TestProcessValues:
-    test_checks_at_drawn_parameters = drawn_checks("1.59")
-
-
-class TestColemanNoll:
-    test_checks_at_drawn_parameters = drawn_checks("1.60")
-
-
 class TestReducedInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.61")
-
     def test_the_printed_sign_of_the_heat_term_fails_the_check(self) -> None:
         d = chapter["1.61"]
         report = dataclasses.replace(d, result=d.printed).check()
@@ -59,8 +31,6 @@ class TestReducedInequality:
 
 
 class TestMandelStress:
-    test_checks_at_drawn_parameters = drawn_checks("1.61a")
-
     @given(st.lists(st.floats(0.5, 2.0), min_size=2, max_size=2), STRESSES)
     def test_diagonal_incompressible_mandel_is_cauchy(
         self, stretches: list[float], stresses: list[float]
@@ -91,13 +61,7 @@ class TestMandelStress:
         assert np.allclose(_mandel_minus_cauchy(A, T), (np.linalg.det(A) - 1) * T)
 
 
-class TestIsothermalInequality:
-    test_checks_at_drawn_parameters = drawn_checks("1.62")
-
-
 class TestDissipationSign:
-    test_checks_at_drawn_parameters = drawn_checks("1.64a")
-
     @given(STRESSES)
     def test_negative_exactly_inside_the_ball(self, values: list[float]) -> None:
         t, s = np.array(values[:3]), np.array(values[3:])

@@ -16,8 +16,6 @@ from hypothesis import strategies as st
 from morphosym import constitutive, rod
 from morphosym.symbols import I1, I2, alpha, mu, p_lagrange
 
-from ._helpers import drawn_checks
-
 # exact constants, so that the 30-digit comparisons are not limited by double-precision inputs
 NUMERIC = {
     "neo-hookean": constitutive.neo_hookean(sp.Rational(13, 10)),
@@ -101,10 +99,6 @@ class TestNormalisations:
         assert sp.simplify(sp.limit(gent, sp.Symbol("J_m", positive=True), sp.oo) - rod.NEO_HOOKEAN) == 0
         fung = constitutive.uniaxial_stress(constitutive.fung(c=shear))
         assert sp.simplify(sp.limit(fung, sp.Symbol("b_F", positive=True), 0) - rod.NEO_HOOKEAN) == 0
-
-
-class TestNeoHookeanUniaxial:
-    test_checks_at_drawn_parameters = drawn_checks("1.49a")
 
 
 class TestBadEnergies:

@@ -16,12 +16,8 @@ from morphosym.constitutive import gent, mooney_rivlin, uniaxial_stress
 from morphosym.growth import material_point
 from morphosym.symbols import I1, alpha
 
-from ._helpers import drawn_checks
-
 
 class TestCauchyDisplacementEquilibrium:
-    test_checks_at_drawn_parameters = drawn_checks("1.50a", max_examples=15)
-
     @settings(max_examples=15)
     @given(st.floats(0.6, 1.8), st.floats(-0.8, 1.5))
     def test_material_point_reaches_the_closed_form(self, stretch: float, target: float) -> None:
@@ -32,16 +28,12 @@ class TestCauchyDisplacementEquilibrium:
 
 
 class TestCauchyDisplacementRate:
-    test_checks_at_drawn_parameters = drawn_checks("1.50b", max_examples=15)
-
     def test_the_distance_from_homeostasis_falls_monotonically(self) -> None:
         run = material_point("cauchy", "displacement", target=-0.5, stretch=1.4, t_end=5.0)
         assert np.all(np.diff(run.distance) < 0)
 
 
 class TestCauchyLoad:
-    test_checks_at_drawn_parameters = drawn_checks("1.50c", max_examples=15)
-
     def test_grows_without_bound_above_the_target(self) -> None:
         run = material_point("cauchy", "load", target=0.2, load=0.5, t_end=30.0)
         assert run.escaped is not None and run.growth[-1] != run.growth[-1]  # NaN after the escape
@@ -50,8 +42,6 @@ class TestCauchyLoad:
 
 
 class TestTaberConserved:
-    test_checks_at_drawn_parameters = drawn_checks("1.50e", max_examples=15)
-
     def test_the_equilibrium_depends_on_the_initial_target(self) -> None:
         ends = []
         for initial in (0.3, 0.6):
@@ -64,8 +54,6 @@ class TestTaberConserved:
 
 
 class TestTaberLoad:
-    test_checks_at_drawn_parameters = drawn_checks("1.50f", max_examples=15)
-
     def test_material_point_matches(self) -> None:
         run = material_point("taber", "load", target=0.4, load=0.8, k=0.5, target_rate=2.0, t_end=60.0)
         expected = chapter["1.50f"].twin(gamma_0=1.0, sigma=0.8, sigma_star0=0.4, k=0.5, k_target=2.0)
@@ -73,8 +61,6 @@ class TestTaberLoad:
 
 
 class TestTaberRate:
-    test_checks_at_drawn_parameters = drawn_checks("1.50g", max_examples=15)
-
     def test_a_negative_target_rate_diverges(self) -> None:
         # b t* < −a µ(2α² + 1/α): the stresses separate
         run = material_point("taber", "displacement", target=1.0, stretch=1.2, target_rate=-5.0, t_end=3.0)
@@ -82,17 +68,7 @@ class TestTaberRate:
         assert finite[-1] > 10 * finite[0]
 
 
-class TestEshelbyDiagonal:
-    test_checks_at_drawn_parameters = drawn_checks("1.51b")
-
-
-class TestEshelbySmallStrain:
-    test_checks_at_drawn_parameters = drawn_checks("1.51c", max_examples=30)
-
-
 class TestEshelbyDisplacementRate:
-    test_checks_at_drawn_parameters = drawn_checks("1.51d", max_examples=15)
-
     def test_stable_only_with_the_opposite_sign(self) -> None:
         stable = material_point("eshelby", "displacement", target=-0.1, k=-1.0, stretch=1.2, t_end=30.0)
         assert stable.distance[-1] < 1e-9
@@ -101,16 +77,12 @@ class TestEshelbyDisplacementRate:
 
 
 class TestEshelbyLoad:
-    test_checks_at_drawn_parameters = drawn_checks("1.51e", max_examples=15)
-
     def test_no_homeostasis_under_load(self) -> None:
         run = material_point("eshelby", "load", target=-0.1, k=-1.0, load=0.5, t_end=40.0)
         assert run.escaped is not None
 
 
 class TestPassiveLayer:
-    test_checks_at_drawn_parameters = drawn_checks("1.51f", max_examples=10)
-
     def test_the_eshelby_law_also_converges_with_a_passive_layer(self) -> None:
         run = material_point(
             "eshelby", "load", target=-0.1, k=-1.0, load=0.5, passive_fraction=0.5, t_end=60.0

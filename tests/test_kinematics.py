@@ -12,22 +12,10 @@ from hypothesis import strategies as st
 from morphosym import chapter
 from morphosym.symbols import G_dot_entries, G_entries
 
-from ._helpers import drawn_checks
-
 ENTRIES = st.lists(st.floats(-2.0, 2.0), min_size=9, max_size=9)
 
 
-class TestJacobianProduct:
-    test_checks_at_drawn_parameters = drawn_checks("1.35a")
-
-
-class TestReferenceDensity:
-    test_checks_at_drawn_parameters = drawn_checks("1.36")
-
-
 class TestGrowthRateFromMass:
-    test_checks_at_drawn_parameters = drawn_checks("1.39")
-
     @given(ENTRIES, ENTRIES)
     def test_equals_the_trace_at_random_matrices(self, entries: list[float], rates: list[float]) -> None:
         growth = np.eye(3) * 3.0 + np.array(entries).reshape(3, 3)
@@ -49,8 +37,6 @@ class TestGrowthRateFromMass:
 
 
 class TestClausiusDuhem:
-    test_checks_at_drawn_parameters = drawn_checks("1.47")
-
     def test_equivalent_to_the_entropy_imbalance(self) -> None:
         # the slack of (1.47) is θ (> 0) times the slack of (1.46): one holds exactly when the other does
         step = chapter["1.47"].verify_steps()[2]
@@ -58,8 +44,6 @@ class TestClausiusDuhem:
 
 
 class TestStressPowerSplit:
-    test_checks_at_drawn_parameters = drawn_checks("1.55")
-
     @given(st.lists(st.floats(-1.0, 1.0), min_size=45, max_size=45))
     def test_holds_for_general_matrices(self, entries: list[float]) -> None:
         # non-symmetric, non-diagonal A, G, Ȧ, Ġ, T: both sides by numpy
@@ -73,8 +57,6 @@ class TestStressPowerSplit:
 
 
 class TestGrowthLawDissipation:
-    test_checks_at_drawn_parameters = drawn_checks("1.64")
-
     def test_the_target_term_can_be_negative(self) -> None:
         # the chapter's point, with the corrected sign: aligned T and T* make −Σ tᵢ tᵢ* negative
         twin = chapter["1.64"].twin

@@ -145,6 +145,28 @@ def test_the_verification_in_this_process_agrees_with_the_shared_one(outcomes) -
         assert d.verify_conclusion() == outcomes[label].conclusion
 
 
+#: the tube's checks solve boundary-value problems at every draw: they run in the shared verification
+#: (their default samples) and at many draws in the slow set, not at hypothesis draws by default
+DRAWN = [label for label in CHECKED if not label.startswith("T.")]
+
+
+@pytest.mark.parametrize("label", DRAWN)
+def test_checks_at_drawn_parameters(label: str) -> None:
+    """Every check of every record at a few hypothesis-drawn parameter sets of its own space."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from ._helpers import DEFAULT_EXAMPLES, run_check, space_strategy
+
+    @settings(max_examples=DEFAULT_EXAMPLES)
+    @given(data=st.data())
+    def run(data: st.DataObject) -> None:
+        for index, check in enumerate(chapter[label].checks):
+            run_check(label, index, data.draw(space_strategy(check.space), label=check.method))
+
+    run()
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("label", CHECKED)
 def test_checks_at_many_drawn_parameters(label: str) -> None:

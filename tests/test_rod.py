@@ -19,25 +19,15 @@ from hypothesis import strategies as st
 from morphosym import chapter, rod
 from morphosym.symbols import alpha, alpha_dot, k, mu, sigma_star
 
-from ._helpers import drawn_checks
-
 
 # --------------------------------------------------------------------------- §1.2.1 elastic
 class TestHookeRodPosition:
-    test_checks_at_drawn_parameters = drawn_checks("1.2")
-
     def test_rejects_a_stress_that_would_make_the_stretch_negative(self) -> None:
         with pytest.raises(ValueError, match="sigma must exceed -E"):
             chapter["1.2"].twin(sigma=-2.0, E=1.0, S0=1.0)
 
 
-class TestHookeRodLength:
-    test_checks_at_drawn_parameters = drawn_checks("1.2a")
-
-
 class TestNeoHookeanRodStretch:
-    test_checks_at_drawn_parameters = drawn_checks("1.2b")
-
     @given(st.floats(-1e6, 1e6, allow_nan=False), st.floats(0.01, 100.0))
     def test_stretch_carries_the_stress(self, stress: float, modulus: float) -> None:
         # residual of the primitive law at the closed-form root
@@ -72,8 +62,6 @@ class TestNeoHookeanRodStretch:
 
 # --------------------------------------------------------------------------- §1.2.2 pure growth
 class TestUniformGrowthStretch:
-    test_checks_at_drawn_parameters = drawn_checks("1.3a")
-
     def test_the_printed_form_misses_the_initial_condition(self) -> None:
         d = chapter["1.3a"]
         assert d.verdict == "erratum" and d.twin(t=0.0) == 1.0
@@ -81,29 +69,13 @@ class TestUniformGrowthStretch:
         assert not printed.check().passed  # γ = t fails against the ODE with γ(0) = 1
 
 
-class TestUniformGrowthPosition:
-    test_checks_at_drawn_parameters = drawn_checks("1.3b")
-
-
-class TestExponentialGrowthPosition:
-    test_checks_at_drawn_parameters = drawn_checks("1.3c")
-
-
 class TestExponentialGrowthLength:
-    test_checks_at_drawn_parameters = drawn_checks("1.3d")
-
     def test_the_mpmath_check_has_thirty_digits(self) -> None:
         report = chapter["1.3d"].check().reports[1]
         assert report.passed and report.max_rel_error < 1e-25
 
 
-class TestTipStepStretch:
-    test_checks_at_drawn_parameters = drawn_checks("1.5")
-
-
 class TestTipStepExtension:
-    test_checks_at_drawn_parameters = drawn_checks("1.5a")
-
     def test_extension_is_the_same_at_every_step(self) -> None:
         lengths = rod.pure_tip_growth._tip_stepping(3.0, 1.0, 0.7, 0.05, 40)
         increments = np.diff(lengths)
@@ -111,8 +83,6 @@ class TestTipStepExtension:
 
 
 class TestTipExtensionLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.5b")
-
     def test_the_discrete_process_converges_at_first_order(self) -> None:
         d = chapter["1.5b"]
         table = d.checks[1].details(d, {"a": 1.0, "k": 1.0, "L0_over_a": 2.0, "kdt": 0.1})
@@ -131,8 +101,6 @@ class TestTipExtensionLaw:
 
 
 class TestTipLengthBothPhases:
-    test_checks_at_drawn_parameters = drawn_checks("1.5c")
-
     def test_phases(self) -> None:
         # shorter than the zone: exponential until l = a at t = ln 2, then slope k a
         early, late = rod.tip_length(np.array([0.5, 3.0]), 0.5, 1.0, 1.0)
@@ -151,43 +119,27 @@ class TestTipLengthBothPhases:
 
 # --------------------------------------------------------------------------- §1.2.4 walls
 class TestWallsHookeStress:
-    test_checks_at_drawn_parameters = drawn_checks("1.18")
-
     def test_public_function_matches_the_record(self) -> None:
         times = np.array([0.0, 1.0, 9.0])
         assert np.allclose(rod.walls_stress(times, "hooke", 2.0), [0.0, -1.0, -1.8])
         assert rod.walls_stress(0.0, "neo-hookean", 1.0) == 0.0
 
 
-class TestWallsHookeLimit:
-    test_checks_at_drawn_parameters = drawn_checks("1.18a")
-
-
 class TestWallsNeoHookeanLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.18b")
-
     def test_the_printed_plus_sign_fails_the_energy_check(self) -> None:
         d = chapter["1.18b"]
         assert not dataclasses.replace(d, result=d.printed).check().passed
 
 
 class TestWallsNeoHookeanStress:
-    test_checks_at_drawn_parameters = drawn_checks("1.19")
-
     def test_the_literal_reading_is_not_stress_free(self) -> None:
         d = chapter["1.19"]
         literal = dataclasses.replace(d, result=d.printed)
         assert literal.twin(t=0.0, mu=1.0) == 2.0 and not literal.check().passed
 
 
-class TestWallsNeoHookeanLimit:
-    test_checks_at_drawn_parameters = drawn_checks("1.19a")
-
-
 # --------------------------------------------------------------------------- homeostasis
 class TestHomeostaticStretchRate:
-    test_checks_at_drawn_parameters = drawn_checks("1.21")
-
     def test_the_printed_form_holds_only_for_k_equal_to_one(self) -> None:
         d = chapter["1.21"]
         printed = dataclasses.replace(
@@ -201,8 +153,6 @@ class TestHomeostaticStretchRate:
 
 
 class TestHomeostaticEquilibrium:
-    test_checks_at_drawn_parameters = drawn_checks("1.21a")
-
     def test_golden_ratio(self) -> None:
         # σ* = 2µ: α³ − 2α − 1 = (α + 1)(α² − α − 1), so α* is the golden ratio
         assert rod.homeostatic_stretch(2.0, 1.0) == pytest.approx((1 + math.sqrt(5)) / 2, rel=1e-15)
@@ -217,20 +167,12 @@ class TestHomeostaticEquilibrium:
 
 
 class TestHomeostaticEquilibriumSide:
-    test_checks_at_drawn_parameters = drawn_checks("1.21b")
-
     @given(st.floats(-100, 100, allow_nan=False).filter(lambda x: abs(x) > 1e-6))
     def test_side_of_one(self, target: float) -> None:
         assert np.sign(rod.homeostatic_stretch(target, 1.0) - 1.0) == np.sign(target)
 
 
-class TestHomeostaticGrowthDirection:
-    test_checks_at_drawn_parameters = drawn_checks("1.21c")
-
-
 class TestHomeostaticStability:
-    test_checks_at_drawn_parameters = drawn_checks("1.21d")
-
     def test_always_stable(self) -> None:
         d = chapter["1.21d"]
         stretches = np.logspace(-3, 3, 50)
@@ -277,8 +219,6 @@ def test_arrays_are_accepted_everywhere() -> None:
 
 
 class TestHomeostasisAnyLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.21e")
-
     def test_reduces_to_the_neo_hookean_rate(self) -> None:
         from morphosym.constitutive import neo_hookean
 

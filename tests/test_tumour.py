@@ -17,74 +17,34 @@ from hypothesis import strategies as st
 from morphosym import chapter, tumour
 from morphosym.tumour._nutrient import full_problem, line_nutrient, sphere_nutrient
 
-from ._helpers import drawn_checks
-
 
 # --------------------------------------------------------------------------- the 1D tumour
-class TestLocalGrowthLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.7")
-
-
 class TestPhase1NutrientProfile:
-    test_checks_at_drawn_parameters = drawn_checks("1.9")
-
     def test_refuses_a_front_beyond_the_permeation_length(self) -> None:
         with pytest.raises(ValueError, match="Phase 1 profile holds only for l <= a"):
             chapter["1.9"].twin(s=0.0, l=2.0, a=1.0, u0=1.0)
 
 
-class TestPermeationLength:
-    test_checks_at_drawn_parameters = drawn_checks("1.9a")
-
-
-class TestPhase1MaterialVelocity:
-    test_checks_at_drawn_parameters = drawn_checks("1.10")
-
-
-class TestPhase1FrontLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.11")
-
-
 class TestPhase1FrontSolution:
-    test_checks_at_drawn_parameters = drawn_checks("1.11a")
-
     def test_says_so_when_used_after_the_crossover(self) -> None:
         with pytest.raises(ValueError, match="holds only until t_cr"):
             chapter["1.11a"].twin(t=10.0, l0=0.5, a=1.0, kappa=1.0, u0=1.0)
 
 
 class TestPhase1ExponentialGrowth:
-    test_checks_at_drawn_parameters = drawn_checks("1.11b")
-
     def test_not_exponential_near_the_crossover(self) -> None:
         # the claim holds only for l << a: by the crossover the front lags the exponential by far
         switch = tumour.crossover_time(0.1, 1.0, 1.0)
         assert tumour.front_1d(switch, 0.1, 1.0, 1.0) < 0.7 * 0.1 * math.exp(switch)
 
 
-class TestPhase2NutrientProfile:
-    test_checks_at_drawn_parameters = drawn_checks("1.12")
-
-
-class TestProfilesMeet:
-    test_checks_at_drawn_parameters = drawn_checks("1.12a")
-
-
-class TestPhase2FrontLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.13")
-
-
 class TestPhase2FrontSolution:
-    test_checks_at_drawn_parameters = drawn_checks("1.14")
-
     def test_refuses_times_before_the_crossover(self) -> None:
         with pytest.raises(ValueError, match="only after the crossover"):
             chapter["1.14"].twin(t=0.5, t_cr=1.0, a=1.0, kappa=1.0, u0=1.0)
 
 
 class TestCrossoverTime:
-    test_checks_at_drawn_parameters = drawn_checks("1.14a")
-
     @pytest.mark.parametrize(
         ("l0", "a", "rate", "match"),
         [
@@ -101,8 +61,6 @@ class TestCrossoverTime:
 
 
 class TestFrontBothPhases:
-    test_checks_at_drawn_parameters = drawn_checks("1.14b")
-
     def test_arrays_and_continuity_at_the_crossover(self) -> None:
         switch = tumour.crossover_time(0.3, 2.0, 0.7)
         times = np.array([0.0, np.nextafter(switch, 0), switch, np.nextafter(switch, 2 * switch), 2 * switch])
@@ -118,10 +76,6 @@ class TestFrontBothPhases:
             tumour.front_1d(1.0, 1.5, 1.0, 1.0)
         with pytest.raises(ValueError, match="'t'"):
             tumour.front_1d(-1.0, 0.5, 1.0, 1.0)
-
-
-class TestSpeedAtCrossover:
-    test_checks_at_drawn_parameters = drawn_checks("1.14c")
 
 
 class TestTimescaleSeparation:
@@ -165,16 +119,12 @@ class TestNumericNutrient:
 
 # --------------------------------------------------------------------------- the sphere
 class TestSphereProfileSmall:
-    test_checks_at_drawn_parameters = drawn_checks("1.16a")
-
     def test_refuses_a_ball_larger_than_critical(self) -> None:
         with pytest.raises(ValueError, match="b <= b_cr"):
             chapter["1.16a"].twin(r=0.0, b=3.0, D=1.0, Q=1.0, U_b=1.0)
 
 
 class TestCriticalRadius:
-    test_checks_at_drawn_parameters = drawn_checks("1.16b")
-
     @pytest.mark.parametrize("bad", [{"Q": 0.0}, {"Q": -1.0}, {"D": math.inf}, {"Ub": "x"}])
     def test_bad_input(self, bad: dict) -> None:
         params = {"D": 1.0, "Q": 1.0, "Ub": 1.0, **bad}
@@ -182,13 +132,7 @@ class TestCriticalRadius:
             tumour.sphere_critical_radius(**params)
 
 
-class TestSphereNecroticProfile:
-    test_checks_at_drawn_parameters = drawn_checks("1.16c")
-
-
 class TestNecroticRadius:
-    test_checks_at_drawn_parameters = drawn_checks("1.16d")
-
     def test_refuses_a_ball_without_a_core(self) -> None:
         with pytest.raises(ValueError, match="only for b > b_cr"):
             tumour.sphere_necrotic_radius(2.0, 1.0, 1.0, 1.0)
@@ -204,13 +148,7 @@ class TestNecroticRadius:
         )
 
 
-class TestRimThicknessLimit:
-    test_checks_at_drawn_parameters = drawn_checks("1.16e")
-
-
 class TestSphereGrowthLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.16f", max_examples=25)
-
     def test_continuous_at_the_critical_radius(self) -> None:
         critical = tumour.sphere_critical_radius(1.0, 1.0, 1.0)
         below = tumour.sphere_growth_rate(critical, 1.0, 1.0, 1.0, 1.0)
@@ -218,13 +156,7 @@ class TestSphereGrowthLaw:
         assert below == pytest.approx(critical / 3, rel=1e-12) and above == pytest.approx(below, rel=1e-8)
 
 
-class TestSphereExponentialGrowth:
-    test_checks_at_drawn_parameters = drawn_checks("1.16g")
-
-
 class TestSphereLinearGrowth:
-    test_checks_at_drawn_parameters = drawn_checks("1.16h")
-
     def test_speed_approaches_the_limit_from_above(self) -> None:
         limit = chapter["1.16h"].twin(k=1.0, D=1.0, Q=1.0, U_b=1.0)
         rates = tumour.sphere_growth_rate(np.array([3.0, 30.0, 300.0]), 1.0, 1.0, 1.0, 1.0)
@@ -232,41 +164,7 @@ class TestSphereLinearGrowth:
 
 
 # --------------------------------------------------------------------------- the layered tumour
-class TestDimensionlessGrowthLaw:
-    test_checks_at_drawn_parameters = drawn_checks("1.24")
-
-
-class TestDimensionlessProfile1:
-    test_checks_at_drawn_parameters = drawn_checks("1.25")
-
-
-class TestWallConstraintPhase1:
-    test_checks_at_drawn_parameters = drawn_checks("1.26")
-
-
-class TestPhase1TumourGrowth:
-    test_checks_at_drawn_parameters = drawn_checks("1.27")
-
-
-class TestDimensionlessProfile2:
-    test_checks_at_drawn_parameters = drawn_checks("1.28")
-
-
-class TestPhase2TumourGrowth:
-    test_checks_at_drawn_parameters = drawn_checks("1.29")
-
-
-class TestWallConstraintPhase2:
-    test_checks_at_drawn_parameters = drawn_checks("1.30")
-
-
-class TestRimCurrentLength:
-    test_checks_at_drawn_parameters = drawn_checks("1.31")
-
-
 class TestLayeredAsymptote:
-    test_checks_at_drawn_parameters = drawn_checks("1.32", max_examples=15)
-
     def test_fig_1_5_value(self) -> None:
         # α_h(σ*) for µ = −σ* solves α³ + 3α − 1 = 0 (the neo-Hookean law at n = −1), by numpy roots
         roots = np.roots([1.0, 0.0, 3.0, -1.0])

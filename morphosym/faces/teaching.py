@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from .._derivation import Derivation, chapter
+from .._numeric import lambdified
 from .style import MARKERS, styled
 from .style import figure as house_figure
 
@@ -175,7 +176,6 @@ def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     -------
     matplotlib.figure.Figure
     """
-    import sympy as sp
 
     from ..symbols import alpha
     from ..theory.constitutive import ENERGIES, uniaxial_stress
@@ -184,7 +184,7 @@ def plot_uniaxial_laws(stretch_max: float = 2.0) -> Any:
     figure, axes = _axes("Uniaxial tension from the strain energy, (1.48) with p eliminated")
     stretches = np.linspace(0.5, stretch_max, 200)
     for name, energy in ENERGIES.items():
-        law = sp.lambdify(alpha, uniaxial_stress(energy(*constants[name])), "numpy")
+        law = lambdified(alpha, uniaxial_stress(energy(*constants[name])), "numpy")
         axes.plot(stretches, law(stretches), label=f"{name}, constants {constants[name]}")
     axes.set_xlabel(r"stretch $\alpha$")
     axes.set_ylabel(r"stress $\sigma$")
@@ -320,7 +320,6 @@ def plot_printed_against_derived(
     -------
     matplotlib.figure.Figure
     """
-    import sympy as sp
 
     from ..notation import latex
     from ._typeset import printed_math
@@ -340,7 +339,7 @@ def plot_printed_against_derived(
     figure, axes = _axes(f"({label}): the printed form against the derivation, other symbols = 1")
     where = np.linspace(low, high, 200)
     for (side, name), style in zip(sides, ("-", "--"), strict=True):
-        values = sp.lambdify(axis[0], side.subs(rest), "numpy")(where)
+        values = lambdified(axis[0], side.subs(rest), "numpy")(where)
         axes.plot(where, np.broadcast_to(values, where.shape), style, label=name)
     axes.set_xlabel(f"${latex(axis[0])}$")
     axes.set_ylabel(f"${latex(d.result.lhs)}$")

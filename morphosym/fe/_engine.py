@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from .._numeric import lambdified
 from .._numeric import positive_number as _positive
 
 __all__ = [
@@ -280,7 +281,7 @@ def energy_material(W: sp.Expr, bulk: float) -> Any:
     except ImportError as error:  # pragma: no cover - tensortrax comes with the fe extra
         raise FEMissing('any W needs tensortrax: pip install -e ".[fe]"') from error
     modules = [{name: getattr(tm, name) for name in _TENSORTRAX}, "math"]
-    energy: Callable[..., Any] = sp.lambdify((I1, I2), W, modules=modules)
+    energy: Callable[..., Any] = lambdified((I1, I2), W, modules)
 
     def density(C: Any) -> Any:
         J = tm.linalg.det(C) ** 0.5
@@ -344,7 +345,7 @@ def energy_values(W: sp.Expr) -> Callable[[np.ndarray], np.ndarray]:
     solution stays inside W's domain (a Gent or log energy is finite only below its locking limit)."""
     from ..symbols import I1, I2
 
-    energy = sp.lambdify((I1, I2), W, "numpy")
+    energy = lambdified((I1, I2), W, "numpy")
 
     def values(F: np.ndarray) -> np.ndarray:
         C = np.einsum("kI...,kJ...->IJ...", F, F)

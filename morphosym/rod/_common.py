@@ -8,9 +8,8 @@ from functools import cache
 from typing import Any
 
 import mpmath
-import sympy as sp
 
-from .._numeric import Parameter
+from .._numeric import Parameter, lambdified
 from .._numeric import invert_increasing as _invert_law
 from ..symbols import (
     L0,
@@ -38,7 +37,7 @@ LAWS = ("hooke", "neo-hookean")
 def _law(name: str, module: str) -> Callable[[Any, Any], Any]:
     # lambdified on first use: lambdify at import time would pull in numpy's testing machinery
     expr, args = {"hooke": (HOOKE, (alpha, E)), "neo-hookean": (NEO_HOOKEAN, (alpha, mu))}[name]
-    return sp.lambdify(args, expr, module)
+    return lambdified(args, expr, module)
 
 
 def _hooke(stretch: Any, modulus: Any) -> Any:

@@ -14,7 +14,7 @@ import sympy as sp
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
-from .._numeric import ArrayLike, Parameter
+from .._numeric import ArrayLike, Parameter, lambdified
 from .._numeric import invert_increasing as _invert_law
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
@@ -815,14 +815,14 @@ def _walls_energy_path(W: sp.Basic) -> Callable[[Any], Any]:
     """W along the uniaxial path, as a function of α: for the domain check of :func:`walls_stress`."""
     from ..theory.constitutive import numeric_uniaxial
 
-    return sp.lambdify(alpha, numeric_uniaxial(W)[1], "numpy")
+    return lambdified(alpha, numeric_uniaxial(W)[1], "numpy")
 
 
 @cache
 def _walls_energy_stress(W: sp.Basic) -> Callable[[Any], Any]:
     # float constants as exact rationals, so that the factor t of σ(t) survives: σ(0) = 0 exactly
     _, stress = _walls_sigma(sp.nsimplify(_numeric_law(W), rational=True))
-    return sp.lambdify(t, stress, "numpy")
+    return lambdified(t, stress, "numpy")
 
 
 @dataclass(frozen=True)
@@ -874,8 +874,8 @@ def homeostasis(W: sp.Basic, sigma_star: float, k: float = 1.0) -> Homeostasis:
     law = _numeric_law(W)
     target = float(P_sigma_star.validate(sigma_star))
     rate_constant = float(P_k.validate(k))
-    stress = sp.lambdify(alpha, law, "math")
-    slope = sp.lambdify(alpha, sp.diff(law, alpha), "math")
+    stress = lambdified(alpha, law, "math")
+    slope = lambdified(alpha, sp.diff(law, alpha), "math")
     if not float(slope(1.0)) > 0:
         raise ValueError(
             "parameter 'W': its uniaxial law must increase with the stretch (it does not at alpha = 1)"

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from .._numeric import lambdified
 from .._numeric import solve_ivp_strict as _solve_ivp
 
 _x = sp.Symbol("x", real=True)
@@ -56,7 +57,7 @@ class _Body1D:
         # the local mass balance (1.37 localised) defines the growth rate of the fields
         f["gamma"] = (sp.diff(rho, _tt) + sp.diff(rho * v, _x)) / rho
         self.fields = f
-        velocity_fn = sp.lambdify((_x, _tt), v, "numpy")
+        velocity_fn = lambdified((_x, _tt), v, "numpy")
         ends = _solve_ivp(
             lambda time, y: [velocity_fn(y[0], time), velocity_fn(y[1], time)],
             (0.0, self.end),
@@ -76,7 +77,7 @@ class _Body1D:
 
     @staticmethod
     def _numeric(expr: sp.Expr) -> Callable[..., Any]:
-        fn = sp.lambdify((_x, _tt), expr, "numpy")
+        fn = lambdified((_x, _tt), expr, "numpy")
         return lambda x, time: np.broadcast_to(fn(x, time), np.broadcast_shapes(np.shape(x), np.shape(time)))
 
     def space_time(self, values: Callable[[np.ndarray, np.ndarray], Any]) -> float:

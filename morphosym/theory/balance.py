@@ -34,8 +34,25 @@ from .._derivation import Derivation, Step, chapter, definition
 from .._derivation import unevaluated_eq as _eq
 from .._numeric import Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
-from ..symbols import (
+from ..symbols import (  # defined once there
+    _COMPLIANT,
+    _ENERGY_RATE,
+    _ENTROPY_SLACK,
+    _F_INV,
+    _F_MASS,
+    _F_MASS_DOT,
+    _GRAD_V,
+    _HEAT_OUT,
+    _HEAT_VOLUME,
+    _NONCOMPLIANT,
+    _PHI,
+    _PHI_DOT,
+    _POWER,
+    _Q_NORMAL,
+    _TRACTION,
     T_entries,
+    _dA,
+    _dV,
     _symbol,
     accel,
     angular_residual,
@@ -72,18 +89,9 @@ ENTROPY_LOCAL = sp.GreaterThan(
 MOMENTUM_LOCAL = sp.Eq(rho_mass * accel, b_force + div_T + p_bar)
 MASS_LOCAL = sp.Eq(rho_dot + rho_mass * div_v, growth_rate * rho_mass)
 
-_dV, _dA = sp.Symbol("dV_t", positive=True), sp.Symbol("dA_t", positive=True)
 
 # quantities that premises state in words of vectors and tensors (displayed, never computed with)
-_PHI = _symbol("phi_any", r"\varphi", "φ", real=True)  #: any density per unit current volume
-_PHI_DOT = _symbol("phi_any_dot", r"\dot{\varphi}", "φ̇", real=True)
-_F_MASS = _symbol("f_mass", "f", "f", real=True)  #: any quantity per unit mass
-_F_MASS_DOT = _symbol("f_mass_dot", r"\dot{f}", "ḟ", real=True)
-_TRACTION = _symbol("Tn", r"\mathbf{T}\mathbf{n}", "Tn", real=True)
-_Q_NORMAL = _symbol("q_n", r"\mathbf{q}\cdot\mathbf{n}", "q·n", real=True)
-_GRAD_V = _symbol("grad_v", r"\nabla\mathbf{v}", "∇v", commutative=False)
 _F_DOT = _symbol("F_dot", r"\dot{\mathbf{F}}", "Ḟ", commutative=False)
-_F_INV = _symbol("F_inv", r"\mathbf{F}^{-1}", "F⁻¹", commutative=False)
 _X_CROSS = {
     name: _symbol(f"x_cross_{name}", rf"\mathbf{{x}}\times{latex}", f"x×{text}", real=True)
     for name, latex, text in (
@@ -93,8 +101,6 @@ _X_CROSS = {
         ("p", r"\bar{\mathbf{p}}", "p̄"),
     )
 }
-#: the slack of the entropy imbalance, a name for the integrand that (1.45) makes non-negative
-_ENTROPY_SLACK = _symbol("s_eta", "s", "s", nonnegative=True)
 
 
 def _integral(expr: sp.Expr, element: sp.Symbol = _dV) -> sp.Integral:
@@ -102,14 +108,6 @@ def _integral(expr: sp.Expr, element: sp.Symbol = _dV) -> sp.Integral:
 
 
 # the integrals of (1.43) over a material domain, as numbers (the twin's arguments)
-_ENERGY_RATE = _symbol("dEK", r"\frac{d}{dt}(E + K)", "d(E+K)/dt", real=True)
-_POWER = _symbol("P_mech", r"\mathcal{P}", "P", real=True)
-_HEAT_VOLUME = _symbol("H_r", r"\int \rho r\,dV_t", "∫ρr dV", real=True)
-_HEAT_OUT = _symbol("H_q", r"\oint \mathbf{q}\cdot\mathbf{n}\,dA_t", "∮q·n dA", real=True)
-_COMPLIANT = _symbol(
-    "C_e", r"\int \gamma\rho(\varepsilon + \frac{1}{2}|v|^2)dV_t", "∫γρ(ε+½|v|²)dV", real=True
-)
-_NONCOMPLIANT = _symbol("N_e", r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t", "∫(ε̄+p̄·v)dV", real=True)
 
 def _run_momentum(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     body = _Body1D(p)

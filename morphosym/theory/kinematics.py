@@ -20,7 +20,20 @@ from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter, definition, zero_test
 from .._derivation import unevaluated_eq as _eq
 from .._numeric import Parameter
-from ..symbols import J_A, J_G, A_entries, G_dot_entries, G_entries, J, growth_rate, rho_mass, rho_r, t
+from ..symbols import (  # defined once there
+    _X,
+    J_A,
+    J_G,
+    A_entries,
+    G_dot_entries,
+    G_entries,
+    J,
+    _x,
+    growth_rate,
+    rho_mass,
+    rho_r,
+    t,
+)
 
 __all__: list[str] = []
 
@@ -28,7 +41,6 @@ _INF = math.inf
 _G = sp.Matrix(3, 3, G_entries)
 _G_DOT = sp.Matrix(3, 3, G_dot_entries)
 _A_GENERAL = sp.Matrix(3, 3, A_entries)
-_X, _x = sp.Symbol("X"), sp.Symbol("x_t")
 _phi = sp.Function("varphi")
 _F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
 _GD_M = sp.MatrixSymbol("Gdot", 3, 3)

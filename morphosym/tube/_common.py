@@ -14,22 +14,31 @@ import math
 import sympy as sp
 
 from .._numeric import Parameter
-from ..symbols import _symbol, kappa, mu
+from ..symbols import (  # defined once there
+    R,
+    R_named,
+    _symbol,
+    az_named,
+    c_named,
+    gamma_r,
+    gamma_theta,
+    gamma_z,
+    k_named,
+    kappa,
+    lam,
+    mu,
+    r0,
+    rho_named,
+    sigma0,
+)
+from ..symbols import sigma_rr as sigma_rr
+from ..symbols import sigma_tt as sigma_tt
+from ..symbols import sigma_zz as sigma_zz
 
 _INF = math.inf
 
-R = _symbol("R", "R", "R", positive=True)  #: reference radius
 r = _symbol("r", "r", "r", positive=True)  #: current radius
 R0 = _symbol("R0", "R_0", "R₀", positive=True)  #: the layer's reference inner radius
-r0 = _symbol("r0", "r_0", "r₀", positive=True)  #: its current inner radius
-gamma_r = _symbol("gamma_r", r"\gamma_r", "γ_r", positive=True)
-gamma_theta = _symbol("gamma_theta", r"\gamma_\theta", "γ_θ", positive=True)
-gamma_z = _symbol("gamma_z", r"\gamma_z", "γ_z", positive=True)
-lam = _symbol("lambda", r"\lambda", "λ", positive=True)  #: axial stretch
-sigma0 = _symbol("sigma_0", r"\sigma_0", "σ₀", real=True)  #: radial stress at r0
-sigma_rr = _symbol("sigma_rr", r"\sigma_{rr}", "σ_rr", real=True)
-sigma_tt = _symbol("sigma_thetatheta", r"\sigma_{\theta\theta}", "σ_θθ", real=True)
-sigma_zz = _symbol("sigma_zz", r"\sigma_{zz}", "σ_zz", real=True)
 r_of = sp.Function("r", positive=True)
 
 #: κ is the opening factor θ = κΘ of the cut ring (1 for the intact tube)
@@ -117,11 +126,6 @@ def axial_force_antiderivative(at: sp.Expr) -> sp.Expr:
 
 
 # --- the layer formulas as a textbook prints them: c, k, α_z and R named (tests prove them equal) ---
-c_named = _symbol("c_layer", "c", "c", real=True)
-k_named = _symbol("k_layer", "k", "k", positive=True)
-az_named = _symbol("alpha_z", r"\alpha_z", "α_z", positive=True)
-R_named = _symbol("R_of_r", "R", "R", positive=True)
-rho_named = _symbol("rho_layer", r"\rho", "ρ", positive=True)
 
 #: what the named symbols stand for
 NAMED = {

@@ -17,11 +17,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import sympy as sp
 from scipy.optimize import brentq
 
 from .._derivation import chapter
-from .._numeric import ArrayLike
+from .._numeric import ArrayLike, lambdified
 from .._numeric import positive_number as _positive
 from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, sigma0
 
@@ -43,7 +42,7 @@ def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
 
 
 _ARGUMENTS = (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0)
-_AXIAL_STRESS: Callable[..., Any] = sp.lambdify(_ARGUMENTS, axial_stress(), "numpy")
+_AXIAL_STRESS: Callable[..., Any] = lambdified(_ARGUMENTS, axial_stress(), "numpy")
 
 
 class _Formula:
@@ -56,7 +55,7 @@ class _Formula:
 
     def __call__(self, **values: Any) -> Any:
         if self._function is None:
-            self._function = sp.lambdify(_ARGUMENTS, chapter[self.label].result.rhs, "numpy")
+            self._function = lambdified(_ARGUMENTS, chapter[self.label].result.rhs, "numpy")
         return self._function(*(values[name] for name in _ORDER))
 
 

@@ -28,7 +28,7 @@ from scipy.optimize import brentq
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
-from .._numeric import Parameter
+from .._numeric import Parameter, lambdified
 from ..symbols import A_tube, B_tube, E_young, I_area, L_tube, P_cr, S_area, epsilon_cr
 
 __all__ = ["GrownBuckling", "collocation_buckling", "euler_buckling", "euler_strain", "grown_buckling"]
@@ -209,11 +209,10 @@ class GrownBuckling:
 @cache
 def _radial_stress_function() -> Callable[..., Any]:
     """σ_rr of a layer (T.2's expression) lambdified once, for the base state's many evaluations."""
-    import sympy as sp
 
     from ._common import R0, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, radial_stress, sigma0
 
-    return sp.lambdify((r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0), radial_stress())
+    return lambdified((r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0), radial_stress())
 
 
 def _grown_layers(state: Any) -> list[Any]:

@@ -25,6 +25,8 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
+from .._numeric import lambdified
+
 __all__ = ["Layer", "collocation_determinant", "shooting_determinant", "stroh_system"]
 
 #: the base state's coefficients a layer supplies at each r: b_r, b_r', b_θ, b_z, p̄, p̄'
@@ -124,8 +126,8 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     traction_matrix = sp.Matrix([[sp.diff(t, v) for v in y] for t in traction])
     arguments = (r, k, mu, *c)
     return (
-        sp.lambdify(arguments, matrix, "numpy"),
-        sp.lambdify(arguments, traction_matrix, "numpy"),
+        lambdified(arguments, matrix, "numpy"),
+        lambdified(arguments, traction_matrix, "numpy"),
         {"r": separated[0], "theta": separated[1], "z": separated[2], "div u": separated[3]},
     )
 

@@ -19,7 +19,21 @@ from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._numeric import Constraint, Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
-from ..symbols import _symbol, mu
+from ..symbols import (  # defined once there
+    _ALPHA_R,
+    _ALPHA_T,
+    _FORCE,
+    _HOOP_FORCE,
+    _HOOP_MOMENT,
+    _MOMENT,
+    _RADIAL_MOMENT,
+    _RHO,
+    _a,
+    _b,
+    _sa,
+    _sb,
+    mu,
+)
 from ._common import (
     _INF,
     J_G,
@@ -246,8 +260,6 @@ def _run_hoop(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return _at_layer_points(d, p, "sigma_tt")
 
 
-_ALPHA_R = _symbol("alpha_r", r"\alpha_r", "α_r", positive=True)
-_ALPHA_T = _symbol("alpha_theta", r"\alpha_\theta", "α_θ", positive=True)
 _SIGMA_OF = sp.Function("sigma_rr")
 
 
@@ -365,12 +377,6 @@ def layer_hoop_stress() -> Derivation:
 
 
 # ============================================================================ (T.4), (T.6) identities
-_a, _b = (_symbol(n, n, n, positive=True) for n in ("a", "b"))
-_sa = _symbol("sigma_a", r"\sigma_{rr}(a)", "σ_rr(a)", real=True)
-_sb = _symbol("sigma_b", r"\sigma_{rr}(b)", "σ_rr(b)", real=True)
-_HOOP_FORCE = _symbol("hoop_force", r"\int_a^b \sigma_{\theta\theta}\,dr", "∫σ_θθ dr", real=True)
-_HOOP_MOMENT = _symbol("hoop_moment", r"\int_a^b \sigma_{\theta\theta}\,r\,dr", "∫σ_θθ r dr", real=True)
-_RADIAL_MOMENT = _symbol("radial_moment", r"\int_a^b \sigma_{rr}\,r\,dr", "∫σ_rr r dr", real=True)
 _WALL_PARAMETERS = (
     Parameter(_a, 0, _INF, meaning="current inner radius a > 0"),
     Parameter(_b, 0, _INF, meaning="current outer radius b > a"),
@@ -513,9 +519,6 @@ def _run_moment(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return _run_integral(d, p, "moment")
 
 
-_MOMENT = _symbol("layer_moment", r"\int_{r_0}^{r} \sigma_{rr}\,\rho\,d\rho", "∫σ_rr ρ dρ", real=True)
-_FORCE = _symbol("layer_force", r"2\pi\int_{r_0}^{r} \sigma_{zz}\,\rho\,d\rho", "2π∫σ_zz ρ dρ", real=True)
-_RHO = sp.Symbol("rho", positive=True)
 
 
 _FORCE_DISPLAY = (

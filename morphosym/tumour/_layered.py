@@ -16,7 +16,7 @@ import numpy as np
 import sympy as sp
 
 from .._derivation import chapter
-from .._numeric import ArrayLike, Parameter
+from .._numeric import ArrayLike, Parameter, lambdified
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import mu, sigma
 from . import _nutrient
@@ -53,7 +53,7 @@ def _scalar_root() -> Callable[[float, float], float]:
     # the closed-form root (1.2b) for scalars: lambdified with ``math``, a Piecewise evaluates one
     # branch only, some 100 times faster than the array twin inside a root finder
     record = chapter["1.2b"]
-    return sp.lambdify([sigma, mu], record.result.rhs, "math")
+    return lambdified([sigma, mu], record.result.rhs, "math")
 
 
 _FIG_1_5 = {"d": 3.0, "Lh": 2.5, "t_end": 100.0}

@@ -11,6 +11,7 @@ import numpy as np
 import sympy as sp
 
 from ..._numeric import invert_increasing as _invert_law
+from ..._numeric import lambdified
 from ..._numeric import solve_ivp_strict as _solve_ivp
 from ...symbols import (
     alpha,
@@ -225,8 +226,8 @@ def _uniaxial_model(W: Any, modulus: float) -> tuple[Callable[[float], float], C
     from ..constitutive import neo_hookean, numeric_uniaxial
 
     law, on_path = numeric_uniaxial(neo_hookean(modulus) if W is None else W)
-    stress = sp.lambdify(alpha, law, "math")
-    eshelby = sp.lambdify(alpha, on_path - law, "math")
+    stress = lambdified(alpha, law, "math")
+    eshelby = lambdified(alpha, on_path - law, "math")
     return (lambda a: float(stress(a))), (lambda a: float(eshelby(a)))
 
 

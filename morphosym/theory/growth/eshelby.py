@@ -13,7 +13,9 @@ from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter, definition
 from ..._derivation import unevaluated_eq as _eq
 from ..._numeric import Parameter
-from ...symbols import (
+from ...symbols import (  # defined once there
+    _AP11,
+    _AP11_STAR,
     _symbol,
     alpha,
     alpha_dot,
@@ -114,8 +116,6 @@ def _run_eshelby_diagonal(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return closed, [E[i, i] - Es[i, i] for i in range(3)]
 
 
-_AP11 = _symbol("AP11", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)_{11}", "(AᵀP_r)11", real=True)
-_AP11_STAR = _symbol("AP11_star", r"(\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)^{*}_{11}", "(AᵀP_r)*11", real=True)
 
 
 @chapter.register("1.51b")

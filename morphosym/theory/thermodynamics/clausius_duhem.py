@@ -23,7 +23,7 @@ from ..._checks import Slack
 from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter
 from ..._derivation import unevaluated_eq as _eq
-from ..._numeric import Parameter
+from ..._numeric import Parameter, lambdified
 from ...symbols import (
     A_dot_entries,
     A_entries,
@@ -102,7 +102,7 @@ def _thermoelastic_bar(seed: float) -> dict[str, Any]:
         "psi_dot": sp.diff(psi.subs(fields), t_),
         "dissipation": source + k_ * gradient**2 / temperature,
     }
-    return {name: sp.lambdify((X, t_), e, "numpy") for name, e in exprs.items()}
+    return {name: lambdified((X, t_), e, "numpy") for name, e in exprs.items()}
 
 
 def _run_free_energy(d: Derivation, p: Mapping[str, float]) -> Slack:

@@ -28,20 +28,29 @@ from ..._checks import Slack
 from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter, definition, same_relation
 from ..._derivation import unevaluated_eq as _eq
-from ..._numeric import Parameter
-from ...symbols import (
+from ..._numeric import Parameter, lambdified
+from ...symbols import (  # defined once there
+    _MANDEL_MINUS_T,
+    _T_DISSIPATION,
     J_A,
     J_G,
     A_dot_entries,
     A_entries,
     J,
     L_entries,
+    M_entries,
+    Psi_theta,
+    PsiA_entries,
     T_entries,
-    _entries,
+    _grad_rate_1,
     _symbol,
+    _t0,
+    _tt,
+    _under,
     dissipation,
     eta,
     eta_bar,
+    left_56,
     principal_stresses,
     psi_dot,
     q_grad_theta,
@@ -60,12 +69,8 @@ __all__: list[str] = []
 
 _INF = math.inf
 
-PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
-M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
-Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
 Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
 grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
-left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
 
 #: the slack of an inequality of the chain, non-negative: what the next inequality inherits
 _SLACKS = {
@@ -506,18 +511,8 @@ def regrouped_inequality() -> Derivation:
 
 # ======================================================================= (1.58), (1.59)
 _X, _X0 = sp.symbols("X1:4", real=True), sp.symbols("X0_1:4", real=True)
-_tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
-#: the prescribed (underlined) values of the process (1.58)
-_under = {
-    "A": _symbol("A_u", r"\underline{A}", "A̲", real=True),
-    "A_dot": _symbol("Ad_u", r"\underline{\dot{A}}", "Ȧ̲", real=True),
-    "theta": _symbol("theta_u", r"\underline{\theta}", "θ̲", positive=True),
-    "theta_dot": _symbol("thetad_u", r"\underline{\dot{\theta}}", "θ̲̇", real=True),
-}
 _g_u = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
 _gd_u = tuple(_symbol(f"gd_u{i}", rf"\underline{{\dot{{g}}}}_{i}", f"ġ̲{i}", real=True) for i in range(1, 4))
-#: the first component of ∇θ̇ at (X0, t0), the value (1.59) records
-_grad_rate_1 = _symbol("grad_theta_dot_1", r"(\nabla\dot{\theta})_1", "(∇θ̇)₁", real=True)
 
 
 def _fields_58() -> tuple[sp.Expr, sp.Expr]:
@@ -569,7 +564,7 @@ def _run_values_59(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     point = {x0: float(v) for x0, v in zip(_X0, rng.uniform(-1, 1, 3), strict=True)}
     start = float(rng.uniform(-1, 1))
     A_field, theta_field = (
-        sp.lambdify((*_X, _tt), f.subs(values).subs(point).subs(_t0, start), "mpmath") for f in _fields_58()
+        lambdified((*_X, _tt), f.subs(values).subs(point).subs(_t0, start), "mpmath") for f in _fields_58()
     )
     X0 = [mpmath.mpf(point[x]) for x in _X0]
     t0 = mpmath.mpf(start)
@@ -768,7 +763,6 @@ def coleman_noll() -> Derivation:
 
 
 # ======================================================================= (1.61), the Mandel stress, (1.62)
-_MANDEL_MINUS_T = _symbol("M_r - T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T", real=True)
 _RIGHT_61 = _double_dot(_M, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
 _RIGHT_61_PRINTED = _double_dot(_M, _L) + J_A * q_grad_theta / theta + J_A * eta_bar
 
@@ -1040,9 +1034,6 @@ def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(**values), reference
 
 
-_T_DISSIPATION = _symbol(
-    "T:(T - T^*)", r"\mathbf{T} : (\mathbf{T} - \mathbf{T}^{*})", "T : (T − T*)", real=True
-)
 
 
 @chapter.register("1.64a")
