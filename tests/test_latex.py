@@ -4,17 +4,17 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+from pathlib import Path
 
 import pytest
 
 from morphosym import chapter, to_latex
+from morphosym.contents import FIGURE_AFTER, figures_after
 from morphosym.faces._prose import ProseError, prose_latex
 
-PREAMBLE = r"""\documentclass{article}
-\usepackage[utf8]{inputenc}\usepackage[T1]{fontenc}\usepackage{amsmath,amssymb}
-\usepackage[a4paper,margin=2cm]{geometry}\allowdisplaybreaks
-\begin{document}
-"""
+#: the document's own preamble (its packages and macros: \verdict, hyperref, graphicx), from the template
+TEMPLATE = Path(__file__).resolve().parents[1] / "docs" / "template" / "derivations.tex"
+PREAMBLE = TEMPLATE.read_text(encoding="utf-8").split("\\title{")[0] + "\\begin{document}\n"
 
 
 def test_prose_becomes_latex() -> None:
@@ -32,6 +32,17 @@ def test_prose_becomes_latex() -> None:
 
 @pytest.mark.skipif(shutil.which("pdflatex") is None, reason="TeX is not installed")
 def test_every_fragment_compiles(tmp_path) -> None:
+    """Every record's entry (``show --latex``, the PDF's) compiles in the document's preamble; the
+    figures it places are stood in for by a one-page PDF."""
+    stand_in = tmp_path / "stand-in"
+    stand_in.mkdir()
+    (stand_in / "x.tex").write_text("\\documentclass{article}\\begin{document}x\\end{document}\n")
+    compile_ = ["pdflatex", "-interaction=nonstopmode", "x.tex"]
+    subprocess.run(compile_, cwd=stand_in, capture_output=True, timeout=120, check=True)
+    (tmp_path / "figures").mkdir()
+    for label in FIGURE_AFTER:
+        for name, _ in figures_after(label):
+            shutil.copy(stand_in / "x.pdf", tmp_path / "figures" / f"fig-{name}.pdf")
     body = "\n".join(to_latex(d, d.verify_steps()) for d in chapter)
     (tmp_path / "all.tex").write_text(PREAMBLE + body + "\n\\end{document}\n", encoding="utf-8")
     result = subprocess.run(

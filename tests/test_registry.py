@@ -103,9 +103,13 @@ def test_renders_to_latex_and_text(label: str) -> None:
     tex = to_latex(d, d.verify_steps())
     assert f"\\tag{{{label}}}" in tex
     assert _typeset.result_math(d)[0] in tex  # the result as the document prints it
-    assert "\\begin{enumerate}" in tex and tex.count("\\item ") == len(d.steps) + len(d.assumptions)
+    # an item per step, per assumption and per check (named, with its tolerance, where not run)
+    items = len(d.steps) + len(d.assumptions) + len(d.checks)
+    assert "\\begin{enumerate}" in tex and tex.count("\\item ") == items
     text = to_text(d)
-    assert f"({label})" in text and "True" not in text.split("Steps")[1].split("Result")[0]
+    steps = text.split("Steps")[1].split("Result")[0]
+    shown = [line for line in steps.splitlines() if not line.strip().startswith("[")]  # not the checks' words
+    assert f"({label})" in text and "True" not in "\n".join(shown)  # no relation evaluated to True
 
 
 @pytest.mark.parametrize("label", LABELS)
