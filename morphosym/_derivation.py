@@ -711,12 +711,14 @@ def label_key(label: str) -> tuple[int, int, str]:
 class UnknownLabelError(KeyError):
     """A label that the registry does not hold; its message names the nearest labels."""
 
-    def __init__(self, label: str, nearest: Sequence[str]) -> None:
+    def __init__(self, label: Any, nearest: Sequence[str]) -> None:
         self.label = label
         self.nearest = tuple(nearest)
         super().__init__(label)
 
     def __str__(self) -> str:
+        if not isinstance(self.label, str):
+            return f"a label is a string such as '1.21a' or 'T.3'; got {self.label!r}"
         near = ", ".join(self.nearest) if self.nearest else "none"
         return f"unknown label {self.label!r}; nearest registered labels: {near}"
 
@@ -784,6 +786,8 @@ class Chapter:
     def __getitem__(self, label: str | Derivation) -> Derivation:
         if isinstance(label, Derivation):
             label = label.label
+        if not isinstance(label, str):  # None, a number: no label, said as such (not a TypeError deep down)
+            raise UnknownLabelError(label, ())
         entry = self._entries.get(label)
         if entry is None:
             raise UnknownLabelError(label, self.nearest(label))

@@ -59,6 +59,15 @@ class MutantOutcome:
     status: str  # "killed", "survived" or "equivalent"
     by: str = ""  # the check that failed, or why none did
     conclusion: bool = False  # the conclusion check fails on the mutant too
+    printed: bool = False  # the comparison with the chapter's print changes its verdict on the mutant
+
+    @property
+    def stages(self) -> tuple[str, ...]:
+        """The stages that catch the mutant: ``conclusion`` (the last step no longer states the
+        result), ``checks`` (an independent check fails), ``printed form`` (the comparison with the
+        print no longer matches the verdict). The steps themselves are the record's and unchanged."""
+        caught = (("conclusion", self.conclusion), ("checks", self.status == "killed"))
+        return tuple(name for name, hit in (*caught, ("printed form", self.printed)) if hit)
 
 
 def _relation(kind: type, lhs: sp.Basic, rhs: sp.Basic) -> sp.Basic:
@@ -176,9 +185,33 @@ def judge(d: Derivation, mutant: Mutant) -> MutantOutcome:
             by = f"{check.method[:60]}: {report.failure or 'error beyond the tolerance'}"[:160]
             break
     status = "killed" if by else "survived"
+    printed = d.printed is not None and _agrees_fast(altered) != _agrees_fast(d)
     return MutantOutcome(
-        d.label, mutant.operator, status, by or "every check passed", not _concludes_fast(altered)
+        d.label,
+        mutant.operator,
+        status,
+        by or ("every check passed" if d.checks else "the record has no check"),
+        not _concludes_fast(altered),
+        printed,
     )
+
+
+def _agrees_fast(d: Derivation) -> bool:
+    """Whether the (mutated) result agrees with the print, as the record's own comparison decides."""
+    printed = d.reading if d.verdict == "ambiguous" else d.printed
+    if printed is None:
+        return False
+    if d.agreement is not None:
+        try:
+            return bool(d.agreement(d.result, printed))
+        except (TypeError, ValueError, ArithmeticError):
+            return False
+    try:
+        differences = _residual_difference(d.result, printed)
+    except TypeError:
+        return d.result == printed
+    spot = _spot_ranges(d.parameters)
+    return any(zero_test(diff, spot, draws=12, symbolic=False)[0] != "failed" for diff in differences)
 
 
 def _judge_label(label: str) -> list[MutantOutcome]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -57,18 +58,35 @@ OUT = _Output()
 
 
 # ------------------------------------------------------------------------------------ arguments
+#: the most worker processes --jobs may ask for (more than any machine's cores would only cost memory)
+MAX_JOBS = 256
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"must be a whole number >= 1; got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 1; got {value}")
+    if not 1 <= value <= MAX_JOBS:
+        raise argparse.ArgumentTypeError(f"must be a whole number from 1 to {MAX_JOBS}; got {value}")
     return value
 
 
+def _writable(folder: Path) -> bool:
+    """Whether a file can really be created in ``folder`` (permissions alone do not tell: root may
+    write anywhere the bits say, but not into /proc or a read-only mount)."""
+    import tempfile
+
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            return True
+    except OSError:
+        return False
+
+
 def _output_dir(text: str, option: str) -> Path:
-    """A folder to write into: it may not exist yet, but nothing on its path may be a file."""
+    """A folder to write into, created now and probed before any work; nothing on its path may be a
+    file."""
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise UsageError(f"{option} must be a folder; {text!r} is a file")
@@ -76,9 +94,13 @@ def _output_dir(text: str, option: str) -> Path:
         if parent.exists():
             if not parent.is_dir():
                 raise UsageError(f"{option} {text!r}: {str(parent)!r} is a file, not a folder")
-            if not os.access(parent, os.W_OK):
-                raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} cannot be written")
             break
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"{option} {text!r}: the folder cannot be created ({error.strerror})") from None
+    if not _writable(path):
+        raise UsageError(f"{option} {text!r}: the folder cannot be written")
     return path
 
 
@@ -94,7 +116,7 @@ def _output_file(text: str, option: str) -> Path | None:
         raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} does not exist")
     if not parent.is_dir():
         raise UsageError(f"{option} {text!r}: {str(parent)!r} is a file, not a folder")
-    if not os.access(parent, os.W_OK):
+    if not os.access(parent, os.W_OK) or not _writable(parent):
         raise UsageError(f"{option} {text!r}: the folder {str(parent)!r} cannot be written")
     return path
 
@@ -424,11 +446,13 @@ def cmd_reference(args: argparse.Namespace) -> int:
     d = _lookup(args.label)
     if d.twin is None:
         raise UsageError(f"{d.label} is a relation without a numeric twin: no reference values")
+    out_path = _output_file(args.out, "--out") if args.out else None
     grid = _grid(args.grid, d.twin.names)
     names = list(d.twin.names)
+    size = math.prod(len(grid[n]) for n in names)  # counted before a point is built
+    if size > 1_000_000:
+        raise UsageError(f"the grid has {size} points; at most 1000000")
     points = list(itertools.product(*(grid[n] for n in names)))
-    if len(points) > 1_000_000:
-        raise UsageError(f"the grid has {len(points)} points; at most 1000000")
     columns = {n: np.array([p[i] for p in points]) for i, n in enumerate(names)}
     try:
         values = np.asarray(d.twin(**columns), dtype=float).reshape(-1)
@@ -472,10 +496,8 @@ def cmd_reference(args: argparse.Namespace) -> int:
         for i in range(len(values)):
             writer.writerow([repr(float(columns[n][i])) for n in names] + [repr(float(values[i]))])
         text = buffer.getvalue()
-    if args.out:
-        from pathlib import Path
-
-        Path(args.out).write_text(text, encoding="utf-8")
+    if out_path is not None:
+        out_path.write_text(text, encoding="utf-8")
         OUT.line(args.out)
     else:
         OUT.write(text)

@@ -164,7 +164,7 @@ def test_eval_of_a_matrix_result(capsys) -> None:
     assert len(rows) == 3 and all(len(row.split()) == 3 for row in rows)
 
 
-@pytest.mark.parametrize("jobs", ["0", "-1", "two"])
+@pytest.mark.parametrize("jobs", ["0", "-1", "two", "100000000000"])
 def test_jobs_must_be_positive(jobs: str, capsys) -> None:
     assert main(["verify", "1.2", "--jobs", jobs]) == 2
     assert "--jobs" in capsys.readouterr().err
@@ -181,9 +181,23 @@ def test_output_paths_are_checked_before_any_work(tmp_path, monkeypatch, capsys)
         ["verify", "--json", str(afile / "x.json")],
         ["verify", "--json", str(tmp_path / "missing" / "x.json")],
         ["verify", "--json", str(tmp_path)],
+        # the review's cases: a folder that cannot be made, one root may not write into
+        ["build", "--out", "/proc/morphosym-x", "--no-pdf"],
+        ["reference", "1.19", "--grid", "t=0:1:3", "--out", "/nonexistent/x.csv"],
+        ["reference", "1.19", "--grid", "t=0:1:3", "--out", "/proc/x.csv"],
     ):
         assert main(args) == 2, args
         assert "error:" in capsys.readouterr().err
+
+
+def test_a_huge_grid_is_refused_before_it_is_built(monkeypatch, capsys) -> None:
+    """The product of the axes is checked first: 10^10 points are refused at once, not built."""
+    import itertools
+
+    monkeypatch.setattr(itertools, "product", lambda *a: pytest.fail("the grid was built"))
+    args = ["reference", "1.19", "--grid", "t=0:1:100000", "--grid", "mu=1:2:100000"]
+    assert main(args) == 2
+    assert "10000000000 points" in capsys.readouterr().err
 
 
 def test_a_closed_pipe_ends_quietly(tmp_path) -> None:

@@ -124,3 +124,25 @@ def test_notebook_runs_under_its_default_backend(path: Path, tmp_path: Path, mon
     folded = [cell for cell in code if cell.source.startswith("solution(")]
     shown = [o["data"]["text/markdown"] for cell in folded for o in cell.outputs if "data" in o]
     assert shown and all(markdown.startswith("<details>") for markdown in shown)
+
+
+def test_try_to_fool_names_the_stage_that_caught_each_mutant() -> None:
+    """A definition has no check, yet its mutants do not survive: the conclusion and the printed form
+    catch them (the review saw every mutant of (1.1) reported 'survived')."""
+    from morphosym import teaching
+
+    table = teaching.try_to_fool("1.1")
+    assert table.rows and all(status == "killed" for _, _, status, _ in table.rows)
+    assert all("conclusion" in by and "printed form" in by for _, _, _, by in table.rows)
+    checked = teaching.try_to_fool("1.19")
+    assert any("checks (" in by for _, _, _, by in checked.rows)
+    assert "| caught by |" in checked._repr_markdown_()
+
+
+@pytest.mark.parametrize("bad", [None, 3, 1.2])
+def test_show_and_try_to_fool_refuse_a_label_that_is_not_one(bad) -> None:
+    from morphosym import teaching
+
+    for function in (teaching.show, teaching.try_to_fool):
+        with pytest.raises(KeyError, match="a label is a string"):
+            function(bad)

@@ -348,7 +348,7 @@ def plot_printed_against_derived(
 
 
 class MutantTable:
-    """The mutants of one record and which check caught each, as a Markdown table."""
+    """The mutants of one record and which stage caught each, as a Markdown table."""
 
     def __init__(self, rows: list[tuple[str, str, str, str]]) -> None:
         self.rows = rows
@@ -356,7 +356,7 @@ class MutantTable:
     def _repr_markdown_(self) -> str:
         lines = ["| mutation | mutated result | outcome | caught by |", "|---|---|---|---|"]
         for operator, result, status, by in self.rows:
-            lines.append(f"| {operator} | ${result}$ | {status} | {by} |")
+            lines.append(f"| {operator} | ${result}$ | {status} | {by.replace('|', '/')} |")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
@@ -374,8 +374,15 @@ def try_to_fool(label: str) -> MutantTable:
     Returns
     -------
     MutantTable
-        One row per mutant: ``killed`` when a step, the check or the conclusion catches it,
-        ``equivalent`` when the mutant is the same relation in disguise.
+        One row per mutant: ``killed`` when a stage catches it (the conclusion: the last step no
+        longer states it; an independent check; the comparison with the chapter's print), with the
+        stages that did; ``survived`` when none does; ``equivalent`` when the mutant is the same
+        relation in disguise.
+
+    Raises
+    ------
+    KeyError
+        ``label`` is not a registered label (the message names the nearest ones).
     """
     from .._mutation import judge, mutants
     from ..notation import latex
@@ -384,7 +391,12 @@ def try_to_fool(label: str) -> MutantTable:
     rows = []
     for mutant in mutants(d):
         outcome = judge(d, mutant)
-        rows.append((mutant.operator, latex(mutant.result), outcome.status, outcome.by or ""))
+        if outcome.status == "equivalent":
+            rows.append((mutant.operator, latex(mutant.result), "equivalent", outcome.by))
+            continue
+        stages = outcome.stages
+        by = "; ".join(f"checks ({outcome.by})" if stage == "checks" else stage for stage in stages)
+        rows.append((mutant.operator, latex(mutant.result), "killed" if stages else "survived", by or "—"))
     return MutantTable(rows)
 
 
