@@ -149,9 +149,14 @@ def positive_number(name: str, value: Any) -> float:
 def lambdified(args: Any, expr: Any, module: Any = "numpy") -> Callable[..., Any]:
     """The one place that compiles a SymPy expression (or a whole Matrix, at once) into a function:
     ``sympy.lambdify`` with common subexpressions eliminated, ``module`` ``"numpy"``, ``"math"``,
-    ``"mpmath"`` or a list of namespaces. ``args`` is a symbol or a sequence of them."""
+    ``"mpmath"`` or a list of namespaces. ``args`` is a symbol or a sequence of them.
+
+    A ``Piecewise`` outside numpy is left without elimination: there it compiles to a conditional
+    that evaluates one branch only, and hoisting the branches' common parts would evaluate them all
+    (a square root of a negative number in the branch not taken, say)."""
     arguments = list(args) if isinstance(args, list | tuple) else args
-    return sp.lambdify(arguments, expr, modules=module, cse=True)
+    lazy = module != "numpy" and isinstance(expr, sp.Basic) and expr.has(sp.Piecewise)
+    return sp.lambdify(arguments, expr, modules=module, cse=not lazy)
 
 
 _lambdify = lambdified

@@ -146,3 +146,23 @@ def test_show_and_try_to_fool_refuse_a_label_that_is_not_one(bad) -> None:
     for function in (teaching.show, teaching.try_to_fool):
         with pytest.raises(KeyError, match="a label is a string"):
             function(bad)
+
+
+DERIVATIONS = [key for key, e in exercises.EXERCISES.items() if e.kind == "derivation"]
+
+
+@pytest.mark.parametrize("key", DERIVATIONS)
+def test_the_grader_refuses_answers_right_only_on_part_of_the_range(key: str) -> None:
+    """The review's wrong answers: a Heaviside switching on at 3, a Piecewise switching at 1e4 (both
+    outside the old draws from [0.3, 2]), and |x| or sqrt(x²) for a real x of unknown sign."""
+    expected = exercises.exercise(key).expected()
+    assert exercises._same_expression(expected, expected)
+    assert exercises._same_expression(sp.expand(expected), expected)
+    symbols = sorted(expected.free_symbols, key=str)
+    for x in symbols:
+        assert not exercises._same_expression(expected + sp.Heaviside(x - 3), expected), x
+        switched = sp.Piecewise((expected, x < 10**4), (2 * expected, True))
+        assert not exercises._same_expression(switched, expected), x
+        if not x.is_nonnegative:  # a real of unknown sign: |x| is not x
+            for disguise in (sp.Abs(x), sp.sqrt(x**2)):
+                assert not exercises._same_expression(expected.subs(x, disguise), expected), (x, disguise)

@@ -35,7 +35,49 @@ def _labels(answer: Any) -> set[str]:
     return {str(a).strip().strip("()") for a in answer}
 
 
+#: functions that switch between expressions (an answer that holds on one side of a switch only is wrong)
+_BRANCHING = (sp.Piecewise, sp.Heaviside, sp.Abs, sp.sign, sp.Min, sp.Max, sp.floor, sp.ceiling)
+_BRANCHING += (sp.DiracDelta,)
+
+
+def _draw(symbol: sp.Symbol, rng: random.Random) -> sp.Float:
+    """A value from the symbol's whole admissible range: a magnitude from 1e-3 to 1e3 (log-uniform),
+    negative too where the symbol may be (a real of unknown sign), zero sometimes where it may be."""
+    if symbol.is_nonnegative and not symbol.is_positive and rng.random() < 0.1:
+        return sp.Float(0)
+    magnitude = 10 ** rng.uniform(-3.0, 3.0)
+    negative = not symbol.is_nonnegative and rng.random() < 0.5
+    return sp.Float(-magnitude if negative else magnitude, 30)
+
+
+def _equal(given: sp.Expr, expected: sp.Expr) -> bool:
+    """Equal under the symbols' assumptions: SymPy decides, or 30-digit values at 48 points drawn from
+    the whole admissible range of every symbol (both signs of a real of unknown sign)."""
+    difference = given - expected
+    try:
+        if sp.simplify(difference) == 0:
+            return True
+    except Exception:  # SymPy failing to simplify decides nothing
+        pass
+    symbols = sorted(difference.free_symbols | expected.free_symbols, key=str)
+    rng = random.Random(20261217)
+    terms = sp.Add.make_args(sp.expand(expected))
+    for _ in range(48):
+        point = {symbol: _draw(symbol, rng) for symbol in symbols}
+        try:
+            value = complex(difference.subs(point).evalf(30))
+            scale = max(abs(complex(term.subs(point).evalf(30))) for term in terms)
+        except (TypeError, ValueError, ZeroDivisionError):
+            return False
+        if not abs(value) <= 1e-20 * max(scale, abs(complex(expected.subs(point).evalf(30))), 1e-300):
+            return False
+    return True
+
+
 def _same_expression(answer: Any, expected: sp.Expr) -> bool:
+    """Whether a derivation answer is the expected expression: symbolically first, under the symbols'
+    assumptions; else numerically over the whole admissible range; an answer that switches (a
+    Piecewise, a Heaviside, an absolute value) must be the expected expression on every branch."""
     if isinstance(answer, str):
         raise TypeError(
             "answer with a SymPy expression built from morphosym.symbols (e.g. kappa * u0 * a / 3), "
@@ -45,19 +87,13 @@ def _same_expression(answer: Any, expected: sp.Expr) -> bool:
         given = sp.sympify(answer, strict=True)
     except (sp.SympifyError, TypeError) as error:
         raise TypeError(f"not a SymPy expression: {answer!r}") from error
-    difference = given - expected
-    if sp.simplify(difference) == 0:
-        return True
-    # SymPy may not decide: compare at random positive values of every symbol (a spot check)
-    symbols = sorted(difference.free_symbols | given.free_symbols | expected.free_symbols, key=str)
-    draw = random.Random(20261215)
-    for _ in range(5):
-        point = {s: draw.uniform(0.3, 2.0) for s in symbols}
-        value = complex(difference.subs(point).evalf(30))
-        scale = max(1.0, abs(complex(expected.subs(point).evalf(30))))
-        if not abs(value) <= 1e-12 * scale:
-            return False
-    return True
+    if not isinstance(given, sp.Expr):
+        raise TypeError(f"not a SymPy expression: {answer!r}")
+    if given.has(*_BRANCHING) and not expected.has(*_BRANCHING):
+        folded = sp.piecewise_fold(given.rewrite(sp.Piecewise))
+        branches = [value for value, _ in folded.args] if isinstance(folded, sp.Piecewise) else [folded]
+        return all(not b.has(*_BRANCHING) and _equal(b, expected) for b in branches)
+    return _equal(given, expected)
 
 
 def _correct(exercise: Exercise, answer: Any) -> bool:
