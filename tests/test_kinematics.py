@@ -3,6 +3,8 @@ general matrices against numpy, the growth rate along a time-dependent G(t), (1.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -16,6 +18,25 @@ ENTRIES = st.lists(st.floats(-2.0, 2.0), min_size=9, max_size=9)
 
 
 class TestGrowthRateFromMass:
+    def test_the_check_sees_one_triple_product_changed_by_a_millionth(self) -> None:
+        """The review's weak check: G near the identity hid a change of 1e-6 in one term of det G
+        (2.4e-11 against a 1e-8 tolerance); with general G it fails the check."""
+        d = chapter["1.39"]
+        numerator, denominator = sp.fraction(d.result.rhs)
+        product = G_entries[0] * G_entries[4] * G_entries[8]
+        altered = denominator.xreplace({product: product * sp.Rational(1000001, 1000000)})
+        assert altered != denominator
+        assert d.check().passed
+        assert not dataclasses.replace(d, result=sp.Eq(d.result.lhs, numerator / altered)).check().passed
+
+    def test_the_printed_form_is_judged_itself(self) -> None:
+        """A printed right side replaced by 0 no longer 'agrees' (the comparison ignored the print)."""
+        d = chapter["1.39"]
+        assert d.agrees_with_printed()
+        assert not dataclasses.replace(d, printed=sp.Eq(d.printed.lhs, 0)).agrees_with_printed()
+        doubled = sp.Eq(d.printed.lhs, 2 * d.printed.rhs)
+        assert not dataclasses.replace(d, printed=doubled).agrees_with_printed()
+
     @given(ENTRIES, ENTRIES)
     def test_equals_the_trace_at_random_matrices(self, entries: list[float], rates: list[float]) -> None:
         growth = np.eye(3) * 3.0 + np.array(entries).reshape(3, 3)

@@ -239,11 +239,22 @@ def _run_growth_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     from scipy.integrate import quad
 
     rng = random.Random(zlib.crc32(repr(sorted(p.items())).encode()))
-    first = np.array([[rng.uniform(-1, 1) for _ in range(3)] for _ in range(3)])
-    second = np.array([[rng.uniform(-1, 1) for _ in range(3)] for _ in range(3)])
+
+    def general() -> np.ndarray:
+        return np.array([[rng.uniform(-1, 1) for _ in range(3)] for _ in range(3)])
+
+    # a general start (entries of order one, no structure near the identity) and general rates; a
+    # path along which det G stays away from zero (redrawn otherwise), so that every entry and every
+    # triple product of det G weighs in the growth rate
+    while True:
+        start, first, second = general(), general(), general()
+        path = np.linspace(0.0, p["T"], 41)
+        samples = [np.linalg.det(start + p["c1"] * s * first + p["c2"] * s**2 * second) for s in path]
+        if min(abs(v) for v in samples) > 0.2 and all(v * samples[0] > 0 for v in samples):
+            break
 
     def growth(time: float) -> np.ndarray:
-        return np.eye(3) + p["c1"] * time * first + p["c2"] * time**2 * second
+        return start + p["c1"] * time * first + p["c2"] * time**2 * second
 
     def rate(time: float) -> np.ndarray:
         return p["c1"] * first + 2 * p["c2"] * time * second
@@ -256,13 +267,21 @@ def _run_growth_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     ends = [p["T"] * j / 3 for j in range(1, 4)]
     closed = [quad(gamma, 0.0, end, epsabs=1e-15, epsrel=1e-12, limit=200)[0] for end in ends]
     # det G(t) itself: ln J_G(T) − ln J_G(0) is the integral of the growth rate γ = J̇_G/J_G
-    reference = [math.log(abs(np.linalg.det(growth(end)))) for end in ends]
+    origin = math.log(abs(np.linalg.det(growth(0.0))))
+    reference = [math.log(abs(np.linalg.det(growth(end)))) - origin for end in ends]
     return closed, reference
 
 
 def _trace_form(result: sp.Basic, printed: sp.Basic) -> bool:
-    status, _ = zero_test(result.rhs - _RATE)
-    return status != "failed"
+    """The printed tr(Ġ G⁻¹), in matrix symbols, written out in the entries and compared with the
+    result, both sides (the printed relation itself is judged, not a copy of it)."""
+    try:
+        explicit = printed.subs({_GD_M: _G_DOT, _G_M: _G}).doit()
+    except (TypeError, ValueError, AttributeError):
+        return False
+    if not isinstance(explicit, sp.Equality) or explicit.lhs != result.lhs:
+        return False
+    return zero_test(result.rhs - explicit.rhs)[0] != "failed"
 
 
 @chapter.register("1.39")
@@ -336,10 +355,10 @@ def growth_rate_from_mass() -> Derivation:
         ),
         checks=(
             _check(
-                "scipy quad of the formula along G(t) = 1 + c1 t M1 + c2 t² M2 (random M1, M2) against "
-                "ln det G(t) by numpy",
+                "scipy quad of the formula along G(t) = G0 + c1 t M1 + c2 t² M2 (general random G0, M1, "
+                "M2, det G kept away from zero) against ln det G(t) by numpy",
                 _run_growth_rate,
-                {"c1": (0.05, 0.5), "c2": (0.0, 0.2), "T": (0.2, 1.0)},
+                {"c1": (0.2, 1.0), "c2": (0.0, 0.5), "T": (0.2, 1.0)},
             ),
         ),
     )
