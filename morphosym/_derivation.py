@@ -645,6 +645,10 @@ def _agrees_cached(derivation: Derivation) -> bool:
     printed = derivation.reading if derivation.verdict == "ambiguous" else derivation.printed
     if printed is None:
         value = False
+    elif derivation.verdict == "definition":
+        # a definition restates the chapter's relation: the print must be that relation itself (its
+        # integrals over moving domains and unevaluated rates would evaluate away in a comparison)
+        value = printed == derivation.result
     elif derivation.agreement is not None:
         value = bool(derivation.agreement(derivation.result, printed))
     else:

@@ -190,3 +190,52 @@ def test_chapter_iterates_records_and_looks_up_by_label_or_record() -> None:
     assert dict(chapter.items())["1.21"] is chapter["1.21"]
     assert chapter.get("9.99") is None
     assert repr(chapter["1.21"]) == "Derivation('1.21', '" + chapter["1.21"].title + "', verdict='erratum')"
+
+
+def _printed_mutants(d) -> dict[str, object]:
+    """The print changed three ways: its right side by 1e-3, its right side to 0, its left side doubled."""
+    base = d.reading if d.verdict == "ambiguous" else d.printed
+    out = {
+        "rhs-x1.001": base.func(base.lhs, base.rhs * sp.Rational(1001, 1000), evaluate=False),
+        "rhs-0": base.func(base.lhs, 0, evaluate=False),
+        "lhs-x2": base.func(2 * base.lhs, base.rhs, evaluate=False),
+    }
+    return {name: m for name, m in out.items() if m != base}
+
+
+def _agreeing_prints() -> list[str]:
+    return [
+        d.label
+        for d in chapter
+        if d.printed is not None
+        and d.verdict in ("agrees", "ambiguous", "definition")
+        and isinstance(d.printed, sp.core.relational.Relational)
+        and not isinstance(d.printed.rhs, sp.MatrixBase)
+    ]
+
+
+#: the review's cases: comparisons that ignored the printed left side, or agreed with a right side of 0
+REVIEWED_PRINTS = ["1.3d", "1.14a", "1.16b", "1.19a", "1.21d", "1.39", "1.50a", "1.37", "1.40"]
+
+
+def _assert_a_changed_print_changes_the_verdict(label: str) -> None:
+    d = chapter[label]
+    field = "reading" if d.verdict == "ambiguous" else "printed"
+    assert d.agrees_with_printed()
+    agreeing = [
+        name
+        for name, mutant in _printed_mutants(d).items()
+        if dataclasses.replace(d, **{field: mutant}).agrees_with_printed()
+    ]
+    assert agreeing == [], f"{label}: the changed print still agrees ({', '.join(agreeing)})"
+
+
+@pytest.mark.parametrize("label", REVIEWED_PRINTS)
+def test_a_changed_print_changes_the_verdict(label: str) -> None:
+    _assert_a_changed_print_changes_the_verdict(label)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("label", _agreeing_prints())
+def test_a_changed_print_changes_the_verdict_everywhere(label: str) -> None:
+    _assert_a_changed_print_changes_the_verdict(label)

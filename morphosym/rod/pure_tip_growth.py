@@ -211,7 +211,9 @@ def exponential_growth_length() -> Derivation:
         result=sp.Eq(l, L0 * sp.exp(k * t)),
         printed=sp.Eq(l_of(t), L0 * sp.exp(k * t)),
         verdict="agrees",
-        agreement=lambda result, printed: sp.simplify(result.rhs - printed.rhs) == 0,
+        agreement=lambda result, printed: (
+            printed.lhs == l_of(t) and sp.simplify(result.rhs - printed.rhs) == 0
+        ),
         parameters=(P_t, P_k, P_L0),
         checks=(
             _check(

@@ -286,7 +286,8 @@ def walls_neo_hookean_stress() -> Derivation:
 
 def _unbounded_below(result: sp.Basic, printed: sp.Basic) -> bool:
     # σ/t → −µ < 0 means σ → −∞, the chapter's claim.
-    return bool(printed.rhs == -sp.oo and sp.sympify(result.rhs).is_negative)
+    stated = printed.lhs == sp.Limit(sigma_of(t), t, sp.oo)  # the printed relation is about σ's limit
+    return bool(stated and printed.rhs == -sp.oo and sp.sympify(result.rhs).is_negative)
 
 
 @chapter.register("1.19a")
@@ -633,7 +634,11 @@ def homeostatic_stability() -> Derivation:
         result=sp.Eq(omega, eigen),
         printed=sp.Eq(sp.Limit(alpha_of(t), t, sp.oo), alpha_star),
         verdict="agrees",
-        agreement=lambda result, printed: bool(sp.sympify(result.rhs).is_negative),
+        agreement=lambda result, printed: bool(
+            printed.lhs == sp.Limit(alpha_of(t), t, sp.oo)
+            and printed.rhs == alpha_star
+            and sp.sympify(result.rhs).is_negative
+        ),
         note="The chapter does not state the stability; it claims α 'limits to α* as t → ∞', which "
         "the negative ω confirms locally (and 1.21c globally, for the path from α = 1).",
         parameters=(P_k, P_mu, P_alpha_star),

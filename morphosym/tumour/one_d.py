@@ -761,7 +761,9 @@ def crossover() -> Derivation:
         result=sp.Eq(t_cr, _T_CR),
         printed=sp.Eq(l_of(t_cr), a),
         verdict="agrees",
-        agreement=lambda result, printed: sp.simplify(_SOLUTION1.subs(t, result.rhs) - printed.rhs) == 0,
+        agreement=lambda result, printed: (
+            printed.lhs == l_of(t_cr) and sp.simplify(_SOLUTION1.subs(t, result.rhs) - printed.rhs) == 0
+        ),
         note="The chapter defines t_cr in words only; the closed form is derived here. For l0 ≪ a, "
         "t_cr ≈ ln(3a²/l0²)/(2κu0), later than the pure exponential's ln(a/l0)/(κu0) by ln 3/(2κu0).",
         parameters=(P_l0, P_a, P_kappa, P_u0),

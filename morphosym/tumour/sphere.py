@@ -322,7 +322,9 @@ def critical_radius() -> Derivation:
         result=sp.Eq(b_cr, _B_CR),
         printed=sp.Eq(u_of(0), 0),
         verdict="agrees",
-        agreement=lambda result, printed: sp.simplify(_SMALL.subs({r: 0, b: result.rhs})) == printed.rhs,
+        agreement=lambda result, printed: (
+            printed.lhs == u_of(0) and sp.simplify(_SMALL.subs({r: 0, b: result.rhs})) == printed.rhs
+        ),
         note="The chapter names b_cr without a formula; b_cr = √3 times the 1D permeation length "
         "√(2 D U_b/Q).",
         parameters=(P_D, P_Q, P_Ub),

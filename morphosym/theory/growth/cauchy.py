@@ -89,7 +89,7 @@ def _stress_at_equilibrium(result: sp.Basic, printed: sp.Basic) -> bool:
         stress = _NEO.subs({alpha: lam / g_inf, mu: modulus})
         if abs(sp.N(stress - target, 30)) > 1e-20:
             return False
-    return printed.rhs == sigma_star
+    return printed.lhs == sigma_inf and printed.rhs == sigma_star
 
 
 @chapter.register("1.50a")
