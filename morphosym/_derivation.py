@@ -329,8 +329,89 @@ def _named(relation: sp.Basic, result: sp.Basic) -> sp.Basic:
     return relation.xreplace(applied) if applied else relation
 
 
-def concludes(step: Step, result: sp.Basic, spot: Mapping[sp.Symbol, tuple[float, float]]) -> tuple[str, str]:
-    """Whether the last step states exactly the record's result: ``(status, how)``."""
+def _draw_in(symbol: sp.Symbol, parameter: Parameter | None, rng: random.Random) -> float:
+    """A value from the symbol's whole admissible range (its parameter's, else its assumptions'):
+    uniform between finite bounds, else a magnitude from 1e-3 to 1e3 from a bound, either sign."""
+    if parameter is not None:
+        lower, upper = parameter.lower, parameter.upper
+    else:
+        lower, upper = (0.0, math.inf) if symbol.is_nonnegative else (-math.inf, math.inf)
+    if math.isfinite(lower) and math.isfinite(upper):
+        return rng.uniform(lower, upper)
+    if math.isfinite(lower):
+        return lower + 10 ** rng.uniform(-3.0, 3.0)
+    if math.isfinite(upper):
+        return upper - 10 ** rng.uniform(-3.0, 3.0)
+    return rng.choice((-1.0, 1.0)) * 10 ** rng.uniform(-3.0, 3.0)
+
+
+def branch_points(
+    expr: sp.Basic, parameters: Sequence[Parameter] = (), per_branch: int = 4, tries: int = 4000
+) -> list[list[dict[sp.Symbol, float]]]:
+    """Points in every branch of a ``Piecewise`` (``per_branch`` each, drawn from the symbols' whole
+    admissible ranges): a list per branch, in order; an empty list for a branch never reached.
+    ``[]`` for an expression without a Piecewise."""
+    folded = sp.piecewise_fold(expr) if isinstance(expr, sp.Basic) else expr
+    if not isinstance(folded, sp.Piecewise):
+        return []
+    symbols = sorted(folded.free_symbols, key=str)
+    known = {p.symbol: p for p in parameters}
+    tests = [lambdified(symbols, condition, "math") for _, condition in folded.args]
+    rng = random.Random(20261217)
+    found: list[list[dict[sp.Symbol, float]]] = [[] for _ in tests]
+    for _ in range(tries):
+        values = [_draw_in(symbol, known.get(symbol), rng) for symbol in symbols]
+        try:
+            branch = next((i for i, test in enumerate(tests) if bool(test(*values))), None)
+        except (ValueError, ZeroDivisionError, OverflowError, TypeError):
+            continue  # a point where a condition is not real: outside the expression's domain
+        if branch is not None and len(found[branch]) < per_branch:
+            found[branch].append(dict(zip(symbols, values, strict=True)))
+        if all(len(points) >= per_branch for points in found):
+            break
+    return found
+
+
+def _on_every_branch(
+    differences: Sequence[sp.Basic], result: sp.Basic, parameters: Sequence[Parameter]
+) -> str:
+    """'' where one of ``differences`` vanishes at points in every branch of the result's Piecewise
+    (30 digits), else why not: a branch that the spot check's ranges miss is still compared."""
+    branches = branch_points(result.rhs, parameters) if hasattr(result, "rhs") else []
+    if not branches:
+        return ""
+    missing = [i + 1 for i, points in enumerate(branches) if not points]
+    if missing:
+        return f"no point of the admissible range reaches branch {missing[0]} of the result"
+    points = [point for group in branches for point in group]
+    best = math.inf
+    for difference in differences:
+        if not sp.sympify(difference).free_symbols <= set(points[0]):
+            continue  # a reading with the sides exchanged keeps the left side's symbol: not a number
+        worst = 0.0
+        for point in points:
+            try:
+                terms = [sp.N(term.subs(point), 30) for term in sp.Add.make_args(difference)]
+                value = abs(complex(sp.Add(*terms)))
+                scale = max(sum(abs(complex(term)) for term in terms), 1e-300)
+            except (TypeError, ValueError, ZeroDivisionError):
+                worst = math.inf
+                break
+            worst = max(worst, value / scale)
+        if worst <= 1e-20:
+            return ""
+        best = min(best, worst)
+    return f"the last step differs from the result on a branch (relative difference {best:.3g})"
+
+
+def concludes(
+    step: Step,
+    result: sp.Basic,
+    spot: Mapping[sp.Symbol, tuple[float, float]],
+    parameters: Sequence[Parameter] = (),
+) -> tuple[str, str]:
+    """Whether the last step states exactly the record's result: ``(status, how)``; a result with a
+    ``Piecewise`` is compared on every branch, at points drawn from the whole admissible range."""
     relation = _named(step.relation, result)
     if relation == result:
         return "symbolic", "the last step is the result"
@@ -340,11 +421,17 @@ def concludes(step: Step, result: sp.Basic, spot: Mapping[sp.Symbol, tuple[float
         return "failed", "the last step or the result is not a relation"
     if kind_step != kind_result:
         return "failed", f"the last step is a relation '{kind_step}', the result '{kind_result}'"
-    outcomes = [zero_test(diff, spot) for diff in _residual_difference(relation, result)]
+    differences = _residual_difference(relation, result)
+    outcomes = [zero_test(diff, spot) for diff in differences]
     if not outcomes:
         return "failed", "the last step and the result relate different quantities"
     for status, how in outcomes:
         if status != "failed":
+            # a spot check's ranges may all fall in one branch: where SymPy did not decide, every
+            # branch of the result is compared too
+            branch = _on_every_branch(differences, result, parameters) if status == "numeric" else ""
+            if branch:
+                return "failed", f"the result does not follow from the last step: {branch}"
             return status, f"the last step is the result: {how}"
     return "failed", "the result does not follow from the last step: " + outcomes[0][1]
 
@@ -669,7 +756,8 @@ def _conclusion_cached(derivation: Derivation) -> StepCheck:
             conclusion = StepCheck(0, "failed", "a derivation without steps concludes nothing")
         else:
             last = derivation.steps[-1]
-            status, how = concludes(last, derivation.result, _spot_ranges(derivation.parameters))
+            spot = _spot_ranges(derivation.parameters)
+            status, how = concludes(last, derivation.result, spot, derivation.parameters)
             if last.premise and status != "failed":
                 stated = ")" if derivation.verdict == "definition" else ": nothing derives it)"
                 how += " (stated, a premise" + stated

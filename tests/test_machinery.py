@@ -6,6 +6,7 @@ apart; the registry must refuse malformed labels and name the nearest ones.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -196,3 +197,26 @@ def test_large_piecewise_inputs_select_the_same_values_as_masks() -> None:
     whole = twin(t=times, L0=0.2, a=1.0, k=1.0)
     pieces = np.concatenate([twin(t=chunk, L0=0.2, a=1.0, k=1.0) for chunk in np.array_split(times, 10)])
     assert np.array_equal(whole, pieces) and np.all(np.isfinite(whole))
+
+
+def _branch_altered(d, index: int):
+    folded = sp.piecewise_fold(d.result.rhs)
+    pieces = [(2 * e if i == index else e, c) for i, (e, c) in enumerate(folded.args)]
+    return dataclasses.replace(d, result=sp.Eq(d.result.lhs, sp.Piecewise(*pieces)))
+
+
+def test_the_conclusion_sees_every_branch() -> None:
+    """(1.14b) with its first branch doubled passed verify_conclusion: the spot check's ranges never
+    reached it. The conclusion now compares the last step with the result on every branch."""
+    d = chapter["1.14b"]
+    assert d.verify_conclusion().passed
+    altered = _branch_altered(d, 0).verify_conclusion()
+    assert not altered.passed and "on a branch" in altered.detail
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("label", ["1.2b", "1.5c", "1.14b", "1.16f", "1.21a", "1.50a"])
+def test_the_conclusion_sees_every_branch_everywhere(label: str) -> None:
+    d = chapter[label]
+    for index in range(len(sp.piecewise_fold(d.result.rhs).args)):
+        assert not _branch_altered(d, index).verify_conclusion().passed, (label, index)
