@@ -135,15 +135,36 @@ class Constraint:
     message: str
 
 
+def real_number(name: str, value: Any, what: str = "a finite number") -> float:
+    """``value`` as a finite float, or a ValueError naming ``name``. A number is a number: ``True``, a
+    string such as ``"2"``, a complex value or a container is refused, never coerced."""
+    if isinstance(value, bool | str | bytes | complex) or not isinstance(
+        value, int | float | np.integer | np.floating | sp.Number
+    ):
+        raise ValueError(f"{name} must be {what}, got {value!r} ({type(value).__name__})")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"{name} must be {what}, got {value!r}")
+    return number
+
+
 def positive_number(name: str, value: Any) -> float:
     """``value`` as a finite float > 0, or a ValueError naming ``name``: the public functions' guard."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be a positive number, got {value!r}") from error
-    if not (math.isfinite(number) and number > 0):
+    number = real_number(name, value, "a positive number")
+    if not number > 0:
         raise ValueError(f"{name} must be a positive number, got {value!r}")
     return number
+
+
+def number_triple(name: str, value: Any, meaning: str = "(γ_r, γ_θ, γ_z)") -> tuple[float, float, float]:
+    """Three positive numbers in order, or a ValueError naming ``name``: a set or a mapping has no
+    order and is refused (a set would be silently reordered)."""
+    if not isinstance(value, tuple | list | np.ndarray) or len(value) != 3:
+        raise ValueError(f"{name} must be a triple of positive numbers {meaning} in order, got {value!r}")
+    try:
+        return tuple(positive_number(name, v) for v in value)  # type: ignore[return-value]
+    except ValueError:
+        raise ValueError(f"{name} must be a triple of positive numbers {meaning}, got {value!r}") from None
 
 
 def lambdified(args: Any, expr: Any, module: Any = "numpy") -> Callable[..., Any]:

@@ -195,3 +195,74 @@ def test_the_printed_layer_formulas_name_c_k_and_are_the_records() -> None:
         for _ in range(3):
             point = {s: draw.uniform(0.6, 1.4) for s in difference.free_symbols}
             assert abs(complex(difference.subs(point))) < 1e-12
+
+
+def test_the_slender_tube_takes_its_expansion_where_the_3d_root_loses_digits() -> None:
+    """The review: L = 1e8 gave 1 − λ = 2.7e-4 against Euler's 3.1e-16, L = 3e3..1e6 raised. Beyond
+    L/B = 400 the strain comes from ε_E (1 + c (B/L)² + d (B/L)⁴), c and d fitted on the 3D problem;
+    it meets the 3D solve, and tends to Euler's strain as (B/L)²."""
+    from morphosym.tube.buckling import _critical_strain_3d, critical_strain, euler_strain
+
+    from morphosym.tube import buckling
+
+    for slenderness in (300.0, 380.0):  # inside the 3D range the expansion and the 3D solve agree
+        c, d = buckling._slender_coefficients(0.5)
+        x = slenderness**-2
+        expansion = euler_strain(0.5, 1.0, slenderness) * (1 + c * x + d * x * x)
+        assert expansion == pytest.approx(_critical_strain_3d(0.5, slenderness), rel=1e-6)
+    previous, previous_length = None, 1.0
+    for slenderness in (1e3, 3e3, 1e4, 1e5, 1e6, 1e7, 1e8):
+        strain = critical_strain(0.5, 1.0, slenderness)
+        gap = abs(strain / euler_strain(0.5, 1.0, slenderness) - 1)
+        assert 0 < strain and gap < 10 / slenderness**2 + 1e-15
+        if previous is not None and slenderness <= 1e6:
+            assert gap == pytest.approx(previous * (previous_length / slenderness) ** 2, rel=1e-3)
+        previous, previous_length = gap, slenderness
+
+
+def test_buckling_is_free_of_scale_and_modulus() -> None:
+    """µ drops out and only the shape matters: µ = 1e300 and radii at 1e-300 give the same λ_cr."""
+    reference = tube.euler_buckling(0.5, 1.0, 20.0)
+    assert tube.euler_buckling(0.5, 1.0, 20.0, mu=1e300) == reference
+    assert tube.euler_buckling(5e-301, 1e-300, 2e-299) == pytest.approx(reference, rel=1e-13)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((1e-9, 1.0, 40.0), "at least 0.001 B"),  # ran past 60 s
+        ((0.5, 1.0, 2.01), "buckle as a column"),  # Euler's strain above 0.3
+        ((True, 1.0, 20.0), "A must be a positive number"),
+        (("0.5", 1.0, 20.0), "A must be a positive number"),
+    ],
+)
+def test_buckling_refuses_what_it_cannot_solve(args, message) -> None:
+    with pytest.raises(ValueError, match=message):
+        tube.euler_buckling(*args)
+
+
+def test_grown_buckling_refuses_a_tube_too_short_for_a_column() -> None:
+    from morphosym.tube.buckling import grown_buckling
+
+    with pytest.raises(ValueError, match="as a column"):
+        grown_buckling(1.0, 1.5, 2.0, (1, 1.5, 1), (1, 1, 1), 4.01)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"A": 1e-300, "H": 1.5e-300, "B": 2e-300}, "A must be a radius from"),
+        ({"A": 1e300, "H": 1.5e300, "B": 2e300}, "A must be a radius from"),
+        ({"A": True}, "A must be a positive number"),
+        ({"H": "1.5"}, "H must be a positive number"),
+        ({"mu_outer": True}, "mu_outer must be a positive number"),
+        ({"inner": {1.0, 1.2, 1.5}}, "in order"),
+        ({"pressure": "0"}, "pressure must be a finite number"),
+    ],
+)
+def test_bilayer_refuses_coerced_or_extreme_inputs(kwargs, message) -> None:
+    """The review: radii at 1e-300 raised ZeroDivisionError, at 1e300 OverflowError; True, strings and
+    a (reordered) set were accepted."""
+    arguments = {"A": 1.0, "H": 1.5, "B": 2.0, "inner": (1.0, 1.2, 1.0), "outer": (1.0, 1.0, 1.0)} | kwargs
+    with pytest.raises(ValueError, match=message):
+        tube.bilayer(**arguments)

@@ -20,25 +20,14 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .._derivation import chapter
-from .._numeric import ArrayLike, lambdified
+from .._numeric import ArrayLike, lambdified, real_number
+from .._numeric import number_triple as _triple
 from .._numeric import positive_number as _positive
 from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, sigma0
 
 __all__ = ["Bilayer", "bilayer"]
 
 AXIAL = ("plane-strain", "free")
-
-
-def _triple(name: str, value: Sequence[float]) -> tuple[float, float, float]:
-    try:
-        values = tuple(float(v) for v in value)
-    except (TypeError, ValueError) as error:
-        raise ValueError(
-            f"{name} must be a triple of positive numbers (γ_r, γ_θ, γ_z), got {value!r}"
-        ) from error
-    if len(values) != 3 or not all(math.isfinite(v) and v > 0 for v in values):
-        raise ValueError(f"{name} must be a triple of positive numbers (γ_r, γ_θ, γ_z), got {value!r}")
-    return values  # type: ignore[return-value]
 
 
 _ARGUMENTS = (r, R0, r0, gamma_r, gamma_theta, gamma_z, lam, opening, mu, sigma0)
@@ -300,6 +289,10 @@ def _open(t: Bilayer) -> Bilayer:
     return _state(_solve_inner_radius(spec, 1.0, kappa), spec, 1.0, kappa)
 
 
+#: the radii the solver takes (squares and logarithms of radii stay far from float64's limits)
+_SCALE = (1e-100, 1e100)
+
+
 def bilayer(
     A: float,
     H: float,
@@ -338,12 +331,13 @@ def bilayer(
         raise ValueError(f"H must be < B (the outer layer H <= R <= B), got H={H!r}, B={B!r}")
     if axial not in AXIAL:
         raise ValueError(f"axial must be one of {', '.join(AXIAL)}, got {axial!r}")
-    try:
-        pressure_ = float(pressure)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"pressure must be a finite number, got {pressure!r}") from error
-    if not math.isfinite(pressure_):
-        raise ValueError(f"pressure must be a finite number, got {pressure!r}")
+    pressure_ = real_number("pressure", pressure)
+    for name, value in (("A", A_), ("B", B_)):
+        if not _SCALE[0] <= value <= _SCALE[1]:
+            raise ValueError(
+                f"{name} must be a radius from {_SCALE[0]:g} to {_SCALE[1]:g} (the problem is free of "
+                f"scale: measure the radii in a unit that brings them there), got {value!r}"
+            )
     spec = {
         "A": A_,
         "H": H_,

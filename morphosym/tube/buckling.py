@@ -31,7 +31,14 @@ from .._derivation import Derivation, Step, chapter
 from .._numeric import Parameter, lambdified
 from ..symbols import A_tube, B_tube, E_young, I_area, L_tube, P_cr, S_area, epsilon_cr
 
-__all__ = ["GrownBuckling", "collocation_buckling", "euler_buckling", "euler_strain", "grown_buckling"]
+__all__ = [
+    "GrownBuckling",
+    "collocation_buckling",
+    "critical_strain",
+    "euler_buckling",
+    "euler_strain",
+    "grown_buckling",
+]
 
 
 def _homogeneous_determinant(lam: float, A: float, B: float, L: float, mu: float, method: str) -> float:
@@ -47,12 +54,13 @@ def _homogeneous_determinant(lam: float, A: float, B: float, L: float, mu: float
 
 def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
     """λ_cr by Chebyshev collocation, the second solver (T.8): the sign change of det nearest Euler's."""
-    A_, B_, L_, mu_ = _validate(A, B, L, mu)
+    A_, B_, L_, _ = _validate(A, B, L, mu)
+    a, slenderness = A_ / B_, L_ / B_  # λ_cr depends on the shape only, not on µ nor on the scale
 
     def f(lam: float) -> float:
-        return _homogeneous_determinant(lam, A_, B_, L_, mu_, "collocation")
+        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "collocation")
 
-    low, high = _bracket(f, L_, A_, B_)
+    low, high = _bracket(f, slenderness, a, 1.0)
     return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
 
 
@@ -73,15 +81,90 @@ def euler_strain(A: float, B: float, L: float) -> float:
     return math.pi**2 * (A**2 + B**2) / (4 * L**2)
 
 
+#: the thinnest bore the shooting resolves, as a fraction of the outer radius (thinner: a stiff, slow
+#: integration from the bore; the solid cylinder is another problem)
+_BORE = 1e-3
+#: the largest Euler strain of a column: a shorter tube does not buckle as Euler's column
+_COLUMN = 0.3
+#: the slenderness L/B beyond which the critical strain comes from its slender expansion (below, the
+#: 3D problem is solved; beyond, its root 1 − λ nears float64's resolution at 1 and loses digits)
+_SLENDER = 400.0
+#: the slendernesses at which the 3D problem is solved to fit the expansion's two coefficients
+_FIT = (50.0, 100.0)
+
+
 def _validate(A: float, B: float, L: float, mu: float) -> tuple[float, float, float, float]:
     from .._numeric import positive_number
 
     values = [positive_number(name, value) for name, value in (("A", A), ("B", B), ("L", L), ("mu", mu))]
     if not values[0] < values[1]:
         raise ValueError(f"A must be < B (a tube with a bore), got A={A!r}, B={B!r}")
+    if not values[0] >= _BORE * values[1]:
+        raise ValueError(
+            f"A must be at least {_BORE:g} B (the solver resolves bores down to a thousandth of the outer "
+            f"radius), got A={A!r}, B={B!r}"
+        )
     if not values[2] > 2 * values[1]:
         raise ValueError(f"L must be > 2B for Euler buckling of a column, got L={L!r}, B={B!r}")
+    if not euler_strain(values[0] / values[1], 1.0, values[2] / values[1]) < _COLUMN:
+        shortest = math.pi * math.sqrt((values[0] ** 2 + values[1] ** 2) / (4 * _COLUMN))
+        raise ValueError(
+            f"L must exceed {shortest:.6g} for this tube to buckle as a column (Euler's strain "
+            f"π²(A² + B²)/(4L²) below {_COLUMN}), got L={L!r}"
+        )
     return values[0], values[1], values[2], values[3]
+
+
+def _critical_strain_3d(a: float, slenderness: float) -> float:
+    """1 − λ_cr of the 3D problem for B = 1, µ = 1 (λ_cr does not depend on µ nor on the scale)."""
+
+    def f(lam: float) -> float:
+        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "shooting")
+
+    low, high = _bracket(f, slenderness, a, 1.0)
+    return 1.0 - float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
+
+
+@cache
+def _slender_coefficients(a: float) -> tuple[float, float]:
+    """c, d of the slender expansion 1 − λ_cr = ε_E (1 + c (B/L)² + d (B/L)⁴), from the 3D problem
+    solved at the two slendernesses of :data:`_FIT` (two equations, two unknowns)."""
+    x = [1.0 / length**2 for length in _FIT]
+    ratio = [_critical_strain_3d(a, length) / euler_strain(a, 1.0, length) - 1.0 for length in _FIT]
+    d = (ratio[1] / x[1] - ratio[0] / x[0]) / (x[1] - x[0])
+    c = ratio[0] / x[0] - d * x[0]
+    return c, d
+
+
+def critical_strain(A: float, B: float, L: float, mu: float = 1.0) -> float:
+    """The critical axial strain 1 − λ_cr of the neo-Hookean tube, mode n = 1, hinged ends (T.8).
+
+    Up to L/B = 400 the three-dimensional incremental problem is solved (shooting); beyond, where its
+    root 1 − λ nears the resolution of float64 at 1, the slender expansion
+    ε_E (1 + c (B/L)² + d (B/L)⁴) is evaluated, with ε_E Euler's strain and c, d fitted on the 3D
+    problem at L/B = 50 and 100 (its next term is of order (B/L)⁶: below 1e-15 relative beyond 400).
+
+    Parameters
+    ----------
+    A, B : float
+        Reference inner and outer radii, 0 < A < B, A >= 1e-3 B.
+    L : float
+        Reference length, L > 2B and long enough that Euler's strain is below 0.3 (a column).
+    mu : float
+        Shear modulus, > 0 (the strain does not depend on it).
+
+    Returns
+    -------
+    float
+        1 − λ_cr > 0.
+    """
+    A_, B_, L_, _ = _validate(A, B, L, mu)
+    a, slenderness = A_ / B_, L_ / B_
+    if slenderness <= _SLENDER:
+        return _critical_strain_3d(a, slenderness)
+    c, d = _slender_coefficients(round(a, 15))
+    x = 1.0 / slenderness**2
+    return euler_strain(a, 1.0, slenderness) * (1.0 + c * x + d * x * x)
 
 
 def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
@@ -90,24 +173,19 @@ def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
     Parameters
     ----------
     A, B : float
-        Reference inner and outer radii, 0 < A < B.
+        Reference inner and outer radii, 0 < A < B, A >= 1e-3 B.
     L : float
-        Reference length, L > 2B (a column).
+        Reference length, L > 2B and long enough that Euler's strain is below 0.3 (a column).
     mu : float
         Shear modulus, > 0 (λ_cr does not depend on it).
 
     Returns
     -------
     float
-        The largest λ < 1 at which the compressed tube admits a buckled state.
+        The largest λ < 1 at which the compressed tube admits a buckled state: 1 − :func:`critical_strain`
+        (for a very slender tube, 1 − λ is below float64's resolution at 1: take the strain itself).
     """
-    A_, B_, L_, mu_ = _validate(A, B, L, mu)
-
-    def f(lam: float) -> float:
-        return _homogeneous_determinant(lam, A_, B_, L_, mu_, "shooting")
-
-    low, high = _bracket(f, L_, A_, B_)
-    return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
+    return 1.0 - critical_strain(A, B, L, mu)
 
 
 # ============================================================================ (T.8) Euler's limit
@@ -293,6 +371,11 @@ def grown_buckling(
     spec = {name: getattr(free, name) for name in ("A", "H", "B", "inner", "outer", "mu_inner", "mu_outer")}
     spec |= {"axial": "free", "pressure": 0.0}
     estimate = euler_strain(free.a, free.b, free.axial_stretch * L) * free.axial_stretch
+    if not estimate < _COLUMN * free.axial_stretch:
+        raise ValueError(
+            f"L={L!r} is too short for the grown tube to buckle as a column: Euler's strain of its grown "
+            f"shape, π²(a² + b²)/(4ℓ²) = {estimate / free.axial_stretch:.3g}, must be below {_COLUMN}"
+        )
 
     def f(lam: float) -> float:
         return _grown_determinant(lam, spec, L, method)
