@@ -201,9 +201,8 @@ def test_the_slender_tube_takes_its_expansion_where_the_3d_root_loses_digits() -
     """The review: L = 1e8 gave 1 − λ = 2.7e-4 against Euler's 3.1e-16, L = 3e3..1e6 raised. Beyond
     L/B = 400 the strain comes from ε_E (1 + c (B/L)² + d (B/L)⁴), c and d fitted on the 3D problem;
     it meets the 3D solve, and tends to Euler's strain as (B/L)²."""
-    from morphosym.tube.buckling import _critical_strain_3d, critical_strain, euler_strain
-
     from morphosym.tube import buckling
+    from morphosym.tube.buckling import _critical_strain_3d, critical_strain, euler_strain
 
     for slenderness in (300.0, 380.0):  # inside the 3D range the expansion and the 3D solve agree
         c, d = buckling._slender_coefficients(0.5)
