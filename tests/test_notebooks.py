@@ -124,3 +124,45 @@ def test_notebook_runs_under_its_default_backend(path: Path, tmp_path: Path, mon
     folded = [cell for cell in code if cell.source.startswith("solution(")]
     shown = [o["data"]["text/markdown"] for cell in folded for o in cell.outputs if "data" in o]
     assert shown and all(markdown.startswith("<details>") for markdown in shown)
+
+
+def test_try_to_fool_names_the_stage_that_caught_each_mutant() -> None:
+    """A definition has no check, yet its mutants do not survive: the conclusion and the printed form
+    catch them (the review saw every mutant of (1.1) reported 'survived')."""
+    from morphosym import teaching
+
+    table = teaching.try_to_fool("1.1")
+    assert table.rows and all(status == "killed" for _, _, status, _ in table.rows)
+    assert all("conclusion" in by and "printed form" in by for _, _, _, by in table.rows)
+    checked = teaching.try_to_fool("1.19")
+    assert any("checks (" in by for _, _, _, by in checked.rows)
+    assert "| caught by |" in checked._repr_markdown_()
+
+
+@pytest.mark.parametrize("bad", [None, 3, 1.2])
+def test_show_and_try_to_fool_refuse_a_label_that_is_not_one(bad) -> None:
+    from morphosym import teaching
+
+    for function in (teaching.show, teaching.try_to_fool):
+        with pytest.raises(KeyError, match="a label is a string"):
+            function(bad)
+
+
+DERIVATIONS = [key for key, e in exercises.EXERCISES.items() if e.kind == "derivation"]
+
+
+@pytest.mark.parametrize("key", DERIVATIONS)
+def test_the_grader_refuses_answers_right_only_on_part_of_the_range(key: str) -> None:
+    """The review's wrong answers: a Heaviside switching on at 3, a Piecewise switching at 1e4 (both
+    outside the old draws from [0.3, 2]), and |x| or sqrt(x²) for a real x of unknown sign."""
+    expected = exercises.exercise(key).expected()
+    assert exercises._same_expression(expected, expected)
+    assert exercises._same_expression(sp.expand(expected), expected)
+    symbols = sorted(expected.free_symbols, key=str)
+    for x in symbols:
+        assert not exercises._same_expression(expected + sp.Heaviside(x - 3), expected), x
+        switched = sp.Piecewise((expected, x < 10**4), (2 * expected, True))
+        assert not exercises._same_expression(switched, expected), x
+        if not x.is_nonnegative:  # a real of unknown sign: |x| is not x
+            for disguise in (sp.Abs(x), sp.sqrt(x**2)):
+                assert not exercises._same_expression(expected.subs(x, disguise), expected), (x, disguise)
