@@ -1,0 +1,171 @@
+"""A generated UMAT compiled by gfortran and called through ctypes, without Abaqus (1.48, 1.50).
+
+Used by the tests and by :func:`felupe_material` (the UMAT as a felupe user material, its Jaumann
+tangent converted to ∂P/∂F).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+_D = ctypes.POINTER(ctypes.c_double)
+_I = ctypes.POINTER(ctypes.c_int)
+_VI = (0, 1, 2, 0, 0, 1)
+_VJ = (0, 1, 2, 1, 2, 2)
+
+
+class CompilerMissing(RuntimeError):
+    """gfortran is not installed (Debian: ``apt-get install gfortran``, or ``.ci/install-fe-codegen``)."""
+
+
+def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> Path:
+    """Compile a UMAT's source with gfortran into a shared library, cached by the source's hash (1.50).
+
+    Parameters
+    ----------
+    source : str
+        Fortran 90 source, e.g. from :func:`morphosym.export.umat`.
+    folder : path, optional
+        Where the library is written (default: a folder in the system's temporary directory).
+
+    Returns
+    -------
+    Path
+        The shared library.
+    """
+    compiler = shutil.which("gfortran")
+    if compiler is None:
+        raise CompilerMissing("compiling a UMAT needs gfortran: apt-get install gfortran")
+    digest = hashlib.sha256(source.encode()).hexdigest()[:20]
+    where = Path(folder) if folder is not None else Path(tempfile.gettempdir()) / "morphosym-umat"
+    where.mkdir(parents=True, exist_ok=True)
+    library = where / f"umat-{digest}.so"
+    if library.exists():
+        return library
+    code = where / f"umat-{digest}.f90"
+    code.write_text(source)
+    partial = where / f"umat-{digest}.{os.getpid()}.so"
+    subprocess.run(
+        [compiler, "-O2", "-fPIC", "-shared", "-o", str(partial), str(code)],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
+    partial.replace(library)  # atomic: parallel test workers never see half a library
+    return library
+
+
+class Umat:
+    """One compiled UMAT, called at one material point at a time (1.48, 1.50).
+
+    Parameters
+    ----------
+    library : path
+        The shared library of :func:`compile_umat`.
+    props : sequence of float
+        PROPS, in the order of :func:`morphosym.export.props`.
+    """
+
+    def __init__(self, library: str | os.PathLike[str], props: Any) -> None:
+        self._lib = ctypes.CDLL(str(library))
+        self._f = self._lib.umat_
+        self._f.restype = None
+        self.props = np.ascontiguousarray(props, dtype=float)
+
+    def __call__(
+        self, F: Any, G: Any, dtime: float = 0.0, statev: Any = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
+        """Call the UMAT once at DFGRD1 = F with STATEV(1:9) = G row-major.
+
+        Returns
+        -------
+        (ndarray, ndarray, ndarray, float, float)
+            The Cauchy stress (3×3), DDSDDE (6×6, rows and columns in Voigt order 11 22 33 12 13
+            23), the new G (3×3), SSE and PNEWDT.
+        """
+        stress = np.zeros(6)
+        nstatv = 9 if statev is None else len(statev)
+        state = np.zeros(nstatv) if statev is None else np.array(statev, dtype=float)
+        state[:9] = np.asarray(G, dtype=float).reshape(9)
+        ddsdde = np.zeros((6, 6), order="F")
+        dfgrd1 = np.asfortranarray(np.asarray(F, dtype=float))
+        dfgrd0 = np.asfortranarray(np.eye(3))
+        scalars = {name: ctypes.c_double(0.0) for name in ("sse", "spd", "scd", "rpl", "drpldt", "temp", "dtemp")}
+        dt = ctypes.c_double(dtime)
+        pnewdt = ctypes.c_double(1.0)
+        celent = ctypes.c_double(1.0)
+        ints = {
+            name: ctypes.c_int(value)
+            for name, value in {
+                "ndi": 3, "nshr": 3, "ntens": 6, "nstatv": nstatv, "nprops": len(self.props),
+                "noel": 1, "npt": 1, "layer": 1, "kspt": 1, "kstep": 1, "kinc": 1,
+            }.items()
+        }
+        zeros6 = [np.zeros(6) for _ in range(5)]
+        time = np.zeros(2)
+        predef, dpred, coords = np.zeros(1), np.zeros(1), np.zeros(3)
+        drot = np.asfortranarray(np.eye(3))
+        name = ctypes.create_string_buffer(b"MORPHOSYM".ljust(80), 80)
+
+        def p(array: np.ndarray) -> Any:
+            return array.ctypes.data_as(_D)
+
+        self._f(
+            p(stress), p(state), p(ddsdde), ctypes.byref(scalars["sse"]), ctypes.byref(scalars["spd"]),
+            ctypes.byref(scalars["scd"]), ctypes.byref(scalars["rpl"]), p(zeros6[0]), p(zeros6[1]),
+            ctypes.byref(scalars["drpldt"]), p(zeros6[2]), p(zeros6[3]), p(time), ctypes.byref(dt),
+            ctypes.byref(scalars["temp"]), ctypes.byref(scalars["dtemp"]), p(predef), p(dpred), name,
+            ctypes.byref(ints["ndi"]), ctypes.byref(ints["nshr"]), ctypes.byref(ints["ntens"]),
+            ctypes.byref(ints["nstatv"]), p(self.props), ctypes.byref(ints["nprops"]), p(coords), p(drot),
+            ctypes.byref(pnewdt), ctypes.byref(celent), p(dfgrd0), p(dfgrd1), ctypes.byref(ints["noel"]),
+            ctypes.byref(ints["npt"]), ctypes.byref(ints["layer"]), ctypes.byref(ints["kspt"]),
+            ctypes.byref(ints["kstep"]), ctypes.byref(ints["kinc"]), ctypes.c_size_t(80),
+        )
+        T = np.empty((3, 3))
+        for a in range(6):
+            T[_VI[a], _VJ[a]] = T[_VJ[a], _VI[a]] = stress[a]
+        return T, np.array(ddsdde), state[:9].reshape(3, 3), scalars["sse"].value, pnewdt.value
+
+
+def spatial_tangent(ddsdde: np.ndarray) -> np.ndarray:
+    """C_ijkl (3×3×3×3) from DDSDDE (Voigt, engineering shear columns), symmetrised in (k, l)."""
+    C = np.zeros((3, 3, 3, 3))
+    for a in range(6):
+        for b in range(6):
+            for i, j in {(_VI[a], _VJ[a]), (_VJ[a], _VI[a])}:
+                for k, l in {(_VI[b], _VJ[b]), (_VJ[b], _VI[b])}:
+                    C[i, j, k, l] = ddsdde[a, b]
+    return C
+
+
+def first_piola_tangent(F: np.ndarray, T: np.ndarray, ddsdde: np.ndarray) -> np.ndarray:
+    """∂P/∂F (i J k L) from the Jaumann tangent, for a material whose τ depends on F only.
+
+    With J C the Jaumann tangent and τ = J T: dτ = J C : D + W τ − τ W for dF = L F, so with
+    P = τ F⁻ᵀ, dP = dτ F⁻ᵀ − τ F⁻ᵀ dFᵀ F⁻ᵀ.
+    """
+    J = np.linalg.det(F)
+    tau = J * T
+    Fi = np.linalg.inv(F)
+    C = spatial_tangent(ddsdde)
+    A = np.zeros((3, 3, 3, 3))
+    eye = np.eye(3)
+    for k in range(3):
+        for L_ in range(3):
+            dF = np.zeros((3, 3))
+            dF[k, L_] = 1.0
+            L = dF @ Fi
+            D, W = (L + L.T) / 2, (L - L.T) / 2
+            dtau = J * np.einsum("ijkl,kl->ij", C, D) + W @ tau - tau @ W
+            A[:, :, k, L_] = dtau @ Fi.T - tau @ Fi.T @ dF.T @ Fi.T
+    del eye
+    return A
