@@ -99,7 +99,8 @@ class Umat:
         ddsdde = np.zeros((6, 6), order="F")
         dfgrd1 = np.asfortranarray(np.asarray(F, dtype=float))
         dfgrd0 = np.asfortranarray(np.eye(3))
-        scalars = {name: ctypes.c_double(0.0) for name in ("sse", "spd", "scd", "rpl", "drpldt", "temp", "dtemp")}
+        names = ("sse", "spd", "scd", "rpl", "drpldt", "temp", "dtemp")
+        scalars = {name: ctypes.c_double(0.0) for name in names}
         dt = ctypes.c_double(dtime)
         pnewdt = ctypes.c_double(1.0)
         celent = ctypes.c_double(1.0)
@@ -142,8 +143,8 @@ def spatial_tangent(ddsdde: np.ndarray) -> np.ndarray:
     for a in range(6):
         for b in range(6):
             for i, j in {(_VI[a], _VJ[a]), (_VJ[a], _VI[a])}:
-                for k, l in {(_VI[b], _VJ[b]), (_VJ[b], _VI[b])}:
-                    C[i, j, k, l] = ddsdde[a, b]
+                for k, m in {(_VI[b], _VJ[b]), (_VJ[b], _VI[b])}:
+                    C[i, j, k, m] = ddsdde[a, b]
     return C
 
 
@@ -169,3 +170,63 @@ def first_piola_tangent(F: np.ndarray, T: np.ndarray, ddsdde: np.ndarray) -> np.
             A[:, :, k, L_] = dtau @ Fi.T - tau @ Fi.T @ dF.T @ Fi.T
     del eye
     return A
+
+
+def uniaxial_point(
+    material: Umat,
+    control: str,
+    value: float,
+    *,
+    dtime: float,
+    steps: int,
+    g0: float = 1.0,
+    tolerance: float = 1e-11,
+) -> tuple[np.ndarray, list[list[float]]]:
+    """The material point of (1.50a)/(1.50c) driven through the UMAT: F = diag(λ1, λ2, λ3), free
+    lateral faces (T22 = T33 = 0), and λ1 = ``value`` (displacement) or T11 = ``value`` (load).
+
+    The free stretches solve the traction conditions by Newton's method with the UMAT's own tangent
+    (dT = C : D − T tr D for dF = D F), as an FE code would, at every increment of ``dtime``.
+
+    Returns
+    -------
+    (ndarray, list of list of float)
+        G11 after each increment, and the residual norms of every increment's Newton iterations.
+    """
+    if control not in ("displacement", "load"):
+        raise ValueError(f"parameter 'control' must be 'displacement' or 'load'; got {control!r}")
+    free = [1, 2] if control == "displacement" else [0, 1, 2]
+    target = np.zeros(3)
+    if control == "load":
+        target[0] = value
+    stretches = np.ones(3)
+    if control == "displacement":
+        stretches[0] = value
+    G = np.diag([g0, 1.0, 1.0])
+    stretches[1:] = (stretches[0] / g0) ** -0.5  # the incompressible guess
+    history, norms = [], []
+    # an elastic increment (DTIME = 0) first, so that the growth steps start from equilibrium
+    for increment in range(steps + 1):
+        step = dtime if increment else 0.0
+        iterations = []
+        for _ in range(30):
+            F = np.diag(stretches)
+            T, ddsdde, G_new, _, pnewdt = material(F, G, step)
+            if pnewdt < 1:
+                raise RuntimeError("the UMAT asked for a smaller increment (PNEWDT < 1)")
+            residual = np.diag(T)[free] - target[free]
+            iterations.append(float(np.linalg.norm(residual)))
+            if iterations[-1] <= tolerance * max(1.0, abs(value)):
+                break
+            # the rounding floor of a stiff bulk modulus: the residual stops falling, at a small value
+            if len(iterations) > 2 and iterations[-1] > 0.5 * iterations[-2] and iterations[-1] < 1e-6:
+                break
+            jacobian = (ddsdde[:3, :3] - np.outer(np.diag(T), np.ones(3))) / stretches
+            stretches[free] -= np.linalg.solve(jacobian[np.ix_(free, free)], residual)
+        else:
+            raise RuntimeError(f"the material point's Newton iterations did not converge: {iterations}")
+        G = G_new
+        if increment:
+            history.append(G[0, 0])
+            norms.append(iterations)
+    return np.array(history), norms

@@ -28,10 +28,10 @@ def _props_table(names: tuple[str, ...], law: str) -> list[tuple[str, str]]:
     n = len(names)
     rows.append((f"PROPS({n + 1})", "K, the bulk modulus"))
     if law != "prescribed":
-        drive = "T, the Cauchy stress (1.50)" if law == "cauchy" else "E = Psi 1 - C S, the Eshelby stress (1.51)"
+        drive = "T, the Cauchy stress" if law == "cauchy" else "E = Psi 1 - C S, the Eshelby stress"
         star = "t*" if law == "cauchy" else "e*"
         rows.append((f"PROPS({n + 2})", "k, the growth rate"))
-        rows.append((f"PROPS({n + 3})", f"{star}, the homeostatic value: {drive.split(',')[0]}* = {star} 1"))
+        rows.append((f"PROPS({n + 3})", f"{star}, the homeostatic value: {drive[0]}* = {star} 1 ({drive})"))
         rows.append(
             (f"PROPS({n + 4}:{n + 6})", "optional m1, m2, m3: K = k diag(m1, m2, m3) in the global axes")
         )
@@ -100,7 +100,8 @@ def umat(W: sp.Expr, law: str = "cauchy", *, _mutant: str | None = None) -> str:
     names = constants(expression)
     subroutine, _ = _energy_subroutine(expression, names)
     n = len(names)
-    table = "\n".join(f"!   {slot:<16} {meaning}" for slot, meaning in _props_table(tuple(map(str, names)), name))
+    rows = _props_table(tuple(map(str, names)), name)
+    table = "\n".join(f"!   {slot:<16} {meaning}" for slot, meaning in rows)
     digest = hashlib.sha256(sp.srepr(expression).encode()).hexdigest()[:16]
     source = TEMPLATE
     for key, value in {
@@ -166,7 +167,7 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
   real(8) :: F(3, 3), G(3, 3), GN(3, 3), GI(3, 3), A(3, 3), SE(3, 3), TAUE(3, 3), PSI
   real(8) :: CM(3, 3, 3, 3), KM(3, 3), DRIVE(3, 3), JF, JG, DT, RATE, STAR
   real(8) :: R(9), JAC(9, 9), LU(9, 9), RHS(9), DG(3, 3), DA(3, 3), DTAU(3, 3), DD(3, 3), DTOT(3, 3)
-  real(8) :: DSYM(3, 3), BIG, GTRY(3, 3), RTRY(9), STEP
+  real(8) :: DSYM(3, 3), BIG, GTRY(3, 3), RTRY(9), STEP, RPREV
   integer :: IT, I, J, K, INFO, LS
   logical :: CONVERGED
 
@@ -199,6 +200,7 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
 
   ! --- the growth update: backward Euler, Newton on the nine entries of G -----------------------
   CONVERGED = .true.
+  RPREV = huge(1.0d0)
   if (LAW /= 0 .and. DT > 0.0d0) then
     CONVERGED = .false.
     do IT = 1, 30
@@ -211,6 +213,12 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
         CONVERGED = .true.
         exit
       end if
+      ! or the rounding floor of the drive (a stiff K): the residual stops falling, at 1e-8 of G
+      if (IT > 2 .and. maxval(abs(R)) > 0.5d0 * RPREV .and. maxval(abs(R)) <= 1.0d-8 * BIG) then
+        CONVERGED = .true.
+        exit
+      end if
+      RPREV = maxval(abs(R))
       call MSG_JACOBIAN(A, GI, G, SE, CM, TAUE, PSI, DRIVE, KM, STAR, DT, LAW, JAC)
       RHS = -R
       call MSG_SOLVE(JAC, RHS, INFO)
@@ -293,7 +301,8 @@ contains
   function MSG_DET(M) result(D)
     real(8), intent(in) :: M(3, 3)
     real(8) :: D
-    D = M(1, 1) * (M(2, 2) * M(3, 3) - M(2, 3) * M(3, 2)) - M(1, 2) * (M(2, 1) * M(3, 3) - M(2, 3) * M(3, 1)) &
+    D = M(1, 1) * (M(2, 2) * M(3, 3) - M(2, 3) * M(3, 2)) &
+        - M(1, 2) * (M(2, 1) * M(3, 3) - M(2, 3) * M(3, 1)) &
         + M(1, 3) * (M(2, 1) * M(3, 2) - M(2, 2) * M(3, 1))
   end function MSG_DET
 
