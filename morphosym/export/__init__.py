@@ -12,9 +12,10 @@ from __future__ import annotations
 import sympy as sp
 
 from ._kinematics import LAWS, constants
+from ._ufl import APIS, ufl
 from ._umat import umat
 
-__all__ = ["LAWS", "props", "umat"]
+__all__ = ["APIS", "LAWS", "props", "ufl", "umat"]
 
 
 def props(W: sp.Expr, law: str = "cauchy") -> tuple[str, ...]:

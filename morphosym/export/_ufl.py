@@ -132,7 +132,8 @@ def psi(A, c):
     J = ufl.det(A)
     first = ufl.tr(C)
     second = (first**2 - ufl.tr(C * C)) / 2
-    return strain_energy(J ** (-2.0 / 3.0) * first, J ** (-4.0 / 3.0) * second@ARGS@) + bulk / 2 * (J - 1) ** 2
+    isochoric = strain_energy(J ** (-2.0 / 3.0) * first, J ** (-4.0 / 3.0) * second@ARGS@)
+    return isochoric + bulk / 2 * (J - 1) ** 2
 
 
 def first_piola(F, G, c):
@@ -162,7 +163,8 @@ def growth_update(F, G_old, dt, c):
     if LAW == "prescribed":
         return G_old
     n = @NBULK@
-    rates = ufl.as_matrix([[c[n + 1] * c[n + 3], 0, 0], [0, c[n + 1] * c[n + 4], 0], [0, 0, c[n + 1] * c[n + 5]]])
+    k = c[n + 1]
+    rates = ufl.as_matrix([[k * c[n + 3], 0, 0], [0, k * c[n + 4], 0], [0, 0, k * c[n + 5]]])
     D, target = drive(F, G_old, c)
     return ufl.inv(ufl.Identity(3) - dt * rates * (D - target)) * G_old
 
@@ -184,12 +186,14 @@ def forms(cell="hexahedron", degree=1, quadrature_degree=2):
     """The residual, the Jacobian and the growth update on a standalone UFL mesh (basix.ufl):
     u (vector Lagrange), G and the old growth in a quadrature space of 3x3 tensors, the constants
     as ufl.Constant; for ffcx to compile without dolfinx."""
+    import basix
     import basix.ufl
 
     coordinates = basix.ufl.element("Lagrange", cell, 1, shape=(3,))
     mesh = ufl.Mesh(coordinates)
     V = ufl.FunctionSpace(mesh, basix.ufl.element("Lagrange", cell, degree, shape=(3,)))
-    Q = ufl.FunctionSpace(mesh, basix.ufl.quadrature_element(cell, value_shape=(3, 3), degree=quadrature_degree))
+    tensors = basix.ufl.quadrature_element(cell, value_shape=(3, 3), degree=quadrature_degree)
+    Q = ufl.FunctionSpace(mesh, tensors)
     u, G = ufl.Coefficient(V), ufl.Coefficient(Q)
     v, du = ufl.TestFunction(V), ufl.TrialFunction(V)
     count = len(CONSTANTS) + (1 if LAW == "prescribed" else 6)
@@ -199,7 +203,8 @@ def forms(cell="hexahedron", degree=1, quadrature_degree=2):
     R = residual(u, v, G, c, dx)
     F = ufl.Identity(3) + ufl.grad(u)
     return {"residual": R, "jacobian": jacobian(R, u, du), "u": u, "G": G, "constants": c, "dt": dt,
-            "update": growth_update(F, G, dt, c), "stress": cauchy_stress(F, G, c), "mesh": mesh}
+            "update": growth_update(F, G, dt, c), "stress": cauchy_stress(F, G, c), "mesh": mesh,
+            "points": basix.make_quadrature(getattr(basix.CellType, cell), quadrature_degree)[0]}
 '''
 
 _DOLFINX = '''
@@ -246,7 +251,9 @@ def solve_walls(g, constants, n=2, quadrature_degree=2):
         bcs.append(dolfinx.fem.dirichletbc(0.0, dofs, sub))
     problem = dolfinx.fem.petsc.NonlinearProblem(R, u, bcs, jacobian(R, u, du))
     solver = dolfinx.nls.petsc.NewtonSolver(MPI.COMM_WORLD, problem)
-    solver.rtol, solver.atol, solver.max_it = 1e-12, 1e-12, 30
+    # the displacement increment: the residual of a stiff K cannot fall below K times the rounding
+    solver.convergence_criterion = "incremental"
+    solver.rtol, solver.atol, solver.max_it = 1e-11, 1e-14, 30
     iterations, converged = solver.solve(u)
     F = ufl.Identity(3) + ufl.grad(u)
     stress = dolfinx.fem.assemble_scalar(dolfinx.fem.form(cauchy_stress(F, G, c)[0, 0] * dx))

@@ -1,0 +1,152 @@
+"""The generated UFL modules: basix.ufl compiled by ffcx, its kernels called directly on one element
+(against the registry's closed form (1.19)); the dolfinx 0.5 module solving the rod between walls."""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from morphosym import constitutive, rod
+from morphosym.export import ufl
+
+pytestmark = pytest.mark.xdist_group("export")
+
+_DEBIAN_PYTHON = Path("/usr/bin/python3")
+
+
+def _load(source: str, folder: Path, name: str):
+    path = folder / f"{name}.py"
+    path.write_text(source)
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def kernels(tmp_path_factory):
+    """The basix module of the neo-Hookean Cauchy law, its residual, Jacobian and update by ffcx."""
+    pytest.importorskip("basix")
+    jit = pytest.importorskip("ffcx.codegeneration.jit")
+    cffi = pytest.importorskip("cffi")
+    folder = tmp_path_factory.mktemp("ufl")
+    module = _load(ufl(constitutive.neo_hookean(), "cauchy", api="basix"), folder, "growth_basix")
+    forms = module.forms()
+    compiled, _, _ = jit.compile_forms([forms["residual"], forms["jacobian"]], cache_dir=folder / "ffcx")
+    expressions, _, _ = jit.compile_expressions(
+        [(forms["update"], forms["points"])], cache_dir=folder / "ffcx"
+    )
+    return compiled, expressions[0], cffi.FFI()
+
+
+_X = np.array([[i & 1, (i >> 1) & 1, (i >> 2) & 1] for i in range(8)], dtype=float)  # basix's hex order
+
+
+def _call(kernel, ffi, size, w, c, coordinates):
+    out = np.zeros(size)
+    kernel(
+        ffi.cast("double *", out.ctypes.data),
+        ffi.cast("double *", w.ctypes.data),
+        ffi.cast("double *", c.ctypes.data),
+        ffi.cast("double *", coordinates.ctypes.data),
+        ffi.NULL,
+        ffi.NULL,
+        ffi.NULL,
+    )
+    return out
+
+
+def _walls_state(g: float):
+    """G = diag(g, 1, 1), A = diag(1/g, √g, √g) (det A = 1: the walls' axial stretch 1/g, 1.19)."""
+    A = np.diag([1 / g, g**0.5, g**0.5])
+    G = np.diag([g, 1.0, 1.0])
+    return A @ G, G
+
+
+def test_basix_residual_kernel_gives_the_walls_closed_form_on_one_element(kernels) -> None:
+    """R_a = P ∫ ∇φ_a dx on the unit cube (∫ ∂_J φ_a = ±1/4), with T from (1.19): at det A = 1 the
+    volumetric part vanishes, T is deviatoric and T11 − T22 = σ(t) of (1.19), t = g − 1."""
+    compiled, _, ffi = kernels
+    g, mu = 1.5, 1.3
+    F, G = _walls_state(g)
+    w = np.concatenate([(_X @ (F - np.eye(3)).T).reshape(-1), np.tile(G.reshape(9), 8)])
+    c = np.array([mu, 1e3 * mu])  # the constants the residual uses: µ, K
+    coordinates = _X.reshape(-1).copy()
+    R = _call(compiled[0].form_integrals[0].tabulate_tensor_float64, ffi, 24, w, c, coordinates).reshape(8, 3)
+    sigma = rod.walls_stress(g - 1, "neo-hookean", mu)
+    T = np.diag([2 * sigma / 3, -sigma / 3, -sigma / 3])
+    P = np.linalg.det(F) * T @ np.linalg.inv(F).T
+    reference = (np.where(_X > 0.5, 1.0, -1.0) / 4) @ P.T
+    assert np.abs(R - reference).max() <= 1e-12 * np.abs(reference).max()
+    # the Jacobian kernel is the derivative of the residual kernel (central differences)
+    Jm = _call(compiled[1].form_integrals[0].tabulate_tensor_float64, ffi, 576, w, c, coordinates)
+    Jm = Jm.reshape(24, 24)
+    eps = 1e-6
+    for column in (0, 5, 13, 22):
+        up, down = w.copy(), w.copy()
+        up[column] += eps
+        down[column] -= eps
+        kernel = compiled[0].form_integrals[0].tabulate_tensor_float64
+        difference = _call(kernel, ffi, 24, up, c, coordinates) - _call(kernel, ffi, 24, down, c, coordinates)
+        assert np.abs(difference / (2 * eps) - Jm[:, column]).max() < 1e-6 * np.abs(Jm).max()
+
+
+def test_basix_growth_update_kernel_is_backward_euler_with_the_closed_form_stress(kernels) -> None:
+    """K = k e1⊗e1: G11 ← g / (1 − Δt k (T11 − t*)), T11 = 2σ/3 at det A = 1 with σ from (1.19)."""
+    _, expression, ffi = kernels
+    g, mu, k, target, dt = 1.5, 1.3, 0.7, 0.2, 0.3
+    F, G = _walls_state(g)
+    w = np.concatenate([(_X @ (F - np.eye(3)).T).reshape(-1), np.tile(G.reshape(9), 8)])
+    # the constants in creation order: µ, K, k, t*, m1, m2, m3, then Δt
+    c = np.array([mu, 1e3 * mu, k, target, 1.0, 0.0, 0.0, dt])
+    out = _call(expression.tabulate_tensor_float64, ffi, 72, w, c, _X.reshape(-1).copy())
+    sigma = rod.walls_stress(g - 1, "neo-hookean", mu)
+    expected = G.copy()
+    expected[0, 0] = g / (1 - dt * k * (2 * sigma / 3 - target))
+    assert out.size == 72  # nine entries at each of the eight quadrature points
+    assert np.abs(out.reshape(-1, 9) - expected.reshape(9)).max() <= 1e-12 * g
+
+
+def test_ufl_sources_are_deterministic_and_validated() -> None:
+    W = constitutive.parse_energy("c1*(I1 - 3) + c2*log(I2/3)")
+    assert ufl(W, "eshelby", api="basix") == ufl(W, "eshelby", api="basix")
+    assert "ufl.ln(" in ufl(W, "prescribed", api="dolfinx-0.5")
+    with pytest.raises(ValueError, match="'api'"):
+        ufl(W, "cauchy", api="dolfinx-0.9")
+    with pytest.raises(ValueError, match="'law'"):
+        ufl(W, "taber")
+
+
+def _debian_dolfinx() -> bool:
+    if not _DEBIAN_PYTHON.exists():
+        return False
+    probe = subprocess.run([str(_DEBIAN_PYTHON), "-c", "import dolfinx"], capture_output=True)
+    return probe.returncode == 0
+
+
+@pytest.mark.dolfinx
+@pytest.mark.skipif(
+    not _debian_dolfinx(), reason="needs Debian's python3-dolfinx (0.5) under /usr/bin/python3"
+)
+def test_dolfinx_05_module_solves_the_rod_between_walls(tmp_path) -> None:
+    """The generated module's driver on dolfinx 0.5: σ_xx against (1.19) at the walls benchmark's
+    tolerance, first order in 1/K as the felupe benchmark."""
+    path = tmp_path / "growth_ufl.py"
+    path.write_text(ufl(constitutive.neo_hookean(), "prescribed", api="dolfinx-0.5"))
+    g, mu = 1.5, 1.0
+    closed = rod.walls_stress(g - 1, "neo-hookean", mu)
+    errors = []
+    for bulk in (1e4, 1e6):
+        run = subprocess.run(
+            [str(_DEBIAN_PYTHON), str(path), str(g), str(mu), str(bulk * mu)],
+            capture_output=True, text=True, cwd=tmp_path, timeout=300, check=True,
+        )
+        stress, iterations = run.stdout.split()[-2:]
+        errors.append(abs(float(stress) / closed - 1))
+        assert int(iterations) <= 10
+    assert errors[1] < 1e-6  # TOLERANCES["walls-neo-hookean"]
+    assert 50 < errors[0] / errors[1] < 200  # first order in 1/K
