@@ -507,6 +507,41 @@ def cmd_build(args: argparse.Namespace) -> int:
     return EXIT_FAILED if result.failures else EXIT_OK
 
 
+def cmd_export(args: argparse.Namespace) -> int:
+    """``morphosym export umat|ufl``: growth material code generated from W (1.48, 1.50, 1.51)."""
+    from . import constitutive, export
+
+    if args.energy in constitutive.ENERGIES:
+        W = constitutive.ENERGIES[args.energy]()
+    else:
+        try:
+            W = constitutive.parse_energy(args.energy)
+        except ValueError as error:
+            names = ", ".join(constitutive.ENERGIES)
+            raise UsageError(
+                f"--energy must be one of {names} or an energy such as 'mu/2*(I1 - 3)': {error}"
+            ) from None
+    if args.target == "umat" and args.api is not None:
+        raise UsageError("--api is only for the ufl target")
+    out = _output_file(args.out, "--out")
+    try:
+        if args.target == "umat":
+            source = export.umat(W, law=args.law)
+        else:
+            source = export.ufl(W, law=args.law, api=args.api or "dolfinx-0.5")
+    except ValueError as error:
+        raise UsageError(f"--energy {args.energy!r}: {error}") from None
+    if out is None:
+        OUT.write(source)
+    else:
+        out.write_text(source)
+        names = ", ".join(export.props(W, args.law))
+        if args.law != "prescribed":
+            names += ", then optionally m1, m2, m3 (K = k diag(m))"
+        print(f"morphosym export: wrote {out} (constants in order: {names})", file=sys.stderr)
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``morphosym`` command."""
     parser = argparse.ArgumentParser(
@@ -565,6 +600,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="write to FILE instead of stdout")
     p.add_argument("--list", action="store_true", help="name the reference solutions and FE benchmarks")
     p.set_defaults(run=cmd_reference)
+    p = sub.add_parser("export", help="growth material code from W: an Abaqus UMAT or UFL for FEniCSx")
+    p.add_argument("target", choices=("umat", "ufl"), help="umat (Fortran 90) or ufl (a Python module)")
+    p.add_argument(
+        "--energy", default="neo-hookean", help="neo-hookean, mooney-rivlin, gent, fung or W as text"
+    )
+    p.add_argument("--law", choices=("prescribed", "cauchy", "eshelby"), default="cauchy", help="growth")
+    p.add_argument("--api", choices=("dolfinx-0.5", "basix"), help="ufl only (default dolfinx-0.5)")
+    p.add_argument("--out", default="-", metavar="FILE", help="output file (default: standard output)")
+    p.set_defaults(run=cmd_export)
     p = sub.add_parser("build", help="the derivations document (LaTeX, PDF), figures, errata and JSON")
     p.add_argument("--out", default="build", metavar="DIR", help="output folder (default: build)")
     p.add_argument("--no-pdf", action="store_true", help="write the .tex but do not compile it")

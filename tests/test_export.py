@@ -269,3 +269,39 @@ def test_generated_source_is_deterministic_and_names_its_conventions() -> None:
 def test_bad_input_names_the_parameter(call, message) -> None:
     with pytest.raises(ValueError, match=message):
         call()
+
+
+# ------------------------------------------------------------------------------------------ the CLI
+def test_cli_writes_the_umat_and_ufl_the_issue_names(tmp_path, capsys) -> None:
+    from morphosym.cli import main
+
+    target = tmp_path / "umat.f90"
+    assert main(["export", "umat", "--energy", "neo-hookean", "--law", "cauchy", "--out", str(target)]) == 0
+    assert target.read_text() == umat(constitutive.neo_hookean(), "cauchy")
+    module = tmp_path / "growth_ufl.py"
+    argv = ["export", "ufl", "--energy", "neo-hookean", "--law", "cauchy", "--api", "dolfinx-0.5"]
+    assert main([*argv, "--out", str(module)]) == 0
+    from morphosym.export import ufl
+
+    assert module.read_text() == ufl(constitutive.neo_hookean(), "cauchy", api="dolfinx-0.5")
+    assert main(["export", "ufl", "--energy", _USER, "--law", "eshelby", "--api", "basix"]) == 0
+    assert "def strain_energy(I1, I2, c1, c2, c3)" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("argv", "named"),
+    [
+        (["export", "umat", "--law", "taber"], "--law"),
+        (["export", "ufl", "--api", "dolfinx-0.9"], "--api"),
+        (["export", "umat", "--energy", "__import__('os')"], "--energy"),
+        (["export", "umat", "--energy", "mu*(I1 - 3) + K_bulk"], "--energy"),
+        (["export", "umat", "--api", "basix"], "--api"),
+        (["export", "abaqus"], "target"),
+        (["export", "umat", "--out", "/no/such/folder/umat.f90"], "--out"),
+    ],
+)
+def test_cli_bad_option_exits_2_naming_it(argv, named, capsys) -> None:
+    from morphosym.cli import main
+
+    assert main(argv) == 2
+    assert named in capsys.readouterr().err
