@@ -27,6 +27,33 @@ class CompilerMissing(RuntimeError):
     """gfortran is not installed (Debian: ``apt-get install gfortran``, or ``.ci/install-fe-codegen``)."""
 
 
+#: appended to the UMAT when it is compiled here (not part of the generated source): the UMAT at many
+#: points in one call, for the felupe material; all the other UMAT arguments are dummies
+BATCH = """
+subroutine MSG_BATCH(N, F, STATEV, PROPS, NPROPS, DTIME, STRESS, DDSDDE, PNEWDT)
+  implicit none
+  integer :: N, NPROPS
+  real(8) :: F(3, 3, N), STATEV(9, N), PROPS(NPROPS), DTIME, STRESS(6, N), DDSDDE(6, 6, N), PNEWDT(N)
+  real(8) :: SSE, SPD, SCD, RPL, DDSDDT(6), DRPLDE(6), DRPLDT, STRAN(6), DSTRAN(6), TIME(2), TEMP
+  real(8) :: DTEMP, PREDEF(1), DPRED(1), COORDS(3), DROT(3, 3), CELENT, DFGRD0(3, 3)
+  character(len=80) :: CMNAME
+  integer :: P
+  external :: UMAT
+  CMNAME = 'MORPHOSYM'
+  TIME = 0.0d0
+  DROT = 0.0d0
+  DFGRD0 = 0.0d0
+  CELENT = 1.0d0
+  do P = 1, N
+    PNEWDT(P) = 1.0d0
+    call UMAT(STRESS(:, P), STATEV(:, P), DDSDDE(:, :, P), SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPLDT, &
+        STRAN, DSTRAN, TIME, DTIME, TEMP, DTEMP, PREDEF, DPRED, CMNAME, 3, 3, 6, 9, PROPS, NPROPS, &
+        COORDS, DROT, PNEWDT(P), CELENT, DFGRD0, F(:, :, P), P, 1, 1, 1, 1, 1)
+  end do
+end subroutine MSG_BATCH
+"""
+
+
 def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> Path:
     """Compile a UMAT's source with gfortran into a shared library, cached by the source's hash (1.50).
 
@@ -45,14 +72,14 @@ def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> P
     compiler = shutil.which("gfortran")
     if compiler is None:
         raise CompilerMissing("compiling a UMAT needs gfortran: apt-get install gfortran")
-    digest = hashlib.sha256(source.encode()).hexdigest()[:20]
+    digest = hashlib.sha256((source + BATCH).encode()).hexdigest()[:20]
     where = Path(folder) if folder is not None else Path(tempfile.gettempdir()) / "morphosym-umat"
     where.mkdir(parents=True, exist_ok=True)
     library = where / f"umat-{digest}.so"
     if library.exists():
         return library
     code = where / f"umat-{digest}.f90"
-    code.write_text(source)
+    code.write_text(source + BATCH)
     partial = where / f"umat-{digest}.{os.getpid()}.so"
     subprocess.run(
         [compiler, "-O2", "-fPIC", "-shared", "-o", str(partial), str(code)],
@@ -230,3 +257,73 @@ def uniaxial_point(
             history.append(G[0, 0])
             norms.append(iterations)
     return np.array(history), norms
+
+
+def batch(
+    material: Umat, F: np.ndarray, G: np.ndarray, dtime: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The UMAT at every point of F, G (3×3×… each) in one Fortran loop.
+
+    Returns
+    -------
+    (ndarray, ndarray, ndarray, ndarray)
+        The Cauchy stress (3×3×…), DDSDDE (6×6×…), the new G (3×3×…) and PNEWDT (…).
+    """
+    shape = F.shape[2:]
+    n = int(np.prod(shape))
+    # Fortran's F(i, j, p) is C's [p, j, i]: pass the transposes
+    f = np.ascontiguousarray(np.moveaxis(F.reshape(3, 3, n), -1, 0).transpose(0, 2, 1))
+    # a copy: the UMAT writes the new state into it, and G may be a view of the caller's state
+    state = np.array(np.moveaxis(G.reshape(3, 3, n), -1, 0).reshape(n, 9), dtype=float, order="C", copy=True)
+    stress = np.zeros((n, 6))
+    ddsdde = np.zeros((n, 6, 6))
+    pnewdt = np.ones(n)
+    dt = ctypes.c_double(dtime)
+
+    def p(array: np.ndarray) -> Any:
+        return array.ctypes.data_as(_D)
+
+    function = material._lib.msg_batch_
+    function.restype = None
+    function(
+        ctypes.byref(ctypes.c_int(n)), p(f), p(state), p(material.props),
+        ctypes.byref(ctypes.c_int(len(material.props))), ctypes.byref(dt), p(stress), p(ddsdde), p(pnewdt),
+    )
+    T = np.empty((3, 3, n))
+    for a in range(6):
+        T[_VI[a], _VJ[a]] = T[_VJ[a], _VI[a]] = stress[:, a]
+    D = np.moveaxis(ddsdde.transpose(0, 2, 1), 0, -1).reshape(6, 6, *shape)
+    return T.reshape(3, 3, *shape), D, np.moveaxis(state.reshape(n, 3, 3), 0, -1).reshape(3, 3, *shape), (
+        pnewdt.reshape(shape)
+    )
+
+
+def piola_tangent(F: np.ndarray, T: np.ndarray, ddsdde: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """P and ∂P/∂F (3×3×3×3×…) from the Cauchy stress and the Jaumann tangent DDSDDE (6×6×…).
+
+    With τ = J T and J C the Jaumann tangent: dτ = J C : D + W τ − τ W for dF = L F (D, W the
+    symmetric and skew parts of L), and P = τ F⁻ᵀ, so dP = dτ F⁻ᵀ − τ F⁻ᵀ dFᵀ F⁻ᵀ.
+    """
+    shape = F.shape[2:]
+    Fm = np.moveaxis(F, (0, 1), (-2, -1))
+    J = np.linalg.det(Fm)
+    Fi = np.linalg.inv(Fm)
+    tau = J[..., None, None] * np.moveaxis(T, (0, 1), (-2, -1))
+    C = np.zeros((*shape, 3, 3, 3, 3))
+    for a in range(6):
+        for b in range(6):
+            for i, j in {(_VI[a], _VJ[a]), (_VJ[a], _VI[a])}:
+                for k, m in {(_VI[b], _VJ[b]), (_VJ[b], _VI[b])}:
+                    C[..., i, j, k, m] = ddsdde[a, b]
+    FiT = np.swapaxes(Fi, -1, -2)
+    P = tau @ FiT
+    A = np.zeros((*shape, 3, 3, 3, 3))
+    for k in range(3):
+        for m in range(3):
+            dF = np.zeros((3, 3))
+            dF[k, m] = 1.0
+            L = dF @ Fi
+            D, W = (L + np.swapaxes(L, -1, -2)) / 2, (L - np.swapaxes(L, -1, -2)) / 2
+            dtau = J[..., None, None] * np.einsum("...ijkl,...kl->...ij", C, D) + W @ tau - tau @ W
+            A[..., k, m] = dtau @ FiT - tau @ FiT @ dF.T @ FiT
+    return np.moveaxis(P, (-2, -1), (0, 1)), np.moveaxis(A, (-4, -3, -2, -1), (0, 1, 2, 3))
