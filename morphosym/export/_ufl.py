@@ -108,8 +108,11 @@ and P = J_G dPsi/dA G^-T (UFL's derivative). Growth law: @LAW@
     eshelby:    dG/dt = K (E - e* 1) G (1.51), E = Psi 1 - C S, S = 2 dPsi/dC
 with K = k diag(m1, m2, m3) in the global axes. The update at the quadrature points,
 growth_update(F, G_old, dt, c), is linearly implicit: G = (1 - dt K (D(F G_old^-1) - D*))^-1 G_old,
-backward Euler with the drive D taken at the old growth (the UMAT of morphosym export umat solves
-the fully implicit update by Newton).
+backward Euler with the drive D taken at the old growth, for an Expression at the quadrature points.
+Staggered with equilibrium in a displacement form it is stable only for steps dt below about
+1/(k K) (growth that differs between points meets the bulk modulus K); growth_residual(...) is the
+fully implicit backward Euler residual, solved with equilibrium in one Newton (the drivers below
+for dolfinx 0.5 do so, G per cell), as the UMAT of morphosym export umat does per point.
 Constants c: the tuple CONSTANTS + ("K",) [+ ("k", "t*" or "e*", "m1", "m2", "m3")], numbers or
 UFL constants; stresses and moduli in one unit of stress, k in 1/(stress time).
 """
@@ -169,6 +172,15 @@ def growth_update(F, G_old, dt, c):
     return ufl.inv(ufl.Identity(3) - dt * rates * (D - target)) * G_old
 
 
+def growth_residual(F, G, G_old, H, dt, c, dx):
+    """Backward Euler of the growth law tested with H: (G - G_old - dt K (D(F G^-1) - D*) G) : H dx."""
+    n = @NBULK@
+    k = c[n + 1]
+    rates = ufl.as_matrix([[k * c[n + 3], 0, 0], [0, k * c[n + 4], 0], [0, 0, k * c[n + 5]]])
+    D, target = drive(F, G, c)
+    return ufl.inner(G - G_old - dt * rates * (D - target) * G, H) * dx
+
+
 def residual(u, v, G, c, dx):
     """The weak form of equilibrium: the integral of P(F, G) : grad v, F = 1 + grad u."""
     F = ufl.Identity(3) + ufl.grad(u)
@@ -222,47 +234,166 @@ def spaces(mesh, degree=1, quadrature_degree=2):
 
 _DRIVER = '''
 
-def solve_walls(g, constants, n=2, quadrature_degree=2):
-    """The rod between walls (1.19) on dolfinx 0.5: a unit cube grown by G = diag(g, 1, 1), u_x = 0
-    on x = 0 and x = 1 (the walls), u_y = 0 on y = 0 and u_z = 0 on z = 0 (symmetry), the other
-    faces free. Returns the mean Cauchy stress T_xx and the Newton iterations."""
-    import numpy as np
+# ----------------------------------------------------------------------- drivers (dolfinx 0.5)
+LENGTH, WIDTH = 2.0, 0.5  # the rod of morphosym's fe benchmarks: a 2 x 0.5 x 0.5 block
+
+
+def _block(n):
     from mpi4py import MPI
-    import dolfinx.fem
-    import dolfinx.fem.petsc
     import dolfinx.mesh
+
+    corners = [[0.0, 0.0, 0.0], [LENGTH, WIDTH, WIDTH]]
+    return dolfinx.mesh.create_box(MPI.COMM_WORLD, corners, [2 * n, n, n], dolfinx.mesh.CellType.hexahedron)
+
+
+def _conditions(mesh, V, walls):
+    """u_x = 0 at x = 0 (and at x = LENGTH between walls), u_y = 0 at y = 0, u_z = 0 at z = 0."""
+    import numpy as np
+    import dolfinx.fem
+    import dolfinx.mesh
+
+    where = [(0, 0.0), (1, 0.0), (2, 0.0)] + ([(0, LENGTH)] if walls else [])
+    bcs = []
+    for axis, value in where:
+        facets = dolfinx.mesh.locate_entities_boundary(
+            mesh, 2, lambda x, axis=axis, value=value: np.isclose(x[axis], value)
+        )
+        sub = V.sub(axis)
+        bcs.append(dolfinx.fem.dirichletbc(0.0, dolfinx.fem.locate_dofs_topological(sub, 2, facets), sub))
+    return bcs
+
+
+def _newton(R, u, bcs, du):
+    """dolfinx's Newton on R with UFL's Jacobian; the iterations. The criterion is the displacement
+    increment: the residual of a stiff K cannot fall below K times the rounding."""
+    from mpi4py import MPI
+    import dolfinx.fem.petsc
     import dolfinx.nls.petsc
 
-    mesh = dolfinx.mesh.create_unit_cube(MPI.COMM_WORLD, n, n, n, dolfinx.mesh.CellType.hexahedron)
-    V, Q = spaces(mesh, 1, quadrature_degree)
+    problem = dolfinx.fem.petsc.NonlinearProblem(R, u, bcs, jacobian(R, u, du))
+    solver = dolfinx.nls.petsc.NewtonSolver(MPI.COMM_WORLD, problem)
+    solver.convergence_criterion = "incremental"
+    solver.rtol, solver.atol, solver.max_it = 1e-11, 1e-14, 30
+    iterations, _ = solver.solve(u)
+    return int(iterations)
+
+
+def _mean(mesh, integrand, dx):
+    import dolfinx.fem
+
+    volume = dolfinx.fem.assemble_scalar(dolfinx.fem.form(1.0 * dx))
+    return float(dolfinx.fem.assemble_scalar(dolfinx.fem.form(integrand * dx)) / volume)
+
+
+def solve_walls(g, constants, n=1, quadrature_degree=2, increments=5):
+    """The rod between walls (1.19): the block grown by G = diag(g, 1, 1) in increments, u_x = 0
+    on both ends, symmetry planes y = 0 and z = 0. Returns the mean T_xx and the most Newton
+    iterations of an increment."""
+    import numpy as np
+    import dolfinx.fem
+
+    mesh = _block(n)
+    V, _ = spaces(mesh, 1, quadrature_degree)
     u = dolfinx.fem.Function(V)
     v, du = ufl.TestFunction(V), ufl.TrialFunction(V)
-    G = ufl.as_matrix([[g, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    growth = dolfinx.fem.Constant(mesh, 1.0)
+    G = ufl.as_matrix([[growth, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
     c = [dolfinx.fem.Constant(mesh, float(x)) for x in constants]
     dx = ufl.Measure("dx", domain=mesh, metadata={"quadrature_degree": quadrature_degree})
     R = residual(u, v, G, c, dx)
-    bcs = []
-    for axis, where in ((0, 0.0), (0, 1.0), (1, 0.0), (2, 0.0)):
-        facets = dolfinx.mesh.locate_entities_boundary(
-            mesh, 2, lambda x, axis=axis, where=where: np.isclose(x[axis], where)
-        )
-        sub = V.sub(axis)
-        dofs = dolfinx.fem.locate_dofs_topological(sub, 2, facets)
-        bcs.append(dolfinx.fem.dirichletbc(0.0, dofs, sub))
-    problem = dolfinx.fem.petsc.NonlinearProblem(R, u, bcs, jacobian(R, u, du))
-    solver = dolfinx.nls.petsc.NewtonSolver(MPI.COMM_WORLD, problem)
-    # the displacement increment: the residual of a stiff K cannot fall below K times the rounding
-    solver.convergence_criterion = "incremental"
-    solver.rtol, solver.atol, solver.max_it = 1e-11, 1e-14, 30
-    iterations, converged = solver.solve(u)
+    bcs = _conditions(mesh, V, walls=True)
+    most = 0
+    for step in np.exp(np.linspace(0.0, np.log(g), increments + 1)[1:]):
+        growth.value = step
+        most = max(most, _newton(R, u, bcs, du))
     F = ufl.Identity(3) + ufl.grad(u)
-    stress = dolfinx.fem.assemble_scalar(dolfinx.fem.form(cauchy_stress(F, G, c)[0, 0] * dx))
-    return float(stress), int(iterations)
+    return _mean(mesh, cauchy_stress(F, G, c)[0, 0], dx), most
+
+
+def _monolithic(constants, dt, n, quadrature_degree, walls, load=None):
+    """Equilibrium and the growth law solved together: u (vector Lagrange) and G (DG0 tensors, one
+    growth per cell) in a mixed space, the growth residual G - G_old - dt K (D - D*) G (backward
+    Euler, fully implicit) tested cell by cell, the Jacobian by UFL's derivative. (A staggered
+    update at the quadrature points is unstable in a displacement form: growth that differs
+    between points meets the bulk modulus.)"""
+    import numpy as np
+    import dolfinx.fem
+    import dolfinx.mesh
+
+    mesh = _block(n)
+    cell = mesh.ufl_cell()
+    mixed = ufl.MixedElement([ufl.VectorElement("Lagrange", cell, 1), ufl.TensorElement("DG", cell, 0)])
+    W = dolfinx.fem.FunctionSpace(mesh, mixed)
+    w = dolfinx.fem.Function(W)
+    u, G = ufl.split(w)
+    v, H = ufl.TestFunctions(W)
+    dw = ufl.TrialFunction(W)
+    old = dolfinx.fem.Function(W.sub(1).collapse()[0])
+    old.x.array[:] = np.tile(np.eye(3).ravel(), old.x.array.size // 9)
+    w.sub(1).interpolate(old)
+    c = [dolfinx.fem.Constant(mesh, float(x)) for x in constants]
+    step = dolfinx.fem.Constant(mesh, float(dt))
+    dx = ufl.Measure("dx", domain=mesh, metadata={"quadrature_degree": quadrature_degree})
+    F = ufl.Identity(3) + ufl.grad(u)
+    R = residual(u, v, G, c, dx) + growth_residual(F, G, old, H, step, c, dx)
+    tip = area = None
+    if load is not None:
+        end = dolfinx.mesh.locate_entities_boundary(mesh, 2, lambda x: np.isclose(x[0], LENGTH))
+        tags = dolfinx.mesh.meshtags(mesh, 2, end, np.full(end.size, 1, dtype=np.int32))
+        metadata = {"quadrature_degree": quadrature_degree}
+        ds = ufl.Measure("ds", domain=mesh, subdomain_data=tags, metadata=metadata)
+        traction = float(load) * ufl.det(F) * ufl.inv(F).T * ufl.FacetNormal(mesh)
+        R = R - ufl.inner(traction, v) * ds(1)
+        tip = dolfinx.fem.form(u[0] * ds(1))
+        area = dolfinx.fem.assemble_scalar(dolfinx.fem.form(1.0 * ds(1)))
+    bcs = []
+    where = [(0, 0.0), (1, 0.0), (2, 0.0)] + ([(0, LENGTH)] if walls else [])
+    for axis, value in where:
+        facets = dolfinx.mesh.locate_entities_boundary(
+            mesh, 2, lambda x, axis=axis, value=value: np.isclose(x[axis], value)
+        )
+        sub = W.sub(0).sub(axis)
+        bcs.append(dolfinx.fem.dirichletbc(0.0, dolfinx.fem.locate_dofs_topological(sub, 2, facets), sub))
+
+    def advance(dt_):
+        step.value = dt_
+        iterations = _newton(R, w, bcs, dw)
+        old.x.array[:] = w.sub(1).collapse().x.array
+        return iterations
+
+    def length():
+        return LENGTH + dolfinx.fem.assemble_scalar(tip) / area
+
+    def g11():
+        return float(old.x.array.reshape(-1, 3, 3)[:, 0, 0].mean())
+
+    return advance, length, g11
+
+
+def solve_homeostasis(constants, dt, steps, n=1, quadrature_degree=2):
+    """The growth law between the walls (1.50a), fully implicit in the monolithic form; the mean
+    final G11 and the most Newton iterations of a step."""
+    advance, _, g11 = _monolithic(constants, dt, n, quadrature_degree, walls=True)
+    most = max(advance(dt) for _ in range(steps))
+    return g11(), most
+
+
+def solve_load_control(load, constants, time, steps, n=1, quadrature_degree=2):
+    """The growth law under a follower end stress (1.50c): the Cauchy traction ``load`` per current
+    area on x = LENGTH (the nominal traction load J F^-T N); backward Euler in ``steps`` steps of
+    time/steps. Returns L(T)/L(0) and the most Newton iterations."""
+    advance, length, _ = _monolithic(constants, 0.0, n, quadrature_degree, walls=False, load=load)
+    most = advance(0.0)  # the load, no growth
+    start = length()
+    most = max([most] + [advance(time / steps) for _ in range(steps)])
+    return length() / start, most
 
 
 if __name__ == "__main__":
+    import json
     import sys
 
-    values = [float(x) for x in sys.argv[2:]]
-    print(*solve_walls(float(sys.argv[1]), values))
+    # python3 growth_ufl.py BENCHMARK JSON-ARGUMENTS, e.g. walls '{"g": 1.5, "constants": [1, 1e6]}'
+    drivers = {"walls": solve_walls, "homeostasis": solve_homeostasis, "load-control": solve_load_control}
+    print(json.dumps(drivers[sys.argv[1]](**json.loads(sys.argv[2]))))
 '''
