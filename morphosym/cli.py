@@ -521,6 +521,8 @@ def cmd_export(args: argparse.Namespace) -> int:
             raise UsageError(
                 f"--energy must be one of {names} or an energy such as 'mu/2*(I1 - 3)': {error}"
             ) from None
+    if args.target == "proof":
+        return _export_proof()
     if args.target == "umat" and args.api is not None:
         raise UsageError("--api is only for the ufl target")
     out = _output_file(args.out, "--out")
@@ -539,6 +541,24 @@ def cmd_export(args: argparse.Namespace) -> int:
         if args.law != "prescribed":
             names += ", then optionally m1, m2, m3 (K = k diag(m))"
         print(f"morphosym export: wrote {out} (constants in order: {names})", file=sys.stderr)
+    return EXIT_OK
+
+
+def _export_proof() -> int:
+    """``morphosym export proof``: the generated codes on the benchmarks, against the closed forms."""
+    from . import export
+    from .export._proof import HEADER
+
+    try:
+        rows = export.proof(progress=lambda target: print(f"morphosym export: {target}", file=sys.stderr))
+    except ImportError as error:  # felupe (the fe extra) for the UMAT's benchmarks
+        raise UsageError(f"morphosym export proof needs felupe: pip install -e '.[fe]' ({error})") from None
+
+    OUT.line(_table([row.cells() for row in rows], HEADER))
+    failed = [f"{row.target} {row.benchmark}" for row in rows if row.verdict == "FAIL"]
+    if failed:
+        print(f"morphosym export: beyond its tolerance: {', '.join(failed)}", file=sys.stderr)
+        return EXIT_FAILED
     return EXIT_OK
 
 
@@ -601,7 +621,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true", help="name the reference solutions and FE benchmarks")
     p.set_defaults(run=cmd_reference)
     p = sub.add_parser("export", help="growth material code from W: an Abaqus UMAT or UFL for FEniCSx")
-    p.add_argument("target", choices=("umat", "ufl"), help="umat (Fortran 90) or ufl (a Python module)")
+    p.add_argument(
+        "target",
+        choices=("umat", "ufl", "proof"),
+        help="umat (Fortran 90), ufl (a Python module), or proof (run them on the benchmarks)",
+    )
     p.add_argument(
         "--energy", default="neo-hookean", help="neo-hookean, mooney-rivlin, gent, fung or W as text"
     )

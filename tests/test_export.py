@@ -48,7 +48,7 @@ def libraries(tmp_path_factory):
     def get(energy: str, law: str, mutant: str | None = None):
         key = (energy, law, mutant)
         if key not in built:
-            built[key] = compile_umat(umat(ENERGIES[energy][0], law, _mutant=mutant), folder)
+            built[key] = compile_umat(umat(ENERGIES[energy][0], law, _mutant=mutant), folder, "-O0")
         return built[key]
 
     return get

@@ -13,7 +13,7 @@ import pytest
 from morphosym import constitutive, rod
 from morphosym.export import ufl
 
-pytestmark = pytest.mark.xdist_group("export")
+pytestmark = pytest.mark.xdist_group("export-fe")
 
 _DEBIAN_PYTHON = Path("/usr/bin/python3")
 

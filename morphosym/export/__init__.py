@@ -12,10 +12,11 @@ from __future__ import annotations
 import sympy as sp
 
 from ._kinematics import LAWS, constants
+from ._proof import proof
 from ._ufl import APIS, ufl
 from ._umat import umat
 
-__all__ = ["APIS", "LAWS", "props", "ufl", "umat"]
+__all__ = ["APIS", "LAWS", "proof", "props", "ufl", "umat"]
 
 
 def props(W: sp.Expr, law: str = "cauchy") -> tuple[str, ...]:

@@ -89,7 +89,8 @@ def _solve(
     tolerance = max(1e-10, 1e-12 * ratio)
     dof0, dof1 = fem.dof.partition(field, bounds)
     ext0 = fem.dof.apply(field, bounds, dof0)
-    result = fem.newtonrhapson(
+    newton = getattr(fem, "newtonraphson", None) or fem.newtonrhapson  # renamed in felupe 10.2
+    result = newton(
         field, items=[solid, *items], dof0=dof0, dof1=dof1, ext0=ext0, tol=tolerance, maxiter=20, verbose=0
     )
     if not result.success:

@@ -54,7 +54,9 @@ end subroutine MSG_BATCH
 """
 
 
-def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> Path:
+def compile_umat(
+    source: str, folder: str | os.PathLike[str] | None = None, optimization: str = "-O2"
+) -> Path:
     """Compile a UMAT's source with gfortran into a shared library, cached by the source's hash (1.50).
 
     Parameters
@@ -63,6 +65,8 @@ def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> P
         Fortran 90 source, e.g. from :func:`morphosym.export.umat`.
     folder : path, optional
         Where the library is written (default: a folder in the system's temporary directory).
+    optimization : {"-O0", "-O1", "-O2", "-O3"}
+        gfortran's optimization (the tests use -O0: a fifth of the compile time).
 
     Returns
     -------
@@ -72,7 +76,9 @@ def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> P
     compiler = shutil.which("gfortran")
     if compiler is None:
         raise CompilerMissing("compiling a UMAT needs gfortran: apt-get install gfortran")
-    digest = hashlib.sha256((source + BATCH).encode()).hexdigest()[:20]
+    if optimization not in ("-O0", "-O1", "-O2", "-O3"):
+        raise ValueError(f"parameter 'optimization' must be -O0, -O1, -O2 or -O3; got {optimization!r}")
+    digest = hashlib.sha256((source + BATCH + optimization).encode()).hexdigest()[:20]
     where = Path(folder) if folder is not None else Path(tempfile.gettempdir()) / "morphosym-umat"
     where.mkdir(parents=True, exist_ok=True)
     library = where / f"umat-{digest}.so"
@@ -82,7 +88,7 @@ def compile_umat(source: str, folder: str | os.PathLike[str] | None = None) -> P
     code.write_text(source + BATCH)
     partial = where / f"umat-{digest}.{os.getpid()}.so"
     subprocess.run(
-        [compiler, "-O2", "-fPIC", "-shared", "-o", str(partial), str(code)],
+        [compiler, optimization, "-fPIC", "-shared", "-o", str(partial), str(code)],
         check=True,
         capture_output=True,
         text=True,

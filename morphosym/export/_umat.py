@@ -47,7 +47,7 @@ def _energy_subroutine(W: sp.Expr, names: tuple[sp.Symbol, ...]) -> tuple[str, i
         replace[name] = sp.Symbol(f"PR({i + 1})")
     replace[BULK] = sp.Symbol(f"PR({len(names) + 1})")
     expressions = [e.xreplace(replace) for e in (d.psi, *d.stress, *d.tangent)]
-    temporaries, reduced = sp.cse(expressions, symbols=sp.numbered_symbols("T"), optimizations="basic")
+    temporaries, reduced = sp.cse(expressions, symbols=sp.numbered_symbols("T"))
     targets = ["PSI", *(f"SV({i + 1})" for i in range(6)), *(f"CT({i + 1})" for i in range(21))]
 
     def line(value: sp.Expr, target: str) -> str:
