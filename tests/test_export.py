@@ -231,10 +231,37 @@ def test_growth_update_follows_1_50c_at_first_order(libraries) -> None:
     assert abs((2 * finals[1] - finals[0]) / closed - 1) < 1e-4
 
 
-def test_prescribed_growth_leaves_the_state_and_eshelby_law_moves_it(libraries) -> None:
+def test_the_growth_laws_move_g_and_a_zero_time_step_does_not(libraries) -> None:
     F, G = _draw(np.random.default_rng(3))
-    moved = Umat(libraries("neo-hookean", "eshelby"), _props("neo-hookean", "eshelby"))(F, G, 0.5)[2]
-    assert np.abs(moved - G).max() > 1e-3
+    for law in ("cauchy", "eshelby"):
+        material = Umat(libraries("neo-hookean", law), _props("neo-hookean", law))
+        assert np.abs(material(F, G, 0.5)[2] - G).max() > 1e-3
+        np.testing.assert_array_equal(material(F, G, 0.0)[2], G)
+
+
+def test_generated_source_does_not_depend_on_the_hash_seed() -> None:
+    """The same bytes in another process with another hash seed (SymPy's sets iterate in hash order)."""
+    import hashlib
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import hashlib; from morphosym.export import umat, ufl; "
+        "from morphosym.constitutive import parse_energy; "
+        f"W = parse_energy({_USER!r}); "
+        "print(hashlib.sha256((umat(W, 'cauchy') + ufl(W, 'eshelby', api='basix')).encode()).hexdigest())"
+    )
+    W = constitutive.parse_energy(_USER)
+    from morphosym.export import ufl
+
+    here = hashlib.sha256((umat(W, "cauchy") + ufl(W, "eshelby", api="basix")).encode()).hexdigest()
+    seed = "12345" if os.environ.get("PYTHONHASHSEED") != "12345" else "54321"
+    there = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True,
+        env={**os.environ, "PYTHONHASHSEED": seed},
+    ).stdout.strip()
+    assert there == here
 
 
 # ------------------------------------------------------------------------------- names and output

@@ -1,7 +1,7 @@
 """A generated UMAT compiled by gfortran and called through ctypes, without Abaqus (1.48, 1.50).
 
-Used by the tests and by :func:`felupe_material` (the UMAT as a felupe user material, its Jaumann
-tangent converted to ∂P/∂F).
+Used by the tests and by :func:`morphosym.export._felupe.umat_material` (the UMAT as a felupe user
+material, its Jaumann tangent converted to ∂P/∂F by :func:`piola_tangent`).
 """
 
 from __future__ import annotations
@@ -168,41 +168,6 @@ class Umat:
         for a in range(6):
             T[_VI[a], _VJ[a]] = T[_VJ[a], _VI[a]] = stress[a]
         return T, np.array(ddsdde), state[:9].reshape(3, 3), scalars["sse"].value, pnewdt.value
-
-
-def spatial_tangent(ddsdde: np.ndarray) -> np.ndarray:
-    """C_ijkl (3×3×3×3) from DDSDDE (Voigt, engineering shear columns), symmetrised in (k, l)."""
-    C = np.zeros((3, 3, 3, 3))
-    for a in range(6):
-        for b in range(6):
-            for i, j in {(_VI[a], _VJ[a]), (_VJ[a], _VI[a])}:
-                for k, m in {(_VI[b], _VJ[b]), (_VJ[b], _VI[b])}:
-                    C[i, j, k, m] = ddsdde[a, b]
-    return C
-
-
-def first_piola_tangent(F: np.ndarray, T: np.ndarray, ddsdde: np.ndarray) -> np.ndarray:
-    """∂P/∂F (i J k L) from the Jaumann tangent, for a material whose τ depends on F only.
-
-    With J C the Jaumann tangent and τ = J T: dτ = J C : D + W τ − τ W for dF = L F, so with
-    P = τ F⁻ᵀ, dP = dτ F⁻ᵀ − τ F⁻ᵀ dFᵀ F⁻ᵀ.
-    """
-    J = np.linalg.det(F)
-    tau = J * T
-    Fi = np.linalg.inv(F)
-    C = spatial_tangent(ddsdde)
-    A = np.zeros((3, 3, 3, 3))
-    eye = np.eye(3)
-    for k in range(3):
-        for L_ in range(3):
-            dF = np.zeros((3, 3))
-            dF[k, L_] = 1.0
-            L = dF @ Fi
-            D, W = (L + L.T) / 2, (L - L.T) / 2
-            dtau = J * np.einsum("ijkl,kl->ij", C, D) + W @ tau - tau @ W
-            A[:, :, k, L_] = dtau @ Fi.T - tau @ Fi.T @ dF.T @ Fi.T
-    del eye
-    return A
 
 
 def uniaxial_point(
