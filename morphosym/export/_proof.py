@@ -101,7 +101,7 @@ def _skipped(target: str, name: str, note: str) -> Row:
     return Row(target, name, float("nan"), float("nan"), float("nan"), _tolerances()[name], 0, (), note)
 
 
-_TUBE = "not run: the tube needs a mixed (u, p, J̄) form, which a displacement UMAT/UFL module lacks"
+_TUBE = "not run: fe solves the tube in a mixed (u, p, J̄) form (Q1 locks); this is a displacement material"
 
 
 def umat_rows(folder: Path | None = None) -> list[Row]:
