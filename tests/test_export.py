@@ -332,3 +332,19 @@ def test_cli_bad_option_exits_2_naming_it(argv, named, capsys) -> None:
 
     assert main(argv) == 2
     assert named in capsys.readouterr().err
+
+
+def test_report_renders_every_row_with_its_verdict() -> None:
+    from morphosym.export._proof import Row
+    from morphosym.export._report import TITLE, latex_section, markdown_page
+
+    rows = [
+        Row("umat", "walls-neo-hookean", -1.0000001, -1.0, 1e-7, 1e-6, 4, (0.9, 1e-3, 1e-9)),
+        Row("basix", "homeostasis", 1.1, 1.0, 0.1, 1e-6, 0, ()),
+        Row("dolfinx-0.5", "tube-opening", float("nan"), float("nan"), float("nan"), 4e-3, 0, ()),
+    ]
+    page, section = markdown_page(rows), latex_section(rows)
+    assert page.startswith(f"# {TITLE}") and TITLE in section
+    for text in (page, section):
+        assert text.count("pass") == 1 and text.count("FAIL") == 1 and "not run" in text
+    assert r"\texttt{walls-neo-hookean}" in section and "9.0e-01, 1.0e-03, 1.0e-09" in page
