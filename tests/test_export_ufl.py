@@ -1,10 +1,9 @@
 """The generated UFL modules: basix.ufl compiled by ffcx, its kernels called directly on one element
-(against the registry's closed form (1.19)); the dolfinx 0.5 module solving the rod between walls."""
+(against the registry's closed form (1.19)). The dolfinx-0.5 module's drivers: tests/test_export_fe.py."""
 
 from __future__ import annotations
 
 import importlib.util
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -14,9 +13,6 @@ from morphosym import constitutive, rod
 from morphosym.export import ufl
 
 pytestmark = pytest.mark.xdist_group("export-fe")
-
-_DEBIAN_PYTHON = Path("/usr/bin/python3")
-
 
 def _load(source: str, folder: Path, name: str):
     path = folder / f"{name}.py"
@@ -119,34 +115,3 @@ def test_ufl_sources_are_deterministic_and_validated() -> None:
         ufl(W, "cauchy", api="dolfinx-0.9")
     with pytest.raises(ValueError, match="'law'"):
         ufl(W, "taber")
-
-
-def _debian_dolfinx() -> bool:
-    if not _DEBIAN_PYTHON.exists():
-        return False
-    probe = subprocess.run([str(_DEBIAN_PYTHON), "-c", "import dolfinx"], capture_output=True)
-    return probe.returncode == 0
-
-
-@pytest.mark.dolfinx
-@pytest.mark.skipif(
-    not _debian_dolfinx(), reason="needs Debian's python3-dolfinx (0.5) under /usr/bin/python3"
-)
-def test_dolfinx_05_module_solves_the_rod_between_walls(tmp_path) -> None:
-    """The generated module's driver on dolfinx 0.5: σ_xx against (1.19) at the walls benchmark's
-    tolerance, first order in 1/K as the felupe benchmark."""
-    path = tmp_path / "growth_ufl.py"
-    path.write_text(ufl(constitutive.neo_hookean(), "prescribed", api="dolfinx-0.5"))
-    g, mu = 1.5, 1.0
-    closed = rod.walls_stress(g - 1, "neo-hookean", mu)
-    errors = []
-    for bulk in (1e4, 1e6):
-        run = subprocess.run(
-            [str(_DEBIAN_PYTHON), str(path), str(g), str(mu), str(bulk * mu)],
-            capture_output=True, text=True, cwd=tmp_path, timeout=300, check=True,
-        )
-        stress, iterations = run.stdout.split()[-2:]
-        errors.append(abs(float(stress) / closed - 1))
-        assert int(iterations) <= 10
-    assert errors[1] < 1e-6  # TOLERANCES["walls-neo-hookean"]
-    assert 50 < errors[0] / errors[1] < 200  # first order in 1/K
