@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import shutil
 
+import numpy as np
 import pytest
 
 from morphosym import chapter, constitutive, rod
@@ -29,10 +30,11 @@ def folder(tmp_path_factory):
     return tmp_path_factory.getbasetemp().parent / "umat"
 
 
-def _quadratic(norms) -> bool:
-    """The last residuals of a Newton solve fall at least quadratically (r₂ ≤ 10 r₁²)."""
+def _quadratic(norms, floor: float = 1e-15 * BULK) -> bool:
+    """The last residuals of a Newton solve fall at least quadratically (r₂ ≤ 10 r₁²), or to the
+    rounding floor of the bulk term (felupe's relative residual, about 1e-15 K/µ)."""
     tail = [r for r in norms if r > 0][-3:]
-    return len(tail) >= 2 and tail[-1] <= 10 * tail[-2] ** 2
+    return len(tail) >= 2 and tail[-1] <= max(10 * tail[-2] ** 2, floor) and tail[-2] > floor
 
 
 def test_umat_in_felupe_between_walls_matches_1_19_quadratically(folder) -> None:
@@ -76,12 +78,30 @@ def test_umat_in_felupe_under_load_follows_1_50c_at_first_order(folder) -> None:
     assert abs((2 * values[1] - values[0]) / closed - 1) < TOLERANCES["load-control"]
 
 
+@pytest.mark.parametrize("opened", [False, True], ids=["intact", "opened"])
+def test_umat_tube_is_felupes_own_grown_ring(folder, opened) -> None:
+    """The UMAT's isochoric part (K = 0) in felupe's mixed form: the grown bilayer ring of ``fe.ring``
+    (felupe's own neo-Hookean there) to rounding, stresses and opening alike (T.3, T.7)."""
+    from morphosym.export._felupe import umat_ring
+    from morphosym.fe import TUBE, ring
+
+    library = compile_umat(umat(constitutive.neo_hookean(), "prescribed"), folder, "-O0")
+    solution, norms = umat_ring(Umat(library, (1.0, 0.0)), **TUBE, bulk=BULK, radial=4, opened=opened)
+    reference = ring(**TUBE, bulk=BULK, radial=4, opened=opened)
+    assert abs(solution.kappa - reference.kappa) < 1e-10
+    for name in ("hoop", "radial", "axial"):
+        values, expected = getattr(solution, name), getattr(reference, name)
+        assert np.abs(values - expected).max() < 1e-9 * np.abs(expected).max()
+    assert all(_quadratic(n) for n in norms), norms
+
+
 @pytest.mark.slow
 def test_the_proof_table_passes_where_it_runs() -> None:
     rows = proof()
     assert not [r for r in rows if r.verdict == "FAIL"], [r.cells() for r in rows if r.verdict == "FAIL"]
     assert {r.benchmark for r in rows if r.target == "umat" and r.verdict == "pass"} == {
-        "walls-neo-hookean", "walls-mooney-rivlin", "homeostasis", "load-control"
+        "walls-neo-hookean", "walls-mooney-rivlin", "homeostasis", "load-control", "tube-residual",
+        "tube-opening",
     }
 
 

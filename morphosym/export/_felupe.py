@@ -7,8 +7,9 @@ by :func:`~morphosym.export._harness.piola_tangent`. G is felupe's state variabl
 row-major, as STATEV): felupe keeps the converged values and hands them back at the next step, so
 the growth laws run inside the material, implicit in time, with felupe's global Newton on the
 UMAT's consistent tangent. Only homogeneous benchmarks are run: in felupe's displacement form a
-nearly incompressible body with growth that differs between points locks (the tube benchmarks use a
-mixed form that a UMAT does not provide).
+nearly incompressible body with growth that differs between points locks, so the tube runs the
+UMAT's isochoric part (PROPS K = 0) inside felupe's mixed (u, p, J̄) form, as ``fe.growth_mixed``
+does with felupe's neo-Hookean.
 """
 
 from __future__ import annotations
@@ -21,14 +22,14 @@ import numpy as np
 
 from ._harness import Umat, batch, piola_tangent
 
-__all__ = ["UmatRun", "umat_homeostasis", "umat_load_control", "umat_material", "umat_walls"]
+__all__ = ["UmatRun", "umat_homeostasis", "umat_load_control", "umat_material", "umat_ring", "umat_walls"]
 
 
 class UmatCutback(ValueError):
     """The UMAT asked for a smaller increment (PNEWDT < 1) somewhere."""
 
 
-def umat_material(material: Umat, dtime: float) -> Any:
+def umat_material(material: Umat, dtime: float, props: np.ndarray | None = None) -> Any:
     """A felupe material calling the UMAT, with G as its nine state variables (1.35, 1.50).
 
     Parameters
@@ -37,6 +38,9 @@ def umat_material(material: Umat, dtime: float) -> Any:
         The compiled UMAT with its PROPS.
     dtime : float
         DTIME of every call (0 for no growth in the call).
+    props : array, optional
+        PROPS at every quadrature point (NPROPS×q×c, broadcast), e.g. a modulus per layer; default
+        the material's.
 
     Returns
     -------
@@ -51,19 +55,20 @@ def umat_material(material: Umat, dtime: float) -> Any:
         key = (F.tobytes(), statevars.tobytes())
         if last.get("key") != key:
             G = statevars.reshape(3, 3, *F.shape[2:])
-            T, ddsdde, G_new, pnewdt = batch(material, F, G, dtime)
+            T, ddsdde, G_new, pnewdt = batch(material, F, G, dtime, props)
             if np.any(pnewdt < 1):
                 raise UmatCutback("the UMAT asked for a smaller increment (PNEWDT < 1)")
             P, A = piola_tangent(F, T, ddsdde)
             last.update(key=key, P=P, A=A, state=G_new.reshape(9, *F.shape[2:]))
         return last["P"], last["A"], last["state"]
 
+    # copies: felupe's mixed form adds its pressure terms to the returned arrays in place
     def stress(x: list[Any], **_: Any) -> list[Any]:
         P, _, state = evaluate(x[0], x[-1])
-        return [P, state]
+        return [P.copy(), state.copy()]
 
     def elasticity(x: list[Any], **_: Any) -> list[Any]:
-        return [evaluate(x[0], x[-1])[1]]
+        return [evaluate(x[0], x[-1])[1].copy()]
 
     return fem.Material(stress, elasticity, nstatevars=9)
 
@@ -169,3 +174,107 @@ def umat_load_control(
         norms.append(tuple(_solve(fem, field, solid, bounds, ratio, [pressure])))
     length = LENGTH + float(np.mean(field[0].values[tip, 0]))
     return UmatRun(length / start, tuple(norms))
+
+
+def umat_ring(
+    material: Umat,
+    A: float,
+    H: float,
+    B: float,
+    inner: Sequence[float],
+    outer: Sequence[float],
+    mu_inner: float,
+    mu_outer: float,
+    bulk: float,
+    radial: int = 8,
+    opened: bool = False,
+    increments: int = 4,
+) -> Any:
+    """The grown bilayer ring of ``fe.ring`` (T.2, T.3, T.7) with the UMAT as its isochoric part.
+
+    The UMAT of W = µ/2 (I1 − 3) with PROPS = (µ of the point's layer, 0): K = 0 leaves its
+    isochoric part, W(Ī1, Ī2) at A = F G⁻¹, G in STATEV (rotated into the polar frame at every
+    point); felupe's mixed (u, p, J̄) form adds J_G K/2 (J̄/J_G − 1)², as ``fe.growth_mixed`` does
+    (a Q1 displacement form would lock). Plane strain, in units of the larger modulus.
+
+    Returns
+    -------
+    (morphosym.fe.RingSolution, tuple)
+        The solution, and the residual norms of each increment's Newton iterations.
+    """
+    import math
+
+    from ..fe._engine import felupe
+    from ..fe._tube import RingSolution, _bounds, _direction, _mesh
+
+    fem = felupe()
+    span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
+    mesh = _mesh(fem, A, H, B, radial, angular, span)
+    region = fem.RegionQuad(mesh)
+    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
+    R = np.hypot(X[0], X[1])
+    c, s = X[0] / R, X[1] / R
+    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
+    in_inner = np.broadcast_to(centre < H, R.shape)
+    scale = max(mu_inner, mu_outer)
+    props = np.zeros((2, *R.shape))
+    props[0] = np.where(in_inner, mu_inner / scale, mu_outer / scale)
+    ratio = bulk / scale
+
+    def growth(fraction: float) -> np.ndarray:
+        def part(i: int) -> np.ndarray:
+            return np.where(in_inner, 1 + fraction * (inner[i] - 1), 1 + fraction * (outer[i] - 1))
+
+        g_r, g_t, g_z = part(0), part(1), part(2)
+        G = np.zeros((3, 3, *R.shape))
+        G[0, 0] = g_r * c * c + g_t * s * s
+        G[1, 1] = g_r * s * s + g_t * c * c
+        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
+        G[2, 2] = g_z
+        return G
+
+    field = fem.FieldsMixed(region, n=3, planestrain=True)
+    bounds = _bounds(fem, field, mesh.points, A, opened)
+    isochoric = umat_material(material, 0.0, props)
+    norms: list[tuple[float, ...]] = []
+    solid = None
+    for fraction in np.linspace(0.0, 1.0, increments + 1)[1:]:
+        G = growth(fraction)
+        cellwise = np.linalg.det(np.moveaxis(G, (0, 1), (-2, -1))).mean(axis=0, keepdims=True)
+        mixed = fem.NearlyIncompressible(
+            isochoric,
+            ratio,
+            dUdJ=lambda J, K, w=cellwise: K * (J / w - 1),
+            d2UdJdJ=lambda J, K, w=cellwise: K / w,
+        )
+        if solid is None:
+            solid = fem.SolidBody(mixed, field)
+        else:
+            solid.umat = mixed
+        solid.results.statevars = G.reshape(9, *R.shape).copy()
+        norms.append(tuple(_solve(fem, field, solid, bounds, ratio)))
+    assert solid is not None
+    sigma = scale * solid.evaluate.cauchy_stress(field)
+    x = X + field[0].interpolate()[:2]
+    r = np.hypot(x[0], x[1])
+    cc, ss = x[0] / r, x[1] / r
+    hoop = ss * ss * sigma[0, 0] + cc * cc * sigma[1, 1] - 2 * ss * cc * sigma[0, 1]
+    radial_stress = cc * cc * sigma[0, 0] + ss * ss * sigma[1, 1] + 2 * ss * cc * sigma[0, 1]
+    points = mesh.points
+    current = points + field[0].values[:, :2]
+    inner_face = np.isclose(np.hypot(points[:, 0], points[:, 1]), A)
+    turn, straightness = _direction(points, current, math.pi / 2)
+    radii = np.unique(np.round(np.hypot(points[:, 0], points[:, 1]), 12))
+    h = max(float(np.max(np.diff(radii))), B * span / angular)
+    solution = RingSolution(
+        a=float(np.mean(np.hypot(current[inner_face, 0], current[inner_face, 1]))),
+        radius=r.mean(axis=0),
+        hoop=hoop.mean(axis=0),
+        radial=radial_stress.mean(axis=0),
+        axial=sigma[2, 2].mean(axis=0),
+        row=np.repeat(np.arange(radial), angular),
+        kappa=turn / (math.pi / 2),
+        straightness=straightness,
+        size=float(h),
+    )
+    return solution, tuple(norms)

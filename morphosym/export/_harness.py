@@ -28,12 +28,12 @@ class CompilerMissing(RuntimeError):
 
 
 #: appended to the UMAT when it is compiled here (not part of the generated source): the UMAT at many
-#: points in one call, for the felupe material; all the other UMAT arguments are dummies
+#: points in one call (PROPS per point), for the felupe material; the other UMAT arguments are dummies
 BATCH = """
 subroutine MSG_BATCH(N, F, STATEV, PROPS, NPROPS, DTIME, STRESS, DDSDDE, PNEWDT)
   implicit none
   integer :: N, NPROPS
-  real(8) :: F(3, 3, N), STATEV(9, N), PROPS(NPROPS), DTIME, STRESS(6, N), DDSDDE(6, 6, N), PNEWDT(N)
+  real(8) :: F(3, 3, N), STATEV(9, N), PROPS(NPROPS, N), DTIME, STRESS(6, N), DDSDDE(6, 6, N), PNEWDT(N)
   real(8) :: SSE, SPD, SCD, RPL, DDSDDT(6), DRPLDE(6), DRPLDT, STRAN(6), DSTRAN(6), TIME(2), TEMP
   real(8) :: DTEMP, PREDEF(1), DPRED(1), COORDS(3), DROT(3, 3), CELENT, DFGRD0(3, 3)
   character(len=80) :: CMNAME
@@ -47,7 +47,7 @@ subroutine MSG_BATCH(N, F, STATEV, PROPS, NPROPS, DTIME, STRESS, DDSDDE, PNEWDT)
   do P = 1, N
     PNEWDT(P) = 1.0d0
     call UMAT(STRESS(:, P), STATEV(:, P), DDSDDE(:, :, P), SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPLDT, &
-        STRAN, DSTRAN, TIME, DTIME, TEMP, DTEMP, PREDEF, DPRED, CMNAME, 3, 3, 6, 9, PROPS, NPROPS, &
+        STRAN, DSTRAN, TIME, DTIME, TEMP, DTEMP, PREDEF, DPRED, CMNAME, 3, 3, 6, 9, PROPS(:, P), NPROPS, &
         COORDS, DROT, PNEWDT(P), CELENT, DFGRD0, F(:, :, P), P, 1, 1, 1, 1, 1)
   end do
 end subroutine MSG_BATCH
@@ -231,9 +231,10 @@ def uniaxial_point(
 
 
 def batch(
-    material: Umat, F: np.ndarray, G: np.ndarray, dtime: float
+    material: Umat, F: np.ndarray, G: np.ndarray, dtime: float, props: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The UMAT at every point of F, G (3×3×… each) in one Fortran loop.
+    """The UMAT at every point of F, G (3×3×… each) in one Fortran loop, with the material's PROPS
+    or ``props`` per point (NPROPS×…, broadcast).
 
     Returns
     -------
@@ -250,6 +251,10 @@ def batch(
     ddsdde = np.zeros((n, 6, 6))
     pnewdt = np.ones(n)
     dt = ctypes.c_double(dtime)
+    values = material.props.reshape(-1, *([1] * len(shape))) if props is None else np.asarray(props, float)
+    count = values.shape[0]
+    spread = np.broadcast_to(values, (count, *shape)).reshape(count, n)
+    per_point = np.ascontiguousarray(spread.T)  # Fortran's PROPS(NPROPS, N)
 
     def p(array: np.ndarray) -> Any:
         return array.ctypes.data_as(_D)
@@ -257,8 +262,8 @@ def batch(
     function = material._lib.msg_batch_
     function.restype = None
     function(
-        ctypes.byref(ctypes.c_int(n)), p(f), p(state), p(material.props),
-        ctypes.byref(ctypes.c_int(len(material.props))), ctypes.byref(dt), p(stress), p(ddsdde), p(pnewdt),
+        ctypes.byref(ctypes.c_int(n)), p(f), p(state), p(per_point),
+        ctypes.byref(ctypes.c_int(count)), ctypes.byref(dt), p(stress), p(ddsdde), p(pnewdt),
     )
     T = np.empty((3, 3, n))
     for a in range(6):

@@ -101,7 +101,7 @@ def _skipped(target: str, name: str, note: str) -> Row:
     return Row(target, name, float("nan"), float("nan"), float("nan"), _tolerances()[name], 0, (), note)
 
 
-_TUBE = "not run: fe solves the tube in a mixed (u, p, J̄) form (Q1 locks); this is a displacement material"
+_TUBE = "not run: the tube needs a mixed (u, p, J̄) form (Q1 locks); the module's drivers have none"
 
 
 def umat_rows(folder: Path | None = None) -> list[Row]:
@@ -135,7 +135,34 @@ def umat_rows(folder: Path | None = None) -> list[Row]:
     order = math.log2(errors[0] / errors[1])
     rows.append(_row("umat", "load-control", extrapolated, closed["load-control"], fine.iterations,
                      fine.norms[1], f"Richardson of {LOAD['steps']} BE steps (order {order:.2f})"))
-    rows += [_skipped("umat", name, _TUBE) for name in ("tube-residual", "tube-opening")]
+    rows += _tube_rows(folder)
+    return rows
+
+
+#: cells across the wall of the tube runs: the finest of ``morphosym fe``'s mesh study
+RADIAL = 16
+
+
+def _tube_rows(folder: Path | None) -> list[Row]:
+    """The tube benchmarks with the UMAT's isochoric part in felupe's mixed form (T.3, T.7)."""
+    from .. import tube
+    from ..constitutive import neo_hookean
+    from ..fe import TUBE
+    from . import umat
+    from ._felupe import umat_ring
+    from ._harness import Umat, compile_umat
+
+    material = Umat(compile_umat(umat(neo_hookean(), "prescribed"), folder), (1.0, 0.0))
+    closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
+    solution, norms = umat_ring(material, **TUBE, bulk=BULK, radial=RADIAL)  # type: ignore[arg-type]
+    row = solution.row == 0
+    radius = float(np.mean(solution.radius[row]))
+    note = f"isochoric UMAT (K = 0) in felupe's mixed form, {RADIAL} cells across"
+    rows = [_row("umat", "tube-residual", float(np.mean(solution.hoop[row])), float(closed.stress(radius)[1]),
+                 max(len(n) for n in norms), norms[-1], note)]
+    solution, norms = umat_ring(material, **TUBE, bulk=BULK, radial=RADIAL, opened=True)  # type: ignore[arg-type]
+    rows.append(_row("umat", "tube-opening", 2 * math.pi * (1 - solution.kappa), closed.opening_angle(),
+                     max(len(n) for n in norms), norms[-1], "half ring cut at Θ = π"))
     return rows
 
 
