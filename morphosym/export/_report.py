@@ -40,8 +40,8 @@ PARAGRAPHS = (
 
 _NOTE = (
     "$K = 10^6\\mu$. Load control is the Richardson extrapolation of 32 and 64 backward-Euler steps "
-    "(first order, observed). The tube benchmarks are not run: the FE benchmarks solve the tube in a "
-    "mixed form, and the generated materials are displacement materials."
+    "(first order, observed). The tube runs the UMAT's isochoric part inside felupe's mixed "
+    "(u, p, J̄) form; the UFL modules' drivers have no mixed form yet, and do not run the tube."
 )
 
 
