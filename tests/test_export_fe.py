@@ -103,6 +103,8 @@ def test_the_proof_table_passes_where_it_runs() -> None:
         "walls-neo-hookean", "walls-mooney-rivlin", "homeostasis", "load-control", "tube-residual",
         "tube-opening",
     }
+    if dolfinx_available():
+        assert all(r.verdict == "pass" for r in rows if r.target == "dolfinx-0.5")
 
 
 # ----------------------------------------------------------------------------------------- dolfinx
@@ -146,3 +148,27 @@ def test_dolfinx_05_growth_matches_1_50a_and_1_50c(tmp_path) -> None:
     library = compile_umat(umat(constitutive.neo_hookean(), "cauchy"))
     material = Umat(library, (1.0, BULK, 1.0, 0.2, 1.0, 0.0, 0.0))
     assert abs(umat_load_control(material, 0.5, 1.0, 32, BULK).value / values[1] - 1) < 1e-8
+
+
+@pytest.mark.dolfinx
+@_DOLFINX
+@pytest.mark.parametrize("opened", [False, True], ids=["intact", "opened"])
+def test_dolfinx_05_tube_matches_t3_and_t7(tmp_path, opened) -> None:
+    """The module's ``ring`` driver ((u, p) form, p per cell) on the fe benchmark's tube, 16 cells
+    across the wall: T.3's hoop stress and T.7's opening angle at the benchmarks' tolerances."""
+    import math
+
+    from morphosym import tube
+    from morphosym.export._proof import ring_arguments
+    from morphosym.fe import TUBE
+
+    source = ufl(constitutive.neo_hookean(), "prescribed", api="dolfinx-0.5")
+    hoop, radius, kappa, iterations = run_dolfinx(source, "ring", ring_arguments(16, opened), tmp_path)
+    closed = tube.bilayer(**TUBE)
+    if opened:
+        assert abs(2 * math.pi * (1 - kappa) / closed.opening_angle() - 1) < TOLERANCES["tube-opening"]
+    else:
+        scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
+        assert abs(scale * hoop / float(closed.stress(radius)[1]) - 1) < TOLERANCES["tube-residual"]
+        assert kappa == pytest.approx(1.0, abs=1e-9)
+    assert iterations <= 10

@@ -101,7 +101,6 @@ def _skipped(target: str, name: str, note: str) -> Row:
     return Row(target, name, float("nan"), float("nan"), float("nan"), _tolerances()[name], 0, (), note)
 
 
-_TUBE = "not run: the tube needs a mixed (u, p, J̄) form (Q1 locks); the module's drivers have none"
 
 
 def umat_rows(folder: Path | None = None) -> list[Row]:
@@ -213,7 +212,40 @@ def dolfinx_rows(folder: Path | None = None) -> list[Row]:
         values.append(value)
     rows.append(_row("dolfinx-0.5", "load-control", 2 * values[1] - values[0], closed["load-control"], its,
                      note=f"Richardson of {LOAD['steps']} BE steps"))
-    rows += [_skipped("dolfinx-0.5", name, _TUBE) for name in ("tube-residual", "tube-opening")]
+    rows += _dolfinx_tube_rows(where)
+    return rows
+
+
+def ring_arguments(radial: int, opened: bool) -> dict:
+    """The dolfinx-0.5 module's ``ring`` driver on ``fe.TUBE``, in units of the larger modulus."""
+    from ..fe import TUBE
+
+    scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
+    bulk = BULK / scale
+    return {
+        "A": TUBE["A"], "H": TUBE["H"], "B": TUBE["B"], "inner": list(TUBE["inner"]),
+        "outer": list(TUBE["outer"]), "constants_inner": [TUBE["mu_inner"] / scale, bulk],
+        "constants_outer": [TUBE["mu_outer"] / scale, bulk], "radial": radial, "opened": opened,
+    }
+
+
+def _dolfinx_tube_rows(where: Path) -> list[Row]:
+    """The tube on dolfinx 0.5: the module's ``ring`` driver, u and a pressure per cell (T.3, T.7)."""
+    from .. import tube
+    from ..constitutive import neo_hookean
+    from ..fe import TUBE
+    from . import ufl
+
+    source = ufl(neo_hookean(), "prescribed", api="dolfinx-0.5")
+    closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
+    scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
+    hoop, radius, _, its = run_dolfinx(source, "ring", ring_arguments(RADIAL, False), where)
+    note = f"(u, p) form, p per cell, {RADIAL} cells across"
+    reference = float(closed.stress(radius)[1])
+    rows = [_row("dolfinx-0.5", "tube-residual", scale * hoop, reference, its, note=note)]
+    _, _, kappa, its = run_dolfinx(source, "ring", ring_arguments(RADIAL, True), where)
+    rows.append(_row("dolfinx-0.5", "tube-opening", 2 * math.pi * (1 - kappa), closed.opening_angle(), its,
+                     note="half ring cut at Θ = π"))
     return rows
 
 

@@ -274,6 +274,17 @@ def _newton(R, u, bcs, du):
     solver = dolfinx.nls.petsc.NewtonSolver(MPI.COMM_WORLD, problem)
     solver.convergence_criterion = "incremental"
     solver.rtol, solver.atol, solver.max_it = 1e-11, 1e-14, 30
+    # a direct solver: PETSc's default (GMRES with ILU) breaks down on the mixed forms' saddle points
+    from petsc4py import PETSc
+
+    ksp = solver.krylov_solver
+    options = PETSc.Options()
+    prefix = ksp.getOptionsPrefix()
+    options[f"{prefix}ksp_type"] = "preonly"
+    options[f"{prefix}pc_type"] = "lu"
+    options[f"{prefix}pc_factor_mat_solver_type"] = "mumps"
+    options[f"{prefix}mat_mumps_icntl_14"] = 400  # MUMPS' workspace, +400 %: the indefinite mixed forms pivot
+    ksp.setFromOptions()
     iterations, _ = solver.solve(u)
     return int(iterations)
 
@@ -389,11 +400,145 @@ def solve_load_control(load, constants, time, steps, n=1, quadrature_degree=2):
     return length() / start, most
 
 
+def _ring_mesh(A, H, B, radial, angular, span):
+    """The ring's cross-section in polar coordinates (quadrilaterals, the interface on cell edges),
+    as morphosym's fe benchmarks mesh it."""
+    import numpy as np
+    from mpi4py import MPI
+    import dolfinx.mesh
+
+    inner = min(max(1, round(radial * (H - A) / (B - A))), radial - 1)
+    radii = np.concatenate([np.linspace(A, H, inner + 1), np.linspace(H, B, radial - inner + 1)[1:]])
+    angles = np.linspace(0.0, span, angular + 1)
+    R, T = np.meshgrid(radii, angles, indexing="ij")
+    points = np.column_stack([(R * np.cos(T)).ravel(), (R * np.sin(T)).ravel()])
+    index = np.arange(R.size).reshape(R.shape)
+    # dolfinx's quadrilateral: the vertices in tensor-product order
+    cells = np.column_stack(
+        [index[:-1, :-1].ravel(), index[1:, :-1].ravel(), index[:-1, 1:].ravel(), index[1:, 1:].ravel()]
+    )
+    domain = ufl.Mesh(ufl.VectorElement("Lagrange", "quadrilateral", 1))
+    return dolfinx.mesh.create_mesh(MPI.COMM_WORLD, cells.astype(np.int64), points, domain)
+
+
+def solve_ring(A, H, B, inner, outer, constants_inner, constants_outer, radial=8, opened=False,
+               increments=4, quadrature_degree=2):
+    """The grown bilayer tube in plane strain (T.3, T.7): the intact quarter ring (symmetry on its
+    straight edges) or the half ring cut at Theta = pi; G = g_r e_R e_R + g_t e_T e_T + g_z e_z e_z
+    per layer (inner and outer: three stretches each). The mixed (u, p, Jbar) form of morphosym's fe
+    benchmarks (Q1 displacements alone lock), p constant per cell and Jbar eliminated: the energy
+    J_G Psi_iso(A) + p (det F - J_G) - J_G p^2 / (2 K), Psi_iso the module's psi with its bulk
+    constant 0, the residual and the Jacobian by UFL's derivatives. The constants of each layer
+    in the module's order (the bulk modulus K in its place). Returns the inner row of cells' mean
+    hoop stress and mean current radius, the turn kappa of the material line Theta = pi/2 and the
+    most Newton iterations of an increment."""
+    import math
+
+    import numpy as np
+    import dolfinx.fem
+    import dolfinx.mesh
+
+    span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
+    mesh = _ring_mesh(A, H, B, radial, angular, span)
+    cell = mesh.ufl_cell()
+    mixed = ufl.MixedElement([ufl.VectorElement("Lagrange", cell, 1), ufl.FiniteElement("DG", cell, 0)])
+    W = dolfinx.fem.FunctionSpace(mesh, mixed)
+    w = dolfinx.fem.Function(W)
+    u, p = ufl.split(w)
+    D0 = dolfinx.fem.FunctionSpace(mesh, ("DG", 0))
+
+    def per_layer(a, b):
+        f = dolfinx.fem.Function(D0)
+        f.interpolate(lambda x: np.where(np.hypot(x[0], x[1]) < H, float(a), float(b)))
+        return f
+
+    count = len(CONSTANTS)
+    c = [per_layer(a, b) for a, b in zip(constants_inner, constants_outer)]
+    bulk = c[count]
+    c[count] = 0.0  # psi's own volumetric term off: the mixed form's takes its place
+    fraction = dolfinx.fem.Constant(mesh, 0.0)
+    stretches = [per_layer(inner[i], outer[i]) for i in range(3)]
+    g_r, g_t, g_z = (1 + fraction * (s - 1) for s in stretches)
+    X = ufl.SpatialCoordinate(mesh)
+    e_r = X / ufl.sqrt(ufl.dot(X, X))
+    cs, sn = e_r[0], e_r[1]
+    G = ufl.as_matrix([[g_r * cs * cs + g_t * sn * sn, (g_r - g_t) * cs * sn, 0],
+                       [(g_r - g_t) * cs * sn, g_r * sn * sn + g_t * cs * cs, 0], [0, 0, g_z]])
+    F2 = ufl.Identity(2) + ufl.grad(u)
+    F = ufl.as_matrix([[F2[0, 0], F2[0, 1], 0], [F2[1, 0], F2[1, 1], 0], [0, 0, 1]])
+    J_G = ufl.det(G)
+    # Jbar eliminated (its equation K (Jbar/J_G - 1) = p holds in each cell): a pressure block of
+    # -J_G/K, which sparse LU factorizes (the zero block of the three-field form it does not)
+    energy = J_G * psi(F * ufl.inv(G), c) + p * (ufl.det(F) - J_G) - J_G * p**2 / (2 * bulk)
+    dx = ufl.Measure("dx", domain=mesh, metadata={"quadrature_degree": quadrature_degree})
+    R = ufl.derivative(energy * dx, w, ufl.TestFunction(W))
+    dw = ufl.TrialFunction(W)
+    fdim = 1
+    bcs = []
+    axis_facets = dolfinx.mesh.locate_entities_boundary(
+        mesh, fdim, lambda x: np.isclose(x[1], 0.0) & (x[0] > 0)
+    )
+    sub = W.sub(0).sub(1)
+    bcs.append(dolfinx.fem.dirichletbc(0.0, dolfinx.fem.locate_dofs_topological(sub, fdim, axis_facets), sub))
+    sub = W.sub(0).sub(0)
+    if opened:  # the cut is free: pin the axial translation at (A, 0)
+        dofs = dolfinx.fem.locate_dofs_geometrical(
+            (sub, W.sub(0).sub(0).collapse()[0]), lambda x: np.isclose(x[0], A) & np.isclose(x[1], 0.0)
+        )
+        bcs.append(dolfinx.fem.dirichletbc(0.0, dofs[0], sub))
+    else:
+        edge = dolfinx.mesh.locate_entities_boundary(mesh, fdim, lambda x: np.isclose(x[0], 0.0))
+        bcs.append(dolfinx.fem.dirichletbc(0.0, dolfinx.fem.locate_dofs_topological(sub, fdim, edge), sub))
+    while True:  # growth in increments, twice as many where Newton fails (to 64), as fe.ring
+        w.x.array[:] = 0.0
+        most = 0
+        try:
+            for step in np.linspace(0.0, 1.0, increments + 1)[1:]:
+                fraction.value = step
+                most = max(most, _newton(R, w, bcs, dw))
+            break
+        except RuntimeError:
+            if increments >= 64:
+                raise
+            increments *= 2
+    # the hoop stress and the current radius per cell (their cell averages, by DG0 projection)
+    Av = ufl.variable(F)
+    density = J_G * psi(Av * ufl.inv(G), c) + p * ufl.det(Av)
+    P = ufl.diff(density, Av)
+    sigma = P * F.T / ufl.det(F)
+    x = X + u
+    er = x / ufl.sqrt(ufl.dot(x, x))
+    et = ufl.as_vector([-er[1], er[0]])
+    hoop = sum(et[i] * sigma[i, j] * et[j] for i in range(2) for j in range(2))
+    radius = ufl.sqrt(ufl.dot(x, x))
+    q = ufl.TestFunction(D0)
+    areas = dolfinx.fem.assemble_vector(dolfinx.fem.form(q * dx)).array
+    hoops = dolfinx.fem.assemble_vector(dolfinx.fem.form(hoop * q * dx)).array / areas
+    radii = dolfinx.fem.assemble_vector(dolfinx.fem.form(radius * q * dx)).array / areas
+    reference = dolfinx.fem.assemble_vector(dolfinx.fem.form(ufl.sqrt(ufl.dot(X, X)) * q * dx)).array / areas
+    inner_row = np.isclose(reference, reference.min(), rtol=1e-9)  # the row of cells at the inner face
+    # kappa: the turn of the material line Theta = pi/2 (its nodes' current positions)
+    V0, to_mixed = W.sub(0).collapse()
+    coordinates = V0.tabulate_dof_coordinates()[:, :2]
+    values = w.x.array[to_mixed].reshape(-1, 2)
+    nodes = coordinates
+    line = np.isclose(np.arctan2(nodes[:, 1], nodes[:, 0]), math.pi / 2, atol=1e-9)
+    order = np.argsort(np.hypot(nodes[line, 0], nodes[line, 1]))
+    current = (nodes[line] + values[line])[order]
+    _, _, vectors = np.linalg.svd(current - current.mean(axis=0))
+    direction = vectors[0] if np.dot(vectors[0], current[-1] - current[0]) > 0 else -vectors[0]
+    kappa = math.atan2(direction[1], direction[0]) / (math.pi / 2)
+    return float(np.mean(hoops[inner_row])), float(np.mean(radii[inner_row])), kappa, most
+
+
 if __name__ == "__main__":
     import json
     import sys
 
     # python3 growth_ufl.py BENCHMARK JSON-ARGUMENTS, e.g. walls '{"g": 1.5, "constants": [1, 1e6]}'
-    drivers = {"walls": solve_walls, "homeostasis": solve_homeostasis, "load-control": solve_load_control}
+    drivers = {
+        "walls": solve_walls, "homeostasis": solve_homeostasis, "load-control": solve_load_control,
+        "ring": solve_ring,
+    }
     print(json.dumps(drivers[sys.argv[1]](**json.loads(sys.argv[2]))))
 '''
