@@ -41,7 +41,7 @@ PARAGRAPHS = (
 _NOTE = (
     "$K = 10^6\\mu$. Load control is the Richardson extrapolation of 32 and 64 backward-Euler steps "
     "(first order, observed). The tube runs the UMAT's isochoric part inside felupe's mixed "
-    "(u, p, J̄) form; the UFL modules' drivers have no mixed form yet, and do not run the tube."
+    "(u, p, J̄) form, and the dolfinx-0.5 module's driver in a (u, p) form with a pressure per cell."
 )
 
 
