@@ -231,6 +231,21 @@ def test_growth_update_follows_1_50c_at_first_order(libraries) -> None:
     assert abs((2 * finals[1] - finals[0]) / closed - 1) < 1e-4
 
 
+def test_eshelby_update_follows_1_51e_at_first_order(libraries) -> None:
+    """The Eshelby law under load (K = k e1⊗e1): backward Euler's g(t) → g₀ e^{k_E (e(α) − e*) t} of
+    (1.51e), α fixed by the load (from (1.2b)); E = Ψ 1 − C S is W − T11 on the uniaxial path."""
+    from morphosym.rod import neo_hookean_stretch
+
+    mu, k, target, load, g0, end = 1.0, -0.6, -0.1, 0.5, 1.2, 1.5
+    material = Umat(libraries("neo-hookean", "eshelby"), (mu, 1e6 * mu, k, target, 1.0, 0.0, 0.0))
+    alpha = neo_hookean_stretch(load, mu)
+    closed = float(chapter["1.51e"].twin(gamma_0=g0, k_E=k, mu=mu, alpha=alpha, e_star=target, t=end))
+    finals = [uniaxial_point(material, "load", load, dtime=end / n, steps=n, g0=g0)[0][-1] for n in (50, 100)]
+    errors = [abs(x / closed - 1) for x in finals]
+    assert 1.9 < errors[0] / errors[1] < 2.1
+    assert abs((2 * finals[1] - finals[0]) / closed - 1) < 1e-4
+
+
 def test_the_growth_laws_move_g_and_a_zero_time_step_does_not(libraries) -> None:
     F, G = _draw(np.random.default_rng(3))
     for law in ("cauchy", "eshelby"):
