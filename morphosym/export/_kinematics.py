@@ -13,7 +13,6 @@ that the UMAT's template pushes forward).
 from __future__ import annotations
 
 import inspect
-import math
 from dataclasses import dataclass
 from functools import cache
 
@@ -114,9 +113,3 @@ def derivatives(W: sp.Expr) -> Derivatives:
     )
     return Derivatives(value, stress, tangent)
 
-
-def is_finite_number(value: object) -> bool:
-    try:
-        return math.isfinite(float(value))  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        return False
