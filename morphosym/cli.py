@@ -532,7 +532,8 @@ def cmd_build(args: argparse.Namespace) -> int:
 
 def cmd_export(args: argparse.Namespace) -> int:
     """``morphosym export umat|ufl``: growth material code generated from W (1.48, 1.50, 1.51)."""
-    from . import constitutive, export
+    from . import export
+    from .theory import constitutive
 
     if args.energy in constitutive.ENERGIES:
         W = constitutive.ENERGIES[args.energy]()

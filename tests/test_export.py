@@ -351,7 +351,7 @@ def test_cli_bad_option_exits_2_naming_it(argv, named, capsys) -> None:
 
 def test_report_renders_every_row_with_its_verdict() -> None:
     from morphosym.export._proof import Row
-    from morphosym.export._report import TITLE, latex_section, markdown_page
+    from morphosym.faces.export_report import TITLE, latex_section, markdown_page
 
     rows = [
         Row("umat", "walls-neo-hookean", -1.0000001, -1.0, 1e-7, 1e-6, 4, (0.9, 1e-3, 1e-9)),

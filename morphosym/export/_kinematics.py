@@ -18,8 +18,8 @@ from functools import cache
 
 import sympy as sp
 
-from ..constitutive import ENERGIES, _energy
 from ..symbols import I1, I2
+from ..theory.constitutive import ENERGIES, _energy
 
 #: the growth models, as the CLI and the generators name them
 LAWS = ("prescribed", "cauchy", "eshelby")

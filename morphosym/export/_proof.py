@@ -70,8 +70,9 @@ HEADER = ("target", "benchmark", "value", "closed form", "rel. error", "toleranc
 
 
 def _closed() -> dict[str, float]:
-    from .. import chapter, rod
-    from ..constitutive import mooney_rivlin
+    from .. import rod
+    from .._derivation import chapter
+    from ..theory.constitutive import mooney_rivlin
 
     return {
         "walls-neo-hookean": float(chapter["1.19"].twin(t=0.5, mu=1.0)),
@@ -105,10 +106,10 @@ def _skipped(target: str, name: str, note: str) -> Row:
 
 def umat_rows(folder: Path | None = None) -> list[Row]:
     """The UMAT as a felupe user material on the rod benchmarks (growth inside the UMAT)."""
-    from ..constitutive import mooney_rivlin, neo_hookean
-    from . import umat
+    from ..theory.constitutive import mooney_rivlin, neo_hookean
     from ._felupe import umat_homeostasis, umat_load_control, umat_walls
     from ._harness import Umat, compile_umat
+    from ._umat import umat
 
     if shutil.which("gfortran") is None:
         return [_skipped("umat", name, "not run: gfortran missing") for name in BENCHMARKS]
@@ -145,11 +146,11 @@ RADIAL = 16
 def _tube_rows(folder: Path | None) -> list[Row]:
     """The tube benchmarks with the UMAT's isochoric part in felupe's mixed form (T.3, T.7)."""
     from .. import tube
-    from ..constitutive import neo_hookean
     from ..fe import TUBE
-    from . import umat
+    from ..theory.constitutive import neo_hookean
     from ._felupe import umat_ring
     from ._harness import Umat, compile_umat
+    from ._umat import umat
 
     material = Umat(compile_umat(umat(neo_hookean(), "prescribed"), folder), (1.0, 0.0))
     closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
@@ -183,8 +184,8 @@ def run_dolfinx(source: str, driver: str, arguments: dict, folder: Path) -> list
 
 def dolfinx_rows(folder: Path | None = None) -> list[Row]:
     """The dolfinx-0.5 module's drivers on the rod benchmarks."""
-    from ..constitutive import mooney_rivlin, neo_hookean
-    from . import ufl
+    from ..theory.constitutive import mooney_rivlin, neo_hookean
+    from ._ufl import ufl
 
     if not dolfinx_available():
         return [_skipped("dolfinx-0.5", name, "not run: python3-dolfinx missing") for name in BENCHMARKS]
@@ -232,9 +233,9 @@ def ring_arguments(radial: int, opened: bool) -> dict:
 def _dolfinx_tube_rows(where: Path) -> list[Row]:
     """The tube on dolfinx 0.5: the module's ``ring`` driver, u and a pressure per cell (T.3, T.7)."""
     from .. import tube
-    from ..constitutive import neo_hookean
     from ..fe import TUBE
-    from . import ufl
+    from ..theory.constitutive import neo_hookean
+    from ._ufl import ufl
 
     source = ufl(neo_hookean(), "prescribed", api="dolfinx-0.5")
     closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
@@ -251,8 +252,8 @@ def _dolfinx_tube_rows(where: Path) -> list[Row]:
 
 def basix_rows(folder: Path | None = None) -> list[Row]:
     """The basix.ufl module compiled by ffcx: the residual kernel on one element against (1.19)."""
-    from ..constitutive import neo_hookean
-    from . import ufl
+    from ..theory.constitutive import neo_hookean
+    from ._ufl import ufl
 
     try:
         import cffi

@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from ..fe._report import _texttt, latex, markdown
-from ._proof import Row
+from ..export._proof import Row
+from .fe_report import _texttt, latex, markdown
 
 __all__ = ["PARAGRAPHS", "TITLE", "latex_section", "markdown_page"]
 
