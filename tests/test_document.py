@@ -39,6 +39,19 @@ def test_every_result_is_in_the_document(built) -> None:
     assert "%%" not in tex.replace("\\%", "")  # every marker of the template is filled
 
 
+def test_the_generated_codes_section_has_a_row_per_target_and_benchmark(built) -> None:
+    """Taking the laws to your FE code (issue 23): the proof table, every generated target on every
+    benchmark, each with a verdict (a target whose tools are missing says 'not run')."""
+    from morphosym.export._proof import recorded
+
+    tex = (built.out / "derivations.tex").read_text()
+    assert "Taking the laws to your FE code" in tex
+    rows = recorded()
+    assert {row.target for row in rows} == {"umat", "dolfinx-0.5", "basix"}
+    assert all(row.verdict in ("pass", "not run") for row in rows), [r for r in rows if r.verdict == "FAIL"]
+    assert tex.count(" & pass \\\\") + tex.count(" & not run \\\\") >= len(rows)
+
+
 def test_errata_link_both_ways(built) -> None:
     tex = (built.out / "derivations.tex").read_text()
     errata = [d.label for d in chapter if d.verdict in ("erratum", "ambiguous")]

@@ -15,6 +15,7 @@ import subprocess
 import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -340,3 +341,44 @@ def proof(targets: Sequence[str] = TARGETS, progress: Callable[[str], None] | No
             progress(target)
         rows += runs[target]()
     return rows
+
+
+@cache
+def recorded() -> tuple[Row, ...]:
+    """The proof table of the document and the web book: :func:`proof`, run once and kept (in this
+    process, and on disk in morphosym's cache, keyed by the source and by which tools are installed:
+    felupe, gfortran, Debian's dolfinx, ffcx), since every build asks for it again."""
+    import dataclasses
+
+    from .. import _cache
+
+    tools = (
+        _version("felupe"),
+        shutil.which("gfortran") is not None,
+        dolfinx_available(),
+        _version("ffcx"),
+    )
+    import zlib  # a stable digest (hash() of a string changes from process to process)
+
+    path = _cache.folder() / f"export-proof-{_cache.key()}-{zlib.crc32(repr(tools).encode()):08x}.json"
+    try:
+        stored = json.loads(path.read_text())
+        return tuple(Row(**{**row, "residuals": tuple(row["residuals"])}) for row in stored)
+    except (OSError, ValueError, TypeError, KeyError):
+        pass
+    rows = tuple(proof())
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps([dataclasses.asdict(row) for row in rows]))
+    except OSError:
+        pass
+    return rows
+
+
+def _version(package: str) -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version(package if package != "ffcx" else "fenics-ffcx")
+    except metadata.PackageNotFoundError:
+        return ""

@@ -72,6 +72,14 @@ def _fe_section() -> str:
     return _report.latex_section([run_benchmark(name) for name in BENCHMARKS])
 
 
+def _export_section() -> str:
+    """Taking the laws to your FE code: the generated UMAT and UFL modules on the benchmarks."""
+    from ..export._proof import recorded
+    from . import export_report
+
+    return export_report.latex_section(recorded())
+
+
 def _errata_section(records: list[Derivation]) -> str:
     out = [
         r"\section*{Errata}",
@@ -142,6 +150,7 @@ def derivations_tex(
             current_sub = d.section
         body.append(to_latex(d, d.verify_steps(), verifications[d.label]))
     body.append(_fe_section())
+    body.append(_export_section())
     body.append(_errata_section(records))
     source = template or _TEMPLATE
     if not source.is_file():

@@ -116,6 +116,12 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
 
     progress("writing verifying-fe-codes.md")
     (out / "verifying-fe-codes.md").write_text(_report.markdown_page(benchmarks), encoding="utf-8")
+    from ..export._proof import recorded
+    from . import export_report
+
+    progress("writing taking-the-laws-to-your-fe-code.md (the generated codes on the benchmarks)")
+    page = export_report.markdown_page(recorded())
+    (out / "taking-the-laws-to-your-fe-code.md").write_text(page, encoding="utf-8")
     notebooks = out / "notebooks"
     notebooks.mkdir()
     entries = []
@@ -143,7 +149,7 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
     (out / "api.md").write_text("\n".join(api), encoding="utf-8")
     index = (_ROOT / "docs" / "index.md").read_text(encoding="utf-8")
     if "other-results" in pages:  # a page for sections outside 1.2–1.4, listed with the chapter
-        index = index.replace("verifying-fe-codes\n```", "verifying-fe-codes\nother-results\n```", 1)
+        index = index.replace("your-fe-code\n```", "your-fe-code\nother-results\n```", 1)
     (out / "index.md").write_text(index, encoding="utf-8")
     return out
 
