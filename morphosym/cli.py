@@ -381,6 +381,15 @@ def cmd_fe(args: argparse.Namespace) -> int:
         "verdict",
     )
     OUT.line(_table(rows, header))
+    if not args.names:  # the whole set: the generated codes too, on the same benchmarks (issue 23)
+        from .export._proof import HEADER, recorded
+
+        print("morphosym fe: the generated codes (export proof, kept in the cache)", file=sys.stderr)
+        codes = recorded()
+        OUT.line("")
+        OUT.line("The generated material codes (morphosym export) on the same benchmarks:")
+        OUT.line(_table([row.cells() for row in codes], HEADER))
+        failed += [f"{row.target} {row.benchmark}" for row in codes if row.verdict == "FAIL"]
     if failed:
         print(f"morphosym fe: beyond its tolerance: {', '.join(failed)}", file=sys.stderr)
         return EXIT_FAILED
