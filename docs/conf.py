@@ -17,7 +17,8 @@ napoleon_numpy_docstring = True
 napoleon_google_docstring = False
 autodoc_typehints = "description"
 nb_execution_mode = "cache"
-nb_execution_cache_path = "../html-cache"
+# the cache of executed notebooks: set by morphosym build --html beside the book, keyed by the source
+nb_execution_cache_path = "html-cache"
 nb_execution_timeout = 600
 nb_execution_raise_on_error = True
 nb_merge_streams = True

@@ -57,6 +57,14 @@ def write_sources(out: Path, outcomes: dict[str, Any], progress: Callable[[str],
         shutil.rmtree(out)
     out.mkdir(parents=True)
     shutil.copy(_ROOT / "docs" / "conf.py", out / "conf.py")
+    # the notebooks' execution cache beside the book, keyed by morphosym's own source: a notebook's
+    # outputs are those of this code (a relative path in conf.py followed the current folder, and a
+    # cache keyed by the notebook's text alone kept the outputs of an older morphosym)
+    from .. import _cache
+
+    executed = (out.parent / f"html-cache-{_cache.key()}").resolve()
+    with open(out / "conf.py", "a", encoding="utf-8") as conf:
+        conf.write(f"nb_execution_cache_path = {str(executed)!r}\n")
     figures = out / "figures"
     from .. import fe
 
