@@ -103,6 +103,30 @@ def _substitute(expr: sp.Basic, using: Sequence[tuple[sp.Basic, sp.Basic]]) -> s
     return expr
 
 
+def _integrate_termwise(integral: sp.Integral) -> sp.Basic:
+    """A definite integral of a sum as the sum of the terms' integrals (linearity), where SymPy
+    evaluates every term; else ``integral.doit()``. SymPy's own ``doit`` on a long integrand can
+    take minutes (meijerg, heurisch on the whole sum) where its terms take a second."""
+    if len(integral.limits) != 1 or len(integral.limits[0]) != 3:
+        return integral.doit()
+    function = integral.function.doit()
+    terms = sp.Add.make_args(sp.expand(function))
+    if not 1 < len(terms) <= 64:
+        return integral.doit()
+    parts = [sp.Integral(term, integral.limits[0]).doit() for term in terms]
+    if any(part.has(sp.Integral) for part in parts):
+        return integral.doit()
+    return sp.Add(*parts)
+
+
+def _evaluate(expr: Any) -> sp.Basic:
+    """``expr.doit()``, definite integrals first term by term (see :func:`_integrate_termwise`)."""
+    expr = sp.sympify(expr)
+    if isinstance(expr, sp.Basic) and expr.has(sp.Integral):
+        expr = expr.replace(lambda e: isinstance(e, sp.Integral), _integrate_termwise)
+    return expr.doit()
+
+
 def _spot_values(
     symbols: set[sp.Symbol], spot: Mapping[sp.Symbol, tuple[float, float]] | None, rng: random.Random
 ) -> dict[sp.Symbol, sp.Float]:
@@ -131,7 +155,7 @@ def zero_test(
     evaluated at 30 digits. A matrix is zero when every entry is (the weakest entry's verdict is
     returned).
     """
-    expr = sp.sympify(expr).doit()
+    expr = _evaluate(expr)
     if isinstance(expr, sp.MatrixBase):
         verdicts = [zero_test(entry, spot, draws, symbolic) for entry in expr]
         for wanted in ("failed", "numeric"):
@@ -222,8 +246,8 @@ def verify_step(index: int, step: Step) -> StepCheck:
         status, how = zero_test(_substitute(expr, step.using), step.spot)
         return StepCheck(index, status, f"satisfies {one_line(equation)}: {how}")
     if isinstance(relation, sp.Equality):
-        lhs = _substitute(relation.lhs, step.using).doit()
-        rhs = _substitute(relation.rhs, step.using).doit()
+        lhs = _evaluate(_substitute(relation.lhs, step.using))
+        rhs = _evaluate(_substitute(relation.rhs, step.using))
         if lhs == rhs:
             return StepCheck(index, "symbolic", "both sides evaluate to the same expression")
         infinite = (sp.oo, -sp.oo, sp.zoo)

@@ -68,6 +68,22 @@ def outcome(label: str) -> Outcome:
     return Outcome(label, d.verify_steps(), verification, d.agrees_with_printed(), d.verify_conclusion())
 
 
+def _warm_worker() -> None:
+    """Each worker: one BLAS thread (the workers already use the cores; see :mod:`._threads`)."""
+    from ._threads import set_blas_threads
+
+    set_blas_threads(1)
+
+
+def _load_numerics() -> None:
+    """Import the numerics the checks call, so that their libraries are loaded (and their BLAS set to
+    one thread) before the first check, and a forked worker inherits them."""
+    import scipy.integrate
+    import scipy.linalg
+    import scipy.optimize
+    import scipy.special  # noqa: F401
+
+
 def verify_all(
     jobs: int | None = None,
     progress: Callable[[str], None] | None = None,
@@ -90,26 +106,44 @@ def verify_all(
         label → :class:`Outcome`, in chapter order; the records' caches in this process are seeded
         with the results, so that rendering them costs nothing more.
     """
+    from ._threads import one_blas_thread
+
     labels = list(labels) if labels is not None else list(chapter.labels())
     workers = jobs if jobs is not None else min(4, os.cpu_count() or 1)
     outcomes: dict[str, Outcome] = {}
+    _load_numerics()
     if workers > 1:
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
+        from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            for done in pool.map(outcome, labels, chunksize=1):
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_warm_worker) as pool:
+            # the slowest first, so that the workers finish together
+            futures = [pool.submit(outcome, label) for label in sorted(labels, key=_cost, reverse=True)]
+            for future in as_completed(futures):
+                done = future.result()
                 outcomes[done.label] = done
                 if progress:
                     progress(done.label)
     else:
-        for label in labels:
-            outcomes[label] = outcome(label)
-            if progress:
-                progress(label)
+        with one_blas_thread():
+            for label in labels:
+                outcomes[label] = outcome(label)
+                if progress:
+                    progress(label)
     outcomes = {label: outcomes[label] for label in labels}
     seed(outcomes)
     return outcomes
+
+
+#: the seconds of CPU that a record's verification took (a sequential run on a 2-core machine),
+#: for the records above 0.5 s: the parallel verifier starts with the slowest. Only the order of the
+#: work depends on it; a record missing here counts as cheap.
+_COSTS: dict[str, float] = {}
+
+
+def _cost(label: str) -> float:
+    return _COSTS.get(label, 0.0)
 
 
 def seed(outcomes: dict[str, Outcome]) -> None:

@@ -72,6 +72,15 @@ def _collocate(
     return x, w, d1 @ w
 
 
+@cache
+def _gauss_legendre(points: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre nodes and weights on [-1, 1], computed once per order (an eigenvalue problem
+    that would otherwise be solved again at every evaluation of a growth law)."""
+    nodes, weights = np.polynomial.legendre.leggauss(points)
+    nodes.flags.writeable = weights.flags.writeable = False
+    return nodes, weights
+
+
 def _weights(left: float, right: float) -> np.ndarray:
     return _chebyshev(_NODES)[2] * (right - left) / 2.0
 
@@ -131,7 +140,7 @@ class NutrientState:
         for the sphere, ∫ (r u)/r by 64-point Gauss-Legendre, accurate however small the core."""
         where = np.asarray(where, dtype=float)
         if self.radial is not None:
-            points, weights = np.polynomial.legendre.leggauss(64)
+            points, weights = _gauss_legendre(64)
             upper = np.maximum(where, self.necrotic)
             half = (upper - self.necrotic) / 2.0
             radii = self.necrotic + half[..., None] * (points + 1.0)
