@@ -103,13 +103,20 @@ def _substitute(expr: sp.Basic, using: Sequence[tuple[sp.Basic, sp.Basic]]) -> s
     return expr
 
 
+#: operations in an integrand above which a definite integral is integrated term by term
+_LONG_INTEGRAND = 30
+
+
 def _integrate_termwise(integral: sp.Integral) -> sp.Basic:
-    """A definite integral of a sum as the sum of the terms' integrals (linearity), where SymPy
+    """A definite integral of a long sum as the sum of the terms' integrals (linearity), where SymPy
     evaluates every term; else ``integral.doit()``. SymPy's own ``doit`` on a long integrand can
-    take minutes (meijerg, heurisch on the whole sum) where its terms take a second."""
+    take half a minute (the tube's T.5 and T.7: 25 s each) where its terms take a second; a short
+    integrand is left to ``doit`` (its result, and so the step's report, as before)."""
     if len(integral.limits) != 1 or len(integral.limits[0]) != 3:
         return integral.doit()
     function = integral.function.doit()
+    if sp.count_ops(function) <= _LONG_INTEGRAND:
+        return integral.doit()
     terms = sp.Add.make_args(sp.expand(function))
     if not 1 < len(terms) <= 64:
         return integral.doit()
@@ -140,6 +147,43 @@ def _spot_values(
             low, high = -5.0, 5.0
         values[symbol] = sp.Float(rng.uniform(low, high), 30)
     return values
+
+
+#: the number types that the compiled spot check accepts from mpmath
+_MP_NUMBERS = (mpmath.mpf, mpmath.mpc, int)
+
+
+def _spot_evaluator(
+    terms: Sequence[sp.Basic], symbols: set[sp.Symbol]
+) -> Callable[[Mapping[sp.Symbol, sp.Float]], list[Any] | None] | None:
+    """The terms of a spot check compiled once to mpmath: ``at(values)`` gives each term at 30 digits
+    (mpmath's working precision while it runs), or None where a term is no mpmath number (the caller
+    then evaluates with SymPy). None where SymPy cannot compile the terms."""
+    ordered = sorted(symbols, key=str)
+    try:
+        compiled = sp.lambdify(ordered, list(terms), modules="mpmath")
+    except Exception:  # a function without an mpmath counterpart: SymPy evaluates
+        return None
+
+    def at(values: Mapping[sp.Symbol, sp.Float]) -> list[Any] | None:
+        arguments = [mpmath.mpf(values[symbol]) for symbol in ordered]
+        with mpmath.workdps(30):
+            try:
+                numbers = compiled(*arguments)
+            except (TypeError, ValueError, ZeroDivisionError):
+                raise  # outside the domain, as with SymPy: the caller skips the point
+            except Exception:  # anything else the compiled form cannot do: SymPy evaluates
+                return None
+            if not all(isinstance(n, _MP_NUMBERS) and not isinstance(n, bool) for n in numbers):
+                return None
+            return [mpmath.mpmathify(n) for n in numbers]
+
+    return at
+
+
+def _mp_sum(numbers: Sequence[Any]) -> Any:
+    with mpmath.workdps(30):
+        return mpmath.fsum(numbers)
 
 
 def zero_test(
@@ -191,20 +235,26 @@ def zero_test(
     rng = random.Random(20261214)
     worst = 0.0
     evaluated = 0
+    terms = sp.Add.make_args(expr)
+    at = _spot_evaluator(terms, expr.free_symbols)
     for _ in range(2 * draws):
         if evaluated == draws:
             break
         values = _spot_values(expr.free_symbols, spot, rng)
         try:
-            terms = [sp.N(term.subs(values), 30) for term in sp.Add.make_args(expr)]
+            numbers = at(values) if at is not None else None
+            compiled = numbers is not None
+            if not compiled:  # SymPy evaluates where the compiled terms cannot
+                numbers = [sp.N(term.subs(values), 30) for term in terms]
         except (TypeError, ValueError, ZeroDivisionError):
             continue  # a point outside the expression's domain (a comparison made complex): skip it
-        if not all(term.is_number for term in terms):
+        if not all(number.is_number for number in numbers if isinstance(number, sp.Basic)):
             return "failed", f"cannot evaluate {sp.sstr(expr)}"
         evaluated += 1
         # relative to the size of the terms that cancel, so that large values are judged fairly
-        scale = max(1.0, sum(abs(complex(term)) for term in terms))
-        magnitude = abs(complex(sp.Add(*terms))) / scale
+        scale = max(1.0, sum(abs(complex(number)) for number in numbers))
+        total = _mp_sum(numbers) if compiled else sp.Add(*numbers)
+        magnitude = abs(complex(total)) / scale
         worst = max(worst, magnitude)
         if not magnitude <= 1e-20:  # also catches a NaN
             return "failed", f"relative difference {magnitude:.3g} at {values}"

@@ -633,6 +633,14 @@ def invert_increasing(law: Callable[[float], float], stress: float) -> float:
     """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq."""
     from scipy.optimize import brentq
 
+    known: dict[float, float] = {}
+    given = law
+
+    def law(x: float) -> float:  # each stretch evaluated once (the bracket's ends are asked again)
+        if x not in known:
+            known[x] = given(x)
+        return known[x]
+
     low, high = 1.0, 1.0
     for _ in range(2000):
         if law(low) <= stress:

@@ -17,14 +17,18 @@ from ..symbols import (
 )
 from ._common import _INF
 
-
 # ======================================================================= the numerics (primitive)
+#: the flat indices of a 3x3 matrix: the nine entries perturbed by complex steps
+_ENTRIES = np.arange(9)
+
+
 def _complex_step_gradient(energy: Callable[[np.ndarray], Any], A: np.ndarray) -> np.ndarray:
     """∂W/∂A by complex steps (the nine perturbed matrices in one batch): exact to rounding for a W
     analytic in the entries of A."""
     step = 1e-30
-    shifted = np.broadcast_to(A.astype(complex), (9, 3, 3)).copy()
-    shifted.reshape(9, 9)[np.arange(9), np.arange(9)] += 1j * step
+    shifted = np.empty((9, 3, 3), dtype=complex)
+    shifted[...] = A
+    shifted.reshape(9, 9)[_ENTRIES, _ENTRIES] += 1j * step
     return (np.asarray(energy(shifted)).imag / step).reshape(3, 3)
 
 
@@ -46,14 +50,15 @@ def _mooney_energy(c1: float, c2: float) -> Callable[[np.ndarray], Any]:
 
 def _uniaxial_numeric(energy: Callable[[np.ndarray], Any], a: float) -> tuple[float, float]:
     """(T11, E11) at A = diag(a, a^−½, a^−½), free lateral faces: from (1.48) and the definition of E."""
-    A = np.diag([a, a**-0.5, a**-0.5])
+    stretches = np.array([a, a**-0.5, a**-0.5])
+    A = np.diag(stretches)
     P = _complex_step_gradient(energy, A)  # ∂W/∂A
     S = P @ A.T
     p = S[1, 1]  # T22 = (∂W/∂A Aᵀ)22 − p = 0
     T11 = S[0, 0] - p
-    P_r = P - p * np.linalg.inv(A).T
-    E = float(energy(A).real) * np.eye(3) - A.T @ P_r
-    return float(T11), float(E[0, 0])
+    P_r = P - p * np.diag(1.0 / stretches)  # A^−T of the diagonal A
+    E11 = float(energy(A).real) - (A.T @ P_r)[0, 0]  # E = W I − Aᵀ P_r, its (1, 1) entry
+    return float(T11), float(E11)
 
 
 @dataclass(frozen=True)
