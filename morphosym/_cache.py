@@ -7,6 +7,13 @@ to the code or the numerics underneath invalidates it. ``verify`` always recompu
 the cache; nothing else reads it. The folder is ``$MORPHOSYM_CACHE``, else
 ``$XDG_CACHE_HOME/morphosym``, else ``~/.cache/morphosym``; a folder that cannot be written is
 simply not used.
+
+A fresh install has no cache yet, and building the 122 records for the first ``list`` takes seconds.
+The package therefore ships the summary of the unverified registry, ``_registry.json`` (label,
+section, verdict, title and the number of checks: what the source alone decides), keyed by the hash
+of the source only; ``list`` takes it where no cache is there and the hash is that of the source it
+runs, and builds the records otherwise. ``python -m morphosym._cache`` writes it again after a change
+to the source (a test fails while it is stale).
 """
 
 from __future__ import annotations
@@ -31,6 +38,16 @@ def folder() -> Path:
 
 
 @cache
+def source_key() -> str:
+    """A hash of the package's source files (every ``.py`` file under ``morphosym/``)."""
+    digest = hashlib.sha256()
+    for path in sorted(_PACKAGE.rglob("*.py")):
+        digest.update(str(path.relative_to(_PACKAGE)).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:24]
+
+
+@cache
 def key() -> str:
     """A hash of the package's source files and of the versions of what the numerics run on."""
     import mpmath
@@ -38,13 +55,29 @@ def key() -> str:
     import scipy
     import sympy
 
-    digest = hashlib.sha256()
-    for path in sorted(_PACKAGE.rglob("*.py")):
-        digest.update(str(path.relative_to(_PACKAGE)).encode())
-        digest.update(path.read_bytes())
+    digest = hashlib.sha256(source_key().encode())
     versions = (platform.python_version(), sympy.__version__, numpy.__version__, scipy.__version__)
     digest.update(repr((*versions, mpmath.__version__)).encode())
     return digest.hexdigest()[:24]
+
+
+#: the summary of the unverified registry shipped with the package (see the module docstring)
+SHIPPED = _PACKAGE / "_registry.json"
+
+
+def shipped() -> dict[str, Any] | None:
+    """The shipped summary, where it was written from exactly this source; else None."""
+    try:
+        data = json.loads(SHIPPED.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if data.get("source") == source_key() else None
+
+
+def write_shipped(records: dict[str, dict[str, Any]]) -> None:
+    """Write the shipped summary of the unverified registry for the current source."""
+    payload = {"source": source_key(), "records": records}
+    SHIPPED.write_text(json.dumps(payload, ensure_ascii=False, indent=0) + "\n", encoding="utf-8")
 
 
 def _path() -> Path:
@@ -72,3 +105,10 @@ def store(records: dict[str, dict[str, Any]], verified: bool) -> None:
         temporary.replace(path)
     except OSError:
         pass
+
+
+if __name__ == "__main__":  # python -m morphosym._cache: write the shipped summary again
+    from .cli import unverified_summary
+
+    write_shipped(unverified_summary())
+    print(f"wrote {SHIPPED} for source {source_key()}")

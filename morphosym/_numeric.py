@@ -167,6 +167,9 @@ def _hit(twin: Twin, index: int) -> None:
         hits.setdefault(id(twin), set()).add(index)
 
 
+#: the scalar types that take the twin's fast path (see :meth:`Twin._scalar`)
+_SCALARS = (float, int, np.float64)
+
 #: decimal digits tried in turn by the high-precision evaluation until two agree
 _DIGITS_LADDER = (40, 80, 160, 320, 640)
 _HUGE, _SMALL = mpmath.mpf(10) ** 400, mpmath.mpf(10) ** -400  # far beyond float64 either way
@@ -290,8 +293,38 @@ class Twin:
                 raise ValueError(f"{self.label}: {message}; got {got}")
         return arrays
 
+    def _scalar(self, kwargs: Mapping[str, Any]) -> float | None:
+        """The twin at scalar parameters, where nothing needs the general path: every parameter a
+        number inside its range, every constraint met, no Piecewise, no evaluation forms, and no
+        floating-point event. The arithmetic is the general path's (the same lambdified function on
+        the same 0-d arrays, −0.0 read as 0.0); None sends the call down the general path, which then
+        raises the same errors and refines the same points."""
+        if self._whole is None or self._forms or len(kwargs) != len(self.parameters):
+            return None
+        arrays = []
+        for p in self.parameters:
+            value = kwargs.get(p.name)
+            if type(value) not in _SCALARS or not p._inside(float(value), float(value)):
+                return None
+            arrays.append(np.asarray(value, dtype=float))
+        for check, _ in self._constraints:
+            with np.errstate(all="ignore"):
+                if not np.all(np.asarray(check(*arrays), dtype=bool)):
+                    return None
+        trouble = _Trouble()
+        with np.errstate(over="call", invalid="call", divide="call", under="call", call=trouble):
+            value = np.asarray(self._whole(*arrays), dtype=float)
+        if value.shape != () or trouble.any:
+            return None
+        out = value + 0.0
+        return float(out) if np.isfinite(out) else None
+
     def __call__(self, **kwargs: Any) -> Any:
         """Evaluate the twin; see the class docstring."""
+        if not isinstance(self.expr, sp.MatrixBase):
+            fast = self._scalar(kwargs)
+            if fast is not None:
+                return fast
         arrays = self._arrays(kwargs)
         scalar = all(a.ndim == 0 for a in arrays)
         if isinstance(self.expr, sp.MatrixBase):  # a matrix result: scalar inputs, a matrix out

@@ -135,6 +135,11 @@ def _summary_row(d: Derivation, status: str, ok: bool) -> dict[str, Any]:
     return {"section": d.section, "verdict": d.verdict, "title": d.title, "checks": status, "ok": ok}
 
 
+def unverified_summary() -> dict[str, dict[str, Any]]:
+    """The rows of ``morphosym list`` before any check has run (every record built)."""
+    return {d.label: _summary_row(d, _status(d, None), True) for d in chapter}
+
+
 # ------------------------------------------------------------------------------------ commands
 def cmd_list(args: argparse.Namespace) -> int:
     """``morphosym list``: a row per registered result, at once (from the cache where it can)."""
@@ -152,13 +157,13 @@ def cmd_list(args: argparse.Namespace) -> int:
         _cache.store(records, verified=True)
         verified = True
     else:
-        cached = _cache.load()
+        cached = _cache.load() or _cache.shipped()  # the shipped summary on a fresh install
         if cached is None:
-            records = {d.label: _summary_row(d, _status(d, None), True) for d in chapter}
+            records = unverified_summary()
             _cache.store(records, verified=False)
             verified = False
         else:
-            records, verified = cached["records"], cached["verified"]
+            records, verified = cached["records"], cached.get("verified", False)
     rows = [(label, r["section"], r["verdict"], r["checks"], r["title"]) for label, r in records.items()]
     OUT.line(_table(rows, ("label", "section", "verdict", "checks", "title")))
     if not verified:
@@ -219,7 +224,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     cached = _cache.load()
     merged = dict(cached["records"]) if cached else {}
     if len(merged) != len(chapter):
-        merged = {d.label: _summary_row(d, _status(d, None), True) for d in chapter}
+        merged = unverified_summary()
     merged.update(summary)
     complete = len(labels) == len(chapter) or bool(cached and cached["verified"])
     _cache.store(merged, verified=complete)

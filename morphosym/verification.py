@@ -113,6 +113,10 @@ def verify_all(
     outcomes: dict[str, Outcome] = {}
     _load_numerics()
     if workers > 1:
+        # every record built here first: this process needs them for the seeding below, and the
+        # forked workers inherit them (and SymPy's warm cache) instead of each building its own
+        for label in labels:
+            chapter[label]
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -136,10 +140,16 @@ def verify_all(
     return outcomes
 
 
-#: the seconds of CPU that a record's verification took (a sequential run on a 2-core machine),
-#: for the records above 0.5 s: the parallel verifier starts with the slowest. Only the order of the
-#: work depends on it; a record missing here counts as cheap.
-_COSTS: dict[str, float] = {}
+#: the seconds of CPU that a record's verification took (one sequential run on a shared 2-core
+#: machine), for the records from 0.4 s: the parallel verifier starts with the slowest. Only the
+#: order of the work depends on it; a record missing here counts as cheap.
+_COSTS: dict[str, float] = {
+    "1.21a": 7.6, "1.51f": 6.6, "1.2b": 5.1, "1.16f": 3.3, "1.32": 3.1, "T.8": 2.8, "T.5": 2.6,
+    "1.43": 2.5, "1.5c": 2.5, "1.21b": 2.4, "T.7": 1.9, "1.57": 1.6, "1.61a": 1.0, "T.2": 0.9,
+    "1.55": 0.9, "1.5b": 0.9, "1.51c": 0.8, "1.46": 0.8, "1.44": 0.8, "1.47": 0.7, "T.3": 0.7,
+    "1.16d": 0.6, "1.41": 0.6, "1.50a": 0.5, "1.60": 0.5, "1.54": 0.5, "1.11a": 0.4, "1.61": 0.4,
+    "1.56": 0.4,
+}  # fmt: skip
 
 
 def _cost(label: str) -> float:

@@ -50,6 +50,30 @@ def test_list_has_a_row_per_result_without_running_checks(capsys, monkeypatch) -
     assert capsys.readouterr().out == out
 
 
+def test_the_shipped_summary_is_that_of_this_source() -> None:
+    """A fresh install lists from the summary shipped with the package (no records built): it must
+    be the summary of exactly this source, row for row."""
+    from morphosym import _cache
+
+    shipped = _cache.shipped()
+    assert shipped is not None, "morphosym/_registry.json is stale: run python -m morphosym._cache"
+    assert shipped["records"] == cli.unverified_summary()
+
+
+def test_a_fresh_install_lists_from_the_shipped_summary(capsys, monkeypatch) -> None:
+    from morphosym import _cache
+
+    summary = {"source": _cache.source_key(), "records": cli.unverified_summary()}
+    monkeypatch.setattr(_cache, "shipped", lambda: summary)
+    monkeypatch.setattr(cli, "unverified_summary", lambda: pytest.fail("it built the records"))
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    assert [row.split()[0] for row in out.splitlines()[2:] if row and not row.startswith("(")] == list(
+        chapter.labels()
+    )
+    assert "checks not run" in out
+
+
 def test_verify_fills_the_cache_that_list_shows(capsys) -> None:
     assert main(["verify", *FEW]) == 0
     capsys.readouterr()
