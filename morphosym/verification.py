@@ -68,6 +68,22 @@ def outcome(label: str) -> Outcome:
     return Outcome(label, d.verify_steps(), verification, d.agrees_with_printed(), d.verify_conclusion())
 
 
+def _warm_worker() -> None:
+    """Each worker: one BLAS thread (the workers already use the cores; see :mod:`._threads`)."""
+    from ._threads import set_blas_threads
+
+    set_blas_threads(1)
+
+
+def _load_numerics() -> None:
+    """Import the numerics the checks call, so that their libraries are loaded (and their BLAS set to
+    one thread) before the first check, and a forked worker inherits them."""
+    import scipy.integrate
+    import scipy.linalg
+    import scipy.optimize
+    import scipy.special  # noqa: F401
+
+
 def verify_all(
     jobs: int | None = None,
     progress: Callable[[str], None] | None = None,
@@ -90,26 +106,54 @@ def verify_all(
         label → :class:`Outcome`, in chapter order; the records' caches in this process are seeded
         with the results, so that rendering them costs nothing more.
     """
+    from ._threads import one_blas_thread
+
     labels = list(labels) if labels is not None else list(chapter.labels())
     workers = jobs if jobs is not None else min(4, os.cpu_count() or 1)
     outcomes: dict[str, Outcome] = {}
+    _load_numerics()
     if workers > 1:
+        # every record built here first: this process needs them for the seeding below, and the
+        # forked workers inherit them (and SymPy's warm cache) instead of each building its own
+        for label in labels:
+            chapter[label]
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
+        from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            for done in pool.map(outcome, labels, chunksize=1):
+        context = multiprocessing.get_context("fork")
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_warm_worker) as pool:
+            # the slowest first, so that the workers finish together
+            futures = [pool.submit(outcome, label) for label in sorted(labels, key=_cost, reverse=True)]
+            for future in as_completed(futures):
+                done = future.result()
                 outcomes[done.label] = done
                 if progress:
                     progress(done.label)
     else:
-        for label in labels:
-            outcomes[label] = outcome(label)
-            if progress:
-                progress(label)
+        with one_blas_thread():
+            for label in labels:
+                outcomes[label] = outcome(label)
+                if progress:
+                    progress(label)
     outcomes = {label: outcomes[label] for label in labels}
     seed(outcomes)
     return outcomes
+
+
+#: the seconds of CPU that a record's verification took (one sequential run on a shared 2-core
+#: machine), for the records from 0.4 s: the parallel verifier starts with the slowest. Only the
+#: order of the work depends on it; a record missing here counts as cheap.
+_COSTS: dict[str, float] = {
+    "1.21a": 7.6, "1.51f": 6.6, "1.2b": 5.1, "1.16f": 3.3, "1.32": 3.1, "T.8": 2.8, "T.5": 2.6,
+    "1.43": 2.5, "1.5c": 2.5, "1.21b": 2.4, "T.7": 1.9, "1.57": 1.6, "1.61a": 1.0, "T.2": 0.9,
+    "1.55": 0.9, "1.5b": 0.9, "1.51c": 0.8, "1.46": 0.8, "1.44": 0.8, "1.47": 0.7, "T.3": 0.7,
+    "1.16d": 0.6, "1.41": 0.6, "1.50a": 0.5, "1.60": 0.5, "1.54": 0.5, "1.11a": 0.4, "1.61": 0.4,
+    "1.56": 0.4,
+}  # fmt: skip
+
+
+def _cost(label: str) -> float:
+    return _COSTS.get(label, 0.0)
 
 
 def seed(outcomes: dict[str, Outcome]) -> None:
