@@ -162,7 +162,7 @@ def _spot_evaluator(
     then evaluates with SymPy). None where SymPy cannot compile the terms."""
     ordered = sorted(symbols, key=str)
     try:
-        compiled = sp.lambdify(ordered, list(terms), modules="mpmath")
+        compiled = lambdified(ordered, list(terms), "mpmath")
     except Exception:  # a function without an mpmath counterpart: SymPy evaluates
         return None
 

@@ -176,7 +176,8 @@ def lambdified(args: Any, expr: Any, module: Any = "numpy") -> Callable[..., Any
     that evaluates one branch only, and hoisting the branches' common parts would evaluate them all
     (a square root of a negative number in the branch not taken, say)."""
     arguments = list(args) if isinstance(args, list | tuple) else args
-    lazy = module != "numpy" and isinstance(expr, sp.Basic) and expr.has(sp.Piecewise)
+    parts = expr if isinstance(expr, list | tuple) else [expr]
+    lazy = module != "numpy" and any(isinstance(e, sp.Basic) and e.has(sp.Piecewise) for e in parts)
     return sp.lambdify(arguments, expr, modules=module, cse=not lazy)
 
 

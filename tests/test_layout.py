@@ -55,7 +55,7 @@ def test_derivations_folder_holds_no_derivation_code() -> None:
 # ----------------------------------------------------------------------------- the floors of the house
 #: lowest first; a module imports only from its own floor or the floors below (ARCHITECTURE.md)
 FLOORS = (
-    ("symbols", "notation", "contents", "_version", "_numeric", "_progress", "_cache"),  # ground
+    ("symbols", "notation", "contents", "_version", "_numeric", "_progress", "_cache", "_threads"),  # ground
     ("_checks", "_derivation"),  # the record and its checks
     ("rod", "tumour", "theory", "tube"),  # the chapter's records, a package per part
     ("verification", "_mutation", "fe", "export"),  # verifying; the FE benchmarks; generated FE code
