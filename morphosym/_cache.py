@@ -12,7 +12,7 @@ A fresh install has no cache yet, and building the 122 records for the first ``l
 The package therefore ships the summary of the unverified registry, ``_registry.json`` (label,
 section, verdict, title and the number of checks: what the source alone decides), keyed by the hash
 of the source only; ``list`` takes it where no cache is there and the hash is that of the source it
-runs, and builds the records otherwise. ``python -m morphosym._cache`` writes it again after a change
+runs, and builds the records otherwise. ``python -m morphosym._ship`` writes it again after a change
 to the source (a test fails while it is stale).
 """
 
@@ -105,10 +105,3 @@ def store(records: dict[str, dict[str, Any]], verified: bool) -> None:
         temporary.replace(path)
     except OSError:
         pass
-
-
-if __name__ == "__main__":  # python -m morphosym._cache: write the shipped summary again
-    from .cli import unverified_summary
-
-    write_shipped(unverified_summary())
-    print(f"wrote {SHIPPED} for source {source_key()}")

@@ -56,7 +56,7 @@ def test_the_shipped_summary_is_that_of_this_source() -> None:
     from morphosym import _cache
 
     shipped = _cache.shipped()
-    assert shipped is not None, "morphosym/_registry.json is stale: run python -m morphosym._cache"
+    assert shipped is not None, "morphosym/_registry.json is stale: run python -m morphosym._ship"
     assert shipped["records"] == cli.unverified_summary()
 
 

@@ -60,7 +60,7 @@ FLOORS = (
     ("rod", "tumour", "theory", "tube"),  # the chapter's records, a package per part
     ("verification", "_mutation", "fe", "export"),  # verifying; the FE benchmarks; generated FE code
     ("faces",),  # the faces: the outline and its writers, PDF, web, figures, notebooks
-    ("cli", "__main__", ""),  # the doors: the command and the package's own names
+    ("cli", "__main__", "_ship", ""),  # the doors: the command, the package's own names
 )
 #: the old names kept importable (aliases of moved modules): the top floor, that nothing inside imports
 _ALIASES = ("document", "web", "teaching", "exercises", "figures", "style")

@@ -1,8 +1,9 @@
 """The section "Taking the laws to your FE code", written once for the PDF and the web book (1.48, 1.50).
 
-As :mod:`morphosym.fe._report`: the prose in its neutral markup (``$…$`` mathematics, backticks for
-code), the table built from the rows of :func:`morphosym.export.proof`. Not wired into the document
-or the web book here: ``latex_section(proof())`` and ``markdown_page(proof())`` are what they call.
+As :mod:`morphosym.faces.fe_report`: the prose in its neutral markup (``$…$`` mathematics, backticks
+for code), the table built from the rows of :func:`morphosym.export.proof` (as recorded once by
+:func:`morphosym.export._proof.recorded`); the PDF and the web book call ``latex_section`` and
+``markdown_page``.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ PARAGRAPHS = (
 _NOTE = (
     "$K = 10^6\\mu$. Load control is the Richardson extrapolation of 32 and 64 backward-Euler steps "
     "(first order, observed). The tube runs the UMAT's isochoric part inside felupe's mixed "
-    "(u, p, J̄) form, and the dolfinx-0.5 module's driver in a (u, p) form with a pressure per cell."
+    r"$(u, p, \bar{J})$ form, and the dolfinx-0.5 module's driver in a (u, p) form with a pressure per cell."
 )
 
 
