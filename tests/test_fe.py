@@ -282,6 +282,8 @@ def test_bad_fe_input_names_its_parameter(kwargs, message) -> None:
         (lambda: fe.growth_mixed(np.ones((2, 2)), 1e4, np.eye(3)), "shape 1×cells"),
         (lambda: fe.growth_mixed("a", 1e4, np.eye(3)), "mu must be positive numbers"),
         (lambda: fe.energy_material(sp.cosh(I1 - 3), 1e4), "may use only"),
+        # the review: a TypeError from SymPy's float() where the README promises a ValueError naming W
+        (lambda: fe.energy_material(sp.log(I1 - 3), 1e4), "W must have a finite real shear modulus"),
         (lambda: fe.walls_hooke(-1.5, 1.0), "t must be > -1"),
         (lambda: fe.free_growth(np.array(fe.PATCH_GROWTH), 1.0, 1e4), "diagonal"),
         (lambda: fe.affine_growth(np.eye(3), 1.0, 1e4, cells=(2, 2, 2)), "interior nodes"),

@@ -240,7 +240,13 @@ def shear_modulus(W: sp.Expr) -> float:
     from ..symbols import I1, I2
 
     value = 2 * (sp.diff(W, I1) + sp.diff(W, I2)).subs({I1: 3, I2: 3})
-    return float(value)
+    try:
+        return float(value)
+    except TypeError:  # complex, infinite or undefined at the reference state (log(I1 - 3), say)
+        raise ValueError(
+            f"W must have a finite real shear modulus 2 (W1 + W2) at I1 = I2 = 3 (the reference "
+            f"state), got {value}"
+        ) from None
 
 
 def energy_material(W: sp.Expr, bulk: float) -> Any:
