@@ -265,3 +265,14 @@ def test_bilayer_refuses_coerced_or_extreme_inputs(kwargs, message) -> None:
     arguments = {"A": 1.0, "H": 1.5, "B": 2.0, "inner": (1.0, 1.2, 1.0), "outer": (1.0, 1.0, 1.0)} | kwargs
     with pytest.raises(ValueError, match=message):
         tube.bilayer(**arguments)
+
+
+def test_an_opening_angle_is_refused_where_the_moment_has_no_root() -> None:
+    """The review: inner hoop growth 2 returned Φ = 6.283092 (κ = 1.5e-5) from a 'root' in float64
+    noise, where the moment on the cut has none; now κ is sought in [0.02, 50] and a sign change must
+    stand clear of the layers' rounding."""
+    with pytest.raises(ValueError, match="no opened configuration"):
+        tube.bilayer(1, 1.5, 2, (1, 2, 1), (1, 1, 1)).opening_angle()
+    # where there is a root it is still found (its value is held against energy minimisation above)
+    angle = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.2, 1.0), (1.0, 1.0, 1.0)).opening_angle()
+    assert 0 < angle < 2 * math.pi

@@ -273,21 +273,42 @@ def _open(t: Bilayer) -> Bilayer:
         "pressure": 0.0,
     }
 
-    def moment(kappa: float) -> float:
+    def parts(kappa: float) -> tuple[float, float]:
         a = _solve_inner_radius(spec, 1.0, kappa)
         s = _state(a, spec, 1.0, kappa)
-        return float(_FORMULA["T.7"](**s._layer("inner", s.h)) + _FORMULA["T.7"](**s._layer("outer", s.b)))
+        return (
+            float(_FORMULA["T.7"](**s._layer("inner", s.h))),
+            float(_FORMULA["T.7"](**s._layer("outer", s.b))),
+        )
+
+    def moment(kappa: float) -> float:
+        return sum(parts(kappa))
+
+    def resolved(kappa: float) -> bool:
+        """Whether float64 tells the moment's sign at κ: the layers' moments cancel to it, and it must
+        stand clear of their rounding (an apparent root in that noise is none)."""
+        inner, outer = parts(kappa)
+        return abs(inner + outer) > 1e-10 * (abs(inner) + abs(outer))
 
     low, high = 0.95, 1.05
-    for _ in range(40):
-        if moment(low) * moment(high) < 0:
+    while True:
+        if moment(low) * moment(high) < 0 and resolved(low) and resolved(high):
             break
-        low, high = max(low - 0.1, low / 1.5), high + 0.1
-    else:
-        raise ValueError("no opened configuration: the cut ring's moment does not vanish for any κ")
+        if (low, high) == _KAPPA:
+            turns = 2 * (1 - _KAPPA[0])
+            raise ValueError(
+                f"no opened configuration: the cut ring's moment does not vanish for any κ in "
+                f"[{_KAPPA[0]}, {_KAPPA[1]}] (opening angles Φ = 2π(1 − κ) up to {turns:.2f}π) where float64 "
+                "resolves it: the growth mismatch opens the ring nearly or wholly to a line, or further"
+            )
+        low = max(min(low - 0.1, low / 1.5), _KAPPA[0])
+        high = min(max(high + 0.1, high * 1.5), _KAPPA[1])
     kappa = float(brentq(moment, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
     return _state(_solve_inner_radius(spec, 1.0, kappa), spec, 1.0, kappa)
 
+
+#: the opening factors κ (θ = κΘ) searched for the cut ring's equilibrium
+_KAPPA = (0.02, 50.0)
 
 #: the radii the solver takes (squares and logarithms of radii stay far from float64's limits)
 _SCALE = (1e-100, 1e100)
