@@ -363,3 +363,16 @@ def test_report_renders_every_row_with_its_verdict() -> None:
     for text in (page, section):
         assert text.count("pass") == 1 and text.count("FAIL") == 1 and "not run" in text
     assert r"\texttt{walls-neo-hookean}" in section and "9.0e-01, 1.0e-03, 1.0e-09" in page
+
+
+def test_the_proof_says_not_run_where_felupe_is_missing(monkeypatch) -> None:
+    """`morphosym build` with `pip install -e .` alone (no felupe) writes the section with 'not run'
+    rows instead of failing on an ImportError."""
+    import sys
+
+    from morphosym.export._proof import BENCHMARKS, proof
+
+    monkeypatch.setitem(sys.modules, "felupe", None)
+    rows = proof(targets=("umat",))
+    assert [row.benchmark for row in rows] == list(BENCHMARKS)
+    assert all(row.verdict == "not run" for row in rows)

@@ -339,7 +339,10 @@ def proof(targets: Sequence[str] = TARGETS, progress: Callable[[str], None] | No
     for target in targets:
         if progress is not None:
             progress(target)
-        rows += runs[target]()
+        try:
+            rows += runs[target]()
+        except ImportError as error:  # a target whose FE engine is not installed (felupe: the fe extra)
+            rows += [_skipped(target, name, f"not run: {error}") for name in BENCHMARKS]
     return rows
 
 
