@@ -148,19 +148,25 @@ eta = _symbol("eta", r"\eta", "η", real=True, meaning="entropy density (any rea
 eta_dot = _symbol("eta_dot", r"\dot{\eta}", "η̇", real=True)  #: dη/dt
 eps_dot = _symbol("eps_dot", r"\dot{\varepsilon}", "ε̇", real=True)  #: rate of the internal energy density
 psi_dot = _symbol("psi_dot", r"\dot{\psi}", "ψ̇", real=True)  #: rate of the free energy density ψ = ε − θη
-stress_power = _symbol("P_T", r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}", "T:ḞF⁻¹", real=True,
-    meaning="stress power T:F'F^-1 (any real)")
+stress_power = _symbol(
+    "P_T",
+    r"\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1}",
+    "T:ḞF⁻¹",
+    real=True,
+    meaning="stress power T:F'F^-1 (any real)",
+)
 #: volumetric heat source (radiation)
 r_heat = _symbol("r_heat", r"r", "r", real=True, meaning="heat source r (any real)")
 div_q = _symbol("div_q", r"\nabla\cdot\mathbf{q}", "∇·q", real=True)  #: divergence of the heat flux
-q_grad_theta = _symbol("q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True,
-    meaning="q . grad theta (any real)")
+q_grad_theta = _symbol(
+    "q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True, meaning="q . grad theta (any real)"
+)
 #: non-compliant energy source
-eps_bar = _symbol("eps_bar", r"\bar{\varepsilon}", "ε̄", real=True,
-    meaning="non-compliant energy source (any real)")
+eps_bar = _symbol(
+    "eps_bar", r"\bar{\varepsilon}", "ε̄", real=True, meaning="non-compliant energy source (any real)"
+)
 #: non-compliant entropy source
-eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True,
-    meaning="non-compliant entropy source (any real)")
+eta_bar = _symbol("eta_bar", r"\bar{\eta}", "η̄", real=True, meaning="non-compliant entropy source (any real)")
 
 # --- the local balance laws (§1.3.2): one component of the vector laws --------------------------
 velocity = _symbol("v", r"v", "v", real=True)  #: a component of the velocity v

@@ -31,6 +31,7 @@ __all__ = [
     "verify_all",
 ]
 
+
 @dataclass(frozen=True)
 class Outcome:
     """One record verified: its step checks, its numeric checks, and its agreement with the print."""

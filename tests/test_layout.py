@@ -56,7 +56,7 @@ def test_derivations_folder_holds_no_derivation_code() -> None:
 #: lowest first; a module imports only from its own floor or the floors below (ARCHITECTURE.md)
 FLOORS = (
     ("symbols", "notation", "contents", "_version", "_numeric", "_progress", "_cache", "_threads"),  # ground
-    ("_checks", "_derivation"),  # the record and its checks
+    ("_checks", "_steps", "_chain", "_derivation"),  # the record and its checks
     ("rod", "tumour", "theory", "tube"),  # the chapter's records, a package per part
     ("verification", "_mutation", "fe", "export"),  # verifying; the FE benchmarks; generated FE code
     ("faces",),  # the faces: the outline and its writers, PDF, web, figures, notebooks

@@ -140,8 +140,17 @@ class Umat:
         ints = {
             name: ctypes.c_int(value)
             for name, value in {
-                "ndi": 3, "nshr": 3, "ntens": 6, "nstatv": nstatv, "nprops": len(self.props),
-                "noel": 1, "npt": 1, "layer": 1, "kspt": 1, "kstep": 1, "kinc": 1,
+                "ndi": 3,
+                "nshr": 3,
+                "ntens": 6,
+                "nstatv": nstatv,
+                "nprops": len(self.props),
+                "noel": 1,
+                "npt": 1,
+                "layer": 1,
+                "kspt": 1,
+                "kstep": 1,
+                "kinc": 1,
             }.items()
         }
         zeros6 = [np.zeros(6) for _ in range(5)]
@@ -154,15 +163,44 @@ class Umat:
             return array.ctypes.data_as(_D)
 
         self._f(
-            p(stress), p(state), p(ddsdde), ctypes.byref(scalars["sse"]), ctypes.byref(scalars["spd"]),
-            ctypes.byref(scalars["scd"]), ctypes.byref(scalars["rpl"]), p(zeros6[0]), p(zeros6[1]),
-            ctypes.byref(scalars["drpldt"]), p(zeros6[2]), p(zeros6[3]), p(time), ctypes.byref(dt),
-            ctypes.byref(scalars["temp"]), ctypes.byref(scalars["dtemp"]), p(predef), p(dpred), name,
-            ctypes.byref(ints["ndi"]), ctypes.byref(ints["nshr"]), ctypes.byref(ints["ntens"]),
-            ctypes.byref(ints["nstatv"]), p(self.props), ctypes.byref(ints["nprops"]), p(coords), p(drot),
-            ctypes.byref(pnewdt), ctypes.byref(celent), p(dfgrd0), p(dfgrd1), ctypes.byref(ints["noel"]),
-            ctypes.byref(ints["npt"]), ctypes.byref(ints["layer"]), ctypes.byref(ints["kspt"]),
-            ctypes.byref(ints["kstep"]), ctypes.byref(ints["kinc"]), ctypes.c_size_t(80),
+            p(stress),
+            p(state),
+            p(ddsdde),
+            ctypes.byref(scalars["sse"]),
+            ctypes.byref(scalars["spd"]),
+            ctypes.byref(scalars["scd"]),
+            ctypes.byref(scalars["rpl"]),
+            p(zeros6[0]),
+            p(zeros6[1]),
+            ctypes.byref(scalars["drpldt"]),
+            p(zeros6[2]),
+            p(zeros6[3]),
+            p(time),
+            ctypes.byref(dt),
+            ctypes.byref(scalars["temp"]),
+            ctypes.byref(scalars["dtemp"]),
+            p(predef),
+            p(dpred),
+            name,
+            ctypes.byref(ints["ndi"]),
+            ctypes.byref(ints["nshr"]),
+            ctypes.byref(ints["ntens"]),
+            ctypes.byref(ints["nstatv"]),
+            p(self.props),
+            ctypes.byref(ints["nprops"]),
+            p(coords),
+            p(drot),
+            ctypes.byref(pnewdt),
+            ctypes.byref(celent),
+            p(dfgrd0),
+            p(dfgrd1),
+            ctypes.byref(ints["noel"]),
+            ctypes.byref(ints["npt"]),
+            ctypes.byref(ints["layer"]),
+            ctypes.byref(ints["kspt"]),
+            ctypes.byref(ints["kstep"]),
+            ctypes.byref(ints["kinc"]),
+            ctypes.c_size_t(80),
         )
         T = np.empty((3, 3))
         for a in range(6):
@@ -262,15 +300,25 @@ def batch(
     function = material._lib.msg_batch_
     function.restype = None
     function(
-        ctypes.byref(ctypes.c_int(n)), p(f), p(state), p(per_point),
-        ctypes.byref(ctypes.c_int(count)), ctypes.byref(dt), p(stress), p(ddsdde), p(pnewdt),
+        ctypes.byref(ctypes.c_int(n)),
+        p(f),
+        p(state),
+        p(per_point),
+        ctypes.byref(ctypes.c_int(count)),
+        ctypes.byref(dt),
+        p(stress),
+        p(ddsdde),
+        p(pnewdt),
     )
     T = np.empty((3, 3, n))
     for a in range(6):
         T[_VI[a], _VJ[a]] = T[_VJ[a], _VI[a]] = stress[:, a]
     D = np.moveaxis(ddsdde.transpose(0, 2, 1), 0, -1).reshape(6, 6, *shape)
-    return T.reshape(3, 3, *shape), D, np.moveaxis(state.reshape(n, 3, 3), 0, -1).reshape(3, 3, *shape), (
-        pnewdt.reshape(shape)
+    return (
+        T.reshape(3, 3, *shape),
+        D,
+        np.moveaxis(state.reshape(n, 3, 3), 0, -1).reshape(3, 3, *shape),
+        (pnewdt.reshape(shape)),
     )
 
 

@@ -112,4 +112,3 @@ def derivatives(W: sp.Expr) -> Derivatives:
         4 * sp.diff(first[a], C_ENTRIES[b]) / (weights[a] * weights[b]) for a in range(6) for b in range(a, 6)
     )
     return Derivatives(value, stress, tangent)
-

@@ -21,8 +21,14 @@ from pathlib import Path
 import numpy as np
 
 TARGETS = ("umat", "dolfinx-0.5", "basix")
-BENCHMARKS = ("walls-neo-hookean", "walls-mooney-rivlin", "homeostasis", "load-control", "tube-residual",
-              "tube-opening")
+BENCHMARKS = (
+    "walls-neo-hookean",
+    "walls-mooney-rivlin",
+    "homeostasis",
+    "load-control",
+    "tube-residual",
+    "tube-opening",
+)
 #: K/µ of every run: the incompressible limit to 1e-7, as the finest K of ``morphosym fe``
 BULK = 1e6
 DEBIAN_PYTHON = "/usr/bin/python3"
@@ -60,14 +66,31 @@ class Row:
 
         residuals = ", ".join(f"{r:.1e}" for r in self.residuals) or "–"
         return [
-            self.target, self.benchmark, number(self.value), number(self.closed),
-            "–" if math.isnan(self.error) else f"{self.error:.1e}", f"{self.tolerance:.0e}",
-            str(self.iterations) if self.iterations else "–", residuals, self.verdict, self.note,
+            self.target,
+            self.benchmark,
+            number(self.value),
+            number(self.closed),
+            "–" if math.isnan(self.error) else f"{self.error:.1e}",
+            f"{self.tolerance:.0e}",
+            str(self.iterations) if self.iterations else "–",
+            residuals,
+            self.verdict,
+            self.note,
         ]
 
 
-HEADER = ("target", "benchmark", "value", "closed form", "rel. error", "tolerance", "Newton its",
-          "residuals (one step)", "verdict", "note")
+HEADER = (
+    "target",
+    "benchmark",
+    "value",
+    "closed form",
+    "rel. error",
+    "tolerance",
+    "Newton its",
+    "residuals (one step)",
+    "verdict",
+    "note",
+)
 
 
 def _closed() -> dict[str, float]:
@@ -93,16 +116,30 @@ def _tolerances() -> dict[str, float]:
     return dict(TOLERANCES)
 
 
-def _row(target: str, name: str, value: float, closed: float, iterations: int = 0,
-         residuals: Sequence[float] = (), note: str = "") -> Row:
-    return Row(target, name, value, closed, abs(value / closed - 1), _tolerances()[name], iterations,
-               tuple(residuals), note)
+def _row(
+    target: str,
+    name: str,
+    value: float,
+    closed: float,
+    iterations: int = 0,
+    residuals: Sequence[float] = (),
+    note: str = "",
+) -> Row:
+    return Row(
+        target,
+        name,
+        value,
+        closed,
+        abs(value / closed - 1),
+        _tolerances()[name],
+        iterations,
+        tuple(residuals),
+        note,
+    )
 
 
 def _skipped(target: str, name: str, note: str) -> Row:
     return Row(target, name, float("nan"), float("nan"), float("nan"), _tolerances()[name], 0, (), note)
-
-
 
 
 def umat_rows(folder: Path | None = None) -> list[Row]:
@@ -118,24 +155,60 @@ def umat_rows(folder: Path | None = None) -> list[Row]:
     prescribed = Umat(compile_umat(umat(neo_hookean(), "prescribed"), folder), (1.0, BULK))
     rows = []
     run = umat_walls(prescribed, 1.5, BULK, cells=(5, 3, 3))
-    rows.append(_row("umat", "walls-neo-hookean", run.value, closed["walls-neo-hookean"], run.iterations,
-                     run.norms[-1], "felupe, G in STATEV"))
+    rows.append(
+        _row(
+            "umat",
+            "walls-neo-hookean",
+            run.value,
+            closed["walls-neo-hookean"],
+            run.iterations,
+            run.norms[-1],
+            "felupe, G in STATEV",
+        )
+    )
     mooney = Umat(compile_umat(umat(mooney_rivlin(), "prescribed"), folder), (0.4, 0.1, BULK))
     run = umat_walls(mooney, 1.5, BULK, cells=(5, 3, 3))
-    rows.append(_row("umat", "walls-mooney-rivlin", run.value, closed["walls-mooney-rivlin"], run.iterations,
-                     run.norms[-1], "PROPS = (C1, C2, K)"))
+    rows.append(
+        _row(
+            "umat",
+            "walls-mooney-rivlin",
+            run.value,
+            closed["walls-mooney-rivlin"],
+            run.iterations,
+            run.norms[-1],
+            "PROPS = (C1, C2, K)",
+        )
+    )
     library = compile_umat(umat(neo_hookean(), "cauchy"), folder)
     law = Umat(library, (1.0, BULK, 1.0, HOMEOSTASIS["target"], 1.0, 0.0, 0.0))
     run = umat_homeostasis(law, HOMEOSTASIS["dt"], HOMEOSTASIS["steps"], BULK)
-    rows.append(_row("umat", "homeostasis", run.value, closed["homeostasis"], run.iterations, run.norms[0],
-                     "backward Euler in the UMAT, Δt = 1/(kµ)"))
+    rows.append(
+        _row(
+            "umat",
+            "homeostasis",
+            run.value,
+            closed["homeostasis"],
+            run.iterations,
+            run.norms[0],
+            "backward Euler in the UMAT, Δt = 1/(kµ)",
+        )
+    )
     law = Umat(library, (1.0, BULK, 1.0, LOAD["target"], 1.0, 0.0, 0.0))
     coarse, fine = (umat_load_control(law, LOAD["load"], LOAD["time"], n, BULK) for n in LOAD["steps"])
     extrapolated = 2 * fine.value - coarse.value
     errors = [abs(run.value / closed["load-control"] - 1) for run in (coarse, fine)]
     order = math.log2(errors[0] / errors[1])
-    rows.append(_row("umat", "load-control", extrapolated, closed["load-control"], fine.iterations,
-                     fine.norms[1], f"Richardson of {LOAD['steps']} BE steps (order {order:.2f})"))
+    rows.append(
+        _row(
+            "umat",
+            "load-control",
+            extrapolated,
+            closed["load-control"],
+            fine.iterations,
+            fine.norms[1],
+            f"Richardson of {LOAD['steps']} BE steps (order {order:.2f})",
+        )
+    )
     rows += _tube_rows(folder)
     return rows
 
@@ -159,11 +232,29 @@ def _tube_rows(folder: Path | None) -> list[Row]:
     row = solution.row == 0
     radius = float(np.mean(solution.radius[row]))
     note = f"isochoric UMAT (K = 0) in felupe's mixed form, {RADIAL} cells across"
-    rows = [_row("umat", "tube-residual", float(np.mean(solution.hoop[row])), float(closed.stress(radius)[1]),
-                 max(len(n) for n in norms), norms[-1], note)]
+    rows = [
+        _row(
+            "umat",
+            "tube-residual",
+            float(np.mean(solution.hoop[row])),
+            float(closed.stress(radius)[1]),
+            max(len(n) for n in norms),
+            norms[-1],
+            note,
+        )
+    ]
     solution, norms = umat_ring(material, **TUBE, bulk=BULK, radial=RADIAL, opened=True)  # type: ignore[arg-type]
-    rows.append(_row("umat", "tube-opening", 2 * math.pi * (1 - solution.kappa), closed.opening_angle(),
-                     max(len(n) for n in norms), norms[-1], "half ring cut at Θ = π"))
+    rows.append(
+        _row(
+            "umat",
+            "tube-opening",
+            2 * math.pi * (1 - solution.kappa),
+            closed.opening_angle(),
+            max(len(n) for n in norms),
+            norms[-1],
+            "half ring cut at Θ = π",
+        )
+    )
     return rows
 
 
@@ -178,8 +269,14 @@ def run_dolfinx(source: str, driver: str, arguments: dict, folder: Path) -> list
     """Run a generated dolfinx-0.5 module's driver under /usr/bin/python3; its JSON result."""
     path = folder / "growth_ufl.py"
     path.write_text(source)
-    result = subprocess.run([DEBIAN_PYTHON, str(path), driver, json.dumps(arguments)], capture_output=True,
-                            text=True, cwd=folder, timeout=600, check=True)
+    result = subprocess.run(
+        [DEBIAN_PYTHON, str(path), driver, json.dumps(arguments)],
+        capture_output=True,
+        text=True,
+        cwd=folder,
+        timeout=600,
+        check=True,
+    )
     return json.loads(result.stdout.strip().splitlines()[-1])
 
 
@@ -202,18 +299,42 @@ def dolfinx_rows(folder: Path | None = None) -> list[Row]:
     rows.append(_row("dolfinx-0.5", "walls-mooney-rivlin", value, closed["walls-mooney-rivlin"], its))
     law = ufl(neo_hookean(), "cauchy", api="dolfinx-0.5")
     constants = [1.0, BULK, 1.0, HOMEOSTASIS["target"], 1.0, 0.0, 0.0]
-    value, its = run_dolfinx(law, "homeostasis", {"constants": constants, "dt": HOMEOSTASIS["dt"],
-                                                  "steps": HOMEOSTASIS["steps"]}, where)
-    rows.append(_row("dolfinx-0.5", "homeostasis", value, closed["homeostasis"], its,
-                     note="u and per-cell G in one Newton"))
+    value, its = run_dolfinx(
+        law,
+        "homeostasis",
+        {"constants": constants, "dt": HOMEOSTASIS["dt"], "steps": HOMEOSTASIS["steps"]},
+        where,
+    )
+    rows.append(
+        _row(
+            "dolfinx-0.5",
+            "homeostasis",
+            value,
+            closed["homeostasis"],
+            its,
+            note="u and per-cell G in one Newton",
+        )
+    )
     constants = [1.0, BULK, 1.0, LOAD["target"], 1.0, 0.0, 0.0]
     values = []
     for steps in LOAD["steps"]:
-        value, its = run_dolfinx(law, "load-control", {"load": LOAD["load"], "constants": constants,
-                                                       "time": LOAD["time"], "steps": steps}, where)
+        value, its = run_dolfinx(
+            law,
+            "load-control",
+            {"load": LOAD["load"], "constants": constants, "time": LOAD["time"], "steps": steps},
+            where,
+        )
         values.append(value)
-    rows.append(_row("dolfinx-0.5", "load-control", 2 * values[1] - values[0], closed["load-control"], its,
-                     note=f"Richardson of {LOAD['steps']} BE steps"))
+    rows.append(
+        _row(
+            "dolfinx-0.5",
+            "load-control",
+            2 * values[1] - values[0],
+            closed["load-control"],
+            its,
+            note=f"Richardson of {LOAD['steps']} BE steps",
+        )
+    )
     rows += _dolfinx_tube_rows(where)
     return rows
 
@@ -225,9 +346,15 @@ def ring_arguments(radial: int, opened: bool) -> dict:
     scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
     bulk = BULK / scale
     return {
-        "A": TUBE["A"], "H": TUBE["H"], "B": TUBE["B"], "inner": list(TUBE["inner"]),
-        "outer": list(TUBE["outer"]), "constants_inner": [TUBE["mu_inner"] / scale, bulk],
-        "constants_outer": [TUBE["mu_outer"] / scale, bulk], "radial": radial, "opened": opened,
+        "A": TUBE["A"],
+        "H": TUBE["H"],
+        "B": TUBE["B"],
+        "inner": list(TUBE["inner"]),
+        "outer": list(TUBE["outer"]),
+        "constants_inner": [TUBE["mu_inner"] / scale, bulk],
+        "constants_outer": [TUBE["mu_outer"] / scale, bulk],
+        "radial": radial,
+        "opened": opened,
     }
 
 
@@ -246,8 +373,16 @@ def _dolfinx_tube_rows(where: Path) -> list[Row]:
     reference = float(closed.stress(radius)[1])
     rows = [_row("dolfinx-0.5", "tube-residual", scale * hoop, reference, its, note=note)]
     _, _, kappa, its = run_dolfinx(source, "ring", ring_arguments(RADIAL, True), where)
-    rows.append(_row("dolfinx-0.5", "tube-opening", 2 * math.pi * (1 - kappa), closed.opening_angle(), its,
-                     note="half ring cut at Θ = π"))
+    rows.append(
+        _row(
+            "dolfinx-0.5",
+            "tube-opening",
+            2 * math.pi * (1 - kappa),
+            closed.opening_angle(),
+            its,
+            note="half ring cut at Θ = π",
+        )
+    )
     return rows
 
 
@@ -272,8 +407,19 @@ def basix_rows(folder: Path | None = None) -> list[Row]:
     R, reference = element_residual(compiled[0], cffi.FFI(), g, mu, 1e3 * mu)
     sigma = rod.walls_stress(g - 1, "neo-hookean", mu)
     error = float(np.abs(R - reference).max() / np.abs(reference).max())
-    return [Row("basix", "walls-neo-hookean", float(R[7, 0]), float(reference[7, 0]), error, 1e-12, 0, (),
-                f"one hexahedron, residual kernel vs P(σ = {sigma:.6g}) of (1.19)")]
+    return [
+        Row(
+            "basix",
+            "walls-neo-hookean",
+            float(R[7, 0]),
+            float(reference[7, 0]),
+            error,
+            1e-12,
+            0,
+            (),
+            f"one hexahedron, residual kernel vs P(σ = {sigma:.6g}) of (1.19)",
+        )
+    ]
 
 
 def _load(source: str, path: Path):  # a module
@@ -307,9 +453,13 @@ def element_residual(form, ffi, g: float, mu: float, bulk: float) -> tuple[np.nd
     coordinates = HEX.reshape(-1).copy()
     out = np.zeros(24)
     form.form_integrals[0].tabulate_tensor_float64(
-        ffi.cast("double *", out.ctypes.data), ffi.cast("double *", w.ctypes.data),
-        ffi.cast("double *", c.ctypes.data), ffi.cast("double *", coordinates.ctypes.data),
-        ffi.NULL, ffi.NULL, ffi.NULL,
+        ffi.cast("double *", out.ctypes.data),
+        ffi.cast("double *", w.ctypes.data),
+        ffi.cast("double *", c.ctypes.data),
+        ffi.cast("double *", coordinates.ctypes.data),
+        ffi.NULL,
+        ffi.NULL,
+        ffi.NULL,
     )
     sigma = rod.walls_stress(g - 1, "neo-hookean", mu)
     T = np.diag([2 * sigma / 3, -sigma / 3, -sigma / 3])

@@ -190,7 +190,6 @@ def _get(key: str) -> Exercise:
 # --- the exercises ---------------------------------------------------------------------------------
 
 
-
 #: every exercise by key, lesson by lesson (the lessons' data: :mod:`morphosym.faces.lessons`); its
 #: value, the prompts, is not printed in the API pages
 #:

@@ -85,8 +85,16 @@ def markdown_page(rows: Sequence[Row]) -> str:
     ]
     for r in rows:
         residuals = ", ".join(f"{x:.1e}" for x in r.residuals) or "–"
-        cells = (f"`{r.target}`", f"`{r.benchmark}`", _number(r.value), _number(r.closed), _error(r.error),
-                 str(r.iterations or "–"), residuals, r.verdict)
+        cells = (
+            f"`{r.target}`",
+            f"`{r.benchmark}`",
+            _number(r.value),
+            _number(r.closed),
+            _error(r.error),
+            str(r.iterations or "–"),
+            residuals,
+            r.verdict,
+        )
         out.append("| " + " | ".join(cells) + " |")
     out += ["", markdown(_NOTE), ""]
     return "\n".join(out)

@@ -98,7 +98,7 @@ def hooke_rod_position() -> Derivation:
         ),
         steps=(
             Step(sp.Eq(sigma, HOOKE), "Hooke's law for a linear material", premise=True),
-            Step(solved, "solve Hooke's law for α", solves=sp.Eq(sigma, HOOKE)),
+            Step(solved, "solve Hooke's law for α", solves=sp.Eq(sigma, HOOKE), by=(1,)),
             Step(
                 sp.Eq(s_of(S0), (sigma / E + 1) * S0),
                 "integrate ∂s/∂S0 = λ = α from s(0) = 0 (1.1)",
@@ -141,6 +141,7 @@ def hooke_rod_length() -> Derivation:
             Step(
                 sp.Eq(sp.Derivative((sigma / E + 1) * L0, sigma, 2), 0),
                 "s(L0) is linear in the stress: its second derivative in σ vanishes",
+                op="identity",
             ),
             Step(
                 sp.Eq(l, length),
@@ -207,14 +208,17 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
         Step(
             sp.Gt(sp.diff(law, unknown), 0, evaluate=False),
             f"the law increases strictly in {x} > 0 …",
+            op="identity",
         ),
         Step(
             sp.Eq(sp.Limit(law, unknown, 0, "+"), -sp.oo),
             f"… from −∞ at {x} → 0",
+            op="identity",
         ),
         Step(
             sp.Eq(sp.Limit(law, unknown, sp.oo), sp.oo),
             f"… to ∞: exactly one positive root {x} for every {q}",
+            op="identity",
         ),
         Step(
             sp.Eq(unknown, hyperbolic),
@@ -240,6 +244,7 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
         Step(
             sp.Eq(sp.Subs(cardano, _q, _SPLIT), sp.Subs(trigonometric, _q, _SPLIT)),
             f"the Cardano and trigonometric forms meet at {q} = 3/∛4 (both 2^(2/3))",
+            op="identity",
         ),
         Step(
             sp.Eq(unknown, _positive_root(stress / mu)),

@@ -143,9 +143,9 @@ def uniform_growth_position() -> Derivation:
         steps=(
             step,
             Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ (uniform in S0) from s(0) = 0", premise=True),
-            Step(sp.Eq(position, S0 * (1 + t)), "evaluate the integral"),
+            Step(sp.Eq(position, S0 * (1 + t)), "evaluate the integral", op="identity"),
             Step(sp.Eq(l, L0 * (1 + t)), "the end S0 = L0", using=((l, position.subs(S0, L0)),)),
-            Step(sp.Eq(s, S0 * (1 + t)), "so the current position is", using=((s, position),)),
+            Step(sp.Eq(s, S0 * (1 + t)), "so the current position is", using=((s, position),), by=(2,)),
         ),
         result=sp.Eq(s, S0 * (1 + t)),
         printed=sp.Eq(s, S0 * t),
@@ -176,8 +176,8 @@ def exponential_growth_position() -> Derivation:
         steps=(
             step,
             Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ from s(0) = 0", premise=True),
-            Step(sp.Eq(position, S0 * sp.exp(k * t)), "evaluate the integral"),
-            Step(sp.Eq(s, S0 * sp.exp(k * t)), "so the current position is", using=((s, position),)),
+            Step(sp.Eq(position, S0 * sp.exp(k * t)), "evaluate the integral", op="identity"),
+            Step(sp.Eq(s, S0 * sp.exp(k * t)), "so the current position is", using=((s, position),), by=(2,)),
         ),
         result=sp.Eq(s, S0 * sp.exp(k * t)),
         printed=sp.Eq(s, S0 * sp.exp(k * t)),
@@ -405,6 +405,7 @@ def tip_step_stretch() -> Derivation:
                 sp.Eq(step_stretch, ratio),
                 "solve for the stretch of one step",
                 solves=sp.Eq(gamma_i, step_stretch * gamma_prev),
+                by=(3,),
             ),
             Step(
                 sp.Eq(step_stretch, sp.exp(k * dt)),
@@ -453,11 +454,13 @@ def tip_step_extension() -> Derivation:
             Step(
                 sp.Eq(sp.Derivative(a * (step_stretch - 1), t_i), 0),
                 "the same at every step: the zone's length a and its stretch (1.5) do not depend on t_i",
+                by=(1,),
             ),
             Step(
                 sp.Eq(dl, extension),
                 "substitute (1.5)",
                 using=((dl, a * step_stretch - a), (step_stretch, sp.exp(k * dt))),
+                by=(2, 3),
             ),
         ),
         result=sp.Eq(dl, extension),
@@ -491,6 +494,7 @@ def tip_extension_law() -> Derivation:
                 sp.Eq(sp.Limit(dl / dt, dt, 0), k * a),
                 "the rate as Δt → 0",
                 using=((dl, a * (sp.exp(k * dt) - 1)),),
+                by=(1,),
             ),
             Step(
                 sp.Eq(l_dot, sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a))),
@@ -501,6 +505,7 @@ def tip_extension_law() -> Derivation:
             Step(
                 sp.Eq(sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a)), k * s_of(S_a) - k * s_of(0)),
                 "fundamental theorem of calculus",
+                op="identity",
             ),
             Step(
                 sp.Eq(l_dot, k * a),
@@ -588,11 +593,13 @@ def tip_length_both_phases() -> Derivation:
                 "L0 < a: the second branch is the linear phase",
                 using=((t_a, sp.log(a / L0) / k),),
                 spot={L0: (0.1, 0.9), a: (1.0, 3.0)},
+                by=(4,),
             ),
             Step(
                 sp.Eq(_tip_length_closed_form().args[1][0], L0 + k * a * t),
                 "L0 ≥ a (tₐ ≤ 0): the rod is linear from the start, l = L0 + k a t",
                 spot={L0: (2.0, 4.0), a: (0.2, 1.9)},
+                by=(6,),
             ),
             Step(
                 sp.Eq(l, _tip_length_closed_form()),

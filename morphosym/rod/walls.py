@@ -102,6 +102,7 @@ def _walls_sigma(law: sp.Basic) -> tuple[tuple[Step, ...], sp.Basic]:
             sp.Eq(sigma, stress),
             "substitute α = 1/(1 + t)",
             using=((sigma, law), (alpha, 1 / gamma), (gamma, 1 + t)),
+            by=(3, 4, 5),
         ),
     )
     return steps, stress
@@ -173,6 +174,7 @@ def walls_hooke_limit() -> Derivation:
                 sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
                 "the limit t → ∞ of (1.18)",
                 using=((sigma_of(t), stress),),
+                by=(1,),
             ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
@@ -218,15 +220,17 @@ def walls_neo_hookean_law() -> Derivation:
         ),
         steps=(
             Step(sp.Eq(sigma, NEO_HOOKEAN), "the neo-Hookean law of §1.2.1 and of (1.20)", premise=True),
-            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "stress free at α = 1"),
+            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "stress free at α = 1", op="identity"),
             Step(
                 sp.Eq(sp.Subs(mu * (alpha**2 + 1 / alpha), alpha, 1), 2 * mu),
                 "the printed '+' sign gives σ = 2µ at α = 1: not stress free",
+                op="identity",
             ),
             Step(
                 sp.Eq(sigma, NEO_HOOKEAN),
                 "the Cauchy stress σ = α dW/dα of the uniaxial energy W(α) = µ/2 (α² + 2/α − 3)",
                 using=((sigma, alpha * sp.Derivative(mu / 2 * (alpha**2 + 2 / alpha - 3), alpha)),),
+                by=(1,),
             ),
         ),
         result=sp.Eq(sigma, NEO_HOOKEAN),
@@ -260,7 +264,11 @@ def walls_neo_hookean_stress() -> Derivation:
         assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
         steps=(
             *steps[:-1],
-            Step(sp.Eq(stress, reading.rhs), "the same as the chapter's arrangement µ(1/(1 + t)² − (1 + t))"),
+            Step(
+                sp.Eq(stress, reading.rhs),
+                "the same as the chapter's arrangement µ(1/(1 + t)² − (1 + t))",
+                op="identity",
+            ),
             steps[-1],
         ),
         result=sp.Eq(sigma, stress),
@@ -300,11 +308,12 @@ def walls_neo_hookean_limit() -> Derivation:
         assumptions=("As for (1.19).",),
         steps=(
             Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.19)", premise=True),
-            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -sp.oo), "the limit t → ∞"),
+            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -sp.oo), "the limit t → ∞", op="identity"),
             Step(
                 sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
                 "at the rate σ ~ −µ t",
                 using=((sigma_of(t), stress),),
+                by=(1,),
             ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
@@ -414,6 +423,7 @@ def homeostatic_stretch_rate() -> Derivation:
             Step(
                 sp.Eq(derivative, -sp.Derivative(gamma_of(t), t) / gamma_of(t) ** 2),
                 "chain rule for α = 1/γ",
+                op="identity",
             ),
             Step(
                 sp.Eq(alpha_dot, -gamma_dot / gamma**2),
@@ -433,6 +443,7 @@ def homeostatic_stretch_rate() -> Derivation:
                     (sigma, NEO_HOOKEAN),
                     (gamma, 1 / alpha),
                 ),
+                by=(1, 2, 4, "1.18b"),
             ),
         ),
         result=sp.Eq(alpha_dot, rate),
@@ -523,12 +534,19 @@ def homeostatic_equilibrium_side() -> Derivation:
         assumptions=("As for (1.21a).",),
         steps=(
             Step(sp.Eq(sigma_star, law_at), "equilibrium: the law at α* gives σ*", premise=True),
-            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "the law vanishes at α = 1 (stress free)"),
-            Step(sp.Gt(sp.diff(law_at, alpha_star), 0, evaluate=False), "and increases strictly"),
+            Step(
+                sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0),
+                "the law vanishes at α = 1 (stress free)",
+                op="identity",
+            ),
+            Step(
+                sp.Gt(sp.diff(law_at, alpha_star), 0, evaluate=False), "and increases strictly", op="identity"
+            ),
             Step(
                 sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
                 "so σ* = σ(α*) has the sign of α* − 1",
                 using=((sigma_star, law_at),),
+                by=(1,),
             ),
         ),
         result=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
@@ -557,7 +575,9 @@ def homeostatic_growth_direction() -> Derivation:
         section="1.2.4",
         assumptions=("As for (1.21), starting stress free: α(0) = 1.",),
         steps=(
-            Step(sp.Eq(rate_at_start, k * sigma_star), "at t = 0, α̇ = kσ*: α moves towards α*"),
+            Step(
+                sp.Eq(rate_at_start, k * sigma_star), "at t = 0, α̇ = kσ*: α moves towards α*", op="identity"
+            ),
             Step(
                 sp.Eq(sp.sign(alpha_dot), sp.sign(sigma_star)),
                 "(1.21) has the single positive equilibrium α*, which a path from α = 1 cannot cross "
@@ -568,6 +588,7 @@ def homeostatic_growth_direction() -> Derivation:
             Step(
                 sp.Eq(sp.Derivative(1 / alpha_of(t), t), -sp.Derivative(alpha_of(t), t) / alpha_of(t) ** 2),
                 "γ = 1/α: γ̇ = −α̇/α²",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
@@ -623,12 +644,21 @@ def homeostatic_stability() -> Derivation:
                 "linearise about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
                 premise=True,
             ),
-            Step(sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope), "differentiate"),
-            Step(sp.Lt(eigen, 0, evaluate=False), "the rate below is negative for every α* > 0: stable"),
+            Step(
+                sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
+                "differentiate",
+                op="identity",
+            ),
+            Step(
+                sp.Lt(eigen, 0, evaluate=False),
+                "the rate below is negative for every α* > 0: stable",
+                op="identity",
+            ),
             Step(
                 sp.Eq(omega, eigen),
                 "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*)",
                 using=((omega, slope), (sigma_star, NEO_HOOKEAN.subs(alpha, alpha_star))),
+                by=(2, 3),
             ),
         ),
         result=sp.Eq(omega, eigen),
@@ -701,6 +731,7 @@ def homeostatic_any_law() -> Derivation:
             Step(
                 sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
                 "linearise about an equilibrium α*, where σ(α*) = σ*",
+                op="identity",
             ),
             Step(
                 sp.Eq(

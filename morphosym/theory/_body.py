@@ -122,5 +122,3 @@ _BODY_SPACE = {"seed": (0.0, 1.0), "t_end": (0.2, 1.0), "length": (0.5, 2.0)}
 def _args(body: _Body1D, **exprs: sp.Expr) -> Callable[[np.ndarray, np.ndarray], dict[str, np.ndarray]]:
     fns = {name: body._numeric(e) for name, e in exprs.items()}
     return lambda xs, ts: {name: fn(xs, ts) for name, fn in fns.items()}
-
-

@@ -109,6 +109,7 @@ def _integral(expr: sp.Expr, element: sp.Symbol = _dV) -> sp.Integral:
 
 # the integrals of (1.43) over a material domain, as numbers (the twin's arguments)
 
+
 def _run_momentum(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     body = _Body1D(p)
     f = body.fields
@@ -298,6 +299,7 @@ def _reynolds_steps(density: sp.Expr, name: str) -> tuple[Step, ...]:
                 - phi.subs(_x, _x1(_tt)) * sp.Derivative(_x1(_tt), _tt),
             ),
             "Reynolds in 1D: the Leibniz rule on a material interval, whose ends move with ẋᵢ = v(xᵢ, t)",
+            op="identity",
         ),
         Step(
             _eq(sp.Derivative(_integral(_PHI), t), _integral(_PHI_DOT + _PHI * div_v)),
@@ -316,6 +318,7 @@ def _reynolds_steps(density: sp.Expr, name: str) -> tuple[Step, ...]:
             "for any f per unit mass: (ρf)˙ + ρf ∇·v − γρf = ρḟ by the mass balance, so d/dt ∫ρf dV = "
             "∫ (ρḟ + γρf) dV and the compliant source γρf cancels",
             using=((rho_dot, growth_rate * rho_mass - rho_mass * div_v),),
+            by=(3,),
         ),
     )
 
@@ -365,6 +368,7 @@ def momentum_local() -> Derivation:
                 _eq(rho_mass * accel, b_force + div_T + p_bar),
                 "solve for ρ v̇",
                 solves=sp.Eq(rho_mass * accel - b_force - div_T - p_bar, 0),
+                by=(6,),
             ),
         ),
         result=MOMENTUM_LOCAL,
@@ -483,10 +487,12 @@ def angular_momentum() -> Derivation:
                 display=r"\dot{\mathbf{x}} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
                 r" = \mathbf{v} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
                 r" = \mathbf{x} \times \dot{\mathbf{v}}",
+                op="identity",
             ),
             Step(
                 _eq(moment_flux - _cross(x, divergence)[0], T[2, 1] - T[1, 2]),
                 "divergence theorem on x × Tn, first component: ∂_l(x × T e_l)₁ = (x × ∇·T)₁ + T32 − T23",
+                op="identity",
             ),
             Step(
                 _eq(T23, T32),
@@ -547,6 +553,7 @@ def energy_integral() -> Derivation:
                 ),
                 "in 1D the outward flux through the ends, q(x2) − q(x1), is ∫ ∂q/∂x dx: − ∮ q·n dA "
                 "localises to the − ∇·q of (1.44); the printed + ∮ q·n would give + ∇·q",
+                op="identity",
             ),
             Step(
                 _ENERGY_INTEGRAL,
@@ -628,6 +635,7 @@ def local_energy_balance() -> Derivation:
                     r"\nabla\cdot(\mathbf{T}\mathbf{v}) = \mathbf{v}\cdot(\nabla\cdot\mathbf{T}) + "
                     r"\mathbf{T} : \nabla\mathbf{v}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(_GRAD_V, _F_DOT * _F_INV),
@@ -650,6 +658,7 @@ def local_energy_balance() -> Derivation:
                 "(½|v|²)˙ = v · v̇",
                 display=r"\frac{\mathrm{d}}{\mathrm{d}t}\,\tfrac{1}{2}|\mathbf{v}|^2"
                 r" = \mathbf{v}\cdot\dot{\mathbf{v}}",
+                op="identity",
             ),
             Step(
                 ENERGY_LOCAL,
@@ -658,6 +667,7 @@ def local_energy_balance() -> Derivation:
                     (eps_dot, density_form.rhs / rho_mass - kinetic),
                     (b_v, rho_mass * kinetic - divT_v - pbar_v),
                 ),
+                by=(8,),
             ),
         ),
         result=ENERGY_LOCAL,
@@ -732,6 +742,7 @@ def local_entropy_imbalance() -> Derivation:
                 ENTROPY_LOCAL,
                 "so the local imbalance holds, with slack s >= 0",
                 using=((eta_dot, (ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),),
+                by=(6,),
             ),
         ),
         result=ENTROPY_LOCAL,

@@ -461,6 +461,7 @@ def neo_hookean_energy() -> Derivation:
                     evaluate=False,
                 ),
                 "in the principal stretches, with I1 = α1² + α2² + α3²",
+                op="identity",
             ),
             Step(sp.Eq(_W_OF(I1), energy), "the neo-Hookean energy as the chapter writes it", premise=True),
         ),

@@ -106,6 +106,7 @@ def jacobian_product() -> Derivation:
                 _eq((a * g).det(), a.det() * g.det()),
                 "det(AG) = det A det G, every entry its own symbol",
                 display=r"\det(\mathbf{A}\mathbf{G}) = \det\mathbf{A}\,\det\mathbf{G}",
+                op="identity",
             ),
             Step(
                 _eq(
@@ -117,6 +118,7 @@ def jacobian_product() -> Derivation:
                     r"\det\big(\operatorname{diag}(a_1, a_2, a_3)\big)\det\mathbf{G} = a_1 a_2 a_3\det"
                     r"\mathbf{G}"
                 ),
+                op="identity",
             ),
             Step(_eq(J_A * J_G, J_G), "incompressible (J_A = 1): J = J_G", using=((J_A, 1),)),
             Step(
@@ -182,6 +184,7 @@ def reference_density() -> Derivation:
                 _eq(J_A * rho_mass, rho_r),
                 "divide by dV_r",
                 solves=sp.Eq(rho_mass * J_A * dV_r, rho_r * dV_r),
+                by=(1,),
             ),
         ),
         result=sp.Eq(rho_r, J_A * rho_mass),
@@ -310,6 +313,7 @@ def growth_rate_from_mass() -> Derivation:
             Step(
                 _eq(sp.Derivative(rho_r * JG_t, t) / (rho_r * JG_t), sp.Derivative(JG_t, t) / JG_t),
                 "ρ_r is constant: γ = J̇_G/J_G",
+                op="identity",
             ),
             Step(
                 _eq(
@@ -323,6 +327,7 @@ def growth_rate_from_mass() -> Derivation:
                 display=r"\frac{\mathrm{d}}{\mathrm{d}t}\det\mathbf{G} = \sum_{i,j}"
                 r"\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}"
                 r" = \operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)",
+                op="identity",
             ),
             Step(
                 _eq((adjugate * _G_DOT).trace() / _G.det(), _RATE),
@@ -331,6 +336,7 @@ def growth_rate_from_mass() -> Derivation:
                     r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)}"
                     r"{\det\mathbf{G}} = \operatorname{tr}\big(\mathbf{G}^{-1}\dot{\mathbf{G}}\big)"
                 ),
+                op="identity",
             ),
             Step(
                 sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),

@@ -225,7 +225,12 @@ def layer_radius() -> Derivation:
                 solves=sp.Eq(det_a.subs(sp.Derivative(r_of(R), R), sp.Symbol("slope")), 1),
                 using=((sp.Symbol("slope"), J_G * R / (opening * lam * r_of(R))),),
             ),
-            Step(sp.Eq(r_of(R), solution), "separable: integrate from r(R0) = r0", ode=(ode, {r_of(R0): r0})),
+            Step(
+                sp.Eq(r_of(R), solution),
+                "separable: integrate from r(R0) = r0",
+                ode=(ode, {r_of(R0): r0}),
+                by=(2,),
+            ),
         ),
         result=sp.Eq(r_of(R), solution),
         printed=None,
@@ -295,11 +300,13 @@ def layer_radial_stress() -> Derivation:
                     rf"&\frac{{d}}{{dr}}\Big[{_tex(named_radial_stress())}\Big]",
                     rf"&\quad = {_tex(named_integrand())}",
                 ),
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Subs(closed, r, r0), sigma0),
                 "and it starts from σ_rr(r0) = σ0 (then R = R0 and both logarithms vanish)",
                 display=r"\sigma_{rr}\big|_{r = r_0} = \sigma_0",
+                op="identity",
             ),
             Step(
                 sp.Eq(sigma_rr, closed),
@@ -421,6 +428,7 @@ def hoop_force_identity() -> Derivation:
             Step(
                 sp.Eq(sp.Derivative(r * f(r), r), f(r) + r * sp.Derivative(f(r), r)),
                 "equilibrium says σ_θθ = σ_rr + r σ_rr' = (r σ_rr)'",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Integral(sp.Derivative(r * f(r), r), (r, _a, _b)), _b * f(_b) - _a * f(_a)),
@@ -465,6 +473,7 @@ def hoop_moment_identity() -> Derivation:
             Step(
                 sp.Eq(r * sp.Derivative(r * f(r), r), sp.Derivative(r**2 * f(r), r) - r * f(r)),
                 "r σ_θθ = r (r σ_rr)' = (r² σ_rr)' − r σ_rr",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Integral(sp.Derivative(r**2 * f(r), r), (r, _a, _b)), _b**2 * f(_b) - _a**2 * f(_a)),
@@ -519,8 +528,6 @@ def _run_moment(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return _run_integral(d, p, "moment")
 
 
-
-
 _FORCE_DISPLAY = (
     _lines(
         rf"&N(\rho) = {_tex(named_force_antiderivative())},",
@@ -547,6 +554,7 @@ def layer_axial_force() -> Derivation:
                 sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
                 "an antiderivative N of 2π ρ σ_zz, from (T.2) and the stretches, G that of (T.7)",
                 display=_FORCE_DISPLAY[0],
+                op="identity",
             ),
             Step(
                 sp.Eq(_FORCE, closed),
@@ -603,6 +611,7 @@ def layer_radial_moment() -> Derivation:
                 sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
                 "an antiderivative of ρ σ_rr(ρ): ρ ln(c + kρ²), ρ/ρ² and ρ ln ρ integrate in closed form",
                 display=_MOMENT_DISPLAY[0],
+                op="identity",
             ),
             Step(
                 sp.Eq(_MOMENT, closed),

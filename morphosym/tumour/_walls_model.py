@@ -139,5 +139,3 @@ def _dimensional_model(p: Mapping[str, float], times: np.ndarray) -> tuple[np.nd
             fronts.append(stretch("n", sg) * (grown - rim / stretch("t", sg)) + rim)
         stresses.append(sg)
     return np.array(stresses) / p["magnitude"], np.array(fronts) / a_
-
-

@@ -167,6 +167,7 @@ def dimensionless_growth_law() -> Derivation:
             Step(
                 _eq(sp.Subs(ratio, (sigma, sigma_star), (n * _MAGNITUDE, -_MAGNITUDE)), 1 + n),
                 "σ* = −|σ*| < 0: 1 − σ/σ* = 1 + n",
+                op="identity",
             ),
             Step(
                 sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
@@ -221,6 +222,7 @@ def dimensionless_profile1() -> Derivation:
             Step(
                 _eq(_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, profile),
                 "s = a x, l = a l*, u = u0 u*",
+                op="identity",
             ),
             Step(
                 sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
@@ -281,6 +283,7 @@ def wall_constraint_phase1() -> Derivation:
                     L * alpha_t + L_h * alpha_h,
                 ),
                 "the current lengths of the two uniformly stretched layers",
+                op="identity",
             ),
             Step(
                 sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
@@ -338,6 +341,7 @@ def phase1_tumour_growth() -> Derivation:
                     front * (1 - sp.Rational(2, 3) * front**2),
                 ),
                 "integrate (1.25) up to the front l = α_t L",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
@@ -382,6 +386,7 @@ def dimensionless_profile2() -> Derivation:
             Step(
                 _eq(_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, profile),
                 "x = a x*, l = a l*, u = u0 u*",
+                op="identity",
             ),
             Step(
                 sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
@@ -435,6 +440,7 @@ def phase2_tumour_growth() -> Derivation:
             Step(
                 _eq(sp.Integral((s - core) ** 2, (s, core, core + 1)), sp.Rational(1, 3)),
                 "only the rim [α_n L_n, α_n L_n + 1] takes up nutrient",
+                op="identity",
             ),
             Step(
                 sp.Eq(total, _GROWTH2),
@@ -545,7 +551,7 @@ def rim_current_length() -> Derivation:
         section="1.2.5",
         assumptions=("Tissue is tumorous where it receives nutrient, necrotic where u = 0 (1.28).",),
         steps=(
-            Step(_eq(sp.Subs((x + 1 - l) ** 2, x, l - 1), 0), "(1.28) vanishes at x = l − 1"),
+            Step(_eq(sp.Subs((x + 1 - l) ** 2, x, l - 1), 0), "(1.28) vanishes at x = l − 1", op="identity"),
             Step(
                 sp.Eq(alpha_t * L_t, 1),
                 "the tumorous tissue fills the living rim [l − 1, l]: its current length α_t L_t is 1",
@@ -588,11 +594,12 @@ def layered_asymptote() -> Derivation:
             "(1.29)–(1.31); growth stops only where 1 + n = 0, so the stress tends to σ* (n → −1).",
         ),
         steps=(
-            Step(_eq(sp.Subs(_GROWTH2, n, -1), 0), "(1.29) stops growing at n = −1 only"),
+            Step(_eq(sp.Subs(_GROWTH2, n, -1), 0), "(1.29) stops growing at n = −1 only", op="identity"),
             Step(
                 _eq(d_wall - alpha_h * L_h, L_n * alpha_n + 1),
                 "(1.30) solved for the front l = α_n L_n + 1",
                 using=((d_wall, L_n * alpha_n + 1 + alpha_h * L_h),),
+                by=("1.30",),
             ),
             Step(sp.Eq(alpha_h, alpha_h_star), "at n = −1 the healthy stretch is α_h(σ*)", premise=True),
             Step(

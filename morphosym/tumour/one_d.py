@@ -138,12 +138,16 @@ def local_growth_law() -> Derivation:
                     sp.Derivative(gamma_of(S0, t), t),
                 ),
                 "∂S0 of the left-hand side of (1.6) is the rate of γ",
+                op="identity",
             ),
-            Step(_eq(sp.Derivative(intake, S0), leibniz), "∂S0 of the right-hand side (Leibniz rule)"),
+            Step(
+                _eq(sp.Derivative(intake, S0), leibniz), "∂S0 of the right-hand side (Leibniz rule)", by=(2,)
+            ),
             Step(
                 _eq(leibniz, kappa * alpha * gamma_of(S0, t) * u_of(position, t)),
                 "substitute ∂s/∂S0 = α γ",
                 using=((sp.Derivative(position, S0), alpha * gamma_of(S0, t)),),
+                by=(2,),
             ),
             Step(
                 sp.Eq(gamma_dot, kappa * alpha * gamma * u),
@@ -228,13 +232,15 @@ def phase1_nutrient_profile() -> Derivation:
                 _eq(u_of(s), general),
                 "the even solution (u'(0) = 0) with u(l) = u0",
                 ode=(_STEADY, {u_of(l): u0}),
+                by=(1,),
             ),
             Step(
                 _eq(sp.Subs(sp.Derivative(general, s), s, 0), 0),
                 "zero flux through the centre",
+                op="identity",
             ),
             Step(_eq(a, _PERMEATION), "definition of the permeation length", premise=True),
-            Step(_eq(general, _PHASE1), "write Q/(2D) = u0/a²", using=((a, _PERMEATION),)),
+            Step(_eq(general, _PHASE1), "write Q/(2D) = u0/a²", using=((a, _PERMEATION),), by=(4,)),
             Step(
                 sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
                 "the bath outside the front, the profile inside",
@@ -332,6 +338,7 @@ def phase1_material_velocity() -> Derivation:
             Step(
                 _eq(kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S)), _VELOCITY1),
                 "integrate the profile (1.9) over [0, S]",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
@@ -376,7 +383,7 @@ def phase1_front_law() -> Derivation:
         section="1.2.3",
         assumptions=("(1.10) at the front, S = l.",),
         steps=(
-            Step(_eq(sp.Subs(_VELOCITY1, S, l), _FRONT1), "specialise (1.10) to S = l"),
+            Step(_eq(sp.Subs(_VELOCITY1, S, l), _FRONT1), "specialise (1.10) to S = l", op="identity"),
             Step(
                 sp.Eq(l_dot, _FRONT1),
                 "the front moves with the material at S = l",
@@ -466,7 +473,7 @@ def phase1_front_solution() -> Derivation:
                 "the linear equation ẇ = −2κu0 w + 4κu0/(3a²) from w(0) = l0⁻²",
                 ode=(bernoulli, {w(0): 1 / l0**2}),
             ),
-            Step(_eq(l_of(t), _SOLUTION1), "l = w^(−1/2), solving (1.11)", ode=(ode, {l_of(0): l0})),
+            Step(_eq(l_of(t), _SOLUTION1), "l = w^(−1/2), solving (1.11)", ode=(ode, {l_of(0): l0}), by=(1,)),
         ),
         result=sp.Eq(l, _SOLUTION1),
         printed=None,
@@ -510,15 +517,18 @@ def phase1_exponential_growth() -> Derivation:
             Step(
                 _eq(sp.Limit(_FRONT1 / l, l, 0), kappa * u0),
                 "the specific rate l̇/l of (1.11) tends to κ u0 as l/a → 0",
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(_FRONT1 / l, l, a), kappa * u0 / 3),
                 "but at l = a it has fallen to κ u0/3",
+                op="identity",
             ),
             Step(
                 sp.Eq(l, l0 * _GROWTH),
                 "far below the permeation length (a → ∞ at fixed l0, t) the front (1.11a) is exponential",
                 using=((l, sp.Limit(_SOLUTION1, a, sp.oo)),),
+                by=(2,),
             ),
         ),
         result=sp.Eq(l, l0 * _GROWTH),
@@ -568,10 +578,16 @@ def phase2_nutrient_profile() -> Derivation:
         ),
         steps=(
             Step(steady, "quasi-static (1.8) in the living rim", premise=True),
-            Step(_eq(u_of(x), quadratic), "u(ρ) = 0 with zero flux there", ode=(steady, {u_of(rho): 0})),
+            Step(
+                _eq(u_of(x), quadratic),
+                "u(ρ) = 0 with zero flux there",
+                ode=(steady, {u_of(rho): 0}),
+                by=(1,),
+            ),
             Step(
                 _eq(sp.Subs(sp.Derivative(quadratic, x), x, rho), 0),
                 "zero flux at the necrotic boundary",
+                op="identity",
             ),
             Step(
                 _eq(rho, l - _PERMEATION),
@@ -582,6 +598,7 @@ def phase2_nutrient_profile() -> Derivation:
                 _eq(quadratic.subs(rho, l - a), _PHASE2),
                 "with ρ = l − a and Q/(2D) = u0/a²",
                 using=((a, _PERMEATION),),
+                by=("1.9a",),
             ),
             Step(
                 sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
@@ -630,8 +647,12 @@ def profiles_meet() -> Derivation:
         section="1.2.3",
         assumptions=("(1.9) and (1.12) at the crossover l = a.",),
         steps=(
-            Step(_eq(sp.Subs(_PHASE1, l, a), meeting), "(1.9) at l = a"),
-            Step(_eq(sp.Subs(_PHASE2, (l, x), (a, s)), meeting), "(1.12) at l = a: the core has zero width"),
+            Step(_eq(sp.Subs(_PHASE1, l, a), meeting), "(1.9) at l = a", op="identity"),
+            Step(
+                _eq(sp.Subs(_PHASE2, (l, x), (a, s)), meeting),
+                "(1.12) at l = a: the core has zero width",
+                op="identity",
+            ),
             Step(
                 sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
                 "so both phases give the same profile at l = a",
@@ -672,6 +693,7 @@ def phase2_front_law() -> Derivation:
             Step(
                 _eq(kappa * sp.Integral(_PHASE2, (x, l - a, l)), kappa * u0 * a / 3),
                 "only the living rim [l − a, l] takes up nutrient",
+                op="identity",
             ),
             Step(
                 sp.Eq(l_dot, kappa * u0 * a / 3),
@@ -751,7 +773,11 @@ def crossover() -> Derivation:
             "(1.11a) from l0 < a; t_cr is 'the time at which the exponential growth ... reaches l = a'.",
         ),
         steps=(
-            Step(_eq(sp.Subs(_T_CR, l0, a), 0), "the formula below gives 0 for a tumour starting at l0 = a"),
+            Step(
+                _eq(sp.Subs(_T_CR, l0, a), 0),
+                "the formula below gives 0 for a tumour starting at l0 = a",
+                op="identity",
+            ),
             Step(
                 _eq(t_cr, _T_CR),
                 "solve l(t_cr) = a with (1.11a)",
@@ -801,10 +827,12 @@ def front_both_phases() -> Derivation:
                 _eq(_SOLUTION1.subs(t, _T_CR), a),
                 "the Phase 1 branch reaches a at t_cr",
                 spot={l0: (0.05, 0.95), a: (1.0, 1.0)},
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(_SOLUTION2.subs(t_cr, _T_CR), t, _T_CR), a),
                 "the Phase 2 branch starts from a at t_cr",
+                op="identity",
             ),
             Step(
                 sp.Eq(l, _FRONT_BOTH),
@@ -853,12 +881,15 @@ def speed_at_crossover() -> Derivation:
         section="1.2.3",
         assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),
         steps=(
-            Step(_eq(sp.Subs(_FRONT1, l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a"),
+            Step(
+                _eq(sp.Subs(_FRONT1, l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a", op="identity"
+            ),
             Step(
                 _eq(sp.Subs(acceleration1, l, a), -((kappa * u0) ** 2) * a / 3),
                 "Phase 1 acceleration l̈ = f'(l) f(l) at l = a",
+                op="identity",
             ),
-            Step(_eq(sp.Derivative(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero"),
+            Step(_eq(sp.Derivative(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero", op="identity"),
             Step(
                 sp.Eq(l_dot, kappa * u0 * a / 3),
                 "so the speed is continuous at l = a: κ u0 a/3 from both sides",

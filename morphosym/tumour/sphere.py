@@ -259,7 +259,7 @@ def sphere_profile_small() -> Derivation:
         ),
         steps=(
             Step(_STEADY_SPH, "quasi-static (1.16)", premise=True),
-            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {})),
+            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {}), by=(1,)),
             Step(_eq(_B_SPH, 0), "u(0) finite removes the B/r term", premise=True),
             Step(
                 _eq(_A_SPH, U_b - Q * b**2 / (6 * D)),
@@ -308,10 +308,11 @@ def critical_radius() -> Derivation:
         section="1.2.3",
         assumptions=("The regular profile (1.16a); 'for some b_cr the diffusion will satisfy u(0) = 0'.",),
         steps=(
-            Step(_eq(sp.Subs(_SMALL, r, 0), centre), "(1.16a) at the centre"),
+            Step(_eq(sp.Subs(_SMALL, r, 0), centre), "(1.16a) at the centre", op="identity"),
             Step(
                 _eq(sp.Subs(_SMALL, b, _B_CR), Q * r**2 / (6 * D)),
                 "the radius below makes the profile u = Q r²/(6D), zero at the centre",
+                op="identity",
             ),
             Step(
                 _eq(b_cr, _B_CR),
@@ -367,14 +368,18 @@ def sphere_necrotic_profile() -> Derivation:
                 sp.Eq(u_of(r), _NECROTIC),
                 "the radial solution with u(ρ) = 0",
                 ode=(_STEADY_SPH, {u_of(rho): 0}),
+                by=(1,),
             ),
-            Step(_eq(sp.Subs(sp.Derivative(_NECROTIC, r), r, rho), 0), "zero flux into the core"),
+            Step(
+                _eq(sp.Subs(sp.Derivative(_NECROTIC, r), r, rho), 0), "zero flux into the core", op="identity"
+            ),
             Step(
                 _eq(
                     _NECROTIC,
                     _GENERAL_SPH.subs({_A_SPH: -Q * rho**2 / (2 * D), _B_SPH: Q * rho**3 / (3 * D)}),
                 ),
                 "the constants A = −Qρ²/(2D), B = Qρ³/(3D) of the general solution",
+                op="identity",
             ),
             Step(
                 sp.Eq(u, _NECROTIC),
@@ -420,10 +425,12 @@ def necrotic_radius() -> Derivation:
                 _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
                 "so (b − ρ)² (b + 2ρ) = (6 D U_b/Q) b = b_cr² b",
                 using=((b_cr, _B_CR), (U_b, _NECROTIC.subs(r, b))),
+                by=(1, "1.16b"),
             ),
             Step(
                 _eq((b - b * _xi) ** 2 * (b + 2 * b * _xi) / b**3, 2 * _xi**3 - 3 * _xi**2 + 1),
                 "with ξ = ρ/b the cubic is 2ξ³ − 3ξ² + 1 = β, β = (b_cr/b)²",
+                op="identity",
             ),
             Step(
                 _eq(_xi, _ROOT),
@@ -431,12 +438,17 @@ def necrotic_radius() -> Derivation:
                 solves=sp.Eq(2 * _xi**3 - 3 * _xi**2 + 1, _beta),
                 spot={_beta: (0.01, 0.99)},
             ),
-            Step(_eq(sp.Subs(_ROOT, _beta, 1), 0), "ξ = 0 at b = b_cr (β = 1): the core appears gradually"),
+            Step(
+                _eq(sp.Subs(_ROOT, _beta, 1), 0),
+                "ξ = 0 at b = b_cr (β = 1): the core appears gradually",
+                op="identity",
+            ),
             Step(
                 sp.Eq(rho, _RHO),
                 "ρ = b ξ with β = (b_cr/b)², b_cr = √(6 D U_b/Q)",
                 using=((rho, b * _xi), (_xi, _ROOT), (_beta, (b_cr / b) ** 2), (b_cr, _B_CR)),
                 spot={b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+                by=(2, 4, 5, "1.16b"),
             ),
         ),
         result=sp.Eq(rho, _RHO),
@@ -489,6 +501,7 @@ def rim_thickness_limit() -> Derivation:
             Step(
                 _eq(sp.Subs((b - rho) ** 2 * (b + 2 * rho), rho, b - rim), rim**2 * (3 * b - 2 * rim)),
                 "with ρ = b − a the cubic reads a² (3b − 2a) = b_cr² b",
+                op="identity",
             ),
             Step(
                 _eq(rim, b_cr),
@@ -500,7 +513,11 @@ def rim_thickness_limit() -> Derivation:
                 "as b → ∞ at bounded a: a² (3 − 2a/b) = b_cr² tends to 3a² = b_cr²",
                 solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
             ),
-            Step(_eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT), "b_cr/√3 = √(2 D U_b/Q)"),
+            Step(
+                _eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT),
+                "b_cr/√3 = √(2 D U_b/Q)",
+                op="identity",
+            ),
             Step(
                 _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
                 "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
@@ -624,14 +641,17 @@ def sphere_growth_law() -> Derivation:
             Step(
                 _eq(k * sp.Integral(_SMALL, (r, 0, b)), _RATE_SMALL.subs(_B_CR, sp.sqrt(6 * D * U_b / Q))),
                 "b <= b_cr: integrate (1.16a)",
+                op="identity",
             ),
             Step(
                 _eq(k * sp.Integral(sp.expand(_NECROTIC), (r, rho, b)), _RATE_CORE),
                 "b > b_cr: integrate (1.16c) over the rim [ρ, b]",
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(_RATE_SMALL, b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
                 "at b = b_cr both branches give k Q b_cr³/(18D) = k U_b b_cr/3 (ρ = 0): ḃ is continuous",
+                op="identity",
             ),
             Step(
                 sp.Eq(b_dot, _RATE),
@@ -690,10 +710,12 @@ def sphere_exponential_growth() -> Derivation:
             Step(
                 _eq(sp.Limit(_RATE_SMALL / b, b, 0), k * U_b),
                 "the specific rate ḃ/b tends to k U_b as b/b_cr → 0",
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(_RATE_SMALL / b, b, _B_CR), k * U_b / 3),
                 "but at b = b_cr the specific rate is only k U_b/3",
+                op="identity",
             ),
             Step(
                 sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
@@ -740,10 +762,12 @@ def sphere_linear_growth() -> Derivation:
             Step(
                 _eq(sp.Limit(_RATE_CORE.subs(rho, b - rim), b, sp.oo), k * Q * rim**3 / (6 * D)),
                 "as b → ∞ at bounded rim a the rate tends to k Q a³/(6D): a thin shell",
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(k * Q * rim**3 / (6 * D), rim, _RIM_LIMIT), speed),
                 "with the limiting rim a = √(2 D U_b/Q) (1.16e)",
+                op="identity",
             ),
             Step(
                 sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),

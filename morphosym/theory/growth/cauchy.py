@@ -48,6 +48,7 @@ def _uniaxial_law_step() -> Step:
         _eq(uniaxial_stress(neo_hookean(mu)), _NEO),
         "T11 = µ(α² − 1/α) from (1.48) with W = µ/2 (I1 − 3), p from T22 = 0 (the uniaxial stress "
         "of the constitutive module)",
+        by=(2,),
     )
 
 
@@ -185,6 +186,7 @@ def cauchy_displacement_rate() -> Derivation:
             Step(
                 _eq(law_prime * (-alpha * k * f) / f, -k * mu * (2 * alpha**2 + 1 / alpha)),
                 "ḟ = σ'(α) α̇, so ḟ/f = −k α σ'(α)",
+                by=(2,),
             ),
             Step(
                 sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
@@ -246,6 +248,7 @@ def cauchy_load_growth() -> Derivation:
                 sp.Eq(g_t, solution),
                 "solve the linear ODE with g(0) = g₀",
                 ode=(law, {g_t.subs(t, 0): gamma_0}),
+                by=(2,),
             ),
         ),
         result=sp.Eq(gamma, solution),

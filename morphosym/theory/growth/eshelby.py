@@ -116,8 +116,6 @@ def _run_eshelby_diagonal(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return closed, [E[i, i] - Es[i, i] for i in range(3)]
 
 
-
-
 @chapter.register("1.51b")
 def eshelby_diagonal() -> Derivation:
     """Diagonal incompressible A: E − E* = −(T − T*) + (W − W*) 1, exactly (1.51b)."""
@@ -130,10 +128,11 @@ def eshelby_diagonal() -> Derivation:
         section="1.3.4",
         assumptions=("(1.51a) with A and T diagonal (so G diagonal), J_A = 1; any isotropic W, any p.",),
         steps=(
-            Step(_eq(sp.Determinant(A), 1), "incompressible diagonal A"),
+            Step(_eq(sp.Determinant(A), 1), "incompressible diagonal A", op="identity"),
             Step(
                 _eq(sp.MatMul(A.T, P_r, evaluate=False), T),
                 "Aᵀ P_r = Aᵀ T A⁻ᵀ = T: diagonal matrices commute",
+                op="identity",
             ),
             Step(
                 _eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
@@ -232,10 +231,12 @@ def eshelby_small_strain() -> Derivation:
             Step(
                 _eq(sp.series(energy, _h, 0, 3).removeO(), _h**2 * quadratic),
                 "W = 2µ(ε1² + ε1ε2 + ε2²) h² + O(h³): no linear term (the stress-free state is a minimum)",
+                op="identity",
             ),
             Step(
                 _eq(sp.series(stress[0, 0], _h, 0, 2).removeO(), 2 * mu * _h * (2 * eps[0] + eps[1])),
                 "T11 = 2µ(2ε1 + ε2) h + O(h²) (T33 = 0): the stress is first order",
+                by=(1,),
             ),
             Step(
                 _eq(remainder, (W_ - W_s)),
@@ -316,10 +317,12 @@ def eshelby_displacement_rate() -> Derivation:
             Step(
                 _eq(mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO, sp.expand(_NEO_ESHELBY)),
                 "E11 = W − T11 (1.51b) on the uniaxial path, W = µ/2 (α² + 2/α − 3)",
+                op="identity",
             ),
             Step(
                 _eq(sp.diff(_NEO_ESHELBY, alpha) * (-alpha * k_E * f) / f, k_E * mu * (alpha**2 + 2 / alpha)),
                 "α̇ = −α k_E f with f = E11 − e*, so ḟ/f = −k_E α e'(α), and e'(α) = −µ(α + 2/α²) < 0",
+                by=(1,),
             ),
             Step(
                 sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
@@ -382,7 +385,12 @@ def eshelby_load_growth() -> Derivation:
         assumptions=("The material point of (1.51d), but T11 = σ prescribed: α = α(σ) is constant.",),
         steps=(
             Step(law, "E11 = e(α) is fixed with α by the load", premise=True),
-            Step(sp.Eq(g_t, solution), "the linear ODE with g(0) = g₀", ode=(law, {g_t.subs(t, 0): gamma_0})),
+            Step(
+                sp.Eq(g_t, solution),
+                "the linear ODE with g(0) = g₀",
+                ode=(law, {g_t.subs(t, 0): gamma_0}),
+                by=(1,),
+            ),
         ),
         result=sp.Eq(gamma, solution),
         printed=sp.Eq(gamma, solution),
@@ -468,6 +476,7 @@ def passive_layer_equilibrium() -> Derivation:
                 sp.Eq(gamma_inf, passive_stretch / active),
                 "so the active layer stops growing at",
                 using=((gamma_inf, lam / active), (lam, passive_stretch)),
+                by=(2, 3),
             ),
         ),
         result=sp.Eq(gamma_inf, passive_stretch / active),

@@ -179,6 +179,7 @@ def taber_load_equilibrium() -> Derivation:
                     k_target * sp.log(gamma_0) - k * sp.log(sigma_star0),
                 ),
                 spot={sigma: (0.2, 3.0), sigma_star0: (0.2, 3.0)},
+                by=(2,),
             ),
         ),
         result=relation,
@@ -248,6 +249,7 @@ def taber_rate() -> Derivation:
             Step(
                 _eq((law_prime * (-alpha * k * f) - k_target * f * sigma_star) / f, rate),
                 "α̇ = −α k f and ṫ* = b f t*, so ḟ/f = −(k α σ'(α) + b t*)",
+                op="identity",
             ),
             Step(
                 sp.Eq(omega, rate),

@@ -173,5 +173,3 @@ def _names(symbols: tuple[sp.Symbol, ...], matrix: mpmath.matrix) -> dict[str, A
 
 
 _PROCESS_SPACE = {"seed": (0.0, 1.0)}
-
-

@@ -137,6 +137,7 @@ def clausius_duhem() -> Derivation:
                     r"\theta\,\nabla\cdot\Big(\frac{\mathbf{q}}{\theta}\Big) = \nabla\cdot\mathbf{q} -"
                     r" \frac{\mathbf{q}\cdot\nabla\theta}{\theta}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
@@ -240,6 +241,7 @@ def stress_power_split() -> Derivation:
                     _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I,
                 ),
                 "Ḟ F⁻¹ = Ȧ A⁻¹ + A Ġ G⁻¹ A⁻¹, since Ḟ = ȦG + AĠ and (AG)⁻¹ = G⁻¹ A⁻¹ (matrix algebra)",
+                op="identity",
             ),
             Step(
                 _eq(_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
@@ -248,6 +250,7 @@ def stress_power_split() -> Derivation:
                     r"\mathbf{T} : \dot{\mathbf{A}}\mathbf{A}^{-1} = \mathbf{T}\mathbf{A}^{-"
                     r"\mathsf{T}} : \dot{\mathbf{A}}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
@@ -256,6 +259,7 @@ def stress_power_split() -> Derivation:
                     r"\mathbf{T} : \mathbf{A}\mathbf{L}_G\mathbf{A}^{-1} = \mathbf{A}^{\mathsf{T}}"
                     r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \mathbf{L}_G"
                 ),
+                by=(2,),
             ),
             Step(
                 sp.Eq(stress_power_J, J * split),
@@ -334,7 +338,11 @@ def growth_law_dissipation() -> Derivation:
             "The growth law (1.63) Ġ = (T − T*) G; G, Ġ, T, T* diagonal; incompressible, J_A = 1.",
         ),
         steps=(
-            Step(_eq(sp.Determinant(sp.ImmutableMatrix(A)), 1), "incompressible diagonal A: J_A = det A = 1"),
+            Step(
+                _eq(sp.Determinant(sp.ImmutableMatrix(A)), 1),
+                "incompressible diagonal A: J_A = det A = 1",
+                op="identity",
+            ),
             Step(
                 _eq(
                     sp.MatMul(
@@ -348,6 +356,7 @@ def growth_law_dissipation() -> Derivation:
                 display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}"
                 r"\big(J_A\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big) = \mathbf{T}"
                 r" = \operatorname{diag}(t_1, t_2, t_3)",
+                op="identity",
             ),
             Step(
                 _eq(_Gd_M * _G_M.I, sp.MatrixSymbol("T", 3, 3) - sp.MatrixSymbol("T^*", 3, 3)),

@@ -147,21 +147,25 @@ def clausius_duhem_times_J() -> Derivation:
             Step(
                 _eq(J * (rhs_47 - rho_mass * psi_dot), J * rhs_47 - J * rho_mass * psi_dot),
                 "multiply (1.47) by J > 0: the inequality keeps its direction",
+                op="identity",
             ),
             Step(
                 _eq(J * rho_mass, J_G * rho_r),
                 "J ρ = J_A J_G ρ = J_G ρ_r",
                 using=tuple(pulled.items()),
+                by=(1,),
             ),
             Step(
                 _eq(J * rhs_47, rhs),
                 "the right side per unit initial volume",
                 using=tuple(pulled.items()),
+                by=(2,),
             ),
             Step(
                 sp.LessThan(J_G * rho_r * psi_dot, rhs),
                 "so with the slack s >= 0 of (1.47), the slack here is J s >= 0",
                 using=((psi_dot, (rhs_47 - _SLACKS["1.47"]) / rho_mass), *pulled.items()),
+                by=(1, 3),
             ),
         ),
         result=sp.LessThan(J_G * rho_r * psi_dot, rhs),
@@ -228,6 +232,7 @@ def chain_rule() -> Derivation:
                     r"\frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big) = \sum_{k=1}^{13} \frac{"
                     r"\partial\Psi}{\partial a_k}\,\dot{a}_k"
                 ),
+                op="identity",
             ),
             Step(
                 sp.Eq(psi_dot, rule),
@@ -346,6 +351,7 @@ def regrouped_left() -> Derivation:
                     r"\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}\end{aligned}"
                 ),
                 using=((psi_dot, rule),),
+                by=("1.54",),
             ),
             Step(
                 sp.Eq(left_56, _LEFT_56),
@@ -459,6 +465,7 @@ def regrouped_inequality() -> Derivation:
                     r"\end{aligned}"
                 ),
                 using=((stress_power, power_split),),
+                by=(1,),
             ),
             Step(
                 sp.LessThan(left_56, _RIGHT_57),
@@ -618,31 +625,37 @@ def process_values() -> Derivation:
                 _eq(_there(A_field), _under["A"]),
                 "A(X0, t0) = A",
                 display=_A_AT.format(op="", value=r"\underline{\mathbf{A}}"),
+                op="identity",
             ),
             Step(
                 _eq(_there(sp.Derivative(A_field, _tt)), _under["A_dot"]),
                 "Ȧ(X0, t0) = Ȧ",
                 display=_A_AT.format(op=r"\partial_t", value=r"\underline{\dot{\mathbf{A}}}"),
+                op="identity",
             ),
             Step(
                 _eq(_there(theta_field), _under["theta"]),
                 "θ(X0, t0) = θ",
                 display=_THETA_AT.format(op="", value=r"\underline{\theta}"),
+                op="identity",
             ),
             Step(
                 _eq(_there(sp.Derivative(theta_field, _tt)), _under["theta_dot"]),
                 "θ̇(X0, t0) = θ̇",
                 display=_THETA_AT.format(op=r"\partial_t", value=r"\underline{\dot{\theta}}"),
+                op="identity",
             ),
             Step(
                 _eq(_there(sp.Matrix(grad)), sp.Matrix(_g_u)),
                 "∇θ(X0, t0) = ∇θ",
                 display=_THETA_AT.format(op=r"\nabla", value=r"\underline{\nabla\theta}"),
+                op="identity",
             ),
             Step(
                 _eq(_there(sp.Matrix([sp.diff(g, _tt) for g in grad])), sp.Matrix(_gd_u)),
                 "∇θ̇(X0, t0) = ∇θ̇",
                 display=_THETA_AT.format(op=r"\partial_t\nabla", value=r"\underline{\nabla\dot{\theta}}"),
+                op="identity",
             ),
             Step(
                 sp.Eq(_grad_rate_1, _gd_u[0]),
@@ -717,16 +730,19 @@ def coleman_noll() -> Derivation:
                 "the inequality is affine in each rate (no second derivative): Λ = c·rates with the right "
                 "side independent of the rates",
                 display=r"\frac{\partial^2 \Lambda}{\partial \dot{\theta}^2} = 0",
+                op="identity",
             ),
             Step(
                 _eq(sp.Subs(slack, x, Ad_choice), -1),
                 "if a coefficient c ≠ 0, the rate x = −(d + 1)/c makes the slack d + c x = −1 < 0",
+                op="identity",
             ),
             Step(
                 _eq(-sp.Derivative(_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
                 "so every coefficient vanishes; the θ̇ one: −ρ_r(∂Ψ/∂θ + η) = 0",
                 display=r"-\frac{\partial \Lambda}{\partial \dot{\theta}} = -\rho_r"
                 r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)",
+                op="identity",
             ),
             Step(
                 _eq(
@@ -738,6 +754,7 @@ def coleman_noll() -> Derivation:
                     r"\frac{\partial\Lambda}{\partial\dot{A}_{ij}} = \rho_r\frac{\partial\Psi}{"
                     r"\partial A_{ij}} - J_A\big(\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big)_{ij}"
                 ),
+                op="identity",
             ),
             Step(_eq(eta, -Psi_theta), "solve the θ̇ coefficient for η", solves=sp.Eq(Psi_theta + eta, 0)),
         ),
@@ -805,6 +822,7 @@ def reduced_inequality() -> Derivation:
                     r"\theta = 0} = \Big(\rho_r\frac{\partial\Psi}{\partial\mathbf{A}} - J_A\mathbf{T}"
                     r"\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(left_56, 0),
@@ -906,6 +924,7 @@ def mandel_stress() -> Derivation:
                     r"\operatorname{tr}\big(\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
                     r"\big) = \operatorname{tr}\mathbf{T}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(sp.Transpose(sp.ImmutableMatrix(_A.T * T_sym - T_sym * _A.T)), T_sym * _A - _A * T_sym),
@@ -914,6 +933,7 @@ def mandel_stress() -> Derivation:
                     r"\big(\mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}"
                     r"\big)^{\mathsf{T}} = \mathbf{T}\mathbf{A} - \mathbf{A}\mathbf{T}"
                 ),
+                op="identity",
             ),
             Step(
                 _eq(_MANDEL_MINUS_T, difference),
@@ -1034,8 +1054,6 @@ def _run_sign(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(**values), reference
 
 
-
-
 @chapter.register("1.64a")
 def dissipation_sign() -> Derivation:
     """T : (T − T*) = |T − T*/2|² − |T*|²/4: negative exactly inside a ball, where η̄ > 0 is needed (1.64a)."""
@@ -1050,10 +1068,12 @@ def dissipation_sign() -> Derivation:
             Step(
                 sp.GreaterThan(growth_part, 0, evaluate=False),
                 "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
+                op="identity",
             ),
             Step(
                 _eq(sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True)), ball),
                 "complete the square",
+                op="identity",
             ),
             Step(
                 sp.Eq(_T_DISSIPATION, ball),

@@ -1,0 +1,299 @@
+"""A derivation as a chain: every derived step follows from exactly what it names.
+
+The rules a derivation obeys (each is checked here, each failure names the step and the rule):
+
+1. **A derived step names its sources** (``Step.by``): earlier steps by number, other records by
+   label. Only ``op="identity"`` (a standard identity of algebra or calculus, true on its own)
+   names nothing.
+2. **What it consumes is established by them.** Every ``using`` pair ``(old, new)`` is one of the
+   named relations (either way round), or satisfies one of them (substituted, it reduces the named
+   relation to an identity), or is notation (a symbol ``s`` for the function ``s(t)``). The
+   ``solves`` equation and the ``ode`` are named relations, up to a nonzero factor.
+3. **Each source is used**: it establishes a pair or the equation, or its left side occurs in the
+   relation (and is replaced by its right side before the check), or the step is the source times
+   a nonzero factor (a rearrangement).
+4. **Nothing is left over**: every step but the last is used by a later step.
+5. **Premises are the model, not the answer.** A premise names nothing, and (outside a definition)
+   no premise states the record's result; a derivation that is no definition has a derived last
+   step (checked with the conclusion, :func:`morphosym._derivation.concludes`).
+
+With its sources' substitutions in place, the step is then verified as before
+(:func:`morphosym._steps.verify_step`: symbolically, else numerically at 30 digits).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Sequence
+
+import sympy as sp
+
+from ._steps import Step, StepCheck, normal_form, verify_step, zero_test
+
+#: a cited record's result by label (None: the registry lacks the label)
+Cite = Callable[[str], "sp.Basic | None"]
+
+
+def source_names(step: Step) -> str:
+    """The sources of a step as a reader sees them: ``steps 2, 3 and (1.20)``."""
+    numbers = [str(s) for s in step.by if isinstance(s, int)]
+    labels = [f"({s})" for s in step.by if isinstance(s, str)]
+    parts = []
+    if numbers:
+        parts.append(("step " if len(numbers) == 1 else "steps ") + ", ".join(numbers))
+    parts.extend(labels)
+    if len(parts) > 1:
+        return ", ".join(parts[:-1]) + " and " + parts[-1]
+    return parts[0] if parts else ""
+
+
+def _notation(pair: tuple[sp.Basic, sp.Basic]) -> bool:
+    """A symbol ``s`` for the value ``s(...)`` of the function of the same name, either way round."""
+    old, new = pair
+    applied = sp.core.function.AppliedUndef
+    if isinstance(old, sp.Symbol) and isinstance(new, applied):
+        return new.func.__name__ == old.name
+    if isinstance(new, sp.Symbol) and isinstance(old, applied):
+        return old.func.__name__ == new.name
+    return False
+
+
+def _vanishes(expr: sp.Basic) -> bool:
+    try:
+        return zero_test(expr)[0] != "failed"
+    except Exception:  # an expression SymPy cannot evaluate here: not established
+        return False
+
+
+def _residual(relation: sp.Basic) -> sp.Basic | None:
+    try:
+        _, small, large = normal_form(relation)
+        return large - small
+    except (TypeError, ValueError):
+        return None
+
+
+def _apply(expr: sp.Basic, pairs: Sequence[tuple[sp.Basic, sp.Basic]]) -> sp.Basic:
+    for old, new in pairs:
+        expr = expr.subs(old, new)
+    return expr
+
+
+def _as_values(expr: sp.Basic, relation: sp.Basic) -> sp.Basic:
+    """``alpha(t)`` read as the symbol ``alpha`` where ``relation`` names the value so (notation),
+    for an expression free of derivatives and integrals (where the distinction matters)."""
+    if expr.has(sp.Derivative, sp.Integral):
+        return expr
+    names = {s.name: s for s in sp.sympify(relation).free_symbols if isinstance(s, sp.Symbol)}
+    applied = {
+        f: names[f.func.__name__]
+        for f in sp.sympify(expr).atoms(sp.core.function.AppliedUndef)
+        if f.func.__name__ in names
+    }
+    return expr.xreplace(applied) if applied else expr
+
+
+def _establishes(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Sequence) -> bool:
+    """Whether a named equation establishes the substitution ``old -> new`` (also read in the
+    notation ``s`` for ``s(t)``)."""
+    if not isinstance(relation, sp.Equality):
+        return False
+    if _plain(pair, relation, others):
+        return True
+    read = (_as_values(pair[0], relation), _as_values(pair[1], relation))
+    return read != tuple(pair) and _plain(read, relation, ())
+
+
+def _plain(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Sequence) -> bool:
+    old, new = pair
+    lhs, rhs = relation.lhs, relation.rhs
+    if (old, new) in ((lhs, rhs), (rhs, lhs)):
+        return True
+    try:
+        if old == lhs and _vanishes(new - rhs):
+            return True
+        if old == rhs and _vanishes(new - lhs):
+            return True
+        if not relation.has(old):
+            return False
+        residual = (lhs - rhs).subs(old, new)
+        if _vanishes(residual):
+            return True
+        rest = [p for p in others if p is not pair]
+        return bool(rest) and _vanishes(_apply(residual, rest))
+    except Exception:  # matrices against named matrices, say: no substitution established
+        return False
+
+
+def _proportional(first: sp.Basic, second: sp.Basic, pairs: Sequence) -> bool:
+    """Whether ``first`` is ``second`` times a nonzero factor (positive for an inequality): the same
+    relation rearranged, after the step's substitutions."""
+    try:
+        kind_first, kind_second = normal_form(first)[0], normal_form(second)[0]
+    except TypeError:
+        return False
+    if kind_first != kind_second:
+        return False
+    a, b = _residual(first), _residual(second)
+    if a is None or b is None:
+        return False
+    try:
+        a, b = _apply(a, pairs), _apply(b, pairs)
+        if isinstance(a, sp.MatrixBase) or isinstance(b, sp.MatrixBase):
+            return isinstance(a, sp.MatrixBase) and isinstance(b, sp.MatrixBase) and _vanishes(a - b)
+        if b == 0:
+            return False
+        ratio = sp.cancel(sp.together(a / b))
+    except Exception:
+        return False
+    if kind_first == "=":
+        return bool(ratio.is_nonzero) or (ratio.is_number and ratio != 0 and ratio.is_finite is not False)
+    return bool(ratio.is_positive)
+
+
+def _equation_named(equation: sp.Basic, relation: sp.Basic, pairs: Sequence) -> bool:
+    if equation == relation:
+        return True
+    return _proportional(equation, relation, pairs)
+
+
+def _states_result(premise: sp.Basic, result: sp.Basic) -> bool:
+    """Whether a premise says what the result says (the same relation, either way round, scaled)."""
+    if premise == result:
+        return True
+    free = {getattr(s, "name", str(s)) for s in sp.sympify(premise).free_symbols}
+    if free != {getattr(s, "name", str(s)) for s in sp.sympify(result).free_symbols}:
+        return False
+    return _proportional(premise, result, ())
+
+
+def _sources(
+    index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str
+) -> tuple[list[tuple[object, str, sp.Basic]], str]:
+    """The named relations ``(key, name, relation)``, or why a name is not a source."""
+    found = []
+    for source in step.by:
+        if isinstance(source, bool) or not isinstance(source, int | str):
+            return [], f"names {source!r}: a source is a step number or a record's label"
+        if isinstance(source, int):
+            if not 1 <= source < index:
+                before = f"steps 1–{index - 1}" if index > 2 else ("step 1" if index == 2 else "no step")
+                return [], f"names step {source}, but only {before} come before it"
+            found.append((source, f"step {source}", steps[source - 1].relation))
+            continue
+        if source == own:
+            return [], f"cites its own record ({source})"
+        relation = cite(source)
+        if relation is None:
+            return [], f"cites ({source}), which the registry does not hold"
+        found.append((source, f"({source})", relation))
+    return found, ""
+
+
+def check_step(
+    index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str = ""
+) -> tuple[StepCheck, set[int]]:
+    """Verify one derived step as following from what it names: its check, and the earlier steps it
+    used (numbers)."""
+    if step.op == "identity":
+        if step.by or step.using or step.solves is not None or step.ode is not None:
+            return StepCheck(
+                index, "failed", "an identity is true on its own: it names and substitutes nothing"
+            ), set()
+        check = verify_step(index, step)
+        if check.passed:
+            check = dataclasses.replace(check, detail=f"a standard identity: {check.detail}")
+        return check, set()
+    if not step.by:
+        return StepCheck(
+            index,
+            "failed",
+            "names nothing it follows from: a derived step names the earlier steps, premises or "
+            "records it rests on (by=...)",
+        ), set()
+    sources, problem = _sources(index, step, steps, cite, own)
+    if problem:
+        return StepCheck(index, "failed", problem), set()
+    used: set[object] = set()
+    for pair in step.using:
+        if _notation(pair):
+            continue
+        for key, _, relation in sources:
+            if _establishes(pair, relation, step.using):
+                used.add(key)
+                break
+        else:
+            old, new = (sp.sstr(side) for side in pair)
+            return StepCheck(
+                index, "failed", f"substitutes {old} = {new}, which {source_names(step)} does not establish"
+            ), set()
+    for equation in [
+        e for e in (step.solves, step.ode[0] if step.ode is not None else None) if e is not None
+    ]:
+        for key, _, relation in sources:
+            if _equation_named(equation, relation, step.using):
+                used.add(key)
+                break
+        else:
+            return StepCheck(
+                index, "failed", f"solves {sp.sstr(equation)}, which {source_names(step)} does not state"
+            ), set()
+    extra: list[tuple[sp.Basic, sp.Basic]] = []
+    relation = _apply(step.relation, step.using) if step.using else step.relation
+    rearranged = ""
+    for key, name, source in sources:
+        if key in used:
+            continue
+        if (
+            isinstance(source, sp.Equality)
+            and not isinstance(source.lhs, sp.MatrixBase)
+            and relation.has(source.lhs)
+        ):
+            extra.append((source.lhs, source.rhs))
+            used.add(key)
+        elif step.solves is None and step.ode is None and _proportional(step.relation, source, step.using):
+            used.add(key)
+            rearranged = name
+    unused = [name for key, name, _ in sources if key not in used]
+    if unused:
+        return StepCheck(index, "failed", f"names {unused[0]} but uses nothing from it"), set()
+    numbers = {key for key in used if isinstance(key, int)}
+    if rearranged and not extra:
+        return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
+    check = verify_step(index, dataclasses.replace(step, using=tuple(step.using) + tuple(extra)))
+    if not check.passed and rearranged:
+        return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
+    return check, numbers
+
+
+def verify_chain(
+    steps: Sequence[Step], result: sp.Basic, verdict: str, cite: Cite, own: str = ""
+) -> tuple[StepCheck, ...]:
+    """Every step's check under the rules of the module: premises stated (not the result), derived
+    steps following from what they name, no step left unused."""
+    checks: list[StepCheck] = []
+    consumed: set[int] = set()
+    for i, step in enumerate(steps, start=1):
+        if step.premise:
+            if step.by:
+                checks.append(StepCheck(i, "failed", "a premise is stated, not derived: it names nothing"))
+            elif verdict != "definition" and _states_result(step.relation, result):
+                checks.append(
+                    StepCheck(
+                        i, "failed", "a premise may not state the result: the derivation must derive it"
+                    )
+                )
+            else:
+                checks.append(
+                    StepCheck(
+                        i, "premise", "an assumption, definition or modelling statement: stated, not derived"
+                    )
+                )
+            continue
+        check, numbers = check_step(i, step, steps, cite, own)
+        consumed |= numbers
+        checks.append(check)
+    for i in range(1, len(steps)):
+        if i not in consumed and checks[i - 1].passed:
+            checks[i - 1] = StepCheck(i, "failed", "used by no later step: a derivation leaves nothing over")
+    return tuple(checks)
