@@ -190,11 +190,31 @@ def _sources(
     return found, ""
 
 
+#: a derived step's check, by the step, its place and what its sources say (a planted derivation
+#: re-verifies only the steps whose sources it changed)
+_MEMO: dict[tuple, tuple[StepCheck, frozenset[int]]] = {}
+
+
 def check_step(
     index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str = ""
 ) -> tuple[StepCheck, set[int]]:
     """Verify one derived step as following from what it names: its check, and the earlier steps it
     used (numbers)."""
+    named = tuple(
+        steps[s - 1].relation if isinstance(s, int) and not isinstance(s, bool) and 1 <= s < index else s
+        for s in step.by
+    )
+    key = (index, step, named, own)
+    if key not in _MEMO:
+        check, used = _check_step(index, step, steps, cite, own)
+        _MEMO[key] = (check, frozenset(used))
+    check, used = _MEMO[key]
+    return check, set(used)
+
+
+def _check_step(
+    index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str = ""
+) -> tuple[StepCheck, set[int]]:
     if step.op == "identity":
         if step.by or step.using or step.solves is not None or step.ode is not None:
             return StepCheck(
@@ -247,7 +267,7 @@ def check_step(
         if (
             isinstance(source, sp.Equality)
             and not isinstance(source.lhs, sp.MatrixBase)
-            and relation.has(source.lhs)
+            and (step.relation.has(source.lhs) or relation.has(source.lhs))
         ):
             extra.append((source.lhs, source.rhs))
             used.add(key)
@@ -260,7 +280,9 @@ def check_step(
     numbers = {key for key in used if isinstance(key, int)}
     if rearranged and not extra:
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
-    check = verify_step(index, dataclasses.replace(step, using=tuple(step.using) + tuple(extra)))
+    # the named relations first (a source's left side in the step is replaced by its right side),
+    # then the step's own substitutions
+    check = verify_step(index, dataclasses.replace(step, using=tuple(extra) + tuple(step.using)))
     if not check.passed and rearranged:
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
     return check, numbers

@@ -279,10 +279,12 @@ def _verdicts() -> tuple[str, ...]:
 
 def _verify_mutants(args: argparse.Namespace, labels: list[str]) -> int:
     from ._mutation import kill_table, mutation_report
+    from ._planted import COLUMNS, planted_report, planted_table
 
     checked = [label for label in labels if chapter[label].checks]
     outcomes = mutation_report(checked, args.jobs, progress=_progress(len(checked), "mutants"))
     rows = kill_table(outcomes)
+    OUT.line("Mutants of the results: each must fail one of its record's independent checks")
     OUT.line(_table(rows, ("label", "mutants", "killed", "equivalent", "survived", "conclusion kills")))
     counted = [o for o in outcomes if o.status != "equivalent"]
     killed = sum(o.status == "killed" for o in counted)
@@ -295,14 +297,34 @@ def _verify_mutants(args: argparse.Namespace, labels: list[str]) -> int:
     survivors = [o for o in counted if o.status != "killed"]
     for o in survivors:
         OUT.line(f"  SURVIVED {o.label} {o.operator}: {o.by}")
+    derived = [label for label in labels if chapter[label].verdict != "definition"]
+    planted = planted_report(derived, args.jobs, progress=_progress(len(derived), "plantings"))
+    OUT.line("\nPlantings in the derivations: each must be caught by the steps or the conclusion")
+    OUT.line(_table(planted_table(planted), COLUMNS))
+    differ = [o for o in planted if o.status != "equivalent"]
+    caught = sum(o.status == "caught" for o in differ)
+    OUT.line(
+        f"\nplantings: {len(planted)} over {len(derived)} records; {caught} of {len(differ)} caught by the "
+        f"steps or the conclusion, {len(planted) - len(differ)} equivalent to the original (not counted)"
+    )
+    for o in planted:
+        if o.status == "equivalent":
+            OUT.line(f"  equivalent {o.label} {o.operator}: {o.why}")
+    escaped = [o for o in differ if o.status != "caught"]
+    for o in escaped:
+        OUT.line(f"  SURVIVED {o.label} {o.operator}: {o.why}")
     if args.json:
         path = _output_file(args.json, "--json")
-        text = json.dumps([o.__dict__ for o in outcomes], indent=2, ensure_ascii=False) + "\n"
+        document = {
+            "mutants": [o.__dict__ for o in outcomes],
+            "plantings": [o.as_dict() for o in planted],
+        }
+        text = json.dumps(document, indent=2, ensure_ascii=False) + "\n"
         if path is None:
             OUT.write(text)
         else:
             path.write_text(text, encoding="utf-8")
-    return EXIT_FAILED if survivors else EXIT_OK
+    return EXIT_FAILED if survivors or escaped else EXIT_OK
 
 
 def _parse_value(text: str) -> Any:
@@ -630,7 +652,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--mutants",
         action="store_true",
-        help="mutate every result and require its checks to fail: a kill table",
+        help="mutate every result (its checks must fail) and plant faked derivations (their steps or "
+        "conclusion must fail): two kill tables",
     )
     p.add_argument("--jobs", **jobs)
     p.set_defaults(run=cmd_verify)

@@ -64,7 +64,7 @@ def _pieces(part, face: str, d, prose, error, math) -> list[str]:
             shown = [math(step.relation, step.tex)]
             if face == "text" and step.boxed:
                 shown.append(pretty(step.result))
-            return [prose(step.reason), step.status, *shown]
+            return [prose(step.reason), step.status, prose(step.source), *shown]
         case outline.Conclusion(status, _):
             return [status]
         case outline.Printed(kind, relation, tex_, _):

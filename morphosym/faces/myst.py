@@ -105,7 +105,7 @@ def to_markdown(
             case ShownStep() as step:
                 if step.index == 1:
                     lines += ["**Derivation**", ""]
-                lines += [f"{step.index}. {prose(step.reason)} *[{step.status}]*", ""]
+                lines += [f"{step.index}. {prose(step.reason)} *[{step.status}]* ({prose(step.source)})", ""]
                 if step.boxed:
                     # an amsmath environment passed to MathJax as it is (a $$ block with line breaks is
                     # wrapped in split, where a tag is not allowed)

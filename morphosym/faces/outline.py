@@ -14,8 +14,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .._chain import source_names
 from .._checks import CheckReport, Verification
-from .._derivation import Derivation, StepCheck
+from .._derivation import Derivation, Step, StepCheck
 from ..contents import figures_after
 from . import _typeset
 
@@ -74,6 +75,32 @@ class ShownStep:
     detail: str
     boxed: bool
     result: sp.Basic | None = None
+    source: str = ""
+
+
+#: how a step follows from what it names, as a reader says it (Step.op)
+_BY = {
+    "substitute": "substitution",
+    "simplify": "simplification",
+    "solve": "solving",
+    "ode": "solving the differential equation",
+    "differentiate": "differentiation",
+    "integrate": "integration",
+    "limit": "a limit",
+    "combine": "combining them",
+}
+
+
+def provenance(step: Step) -> str:
+    """Where a step comes from, in words: ``stated: a premise``, ``a standard identity`` or
+    ``from steps 1, 2 and (1.20), by substitution``."""
+    if step.premise:
+        return "stated: a premise"
+    if step.operation == "identity":
+        return "a standard identity"
+    if not step.by:
+        return "names nothing it follows from"
+    return f"from {source_names(step)}, by {_BY.get(step.operation, step.operation)}"
 
 
 @dataclass(frozen=True)
@@ -170,7 +197,18 @@ def outline(
             tex, entrywise = _typeset.step_math(step)
         result = d.result if i == last else None
         parts.append(
-            ShownStep(i, step.reason, step.relation, tex, entrywise, status, detail, i == last, result)
+            ShownStep(
+                i,
+                step.reason,
+                step.relation,
+                tex,
+                entrywise,
+                status,
+                detail,
+                i == last,
+                result,
+                provenance(step),
+            )
         )
     parts.append(Conclusion(conclusion.status, conclusion.detail))
     printed = _typeset.printed_math(d)

@@ -42,7 +42,10 @@ def error_tex(value: float) -> str:
 def _steps(steps: list[ShownStep], label: str, prose) -> list[str]:
     out = [r"\paragraph{Derivation}", r"\begin{enumerate}"]
     for step in steps:
-        out.append(f"  \\item {prose(step.reason)} \\hfill{{\\small [{step.status}]}}")
+        out.append(
+            f"  \\item {prose(step.reason)} \\hfill{{\\small [{step.status}]}}\\\\ "
+            f"{{\\small\\emph{{{prose(step.source)}}}}}"
+        )
         if step.boxed:
             out += [r"  \begin{equation}", f"    \\boxed{{{step.tex}}} \\tag{{{label}}}", r"  \end{equation}"]
         else:

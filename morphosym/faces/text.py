@@ -48,7 +48,10 @@ def _part(part: object) -> list[str]:
         case Assumptions(items):
             return ["Assumptions", *(_wrap(a, "  - ") for a in items), "", "Steps"]
         case ShownStep() as step:
-            lines = [f"  {step.index}. {step.reason}", _indent(pretty(step.relation), "       ")]
+            lines = [
+                f"  {step.index}. {step.reason}  [{step.source}]",
+                _indent(pretty(step.relation), "       "),
+            ]
             if step.status:
                 lines.append(f"       [{step.status}: {step.detail}]")
             if step.entrywise:
