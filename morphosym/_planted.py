@@ -51,6 +51,7 @@ class Planting:
     record: Derivation
     equivalent: str = ""  # why the planted derivation is the original's (empty: it differs)
     changes_result: bool = False
+    where: str = ""  # what was planted, in words
 
 
 @dataclass(frozen=True)
@@ -62,6 +63,7 @@ class PlantedOutcome:
     status: str  # "caught", "survived", "equivalent" or "invalid" (the record's own derivation fails)
     stages: tuple[str, ...] = ()  # the stages that failed on it
     why: str = ""  # the first failure of the steps or the conclusion, or why none
+    where: str = ""  # what was planted, in words
 
     def as_dict(self) -> dict[str, object]:
         """JSON-ready."""
@@ -127,26 +129,33 @@ def plantings(d: Derivation) -> list[Planting]:
     for k in range(1, len(steps)):
         planted = list(steps)
         planted[k - 1] = dataclasses.replace(steps[k - 1], relation=_IDENTITY, display=None)
-        out.append(Planting(d.label, "step-identity", dataclasses.replace(d, steps=tuple(planted))))
+        where = f"step {k} replaced by sin²x + cos²x = 1"
+        out.append(
+            Planting(d.label, "step-identity", dataclasses.replace(d, steps=tuple(planted)), where=where)
+        )
     cut = dataclasses.replace(d, steps=(last,))
-    out.append(Planting(d.label, "steps-cut", cut, "a one-step derivation" if len(steps) == 1 else ""))
+    one = "a one-step derivation" if len(steps) == 1 else ""
+    out.append(Planting(d.label, "steps-cut", cut, one, where="every step but the last removed"))
     stated = Step(result, "the result, stated", premise=True)
-    out.append(Planting(d.label, "premise-only", dataclasses.replace(d, steps=(stated,))))
+    only = dataclasses.replace(d, steps=(stated,))
+    out.append(Planting(d.label, "premise-only", only, where="one premise stating the result"))
     wrong = kind(lhs, rhs * sp.Rational(11, 10), evaluate=False)
     lying = Step(wrong, "substitute", using=((lhs, wrong.rhs),), by=last.by)
     record = dataclasses.replace(d, steps=(*steps[:-1], lying), result=wrong)
     zero = "the right side is zero: scaled, it is the same" if _vanishes(rhs, d) else ""
-    out.append(Planting(d.label, "last-step-lies", record, zero, changes_result=True))
+    lies = "the right side ×11/10, the last step substituting it"
+    out.append(Planting(d.label, "last-step-lies", record, zero, changes_result=True, where=lies))
     deep = _perturbed(rhs)
     if deep is None:
-        out.append(Planting(d.label, "deep-constant", d, "the right side holds no number"))
+        out.append(Planting(d.label, "deep-constant", d, "the right side holds no number", where="-"))
     else:
         moved = kind(lhs, deep, evaluate=False)
         record = dataclasses.replace(
             d, steps=(*steps[:-1], dataclasses.replace(last, relation=moved, display=None)), result=moved
         )
         same = "the scaled number changes nothing" if _vanishes(deep - rhs, d) else ""
-        out.append(Planting(d.label, "deep-constant", record, same, changes_result=True))
+        deepest = "the deepest number of the right side ×11/10, in the result and the last step"
+        out.append(Planting(d.label, "deep-constant", record, same, changes_result=True, where=deepest))
     return out
 
 
@@ -154,7 +163,9 @@ def judge(d: Derivation, planting: Planting) -> PlantedOutcome:
     """Run the planted record's steps and conclusion (and, where its result changed, its checks and
     its comparison with the print)."""
     if planting.equivalent:
-        return PlantedOutcome(d.label, planting.operator, "equivalent", (), planting.equivalent)
+        return PlantedOutcome(
+            d.label, planting.operator, "equivalent", (), planting.equivalent, planting.where
+        )
     record = planting.record
     stages = []
     why = ""
@@ -180,6 +191,7 @@ def judge(d: Derivation, planting: Planting) -> PlantedOutcome:
         "caught" if caught else "survived",
         tuple(stages),
         why[:200] if caught else "every step and the conclusion passed",
+        planting.where,
     )
 
 
@@ -192,7 +204,7 @@ def _judge_label(label: str) -> list[PlantedOutcome]:
             if failed
             else "its conclusion fails"
         )
-        return [PlantedOutcome(label, p.operator, "invalid", (), why) for p in plantings(d)]
+        return [PlantedOutcome(label, p.operator, "invalid", (), why, p.where) for p in plantings(d)]
     return [judge(d, p) for p in plantings(d)]
 
 

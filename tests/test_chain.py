@@ -216,3 +216,22 @@ def test_the_faces_show_where_each_step_comes_from() -> None:
     shown = [text.to_text(d), tex.to_latex(d), myst.to_markdown(d)]
     for written in shown:
         assert "stated: a premise" in written and "by substitution" in written
+
+
+@pytest.mark.parametrize("label", ["1.2b", "1.21a"])
+def test_a_last_step_on_the_wrong_cardano_root_is_caught_by_the_conclusion(label: str) -> None:
+    """The cubic's other real root, cos((θ − 2π)/3) for cos(θ/3), satisfies the same cubic: only a
+    conclusion that samples every branch of the result sees it (the review found it accepted)."""
+    d = chapter[label]
+    last = d.steps[-1]
+    (cosine,) = [c for c in last.relation.rhs.atoms(sp.cos) if c.args[0].has(sp.acos)]
+    theta = 3 * cosine.args[0]
+    wrong_root = sp.cos((theta - 2 * sp.pi) / 3)
+    planted = dataclasses.replace(
+        last,
+        relation=sp.Eq(last.relation.lhs, last.relation.rhs.xreplace({cosine: wrong_root}), evaluate=False),
+    )
+    assert planted.relation != last.relation
+    faked = dataclasses.replace(d, steps=(*d.steps[:-1], planted))
+    assert d.verify_conclusion().passed
+    assert not faked.verify_conclusion().passed

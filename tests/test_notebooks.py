@@ -137,6 +137,10 @@ def test_try_to_fool_names_the_stage_that_caught_each_mutant() -> None:
     checked = teaching.try_to_fool("1.19")
     assert any("checks (" in by for _, _, _, by in checked.rows)
     assert "| caught by |" in checked._repr_markdown_()
+    # the planted derivations (issue 21): each caught by the steps or the conclusion, stage named
+    planted = [row for row in checked.rows if row[0].startswith("planted: ")]
+    assert {row[0] for row in planted} >= {"planted: step-identity", "planted: premise-only"}
+    assert all(status == "killed" and ("steps" in by or "conclusion" in by) for _, _, status, by in planted)
 
 
 @pytest.mark.parametrize("bad", [None, 3, 1.2])

@@ -276,3 +276,48 @@ def test_an_opening_angle_is_refused_where_the_moment_has_no_root() -> None:
     # where there is a root it is still found (its value is held against energy minimisation above)
     angle = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.2, 1.0), (1.0, 1.0, 1.0)).opening_angle()
     assert 0 < angle < 2 * math.pi
+
+
+SMALL = [
+    ((1.0, "g", 1.0), (1.0, 1.0, 1.0)),
+    (("g", "g", 1.0), (1.0, 1.0, 1.0)),
+    ((1.0, 1.0, 1.0), (1.0, 1.0, "g")),
+]
+
+
+def _grown(triple, g):
+    return tuple(g if v == "g" else v for v in triple)
+
+
+@pytest.mark.parametrize(("inner", "outer"), SMALL)
+@pytest.mark.parametrize("axial", ["plane-strain", "free"])
+def test_a_small_growth_mismatch_keeps_its_digits(inner, outer, axial) -> None:
+    """The review: the residual stress lost digits as the mismatch ε → 0 (relative error about
+    2.5e-16/ε; 9 % in the opening angle at 1e-14). The model is smooth in ε and stress-free at 0, so
+    stress/ε and Φ/ε tend to limits: at ε = 1e-10, 1e-12 and 1e-14 they must agree to the O(ε) of
+    the expansion, where float64 alone gave 1e-4 to 1e-1."""
+    scaled = []
+    for e in (1e-10, 1e-12, 1e-14):
+        g = 1.0 + e
+        eps = g - 1.0  # the mismatch the float input holds exactly
+        t = tube.bilayer(1.0, 1.5, 2.0, _grown(inner, g), _grown(outer, g), axial=axial)
+        scaled.append([v / eps for v in t.stress(np.array([1.2, 1.6]))[1]] + [t.opening_angle() / eps])
+    scaled = np.array(scaled)
+    assert np.all(np.abs(scaled[1:] - scaled[0]) <= 1e-8 * np.abs(scaled[0]))
+
+
+def test_the_precise_path_agrees_with_float64_where_float64_still_holds(monkeypatch) -> None:
+    """At ε = 1e-5 float64 keeps about 11 digits: the mpmath path (taken below 1e-3 of the modulus)
+    and the float64 path must agree to 1e-9 (one of them altered would not)."""
+    import sys
+
+    module = sys.modules["morphosym.tube.bilayer"]
+    where = np.array([1.1, 1.45, 1.55, 1.9])
+    t = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.00001, 1.0), (1.0, 1.0, 1.0))
+    assert "exact" in t._cache
+    monkeypatch.setattr(module, "_SMALL", 0.0)
+    f = tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.00001, 1.0), (1.0, 1.0, 1.0))
+    assert "exact" not in f._cache
+    for exact, rounded in zip(t.stress(where), f.stress(where), strict=True):
+        assert np.allclose(exact, rounded, rtol=1e-9, atol=0)
+    assert t.opening_angle() == pytest.approx(f.opening_angle(), rel=1e-9)

@@ -354,9 +354,10 @@ class MutantTable:
         self.rows = rows
 
     def _repr_markdown_(self) -> str:
-        lines = ["| mutation | mutated result | outcome | caught by |", "|---|---|---|---|"]
+        lines = ["| mutation | mutated result or derivation | outcome | caught by |", "|---|---|---|---|"]
         for operator, result, status, by in self.rows:
-            lines.append(f"| {operator} | ${result}$ | {status} | {by.replace('|', '/')} |")
+            shown = result if operator.startswith("planted:") else f"${result}$"  # a planting: prose
+            lines.append(f"| {operator} | {shown} | {status} | {by.replace('|', '/')} |")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
@@ -364,7 +365,7 @@ class MutantTable:
 
 
 def try_to_fool(label: str) -> MutantTable:
-    """Mutate a record's result (flip a sign, scale a side, swap symbols) and run its checks.
+    """Mutate a record's result (flip a sign, scale a side, swap symbols) and fake its derivation.
 
     Parameters
     ----------
@@ -377,7 +378,9 @@ def try_to_fool(label: str) -> MutantTable:
         One row per mutant: ``killed`` when a stage catches it (the conclusion: the last step no
         longer states it; an independent check; the comparison with the chapter's print), with the
         stages that did; ``survived`` when none does; ``equivalent`` when the mutant is the same
-        relation in disguise.
+        relation in disguise. Then one row per planted derivation (an unrelated identity for a
+        step, the steps cut, one premise stating the result, a lying last step, a constant
+        deep in the result): ``killed`` when the steps or the conclusion catch it, with the stage.
 
     Raises
     ------
@@ -397,6 +400,16 @@ def try_to_fool(label: str) -> MutantTable:
         stages = outcome.stages
         by = "; ".join(f"checks ({outcome.by})" if stage == "checks" else stage for stage in stages)
         rows.append((mutant.operator, latex(mutant.result), "killed" if stages else "survived", by or "—"))
+    from .._planted import judge as judge_planted
+    from .._planted import plantings
+
+    for planting in plantings(d):  # the derivation faked: its steps or its conclusion must notice
+        planted = judge_planted(d, planting)
+        status = {"caught": "killed"}.get(planted.status, planted.status)
+        by = "; ".join(planted.stages) + (f" ({planted.why})" if planted.status == "caught" else "")
+        if planted.status == "equivalent":
+            by = planted.why
+        rows.append((f"planted: {planting.operator}", planting.where, status, by or "—"))
     return MutantTable(rows)
 
 

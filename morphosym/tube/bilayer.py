@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+import mpmath
 import numpy as np
 from scipy.optimize import brentq
 
@@ -46,6 +47,14 @@ class _Formula:
         if self._function is None:
             self._function = lambdified(_ARGUMENTS, chapter[self.label].result.rhs, "numpy")
         return self._function(*(values[name] for name in _ORDER))
+
+    def mp(self, **values: Any) -> Any:
+        """The same formula in mpmath, at the working precision of the caller."""
+        if self._mp is None:
+            self._mp = lambdified(_ARGUMENTS, chapter[self.label].result.rhs, "mpmath")
+        return self._mp(*(values[name] for name in _ORDER))
+
+    _mp: Callable[..., Any] | None = None
 
 
 _FORMULA = {label: _Formula(label) for label in ("T.2", "T.3", "T.5", "T.7")}
@@ -117,6 +126,8 @@ class Bilayer:
                 f"radius must lie in the wall, {self.a:.6g} <= r <= {self.b:.6g}, got {radius!r}"
             )
         where = np.clip(where, self.a, self.b)
+        if "exact" in self._cache:
+            return _exact_stress(self, radius, where)
         out = [np.empty_like(where) for _ in range(3)]
         for which, mask in (("inner", where <= self.h), ("outer", where > self.h)):
             if not np.any(mask):
@@ -156,7 +167,7 @@ class Bilayer:
             its residual stress (``stress``).
         """
         if "opened" not in self._cache:
-            self._cache["opened"] = _open(self)
+            self._cache["opened"] = _open_exact(self) if "exact" in self._cache else _open(self)
         return self._cache["opened"]
 
     def opening_angle(self) -> float:
@@ -167,7 +178,12 @@ class Bilayer:
         float
             Positive when the ring opens, negative when its ends overlap.
         """
-        return 2 * math.pi * (1 - self.opened().kappa)
+        opened = self.opened()
+        if "exact" in opened._cache:  # 1 − κ from the exact κ: a small opening keeps its digits
+            dps, state = opened._cache["exact"]
+            with mpmath.workdps(dps):
+                return float(2 * mpmath.pi * (1 - state["kappa"]))
+        return 2 * math.pi * (1 - opened.kappa)
 
 
 _ORDER = ("r", "R0", "r0", "gamma_r", "gamma_theta", "gamma_z", "lambda", "kappa", "mu", "sigma_0")
@@ -371,4 +387,170 @@ def bilayer(
         "pressure": pressure_,
     }
     lam_ = 1.0 if axial == "plane-strain" else _free_stretch(spec)
-    return _state(_solve_inner_radius(spec, lam_, 1.0), spec, lam_, 1.0)
+    tube = _state(_solve_inner_radius(spec, lam_, 1.0), spec, lam_, 1.0)
+    return _refined(tube, spec) if _small_stress(tube) else tube
+
+
+# ------------------------------------------------------------------ a small residual stress, exactly
+#: below this stress (over the smaller modulus), the stress is a small difference of the layers' O(1)
+#: terms and float64 loses digits to the cancellation (relative error about 1e-16 over the stress):
+#: the state is then solved again, and the stress evaluated, in mpmath at a precision that keeps
+#: 15 digits of it
+_SMALL = 1e-3
+
+
+def _stress_scale(t: Bilayer) -> float:
+    """The largest stress component over the wall (faces and interface), over the smaller modulus."""
+    radii = (t.a, t.h, t.b)
+    values = [abs(v) for radius in radii for v in _float_stress(t, radius)]
+    return max(values) / min(t.mu_inner, t.mu_outer)
+
+
+def _float_stress(t: Bilayer, radius: float) -> list[float]:
+    out = []
+    for which in ("inner", "outer"):
+        values = t._layer(which, radius)
+        out += [float(_FORMULA["T.2"](**values)), float(_FORMULA["T.3"](**values))]
+        out.append(float(_AXIAL_STRESS(*(values[name] for name in _ORDER))))
+    return out
+
+
+def _small_stress(t: Bilayer) -> bool:
+    return _stress_scale(t) < _SMALL
+
+
+def _digits(t: Bilayer) -> int:
+    """The working precision that keeps 15 digits of a stress of this size (at most 80)."""
+    scale = max(_stress_scale(t), 1e-60)
+    return min(80, 25 + math.ceil(-math.log10(scale)))
+
+
+def _mp_layer(spec: dict[str, Any], which: str, radius: Any, state: dict[str, Any]) -> dict[str, Any]:
+    inner = which == "inner"
+    gr, gt, gz = spec["inner"] if inner else spec["outer"]
+    return {
+        "r": radius,
+        "R0": mpmath.mpf(spec["A"] if inner else spec["H"]),
+        "r0": state["a"] if inner else state["h"],
+        "gamma_r": mpmath.mpf(gr),
+        "gamma_theta": mpmath.mpf(gt),
+        "gamma_z": mpmath.mpf(gz),
+        "lambda": state["lam"],
+        "kappa": state["kappa"],
+        "mu": mpmath.mpf(spec["mu_inner"] if inner else spec["mu_outer"]),
+        "sigma_0": -mpmath.mpf(spec["pressure"]) if inner else state["interface"],
+    }
+
+
+def _mp_state(spec: dict[str, Any], a: Any, lam_: Any, kappa: Any) -> dict[str, Any]:
+    j_inner, j_outer = (mpmath.fprod(mpmath.mpf(g) for g in spec[w]) for w in ("inner", "outer"))
+    A, H, B = (mpmath.mpf(spec[k]) for k in ("A", "H", "B"))
+    h = mpmath.sqrt(a * a + j_inner * (H * H - A * A) / (kappa * lam_))
+    b = mpmath.sqrt(h * h + j_outer * (B * B - H * H) / (kappa * lam_))
+    state = {"a": a, "h": h, "b": b, "lam": lam_, "kappa": kappa, "interface": mpmath.mpf(0)}
+    state["interface"] = _FORMULA["T.2"].mp(**_mp_layer(spec, "inner", h, state))
+    return state
+
+
+def _mp_inner_radius(spec: dict[str, Any], lam_: Any, kappa: Any, start: float) -> Any:
+    """a from σ_rr(b) = 0, by secant iterations from the float64 root (the same chained T.2)."""
+
+    def outer(a: Any) -> Any:
+        state = _mp_state(spec, a, lam_, kappa)
+        return _FORMULA["T.2"].mp(**_mp_layer(spec, "outer", state["b"], state))
+
+    a0 = mpmath.mpf(start)
+    return mpmath.findroot(outer, (a0 * (1 - mpmath.mpf(10) ** -8), a0), solver="secant")
+
+
+def _spec(t: Bilayer, axial: str | None = None, pressure: float | None = None) -> dict[str, Any]:
+    return {
+        "A": t.A,
+        "H": t.H,
+        "B": t.B,
+        "inner": t.inner,
+        "outer": t.outer,
+        "mu_inner": t.mu_inner,
+        "mu_outer": t.mu_outer,
+        "axial": t.axial if axial is None else axial,
+        "pressure": t.pressure if pressure is None else pressure,
+    }
+
+
+def _refined(t: Bilayer, spec: dict[str, Any]) -> Bilayer:
+    """The tube's state solved again in mpmath (a small stress: see :data:`_SMALL`)."""
+    dps = _digits(t)
+    with mpmath.workdps(dps):
+        one = mpmath.mpf(1)
+        if spec["axial"] == "free":
+
+            def force(lam_: Any) -> Any:
+                a = _mp_inner_radius(spec, lam_, one, t.a)
+                state = _mp_state(spec, a, lam_, one)
+                inner = _FORMULA["T.5"].mp(**_mp_layer(spec, "inner", state["h"], state))
+                return inner + _FORMULA["T.5"].mp(**_mp_layer(spec, "outer", state["b"], state))
+
+            lam0 = mpmath.mpf(t.axial_stretch)
+            lam_ = mpmath.findroot(force, (lam0 * (1 - mpmath.mpf(10) ** -8), lam0), solver="secant")
+        else:
+            lam_ = one
+        a = _mp_inner_radius(spec, lam_, one, t.a)
+        state = _mp_state(spec, a, lam_, one)
+    return _exact_tube(spec, state, dps)
+
+
+def _exact_tube(spec: dict[str, Any], state: dict[str, Any], dps: int) -> Bilayer:
+    tube = Bilayer(
+        **spec,
+        a=float(state["a"]),
+        h=float(state["h"]),
+        b=float(state["b"]),
+        axial_stretch=float(state["lam"]),
+        kappa=float(state["kappa"]),
+    )
+    tube._cache["exact"] = (dps, state)
+    return tube
+
+
+def _exact_stress(t: Bilayer, radius: ArrayLike, where: np.ndarray) -> tuple[Any, Any, Any]:
+    """(σ_rr, σ_θθ, σ_zz) from the mpmath state, rounded to float64 at the end."""
+    dps, state = t._cache["exact"]
+    spec = _spec(t)
+    out = [np.empty_like(where) for _ in range(3)]
+    with mpmath.workdps(dps):
+        for index, value in np.ndenumerate(where):
+            # the radius as a point of the exact wall (the faces and the interface exactly)
+            r_ = {t.a: state["a"], t.h: state["h"], t.b: state["b"]}.get(
+                float(value), mpmath.mpf(float(value))
+            )
+            which = "inner" if r_ <= state["h"] else "outer"
+            values = _mp_layer(spec, which, r_, state)
+            out[0][index] = float(_FORMULA["T.2"].mp(**values))
+            out[1][index] = float(_FORMULA["T.3"].mp(**values))
+            out[2][index] = float(_AXIAL_STRESS_MP(*(values[name] for name in _ORDER)))
+    if np.ndim(radius) == 0:
+        return float(out[0]), float(out[1]), float(out[2])
+    return out[0], out[1], out[2]
+
+
+_AXIAL_STRESS_MP: Callable[..., Any] = lambdified(_ARGUMENTS, axial_stress(), "mpmath")
+
+
+def _open_exact(t: Bilayer) -> Bilayer:
+    """The cut ring of a tube with a small residual stress, solved in mpmath: κ from the vanishing
+    moment on the cut (T.7), by secant iterations from κ = 1 (a small stress opens the ring a little)."""
+    dps, _ = t._cache["exact"]
+    spec = _spec(t, "plane-strain", 0.0)
+    with mpmath.workdps(dps):
+        one = mpmath.mpf(1)
+
+        def moment(kappa: Any) -> Any:
+            a = _mp_inner_radius(spec, one, kappa, t.a)
+            state = _mp_state(spec, a, one, kappa)
+            inner = _FORMULA["T.7"].mp(**_mp_layer(spec, "inner", state["h"], state))
+            return inner + _FORMULA["T.7"].mp(**_mp_layer(spec, "outer", state["b"], state))
+
+        kappa = mpmath.findroot(moment, (one - mpmath.mpf(10) ** -3, one), solver="secant")
+        a = _mp_inner_radius(spec, one, kappa, t.a)
+        state = _mp_state(spec, a, one, kappa)
+    return _exact_tube(spec, state, dps)
