@@ -401,7 +401,7 @@ def cmd_fe(args: argparse.Namespace) -> int:
         "benchmark",
         "record",
         "quantity",
-        "FE (finest mesh, K = 1e6)",
+        "FE (finest mesh, K = 1e6; tube: limit)",
         "closed form",
         "rel. error",
         "observed orders",

@@ -201,6 +201,23 @@ def test_a_thin_outer_layer_keeps_its_cells() -> None:
     assert abs(ring.a / closed.a - 1) < 1e-2 and ring.size == pytest.approx(0.45)  # the inner cell: 0.45
 
 
+def _inner_row_radius(radial: int) -> float:
+    """The mean current radius of the innermost cells, where tube-residual takes the closed form."""
+    ring = fe.ring(**fe.TUBE, bulk=1e6, radial=radial)
+    return float(np.mean(ring.radius[ring.row == 0]))
+
+
+@pytest.mark.parametrize("name", ["tube-residual", "tube-opening"])
+def test_the_tube_benchmarks_tell_a_closed_form_off_by_a_tenth_of_a_percent(name: str) -> None:
+    """The review: T.3 and T.7 changed by 0.1 % still passed (errors 1.6e-3 <= 2e-3, 2.1e-3 <= 4e-3).
+    The verdict is now on the h → 0, K → ∞ limit, with a tolerance ten times below 0.1 %."""
+    b = fe.run_benchmark(name)
+    assert b.passed and b.tolerance <= 1e-4
+    for wrong in (1.001, 0.999):
+        assert abs(b.fe / (b.closed * wrong) - 1) > b.tolerance
+    assert b.mesh_order == pytest.approx(2.0, abs=0.2)  # the extrapolation's order, observed
+
+
 def test_the_published_benchmarks_compare_with_the_registry_and_pass() -> None:
     # the table of `morphosym fe` and the document: its closed forms recomputed here, independently
     W = constitutive.mooney_rivlin(0.4, 0.1)
@@ -211,6 +228,7 @@ def test_the_published_benchmarks_compare_with_the_registry_and_pass() -> None:
         "homeostasis": chapter["1.50a"].twin(**{"lambda": 1.0}, sigma_star=-0.3, mu=1.0),
         "load-control": chapter["1.50c"].twin(gamma_0=1.0, k=1.0, sigma=0.5, sigma_star=0.2, t=1.0),
         "tube-opening": _tube().opening_angle(),
+        "tube-residual": _tube().stress(_inner_row_radius(fe.RADIAL[-1]))[1],
     }
     for name in fe.BENCHMARKS:
         b = fe.run_benchmark(name)

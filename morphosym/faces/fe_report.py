@@ -51,7 +51,9 @@ FIGURES = (
 )
 
 _NOTE = (
-    "FE values on the finest mesh at $K = 10^6\\mu$; the error is relative (absolute where the closed "
+    "FE values on the finest mesh at $K = 10^6\\mu$, for the tube their limit $h \\to 0$, $K \\to \\infty$ "
+    "(Richardson's extrapolation from the two finest meshes, second order, and from $K = 10^5$ and "
+    "$10^6\\mu$); the error is relative (absolute where the closed "
     "form is 0); the orders are observed, *rounding* where the error is at rounding for every $K$. For "
     "`walls-hooke` the error is the difference between the additive small-strain model and the "
     "multiplicative (1.18): it is $t$ itself, first order, as a small-strain code must show."

@@ -81,8 +81,9 @@ _felupe = felupe  # the name the CLI and the document probe
 BULKS = (1e3, 1e4, 1e5, 1e6)
 #: the block meshes of the mesh studies (points per direction)
 BLOCKS = ((2, 2, 2), (3, 2, 2), (5, 3, 3))
-#: the tube's cells across the wall in its mesh studies (K = 1e6: the 1/K part is below 1e-6)
-RADIAL = (4, 8, 16)
+#: the tube's cells across the wall in its mesh studies (K = 1e6: the 1/K part is below 1e-6); the
+#: verdict takes the h → 0 limit from the two finest (Richardson, second order)
+RADIAL = (4, 8, 16, 32)
 #: the tube of the benchmarks: both layers grown, each differently, with different moduli (so that a
 #: swap of the layers' growth or moduli is seen)
 TUBE = {
@@ -243,28 +244,40 @@ def _load_control() -> Benchmark:
 def _ring_benchmark(
     name: str, label: str, quantity: str, measure: Callable[[RingSolution], tuple[float, float]], opened: bool
 ) -> Benchmark:
-    """A tube benchmark: ``measure(solution)`` gives (FE value, closed form) on each mesh."""
+    """A tube benchmark: ``measure(solution)`` gives (FE value, closed form) on each mesh.
+
+    Its verdict is on the limit h → 0, K → ∞ of the relative error: Richardson's extrapolation in h
+    from the two finest meshes (the elements' second order, which the mesh study observes), and in
+    1/K from K = 1e5 and 1e6 on one mesh (first order). The finest mesh alone leaves an error of
+    6e-4 (σ_θθ) and 1e-3 (Φ), too close to a closed form 0.1 % off; the limit leaves below 1e-5.
+    """
 
     def at(bulk: float, radial: int) -> tuple[float, float, float]:
         solution = ring(**TUBE, bulk=bulk, radial=radial, opened=opened)  # type: ignore[arg-type]
         return (solution.size, *measure(solution))
 
     mesh_pairs = []
+    signed = []
     value = closed = float("nan")
     for radial in RADIAL:
         h, value, closed = at(1e6, radial)
         mesh_pairs.append((h, abs(value / closed - 1)))
+        signed.append(value / closed - 1)
     # the K study on one mesh: the change of the FE value per decade of K (the h part cancels)
     bulks = (1e3, 1e4, 1e5)  # from 100 times the larger modulus
     values = [at(bulk, RADIAL[1])[1] for bulk in bulks]
     changes = tuple((bulks[i], abs(values[i] / values[i + 1] - 1)) for i in range(len(bulks) - 1))
+    _, at_million, on_mesh = at(1e6, RADIAL[1])
+    in_h = signed[-1] + (signed[-1] - signed[-2]) / 3.0  # e(h) = c h² + …: the limit h → 0
+    in_k = -(values[-1] - at_million) / 9.0 / on_mesh  # e(K) = c/K + …: the rest left at K = 1e6
+    limit = in_h + in_k
     return Benchmark(
         name,
         label,
-        quantity,
-        value,
+        quantity + " (h → 0, K → ∞)",
+        closed * (1.0 + limit),
         closed,
-        mesh_pairs[-1][1],
+        abs(limit),
         changes,
         observed_order(changes, inverse=True),
         tuple(mesh_pairs),
@@ -323,8 +336,8 @@ TOLERANCES: dict[str, float] = {
     "walls-mooney-rivlin": 1e-6,
     "homeostasis": 1e-6,
     "load-control": 2e-4,  # Heun at 8 steps: 6.8e-5
-    "tube-residual": 2e-3,  # 16 cells across the wall: 6.2e-4
-    "tube-opening": 4e-3,  # 16 cells across the wall: 1.1e-3
+    "tube-residual": 1e-4,  # the h → 0, K → ∞ limit: 7.6e-6 (32 cells across: 1.6e-4)
+    "tube-opening": 1e-4,  # the h → 0, K → ∞ limit: 3e-7 (32 cells across: 2.8e-4)
 }
 
 
