@@ -100,7 +100,11 @@ def test_the_proof_table_passes_where_it_runs() -> None:
     rows = proof()
     assert not [r for r in rows if r.verdict == "FAIL"], [r.cells() for r in rows if r.verdict == "FAIL"]
     assert {r.benchmark for r in rows if r.target == "umat" and r.verdict == "pass"} == {
-        "walls-neo-hookean", "walls-mooney-rivlin", "homeostasis", "load-control", "tube-residual",
+        "walls-neo-hookean",
+        "walls-mooney-rivlin",
+        "homeostasis",
+        "load-control",
+        "tube-residual",
         "tube-opening",
     }
     if dolfinx_available():
@@ -154,21 +158,20 @@ def test_dolfinx_05_growth_matches_1_50a_and_1_50c(tmp_path) -> None:
 @_DOLFINX
 @pytest.mark.parametrize("opened", [False, True], ids=["intact", "opened"])
 def test_dolfinx_05_tube_matches_t3_and_t7(tmp_path, opened) -> None:
-    """The module's ``ring`` driver ((u, p) form, p per cell) on the fe benchmark's tube, 16 cells
-    across the wall: T.3's hoop stress and T.7's opening angle at the benchmarks' tolerances."""
-    import math
-
-    from morphosym import tube
-    from morphosym.export._proof import ring_arguments
-    from morphosym.fe import TUBE
+    """The module's ``ring`` driver ((u, p) form, p per cell) on the fe benchmark's tube at 16 and 32
+    cells across the wall (and K = 1e5, 1e6 on 8): T.3's hoop stress and T.7's opening angle on their
+    limit h → 0, K → ∞ within the benchmarks' tolerances, as ``morphosym fe`` judges them; the mesh
+    error of second order and the limit well below the finest mesh's error."""
+    from morphosym.export._proof import dolfinx_tube, ring_arguments
 
     source = ufl(constitutive.neo_hookean(), "prescribed", api="dolfinx-0.5")
-    hoop, radius, kappa, iterations = run_dolfinx(source, "ring", ring_arguments(16, opened), tmp_path)
-    closed = tube.bilayer(**TUBE)
-    if opened:
-        assert abs(2 * math.pi * (1 - kappa) / closed.opening_angle() - 1) < TOLERANCES["tube-opening"]
-    else:
-        scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
-        assert abs(scale * hoop / float(closed.stress(radius)[1]) - 1) < TOLERANCES["tube-residual"]
-        assert kappa == pytest.approx(1.0, abs=1e-9)
+    limit, iterations = dolfinx_tube(source, opened, tmp_path)
+    assert abs(limit.limit) < TOLERANCES["tube-opening" if opened else "tube-residual"]
+    assert abs(limit.limit) < abs(limit.signed[-1]) / 10
+    assert 1.7 < limit.order < 2.3, limit.signed
+    assert abs(limit.in_k) < 1e-5  # K = 1e6: the 1/K part is small
+    if not opened:  # the intact ring's line Θ = π/2 stays straight and radial
+        assert run_dolfinx(source, "ring", ring_arguments(4, False), tmp_path)[2] == pytest.approx(
+            1.0, abs=1e-9
+        )
     assert iterations <= 10

@@ -247,6 +247,9 @@ def umat_ring(
             dUdJ=lambda J, K, w=cellwise: K * (J / w - 1),
             d2UdJdJ=lambda J, K, w=cellwise: K / w,
         )
+        # on all cells at once, as fe.growth_mixed: the per-point PROPS and J_G are not split into
+        # felupe's chunks of cells (8192 points: more than 2048 quadrilaterals, the half ring at 32)
+        mixed.chunksize = None
         if solid is None:
             solid = fem.SolidBody(mixed, field)
         else:

@@ -213,12 +213,70 @@ def umat_rows(folder: Path | None = None) -> list[Row]:
     return rows
 
 
-#: cells across the wall of the tube runs: the finest of ``morphosym fe``'s mesh study
-RADIAL = 16
+#: cells across the wall of the tube runs: the two finest of ``morphosym fe``'s mesh study (``fe.RADIAL``),
+#: for its limit h → 0 (Richardson, second order)
+RADIAL = (16, 32)
+#: the K study of the tube runs, as ``morphosym fe``'s: K = 1e5 and 1e6 (= BULK) on 8 cells across
+#: (``fe.RADIAL[1]``), for the limit K → ∞ (first order in 1/K)
+K_STUDY = (1e5, BULK)
+K_RADIAL = 8
+
+
+@dataclass(frozen=True)
+class TubeLimit:
+    """A tube benchmark's limit h → 0, K → ∞ of the signed relative error, as ``fe._ring_benchmark``
+    takes it: Richardson in h from the two finest meshes (second order) plus the 1/K part left at
+    K = 1e6, from K = 1e5 and 1e6 on one coarser mesh (first order)."""
+
+    value: float  # the closed form at the finest mesh times (1 + the limit)
+    closed: float  # the closed form at the finest mesh
+    limit: float  # the signed relative error of the limit
+    in_h: float  # its part h → 0
+    in_k: float  # its part K → ∞ (the 1/K part left at K = 1e6, subtracted)
+    signed: tuple[float, ...]  # the signed relative error on each mesh of RADIAL at K = 1e6
+
+    @classmethod
+    def of(cls, meshes: Sequence[tuple[float, float]], bulks: Sequence[float], on_mesh: float) -> TubeLimit:
+        """``meshes``: (FE value, closed form at that mesh) at ``RADIAL`` and K = 1e6; ``bulks``: the
+        FE values at ``K_STUDY`` on ``K_RADIAL`` cells; ``on_mesh``: the closed form there."""
+        signed = tuple(value / closed - 1 for value, closed in meshes)
+        in_h = signed[-1] + (signed[-1] - signed[-2]) / 3.0  # e(h) = c h² + …: the limit h → 0
+        # e(K) = c/K + …: the rest left at the larger K (the h part cancels in the difference)
+        in_k = -(bulks[0] - bulks[1]) / (K_STUDY[1] / K_STUDY[0] - 1) / on_mesh
+        closed = meshes[-1][1]
+        limit = in_h + in_k
+        return cls(closed * (1 + limit), closed, limit, in_h, in_k, signed)
+
+    @property
+    def order(self) -> float:
+        """The observed order in h between the two meshes (the cells' size halves)."""
+        return math.log2(abs(self.signed[-2] / self.signed[-1]))
+
+    def note(self, form: str) -> str:
+        errors = ", ".join(f"{abs(e):.1e}" for e in self.signed)
+        return (
+            f"{form}; h → 0 from {RADIAL[0]} and {RADIAL[1]} cells (Richardson, second order; errors there "
+            f"{errors}), 1/K from K = 1e5 and 1e6 on {K_RADIAL} ({abs(self.in_k):.1e})"
+        )
+
+
+def _tube_row(target: str, name: str, limit: TubeLimit, iterations: int, residuals, note: str) -> Row:
+    return Row(
+        target,
+        name,
+        limit.value,
+        limit.closed,
+        abs(limit.limit),
+        _tolerances()[name],
+        iterations,
+        tuple(residuals),
+        limit.note(note),
+    )
 
 
 def _tube_rows(folder: Path | None) -> list[Row]:
-    """The tube benchmarks with the UMAT's isochoric part in felupe's mixed form (T.3, T.7)."""
+    """The tube benchmarks with the UMAT's isochoric part in felupe's mixed form (T.3, T.7), on their
+    limit h → 0, K → ∞ as ``morphosym fe`` judges them."""
     from .. import tube
     from ..fe import TUBE
     from ..theory.constitutive import neo_hookean
@@ -228,33 +286,27 @@ def _tube_rows(folder: Path | None) -> list[Row]:
 
     material = Umat(compile_umat(umat(neo_hookean(), "prescribed"), folder), (1.0, 0.0))
     closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
-    solution, norms = umat_ring(material, **TUBE, bulk=BULK, radial=RADIAL)  # type: ignore[arg-type]
-    row = solution.row == 0
-    radius = float(np.mean(solution.radius[row]))
-    note = f"isochoric UMAT (K = 0) in felupe's mixed form, {RADIAL} cells across"
-    rows = [
-        _row(
-            "umat",
-            "tube-residual",
-            float(np.mean(solution.hoop[row])),
-            float(closed.stress(radius)[1]),
-            max(len(n) for n in norms),
-            norms[-1],
-            note,
-        )
-    ]
-    solution, norms = umat_ring(material, **TUBE, bulk=BULK, radial=RADIAL, opened=True)  # type: ignore[arg-type]
-    rows.append(
-        _row(
-            "umat",
-            "tube-opening",
-            2 * math.pi * (1 - solution.kappa),
-            closed.opening_angle(),
-            max(len(n) for n in norms),
-            norms[-1],
-            "half ring cut at Θ = π",
-        )
-    )
+
+    def run(bulk: float, radial: int, opened: bool) -> tuple[float, float, tuple]:
+        tube_ = dict(TUBE, bulk=bulk, radial=radial, opened=opened)
+        solution, norms = umat_ring(material, **tube_)  # type: ignore[arg-type]
+        if opened:
+            return 2 * math.pi * (1 - solution.kappa), closed.opening_angle(), norms
+        # the innermost row of cells: its mean hoop stress against T.3 at its mean current radius
+        row = solution.row == 0
+        radius = float(np.mean(solution.radius[row]))
+        return float(np.mean(solution.hoop[row])), float(closed.stress(radius)[1]), norms
+
+    rows = []
+    for name, opened, note in (
+        ("tube-residual", False, "isochoric UMAT (K = 0) in felupe's mixed form, its K = 1e6"),
+        ("tube-opening", True, "half ring cut at Θ = π"),
+    ):
+        meshes = [run(BULK, radial, opened) for radial in RADIAL]
+        study = [run(bulk, K_RADIAL, opened) for bulk in K_STUDY]
+        limit = TubeLimit.of([m[:2] for m in meshes], [s[0] for s in study], study[-1][1])
+        norms = meshes[-1][2]  # the finest run's
+        rows.append(_tube_row("umat", name, limit, max(len(n) for n in norms), norms[-1], note))
     return rows
 
 
@@ -339,50 +391,58 @@ def dolfinx_rows(folder: Path | None = None) -> list[Row]:
     return rows
 
 
-def ring_arguments(radial: int, opened: bool) -> dict:
+def ring_arguments(radial: int, opened: bool, bulk: float = BULK) -> dict:
     """The dolfinx-0.5 module's ``ring`` driver on ``fe.TUBE``, in units of the larger modulus."""
     from ..fe import TUBE
 
     scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
-    bulk = BULK / scale
     return {
         "A": TUBE["A"],
         "H": TUBE["H"],
         "B": TUBE["B"],
         "inner": list(TUBE["inner"]),
         "outer": list(TUBE["outer"]),
-        "constants_inner": [TUBE["mu_inner"] / scale, bulk],
-        "constants_outer": [TUBE["mu_outer"] / scale, bulk],
+        "constants_inner": [TUBE["mu_inner"] / scale, bulk / scale],
+        "constants_outer": [TUBE["mu_outer"] / scale, bulk / scale],
         "radial": radial,
         "opened": opened,
     }
 
 
-def _dolfinx_tube_rows(where: Path) -> list[Row]:
-    """The tube on dolfinx 0.5: the module's ``ring`` driver, u and a pressure per cell (T.3, T.7)."""
+def dolfinx_tube(source: str, opened: bool, where: Path) -> tuple[TubeLimit, int]:
+    """The module's ``ring`` driver on a tube benchmark (T.3 intact, T.7 opened) at ``RADIAL`` and
+    ``K_STUDY``: its limit h → 0, K → ∞, and the most Newton iterations of the finest run."""
     from .. import tube
     from ..fe import TUBE
+
+    closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
+    scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
+
+    def run(bulk: float, radial: int) -> tuple[float, float, int]:
+        hoop, radius, kappa, its = run_dolfinx(source, "ring", ring_arguments(radial, opened, bulk), where)
+        if opened:
+            return 2 * math.pi * (1 - kappa), closed.opening_angle(), its
+        return scale * hoop, float(closed.stress(radius)[1]), its
+
+    meshes = [run(BULK, radial) for radial in RADIAL]
+    study = [run(bulk, K_RADIAL) for bulk in K_STUDY]
+    return TubeLimit.of([m[:2] for m in meshes], [s[0] for s in study], study[-1][1]), meshes[-1][2]
+
+
+def _dolfinx_tube_rows(where: Path) -> list[Row]:
+    """The tube on dolfinx 0.5: the module's ``ring`` driver, u and a pressure per cell (T.3, T.7), on
+    their limit h → 0, K → ∞ as ``morphosym fe`` judges them."""
     from ..theory.constitutive import neo_hookean
     from ._ufl import ufl
 
     source = ufl(neo_hookean(), "prescribed", api="dolfinx-0.5")
-    closed = tube.bilayer(**TUBE)  # type: ignore[arg-type]
-    scale = max(TUBE["mu_inner"], TUBE["mu_outer"])
-    hoop, radius, _, its = run_dolfinx(source, "ring", ring_arguments(RADIAL, False), where)
-    note = f"(u, p) form, p per cell, {RADIAL} cells across"
-    reference = float(closed.stress(radius)[1])
-    rows = [_row("dolfinx-0.5", "tube-residual", scale * hoop, reference, its, note=note)]
-    _, _, kappa, its = run_dolfinx(source, "ring", ring_arguments(RADIAL, True), where)
-    rows.append(
-        _row(
-            "dolfinx-0.5",
-            "tube-opening",
-            2 * math.pi * (1 - kappa),
-            closed.opening_angle(),
-            its,
-            note="half ring cut at Θ = π",
-        )
-    )
+    rows = []
+    for name, opened, note in (
+        ("tube-residual", False, "(u, p) form, p per cell, K = 1e6"),
+        ("tube-opening", True, "half ring cut at Θ = π"),
+    ):
+        limit, its = dolfinx_tube(source, opened, where)
+        rows.append(_tube_row("dolfinx-0.5", name, limit, its, (), note))
     return rows
 
 

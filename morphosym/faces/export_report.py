@@ -42,7 +42,10 @@ PARAGRAPHS = (
 _NOTE = (
     "$K = 10^6\\mu$. Load control is the Richardson extrapolation of 32 and 64 backward-Euler steps "
     "(first order, observed). The tube runs the UMAT's isochoric part inside felupe's mixed "
-    r"$(u, p, \bar{J})$ form, and the dolfinx-0.5 module's driver in a (u, p) form with a pressure per cell."
+    r"$(u, p, \bar{J})$ form, and the dolfinx-0.5 module's driver in a (u, p) form with a pressure per cell; "
+    "both tube rows are, as in `morphosym fe`, the limit $h \\to 0$, $K \\to \\infty$ of the relative "
+    "error: Richardson's extrapolation from 16 and 32 cells across the wall (second order) and the "
+    "$1/K$ part from $K = 10^5$ and $10^6\\mu$ on 8 cells (first order), subtracted."
 )
 
 
