@@ -11,7 +11,9 @@ The rules a derivation obeys (each is checked here, each failure names the step 
    ``solves`` equation and the ``ode`` are named relations, up to a nonzero factor.
 3. **Each source is used**: it establishes a pair or the equation, or its left side occurs in the
    relation (and is replaced by its right side before the check), or the step is the source times
-   a nonzero factor (a rearrangement).
+   a nonzero factor (a rearrangement), or, for a step that solves for an unknown or selects among
+   branches (``op`` solve or combine), it is a fact about that unknown (an inequality, a limit, a
+   value at a point) that backs the choice of the root.
 4. **Nothing is left over**: every step but the last is used by a later step.
 5. **Premises are the model, not the answer.** A premise names nothing, and (outside a definition)
    no premise states the record's result; a derivation that is no definition has a derived last
@@ -82,7 +84,11 @@ def _apply(expr: sp.Basic, pairs: Sequence[tuple[sp.Basic, sp.Basic]]) -> sp.Bas
 def _as_values(expr: sp.Basic, relation: sp.Basic) -> sp.Basic:
     """``alpha(t)`` read as the symbol ``alpha`` where ``relation`` names the value so (notation),
     for an expression free of derivatives and integrals (where the distinction matters)."""
-    if expr.has(sp.Derivative, sp.Integral):
+    try:
+        expr = sp.sympify(expr)
+    except (sp.SympifyError, TypeError):
+        return expr
+    if not isinstance(expr, sp.Basic) or expr.has(sp.Derivative, sp.Integral):
         return expr
     names = {s.name: s for s in sp.sympify(relation).free_symbols if isinstance(s, sp.Symbol)}
     applied = {
@@ -97,6 +103,11 @@ def _establishes(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Se
     """Whether a named equation establishes the substitution ``old -> new`` (also read in the
     notation ``s`` for ``s(t)``)."""
     if not isinstance(relation, sp.Equality):
+        return False
+    others = [p for p in others if p is not pair]  # the step's other substitutions
+    try:
+        pair = (sp.sympify(pair[0]), sp.sympify(pair[1]))
+    except (sp.SympifyError, TypeError):
         return False
     if _plain(pair, relation, others):
         return True
@@ -119,8 +130,7 @@ def _plain(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Sequence
         residual = (lhs - rhs).subs(old, new)
         if _vanishes(residual):
             return True
-        rest = [p for p in others if p is not pair]
-        return bool(rest) and _vanishes(_apply(residual, rest))
+        return bool(others) and _vanishes(_apply(residual, others))
     except Exception:  # matrices against named matrices, say: no substitution established
         return False
 
@@ -149,6 +159,21 @@ def _proportional(first: sp.Basic, second: sp.Basic, pairs: Sequence) -> bool:
     if kind_first == "=":
         return bool(ratio.is_nonzero) or (ratio.is_number and ratio != 0 and ratio.is_finite is not False)
     return bool(ratio.is_positive)
+
+
+def _backs_a_choice(step: Step, source: sp.Basic, context: Sequence[sp.Basic]) -> bool:
+    """Whether a named fact (an inequality, a limit, a value at a point) backs the step's choice of a
+    root or branch: the step solves for an unknown, or selects among branches (op solve or
+    combine), and the fact speaks of what the step or the equations it uses speak of (a symbol
+    occurs in both, bound or free)."""
+    if step.operation not in ("solve", "combine") or not isinstance(step.relation, sp.Equality):
+        return False
+    if isinstance(source, sp.Equality) and not source.has(sp.Limit, sp.Subs):
+        return False
+    spoken = {s.name for s in sp.sympify(step.relation).atoms(sp.Symbol)}
+    for relation in context:
+        spoken |= {s.name for s in sp.sympify(relation).atoms(sp.Symbol)}
+    return any(s.name in spoken for s in sp.sympify(source).atoms(sp.Symbol))
 
 
 def _equation_named(equation: sp.Basic, relation: sp.Basic, pairs: Sequence) -> bool:
@@ -274,6 +299,8 @@ def _check_step(
         elif step.solves is None and step.ode is None and _proportional(step.relation, source, step.using):
             used.add(key)
             rearranged = name
+        elif _backs_a_choice(step, source, [r for k, _, r in sources if k in used and k != key]):
+            used.add(key)
     unused = [name for key, name, _ in sources if key not in used]
     if unused:
         return StepCheck(index, "failed", f"names {unused[0]} but uses nothing from it"), set()
@@ -282,7 +309,8 @@ def _check_step(
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
     # the named relations first (a source's left side in the step is replaced by its right side),
     # then the step's own substitutions
-    check = verify_step(index, dataclasses.replace(step, using=tuple(extra) + tuple(step.using)))
+    # (and once more after them, where a source's left side appears only once they are made)
+    check = verify_step(index, dataclasses.replace(step, using=(*extra, *step.using, *extra)))
     if not check.passed and rearranged:
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
     return check, numbers

@@ -99,10 +99,20 @@ def hooke_rod_position() -> Derivation:
         steps=(
             Step(sp.Eq(sigma, HOOKE), "Hooke's law for a linear material", premise=True),
             Step(solved, "solve Hooke's law for α", solves=sp.Eq(sigma, HOOKE), by=(1,)),
+            Step(sp.Eq(lambda_, alpha), "pure elastic deformation: λ = α", premise=True),
+            Step(
+                sp.Eq(sp.Derivative(s_of(S0), S0), solved.rhs),
+                "insert α in (1.1): ∂s/∂S0 = λ = α",
+                using=((sp.Derivative(s_of(S0), S0), lambda_), (lambda_, alpha), (alpha, solved.rhs)),
+                by=("1.1", 3, 2),
+            ),
+            Step(sp.Eq(s_of(0), 0, evaluate=False), "the end S0 = 0 stays at s = 0", premise=True),
             Step(
                 sp.Eq(s_of(S0), (sigma / E + 1) * S0),
-                "integrate ∂s/∂S0 = λ = α from s(0) = 0 (1.1)",
+                "integrate the uniform stretch from s(0) = 0",
                 ode=(sp.Eq(sp.Derivative(s_of(S0), S0), solved.rhs), {s_of(0): 0}),
+                using=((s_of(0), sp.Integer(0)),),
+                by=(4, 5),
             ),
         ),
         result=sp.Eq(s, (sigma / E + 1) * S0),
@@ -137,16 +147,17 @@ def hooke_rod_length() -> Derivation:
         section="1.2.1",
         assumptions=("As for (1.2).",),
         steps=(
-            Step(sp.Eq(s, (sigma / E + 1) * S0), "position in the rod (1.2)", premise=True),
-            Step(
-                sp.Eq(sp.Derivative((sigma / E + 1) * L0, sigma, 2), 0),
-                "s(L0) is linear in the stress: its second derivative in σ vanishes",
-                op="identity",
-            ),
+            Step(sp.Eq(l, s_of(L0)), "the length is the position of the end S0 = L0", premise=True),
+            Step(sp.Eq(s_of(L0), sp.Subs(s_of(S0), S0, L0)), "the position s(S0) at S0 = L0", op="identity"),
             Step(
                 sp.Eq(l, length),
-                "the end S0 = L0 is at s = l: (1.2) at S0 = L0",
-                using=((l, ((sigma / E + 1) * S0).subs(S0, L0)),),
+                "the position (1.2) at the end: linear in the stress",
+                using=(
+                    (l, s_of(L0)),
+                    (s_of(L0), sp.Subs(s_of(S0), S0, L0)),
+                    (s_of(S0), (sigma / E + 1) * S0),
+                ),
+                by=(1, 2, "1.2"),
             ),
         ),
         result=sp.Eq(l, length),
@@ -195,16 +206,35 @@ def _root_range(stress: sp.Symbol) -> Constraint:
     )
 
 
-def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple[Step, ...]:
-    """Steps from σ = µ(x² − 1/x) to the closed-form positive root x(σ/µ)."""
+def _law_cubic(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple[Step, ...]:
+    """From the law σ = µ(x² − 1/x) (a premise) to the cubic µx³ − σx − µ = 0: the start of
+    :func:`_root_steps`."""
+    law = NEO_HOOKEAN.subs(alpha, unknown)
+    return (
+        Step(sp.Eq(stress, law), law_reason, premise=True),
+        Step(
+            sp.Eq(mu * unknown**3 - stress * unknown - mu, 0),
+            f"multiply by {UNICODE_NAMES[unknown]} > 0: a cubic in the stretch",
+            using=((stress, law),),
+            by=(1,),
+        ),
+    )
+
+
+def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, origin: tuple[Step, ...]) -> tuple[Step, ...]:
+    """Steps from the cubic µx³ − σx − µ = 0, the last of ``origin``, to the closed-form positive
+    root x(σ/µ)."""
     law = NEO_HOOKEAN.subs(alpha, unknown)
     cubic = sp.Eq(mu * unknown**3 - stress * unknown - mu, 0)
+    if origin[-1].relation != cubic:
+        raise ValueError(f"the steps before the root end with {origin[-1].relation}, not the cubic {cubic}")
     x, q = UNICODE_NAMES[unknown], f"q = {UNICODE_NAMES[stress]}/µ"
     hyperbolic, cardano, trigonometric = _root_branches(_q)
     ratio = ((stress, _q * mu),)
+    n = len(origin)  # the cubic's step number
+    scale = n + 4  # the step that defines q
     return (
-        Step(sp.Eq(stress, law), law_reason, premise=True),
-        Step(cubic, f"multiply by {x} > 0: a cubic in the stretch", using=((stress, law),)),
+        *origin,
         Step(
             sp.Gt(sp.diff(law, unknown), 0, evaluate=False),
             f"the law increases strictly in {x} > 0 …",
@@ -220,12 +250,14 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
             f"… to ∞: exactly one positive root {x} for every {q}",
             op="identity",
         ),
+        Step(sp.Eq(_q, stress / mu), f"{q}: the stress in units of the modulus", premise=True),
         Step(
             sp.Eq(unknown, hyperbolic),
             f"{q} < −1: hyperbolic form of the single real root (no cancellation at large |q|)",
             solves=cubic,
             using=ratio,
             spot={_q: (-40.0, -1.0), mu: (0.2, 5.0)},
+            by=(n, scale),
         ),
         Step(
             sp.Eq(unknown, cardano),
@@ -233,6 +265,7 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
             solves=cubic,
             using=ratio,
             spot={_q: (-1.0, float(_SPLIT)), mu: (0.2, 5.0)},
+            by=(n, scale),
         ),
         Step(
             sp.Eq(unknown, trigonometric),
@@ -240,6 +273,7 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
             solves=cubic,
             using=ratio,
             spot={_q: (float(_SPLIT), 40.0), mu: (0.2, 5.0)},
+            by=(n, scale),
         ),
         Step(
             sp.Eq(sp.Subs(cardano, _q, _SPLIT), sp.Subs(trigonometric, _q, _SPLIT)),
@@ -248,10 +282,13 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, law_reason: str) -> tuple
         ),
         Step(
             sp.Eq(unknown, _positive_root(stress / mu)),
-            f"assemble the branches: the positive root over the whole range of {q}",
+            f"assemble the three branches: the positive root over the whole range of {q}",
             solves=cubic,
             using=ratio,
             spot={_q: (-40.0, 40.0), mu: (0.2, 5.0)},
+            # the cubic, q, its three branches; the monotonicity and limits (one positive root) and
+            # the branches' meeting at 3/∛4 back the choice of the root and of the splits
+            by=(n, n + 1, n + 2, n + 3, scale, scale + 1, scale + 2, scale + 3, scale + 4),
         ),
     )
 
@@ -311,7 +348,7 @@ def neo_hookean_rod_stretch() -> Derivation:
             "Pure elastic deformation λ = α; the neo-Hookean law σ = µ(α² − 1/α), µ > 0.",
             "The stretch is positive: the inverse α(σ) is the real positive root.",
         ),
-        steps=_root_steps(alpha, sigma, "the neo-Hookean law (§1.2.1)"),
+        steps=_root_steps(alpha, sigma, _law_cubic(alpha, sigma, "the neo-Hookean law (§1.2.1)")),
         result=sp.Eq(alpha, _positive_root(sigma / mu)),
         printed=sp.Eq(sigma, NEO_HOOKEAN),
         verdict="agrees",

@@ -18,7 +18,6 @@ from ..symbols import (
     L0,
     S0,
     G_of,
-    S_a,
     a,
     dl,
     dt,
@@ -30,11 +29,11 @@ from ..symbols import (
     l,
     l_dot,
     l_of,
+    lambda_,
     s,
     s_of,
     step_stretch,
     t,
-    t_a,
     t_i,
     t_prev,
 )
@@ -81,12 +80,52 @@ def _run_exponential_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
     return closed, reference
 
 
-def _pure_growth_steps(law: sp.Basic, law_reason: str) -> tuple[Step, sp.Basic]:
-    """The solution of ∂γ/∂t = law with γ(0) = 1, as a verified step."""
+def _pure_growth_steps(law: sp.Basic, growth: str, solving: str) -> tuple[tuple[Step, ...], sp.Basic]:
+    """G = law and γ(0) = 1 (premises), and the solution of (1.3) with them: three steps."""
     equation = sp.Eq(sp.Derivative(gamma_of(t), t), law.subs(gamma, gamma_of(t)))
     solution = sp.dsolve(equation, gamma_of(t), ics={gamma_of(0): 1})
-    step = Step(solution, law_reason, ode=(equation, {gamma_of(0): 1}))
-    return step, solution.rhs
+    notation = ((gamma, gamma_of(t)),) if law.has(gamma) else ()
+    steps = (
+        Step(sp.Eq(G_of(gamma, s, S0), law), growth, premise=True),
+        Step(sp.Eq(gamma_of(0), 1), "the initial configuration is the reference: γ(0) = 1", premise=True),
+        Step(
+            solution,
+            solving,
+            ode=(equation, {gamma_of(0): 1}),
+            using=((G_of(gamma, s, S0), law), *notation, (gamma_of(0), sp.Integer(1))),
+            by=("1.3", 1, 2),
+        ),
+    )
+    return steps, solution.rhs
+
+
+def _position_steps(
+    first: int, value: sp.Basic, source: int | str, stretch: tuple[tuple[sp.Basic, sp.Basic], ...]
+) -> tuple[Step, ...]:
+    """From pure growth λ = γ, (1.1), the growth stretch γ = ``value`` (uniform in S0; the step or
+    record ``source``, substituted by the pairs ``stretch``) and s(0) = 0 to the position s(S0):
+    four steps numbered from ``first``."""
+    return (
+        Step(
+            sp.Eq(lambda_, gamma),
+            "pure growth: the geometric stretch is the growth stretch, λ = γ",
+            premise=True,
+        ),
+        Step(
+            sp.Eq(sp.Derivative(s_of(S0), S0), value),
+            "in (1.1): ∂s/∂S0 = λ = γ, uniform in S0",
+            using=((sp.Derivative(s_of(S0), S0), lambda_), (lambda_, gamma), *stretch),
+            by=("1.1", first, source),
+        ),
+        Step(sp.Eq(s_of(0), 0, evaluate=False), "the end S0 = 0 stays at s = 0", premise=True),
+        Step(
+            sp.Eq(s_of(S0), value * S0),
+            "integrate from s(0) = 0: the current position",
+            ode=(sp.Eq(sp.Derivative(s_of(S0), S0), value), {s_of(0): 0}),
+            using=((s_of(0), sp.Integer(0)),),
+            by=(first + 1, first + 2),
+        ),
+    )
 
 
 @chapter.register("1.3")
@@ -110,12 +149,14 @@ def pure_growth_law() -> Derivation:
 @chapter.register("1.3a")
 def uniform_growth_stretch() -> Derivation:
     """Uniform growth G = 1: γ(t) = 1 + t with γ(0) = 1 (1.3a)."""
-    step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = G = 1 with γ(0) = 1")
+    steps, solution = _pure_growth_steps(
+        sp.Integer(1), "uniform growth: G = 1", "solve (1.3), ∂γ/∂t = G = 1, with γ(0) = 1"
+    )
     return Derivation(
         title="Uniform growth: growth stretch",
         section="1.2.2",
         assumptions=("Uniform growth G = 1.", "The initial configuration is the reference: γ(0) = 1."),
-        steps=(Step(sp.Eq(G_of(gamma, s, S0), 1), "uniform growth", premise=True), step),
+        steps=steps,
         result=sp.Eq(gamma, solution),
         printed=sp.Eq(gamma, t),
         verdict="erratum",
@@ -133,20 +174,11 @@ def uniform_growth_stretch() -> Derivation:
 @chapter.register("1.3b")
 def uniform_growth_position() -> Derivation:
     """Uniform growth: s(S0, t) = S0 (1 + t) and l(t) = L0 (1 + t) (1.3b)."""
-    step, solution = _pure_growth_steps(sp.Integer(1), "solve ∂γ/∂t = 1 with γ(0) = 1")
-    x = sp.Symbol("x", positive=True)
-    position = sp.Integral(solution, (x, 0, S0))
     return Derivation(
         title="Uniform growth: current position",
         section="1.2.2",
         assumptions=("Uniform growth G = 1, γ(0) = 1.", "Pure growth: ∂s/∂S0 = λ = γ, s(0, t) = 0."),
-        steps=(
-            step,
-            Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ (uniform in S0) from s(0) = 0", premise=True),
-            Step(sp.Eq(position, S0 * (1 + t)), "evaluate the integral", op="identity"),
-            Step(sp.Eq(l, L0 * (1 + t)), "the end S0 = L0", using=((l, position.subs(S0, L0)),)),
-            Step(sp.Eq(s, S0 * (1 + t)), "so the current position is", using=((s, position),), by=(2,)),
-        ),
+        steps=_position_steps(1, 1 + t, "1.3a", ((gamma, 1 + t),)),
         result=sp.Eq(s, S0 * (1 + t)),
         printed=sp.Eq(s, S0 * t),
         verdict="erratum",
@@ -166,18 +198,16 @@ def uniform_growth_position() -> Derivation:
 @chapter.register("1.3c")
 def exponential_growth_position() -> Derivation:
     """Exponential growth G = kγ: s(S0, t) = S0 e^{kt} (1.3c)."""
-    step, solution = _pure_growth_steps(k * gamma, "solve ∂γ/∂t = kγ with γ(0) = 1")
-    x = sp.Symbol("x", positive=True)
-    position = sp.Integral(solution, (x, 0, S0))
+    steps, _ = _pure_growth_steps(
+        k * gamma, "exponential growth: G = kγ", "solve (1.3), ∂γ/∂t = kγ, with γ(0) = 1"
+    )
     return Derivation(
         title="Exponential growth: current position",
         section="1.2.2",
         assumptions=("Exponential growth G = kγ, k > 0, γ(0) = 1.", "∂s/∂S0 = γ, s(0, t) = 0."),
         steps=(
-            step,
-            Step(sp.Eq(s, position), "integrate ∂s/∂S0 = γ from s(0) = 0", premise=True),
-            Step(sp.Eq(position, S0 * sp.exp(k * t)), "evaluate the integral", op="identity"),
-            Step(sp.Eq(s, S0 * sp.exp(k * t)), "so the current position is", using=((s, position),), by=(2,)),
+            *steps,
+            *_position_steps(4, sp.exp(k * t), 3, ((gamma, gamma_of(t)), (gamma_of(t), sp.exp(k * t)))),
         ),
         result=sp.Eq(s, S0 * sp.exp(k * t)),
         printed=sp.Eq(s, S0 * sp.exp(k * t)),
@@ -201,11 +231,17 @@ def exponential_growth_length() -> Derivation:
         section="1.2.2",
         assumptions=("As for (1.3c).",),
         steps=(
-            Step(sp.Eq(s, S0 * sp.exp(k * t)), "the current position (1.3c)", premise=True),
+            Step(sp.Eq(l, s_of(L0)), "the length is the position of the end S0 = L0", premise=True),
+            Step(sp.Eq(s_of(L0), sp.Subs(s_of(S0), S0, L0)), "the position s(S0) at S0 = L0", op="identity"),
             Step(
                 sp.Eq(l, L0 * sp.exp(k * t)),
-                "the end S0 = L0 is at s = l",
-                using=((l, s), (s, S0 * sp.exp(k * t)), (S0, L0)),
+                "the current position (1.3c) at the end",
+                using=(
+                    (l, s_of(L0)),
+                    (s_of(L0), sp.Subs(s_of(S0), S0, L0)),
+                    (s_of(S0), S0 * sp.exp(k * t)),
+                ),
+                by=(1, 2, "1.3c"),
             ),
         ),
         result=sp.Eq(l, L0 * sp.exp(k * t)),
@@ -401,6 +437,7 @@ def tip_step_stretch() -> Derivation:
                 "chain rule: ∂s_{i+1}/∂S0 = (∂s_{i+1}/∂s_i)(∂s_i/∂S0) (1.5)",
                 premise=True,
             ),
+            Step(sp.Eq(dt, t_i - t_prev), "uniform steps: Δt = tᵢ − tᵢ₋₁", premise=True),
             Step(
                 sp.Eq(step_stretch, ratio),
                 "solve for the stretch of one step",
@@ -409,13 +446,14 @@ def tip_step_stretch() -> Derivation:
             ),
             Step(
                 sp.Eq(step_stretch, sp.exp(k * dt)),
-                "substitute γ_i, γ_{i−1} and t_i = t_{i−1} + Δt",
+                "substitute γᵢ, γᵢ₋₁ and tᵢ = tᵢ₋₁ + Δt",
                 using=(
                     (step_stretch, ratio),
                     (gamma_i, sp.exp(k * t_i)),
                     (gamma_prev, sp.exp(k * t_prev)),
                     (t_i, t_prev + dt),
                 ),
+                by=(5, 1, 2, 4),
             ),
         ),
         result=sp.Eq(step_stretch, sp.exp(k * dt)),
@@ -445,22 +483,16 @@ def tip_step_extension() -> Derivation:
         section="1.2.2",
         assumptions=("The discrete process of (1.5), with the rod longer than the zone: l ≥ a.",),
         steps=(
-            Step(sp.Eq(step_stretch, sp.exp(k * dt)), "stretch of the zone in one step (1.5)", premise=True),
             Step(
                 sp.Eq(dl, a * step_stretch - a),
-                "the zone 0 < s_i < a becomes a e^{kΔt} long; the rest is unchanged",
+                "the zone 0 < s_i < a becomes a ∂sᵢ₊₁/∂sᵢ long; the rest is unchanged",
                 premise=True,
             ),
             Step(
-                sp.Eq(sp.Derivative(a * (step_stretch - 1), t_i), 0),
-                "the same at every step: the zone's length a and its stretch (1.5) do not depend on t_i",
-                by=(1,),
-            ),
-            Step(
                 sp.Eq(dl, extension),
-                "substitute (1.5)",
+                "substitute the stretch (1.5): no tᵢ in it, the same extension at every step",
                 using=((dl, a * step_stretch - a), (step_stretch, sp.exp(k * dt))),
-                by=(2, 3),
+                by=(1, "1.5"),
             ),
         ),
         result=sp.Eq(dl, extension),
@@ -483,34 +515,19 @@ def tip_step_extension() -> Derivation:
 @chapter.register("1.5b")
 def tip_extension_law() -> Derivation:
     """Continuum extension rate dl/dt = k a: linear growth of the rod (1.5b)."""
-    x = sp.Symbol("x", positive=True)
+    rate = sp.Limit(dl / dt, dt, 0)
     return Derivation(
         title="Tip growth: the rod grows linearly, dl/dt = k a",
         section="1.2.2",
         assumptions=("Tip growth (1.4) with ∂s/∂S0 = γ, and l ≥ a.",),
         steps=(
-            Step(sp.Eq(dl, a * (sp.exp(k * dt) - 1)), "extension per step (1.5a)", premise=True),
-            Step(
-                sp.Eq(sp.Limit(dl / dt, dt, 0), k * a),
-                "the rate as Δt → 0",
-                using=((dl, a * (sp.exp(k * dt) - 1)),),
-                by=(1,),
-            ),
-            Step(
-                sp.Eq(l_dot, sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a))),
-                "continuum: dl/dt = ∫ ∂tγ dS0 = ∫ kγ dS0 over the zone's material 0 < S0 < Sₐ, "
-                "where s(Sₐ, t) = a; γ = ∂s/∂S0",
-                premise=True,
-            ),
-            Step(
-                sp.Eq(sp.Integral(k * sp.Derivative(s_of(x), x), (x, 0, S_a)), k * s_of(S_a) - k * s_of(0)),
-                "fundamental theorem of calculus",
-                op="identity",
-            ),
+            Step(sp.Eq(l_dot, rate), "the rate of extension: l̇ = lim Δl/Δt as Δt → 0", premise=True),
             Step(
                 sp.Eq(l_dot, k * a),
-                "s(Sₐ) = a at the zone boundary, s(0) = 0: the same rate, exactly, at every instant",
-                using=((l_dot, k * s_of(S_a) - k * s_of(0)), (s_of(S_a), a), (s_of(0), 0)),
+                "the extension per step (1.5a) over Δt as Δt → 0: the same rate at every instant",
+                using=((l_dot, rate), (dl, a * (sp.exp(k * dt) - 1))),
+                by=(1, "1.5a"),
+                op="limit",
             ),
         ),
         result=sp.Eq(l_dot, k * a),
@@ -552,11 +569,17 @@ def _run_tip_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return d.twin(t=times, L0=L0_, a=p["a"], k=p["k"]), reference
 
 
+#: the rod length in the exponential phase (l₁) and in the linear phase (l₂), and the time t_s at
+#: which the linear phase starts (the end of the exponential one)
+_L_EXP, _L_LIN = sp.Function("l_1", positive=True), sp.Function("l_2", positive=True)
+_T_S = sp.Symbol("t_1", nonnegative=True)
+
+
 @chapter.register("1.5c")
 def tip_length_both_phases() -> Derivation:
     """Rod length under tip growth across both phases: exponential, then linear at k a (1.5c)."""
-    x = sp.Symbol("x", positive=True)
-    velocity = sp.Eq(sp.Derivative(s_of(S0, t), t), sp.Integral(sp.Derivative(gamma_of(x, t), t), (x, 0, S0)))
+    start = sp.Max(L0, a)  # the length at which the linear phase starts
+    linear = start + k * a * (t - _T_S)
     return Derivation(
         title="Tip growth: the rod length, exponential then linear",
         section="1.2.2",
@@ -566,54 +589,69 @@ def tip_length_both_phases() -> Derivation:
         ),
         steps=(
             Step(
-                velocity, "a material point moves with the growth of all the material below it", premise=True
-            ),
-            Step(
-                sp.Eq(l_dot, k * sp.Min(l, a)),
-                "(1.4): the material below the tip that lies in the zone has current length min(l, a)",
+                sp.Eq(l, sp.Piecewise((_L_EXP(t), _L_EXP(t) <= a), (_L_LIN(t), True))),
+                "(1.4): the rod grows as l₁ while it lies in the zone (l ≤ a), then as l₂",
                 premise=True,
             ),
             Step(
-                sp.Eq(l_of(t), L0 * sp.exp(k * t)),
-                "while l < a the whole rod grows: l̇ = k l, l(0) = L0",
-                ode=(sp.Eq(sp.Derivative(l_of(t), t), k * l_of(t)), {l_of(0): L0}),
+                sp.Eq(sp.Derivative(_L_EXP(t), t), k * _L_EXP(t)),
+                "while l ≤ a all of the rod is in the zone and grows at the rate k (1.4)",
+                premise=True,
+            ),
+            Step(sp.Eq(_L_EXP(0), L0), "the initial length", premise=True),
+            Step(
+                sp.Eq(_L_EXP(t), L0 * sp.exp(k * t)),
+                "solve dl₁/dt = k l₁ from l₁(0) = L0",
+                ode=(sp.Eq(sp.Derivative(_L_EXP(t), t), k * _L_EXP(t)), {_L_EXP(0): L0}),
+                using=((_L_EXP(0), L0),),
+                by=(2, 3),
             ),
             Step(
-                sp.Eq(t_a, sp.log(a / L0) / k),
-                "the rod outgrows the zone at l(tₐ) = a",
-                solves=sp.Eq(L0 * sp.exp(k * t_a), a),
+                sp.Eq(_L_EXP(_T_S), start),
+                "l₂ takes over at t₁, when l₁ reaches the zone's length a, or at once (t₁ = 0) if L0 ≥ a",
+                premise=True,
+            ),
+            Step(sp.Eq(_L_EXP(_T_S), sp.Subs(_L_EXP(t), t, _T_S)), "l₁ at t = t₁", op="identity"),
+            Step(
+                sp.Eq(_L_EXP(_T_S), L0 * sp.exp(k * _T_S)),
+                "the exponential phase at t₁",
+                using=((_L_EXP(_T_S), sp.Subs(_L_EXP(t), t, _T_S)), (_L_EXP(t), L0 * sp.exp(k * t))),
+                by=(6, 4),
             ),
             Step(
-                sp.Eq(l_of(t), a + k * a * (t - t_a)),
-                "afterwards l̇ = k a from l(tₐ) = a: linear growth",
-                ode=(sp.Eq(sp.Derivative(l_of(t), t), k * a), {l_of(t_a): a}),
+                sp.Eq(_T_S, sp.Max(0, sp.log(a / L0) / k)),
+                "solve L0 e^(k t₁) = max(L0, a): t₁ = max(0, tₐ), tₐ = ln(a/L0)/k",
+                solves=sp.Eq(L0 * sp.exp(k * _T_S), start),
+                using=((_L_EXP(_T_S), L0 * sp.exp(k * _T_S)),),
+                by=(5, 7),
             ),
             Step(
-                sp.Eq(_tip_length_closed_form().args[1][0], a + k * a * (t - t_a)),
-                "L0 < a: the second branch is the linear phase",
-                using=((t_a, sp.log(a / L0) / k),),
-                spot={L0: (0.1, 0.9), a: (1.0, 3.0)},
-                by=(4,),
+                sp.Eq(_L_LIN(_T_S), _L_EXP(_T_S)),
+                "the length is continuous where l₂ takes over",
+                premise=True,
             ),
+            Step(sp.Eq(l_dot, sp.Derivative(_L_LIN(t), t)), "the rate l̇ = dl₂/dt after t₁", premise=True),
             Step(
-                sp.Eq(_tip_length_closed_form().args[1][0], L0 + k * a * t),
-                "L0 ≥ a (tₐ ≤ 0): the rod is linear from the start, l = L0 + k a t",
-                spot={L0: (2.0, 4.0), a: (0.2, 1.9)},
-                by=(6,),
+                sp.Eq(_L_LIN(t), linear),
+                "afterwards l̇ = k a (1.5b) from l₂(t₁) = max(L0, a): linear growth",
+                ode=(sp.Eq(sp.Derivative(_L_LIN(t), t), k * a), {_L_LIN(_T_S): start}),
+                using=(
+                    (l_dot, sp.Derivative(_L_LIN(t), t)),
+                    (_L_LIN(_T_S), _L_EXP(_T_S)),
+                    (_L_EXP(_T_S), start),
+                ),
+                by=("1.5b", 10, 9, 5),
             ),
             Step(
                 sp.Eq(l, _tip_length_closed_form()),
                 "both phases in one formula: exponential while l ≤ a, then linear at the rate k a",
                 using=(
-                    (
-                        l,
-                        sp.Piecewise(
-                            (L0 * sp.exp(k * t), L0 * sp.exp(k * t) <= a),
-                            (a + k * a * (t - sp.log(a / L0) / k), L0 < a),
-                            (L0 + k * a * t, True),
-                        ),
-                    ),
+                    (l, sp.Piecewise((_L_EXP(t), _L_EXP(t) <= a), (_L_LIN(t), True))),
+                    (_L_EXP(t), L0 * sp.exp(k * t)),
+                    (_L_LIN(t), linear),
+                    (_T_S, sp.Max(0, sp.log(a / L0) / k)),
                 ),
+                by=(1, 4, 11, 8),
             ),
         ),
         result=sp.Eq(l, _tip_length_closed_form()),

@@ -26,7 +26,6 @@ from ..symbols import (
     gamma,
     gamma_dot,
     gamma_of,
-    gamma_star,
     k,
     lambda_,
     mu,
@@ -89,22 +88,51 @@ def _walls_numeric(law: Callable[[float], Any], times: np.ndarray) -> np.ndarray
     return np.asarray(law(1.0 / solution.y[0]), dtype=float)
 
 
-def _walls_sigma(law: sp.Basic) -> tuple[tuple[Step, ...], sp.Basic]:
-    """The steps from λ = αγ, λ = 1, γ = 1 + t and a law σ(α) to σ(t)."""
-    stress = sp.factor(sp.together(law.subs(alpha, 1 / (1 + t))))
-    steps = (
-        Step(sp.Eq(lambda_, alpha * gamma), "decomposition (1.17)", premise=True),
-        Step(sp.Eq(lambda_, 1), "the walls keep the length fixed", premise=True),
-        Step(sp.Eq(gamma, 1 + t), "linear uniform growth (1.3a)", premise=True),
-        Step(sp.Eq(alpha, 1 / gamma), "solve λ = αγ = 1 for α", solves=sp.Eq(alpha * gamma, 1)),
-        Step(sp.Eq(sigma, law), "the constitutive law", premise=True),
+def _walls_constraint() -> tuple[Step, ...]:
+    """The walls' λ = 1 and, with λ = αγ (1.17), α = 1/γ: steps 1 and 2 of the wall records."""
+    return (
+        Step(sp.Eq(lambda_, 1), "the walls keep the length fixed: λ = 1", premise=True),
         Step(
-            sp.Eq(sigma, stress),
-            "substitute α = 1/(1 + t)",
-            using=((sigma, law), (alpha, 1 / gamma), (gamma, 1 + t)),
-            by=(3, 4, 5),
+            sp.Eq(alpha, 1 / gamma),
+            "with λ = αγ (1.17): α = 1/γ",
+            solves=sp.Eq(alpha * gamma, 1),
+            using=((lambda_, sp.Integer(1)),),
+            by=("1.17", 1),
         ),
     )
+
+
+def _walls_sigma(
+    law: sp.Basic, cited: str | None = None, arranged: sp.Basic | None = None
+) -> tuple[tuple[Step, ...], sp.Basic]:
+    """The steps from the walls' λ = 1, λ = αγ (1.17), γ = 1 + t (1.3a) and a law σ(α) to σ(t).
+
+    The law is a premise, or the result of the record ``cited``; with ``arranged``, the substitution
+    gives σ in that arrangement and a last step factors it."""
+    stress = sp.factor(sp.together(law.subs(alpha, 1 / (1 + t))))
+    law_steps = (Step(sp.Eq(sigma, law), "the constitutive law", premise=True),) if cited is None else ()
+    source = 3 if cited is None else cited
+    substituted = stress if arranged is None else arranged
+    steps = (
+        *_walls_constraint(),
+        *law_steps,
+        Step(
+            sp.Eq(sigma, substituted),
+            "substitute α = 1/γ with the linear uniform growth γ = 1 + t (1.3a)"
+            + ("" if arranged is None else ", in the chapter's arrangement"),
+            using=((sigma, law), (alpha, 1 / gamma), (gamma, 1 + t)),
+            by=(source, 2, "1.3a"),
+        ),
+    )
+    if arranged is not None:
+        steps += (
+            Step(
+                sp.Eq(sigma, stress),
+                "the same, factored",
+                using=((sigma, arranged),),
+                by=(len(steps),),
+            ),
+        )
     return steps, stress
 
 
@@ -169,12 +197,12 @@ def walls_hooke_limit() -> Derivation:
         section="1.2.4",
         assumptions=("As for (1.18).",),
         steps=(
-            Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.18)", premise=True),
             Step(
                 sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
-                "the limit t → ∞ of (1.18)",
+                "the limit t → ∞ of the wall stress (1.18)",
                 using=((sigma_of(t), stress),),
-                by=(1,),
+                by=("1.18",),
+                op="limit",
             ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t), t, sp.oo), -E),
@@ -207,6 +235,10 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return closed, reference
 
 
+_W_OF = sp.Function("W")  #: the strain energy W(α) along the uniaxial path
+_UNIAXIAL_ENERGY = mu / 2 * (alpha**2 + 2 / alpha - 3)
+
+
 @chapter.register("1.18b")
 def walls_neo_hookean_law() -> Derivation:
     """The neo-Hookean law σ = µ(α² − α⁻¹) behind (1.19), misprinted before it (1.18b)."""
@@ -219,18 +251,22 @@ def walls_neo_hookean_law() -> Derivation:
             "W = µ/2 (I1 − 3) with free lateral faces (stretches α, α^(−1/2), α^(−1/2)).",
         ),
         steps=(
-            Step(sp.Eq(sigma, NEO_HOOKEAN), "the neo-Hookean law of §1.2.1 and of (1.20)", premise=True),
-            Step(sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0), "stress free at α = 1", op="identity"),
             Step(
-                sp.Eq(sp.Subs(mu * (alpha**2 + 1 / alpha), alpha, 1), 2 * mu),
-                "the printed '+' sign gives σ = 2µ at α = 1: not stress free",
-                op="identity",
+                sp.Eq(sigma, alpha * sp.Derivative(_W_OF(alpha), alpha)),
+                "the Cauchy stress of an incompressible rod with free lateral faces: σ = α dW/dα",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(_W_OF(alpha), _UNIAXIAL_ENERGY),
+                "the neo-Hookean energy µ/2 (I1 − 3) on the stretches (α, α^(−1/2), α^(−1/2))",
+                premise=True,
             ),
             Step(
                 sp.Eq(sigma, NEO_HOOKEAN),
-                "the Cauchy stress σ = α dW/dα of the uniaxial energy W(α) = µ/2 (α² + 2/α − 3)",
-                using=((sigma, alpha * sp.Derivative(mu / 2 * (alpha**2 + 2 / alpha - 3), alpha)),),
-                by=(1,),
+                "differentiate: the law of §1.2.1 and (1.20), stress free at α = 1 (the '+' law gives 2µ)",
+                using=((sigma, alpha * sp.Derivative(_W_OF(alpha), alpha)), (_W_OF(alpha), _UNIAXIAL_ENERGY)),
+                by=(1, 2),
+                op="differentiate",
             ),
         ),
         result=sp.Eq(sigma, NEO_HOOKEAN),
@@ -256,21 +292,13 @@ def walls_neo_hookean_law() -> Derivation:
 @chapter.register("1.19")
 def walls_neo_hookean_stress() -> Derivation:
     """Stress σ = µ(1/(1 + t)² − (1 + t)) in a neo-Hookean rod between walls (1.19)."""
-    steps, stress = _walls_sigma(NEO_HOOKEAN)
     reading = sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - (t + 1)))
+    steps, stress = _walls_sigma(NEO_HOOKEAN, cited="1.18b", arranged=reading.rhs)
     return Derivation(
         title="Rod between walls, neo-Hookean: compressive stress",
         section="1.2.4",
         assumptions=("As for (1.18), with the neo-Hookean law σ = µ(α² − α⁻¹) (see the erratum 1.18b).",),
-        steps=(
-            *steps[:-1],
-            Step(
-                sp.Eq(stress, reading.rhs),
-                "the same as the chapter's arrangement µ(1/(1 + t)² − (1 + t))",
-                op="identity",
-            ),
-            steps[-1],
-        ),
+        steps=steps,
         result=sp.Eq(sigma, stress),
         printed=sp.Eq(sigma, mu * (1 / (1 + t) ** 2 - t + 1)),
         reading=reading,
@@ -307,13 +335,12 @@ def walls_neo_hookean_limit() -> Derivation:
         section="1.2.4",
         assumptions=("As for (1.19).",),
         steps=(
-            Step(sp.Eq(sigma_of(t), stress), "the wall stress (1.19)", premise=True),
-            Step(sp.Eq(sp.Limit(stress, t, sp.oo), -sp.oo), "the limit t → ∞", op="identity"),
             Step(
                 sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
-                "at the rate σ ~ −µ t",
+                "the limit t → ∞ of the wall stress (1.19) over t: σ ~ −µ t, so σ → −∞",
                 using=((sigma_of(t), stress),),
-                by=(1,),
+                by=("1.19",),
+                op="limit",
             ),
         ),
         result=sp.Eq(sp.Limit(sigma_of(t) / t, t, sp.oo), -mu),
@@ -405,6 +432,16 @@ def homeostatic_growth_law() -> Derivation:
     )
 
 
+#: the rates as derivatives in time: steps 3 and 4 of the wall records that follow the path in time
+_RATES = (
+    Step(sp.Eq(alpha_dot, sp.Derivative(alpha_of(t), t)), "the rate α̇ = dα/dt", premise=True),
+    Step(sp.Eq(gamma_dot, sp.Derivative(gamma_of(t), t)), "the rate γ̇ = dγ/dt", premise=True),
+)
+#: the equilibrium of (1.21) as the chapter defines α*
+_EQUILIBRIUM = sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1))
+_LAW_AT_STAR = NEO_HOOKEAN.subs(alpha, alpha_star)
+
+
 @chapter.register("1.21")
 def homeostatic_stretch_rate() -> Derivation:
     """Evolution of the elastic stretch between walls, ∂α/∂t = k(ασ* − µ(α³ − 1)) (1.21)."""
@@ -418,8 +455,8 @@ def homeostatic_stretch_rate() -> Derivation:
             "The neo-Hookean law σ = µ(α² − α⁻¹); the growth law (1.20) with rate constant k.",
         ),
         steps=(
-            Step(sp.Eq(gamma_dot, k * gamma * (sigma - sigma_star)), "the growth law (1.20)", premise=True),
-            Step(sp.Eq(alpha, 1 / gamma), "the wall constraint", premise=True),
+            *_walls_constraint(),
+            *_RATES,
             Step(
                 sp.Eq(derivative, -sp.Derivative(gamma_of(t), t) / gamma_of(t) ** 2),
                 "chain rule for α = 1/γ",
@@ -427,23 +464,26 @@ def homeostatic_stretch_rate() -> Derivation:
             ),
             Step(
                 sp.Eq(alpha_dot, -gamma_dot / gamma**2),
-                "the same in the rates α̇ = dα/dt, γ̇ = dγ/dt",
+                "differentiate α = 1/γ in time",
                 using=(
-                    (alpha_dot, sp.Derivative(1 / gamma_of(t), t)),
+                    (alpha_dot, sp.Derivative(alpha_of(t), t)),
+                    (alpha_of(t), 1 / gamma_of(t)),
+                    (derivative, -sp.Derivative(gamma_of(t), t) / gamma_of(t) ** 2),
                     (gamma_dot, sp.Derivative(gamma_of(t), t)),
                     (gamma, gamma_of(t)),
                 ),
+                by=(3, 2, 5, 4),
             ),
             Step(
                 sp.Eq(alpha_dot, rate),
-                "substitute (1.20), σ = µ(α² − 1/α) and γ = 1/α",
+                "substitute (1.20), σ = µ(α² − 1/α) (1.18b) and γ = 1/α",
                 using=(
                     (alpha_dot, -gamma_dot / gamma**2),
                     (gamma_dot, k * gamma * (sigma - sigma_star)),
                     (sigma, NEO_HOOKEAN),
                     (gamma, 1 / alpha),
                 ),
-                by=(1, 2, 4, "1.18b"),
+                by=(6, "1.20", "1.18b", 2),
             ),
         ),
         result=sp.Eq(alpha_dot, rate),
@@ -466,6 +506,26 @@ def homeostatic_stretch_rate() -> Derivation:
     )
 
 
+def _equilibrium_cubic() -> tuple[Step, ...]:
+    """From (1.21) to the cubic of the equilibrium stretch α*: the start of (1.21a)."""
+    rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
+    return (
+        Step(sp.Eq(alpha_dot, 0), "equilibrium: the stretch no longer changes, α̇ = 0 …", premise=True),
+        Step(sp.Eq(alpha, alpha_star), "… at the stretch α*", premise=True),
+        Step(
+            sp.Eq(rate.subs(alpha, alpha_star), 0),
+            "the right-hand side of (1.21) vanishes at α*",
+            using=((alpha_star, alpha), (rate, alpha_dot), (alpha_dot, sp.Integer(0))),
+            by=("1.21", 1, 2),
+        ),
+        Step(
+            sp.Eq(mu * alpha_star**3 - sigma_star * alpha_star - mu, 0),
+            "divide by −k < 0: the chapter's α*σ* = µ(α*³ − 1), a cubic in α*",
+            by=(3,),
+        ),
+    )
+
+
 @chapter.register("1.21a")
 def homeostatic_equilibrium() -> Derivation:
     """The equilibrium stretch α*, the positive root of α σ* = µ(α³ − 1) (1.21a)."""
@@ -473,14 +533,7 @@ def homeostatic_equilibrium() -> Derivation:
         title="Homeostasis between walls: the equilibrium stretch α*",
         section="1.2.4",
         assumptions=("As for (1.21); equilibrium: the right-hand side of (1.21) vanishes.",),
-        steps=(
-            Step(
-                sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1)),
-                "equilibrium of (1.21): σ(α*) = σ* (k > 0 drops out)",
-                premise=True,
-            ),
-            *_root_steps(alpha_star, sigma_star, "equivalently, the law at α* gives the target stress"),
-        ),
+        steps=_root_steps(alpha_star, sigma_star, _equilibrium_cubic()),
         result=sp.Eq(alpha_star, _positive_root(sigma_star / mu)),
         printed=sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1)),
         verdict="agrees",
@@ -527,26 +580,26 @@ def _run_growth_direction(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
 @chapter.register("1.21b")
 def homeostatic_equilibrium_side() -> Derivation:
     """σ* > 0 ⇒ α* > 1 and σ* < 0 ⇒ α* < 1: sign(α* − 1) = sign(σ*) (1.21b)."""
-    law_at = NEO_HOOKEAN.subs(alpha, alpha_star)
+    law_at = _LAW_AT_STAR
+    factored = mu * (alpha_star - 1) * (alpha_star**2 + alpha_star + 1) / alpha_star
     return Derivation(
         title="Homeostasis between walls: a tensile target gives α* > 1, a compressive one α* < 1",
         section="1.2.4",
         assumptions=("As for (1.21a).",),
         steps=(
-            Step(sp.Eq(sigma_star, law_at), "equilibrium: the law at α* gives σ*", premise=True),
+            Step(_EQUILIBRIUM, "α* is the equilibrium of (1.21): α σ* = µ(α³ − 1) at α*", premise=True),
+            Step(sp.Eq(sigma_star, law_at), "divide by α* > 0: the law at α* gives σ*", by=(1,)),
             Step(
-                sp.Eq(sp.Subs(NEO_HOOKEAN, alpha, 1), 0),
-                "the law vanishes at α = 1 (stress free)",
-                op="identity",
-            ),
-            Step(
-                sp.Gt(sp.diff(law_at, alpha_star), 0, evaluate=False), "and increases strictly", op="identity"
+                sp.Eq(sigma_star, factored),
+                "the law vanishes at α = 1 (stress free): it has the factor α* − 1",
+                using=((sigma_star, law_at),),
+                by=(2,),
             ),
             Step(
                 sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
-                "so σ* = σ(α*) has the sign of α* − 1",
-                using=((sigma_star, law_at),),
-                by=(1,),
+                "the other factors are positive: σ* has the sign of α* − 1",
+                using=((sigma_star, factored),),
+                by=(3,),
             ),
         ),
         result=sp.Eq(sp.sign(alpha_star - 1), sp.sign(sigma_star)),
@@ -569,31 +622,56 @@ def homeostatic_equilibrium_side() -> Derivation:
 @chapter.register("1.21c")
 def homeostatic_growth_direction() -> Derivation:
     """The rod resorbs for σ* > 0 and grows for σ* < 0, monotonically (1.21c)."""
-    rate_at_start = sp.Subs(k * (alpha * sigma_star - mu * (alpha**3 - 1)), alpha, 1)
+    rate = k * (alpha * sigma_star - mu * (alpha**3 - 1))
+    toward = k * mu * (alpha_star - alpha) * (alpha**2 + alpha * alpha_star + 1 / alpha_star)
     return Derivation(
         title="Homeostasis between walls: the rod grows for σ* < 0 and contracts for σ* > 0",
         section="1.2.4",
         assumptions=("As for (1.21), starting stress free: α(0) = 1.",),
         steps=(
+            *_walls_constraint(),
+            *_RATES,
             Step(
-                sp.Eq(rate_at_start, k * sigma_star), "at t = 0, α̇ = kσ*: α moves towards α*", op="identity"
+                sp.Eq(gamma_dot, -gamma * alpha_dot / alpha),
+                "differentiate γ = 1/α in time",
+                using=(
+                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
+                    (gamma_of(t), 1 / alpha_of(t)),
+                    (alpha_dot, sp.Derivative(alpha_of(t), t)),
+                    (gamma, 1 / alpha),
+                    (alpha, alpha_of(t)),
+                ),
+                by=(4, 2, 3),
+                op="differentiate",
+            ),
+            Step(_EQUILIBRIUM, "α* is the equilibrium of (1.21): α σ* = µ(α³ − 1) at α*", premise=True),
+            Step(
+                sp.Eq(alpha_dot, toward),
+                "(1.21) with σ* = µ(α*² − 1/α*): α̇ has the sign of α* − α",
+                using=((alpha_dot, rate), (sigma_star, _LAW_AT_STAR)),
+                by=("1.21", 6),
+            ),
+            Step(
+                sp.Eq(sp.sign(alpha_star - alpha), sp.sign(alpha_star - 1)),
+                "from the stress-free start α(0) = 1 the path cannot cross the equilibrium α* "
+                "(uniqueness of solutions): α* − α keeps its sign",
+                premise=True,
             ),
             Step(
                 sp.Eq(sp.sign(alpha_dot), sp.sign(sigma_star)),
-                "(1.21) has the single positive equilibrium α*, which a path from α = 1 cannot cross "
-                "(uniqueness of solutions): α̇ keeps the sign of σ* and α → α* monotonically",
-                premise=True,
-            ),
-            Step(sp.Eq(gamma_star, 1 / alpha_star), "γ tends to γ* = 1/α*", premise=True),
-            Step(
-                sp.Eq(sp.Derivative(1 / alpha_of(t), t), -sp.Derivative(alpha_of(t), t) / alpha_of(t) ** 2),
-                "γ = 1/α: γ̇ = −α̇/α²",
-                op="identity",
+                "so α̇ keeps the sign of α* − 1, that of σ* (1.21b): α → α* monotonically",
+                using=(
+                    (alpha_dot, toward),
+                    (sp.sign(alpha_star - alpha), sp.sign(alpha_star - 1)),
+                    (sp.sign(alpha_star - 1), sp.sign(sigma_star)),
+                ),
+                by=(7, 8, "1.21b"),
             ),
             Step(
                 sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
-                "so γ̇ has the opposite sign of α̇, that of −σ*",
-                using=((gamma_dot, -alpha_dot / alpha**2), (sp.sign(alpha_dot), sp.sign(sigma_star))),
+                "γ̇ = −γ α̇/α has the opposite sign, that of −σ*",
+                using=((gamma_dot, -gamma * alpha_dot / alpha), (sp.sign(alpha_dot), sp.sign(sigma_star))),
+                by=(5, 9),
             ),
         ),
         result=sp.Eq(sp.sign(gamma_dot), -sp.sign(sigma_star)),
@@ -627,6 +705,10 @@ def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return [d.twin.mp(k=rate, mu=modulus, alpha_star=root)], [eigenvalue]
 
 
+#: ω = ∂α̇/∂α at α*, the rate of the linearised (1.21)
+_LINEARISED = sp.Subs(sp.Derivative(alpha_dot, alpha), alpha, alpha_star)
+
+
 @chapter.register("1.21d")
 def homeostatic_stability() -> Derivation:
     """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (1.21d)."""
@@ -638,26 +720,23 @@ def homeostatic_stability() -> Derivation:
         section="1.2.4",
         assumptions=("As for (1.21a).",),
         steps=(
-            Step(sp.Eq(alpha_dot, rate), "(1.21), with the rate constant k", premise=True),
             Step(
-                sp.Eq(omega, sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star)),
-                "linearise about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
+                sp.Eq(omega, _LINEARISED),
+                "linearise (1.21) about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
                 premise=True,
             ),
             Step(
-                sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
-                "differentiate",
-                op="identity",
+                sp.Eq(omega, slope),
+                "differentiate (1.21) at α*",
+                using=((omega, _LINEARISED), (alpha_dot, rate)),
+                by=(1, "1.21"),
+                op="differentiate",
             ),
-            Step(
-                sp.Lt(eigen, 0, evaluate=False),
-                "the rate below is negative for every α* > 0: stable",
-                op="identity",
-            ),
+            Step(_EQUILIBRIUM, "α* is the equilibrium of (1.21): α σ* = µ(α³ − 1) at α*", premise=True),
             Step(
                 sp.Eq(omega, eigen),
-                "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*)",
-                using=((omega, slope), (sigma_star, NEO_HOOKEAN.subs(alpha, alpha_star))),
+                "eliminate σ* with the equilibrium σ* = µ(α*² − 1/α*): ω < 0 for every α* > 0, stable",
+                using=((omega, slope), (sigma_star, _LAW_AT_STAR)),
                 by=(2, 3),
             ),
         ),
@@ -722,32 +801,62 @@ def homeostatic_any_law() -> Derivation:
             "the uniaxial stress of a user's strain energy W; σ increasing.",
         ),
         steps=(
-            Step(sp.Eq(alpha_dot, -alpha * gamma_dot / gamma), "α = 1/γ: α̇ = −α γ̇/γ", premise=True),
+            *_walls_constraint(),
+            *_RATES,
             Step(
-                sp.Eq(-alpha * gamma_dot / gamma, rate),
-                "with (1.20): α̇ = −k α (σ(α) − σ*); for µ(α² − 1/α) this is (1.21)",
-                using=((gamma_dot, k * gamma * (law - sigma_star)),),
-            ),
-            Step(
-                sp.Eq(sp.Subs(sp.Derivative(rate, alpha), alpha, alpha_star), slope),
-                "linearise about an equilibrium α*, where σ(α*) = σ*",
-                op="identity",
-            ),
-            Step(
-                sp.Eq(
-                    slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime),
-                    -k * alpha_star * sigma_prime,
+                sp.Eq(alpha_dot, -alpha * gamma_dot / gamma),
+                "differentiate α = 1/γ in time",
+                using=(
+                    (alpha_dot, sp.Derivative(alpha_of(t), t)),
+                    (alpha_of(t), 1 / gamma_of(t)),
+                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
+                    (alpha, 1 / gamma),
+                    (gamma, gamma_of(t)),
                 ),
-                "the term k(σ(α*) − σ*) vanishes at σ(α*) = σ*; σ'(α*) the slope of the law",
-                using=((sigma_of(alpha_star), sigma_star),),
+                by=(3, 2, 4),
+                op="differentiate",
+            ),
+            Step(
+                sp.Eq(alpha_dot, rate),
+                "with (1.20) and the law σ = σ(α): α̇ = −k α (σ(α) − σ*); for µ(α² − 1/α) this is (1.21)",
+                using=(
+                    (alpha_dot, -alpha * gamma_dot / gamma),
+                    (gamma_dot, k * gamma * (sigma - sigma_star)),
+                    (sigma, law),
+                ),
+                by=(5, "1.20"),
+            ),
+            Step(
+                sp.Eq(omega, _LINEARISED),
+                "linearise about an equilibrium α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(omega, slope),
+                "differentiate at α*",
+                using=((omega, _LINEARISED), (alpha_dot, rate)),
+                by=(7, 6),
+                op="differentiate",
+            ),
+            Step(
+                sp.Eq(sigma_prime, sp.Derivative(sigma_of(alpha_star), alpha_star)),
+                "σ'(α*), the slope of the law at α*",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(sigma_of(alpha_star), sigma_star),
+                "the equilibrium: the law gives the target stress at α*",
+                premise=True,
             ),
             Step(
                 sp.Eq(omega, -k * alpha_star * sigma_prime),
-                "perturbations δα̇ = ω δα decay at the slope ω of α̇ at α*",
+                "the term k(σ(α*) − σ*) vanishes: perturbations decay at ω < 0 for an increasing law",
                 using=(
-                    (omega, slope.subs(sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime)),
+                    (omega, slope),
+                    (sp.Derivative(sigma_of(alpha_star), alpha_star), sigma_prime),
                     (sigma_of(alpha_star), sigma_star),
                 ),
+                by=(8, 9, 10),
             ),
         ),
         result=sp.Eq(omega, -k * alpha_star * sigma_prime),
