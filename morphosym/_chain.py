@@ -310,7 +310,15 @@ def _check_step(
     # the named relations first (a source's left side in the step is replaced by its right side),
     # then the step's own substitutions
     # (and once more after them, where a source's left side appears only once they are made)
-    check = verify_step(index, dataclasses.replace(step, using=(*extra, *step.using, *extra)))
+    check = None
+    for pairs in ((*extra, *step.using, *extra), (*extra, *step.using)):
+        try:
+            check = verify_step(index, dataclasses.replace(step, using=pairs))
+            break
+        except Exception as error:  # SymPy cannot make a substitution (a bound variable, say)
+            problem = f"the substitutions cannot be made: {type(error).__name__}: {error}"
+    if check is None:
+        return StepCheck(index, "failed", problem), set()
     if not check.passed and rearranged:
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
     return check, numbers

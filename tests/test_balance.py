@@ -17,9 +17,11 @@ REALS = st.floats(-5.0, 5.0)
 
 class TestMomentumLocal:
     def test_the_compliant_source_cancels_with_the_mass_balance(self) -> None:
-        steps = chapter["1.41"].verify_steps()
-        assert steps[0].status == "symbolic"  # the 1D Leibniz rule on a material interval
-        assert steps[3].status == "symbolic"  # (ρψ)˙ + ρψ ∇·v − γρψ = ρψ̇
+        d = chapter["1.41"]
+        steps = d.verify_steps()
+        assert d.steps[0].premise  # Reynolds' transport theorem for ρ, stated
+        assert steps[4].status == "symbolic"  # (ρv)˙ + ρv ∇·v − γρv = ρv̇, from the mass balance
+        assert d.steps[4].by == (3,)
 
 
 class TestAngularMomentum:

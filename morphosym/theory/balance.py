@@ -37,16 +37,10 @@ from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (  # defined once there
     _COMPLIANT,
     _ENERGY_RATE,
-    _ENTROPY_SLACK,
-    _F_INV,
-    _F_MASS,
-    _F_MASS_DOT,
-    _GRAD_V,
+    _ENTROPY_SLACK,  # noqa: F401  (the thermodynamics module takes it from here)
     _HEAT_OUT,
     _HEAT_VOLUME,
     _NONCOMPLIANT,
-    _PHI,
-    _PHI_DOT,
     _POWER,
     _Q_NORMAL,
     _TRACTION,
@@ -74,8 +68,9 @@ from ..symbols import (  # defined once there
     stress_power,
     t,
     theta,
+    velocity,
 )
-from ._body import _BODY_SPACE, _args, _Body1D, _tt, _x
+from ._body import _BODY_SPACE, _args, _Body1D, _x
 
 __all__: list[str] = []
 
@@ -282,41 +277,51 @@ def _run_entropy_local(d: Derivation, p: Mapping[str, float]) -> Slack:
 
 
 # ============================================================== the derivation steps
-_phi, _qf = sp.Function("phi"), sp.Function("q")
-_x1, _x2 = sp.Function("x_1"), sp.Function("x_2")
+_REYNOLDS = (
+    "Reynolds' transport theorem, d/dt ∫_Ωt φ dV = ∫_Ωt (φ̇ + φ ∇·v) dV (stated: in 1D the Leibniz rule on "
+    "an interval whose ends move with the flow, in 3D with the divergence theorem)"
+)
 
 
-def _reynolds_steps(density: sp.Expr, name: str) -> tuple[Step, ...]:
-    """Reynolds' theorem for ∫ φ: the 1D Leibniz rule (checked), the 3D statement (stated)."""
-    phi = _phi(_x, _tt)
-    moving = sp.Integral(phi, (_x, _x1(_tt), _x2(_tt)))
+def _mass_steps() -> tuple[Step, ...]:
+    """Steps 1–3: the local mass balance, from (1.37) with Reynolds' theorem for φ = ρ."""
+    change = sp.Derivative(_integral(rho_mass), t)
+    rate = _integral(rho_dot + rho_mass * div_v)
+    balance = _eq(rate, _integral(rho_mass * growth_rate))
     return (
+        Step(_eq(change, rate), f"{_REYNOLDS}, for φ = ρ", premise=True),
         Step(
-            _eq(
-                sp.Derivative(moving, _tt),
-                sp.Integral(sp.Derivative(phi, _tt), (_x, _x1(_tt), _x2(_tt)))
-                + phi.subs(_x, _x2(_tt)) * sp.Derivative(_x2(_tt), _tt)
-                - phi.subs(_x, _x1(_tt)) * sp.Derivative(_x1(_tt), _tt),
-            ),
-            "Reynolds in 1D: the Leibniz rule on a material interval, whose ends move with ẋᵢ = v(xᵢ, t)",
-            op="identity",
+            balance,
+            "in the mass balance (1.37)",
+            using=((rate, change), (change, _integral(rho_mass * growth_rate))),
+            by=(1, "1.37"),
         ),
         Step(
-            _eq(sp.Derivative(_integral(_PHI), t), _integral(_PHI_DOT + _PHI * div_v)),
-            f"Reynolds' transport theorem in 3D, here with φ = {name} (stated: the 1D case above plus the "
-            "divergence theorem)",
-            premise=True,
+            MASS_LOCAL,
+            "Ωt is arbitrary and the integrands continuous, so they agree: the local mass balance",
+            solves=balance,
+            by=(2,),
         ),
-        Step(MASS_LOCAL, "the local mass balance: (1.37) with Reynolds' theorem, Ωt arbitrary", premise=True),
+    )
+
+
+def _transport(f: sp.Expr, f_dot: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """d/dt ∫ ρf dV and its Reynolds form ∫ (ρ̇ f + ρ ḟ + ρ f ∇·v) dV, for f per unit mass."""
+    return (
+        sp.Derivative(_integral(rho_mass * f), t),
+        _integral(rho_dot * f + rho_mass * f_dot + rho_mass * f * div_v),
+    )
+
+
+def _transport_steps(f: sp.Expr, f_dot: sp.Expr, name: str) -> tuple[Step, ...]:
+    """Steps 4–5: Reynolds' theorem for φ = ρf, and the compliant source γρf cancelled by the mass
+    balance (step 3): ∫ (ρf)˙ + ρf ∇·v − γρf dV = ∫ ρḟ dV."""
+    change, rate = _transport(f, f_dot)
+    return (
+        Step(_eq(change, rate), f"{_REYNOLDS}, for φ = {name}, with (ρf)˙ = ρ̇ f + ρ ḟ", premise=True),
         Step(
-            _eq(
-                (rho_dot * _F_MASS + rho_mass * _F_MASS_DOT)
-                + rho_mass * _F_MASS * div_v
-                - growth_rate * rho_mass * _F_MASS,
-                rho_mass * _F_MASS_DOT,
-            ),
-            "for any f per unit mass: (ρf)˙ + ρf ∇·v − γρf = ρḟ by the mass balance, so d/dt ∫ρf dV = "
-            "∫ (ρḟ + γρf) dV and the compliant source γρf cancels",
+            _eq(rate - _integral(growth_rate * rho_mass * f), _integral(rho_mass * f_dot)),
+            "the mass balance turns ρ̇ f + ρ f ∇·v into γρf: the compliant source γρf cancels",
             using=((rho_dot, growth_rate * rho_mass - rho_mass * div_v),),
             by=(3,),
         ),
@@ -342,6 +347,50 @@ def momentum_integral() -> Derivation:
     )
 
 
+def _momentum_steps() -> tuple[Step, ...]:
+    """(1.41) from (1.40), one component: Reynolds' theorem, the mass balance, the divergence theorem."""
+    change, rate = _transport(velocity, accel)
+    balance = _integral(b_force) + _integral(_TRACTION, _dA) + _integral(growth_rate * rho_mass * velocity)
+    balance += _integral(p_bar)
+    local = _integral(b_force) + _integral(div_T) + _integral(p_bar)
+    reynolds = (
+        _integral(b_force)
+        + _integral(div_T)
+        + _integral(growth_rate * rho_mass * velocity)
+        + _integral(p_bar)
+    )
+    integral = _eq(_integral(rho_mass * accel), local)
+    return (
+        *_mass_steps(),
+        *_transport_steps(velocity, accel, "ρv"),
+        Step(_eq(change, balance), "(1.40), one component", premise=True),
+        Step(
+            _eq(_integral(_TRACTION, _dA), _integral(div_T)), "the divergence theorem (stated)", premise=True
+        ),
+        Step(
+            _eq(rate, reynolds),
+            "Reynolds' theorem on the left of (1.40), the divergence theorem on the right",
+            using=((rate, change), (change, balance), (_integral(div_T), _integral(_TRACTION, _dA))),
+            by=(4, 6, 7),
+        ),
+        Step(
+            integral,
+            "the compliant source γρv cancels",
+            using=(
+                (_integral(rho_mass * accel), rate - _integral(growth_rate * rho_mass * velocity)),
+                (rate, reynolds),
+            ),
+            by=(5, 8),
+        ),
+        Step(
+            MOMENTUM_LOCAL,
+            "Ωt is arbitrary and the integrands continuous, so they agree",
+            solves=integral,
+            by=(9,),
+        ),
+    )
+
+
 @chapter.register("1.41")
 def momentum_local() -> Derivation:
     """Local linear momentum balance ρ v̇ = b + ∇·T + p̄, from (1.40) and the mass balance (1.41)."""
@@ -352,25 +401,7 @@ def momentum_local() -> Derivation:
             "(1.40) for every material domain Ωt; the mass balance (1.37) with the growth rate γ.",
             "Fields smooth enough for Reynolds' transport theorem and the divergence theorem.",
         ),
-        steps=(
-            *_reynolds_steps(rho_mass * accel, "ρv"),
-            Step(
-                _eq(_integral(_TRACTION, _dA), _integral(div_T)),
-                "the divergence theorem (stated)",
-                premise=True,
-            ),
-            Step(
-                _eq(rho_mass * accel - b_force - div_T - p_bar, 0),
-                "∫_Ωt (ρ v̇ − b − ∇·T − p̄) dV = 0 for every Ωt, so the continuous integrand vanishes",
-                premise=True,
-            ),
-            Step(
-                _eq(rho_mass * accel, b_force + div_T + p_bar),
-                "solve for ρ v̇",
-                solves=sp.Eq(rho_mass * accel - b_force - div_T - p_bar, 0),
-                by=(6,),
-            ),
-        ),
+        steps=_momentum_steps(),
         result=MOMENTUM_LOCAL,
         printed=MOMENTUM_LOCAL,
         verdict="agrees",
@@ -456,7 +487,6 @@ def angular_momentum() -> Derivation:
     """Angular momentum localised with (1.41): the residual is the skew part of T, so T = Tᵀ (1.42)."""
     T = _stress_fields()
     x = sp.Matrix(_X)
-    v, v_dot = sp.Matrix(sp.symbols("v1:4", real=True)), sp.Matrix(sp.symbols("vd1:4", real=True))
     divergence = sp.Matrix([sum(sp.diff(T[i, j], _X[j]) for j in range(3)) for i in range(3)])
     # ∮ x × Tn dA = ∫ ∂_l (x × T e_l) dV: the integrand of the divergence theorem, first component
     moment_flux = sum(sp.diff(_cross(x, T[:, l_])[0], _X[l_]) for l_ in range(3))
@@ -470,40 +500,29 @@ def angular_momentum() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(
-                    sp.Derivative(_integral(rho_mass * _X_CROSS["v"]), t),
-                    _integral(_X_CROSS["b"])
-                    + _integral(_X_CROSS["Tn"], _dA)
-                    + _integral(growth_rate * rho_mass * _X_CROSS["v"])
-                    + _integral(_X_CROSS["p"]),
-                ),
-                "(1.42), the balance of angular momentum about the origin",
+                _eq(angular_residual, moment_flux - _cross(x, divergence)[0]),
+                "(1.42) localised: Reynolds' theorem and the mass balance cancel the compliant γρ x×v (as "
+                "(x×v)˙ = v×v + x×v̇ = x×v̇), the divergence theorem turns ∮ x×Tn dA into ∫ ∂_l(x × T e_l) dV; "
+                "what remains once x × (1.41) is subtracted is the residual m per unit volume (first "
+                "component)",
+                display=r"m_1 = \partial_l(\mathbf{x}\times\mathbf{T}\mathbf{e}_l)_1"
+                r" - (\mathbf{x}\times\nabla\cdot\mathbf{T})_1",
                 premise=True,
             ),
             Step(
-                _eq(sp.MatAdd(_cross(v, v), _cross(x, v_dot), evaluate=False), _cross(x, v_dot)),
-                "(x × v)˙ = ẋ × v + x × v̇ = x × v̇, since ẋ = v: with Reynolds and the mass balance the "
-                "left side is ∫ (ρ x×v̇ + γρ x×v) dV and the compliant term cancels",
-                display=r"\dot{\mathbf{x}} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
-                r" = \mathbf{v} \times \mathbf{v} + \mathbf{x} \times \dot{\mathbf{v}}"
-                r" = \mathbf{x} \times \dot{\mathbf{v}}",
-                op="identity",
-            ),
-            Step(
                 _eq(moment_flux - _cross(x, divergence)[0], T[2, 1] - T[1, 2]),
-                "divergence theorem on x × Tn, first component: ∂_l(x × T e_l)₁ = (x × ∇·T)₁ + T32 − T23",
+                "the product rule, first component: ∂_l(x × T e_l)₁ = (x × ∇·T)₁ + T32 − T23",
                 op="identity",
-            ),
-            Step(
-                _eq(T23, T32),
-                "Ω arbitrary: the residual below vanishes, m = 0, so T23 = T32 (and cyclically): T = Tᵀ",
-                solves=sp.Eq(T32 - T23, 0),
             ),
             Step(
                 _eq(angular_residual, T[2, 1] - T[1, 2]),
-                "subtract x × (1.41): the residual of (1.42) per unit volume is m₁ = T32 − T23 (m₂ = T13 − "
-                "T31, m₃ = T21 − T12 by cyclic permutation)",
-                using=((angular_residual, moment_flux - _cross(x, divergence)[0]),),
+                "so the residual is the skew part of T: m₁ = T32 − T23 (m₂ = T13 − T31, m₃ = T21 − T12 by "
+                "cyclic permutation); m = 0 for every domain makes T = Tᵀ",
+                using=(
+                    (angular_residual, moment_flux - _cross(x, divergence)[0]),
+                    (moment_flux - _cross(x, divergence)[0], T[2, 1] - T[1, 2]),
+                ),
+                by=(1, 2),
             ),
         ),
         result=sp.Eq(angular_residual, T32 - T23),
@@ -530,6 +549,8 @@ def angular_momentum() -> Derivation:
 
 
 # ----------------------------------------------------------------- energy (1.43), (1.44)
+#: the heat entering the domain through its boundary
+_HEAT_IN = _symbol("Q_in", r"\mathcal{Q}_{\partial}", "Q_∂", real=True)
 _ENERGY_INTEGRAL = sp.Eq(_ENERGY_RATE, _POWER + _HEAT_VOLUME - _HEAT_OUT + _COMPLIANT + _NONCOMPLIANT)
 _ENERGY_INTEGRAL_PRINTED = sp.Eq(_ENERGY_RATE, _POWER + _HEAT_VOLUME + _HEAT_OUT + _COMPLIANT + _NONCOMPLIANT)
 
@@ -547,18 +568,25 @@ def energy_integral() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(
-                    -(_qf(_x2(_tt)) - _qf(_x1(_tt))),
-                    -sp.Integral(sp.Derivative(_qf(_x), _x), (_x, _x1(_tt), _x2(_tt))),
-                ),
-                "in 1D the outward flux through the ends, q(x2) − q(x1), is ∫ ∂q/∂x dx: − ∮ q·n dA "
-                "localises to the − ∇·q of (1.44); the printed + ∮ q·n would give + ∇·q",
-                op="identity",
+                _eq(_ENERGY_RATE, _POWER + _HEAT_VOLUME + _HEAT_IN + _COMPLIANT + _NONCOMPLIANT),
+                "the first law: E + K changes by the mechanical power, the heat supplied in the volume and "
+                "through the boundary, and the compliant and non-compliant sources",
+                premise=True,
+            ),
+            Step(
+                _eq(_HEAT_IN, -_HEAT_OUT),
+                "n is the outward normal, so q·n > 0 is heat leaving: the heat entering through ∂Ωt is "
+                "− ∮ q·n dA (in 1D, q(x1) − q(x2)), the convention of (1.45)",
+                premise=True,
             ),
             Step(
                 _ENERGY_INTEGRAL,
-                "the first law, stated: the heating is Q = ∫ ρr dV − ∮ q·n dA, the same convention as (1.45)",
-                premise=True,
+                "so the heating is Q = ∫ ρr dV − ∮ q·n dA",
+                using=(
+                    (_ENERGY_RATE, _POWER + _HEAT_VOLUME + _HEAT_IN + _COMPLIANT + _NONCOMPLIANT),
+                    (_HEAT_IN, -_HEAT_OUT),
+                ),
+                by=(1, 2),
             ),
         ),
         result=_ENERGY_INTEGRAL,
@@ -598,9 +626,9 @@ def energy_integral() -> Derivation:
     )
 
 
-@chapter.register("1.44")
-def local_energy_balance() -> Derivation:
-    """Local energy balance ρ ε̇ = T : Ḟ F⁻¹ + ρ r − ∇·q + ε̄, from (1.43) and (1.41) (1.44)."""
+def _energy_steps() -> tuple[Step, ...]:
+    """(1.44) from (1.43): its integrals written out, Reynolds' theorem with the mass balance, the
+    divergence theorem, ∇·(Tv) = (∇·T)·v + T : ∇v, (½|v|²)˙ = v·v̇ and v · (1.41)."""
     v_t = sp.Matrix([sp.Function(f"v{i}", real=True)(t) for i in range(1, 4)])
     T = _stress_fields()
     vf = sp.Matrix([sp.Function(f"v{i}")(*_X) for i in range(1, 4)])
@@ -608,14 +636,181 @@ def local_energy_balance() -> Derivation:
     power_flux = sum(sp.diff((T_sym * vf)[j], _X[j]) for j in range(3))
     div_T3 = sp.Matrix([sum(sp.diff(T_sym[i, j], _X[j]) for j in range(3)) for i in range(3)])
     grad_v = sp.Matrix(3, 3, lambda i, j: sp.diff(vf[i], _X[j]))
-    kinetic = _symbol("v_dot_vdot", r"\mathbf{v}\cdot\dot{\mathbf{v}}", "v·v̇", real=True)
-    b_v = _symbol("b_dot_v", r"\mathbf{b}\cdot\mathbf{v}", "b·v", real=True)
-    divT_v = _symbol("divT_dot_v", r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v}", "(∇·T)·v", real=True)
-    pbar_v = _symbol("pbar_dot_v", r"\bar{\mathbf{p}}\cdot\mathbf{v}", "p̄·v", real=True)
-    density_form = _eq(
+    v_div_T = (vf.T * div_T3)[0]
+    T_grad = sum(T_sym[i, j] * grad_v[i, j] for i in range(3) for j in range(3))
+    kinetic, b_v, divT_v, pbar_v = _ENERGY_DOTS
+    density_form = _energy_density_form()
+    energy = _EPS + _KIN
+    change, rate = _transport(energy, eps_dot + _KIN_DOT)
+    compliant = _integral(growth_rate * rho_mass * energy)
+    written = (
+        _integral(b_v)
+        + _integral(_N_TV, _dA)
+        + _integral(rho_mass * r_heat)
+        - _integral(_Q_NORMAL, _dA)
+        + compliant
+        + _integral(eps_bar + pbar_v)
+    )
+    local = (
+        _integral(b_v)
+        + _integral(divT_v + stress_power)
+        + _integral(rho_mass * r_heat)
+        - _integral(div_q)
+        + _integral(eps_bar + pbar_v)
+    )
+    integral = _eq(_integral(rho_mass * (eps_dot + kinetic)), local)
+    half_square = sp.Derivative((v_t.T * v_t)[0] / 2, t)
+    v_dot_v = (v_t.T * v_t.diff(t))[0]
+    return (
+        *_mass_steps(),
+        *_transport_steps(energy, eps_dot + _KIN_DOT, "ρ(ε + ½|v|²)"),
+        Step(_eq(_ENERGY_RATE, change), "in (1.43): E + K = ∫ ρ(ε + ½|v|²) dV", premise=True),
+        Step(_eq(_POWER, _integral(b_v) + _integral(_N_TV, _dA)), "P = ∫ b·v dV + ∮ n·Tv dA", premise=True),
+        Step(_eq(_HEAT_VOLUME, _integral(rho_mass * r_heat)), "the heat supply ∫ ρr dV", premise=True),
+        Step(_eq(_HEAT_OUT, _integral(_Q_NORMAL, _dA)), "the heat flux out, ∮ q·n dA", premise=True),
+        Step(_eq(_COMPLIANT, compliant), "the compliant source ∫ γρ(ε + ½|v|²) dV", premise=True),
+        Step(
+            _eq(_NONCOMPLIANT, _integral(eps_bar + pbar_v)),
+            "the non-compliant source ∫ (ε̄ + p̄·v) dV",
+            premise=True,
+        ),
+        Step(
+            _eq(change, written),
+            "(1.43) with its integrals written out",
+            using=(
+                (change, _ENERGY_RATE),
+                (_ENERGY_RATE, _ENERGY_INTEGRAL.rhs),
+                (_POWER, _integral(b_v) + _integral(_N_TV, _dA)),
+                (_HEAT_VOLUME, _integral(rho_mass * r_heat)),
+                (_HEAT_OUT, _integral(_Q_NORMAL, _dA)),
+                (_COMPLIANT, compliant),
+                (_NONCOMPLIANT, _integral(eps_bar + pbar_v)),
+            ),
+            by=(6, "1.43", 7, 8, 9, 10, 11),
+        ),
+        Step(_eq(_integral(_N_TV, _dA), _integral(_DIV_TV)), "the divergence theorem (stated)", premise=True),
+        Step(_eq(_integral(_Q_NORMAL, _dA), _integral(div_q)), "and for the heat flux", premise=True),
+        Step(
+            _eq(_DIV_TV, power_flux),
+            "∇·(Tv) written out in the fields, T symmetric (1.42)",
+            display=r"\nabla\cdot(\mathbf{T}\mathbf{v}) = \partial_j (T_{ij} v_i)",
+            premise=True,
+        ),
+        Step(
+            _eq(divT_v, v_div_T),
+            "(∇·T)·v written out",
+            display=r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v} = v_i\,\partial_j T_{ij}",
+            premise=True,
+        ),
+        Step(
+            _eq(_T_GRAD_V, T_grad),
+            "T : ∇v written out",
+            display=r"\mathbf{T} : \nabla\mathbf{v} = T_{ij}\,\partial_j v_i",
+            premise=True,
+        ),
+        Step(
+            _eq(power_flux, v_div_T + T_grad),
+            "the product rule on explicit fields",
+            display=r"\partial_j (T_{ij} v_i) = v_i\,\partial_j T_{ij} + T_{ij}\,\partial_j v_i",
+            op="identity",
+        ),
+        Step(
+            _eq(_DIV_TV, divT_v + _T_GRAD_V),
+            "∇·(Tv) = (∇·T)·v + T : ∇v for symmetric T",
+            using=(
+                (_DIV_TV, power_flux),
+                (power_flux, v_div_T + T_grad),
+                (divT_v, v_div_T),
+                (_T_GRAD_V, T_grad),
+            ),
+            by=(18, 15, 16, 17),
+        ),
+        Step(
+            _eq(_T_GRAD_V, stress_power),
+            "the velocity gradient is ∇v = Ḟ F⁻¹, so T : ∇v = T : Ḟ F⁻¹",
+            premise=True,
+        ),
+        Step(_eq(_KIN_DOT, half_square), "the rate of ½|v|² along the motion", premise=True),
+        Step(_eq(kinetic, v_dot_v), "v·v̇ written out", premise=True),
+        Step(
+            _eq(half_square, v_dot_v),
+            "(½|v|²)˙ = v · v̇",
+            display=r"\frac{\mathrm{d}}{\mathrm{d}t}\,\tfrac{1}{2}|\mathbf{v}|^2"
+            r" = \mathbf{v}\cdot\dot{\mathbf{v}}",
+            op="identity",
+        ),
+        Step(
+            _eq(_KIN_DOT, kinetic),
+            "so the kinetic energy per unit mass changes at the rate v·v̇",
+            using=((_KIN_DOT, half_square), (half_square, v_dot_v), (kinetic, v_dot_v)),
+            by=(23, 21, 22),
+        ),
+        Step(
+            integral,
+            "Reynolds' theorem and the mass balance on the left (the compliant source cancels), the "
+            "divergence theorem and ∇·(Tv) = (∇·T)·v + T : Ḟ F⁻¹ on the right",
+            using=(
+                (kinetic, _KIN_DOT),
+                (_integral(rho_mass * (eps_dot + _KIN_DOT)), rate - compliant),
+                (rate, change),
+                (change, written),
+                (_integral(_N_TV, _dA), _integral(_DIV_TV)),
+                (_integral(_Q_NORMAL, _dA), _integral(div_q)),
+                (_DIV_TV, divT_v + _T_GRAD_V),
+                (_T_GRAD_V, stress_power),
+            ),
+            by=(24, 5, 4, 12, 13, 14, 19, 20),
+        ),
+        Step(
+            density_form,
+            "Ωt is arbitrary and the integrands continuous, so they agree: ρ(ε̇ + v·v̇) = b·v + v·∇·T + "
+            "T:ḞF⁻¹ + ρr − ∇·q + ε̄ + p̄·v",
+            solves=integral,
+            by=(25,),
+        ),
+        Step(
+            _eq(rho_mass * kinetic, b_v + divT_v + pbar_v),
+            "the momentum balance (1.41), dotted with v",
+            premise=True,
+        ),
+        Step(
+            ENERGY_LOCAL,
+            "subtract the kinetic part: b·v, v·∇·T and p̄·v cancel",
+            using=(
+                (eps_dot, density_form.rhs / rho_mass - kinetic),
+                (b_v, rho_mass * kinetic - divT_v - pbar_v),
+            ),
+            by=(26, 27),
+        ),
+    )
+
+
+#: the dot products of the local energy balance (1.44): v·v̇, b·v, (∇·T)·v, p̄·v
+_ENERGY_DOTS = (
+    _symbol("v_dot_vdot", r"\mathbf{v}\cdot\dot{\mathbf{v}}", "v·v̇", real=True),
+    _symbol("b_dot_v", r"\mathbf{b}\cdot\mathbf{v}", "b·v", real=True),
+    _symbol("divT_dot_v", r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v}", "(∇·T)·v", real=True),
+    _symbol("pbar_dot_v", r"\bar{\mathbf{p}}\cdot\mathbf{v}", "p̄·v", real=True),
+)
+_EPS = _symbol("epsilon_e", r"\varepsilon", "ε", real=True)  #: the internal energy per unit mass
+_KIN = _symbol("kinetic_e", r"\tfrac{1}{2}|\mathbf{v}|^2", "½|v|²", real=True)  #: kinetic energy per mass
+_KIN_DOT = _symbol("kinetic_e_dot", r"(\tfrac{1}{2}|\mathbf{v}|^2)\dot{}", "(½|v|²)˙", real=True)
+_N_TV = _symbol("n_Tv", r"\mathbf{n}\cdot\mathbf{T}\mathbf{v}", "n·Tv", real=True)
+_DIV_TV = _symbol("div_Tv", r"\nabla\cdot(\mathbf{T}\mathbf{v})", "∇·(Tv)", real=True)
+_T_GRAD_V = _symbol("T_grad_v", r"\mathbf{T}:\nabla\mathbf{v}", "T : ∇v", real=True)
+
+
+def _energy_density_form() -> sp.Equality:
+    kinetic, b_v, divT_v, pbar_v = _ENERGY_DOTS
+    return _eq(
         rho_mass * (eps_dot + kinetic),
         b_v + divT_v + stress_power + rho_mass * r_heat - div_q + eps_bar + pbar_v,
     )
+
+
+@chapter.register("1.44")
+def local_energy_balance() -> Derivation:
+    """Local energy balance ρ ε̇ = T : Ḟ F⁻¹ + ρ r − ∇·q + ε̄, from (1.43) and (1.41) (1.44)."""
     return Derivation(
         title="Energy balance, local form",
         section="1.3.2",
@@ -623,53 +818,7 @@ def local_energy_balance() -> Derivation:
             "(1.43) with the outward heat flux (− ∮ q·n dA, see the erratum there) for every material "
             "domain; the mass balance; the linear momentum balance (1.41); T = Tᵀ (1.42).",
         ),
-        steps=(
-            *_reynolds_steps(rho_mass * eps_dot, "ρ(ε + ½|v|²)"),
-            Step(
-                _eq(
-                    power_flux,
-                    (vf.T * div_T3)[0] + sum(T_sym[i, j] * grad_v[i, j] for i in range(3) for j in range(3)),
-                ),
-                "∇·(Tv) = v·(∇·T) + T : ∇v for symmetric T, on explicit fields (∮ n·Tv dA = ∫ ∇·(Tv) dV)",
-                display=(
-                    r"\nabla\cdot(\mathbf{T}\mathbf{v}) = \mathbf{v}\cdot(\nabla\cdot\mathbf{T}) + "
-                    r"\mathbf{T} : \nabla\mathbf{v}"
-                ),
-                op="identity",
-            ),
-            Step(
-                _eq(_GRAD_V, _F_DOT * _F_INV),
-                "the velocity gradient, so T : ∇v = T : Ḟ F⁻¹",
-                premise=True,
-            ),
-            Step(
-                density_form,
-                "the integrand of (1.43) after Reynolds: ρ(ε̇ + v·v̇) = b·v + v·∇·T + T:ḞF⁻¹ + ρr − ∇·q + ε̄ "
-                "+ p̄·v, Ωt arbitrary",
-                premise=True,
-            ),
-            Step(
-                _eq(density_form.lhs - density_form.rhs, rho_mass * eps_dot - ENERGY_LOCAL.rhs),
-                "b·v from (1.41), ρ v·v̇ = b·v + v·∇·T + p̄·v: the kinetic terms and p̄·v cancel",
-                using=((b_v, rho_mass * kinetic - divT_v - pbar_v),),
-            ),
-            Step(
-                _eq(sp.Derivative((v_t.T * v_t)[0] / 2, t), (v_t.T * v_t.diff(t))[0]),
-                "(½|v|²)˙ = v · v̇",
-                display=r"\frac{\mathrm{d}}{\mathrm{d}t}\,\tfrac{1}{2}|\mathbf{v}|^2"
-                r" = \mathbf{v}\cdot\dot{\mathbf{v}}",
-                op="identity",
-            ),
-            Step(
-                ENERGY_LOCAL,
-                "subtract the kinetic part, ρ v·v̇ = b·v + (∇·T)·v + p̄·v by (1.41)",
-                using=(
-                    (eps_dot, density_form.rhs / rho_mass - kinetic),
-                    (b_v, rho_mass * kinetic - divT_v - pbar_v),
-                ),
-                by=(8,),
-            ),
-        ),
+        steps=_energy_steps(),
         result=ENERGY_LOCAL,
         printed=ENERGY_LOCAL,
         verdict="agrees",
@@ -717,34 +866,71 @@ def entropy_integral() -> Derivation:
     )
 
 
+def _entropy_steps() -> tuple[Step, ...]:
+    """(1.46) from (1.45): Reynolds' theorem with the mass balance, the divergence theorem, and the
+    localisation of an integral inequality over an arbitrary domain."""
+    change, rate = _transport(eta, eta_dot)
+    production = rho_mass * eta_dot - ENTROPY_LOCAL.rhs
+    spread = (
+        _integral(rho_mass * eta_dot)
+        - _integral(rho_mass * r_heat / theta)
+        + _integral(div_q_over_theta)
+        - _integral((eps_bar - eta_bar) / theta)
+    )
+    return (
+        *_mass_steps(),
+        *_transport_steps(eta, eta_dot, "ρη"),
+        Step(
+            _eq(_integral(_Q_NORMAL / theta, _dA), _integral(div_q_over_theta)),
+            "the divergence theorem (stated)",
+            premise=True,
+        ),
+        Step(
+            sp.GreaterThan(
+                _integral(rho_mass * eta_dot),
+                _integral(rho_mass * r_heat / theta)
+                - _integral(div_q_over_theta)
+                + _integral((eps_bar - eta_bar) / theta),
+            ),
+            "(1.45) with Reynolds' theorem and the mass balance on the left (the compliant γρη cancels), "
+            "the divergence theorem on the right",
+            using=(
+                (_integral(rho_mass * eta_dot), rate - _integral(growth_rate * rho_mass * eta)),
+                (rate, change),
+                (_integral(div_q_over_theta), _integral(_Q_NORMAL / theta, _dA)),
+            ),
+            by=("1.45", 4, 5, 6),
+        ),
+        Step(_eq(_integral(production), spread), "the integral is linear", op="identity"),
+        Step(
+            sp.GreaterThan(_integral(production), 0),
+            "one integral over Ωt, non-negative for every material domain",
+            using=((_integral(production), spread),),
+            by=(7, 8),
+        ),
+        Step(
+            _eq(_integral(production), production * _dV),
+            "localisation: Ωt arbitrary, so take a small domain of volume dV around x, on which the "
+            "continuous integrand is constant to first order",
+            premise=True,
+        ),
+        Step(
+            ENTROPY_LOCAL,
+            "so the integrand is non-negative at every point",
+            using=((_integral(production), production * _dV),),
+            by=(9, 10),
+        ),
+    )
+
+
 @chapter.register("1.46")
 def local_entropy_imbalance() -> Derivation:
     """Local entropy imbalance ρ η̇ ≥ ρ r/θ − ∇·(q/θ) + (ε̄ − η̄)/θ, from (1.45) (1.46)."""
-    slack = rho_mass * eta_dot - ENTROPY_LOCAL.rhs
     return Derivation(
         title="Entropy imbalance, local form",
         section="1.3.2",
         assumptions=("(1.45) for every material domain; θ > 0 the absolute temperature; the mass balance.",),
-        steps=(
-            *_reynolds_steps(rho_mass * eta_dot, "ρη"),
-            Step(
-                _eq(_integral(_Q_NORMAL / theta, _dA), _integral(div_q_over_theta)),
-                "the divergence theorem (stated)",
-                premise=True,
-            ),
-            Step(
-                _eq(_ENTROPY_SLACK, slack),
-                "∫_Ωt s dV >= 0 for every Ωt, with this integrand s: a continuous integrand is then "
-                "non-negative, s >= 0 (else a small domain where it is negative violates (1.45))",
-                premise=True,
-            ),
-            Step(
-                ENTROPY_LOCAL,
-                "so the local imbalance holds, with slack s >= 0",
-                using=((eta_dot, (ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),),
-                by=(6,),
-            ),
-        ),
+        steps=_entropy_steps(),
         result=ENTROPY_LOCAL,
         printed=ENTROPY_LOCAL,
         verdict="agrees",

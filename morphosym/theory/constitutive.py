@@ -27,6 +27,8 @@ from ..symbols import I1, I2, _symbol, alpha, gamma, l, lambda_, mu, p_lagrange,
 
 _T11 = _symbol("T11", "T_{11}", "T₁₁", real=True)  #: the axial entry of the Cauchy stress
 _T22 = _symbol("T22", "T_{22}", "T₂₂", real=True)  #: a lateral entry
+_A11 = _symbol("A11", "A_{11}", "A₁₁", positive=True)  #: the axial entry of a diagonal A
+_A22 = _symbol("A22", "A_{22}", "A₂₂", positive=True)  #: a lateral entry
 
 __all__ = [
     "ENERGIES",
@@ -421,6 +423,7 @@ def parse_energy(text: str, constants: Mapping[str, sp.Symbol] | None = None) ->
 
 # ===================================================================== §1.3.3 the records
 _W_OF = sp.Function("W")
+_W = sp.Symbol("W")  # the value W(α1, α2, α3) of the energy
 _A = sp.MatrixSymbol("A", 3, 3)  # the elastic deformation gradient
 _T = sp.MatrixSymbol("T", 3, 3)  # the Cauchy stress
 _DW_DA = sp.MatrixSymbol("W_A", 3, 3)  # ∂W/∂A
@@ -448,6 +451,7 @@ def hyperelastic_stress() -> Derivation:
 def neo_hookean_energy() -> Derivation:
     """Neo-Hookean strain energy as printed, W = µ (I1 − 3) = µ (α1² + α2² + α3² − 3) (1.49)."""
     stretches = sp.symbols("alpha1:4", positive=True)
+    squares = sum(x**2 for x in stretches)
     energy = mu * (I1 - 3)
     return Derivation(
         title="The neo-Hookean strain energy",
@@ -455,15 +459,25 @@ def neo_hookean_energy() -> Derivation:
         assumptions=("I1 = tr C = α1² + α2² + α3², C = Aᵀ A, αi the principal elastic stretches.",),
         steps=(
             Step(
-                sp.Eq(
-                    sp.Subs(energy, I1, sum(x**2 for x in stretches)),
-                    mu * (sum(x**2 for x in stretches) - 3),
-                    evaluate=False,
-                ),
-                "in the principal stretches, with I1 = α1² + α2² + α3²",
-                op="identity",
+                sp.Eq(_W, mu * (squares - 3)),
+                "(1.49) as printed, in the principal elastic stretches: W(α1, α2, α3)",
+                premise=True,
             ),
-            Step(sp.Eq(_W_OF(I1), energy), "the neo-Hookean energy as the chapter writes it", premise=True),
+            Step(
+                sp.Eq(I1, squares),
+                "the first invariant of C = Aᵀ A: I1 = tr C = α1² + α2² + α3²",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(_W_OF(I1), energy),
+                "so W depends on A through I1 alone",
+                using=(
+                    (_W_OF(I1), _W),
+                    (_W, mu * (sum(x**2 for x in stretches) - 3)),
+                    (I1, sum(x**2 for x in stretches)),
+                ),
+                by=(1, 2),
+            ),
         ),
         result=sp.Eq(_W_OF(I1), energy),
         printed=sp.Eq(_W_OF(I1), energy),
@@ -491,8 +505,8 @@ def _run_uniaxial_virtual_work(d: Derivation, p: Mapping[str, float]) -> tuple[A
 @chapter.register("1.49a")
 def neo_hookean_uniaxial() -> Derivation:
     """Uniaxial tension of the neo-Hookean solid (1.49) by (1.48): σ = 2µ (α² − 1/α) (1.49a)."""
-    A = sp.diag(alpha, 1 / sp.sqrt(alpha), 1 / sp.sqrt(alpha))
-    stress, pressure = cauchy_stress(mu * (I1 - 3), A)
+    pressure = p_lagrange
+    w1 = _symbol("W_1", "W_1", "W₁", real=True)  # ∂W/∂I1
     lateral = 2 * mu / alpha
     law = 2 * mu * (alpha**2 - 1 / alpha)
     return Derivation(
@@ -503,22 +517,55 @@ def neo_hookean_uniaxial() -> Derivation:
             "A = diag(α, α^−½, α^−½) (incompressible).",
         ),
         steps=(
-            Step(sp.Eq(sp.Symbol("det A"), A.det()), "incompressible: det A = 1", premise=True),
             Step(
-                sp.Eq(_T11, 2 * mu * alpha**2 - pressure),
-                "T11 from (1.48)",
-                using=((_T11, stress[0, 0]),),
+                sp.Eq(_T11, 2 * w1 * _A11**2 - pressure),
+                "(1.48) for W = W(I1), by the chain rule ∂I1/∂A = 2A: T = 2 W₁ A Aᵀ − p 1; A = diag(A11, "
+                "A22, A22), the axial entry",
+                premise=True,
+            ),
+            Step(sp.Eq(_T22, 2 * w1 * _A22**2 - pressure), "and the lateral entry T22 = T33", premise=True),
+            Step(sp.Eq(w1, sp.Derivative(_W_OF(I1), I1)), "W₁ := ∂W/∂I1", premise=True),
+            Step(
+                sp.Eq(w1, mu),
+                "for the neo-Hookean energy (1.49)",
+                using=((w1, sp.Derivative(_W_OF(I1), I1)), (_W_OF(I1), mu * (I1 - 3))),
+                by=(3, "1.49"),
+            ),
+            Step(sp.Eq(_A11, alpha), "the axial stretch is α", premise=True),
+            Step(sp.Eq(_A11 * _A22**2, 1), "incompressible: det A = A11 A22² = 1", premise=True),
+            Step(
+                sp.Eq(_A22, 1 / sp.sqrt(alpha)),
+                "so the lateral stretch is α^−½",
+                solves=sp.Eq(_A11 * _A22**2, 1),
+                using=((_A11, alpha),),
+                by=(6, 5),
             ),
             Step(
                 sp.Eq(_T22, lateral - pressure),
-                "T22 = T33 from (1.48)",
-                using=((_T22, stress[1, 1]),),
+                "T22 with W₁ = µ and A22 = α^−½",
+                using=((_T22, 2 * w1 * _A22**2 - pressure), (w1, mu), (_A22, 1 / sp.sqrt(alpha))),
+                by=(2, 4, 7),
             ),
-            Step(sp.Eq(pressure, lateral), "free lateral faces: T22 = 0", solves=sp.Eq(stress[1, 1], 0)),
+            Step(sp.Eq(_T22, 0), "free lateral faces: T22 = 0", premise=True),
+            Step(
+                sp.Eq(pressure, lateral),
+                "which fixes the pressure",
+                solves=sp.Eq(_T22, lateral - pressure),
+                using=((_T22, sp.S.Zero),),
+                by=(8, 9),
+            ),
+            Step(
+                sp.Eq(_T11, 2 * mu * alpha**2 - pressure),
+                "T11 with W₁ = µ and A11 = α",
+                using=((_T11, 2 * w1 * _A11**2 - pressure), (w1, mu), (_A11, alpha)),
+                by=(1, 4, 5),
+            ),
+            Step(sp.Eq(sigma, _T11), "the uniaxial stress σ is the axial Cauchy stress", premise=True),
             Step(
                 sp.Eq(sigma, law),
-                "the axial stress T11 with p eliminated",
-                using=((sigma, stress[0, 0]), (pressure, lateral)),
+                "the axial stress with p eliminated",
+                using=((sigma, _T11), (_T11, 2 * mu * alpha**2 - pressure), (pressure, lateral)),
+                by=(12, 11, 10),
             ),
         ),
         result=sp.Eq(sigma, law),

@@ -109,22 +109,23 @@ def jacobian_product() -> Derivation:
                 op="identity",
             ),
             Step(
-                _eq(
-                    sp.Determinant(sp.ImmutableMatrix(sp.diag(*sp.symbols("a1:4", positive=True)))) * g.det(),
-                    sp.Mul(*sp.symbols("a1:4", positive=True)) * g.det(),
-                ),
-                "a diagonal A: J_A is the product of the principal stretches",
-                display=(
-                    r"\det\big(\operatorname{diag}(a_1, a_2, a_3)\big)\det\mathbf{G} = a_1 a_2 a_3\det"
-                    r"\mathbf{G}"
-                ),
-                op="identity",
+                sp.Eq(J, (a * g).det()),
+                "J := det F, with F = AG (1.35)",
+                display=r"J = \det\mathbf{F} = \det(\mathbf{A}\mathbf{G})",
+                premise=True,
             ),
-            Step(_eq(J_A * J_G, J_G), "incompressible (J_A = 1): J = J_G", using=((J_A, 1),)),
+            Step(sp.Eq(J_A, a.det()), "J_A := det A", display=r"J_A = \det\mathbf{A}", premise=True),
+            Step(sp.Eq(J_G, g.det()), "J_G := det G", display=r"J_G = \det\mathbf{G}", premise=True),
             Step(
                 sp.Eq(J, J_A * J_G),
                 "so J = det F = det(AG) = det A det G",
-                using=((J, (a * g).det()), (J_A, a.det()), (J_G, g.det())),
+                using=(
+                    (J, (a * g).det()),
+                    ((a * g).det(), a.det() * g.det()),
+                    (J_A, a.det()),
+                    (J_G, g.det()),
+                ),
+                by=(1, 2, 3, 4),
             ),
         ),
         result=sp.Eq(J, J_A * J_G),
@@ -290,8 +291,14 @@ def _trace_form(result: sp.Basic, printed: sp.Basic) -> bool:
 @chapter.register("1.39")
 def growth_rate_from_mass() -> Derivation:
     """The growth rate is γ = tr(Ġ G⁻¹), from (1.37) with J_A ρ = ρ_r constant (1.39)."""
-    JG_t = sp.Function("J_G", positive=True)(t)
+    rho_t, J_t = (sp.Function(name, positive=True)(t) for name in ("rho_t", "J"))
+    rhor_t, JG_t = (sp.Function(name, positive=True)(t) for name in ("rho_r", "J_G"))
+    JG_dot = sp.Symbol("J_G_dot", real=True)
     adjugate = _G.adjugate()
+    chain_rule = sum(
+        sp.Derivative(_G.det(), g) * rate for g, rate in zip(G_entries, G_dot_entries, strict=True)
+    )
+    product = sp.Derivative(rhor_t, t) * JG_t + rhor_t * sp.Derivative(JG_t, t)
     return Derivation(
         title="Growth rate from the mass balance",
         section="1.3.2",
@@ -301,37 +308,52 @@ def growth_rate_from_mass() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.Derivative(rho_mass * J, t), rho_mass * growth_rate * J),
-                "d/dt ∫_Ω0 ρ J dV0 = ∫_Ω0 ρ γ J dV0 for every Ω0",
+                _eq(sp.Derivative(rho_t * J_t, t), growth_rate * rho_t * J_t),
+                "(1.37) pulled back with dV_t = J dV0 (1.38): d/dt ∫_Ω0 ρ J dV0 = ∫_Ω0 ρ γ J dV0 for every "
+                "Ω0, so the integrands agree",
                 premise=True,
             ),
             Step(
                 _eq(rho_mass * J, rho_r * J_G),
-                "ρ J = ρ J_A J_G = ρ_r J_G",
+                "ρ J = ρ J_A J_G = ρ_r J_G by (1.35a) and (1.36)",
                 using=((J, J_A * J_G), (rho_mass, rho_r / J_A)),
+                by=("1.35a", "1.36"),
             ),
             Step(
-                _eq(sp.Derivative(rho_r * JG_t, t) / (rho_r * JG_t), sp.Derivative(JG_t, t) / JG_t),
-                "ρ_r is constant: γ = J̇_G/J_G",
-                op="identity",
+                _eq(sp.Derivative(rhor_t, t), 0),
+                "the new mass comes in at the reference density: ρ_r is constant in time",
+                premise=True,
             ),
+            Step(_eq(sp.Derivative(rhor_t * JG_t, t), product), "the product rule", op="identity"),
             Step(
-                _eq(
-                    sum(
-                        sp.Derivative(_G.det(), g) * rate
-                        for g, rate in zip(G_entries, G_dot_entries, strict=True)
-                    ),
-                    (adjugate * _G_DOT).trace(),
+                _eq(growth_rate, sp.Derivative(JG_t, t) / JG_t),
+                "so ρ_r J̇_G = γ ρ_r J_G: γ = J̇_G/J_G",
+                solves=_eq(sp.Derivative(rho_t * J_t, t), growth_rate * rho_t * J_t),
+                using=(
+                    (rho_t * J_t, rhor_t * JG_t),
+                    (sp.Derivative(rhor_t * JG_t, t), product),
+                    (sp.Derivative(rhor_t, t), sp.S.Zero),
                 ),
+                by=(1, 2, 4, 3),
+            ),
+            Step(_eq(JG_dot, sp.Derivative(JG_t, t)), "J̇_G := dJ_G/dt", premise=True),
+            Step(_eq(J_G, _G.det()), "J_G := det G", display=r"J_G = \det\mathbf{G}", premise=True),
+            Step(
+                _eq(JG_dot, chain_rule),
+                "the chain rule, with Ġ_ij = dG_ij/dt",
+                display=r"\dot{J}_G = \sum_{i,j}\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}",
+                premise=True,
+            ),
+            Step(
+                _eq(chain_rule, (adjugate * _G_DOT).trace()),
                 "Jacobi's formula: d(det G)/dt = tr(adj(G) Ġ)",
-                display=r"\frac{\mathrm{d}}{\mathrm{d}t}\det\mathbf{G} = \sum_{i,j}"
-                r"\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}"
+                display=r"\sum_{i,j}\frac{\partial\det\mathbf{G}}{\partial G_{ij}}\,\dot{G}_{ij}"
                 r" = \operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)",
                 op="identity",
             ),
             Step(
                 _eq((adjugate * _G_DOT).trace() / _G.det(), _RATE),
-                "so J̇_G/J_G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)",
+                "and tr(adj(G) Ġ)/det G = tr(G⁻¹ Ġ) = tr(Ġ G⁻¹)",
                 display=(
                     r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}\big)}"
                     r"{\det\mathbf{G}} = \operatorname{tr}\big(\mathbf{G}^{-1}\dot{\mathbf{G}}\big)"
@@ -342,10 +364,20 @@ def growth_rate_from_mass() -> Derivation:
                 sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),
                 "γ = J̇_G/J_G with Jacobi's formula, in the entries of G and Ġ",
                 display=(
-                    r"\frac{\operatorname{tr}\big(\operatorname{adj}(\mathbf{G})\,\dot{\mathbf{G}}"
-                    r"\big)}{\det\mathbf{G}} = \operatorname{tr}\big(\dot{\mathbf{G}}\mathbf{G}^{-1}\big)"
+                    r"\gamma = \frac{\dot{J}_G}{J_G} = \frac{\operatorname{tr}\big(\operatorname{adj}"
+                    r"(\mathbf{G})\,\dot{\mathbf{G}}\big)}{\det\mathbf{G}}"
+                    r" = \operatorname{tr}\big(\dot{\mathbf{G}}\mathbf{G}^{-1}\big)"
                 ),
-                using=((growth_rate, (adjugate * _G_DOT).trace() / _G.det()),),
+                using=(
+                    (growth_rate, sp.Derivative(JG_t, t) / JG_t),
+                    (sp.Derivative(JG_t, t), JG_dot),
+                    (JG_t, J_G),
+                    (JG_dot, chain_rule),
+                    (chain_rule, (adjugate * _G_DOT).trace()),
+                    (J_G, _G.det()),
+                    ((adjugate * _G_DOT).trace() / _G.det(), _RATE),
+                ),
+                by=(9, 10, 5, 6, 8, 7),
             ),
         ),
         result=sp.Eq(growth_rate, sp.cancel((adjugate * _G_DOT).trace() / _G.det())),

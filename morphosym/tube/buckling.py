@@ -213,7 +213,12 @@ def euler_limit() -> Derivation:
         steps=(
             Step(
                 sp.Eq(P_cr, sp.pi**2 * E_young * I_area / L_tube**2),
-                "Euler's critical load",
+                "Euler's critical load of a hinged column",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(epsilon_cr, P_cr / (E_young * S_area)),
+                "small strains: the critical strain is the critical load over E S (Hooke's law)",
                 premise=True,
             ),
             Step(
@@ -223,7 +228,14 @@ def euler_limit() -> Derivation:
                     (epsilon_cr, P_cr / (E_young * S_area)),
                     (P_cr, sp.pi**2 * E_young * I_area / L_tube**2),
                 ),
+                by=(2, 1),
             ),
+            Step(
+                sp.Eq(I_area, sp.pi * (B_tube**4 - A_tube**4) / 4),
+                "the second moment of area of the annulus A < R < B",
+                premise=True,
+            ),
+            Step(sp.Eq(S_area, sp.pi * (B_tube**2 - A_tube**2)), "the area of the annulus", premise=True),
             Step(
                 sp.Eq(epsilon_cr, _EULER),
                 "with I/S = (B⁴ − A⁴)/(4(B² − A²)) = (A² + B²)/4",
@@ -232,6 +244,7 @@ def euler_limit() -> Derivation:
                     (I_area, sp.pi * (B_tube**4 - A_tube**4) / 4),
                     (S_area, sp.pi * (B_tube**2 - A_tube**2)),
                 ),
+                by=(3, 4, 5),
             ),
         ),
         result=sp.Eq(epsilon_cr, _EULER),

@@ -27,12 +27,13 @@ from ..symbols import (  # defined once there
     _HOOP_MOMENT,
     _MOMENT,
     _RADIAL_MOMENT,
-    _RHO,
     _a,
     _b,
     _sa,
     _sb,
+    az_named,
     mu,
+    p_lagrange,
 )
 from ._common import (
     _INF,
@@ -69,9 +70,11 @@ from ._common import (
     r_of,
     radial_stress,
     radius_squared,
+    reference_squared,
     sigma0,
     sigma_rr,
     sigma_tt,
+    sigma_zz,
     stretches,
     where_line,
 )
@@ -197,6 +200,92 @@ def _layer_fields(p: Mapping[str, float], points: int = 9) -> dict[str, np.ndarr
     return integrate_layer(_layer_values(p), radii, p["sigma_0"]) | {"R": radii}
 
 
+class _Chain:
+    """Steps appended one by one; :meth:`add` gives each its number, for the later steps' ``by``."""
+
+    def __init__(self) -> None:
+        self.steps: list[Step] = []
+
+    def add(self, step: Step) -> int:
+        self.steps.append(step)
+        return len(self.steps)
+
+
+def _stretch_steps(chain: _Chain) -> dict[str, int]:
+    """The layer's stretches at the current radius r: their definitions, (T.1) inverted for R, and
+    α_θ, α_r in r. Returns the numbers of the steps stating α_z, α_θ(r) and α_r(r)."""
+    radial, hoop, axial = stretches()
+    hoop_law = chain.add(
+        Step(
+            sp.Eq(_ALPHA_T, opening * r / (gamma_theta * R)),
+            "the hoop stretch of A = F G⁻¹ = diag(r'/γ_r, κ r/(γ_θ R), λ/γ_z)",
+            premise=True,
+        )
+    )
+    axial_law = chain.add(Step(sp.Eq(az_named, axial), "the axial stretch α_z = λ/γ_z", premise=True))
+    volume = chain.add(
+        Step(
+            sp.Eq(_ALPHA_R, 1 / (_ALPHA_T * az_named)),
+            "incompressible: det A = α_r α_θ α_z = 1",
+            premise=True,
+        )
+    )
+    inverse = chain.add(
+        Step(
+            sp.Eq(R**2, reference_squared()),
+            "(T.1) solved for the reference radius R of the point at r",
+            using=((r, r_of(R)), (r_of(R), sp.sqrt(radius_squared()))),
+            by=("T.1",),
+        )
+    )
+    hoop_at = chain.add(
+        Step(
+            sp.Eq(_ALPHA_T, hoop),
+            "α_θ at the current radius r",
+            using=((_ALPHA_T, opening * r / (gamma_theta * R)), (R, sp.sqrt(reference_squared()))),
+            by=(hoop_law, inverse),
+        )
+    )
+    radial_at = chain.add(
+        Step(
+            sp.Eq(_ALPHA_R, radial),
+            "α_r = 1/(α_θ α_z) at r",
+            using=((_ALPHA_R, 1 / (_ALPHA_T * az_named)), (_ALPHA_T, hoop), (az_named, axial)),
+            by=(volume, hoop_at, axial_law),
+        )
+    )
+    return {"axial": axial_law, "hoop": hoop_at, "radial": radial_at}
+
+
+def _law_steps(chain: _Chain, stress: sp.Symbol, stretch: sp.Symbol, name: str) -> int:
+    """σ_ii − σ_rr = µ(α_i² − α_r²) from the neo-Hookean law σ_ii = µ α_i² − p (no sum): p cancels."""
+    radial_law = chain.add(
+        Step(
+            sp.Eq(sigma_rr, mu * _ALPHA_R**2 - p_lagrange),
+            "the neo-Hookean law W = µ/2 (I1 − 3), incompressible: σ_rr = µ α_r² − p",
+            premise=True,
+        )
+    )
+    other_law = chain.add(
+        Step(
+            sp.Eq(stress, mu * stretch**2 - p_lagrange),
+            f"and {name} = µ {_UNICODE[stretch]}² − p",
+            premise=True,
+        )
+    )
+    return chain.add(
+        Step(
+            sp.Eq(stress - sigma_rr, mu * (stretch**2 - _ALPHA_R**2)),
+            "the pressure p cancels in the difference",
+            using=((stress, mu * stretch**2 - p_lagrange), (sigma_rr, mu * _ALPHA_R**2 - p_lagrange)),
+            by=(other_law, radial_law),
+        )
+    )
+
+
+_UNICODE = {_ALPHA_T: "α_θ", az_named: "α_z"}
+
+
 # ============================================================================ (T.1) the radius
 def _run_radius(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     fields = _layer_fields(p)
@@ -218,12 +307,16 @@ def layer_radius() -> Derivation:
             "κ r/(R γ_θ), λ/γ_z); incompressible elastic response, det A = 1; r(R0) = r0.",
         ),
         steps=(
-            Step(sp.Eq(det_a, 1), "incompressibility, det A = 1", premise=True),
+            Step(
+                sp.Eq(det_a, 1),
+                "incompressibility: det A = (r'/γ_r)(κ r/(γ_θ R))(λ/γ_z) = 1",
+                premise=True,
+            ),
             Step(
                 sp.Eq(sp.Derivative(r_of(R), R), J_G * R / (opening * lam * r_of(R))),
-                "so r r' = J_G R/(κλ), with J_G = γ_r γ_θ γ_z",
-                solves=sp.Eq(det_a.subs(sp.Derivative(r_of(R), R), sp.Symbol("slope")), 1),
-                using=((sp.Symbol("slope"), J_G * R / (opening * lam * r_of(R))),),
+                "solved for r': r r' = J_G R/(κλ), with J_G = γ_r γ_θ γ_z",
+                solves=sp.Eq(det_a, 1),
+                by=(1,),
             ),
             Step(
                 sp.Eq(r_of(R), solution),
@@ -266,6 +359,7 @@ def _run_hoop(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 
 _SIGMA_OF = sp.Function("sigma_rr")
+_SIGMA_ZZ_OF = sp.Function("sigma_zz")
 
 
 @chapter.register("T.2")
@@ -274,6 +368,50 @@ def layer_radial_stress() -> Derivation:
     radial, hoop, _ = stretches()
     integrand = mu * (hoop**2 - radial**2) / r
     closed = radial_stress()
+    chain = _Chain()
+    at = _stretch_steps(chain)
+    difference = _law_steps(chain, sigma_tt, _ALPHA_T, "σ_θθ")
+    balance = chain.add(
+        Step(
+            sp.Eq(sp.Derivative(_SIGMA_OF(r), r), (sigma_tt - sigma_rr) / r),
+            "radial equilibrium of the layer, dσ_rr/dr = (σ_θθ − σ_rr)/r",
+            premise=True,
+        )
+    )
+    slope = chain.add(
+        Step(
+            sp.Eq(sp.Derivative(_SIGMA_OF(r), r), integrand),
+            "with σ_θθ − σ_rr = µ(α_θ² − α_r²) and the stretches at r",
+            using=(
+                (sp.Derivative(_SIGMA_OF(r), r), (sigma_tt - sigma_rr) / r),
+                (sigma_tt - sigma_rr, mu * (_ALPHA_T**2 - _ALPHA_R**2)),
+                (_ALPHA_T, hoop),
+                (_ALPHA_R, radial),
+            ),
+            display=rf"\frac{{d\sigma_{{rr}}}}{{dr}} = {_tex(named_integrand())}",
+            by=(balance, difference, at["hoop"], at["radial"]),
+        )
+    )
+    solved = chain.add(
+        Step(
+            sp.Eq(_SIGMA_OF(r), closed),
+            "integrate from σ_rr(r0) = σ0, in logarithms: R² = c + k r² with k = κλ/J_G, c = R0² − k r0²",
+            ode=(sp.Eq(sp.Derivative(_SIGMA_OF(r), r), integrand), {_SIGMA_OF(r0): sigma0}),
+            display=_lines(
+                rf"&\sigma_{{rr}}(r) = {_tex(named_radial_stress())},",
+                r"&\quad\sigma_{rr}(r_0) = \sigma_0",
+            ),
+            by=(slope,),
+        )
+    )
+    chain.add(
+        Step(
+            sp.Eq(sigma_rr, closed),
+            "so the radial stress of the layer is",
+            using=((sigma_rr, _SIGMA_OF(r)), (_SIGMA_OF(r), closed)),
+            by=(solved,),
+        )
+    )
     return Derivation(
         title="Tube layer: the radial stress",
         section="1.4.1",
@@ -281,39 +419,7 @@ def layer_radial_stress() -> Derivation:
             "The layer of (T.1); neo-Hookean W = µ/2 (I1 − 3): σ_ii = µ α_i² − p (no sum).",
             "Radial equilibrium dσ_rr/dr = (σ_θθ − σ_rr)/r; σ_rr(r0) = σ0.",
         ),
-        steps=(
-            Step(
-                sp.Eq(sp.Derivative(_SIGMA_OF(r), r), mu * (_ALPHA_T**2 - _ALPHA_R**2) / r),
-                "equilibrium with σ_θθ − σ_rr = µ(α_θ² − α_r²): the pressure p cancels",
-                premise=True,
-            ),
-            Step(
-                sp.Eq(mu * (_ALPHA_T**2 - _ALPHA_R**2) / r, sp.factor(integrand)),
-                "with α_θ = κ r/(γ_θ R), α_z = λ/γ_z, α_r = 1/(α_θ α_z) and R² from (T.1)",
-                using=((_ALPHA_T, hoop), (_ALPHA_R, radial)),
-                display=rf"\mu\,\frac{{\alpha_\theta^2 - \alpha_r^2}}{{r}} = {_tex(named_integrand())}",
-            ),
-            Step(
-                sp.Eq(sp.Derivative(closed, r), integrand),
-                "an antiderivative, in logarithms: R² = c + k r² with k = κλ/J_G, c = R0² − k r0²",
-                display=_lines(
-                    rf"&\frac{{d}}{{dr}}\Big[{_tex(named_radial_stress())}\Big]",
-                    rf"&\quad = {_tex(named_integrand())}",
-                ),
-                op="identity",
-            ),
-            Step(
-                sp.Eq(sp.Subs(closed, r, r0), sigma0),
-                "and it starts from σ_rr(r0) = σ0 (then R = R0 and both logarithms vanish)",
-                display=r"\sigma_{rr}\big|_{r = r_0} = \sigma_0",
-                op="identity",
-            ),
-            Step(
-                sp.Eq(sigma_rr, closed),
-                "so σ_rr = σ0 + F(r) − F(r0) with F the antiderivative",
-                using=((sigma_rr, sigma0 + (closed - sigma0) - (closed - sigma0).subs(r, r0)),),
-            ),
-        ),
+        steps=tuple(chain.steps),
         result=sp.Eq(sigma_rr, closed),
         display=_lines(rf"\sigma_{{rr}} &= {_tex(named_radial_stress())},", rf"&{where_line()}"),
         printed=None,
@@ -346,24 +452,24 @@ _HOOP_DISPLAY = _lines(
 def layer_hoop_stress() -> Derivation:
     """The hoop stress σ_θθ = σ_rr + µ(α_θ² − α_r²) of a neo-Hookean layer (T.3)."""
     radial, hoop, _ = stretches()
+    chain = _Chain()
+    at = _stretch_steps(chain)
+    difference = _law_steps(chain, sigma_tt, _ALPHA_T, "σ_θθ")
+    chain.add(
+        Step(
+            sp.Eq(sigma_tt, hoop_stress()),
+            "with σ_rr from (T.2) and the stretches at r",
+            using=((sigma_rr, radial_stress()), (_ALPHA_T, hoop), (_ALPHA_R, radial)),
+            solves=sp.Eq(sigma_tt - sigma_rr, mu * (_ALPHA_T**2 - _ALPHA_R**2)),
+            display=_HOOP_DISPLAY,
+            by=(difference, "T.2", at["hoop"], at["radial"]),
+        )
+    )
     return Derivation(
         title="Tube layer: the hoop stress",
         section="1.4.1",
         assumptions=("The layer of (T.1) and (T.2).",),
-        steps=(
-            Step(
-                sp.Eq(sigma_tt - sigma_rr, mu * (_ALPHA_T**2 - _ALPHA_R**2)),
-                "σ_θθ − σ_rr = µ(α_θ² − α_r²) for the neo-Hookean law",
-                premise=True,
-            ),
-            Step(
-                sp.Eq(sigma_tt, hoop_stress()),
-                "with σ_rr from (T.2) and the stretches of (T.1)",
-                using=((sigma_rr, radial_stress()), (_ALPHA_T, hoop), (_ALPHA_R, radial)),
-                solves=sp.Eq(sigma_tt - sigma_rr, mu * (_ALPHA_T**2 - _ALPHA_R**2)),
-                display=_HOOP_DISPLAY,
-            ),
-        ),
+        steps=tuple(chain.steps),
         result=sp.Eq(sigma_tt, hoop_stress()),
         display=_HOOP_DISPLAY,
         printed=None,
@@ -419,26 +525,44 @@ def _run_hoop_moment(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("T.4")
 def hoop_force_identity() -> Derivation:
     """The hoop force of the wall, ∫_a^b σ_θθ dr = b σ_rr(b) − a σ_rr(a): zero for free faces (T.4)."""
-    f = sp.Function("sigma_rr")
+    f, g, h = sp.Function("sigma_rr"), sp.Function("sigma_thetatheta"), sp.Function("h")
     return Derivation(
         title="The wall's hoop force: zero when both faces are free",
         section="1.4.1",
         assumptions=("Radial equilibrium dσ_rr/dr = (σ_θθ − σ_rr)/r on a <= r <= b, any material.",),
         steps=(
             Step(
-                sp.Eq(sp.Derivative(r * f(r), r), f(r) + r * sp.Derivative(f(r), r)),
-                "equilibrium says σ_θθ = σ_rr + r σ_rr' = (r σ_rr)'",
-                op="identity",
+                sp.Eq(sp.Derivative(f(r), r), (g(r) - f(r)) / r),
+                "radial equilibrium of the wall, any material",
+                premise=True,
+            ),
+            Step(sp.Eq(h(r), r * f(r)), "name h(r) = r σ_rr(r)", premise=True),
+            Step(
+                sp.Eq(g(r), sp.Derivative(h(r), r)),
+                "equilibrium solved for σ_θθ = σ_rr + r σ_rr' = (r σ_rr)'",
+                solves=sp.Eq(sp.Derivative(f(r), r), (g(r) - f(r)) / r),
+                using=((h(r), r * f(r)),),
+                by=(1, 2),
             ),
             Step(
-                sp.Eq(sp.Integral(sp.Derivative(r * f(r), r), (r, _a, _b)), _b * f(_b) - _a * f(_a)),
-                "integrate (r σ_rr)' from a to b: the fundamental theorem of calculus",
+                sp.Eq(_HOOP_FORCE, sp.Integral(g(r), (r, _a, _b))),
+                "the hoop force: the resultant of σ_θθ across the wall",
                 premise=True,
             ),
             Step(
+                sp.Eq(_HOOP_FORCE, h(_b) - h(_a)),
+                "integrate (r σ_rr)' from a to b: the fundamental theorem of calculus",
+                using=((_HOOP_FORCE, sp.Integral(g(r), (r, _a, _b))), (g(r), sp.Derivative(h(r), r))),
+                by=(4, 3),
+                op="integrate",
+            ),
+            Step(sp.Eq(h(_b), _b * _sb), "at the outer face h = b σ_rr(b)", premise=True),
+            Step(sp.Eq(h(_a), _a * _sa), "and at the inner face h = a σ_rr(a)", premise=True),
+            Step(
                 sp.Eq(_HOOP_FORCE, _b * _sb - _a * _sa),
                 "with the faces' radial stresses σ_rr(a), σ_rr(b)",
-                using=((_HOOP_FORCE, _b * f(_b) - _a * f(_a)), (f(_b), _sb), (f(_a), _sa)),
+                using=((_HOOP_FORCE, h(_b) - h(_a)), (h(_b), _b * _sb), (h(_a), _a * _sa)),
+                by=(5, 6, 7),
             ),
         ),
         result=sp.Eq(_HOOP_FORCE, _b * _sb - _a * _sa),
@@ -463,7 +587,7 @@ def hoop_force_identity() -> Derivation:
 @chapter.register("T.6")
 def hoop_moment_identity() -> Derivation:
     """The hoop moment ∫σ_θθ r dr = b²σ_rr(b) − a²σ_rr(a) − ∫σ_rr r dr, the opened ring's condition (T.6)."""
-    f = sp.Function("sigma_rr")
+    f, g, k = sp.Function("sigma_rr"), sp.Function("sigma_thetatheta"), sp.Function("k")
     rhs = _b**2 * _sb - _a**2 * _sa - _RADIAL_MOMENT
     return Derivation(
         title="The wall's hoop moment, the condition of the opened ring",
@@ -471,23 +595,50 @@ def hoop_moment_identity() -> Derivation:
         assumptions=("Radial equilibrium on a <= r <= b, any material (as (T.4)).",),
         steps=(
             Step(
-                sp.Eq(r * sp.Derivative(r * f(r), r), sp.Derivative(r**2 * f(r), r) - r * f(r)),
-                "r σ_θθ = r (r σ_rr)' = (r² σ_rr)' − r σ_rr",
-                op="identity",
-            ),
-            Step(
-                sp.Eq(sp.Integral(sp.Derivative(r**2 * f(r), r), (r, _a, _b)), _b**2 * f(_b) - _a**2 * f(_a)),
-                "integrate from a to b: the fundamental theorem of calculus for the first term",
+                sp.Eq(sp.Derivative(f(r), r), (g(r) - f(r)) / r),
+                "radial equilibrium of the wall, any material",
                 premise=True,
             ),
+            Step(sp.Eq(k(r), r**2 * f(r)), "name k(r) = r² σ_rr(r)", premise=True),
+            Step(
+                sp.Eq(g(r), (sp.Derivative(k(r), r) - r * f(r)) / r),
+                "equilibrium solved for σ_θθ: r σ_θθ = r (r σ_rr)' = (r² σ_rr)' − r σ_rr",
+                solves=sp.Eq(sp.Derivative(f(r), r), (g(r) - f(r)) / r),
+                using=((k(r), r**2 * f(r)),),
+                by=(1, 2),
+            ),
+            Step(
+                sp.Eq(_HOOP_MOMENT, sp.Integral(r * g(r), (r, _a, _b))),
+                "the hoop moment: the moment of σ_θθ across the wall",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(_RADIAL_MOMENT, sp.Integral(r * f(r), (r, _a, _b))),
+                "and the moment of σ_rr",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(_HOOP_MOMENT, k(_b) - k(_a) - _RADIAL_MOMENT),
+                "integrate from a to b: the fundamental theorem of calculus for (r² σ_rr)'",
+                using=(
+                    (_HOOP_MOMENT, sp.Integral(r * g(r), (r, _a, _b))),
+                    (g(r), (sp.Derivative(k(r), r) - r * f(r)) / r),
+                    (_RADIAL_MOMENT, sp.Integral(r * f(r), (r, _a, _b))),
+                ),
+                by=(4, 3, 5),
+                op="integrate",
+            ),
+            Step(sp.Eq(k(_b), _b**2 * _sb), "at the outer face k = b² σ_rr(b)", premise=True),
+            Step(sp.Eq(k(_a), _a**2 * _sa), "and at the inner face k = a² σ_rr(a)", premise=True),
             Step(
                 sp.Eq(_HOOP_MOMENT, rhs),
                 "so ∫σ_θθ r dr = b² σ_rr(b) − a² σ_rr(a) − ∫σ_rr r dr",
                 using=(
-                    (_HOOP_MOMENT, _b**2 * f(_b) - _a**2 * f(_a) - _RADIAL_MOMENT),
-                    (f(_b), _sb),
-                    (f(_a), _sa),
+                    (_HOOP_MOMENT, k(_b) - k(_a) - _RADIAL_MOMENT),
+                    (k(_b), _b**2 * _sb),
+                    (k(_a), _a**2 * _sa),
                 ),
+                by=(6, 7, 8),
             ),
         ),
         result=sp.Eq(_HOOP_MOMENT, rhs),
@@ -541,29 +692,58 @@ _FORCE_DISPLAY = (
 @chapter.register("T.5")
 def layer_axial_force() -> Derivation:
     """The axial force of a layer, 2π ∫ σ_zz ρ dρ, in closed form (T.5)."""
-    antiderivative = axial_force_antiderivative(_RHO)
+    antiderivative = axial_force_antiderivative(r)
     closed = force_difference()
     radial, _, axial = stretches()
-    integrand = (2 * sp.pi * r * (radial_stress() + mu * (axial**2 - radial**2))).subs(r, _RHO)
+    density = 2 * sp.pi * r * _SIGMA_ZZ_OF(r)  # the integrand, r the variable of integration
+    pairs = (
+        (_SIGMA_ZZ_OF(r), _SIGMA_OF(r) + mu * (az_named**2 - _ALPHA_R**2)),
+        (_SIGMA_OF(r), radial_stress()),
+        (_ALPHA_R, radial),
+        (az_named, axial),
+    )
+    integrand = density
+    for old, new in pairs:
+        integrand = integrand.subs(old, new)
+    chain = _Chain()
+    at = _stretch_steps(chain)
+    difference = _law_steps(chain, sigma_zz, az_named, "σ_zz")
+    force = chain.add(
+        Step(
+            sp.Eq(_FORCE, sp.Integral(density, (r, r0, r))),
+            "the axial force carried by the layer between r0 and r",
+            display=r"N = 2\pi\int_{r_0}^{r}\sigma_{zz}(\rho)\,\rho\,d\rho",
+            premise=True,
+        )
+    )
+    primitive = chain.add(
+        Step(
+            sp.Eq(sp.Derivative(antiderivative, r), integrand),
+            "an antiderivative N of 2π ρ σ_zz, from (T.2) and the stretches, G that of (T.7)",
+            display=_FORCE_DISPLAY[0],
+            op="identity",
+        )
+    )
+    chain.add(
+        Step(
+            sp.Eq(_FORCE, closed),
+            "σ_zz = σ_rr + µ(α_z² − α_r²) with σ_rr of (T.2), integrated between r0 and r",
+            using=(
+                (_FORCE, sp.Integral(density, (r, r0, r))),
+                *pairs,
+                (integrand, sp.Derivative(antiderivative, r)),
+            ),
+            spot={r: (0.5, 2.0), r0: (0.4, 0.5)},
+            display=_FORCE_DISPLAY[1],
+            by=(force, difference, "T.2", at["radial"], at["axial"], primitive),
+            op="integrate",
+        )
+    )
     return Derivation(
         title="Tube layer: the axial force",
         section="1.4.1",
         assumptions=("The layer of (T.1)–(T.3); σ_zz = σ_rr + µ(α_z² − α_r²).",),
-        steps=(
-            Step(
-                sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
-                "an antiderivative N of 2π ρ σ_zz, from (T.2) and the stretches, G that of (T.7)",
-                display=_FORCE_DISPLAY[0],
-                op="identity",
-            ),
-            Step(
-                sp.Eq(_FORCE, closed),
-                "between r0 and r",
-                using=((_FORCE, sp.Integral(integrand, (_RHO, r0, r))),),
-                spot={r: (0.5, 2.0), r0: (0.4, 0.5)},
-                display=_FORCE_DISPLAY[1],
-            ),
-        ),
+        steps=tuple(chain.steps),
         result=sp.Eq(_FORCE, closed),
         display=_FORCE_DISPLAY[1],
         printed=None,
@@ -599,26 +779,39 @@ _MOMENT_DISPLAY = (
 @chapter.register("T.7")
 def layer_radial_moment() -> Derivation:
     """The radial moment of a layer, ∫ σ_rr ρ dρ, in closed form: the opened ring's equation (T.7)."""
-    antiderivative = moment_antiderivative(_RHO)
+    antiderivative = moment_antiderivative(r)
     closed = moment_difference()
-    integrand = _RHO * radial_stress().subs(r, _RHO)
+    density = r * _SIGMA_OF(r)  # the integrand, r the variable of integration
+    integrand = density.subs(_SIGMA_OF(r), radial_stress())
     return Derivation(
         title="Tube layer: the moment of the radial stress",
         section="1.4.2",
         assumptions=("The layer of (T.1) and (T.2).",),
         steps=(
             Step(
-                sp.Eq(sp.Derivative(antiderivative, _RHO), integrand),
+                sp.Eq(_MOMENT, sp.Integral(density, (r, r0, r))),
+                "the moment of the radial stress over the layer between r0 and r",
+                display=r"M = \int_{r_0}^{r}\sigma_{rr}(\rho)\,\rho\,d\rho",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(sp.Derivative(antiderivative, r), integrand),
                 "an antiderivative of ρ σ_rr(ρ): ρ ln(c + kρ²), ρ/ρ² and ρ ln ρ integrate in closed form",
                 display=_MOMENT_DISPLAY[0],
                 op="identity",
             ),
             Step(
                 sp.Eq(_MOMENT, closed),
-                "between r0 and r",
-                using=((_MOMENT, sp.Integral(integrand, (_RHO, r0, r))),),
+                "σ_rr of (T.2), integrated between r0 and r",
+                using=(
+                    (_MOMENT, sp.Integral(density, (r, r0, r))),
+                    (_SIGMA_OF(r), radial_stress()),
+                    (integrand, sp.Derivative(antiderivative, r)),
+                ),
                 spot={r: (0.5, 2.0), r0: (0.4, 0.5)},
                 display=_MOMENT_DISPLAY[1],
+                by=(1, "T.2", 2),
+                op="integrate",
             ),
         ),
         result=sp.Eq(_MOMENT, closed),

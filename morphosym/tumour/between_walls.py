@@ -16,6 +16,8 @@ from .._derivation import unevaluated_eq as _eq
 from .._numeric import Constraint, Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
+    L0,
+    S0,
     L,
     L_h,
     L_n,
@@ -67,6 +69,82 @@ _U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration
 _LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
 _L_of = sp.Function("L", positive=True)
+# the dimensional variables that (1.23) scales (their dimensionless counterparts keep the chapter's names)
+_RATE_DIM = _symbol("Gamma_dot", r"\partial_{\hat t}\gamma", "∂γ/∂t̂", real=True)  # ∂γ/∂t, dimensional t
+_FRONT_DIM = _symbol("l_hat", r"\hat{l}", "l̂", positive=True)  # the dimensional front
+_X_DIM = _symbol("x_hat", r"\hat{x}", "x̂", nonnegative=True)  # the dimensional position
+# the current lengths of the layers
+_LENGTH = {
+    name: _symbol(f"ell_{name}", rf"\ell_{name}", f"ℓ_{name}", positive=True) for name in ("n", "t", "h")
+}
+
+
+def _length_steps(first: int, layers: tuple[tuple[str, sp.Symbol, sp.Symbol], ...]) -> tuple[Step, ...]:
+    """Premises: the layers fill the space up to the wall, each of current length ∫ α dS over its
+    reference length (a uniform stretch: the stress is uniform in 1D); then d as the sum of α L. The
+    steps are numbered from ``first``."""
+    lengths = [_LENGTH[name] for name, _, _ in layers]
+    fill = Step(sp.Eq(d_wall, sp.Add(*lengths)), "the layers fill the space up to the wall", premise=True)
+    each = tuple(
+        Step(
+            sp.Eq(_LENGTH[name], sp.Integral(stretch, (S, 0, reference))),
+            f"the current length of the {word} layer: its stretch α = ∂s/∂S over its reference length",
+            premise=True,
+        )
+        for (name, stretch, reference), word in zip(
+            layers, [{"n": "necrotic", "t": "tumorous", "h": "healthy"}[n] for n, _, _ in layers], strict=True
+        )
+    )
+    total = Step(
+        sp.Eq(d_wall, sp.Add(*(stretch * reference for _, stretch, reference in layers))),
+        "the stretches are uniform (the stress is), so each integral is α L",
+        using=(
+            (d_wall, sp.Add(*lengths)),
+            *((_LENGTH[name], sp.Integral(alpha_i, (S, 0, length))) for name, alpha_i, length in layers),
+        ),
+        by=tuple(range(first, first + len(layers) + 1)),
+        op="integrate",
+    )
+    return (fill, *each, total)
+
+
+def _intake_steps() -> tuple[Step, ...]:
+    """Steps 1–4 of (1.27) and (1.29): ∂t L = H(1 + n)(1 + n) ∫_0^l u dx from (1.24)."""
+    uptake = sp.Integral(alpha * gamma * u, (S0, 0, L0))
+    current = sp.Integral(u_of(x), (x, 0, l))
+    total = sp.Derivative(_L_of(t), t)
+    return (
+        Step(
+            sp.Eq(total, sp.Integral(gamma_dot, (S0, 0, L0))),
+            "the grown length is L = ∫ γ dS0 over the fixed initial length L0: ∂t L = ∫ ∂tγ dS0",
+            premise=True,
+        ),
+        Step(
+            sp.Eq(total, _STOP * uptake),
+            "(1.24); in 1D the stress n is uniform, so H(1 + n)(1 + n) leaves the integral",
+            using=((total, sp.Integral(gamma_dot, (S0, 0, L0))), (gamma_dot, alpha * gamma * u * _STOP)),
+            by=(1, "1.24"),
+        ),
+        Step(
+            sp.Eq(uptake, current),
+            "α γ dS0 = (∂s/∂S)(∂S/∂S0) dS0 = dx: the current position x runs from 0 to the front l",
+            premise=True,
+        ),
+        Step(
+            sp.Eq(total, _STOP * current),
+            "so the grown length gains the nutrient taken up between the centre and the front",
+            using=((total, _STOP * uptake), (uptake, current)),
+            by=(2, 3),
+        ),
+    )
+
+
+#: (1.12) in the dimensional variables U, x̂, l̂
+_PROFILE2_DIM = sp.Piecewise(
+    (u0, _X_DIM > _FRONT_DIM),
+    (_PHASE2.subs({x: _X_DIM, l: _FRONT_DIM}, simultaneous=True), _X_DIM >= _FRONT_DIM - a),
+    (0, True),
+)
 _DIMLESS_SPACE = {"u0": (0.1, 3.0), "kappa": (0.1, 3.0), "magnitude": (0.1, 10.0)}
 
 
@@ -165,19 +243,38 @@ def dimensionless_growth_law() -> Derivation:
         assumptions=("(1.22) in the variables (1.23), with a compressive homeostatic stress σ* < 0.",),
         steps=(
             Step(
-                _eq(sp.Subs(ratio, (sigma, sigma_star), (n * _MAGNITUDE, -_MAGNITUDE)), 1 + n),
-                "σ* = −|σ*| < 0: 1 − σ/σ* = 1 + n",
-                op="identity",
+                sp.Eq(_RATE_DIM, _LAW_22),
+                "(1.22) in the dimensional variables: the rate ∂γ/∂t̂ in dimensional time, the nutrient U",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(_RATE_DIM, kappa * u0 * gamma_dot),
+                "time in units of 1/(κ u0) (1.23): ∂γ/∂t̂ = κ u0 ∂γ/∂t",
+                premise=True,
+            ),
+            Step(sp.Eq(_U_DIM, u0 * u), "the nutrient in units of u0 (1.23)", premise=True),
+            Step(
+                sp.Eq(sigma_star, -_MAGNITUDE),
+                "a compressive homeostatic stress, σ* = −|σ*| < 0",
+                premise=True,
+            ),
+            Step(
+                _eq(ratio, 1 + n),
+                "with σ = n |σ*| (1.23): 1 − σ/σ* = 1 + n",
+                using=((sigma, n * _MAGNITUDE), (sigma_star, -_MAGNITUDE)),
+                by=("1.23", 4),
             ),
             Step(
                 sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
-                "(1.22) with time in units of 1/(κ u0) (γ̇ = γ̇_dim/(κ u0)), u = U/u0 and σ = n |σ*|",
+                "so (1.22) in the variables (1.23) reads",
                 using=(
-                    (gamma_dot, _LAW_22 / (kappa * u0)),
+                    (gamma_dot, _RATE_DIM / (kappa * u0)),
+                    (_RATE_DIM, _LAW_22),
                     (_U_DIM, u0 * u),
-                    (sigma, n * _MAGNITUDE),
-                    (sigma_star, -_MAGNITUDE),
+                    (ratio, 1 + n),
                 ),
+                spot={n: (-1.25, -0.75)},  # around the stop n = −1, where H(1 + n) switches
+                by=(2, 1, 3, 5),
             ),
         ),
         result=sp.Eq(gamma_dot, alpha * gamma * u * _STOP),
@@ -220,21 +317,23 @@ def dimensionless_profile1() -> Derivation:
         assumptions=("(1.9) in the variables (1.23).",),
         steps=(
             Step(
-                _eq(_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, profile),
-                "s = a x, l = a l*, u = u0 u*",
-                op="identity",
+                sp.Eq(_U_DIM, sp.Piecewise((u0, s > _FRONT_DIM), (_PHASE1.subs(l, _FRONT_DIM), True))),
+                "(1.9) in the dimensional variables: the nutrient U at the position s, the front l̂",
+                premise=True,
             ),
+            Step(sp.Eq(s, a * x), "positions in units of the permeation length a (1.23)", premise=True),
+            Step(sp.Eq(_FRONT_DIM, a * l), "and so the front, l̂ = a l", premise=True),
+            Step(sp.Eq(_U_DIM, u0 * u), "the nutrient in units of u0 (1.23)", premise=True),
             Step(
                 sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
-                "the bath (u = 1) outside the front, the profile inside",
+                "the bath (u = 1) outside the front, the profile u = x² + 1 − l² inside",
                 using=(
-                    (
-                        u,
-                        sp.Piecewise(
-                            (1, x > l), (_PHASE1.subs({s: a * x, l: a * l}, simultaneous=True) / u0, True)
-                        ),
-                    ),
+                    (u, _U_DIM / u0),
+                    (_U_DIM, sp.Piecewise((u0, s > _FRONT_DIM), (_PHASE1.subs(l, _FRONT_DIM), True))),
+                    (s, a * x),
+                    (_FRONT_DIM, a * l),
                 ),
+                by=(4, 1, 2, 3),
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, True))),
@@ -276,21 +375,7 @@ def wall_constraint_phase1() -> Derivation:
             "The tumour's grown reference length is L, the healthy layer's L_h (= d − L0 when the "
             "tumour starts stress-free at L0).",
         ),
-        steps=(
-            Step(
-                _eq(
-                    sp.Integral(alpha_t, (S, 0, L)) + sp.Integral(alpha_h, (S, 0, L_h)),
-                    L * alpha_t + L_h * alpha_h,
-                ),
-                "the current lengths of the two uniformly stretched layers",
-                op="identity",
-            ),
-            Step(
-                sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
-                "they fill the space up to the wall",
-                using=((d_wall, sp.Integral(alpha_t, (S, 0, L)) + sp.Integral(alpha_h, (S, 0, L_h))),),
-            ),
-        ),
+        steps=_length_steps(1, (("t", alpha_t, L), ("h", alpha_h, L_h))),
         result=sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
         printed=sp.Eq(d_wall, L * alpha_t + L_h * alpha_h),
         verdict="agrees",
@@ -330,25 +415,18 @@ def phase1_tumour_growth() -> Derivation:
         section="1.2.5",
         assumptions=("(1.24) integrated over the tumour's material; the profile (1.25) with l = α_t L.",),
         steps=(
-            Step(
-                _eq(sp.Derivative(_L_of(t), t), _STOP * sp.Integral(u_of(s), (s, 0, l))),
-                "∂t L = ∫ ∂t γ dS0 = H(1+n)(1+n) ∫ α γ u dS0 = H(1+n)(1+n) ∫_0^l u ds",
-                premise=True,
-            ),
-            Step(
-                _eq(
-                    sp.Integral(s**2 + 1 - front**2, (s, 0, front)),
-                    front * (1 - sp.Rational(2, 3) * front**2),
-                ),
-                "integrate (1.25) up to the front l = α_t L",
-                op="identity",
-            ),
+            *_intake_steps(),
+            Step(sp.Eq(l, front), "the front is the tumour's current length α_t L (1.26)", premise=True),
             Step(
                 sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
-                "so the grown length of the tumour grows at",
+                "the profile (1.25) integrated up to the front l = α_t L",
                 using=(
-                    (sp.Derivative(_L_of(t), t), _STOP * sp.Integral(s**2 + 1 - front**2, (s, 0, front))),
+                    (sp.Derivative(_L_of(t), t), _STOP * sp.Integral(u_of(x), (x, 0, l))),
+                    (u_of(x), sp.Piecewise((1, x > l), (x**2 + 1 - l**2, True))),
+                    (l, front),
                 ),
+                by=(4, "1.25", 5),
+                op="integrate",
             ),
         ),
         result=sp.Eq(sp.Derivative(_L_of(t), t), _GROWTH1),
@@ -384,23 +462,23 @@ def dimensionless_profile2() -> Derivation:
         assumptions=("(1.12) in the variables (1.23).",),
         steps=(
             Step(
-                _eq(_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, profile),
-                "x = a x*, l = a l*, u = u0 u*",
-                op="identity",
+                sp.Eq(_U_DIM, _PROFILE2_DIM),
+                "(1.12) in the dimensional variables: the nutrient U at the position x̂, the front l̂",
+                premise=True,
             ),
+            Step(sp.Eq(_X_DIM, a * x), "positions in units of the permeation length a (1.23)", premise=True),
+            Step(sp.Eq(_FRONT_DIM, a * l), "and so the front, l̂ = a l", premise=True),
+            Step(sp.Eq(_U_DIM, u0 * u), "the nutrient in units of u0 (1.23)", premise=True),
             Step(
                 sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
                 "the bath, the living rim [l − 1, l] and the necrotic core",
                 using=(
-                    (
-                        u,
-                        sp.Piecewise(
-                            (1, x > l),
-                            (_PHASE2.subs({x: a * x, l: a * l}, simultaneous=True) / u0, x >= l - 1),
-                            (0, True),
-                        ),
-                    ),
+                    (u, _U_DIM / u0),
+                    (_U_DIM, _PROFILE2_DIM),
+                    (_X_DIM, a * x),
+                    (_FRONT_DIM, a * l),
                 ),
+                by=(4, 1, 2, 3),
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((1, x > l), (profile, x >= l - 1), (0, True))),
@@ -437,15 +515,30 @@ def phase2_tumour_growth() -> Derivation:
         section="1.2.5",
         assumptions=("As (1.27), with the Phase 2 profile (1.28); the core ends at α_n L_n = l − 1.",),
         steps=(
+            *_intake_steps(),
             Step(
-                _eq(sp.Integral((s - core) ** 2, (s, core, core + 1)), sp.Rational(1, 3)),
-                "only the rim [α_n L_n, α_n L_n + 1] takes up nutrient",
-                op="identity",
+                sp.Eq(l, core + alpha_t * L_t),
+                "the front: the current lengths of the necrotic core and of the tumorous rim",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(l, core + 1),
+                "the rim has current length 1 (1.31)",
+                using=((L_t, 1 / alpha_t),),
+                by=(5, "1.31"),
             ),
             Step(
                 sp.Eq(total, _GROWTH2),
-                "so necrotic plus tumorous tissue grow at",
-                using=((total, _STOP * sp.Integral((s - core) ** 2, (s, core, core + 1))),),
+                "the profile (1.28) up to the front l = α_n L_n + 1: only the rim [α_n L_n, α_n L_n + 1] "
+                "takes up nutrient",
+                using=(
+                    (total, _STOP * sp.Integral(u_of(x), (x, 0, l))),
+                    (u_of(x), sp.Piecewise((1, x > l), ((x + 1 - l) ** 2, x >= l - 1), (0, True))),
+                    (l, core + 1),
+                ),
+                spot={n: (-1.25, -0.75)},  # around the stop n = −1, where H(1 + n) switches
+                by=(4, "1.28", 6),
+                op="integrate",
             ),
         ),
         result=sp.Eq(total, _GROWTH2),
@@ -503,15 +596,12 @@ def wall_constraint_phase2() -> Derivation:
         section="1.2.5",
         assumptions=("Three layers: necrotic L_n, tumorous L_t, healthy L_h; α_t L_t = 1 (1.31).",),
         steps=(
-            Step(
-                _eq(L_n * alpha_n + L_t * alpha_t + L_h * alpha_h, L_n * alpha_n + 1 + alpha_h * L_h),
-                "the tumorous rim has current length 1",
-                using=((L_t, 1 / alpha_t),),
-            ),
+            *_length_steps(1, (("n", alpha_n, L_n), ("t", alpha_t, L_t), ("h", alpha_h, L_h))),
             Step(
                 sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
-                "the three layers fill the space up to the wall",
+                "the tumorous rim has current length α_t L_t = 1 (1.31)",
                 using=((d_wall, L_n * alpha_n + L_t * alpha_t + L_h * alpha_h), (L_t, 1 / alpha_t)),
+                by=(5, "1.31"),
             ),
         ),
         result=sp.Eq(d_wall, L_n * alpha_n + 1 + alpha_h * L_h),
@@ -551,11 +641,32 @@ def rim_current_length() -> Derivation:
         section="1.2.5",
         assumptions=("Tissue is tumorous where it receives nutrient, necrotic where u = 0 (1.28).",),
         steps=(
-            Step(_eq(sp.Subs((x + 1 - l) ** 2, x, l - 1), 0), "(1.28) vanishes at x = l − 1", op="identity"),
+            Step(
+                sp.Eq(u, (x + 1 - l) ** 2),
+                "(1.28) on the living rim l − 1 <= x <= l",
+                using=((u, sp.Piecewise((1, x > l), ((x + 1 - l) ** 2, x >= l - 1), (0, True))),),
+                spot={x: (2.5, 3.0), l: (3.0, 3.5)},
+                by=("1.28",),
+            ),
+            Step(sp.Eq(u, 0), "no nutrient reaches the necrotic core: u = 0 at its boundary x", premise=True),
+            Step(
+                sp.Eq(x, l - 1),
+                "so the necrotic core ends at x = l − 1",
+                solves=sp.Eq((x + 1 - l) ** 2, 0),
+                using=((u, sp.S.Zero),),
+                by=(1, 2),
+            ),
+            Step(
+                sp.Eq(alpha_t * L_t, l - x),
+                "the tumorous tissue fills the rim from the core's boundary x to the front l: its current "
+                "length is α_t L_t",
+                premise=True,
+            ),
             Step(
                 sp.Eq(alpha_t * L_t, 1),
-                "the tumorous tissue fills the living rim [l − 1, l]: its current length α_t L_t is 1",
-                using=((alpha_t * L_t, l - (l - 1)),),
+                "so the tumorous rim spans one permeation length",
+                using=((alpha_t * L_t, l - x), (x, l - 1)),
+                by=(4, 3),
             ),
         ),
         result=sp.Eq(alpha_t * L_t, 1),
@@ -594,18 +705,35 @@ def layered_asymptote() -> Derivation:
             "(1.29)–(1.31); growth stops only where 1 + n = 0, so the stress tends to σ* (n → −1).",
         ),
         steps=(
-            Step(_eq(sp.Subs(_GROWTH2, n, -1), 0), "(1.29) stops growing at n = −1 only", op="identity"),
             Step(
-                _eq(d_wall - alpha_h * L_h, L_n * alpha_n + 1),
-                "(1.30) solved for the front l = α_n L_n + 1",
-                using=((d_wall, L_n * alpha_n + 1 + alpha_h * L_h),),
-                by=("1.30",),
+                sp.Eq(l, alpha_n * L_n + alpha_t * L_t),
+                "the front: the current lengths of the necrotic core and of the tumorous rim",
+                premise=True,
             ),
-            Step(sp.Eq(alpha_h, alpha_h_star), "at n = −1 the healthy stretch is α_h(σ*)", premise=True),
+            Step(
+                sp.Eq(l, alpha_n * L_n + 1),
+                "the rim has current length 1 (1.31)",
+                using=((L_t, 1 / alpha_t),),
+                by=(1, "1.31"),
+            ),
+            Step(
+                sp.Eq(l, d_wall - alpha_h * L_h),
+                "(1.30) solved for the front, at every time",
+                using=((l, alpha_n * L_n + 1), (d_wall, L_n * alpha_n + 1 + alpha_h * L_h)),
+                by=(2, "1.30"),
+            ),
+            Step(
+                sp.Eq(alpha_h, alpha_h_star),
+                "growth (1.29) stops only at n = −1: for large times the stress tends to σ* and the healthy "
+                "stretch to α_h(σ*)",
+                premise=True,
+            ),
             Step(
                 sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
-                "as t → ∞ the front l = d − α_h L_h tends to",
-                using=((sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h * L_h), (alpha_h, alpha_h_star)),
+                "so as t → ∞ the front l = d − α_h L_h tends to",
+                using=((l_of(t), d_wall - alpha_h * L_h), (alpha_h, alpha_h_star)),
+                by=(3, 4),
+                op="limit",
             ),
         ),
         result=sp.Eq(sp.Limit(l_of(t), t, sp.oo), d_wall - alpha_h_star * L_h),
