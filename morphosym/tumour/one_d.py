@@ -30,6 +30,7 @@ from ..symbols import (
     l0,
     l_dot,
     l_of,
+    lambda_,
     rho,
     s,
     s_of,
@@ -131,33 +132,60 @@ def local_growth_law() -> Derivation:
                 "the grown reference length is the integral of the growth stretch",
                 premise=True,
             ),
-            Step(_eq(sp.Derivative(position, S0), alpha * gamma_of(S0, t)), "λ = α γ (1.17)", premise=True),
             Step(
-                _eq(
-                    sp.Derivative(sp.Integral(gamma_of(_X, t), (_X, 0, S0)), t, S0),
-                    sp.Derivative(gamma_of(S0, t), t),
+                _eq(lambda_, sp.Derivative(position, S0)),
+                "the geometric stretch λ = ∂s/∂S0 of the current length",
+                premise=True,
+            ),
+            Step(
+                _eq(sp.Derivative(position, S0), alpha * gamma_of(S0, t)),
+                "λ = α γ (1.17)",
+                using=(
+                    (sp.Derivative(position, S0), lambda_),
+                    (lambda_, alpha * gamma),
+                    (gamma, gamma_of(S0, t)),
                 ),
-                "∂S0 of the left-hand side of (1.6) is the rate of γ",
-                op="identity",
+                by=(2, "1.17"),
             ),
             Step(
-                _eq(sp.Derivative(intake, S0), leibniz), "∂S0 of the right-hand side (Leibniz rule)", by=(2,)
+                _eq(sp.Derivative(S_of(S0, t), t, S0), sp.Derivative(gamma_of(S0, t), t)),
+                "∂S0 of the left-hand side of (1.6): ∂S/∂S0 = γ, so it is the rate of γ",
+                by=(1,),
+                op="differentiate",
             ),
             Step(
-                _eq(leibniz, kappa * alpha * gamma_of(S0, t) * u_of(position, t)),
-                "substitute ∂s/∂S0 = α γ",
-                using=((sp.Derivative(position, S0), alpha * gamma_of(S0, t)),),
-                by=(2,),
+                _eq(sp.Derivative(S_of(S0, t), t, S0), leibniz),
+                "∂S0 of the right-hand side of (1.6) (Leibniz rule)",
+                using=((sp.Derivative(S_of(S0, t), t), intake),),
+                by=("1.6",),
+                op="differentiate",
+            ),
+            Step(
+                _eq(sp.Derivative(gamma_of(S0, t), t), kappa * alpha * gamma_of(S0, t) * u_of(position, t)),
+                "the two sides of (1.6), differentiated in S0, are equal; ∂s/∂S0 = α γ",
+                using=(
+                    (sp.Derivative(gamma_of(S0, t), t), sp.Derivative(S_of(S0, t), t, S0)),
+                    (sp.Derivative(S_of(S0, t), t, S0), leibniz),
+                    (sp.Derivative(position, S0), alpha * gamma_of(S0, t)),
+                ),
+                by=(4, 5, 3),
+                op="combine",
+            ),
+            Step(
+                _eq(gamma_dot, sp.Derivative(gamma_of(S0, t), t)),
+                "γ̇ is the rate of the growth stretch at fixed S0",
+                premise=True,
             ),
             Step(
                 sp.Eq(gamma_dot, kappa * alpha * gamma * u),
-                "the two sides of (1.6), differentiated in S0, are equal: γ̇ = κ α γ u",
+                "so γ̇ = κ α γ u, with u at the current position s(S0, t)",
                 using=(
-                    (gamma_dot, leibniz),
-                    (sp.Derivative(position, S0), alpha * gamma_of(S0, t)),
+                    (gamma_dot, sp.Derivative(gamma_of(S0, t), t)),
+                    (sp.Derivative(gamma_of(S0, t), t), kappa * alpha * gamma_of(S0, t) * u_of(position, t)),
                     (gamma, gamma_of(S0, t)),
                     (u, u_of(position, t)),
                 ),
+                by=(7, 6),
             ),
         ),
         result=sp.Eq(gamma_dot, kappa * alpha * gamma * u),
@@ -199,6 +227,38 @@ def nutrient_diffusion() -> Derivation:
 _PERMEATION = sp.sqrt(2 * D * u0 / Q)
 _PHASE1 = u0 * (s**2 + a**2 - l**2) / a**2
 _STEADY = sp.Eq(D * sp.Derivative(u_of(s), (s, 2)), Q)
+_A1, _B1 = sp.symbols("A B", real=True)  # the constants of the general quasi-static profile
+_GENERAL1 = Q * s**2 / (2 * D) + _A1 + _B1 * s
+_CENTRE1 = u0 - Q * l**2 / (2 * D)  # the constant A of the Phase 1 profile: its value at the centre
+
+
+def _phase1_constants() -> tuple[Step, ...]:
+    """Steps 1-6 of (1.9) and (1.9a): quasi-static (1.8), its general solution, and the constants
+    fixed by no flux through the centre and the bath at the front."""
+    return (
+        Step(_STEADY, "quasi-static (1.8): u_t negligible on the growth timescale", premise=True),
+        Step(_eq(u_of(s), _GENERAL1), "the general solution", ode=(_STEADY, {}), by=(1,)),
+        Step(
+            _eq(sp.Subs(sp.Derivative(u_of(s), s), s, 0), 0),
+            "no flux of nutrient through the centre: u'(0) = 0",
+            premise=True,
+        ),
+        Step(_eq(sp.Subs(u_of(s), s, l), u0), "the bath at the front: u(l) = u0", premise=True),
+        Step(
+            _eq(_B1, sp.S.Zero),
+            "u'(0) = 0 removes the odd term",
+            solves=sp.Eq(sp.Subs(sp.Derivative(_GENERAL1, s), s, 0), 0),
+            using=((u_of(s), _GENERAL1),),
+            by=(2, 3),
+        ),
+        Step(
+            _eq(_A1, _CENTRE1),
+            "u(l) = u0 fixes the constant",
+            solves=sp.Eq(sp.Subs(_GENERAL1.subs(_B1, sp.S.Zero), s, l), u0),
+            using=((u_of(s), _GENERAL1), (_B1, sp.S.Zero)),
+            by=(2, 4, 5),
+        ),
+    )
 
 
 def _run_phase1_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -227,24 +287,29 @@ def phase1_nutrient_profile() -> Derivation:
             "The permeation length is a = √(2 D u0/Q).",
         ),
         steps=(
-            Step(_STEADY, "quasi-static (1.8): u_t negligible on the growth timescale", premise=True),
+            *_phase1_constants(),
             Step(
                 _eq(u_of(s), general),
-                "the even solution (u'(0) = 0) with u(l) = u0",
-                ode=(_STEADY, {u_of(l): u0}),
-                by=(1,),
+                "the even solution with u(l) = u0",
+                using=((u_of(s), _GENERAL1), (_B1, sp.S.Zero), (_A1, _CENTRE1)),
+                by=(2, 5, 6),
             ),
             Step(
-                _eq(sp.Subs(sp.Derivative(general, s), s, 0), 0),
-                "zero flux through the centre",
-                op="identity",
+                _eq(u_of(s), _PHASE1),
+                "write Q/(2D) = u0/a² with the permeation length a (1.9a)",
+                using=((u_of(s), general), (a, _PERMEATION)),
+                by=(7, "1.9a"),
             ),
-            Step(_eq(a, _PERMEATION), "definition of the permeation length", premise=True),
-            Step(_eq(general, _PHASE1), "write Q/(2D) = u0/a²", using=((a, _PERMEATION),), by=(4,)),
+            Step(
+                _eq(u, sp.Piecewise((u0, s > l), (u_of(s), True))),
+                "outside the front the nutrient is the bath's, u0; inside it is the profile u(s)",
+                premise=True,
+            ),
             Step(
                 sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
                 "the bath outside the front, the profile inside",
-                using=((u, sp.Piecewise((u0, s > l), (general, True))), (a, _PERMEATION)),
+                using=((u, sp.Piecewise((u0, s > l), (u_of(s), True))), (u_of(s), _PHASE1)),
+                by=(9, 8),
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, s > l), (_PHASE1, True))),
@@ -281,17 +346,24 @@ def _run_permeation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.9a")
 def permeation_length() -> Derivation:
     """Permeation length a = √(2 D u0/Q): the longest tumour the nutrient still reaches (1.9a)."""
-    centre = u0 - Q * l**2 / (2 * D)
     return Derivation(
         title="1D tumour: the permeation length of the nutrient",
         section="1.2.3",
         assumptions=("The Phase 1 profile (1.9) before a is named: u = u0 + Q (s² − l²)/(2D).",),
         steps=(
-            Step(_eq(u_of(0), centre), "the profile at the centre", premise=True),
+            *_phase1_constants(),
+            Step(
+                _eq(sp.Subs(u_of(s), (s, l), (0, a)), 0),
+                "the permeation length a is the front position l at which the nutrient just vanishes at "
+                "the centre, u(0) = 0",
+                premise=True,
+            ),
             Step(
                 _eq(a, _PERMEATION),
-                "the permeation length a is the front position at which u(0) vanishes",
-                solves=sp.Eq(centre.subs(l, a), 0),
+                "u(0) = u0 − Q a²/(2D) = 0 for the front at l = a",
+                solves=sp.Eq(sp.Subs(u_of(s), (s, l), (0, a)), 0),
+                using=((u_of(s), _GENERAL1), (_B1, sp.S.Zero), (_A1, _CENTRE1)),
+                by=(7, 2, 5, 6),
             ),
         ),
         result=sp.Eq(a, _PERMEATION),
@@ -311,6 +383,8 @@ def permeation_length() -> Derivation:
 
 
 _VELOCITY1 = kappa * u0 / a**2 * (S**3 / 3 + (a**2 - l**2) * S)
+_INTAKE = kappa * sp.Integral(u_of(x, t), (x, 0, s_of(S0, t)))  # the right-hand side of (1.6)
+_INTAKE_S = _INTAKE.subs(s_of(S0, t), S)
 
 
 def _run_velocity1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -336,14 +410,31 @@ def phase1_material_velocity() -> Derivation:
         steps=(
             Step(_eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True),
             Step(
+                _eq(sp.Derivative(S_of(S0, t), t), _INTAKE_S),
+                "(1.6) with s = S: the rate is κ times the intake over [0, S]",
+                using=((sp.Derivative(S_of(S0, t), t), _INTAKE), (s_of(S0, t), S)),
+                by=("1.6", 1),
+            ),
+            Step(
+                _eq(sp.Subs(u, s, x), _PHASE1.subs(s, x)),
+                "inside the tumour (x ≤ l) the profile (1.9) at the point x",
+                spot={x: (0.05, 0.95), l: (1.0, 3.0)},
+                by=("1.9",),
+            ),
+            Step(
                 _eq(kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S)), _VELOCITY1),
                 "integrate the profile (1.9) over [0, S]",
                 op="identity",
             ),
             Step(
                 sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
-                "(1.6) with s = S: the rate is κ times the intake over [0, S]",
-                using=((sp.Derivative(S_of(S0, t), t), kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S))),),
+                "substitute the profile into the intake and integrate",
+                using=(
+                    (sp.Derivative(S_of(S0, t), t), _INTAKE_S),
+                    (u_of(x, t), _PHASE1.subs(s, x)),
+                    (kappa * sp.Integral(_PHASE1.subs(s, x), (x, 0, S)), _VELOCITY1),
+                ),
+                by=(2, 3, 4),
             ),
         ),
         result=sp.Eq(sp.Derivative(S_of(S0, t), t), _VELOCITY1),
@@ -367,6 +458,15 @@ def phase1_material_velocity() -> Derivation:
 
 
 _FRONT1 = kappa * u0 * l * (1 - 2 * l**2 / (3 * a**2))
+#: the front as a material point: the tip S = l, moving with its material
+_AT_THE_FRONT = (
+    Step(_eq(S, l), "the front is the material point at the tip, S = l", premise=True),
+    Step(
+        _eq(l_dot, sp.Derivative(S_of(S0, t), t)),
+        "the front moves with the material at the tip: l̇ = ∂t S there",
+        premise=True,
+    ),
+)
 
 
 def _run_front1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -383,11 +483,16 @@ def phase1_front_law() -> Derivation:
         section="1.2.3",
         assumptions=("(1.10) at the front, S = l.",),
         steps=(
-            Step(_eq(sp.Subs(_VELOCITY1, S, l), _FRONT1), "specialise (1.10) to S = l", op="identity"),
+            *_AT_THE_FRONT,
             Step(
-                sp.Eq(l_dot, _FRONT1),
-                "the front moves with the material at S = l",
-                using=((l_dot, sp.Subs(_VELOCITY1, S, l)),),
+                _eq(l_dot, _FRONT1),
+                "the front moves with the material at S = l: specialise (1.10) to S = l",
+                using=(
+                    (l_dot, sp.Derivative(S_of(S0, t), t)),
+                    (sp.Derivative(S_of(S0, t), t), _VELOCITY1),
+                    (S, l),
+                ),
+                by=(2, "1.10", 1),
             ),
         ),
         result=sp.Eq(l_dot, _FRONT1),
@@ -406,6 +511,10 @@ def phase1_front_law() -> Derivation:
 
 
 _GROWTH = sp.exp(kappa * u0 * t)
+#: the definition of the front's rate
+_FRONT_RATE = Step(
+    _eq(l_dot, sp.Derivative(l_of(t), t)), "l̇ is the rate of the front position l(t)", premise=True
+)
 _SOLUTION1 = l0 * _GROWTH / sp.sqrt(1 + 2 * l0**2 * (_GROWTH**2 - 1) / (3 * a**2))
 _T_CR = sp.log((3 * a**2 - 2 * l0**2) / l0**2) / (2 * kappa * u0)
 
@@ -457,23 +566,52 @@ def phase1_front_solution() -> Derivation:
     w = sp.Function("w", positive=True)
     bernoulli = sp.Eq(sp.Derivative(w(t), t), -2 * kappa * u0 * w(t) + 4 * kappa * u0 / (3 * a**2))
     w_solution = 2 / (3 * a**2) + (1 / l0**2 - 2 / (3 * a**2)) * sp.exp(-2 * kappa * u0 * t)
-    ode = sp.Eq(sp.Derivative(l_of(t), t), _FRONT1.subs(l, l_of(t)))
+    rate = sp.Derivative(l_of(t), t)
     return Derivation(
         title="1D tumour, Phase 1: the front in closed form",
         section="1.2.3",
         assumptions=("(1.11) from l(0) = l0 < a, until the front reaches a.",),
         steps=(
+            _FRONT_RATE,
             Step(
-                _eq(sp.Derivative(l_of(t) ** -2, t).doit(), -2 * _FRONT1.subs(l, l_of(t)) / l_of(t) ** 3),
+                _eq(rate, _FRONT1.subs(l, l_of(t))),
+                "(1.11) as an ODE for l(t)",
+                using=((rate, l_dot), (l_dot, _FRONT1.subs(l, l_of(t)))),
+                by=(1, "1.11"),
+            ),
+            Step(
+                _eq(w(t), l_of(t) ** -2),
                 "(1.11) is a Bernoulli equation: w = l⁻² turns it linear",
-                using=((sp.Derivative(l_of(t), t), _FRONT1.subs(l, l_of(t))),),
+                premise=True,
+            ),
+            Step(
+                _eq(sp.Derivative(w(t), t), sp.Derivative(l_of(t) ** -2, t).doit()),
+                "the rate of w (chain rule)",
+                by=(3,),
+                op="differentiate",
+            ),
+            Step(
+                bernoulli,
+                "substitute (1.11): the linear equation ẇ = −2κu0 w + 4κu0/(3a²)",
+                using=(
+                    (sp.Derivative(w(t), t), sp.Derivative(l_of(t) ** -2, t).doit()),
+                    (rate, _FRONT1.subs(l, l_of(t))),
+                    (w(t), l_of(t) ** -2),
+                ),
+                by=(3, 2, 4),
             ),
             Step(
                 _eq(w(t), w_solution),
-                "the linear equation ẇ = −2κu0 w + 4κu0/(3a²) from w(0) = l0⁻²",
+                "its solution from w(0) = l(0)⁻² = l0⁻²",
                 ode=(bernoulli, {w(0): 1 / l0**2}),
+                by=(5,),
             ),
-            Step(_eq(l_of(t), _SOLUTION1), "l = w^(−1/2), solving (1.11)", ode=(ode, {l_of(0): l0}), by=(1,)),
+            Step(
+                _eq(l_of(t), _SOLUTION1),
+                "back to l = w^(−1/2)",
+                using=((l_of(t), 1 / sp.sqrt(w(t))), (w(t), w_solution)),
+                by=(3, 6),
+            ),
         ),
         result=sp.Eq(l, _SOLUTION1),
         printed=None,
@@ -514,21 +652,28 @@ def phase1_exponential_growth() -> Derivation:
         section="1.2.3",
         assumptions=("The closed form (1.11a); the claim below (1.11) that Phase 1 grows exponentially.",),
         steps=(
+            _FRONT_RATE,
             Step(
-                _eq(sp.Limit(_FRONT1 / l, l, 0), kappa * u0),
-                "the specific rate l̇/l of (1.11) tends to κ u0 as l/a → 0",
-                op="identity",
+                _eq(l**2 / a**2, 0),
+                "far below the permeation length, l ≪ a: the term in l²/a² of (1.11) is negligible",
+                premise=True,
             ),
             Step(
-                _eq(sp.Subs(_FRONT1 / l, l, a), kappa * u0 / 3),
-                "but at l = a it has fallen to κ u0/3",
-                op="identity",
+                _eq(sp.Derivative(l_of(t), t), kappa * u0 * l_of(t)),
+                "so (1.11) reads l̇ = κ u0 l: the specific rate l̇/l is the constant κ u0",
+                using=(
+                    (sp.Derivative(l_of(t), t), l_dot),
+                    (l_dot, _FRONT1),
+                    (l**2 / a**2, sp.S.Zero),
+                    (l, l_of(t)),
+                ),
+                by=(1, "1.11", 2),
             ),
             Step(
-                sp.Eq(l, l0 * _GROWTH),
-                "far below the permeation length (a → ∞ at fixed l0, t) the front (1.11a) is exponential",
-                using=((l, sp.Limit(_SOLUTION1, a, sp.oo)),),
-                by=(2,),
+                _eq(l_of(t), l0 * _GROWTH),
+                "integrate from l(0) = l0: exponential growth",
+                ode=(sp.Eq(sp.Derivative(l_of(t), t), kappa * u0 * l_of(t)), {l_of(0): l0}),
+                by=(3,),
             ),
         ),
         result=sp.Eq(l, l0 * _GROWTH),
@@ -567,6 +712,8 @@ def phase2_nutrient_profile() -> Derivation:
     """Phase 2 nutrient profile u = u0 (x − (l − a))²/a² on [l − a, l], 0 in the necrotic core (1.12)."""
     quadratic = Q * (x - rho) ** 2 / (2 * D)
     steady = sp.Eq(D * sp.Derivative(u_of(x), (x, 2)), Q)
+    general = _GENERAL1.subs(s, x)
+    slope, level = -Q * rho / D, Q * rho**2 / (2 * D)  # the constants B and A
     return Derivation(
         title="1D tumour, Phase 2: the nutrient profile with a necrotic core",
         section="1.2.3",
@@ -578,35 +725,72 @@ def phase2_nutrient_profile() -> Derivation:
         ),
         steps=(
             Step(steady, "quasi-static (1.8) in the living rim", premise=True),
+            Step(_eq(u_of(x), general), "the general solution", ode=(steady, {}), by=(1,)),
             Step(
-                _eq(u_of(x), quadratic),
-                "u(ρ) = 0 with zero flux there",
-                ode=(steady, {u_of(rho): 0}),
-                by=(1,),
+                _eq(sp.Subs(sp.Derivative(u_of(x), x), x, rho), 0),
+                "zero flux at the necrotic boundary: the flux −D u' is continuous and vanishes in the core",
+                premise=True,
             ),
             Step(
-                _eq(sp.Subs(sp.Derivative(quadratic, x), x, rho), 0),
-                "zero flux at the necrotic boundary",
-                op="identity",
+                _eq(sp.Subs(u_of(x), x, rho), 0),
+                "the nutrient is exhausted at the necrotic boundary",
+                premise=True,
+            ),
+            Step(_eq(sp.Subs(u_of(x), x, l), u0), "the bath at the front: u(l) = u0", premise=True),
+            Step(
+                _eq(_B1, slope),
+                "u'(ρ) = 0",
+                solves=sp.Eq(sp.Subs(sp.Derivative(general, x), x, rho), 0),
+                using=((u_of(x), general),),
+                by=(2, 3),
+            ),
+            Step(
+                _eq(_A1, level),
+                "u(ρ) = 0",
+                solves=sp.Eq(sp.Subs(general.subs(_B1, slope), x, rho), 0),
+                using=((u_of(x), general), (_B1, slope)),
+                by=(2, 4, 6),
+            ),
+            Step(
+                _eq(u_of(x), quadratic),
+                "the profile vanishes with its slope at ρ",
+                using=((u_of(x), general), (_B1, slope), (_A1, level)),
+                by=(2, 6, 7),
             ),
             Step(
                 _eq(rho, l - _PERMEATION),
                 "u(l) = u0 places the boundary one permeation length behind the front",
-                solves=sp.Eq(quadratic.subs(x, l), u0),
+                solves=sp.Eq(sp.Subs(quadratic, x, l), u0),
+                using=((u_of(x), quadratic),),
+                by=(8, 5),
             ),
             Step(
-                _eq(quadratic.subs(rho, l - a), _PHASE2),
+                _eq(rho, l - a),
+                "that is ρ = l − a with the permeation length a (1.9a)",
+                using=((rho, l - _PERMEATION), (a, _PERMEATION)),
+                by=(9, "1.9a"),
+            ),
+            Step(
+                _eq(u_of(x), _PHASE2),
                 "with ρ = l − a and Q/(2D) = u0/a²",
-                using=((a, _PERMEATION),),
-                by=("1.9a",),
+                using=((u_of(x), quadratic), (rho, l - a), (a, _PERMEATION)),
+                by=(8, 10, "1.9a"),
+            ),
+            Step(
+                _eq(u, sp.Piecewise((u0, x > l), (u_of(x), x >= rho), (0, True))),
+                "the bath beyond the front, the profile u(x) in the living rim, no nutrient in the necrotic "
+                "core x < ρ",
+                premise=True,
             ),
             Step(
                 sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
                 "the bath, the living rim and the necrotic core",
                 using=(
-                    (u, sp.Piecewise((u0, x > l), (quadratic.subs(rho, l - a), x >= l - a), (0, True))),
-                    (a, _PERMEATION),
+                    (u, sp.Piecewise((u0, x > l), (u_of(x), x >= rho), (0, True))),
+                    (rho, l - a),
+                    (u_of(x), _PHASE2),
                 ),
+                by=(12, 10, 11),
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),
@@ -642,21 +826,32 @@ def _run_profiles_meet(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
 def profiles_meet() -> Derivation:
     """At l = a the Phase 1 and Phase 2 profiles coincide, u = u0 s²/a² (1.12a)."""
     meeting = u0 * s**2 / a**2
+    profile = sp.Piecewise((u0, s > a), (meeting, True))
     return Derivation(
         title="1D tumour: the two profiles coincide at l = a",
         section="1.2.3",
         assumptions=("(1.9) and (1.12) at the crossover l = a.",),
         steps=(
-            Step(_eq(sp.Subs(_PHASE1, l, a), meeting), "(1.9) at l = a", op="identity"),
+            Step(_eq(l, a), "the crossover: the front at the permeation length", premise=True),
+            Step(_eq(x, s), "(1.12) writes the position s of (1.9) as x", premise=True),
             Step(
-                _eq(sp.Subs(_PHASE2, (l, x), (a, s)), meeting),
-                "(1.12) at l = a: the core has zero width",
-                op="identity",
+                _eq(u, profile),
+                "(1.9) at l = a",
+                using=((u, sp.Piecewise((u0, s > l), (_PHASE1, True))), (l, a)),
+                by=("1.9", 1),
             ),
             Step(
-                sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
+                _eq(u, profile),
+                "(1.12) at l = a: the core [0, l − a) has zero width",
+                using=((u, sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))), (l, a), (x, s)),
+                by=("1.12", 1, 2),
+            ),
+            Step(
+                sp.Eq(u, profile),
                 "so both phases give the same profile at l = a",
-                using=((u, sp.Piecewise((u0, s > a), (sp.Subs(_PHASE1, l, a), True))),),
+                using=((u, profile),),
+                by=(3, 4),
+                op="combine",
             ),
         ),
         result=sp.Eq(u, sp.Piecewise((u0, s > a), (meeting, True))),
@@ -685,20 +880,39 @@ def _run_front2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.13")
 def phase2_front_law() -> Derivation:
     """Phase 2 front law ∂t l = κ u0 a/3, independent of l (1.13)."""
+    front = _INTAKE.subs(s_of(S0, t), l)
+    rim = kappa * sp.Integral(_PHASE2, (x, l - a, l))
     return Derivation(
         title="1D tumour, Phase 2: the front law",
         section="1.2.3",
         assumptions=("(1.6) at the front with the Phase 2 profile (1.12).",),
         steps=(
+            Step(_eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True),
+            *_AT_THE_FRONT,
             Step(
-                _eq(kappa * sp.Integral(_PHASE2, (x, l - a, l)), kappa * u0 * a / 3),
-                "only the living rim [l − a, l] takes up nutrient",
-                op="identity",
+                _eq(l_dot, front),
+                "(1.6) at the front: l̇ is κ times the intake over [0, l]",
+                using=(
+                    (l_dot, sp.Derivative(S_of(S0, t), t)),
+                    (sp.Derivative(S_of(S0, t), t), _INTAKE),
+                    (s_of(S0, t), S),
+                    (S, l),
+                ),
+                by=(3, "1.6", 1, 2),
             ),
+            Step(
+                _eq(front, rim),
+                "substitute (1.12): only the living rim [l − a, l] takes up nutrient",
+                using=((u_of(x, t), sp.Piecewise((u0, x > l), (_PHASE2, x >= l - a), (0, True))),),
+                spot={l: (2.0, 5.0), a: (0.2, 1.5)},
+                by=("1.12",),
+            ),
+            Step(_eq(rim, kappa * u0 * a / 3), "the intake of the rim", op="identity"),
             Step(
                 sp.Eq(l_dot, kappa * u0 * a / 3),
                 "the front moves at κ times the intake of the rim",
-                using=((l_dot, kappa * sp.Integral(_PHASE2, (x, l - a, l))),),
+                using=((l_dot, front), (front, rim), (rim, kappa * u0 * a / 3)),
+                by=(4, 6, 5),
             ),
         ),
         result=sp.Eq(l_dot, kappa * u0 * a / 3),
@@ -730,15 +944,39 @@ def _run_solution2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.14")
 def phase2_front_solution() -> Derivation:
     """Phase 2 front l(t) = a + κ u0 a (t − t_cr)/3: linear growth (1.14)."""
+    rate, speed = sp.Derivative(l_of(t), t), kappa * u0 * a / 3
+    constant = sp.Symbol("C", real=True)
+    general = speed * t + constant
     return Derivation(
         title="1D tumour, Phase 2: linear growth of the front",
         section="1.2.3",
         assumptions=("(1.13) from l(t_cr) = a.",),
         steps=(
+            _FRONT_RATE,
+            Step(
+                _eq(rate, speed),
+                "(1.13) as an ODE for l(t)",
+                using=((rate, l_dot), (l_dot, speed)),
+                by=(1, "1.13"),
+            ),
+            Step(_eq(l_of(t), general), "integrate: linear growth", ode=(sp.Eq(rate, speed), {}), by=(2,)),
+            Step(
+                _eq(sp.Subs(l_of(t), t, t_cr), a),
+                "Phase 2 starts at the crossover t_cr, when the front is at the permeation length",
+                premise=True,
+            ),
+            Step(
+                _eq(constant, a - speed * t_cr),
+                "l(t_cr) = a",
+                solves=sp.Eq(sp.Subs(general, t, t_cr), a),
+                using=((l_of(t), general),),
+                by=(3, 4),
+            ),
             Step(
                 _eq(l_of(t), _SOLUTION2),
-                "integrate (1.13) from the crossover",
-                ode=(sp.Eq(sp.Derivative(l_of(t), t), kappa * u0 * a / 3), {l_of(t_cr): a}),
+                "the front from the crossover",
+                using=((l_of(t), general), (constant, a - speed * t_cr)),
+                by=(3, 5),
             ),
         ),
         result=sp.Eq(l, _SOLUTION2),
@@ -774,14 +1012,17 @@ def crossover() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.Subs(_T_CR, l0, a), 0),
-                "the formula below gives 0 for a tumour starting at l0 = a",
-                op="identity",
+                _eq(sp.Subs(l_of(t), t, t_cr), a),
+                "t_cr is the time at which the Phase 1 front reaches the permeation length",
+                premise=True,
             ),
             Step(
                 _eq(t_cr, _T_CR),
                 "solve l(t_cr) = a with (1.11a)",
-                solves=sp.Eq(_SOLUTION1.subs(t, t_cr), a),
+                solves=sp.Eq(sp.Subs(_SOLUTION1, t, t_cr), a),
+                using=((l_of(t), _SOLUTION1),),
+                spot={l0: (0.05, 0.95), a: (1.0, 1.0)},
+                by=(1, "1.11a"),
             ),
         ),
         result=sp.Eq(t_cr, _T_CR),
@@ -824,25 +1065,34 @@ def front_both_phases() -> Derivation:
         assumptions=("l(0) = l0 < a; Phase 1 (1.11a) until t_cr (1.14a), Phase 2 (1.14) after.",),
         steps=(
             Step(
-                _eq(_SOLUTION1.subs(t, _T_CR), a),
-                "the Phase 1 branch reaches a at t_cr",
-                spot={l0: (0.05, 0.95), a: (1.0, 1.0)},
-                op="identity",
+                _eq(l, sp.Piecewise((_L1, t <= t_cr), (_L2, True))),
+                "the front is l₁, that of Phase 1, until the crossover t_cr, and l₂, that of Phase 2, after",
+                premise=True,
             ),
+            Step(_eq(_L1, l), "l₁: the front l of Phase 1, from l(0) = l0 (1.11a)", premise=True),
             Step(
-                _eq(sp.Subs(_SOLUTION2.subs(t_cr, _T_CR), t, _T_CR), a),
-                "the Phase 2 branch starts from a at t_cr",
-                op="identity",
+                _eq(_L1, _SOLUTION1),
+                "Phase 1 (1.11a)",
+                using=((_L1, l), (l, _SOLUTION1)),
+                by=(2, "1.11a"),
+            ),
+            Step(_eq(_L2, l), "l₂: the front l of Phase 2, from l(t_cr) = a (1.14)", premise=True),
+            Step(
+                _eq(_L2, _SOLUTION2),
+                "Phase 2 (1.14)",
+                using=((_L2, l), (l, _SOLUTION2)),
+                by=(4, "1.14"),
             ),
             Step(
                 sp.Eq(l, _FRONT_BOTH),
-                "the front is l₁ of Phase 1 (1.11a) until t_cr (1.14a), then l₂ of Phase 2 (1.14)",
+                "the two branches, with the crossover time t_cr of (1.14a)",
                 using=(
                     (l, sp.Piecewise((_L1, t <= t_cr), (_L2, True))),
                     (_L1, _SOLUTION1),
                     (_L2, _SOLUTION2),
                     (t_cr, _T_CR),
                 ),
+                by=(1, 3, 5, "1.14a"),
             ),
         ),
         result=sp.Eq(l, _FRONT_BOTH),
@@ -875,25 +1125,24 @@ def _run_speed_at_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
 @chapter.register("1.14c")
 def speed_at_crossover() -> Derivation:
     """At l = a the front speed is continuous, κ u0 a/3; its acceleration jumps to 0 (1.14c)."""
-    acceleration1 = sp.diff(_FRONT1, l) * _FRONT1
     return Derivation(
         title="1D tumour: what happens at l = a",
         section="1.2.3",
         assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),
         steps=(
+            Step(_eq(l, a), "the crossover: the front at the permeation length", premise=True),
             Step(
-                _eq(sp.Subs(_FRONT1, l, a), kappa * u0 * a / 3), "the Phase 1 speed at l = a", op="identity"
+                _eq(l_dot, kappa * u0 * a / 3),
+                "the Phase 1 speed (1.11) at l = a",
+                using=((l_dot, _FRONT1), (l, a)),
+                by=("1.11", 1),
             ),
-            Step(
-                _eq(sp.Subs(acceleration1, l, a), -((kappa * u0) ** 2) * a / 3),
-                "Phase 1 acceleration l̈ = f'(l) f(l) at l = a",
-                op="identity",
-            ),
-            Step(_eq(sp.Derivative(kappa * u0 * a / 3, l), 0), "Phase 2 acceleration: zero", op="identity"),
             Step(
                 sp.Eq(l_dot, kappa * u0 * a / 3),
-                "so the speed is continuous at l = a: κ u0 a/3 from both sides",
-                using=((l_dot, sp.Subs(_FRONT1, l, a)),),
+                "the Phase 2 speed (1.13) is the same: continuous at l = a, κ u0 a/3 from both sides",
+                using=((l_dot, kappa * u0 * a / 3),),
+                by=(2, "1.13"),
+                op="combine",
             ),
         ),
         result=sp.Eq(l_dot, kappa * u0 * a / 3),

@@ -29,7 +29,6 @@ from ..symbols import (
     k,
     r,
     rho,
-    s_of,
     t,
     u,
     u_of,
@@ -46,18 +45,33 @@ P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >
 
 _B_CR = sp.sqrt(6 * D * U_b / Q)
 _RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
-#: the rim width a = b − ρ of a sphere with a core, and its slope da/db
+#: the rim width a = b − ρ of a sphere with a core
 _RIM = _symbol("a_rim", "a", "a", positive=True)
-_RIM_SLOPE = _symbol("da_db", r"\frac{\mathrm{d}a}{\mathrm{d}b}", "da/db", real=True)
 _A_SPH, _B_SPH = sp.symbols("A B", real=True)
 _GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
 _STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
 _SMALL = U_b - Q * (b**2 - r**2) / (6 * D)
+_A_SMALL = U_b - Q * b**2 / (6 * D)  # the constant A of the regular profile
+#: the bath at the surface, u(b) = U_b
+_BATH = Step(_eq(sp.Subs(u_of(r), r, b), U_b), "the bath at the surface: u(b) = U_b", premise=True)
 _NECROTIC = Q * (r - rho) ** 2 * (r + 2 * rho) / (6 * D * r)
+#: the bath at the surface around a core: the cubic for the core radius ρ (steps 1-2 of 1.16d, 1.16e)
+_CUBIC = (
+    _BATH,
+    Step(
+        _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
+        "(1.16c) at the surface: (b − ρ)² (b + 2ρ) = (6 D U_b/Q) b = b_cr² b (1.16b)",
+        using=((b_cr, _B_CR), (U_b, sp.Subs(u_of(r), r, b)), (u_of(r), _NECROTIC)),
+        by=(1, "1.16c", "1.16b"),
+    ),
+)
 _beta = sp.Symbol("beta", positive=True)  # (b_cr/b)², in (0, 1) when a core exists
 _xi = sp.Symbol("xi", positive=True)  # ρ/b
 _ROOT = sp.Rational(1, 2) + sp.cos((sp.pi + sp.acos(1 - 2 * _beta)) / 3)
 _RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
+#: the rates of regimes (i) (no core) and (iii) (a necrotic core) of Fig 1.3
+_RATE_I = _symbol("bdot_i", r"\dot{b}_{\mathrm{i}}", "ḃ_i", real=True)
+_RATE_III = _symbol("bdot_iii", r"\dot{b}_{\mathrm{iii}}", "ḃ_iii", real=True)
 _RATE_SMALL = k * U_b * b * (1 - 2 * b**2 / (3 * _B_CR**2))
 _RATE_CORE = k * Q / (18 * D) * (b**3 - 9 * b * rho**2 + 8 * rho**3 + 6 * rho**3 * sp.log(b / rho))
 _RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), True))
@@ -203,14 +217,7 @@ def sphere_growth_kinematics() -> Derivation:
             "r(R0, t) is the current radius of the material at initial radius R0; b(t) the tumour's radius.",
             "Growth is exponential at a rate proportional to the local nutrient concentration.",
         ),
-        steps=(
-            Step(
-                sp.Eq(sp.Derivative(s_of(R0, t), R0), gamma_of(R0, t)),
-                "∂r/∂R0 = γ: radial growth",
-                premise=True,
-            ),
-            Step(law, "exponential growth proportional to the nutrient", premise=True),
-        ),
+        steps=(Step(law, "exponential growth proportional to the nutrient", premise=True),),
         result=law,
         printed=law,
         verdict="definition",
@@ -260,16 +267,31 @@ def sphere_profile_small() -> Derivation:
         steps=(
             Step(_STEADY_SPH, "quasi-static (1.16)", premise=True),
             Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {}), by=(1,)),
-            Step(_eq(_B_SPH, 0), "u(0) finite removes the B/r term", premise=True),
             Step(
-                _eq(_A_SPH, U_b - Q * b**2 / (6 * D)),
+                _eq(sp.Limit(r * u_of(r), r, 0), 0),
+                "u(0) finite (0 <= u(0) < ∞): r u(r) vanishes at the centre",
+                premise=True,
+            ),
+            Step(
+                _eq(_B_SPH, sp.S.Zero),
+                "u(0) finite removes the B/r term",
+                solves=sp.Eq(sp.Limit(r * _GENERAL_SPH, r, 0), 0),
+                using=((u_of(r), _GENERAL_SPH),),
+                by=(2, 3),
+            ),
+            _BATH,
+            Step(
+                _eq(_A_SPH, _A_SMALL),
                 "u(b) = U_b",
-                solves=sp.Eq(_GENERAL_SPH.subs({_B_SPH: 0, r: b}), U_b),
+                solves=sp.Eq(sp.Subs(_GENERAL_SPH.subs(_B_SPH, 0), r, b), U_b),
+                using=((u_of(r), _GENERAL_SPH), (_B_SPH, sp.S.Zero)),
+                by=(2, 5, 4),
             ),
             Step(
                 sp.Eq(u, _SMALL),
                 "the regular profile: the general solution with these constants",
-                using=((u, _GENERAL_SPH), (_B_SPH, 0), (_A_SPH, U_b - Q * b**2 / (6 * D))),
+                using=((u, u_of(r)), (u_of(r), _GENERAL_SPH), (_B_SPH, sp.S.Zero), (_A_SPH, _A_SMALL)),
+                by=(2, 4, 6),
             ),
         ),
         result=sp.Eq(u, _SMALL),
@@ -302,22 +324,22 @@ def _run_critical(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.16b")
 def critical_radius() -> Derivation:
     """Critical radius b_cr = √(6 D U_b/Q) at which u(0) = 0, regime (ii) of Fig 1.3 (1.16b)."""
-    centre = _SMALL.subs(r, 0)
     return Derivation(
         title="Spherical tumour: the critical radius b_cr",
         section="1.2.3",
         assumptions=("The regular profile (1.16a); 'for some b_cr the diffusion will satisfy u(0) = 0'.",),
         steps=(
-            Step(_eq(sp.Subs(_SMALL, r, 0), centre), "(1.16a) at the centre", op="identity"),
             Step(
-                _eq(sp.Subs(_SMALL, b, _B_CR), Q * r**2 / (6 * D)),
-                "the radius below makes the profile u = Q r²/(6D), zero at the centre",
-                op="identity",
+                _eq(sp.Subs(u_of(r), (r, b), (0, b_cr)), 0),
+                "b_cr is the radius b at which the nutrient just vanishes at the centre, u(0) = 0",
+                premise=True,
             ),
             Step(
                 _eq(b_cr, _B_CR),
-                "b_cr is the radius at which u(0) = 0",
-                solves=sp.Eq(centre.subs(b, b_cr), 0),
+                "(1.16a) at the centre, U_b − Q b_cr²/(6D) = 0",
+                solves=sp.Eq(sp.Subs(_SMALL, (r, b), (0, b_cr)), 0),
+                using=((u_of(r), _SMALL),),
+                by=(1, "1.16a"),
             ),
         ),
         result=sp.Eq(b_cr, _B_CR),
@@ -353,6 +375,7 @@ _CORE_SPACE = {**_SPHERE_SPACE, "b_over_bcr": (1.05, 20.0)}
 @chapter.register("1.16c")
 def sphere_necrotic_profile() -> Derivation:
     """Nutrient around a necrotic core of radius ρ, u = Q (r − ρ)² (r + 2ρ)/(6 D r), regime (iii) (1.16c)."""
+    pole, level = Q * rho**3 / (3 * D), -Q * rho**2 / (2 * D)  # the constants B and A
     return Derivation(
         title="Spherical tumour: the nutrient profile around a necrotic core",
         section="1.2.3",
@@ -364,27 +387,36 @@ def sphere_necrotic_profile() -> Derivation:
         ),
         steps=(
             Step(_STEADY_SPH, "quasi-static (1.16) in the living rim", premise=True),
+            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {}), by=(1,)),
             Step(
-                sp.Eq(u_of(r), _NECROTIC),
-                "the radial solution with u(ρ) = 0",
-                ode=(_STEADY_SPH, {u_of(rho): 0}),
-                by=(1,),
+                _eq(sp.Subs(sp.Derivative(u_of(r), r), r, rho), 0),
+                "zero flux into the core: the flux −D u' is continuous and vanishes in the core",
+                premise=True,
             ),
             Step(
-                _eq(sp.Subs(sp.Derivative(_NECROTIC, r), r, rho), 0), "zero flux into the core", op="identity"
+                _eq(sp.Subs(u_of(r), r, rho), 0),
+                "the nutrient is exhausted at the core: u(ρ) = 0",
+                premise=True,
             ),
             Step(
-                _eq(
-                    _NECROTIC,
-                    _GENERAL_SPH.subs({_A_SPH: -Q * rho**2 / (2 * D), _B_SPH: Q * rho**3 / (3 * D)}),
-                ),
-                "the constants A = −Qρ²/(2D), B = Qρ³/(3D) of the general solution",
-                op="identity",
+                _eq(_B_SPH, pole),
+                "u'(ρ) = 0",
+                solves=sp.Eq(sp.Subs(sp.Derivative(_GENERAL_SPH, r), r, rho), 0),
+                using=((u_of(r), _GENERAL_SPH),),
+                by=(2, 3),
+            ),
+            Step(
+                _eq(_A_SPH, level),
+                "u(ρ) = 0",
+                solves=sp.Eq(sp.Subs(_GENERAL_SPH.subs(_B_SPH, pole), r, rho), 0),
+                using=((u_of(r), _GENERAL_SPH), (_B_SPH, pole)),
+                by=(2, 4, 5),
             ),
             Step(
                 sp.Eq(u, _NECROTIC),
                 "the profile in the rim: the general solution with u(ρ) = u'(ρ) = 0",
-                using=((u, _GENERAL_SPH), (_A_SPH, -Q * rho**2 / (2 * D)), (_B_SPH, Q * rho**3 / (3 * D))),
+                using=((u, u_of(r)), (u_of(r), _GENERAL_SPH), (_B_SPH, pole), (_A_SPH, level)),
+                by=(2, 5, 6),
             ),
         ),
         result=sp.Eq(u, _NECROTIC),
@@ -420,35 +452,28 @@ def necrotic_radius() -> Derivation:
         section="1.2.3",
         assumptions=("The profile (1.16c) with u(b) = U_b; b > b_cr.",),
         steps=(
-            Step(_eq(sp.Subs(_NECROTIC, r, b), U_b), "the bath at the surface: u(b) = U_b", premise=True),
+            *_CUBIC,
+            Step(_eq(rho, b * _xi), "the core as a fraction ξ = ρ/b of the radius", premise=True),
+            Step(_eq(_beta, b_cr**2 / b**2), "β = (b_cr/b)², in (0, 1) when a core exists", premise=True),
             Step(
-                _eq((b - rho) ** 2 * (b + 2 * rho), b_cr**2 * b),
-                "so (b − ρ)² (b + 2ρ) = (6 D U_b/Q) b = b_cr² b",
-                using=((b_cr, _B_CR), (U_b, _NECROTIC.subs(r, b))),
-                by=(1, "1.16b"),
-            ),
-            Step(
-                _eq((b - b * _xi) ** 2 * (b + 2 * b * _xi) / b**3, 2 * _xi**3 - 3 * _xi**2 + 1),
-                "with ξ = ρ/b the cubic is 2ξ³ − 3ξ² + 1 = β, β = (b_cr/b)²",
-                op="identity",
+                _eq(2 * _xi**3 - 3 * _xi**2 + 1, _beta),
+                "divided by b³ the cubic is 2ξ³ − 3ξ² + 1 = β",
+                using=((rho, b * _xi), (b_cr, b * sp.sqrt(_beta))),
+                by=(3, 4, 2),
             ),
             Step(
                 _eq(_xi, _ROOT),
                 "the trigonometric root in (0, 1) (the others lie in (1, 3/2) and (−1/2, 0))",
                 solves=sp.Eq(2 * _xi**3 - 3 * _xi**2 + 1, _beta),
                 spot={_beta: (0.01, 0.99)},
-            ),
-            Step(
-                _eq(sp.Subs(_ROOT, _beta, 1), 0),
-                "ξ = 0 at b = b_cr (β = 1): the core appears gradually",
-                op="identity",
+                by=(5,),
             ),
             Step(
                 sp.Eq(rho, _RHO),
                 "ρ = b ξ with β = (b_cr/b)², b_cr = √(6 D U_b/Q)",
-                using=((rho, b * _xi), (_xi, _ROOT), (_beta, (b_cr / b) ** 2), (b_cr, _B_CR)),
+                using=((rho, b * _xi), (_xi, _ROOT), (_beta, b_cr**2 / b**2), (b_cr, _B_CR)),
                 spot={b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
-                by=(2, 4, 5, "1.16b"),
+                by=(3, 6, 4, "1.16b"),
             ),
         ),
         result=sp.Eq(rho, _RHO),
@@ -492,41 +517,41 @@ def _run_rim_limit(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.16e")
 def rim_thickness_limit() -> Derivation:
     """The living rim a = b − ρ tends to √(2 D U_b/Q), the 1D permeation length, as b → ∞ (1.16e)."""
-    rim, _slope = _RIM, _RIM_SLOPE
+    rim = _RIM
+    scaled = rim**2 * (3 - 2 * rim / b)
     return Derivation(
         title="Spherical tumour: the rim thickness, from b_cr down to the 1D permeation length",
         section="1.2.3",
         assumptions=("(1.16d); a = b − ρ is the chapter's penetration length.",),
         steps=(
+            *_CUBIC,
             Step(
-                _eq(sp.Subs((b - rho) ** 2 * (b + 2 * rho), rho, b - rim), rim**2 * (3 * b - 2 * rim)),
-                "with ρ = b − a the cubic reads a² (3b − 2a) = b_cr² b",
-                op="identity",
+                _eq(rho, b - rim), "the living rim a = b − ρ, the chapter's penetration length", premise=True
             ),
             Step(
-                _eq(rim, b_cr),
-                "at b = b_cr (ρ = 0) the rim is the whole ball",
-                solves=sp.Eq(rim**2 * (3 * rim - 2 * rim), b_cr**2 * rim),
+                _eq(rim**2 * (3 * b - 2 * rim), b_cr**2 * b),
+                "with ρ = b − a the cubic reads a² (3b − 2a) = b_cr² b",
+                using=((rho, b - rim),),
+                by=(3, 2),
+            ),
+            Step(_eq(scaled, b_cr**2), "divided by b: a² (3 − 2a/b) = b_cr²", by=(4,), op="simplify"),
+            Step(
+                _eq(sp.Limit(scaled, b, sp.oo), b_cr**2),
+                "as b → ∞ at bounded a",
+                by=(5,),
+                op="limit",
             ),
             Step(
                 _eq(rim, b_cr / sp.sqrt(3)),
-                "as b → ∞ at bounded a: a² (3 − 2a/b) = b_cr² tends to 3a² = b_cr²",
-                solves=sp.Eq(sp.Limit(rim**2 * (3 - 2 * rim / b), b, sp.oo), b_cr**2),
-            ),
-            Step(
-                _eq(sp.Subs(b_cr / sp.sqrt(3), b_cr, _B_CR), _RIM_LIMIT),
-                "b_cr/√3 = √(2 D U_b/Q)",
-                op="identity",
-            ),
-            Step(
-                _eq(_slope, (b_cr**2 - 3 * rim**2) / (6 * rim * (b - rim))),
-                "differentiate the cubic in b: da/db, negative since a² = b_cr² b/(3b − 2a) > b_cr²/3",
-                solves=sp.Eq(2 * rim * _slope * (3 * b - 2 * rim) + rim**2 * (3 - 2 * _slope), b_cr**2),
+                "the limit is 3a² = b_cr²: the rim tends to b_cr/√3",
+                solves=sp.Eq(sp.Limit(scaled, b, sp.oo), b_cr**2),
+                by=(6,),
             ),
             Step(
                 sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
-                "so the rim b − ρ falls to b_cr/√3 = √(2 D U_b/Q) as b → ∞",
-                using=((sp.Limit(b - rho, b, sp.oo), b_cr / sp.sqrt(3)), (b_cr, _B_CR)),
+                "so the rim b − ρ falls to b_cr/√3 = √(2 D U_b/Q) as b → ∞ (1.16b)",
+                using=((rho, b - rim), (rim, b_cr / sp.sqrt(3)), (b_cr, _B_CR)),
+                by=(3, 7, "1.16b"),
             ),
         ),
         result=sp.Eq(sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT),
@@ -624,6 +649,8 @@ def _run_sphere_growth(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
 @chapter.register("1.16f")
 def sphere_growth_law() -> Derivation:
     """Growth law of the sphere, ḃ = k ∫_0^b u dr, in closed form on both sides of b_cr (1.16f)."""
+    intake = k * sp.Integral(u_of(r), (r, 0, b))
+    rim = k * sp.Integral(sp.expand(_NECROTIC), (r, rho, b))
     return Derivation(
         title="Spherical tumour: the growth law for b(t)",
         section="1.2.3",
@@ -634,36 +661,68 @@ def sphere_growth_law() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(b_dot, k * sp.Integral(u_of(r), (r, 0, b))),
-                "integrate ∂t γ = k γ u over the material below the surface, with dr = γ dR0",
+                _eq(b_dot, sp.Piecewise((_RATE_I, b <= b_cr), (_RATE_III, True))),
+                "the rate is ḃ_i of regime (i) while the nutrient reaches the centre, b <= b_cr, and ḃ_iii "
+                "of regime (iii), with a necrotic core, for b > b_cr",
+                premise=True,
+            ),
+            Step(
+                _eq(_RATE_I, intake),
+                "regime (i): ∂t γ = k γ u (1.15) integrated over the material below the surface, with "
+                "dr = γ dR0",
                 premise=True,
             ),
             Step(
                 _eq(k * sp.Integral(_SMALL, (r, 0, b)), _RATE_SMALL.subs(_B_CR, sp.sqrt(6 * D * U_b / Q))),
-                "b <= b_cr: integrate (1.16a)",
+                "integrate the profile (1.16a)",
                 op="identity",
             ),
             Step(
-                _eq(k * sp.Integral(sp.expand(_NECROTIC), (r, rho, b)), _RATE_CORE),
-                "b > b_cr: integrate (1.16c) over the rim [ρ, b]",
-                op="identity",
+                _eq(_RATE_I, _RATE_SMALL),
+                "b <= b_cr: the intake of the regular profile (1.16a)",
+                using=(
+                    (_RATE_I, intake),
+                    (u_of(r), _SMALL),
+                    (k * sp.Integral(_SMALL, (r, 0, b)), _RATE_SMALL),
+                ),
+                by=(2, "1.16a", 3),
+            ),
+            Step(_eq(_RATE_III, intake), "regime (iii): the same law, ḃ = k ∫_0^b u dr", premise=True),
+            Step(
+                _eq(u_of(r), sp.Piecewise((0, r < rho), (u_of(r), True))),
+                "no nutrient in the necrotic core r < ρ",
+                premise=True,
             ),
             Step(
-                _eq(sp.Subs(_RATE_SMALL, b, _B_CR), k * Q * _B_CR**3 / (18 * D)),
-                "at b = b_cr both branches give k Q b_cr³/(18D) = k U_b b_cr/3 (ρ = 0): ḃ is continuous",
-                op="identity",
+                _eq(_RATE_III, rim),
+                "b > b_cr: only the rim [ρ, b], with the profile (1.16c), takes up nutrient",
+                using=(
+                    (_RATE_III, intake),
+                    (u_of(r), sp.Piecewise((0, r < rho), (u_of(r), True))),
+                    (u_of(r), _NECROTIC),
+                ),
+                spot={rho: (0.2, 1.0), b: (1.5, 4.0)},
+                by=(5, 6, "1.16c"),
+            ),
+            Step(_eq(rim, _RATE_CORE), "integrate the profile (1.16c) over the rim", op="identity"),
+            Step(
+                _eq(_RATE_III, _RATE_CORE),
+                "the intake of the rim",
+                using=((_RATE_III, rim), (rim, _RATE_CORE)),
+                by=(8, 7),
             ),
             Step(
                 sp.Eq(b_dot, _RATE),
-                "ḃ from the profile of each regime, the core radius ρ from (1.16d)",
+                "ḃ of each regime, b_cr from (1.16b) and the core radius ρ from (1.16d)",
                 using=(
-                    (
-                        b_dot,
-                        sp.Piecewise((k * sp.Integral(_SMALL, (r, 0, b)), b <= _B_CR), (_RATE_CORE, True)),
-                    ),
+                    (b_dot, sp.Piecewise((_RATE_I, b <= b_cr), (_RATE_III, True))),
+                    (_RATE_I, _RATE_SMALL),
+                    (_RATE_III, _RATE_CORE),
+                    (b_cr, _B_CR),
                     (rho, _RHO),
                 ),
                 spot={b: (0.5, 12.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5), k: (0.5, 2.0)},
+                by=(1, 4, 9, "1.16b", "1.16d"),
             ),
         ),
         result=sp.Eq(b_dot, _RATE),
@@ -702,25 +761,41 @@ def _run_sphere_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any,
 @chapter.register("1.16g")
 def sphere_exponential_growth() -> Derivation:
     """A small sphere grows exponentially, b ≈ b(0) e^{k U_b t}, while b ≪ b_cr (1.16g)."""
+    small = k * U_b * b * (1 - 2 * b**2 / (3 * b_cr**2))
     return Derivation(
         title="Spherical tumour: exponential growth while b ≪ b_cr",
         section="1.2.3",
         assumptions=("(1.16f) for b <= b_cr; b(0) = R0.",),
         steps=(
             Step(
-                _eq(sp.Limit(_RATE_SMALL / b, b, 0), k * U_b),
-                "the specific rate ḃ/b tends to k U_b as b/b_cr → 0",
-                op="identity",
+                _eq(b_dot, small),
+                "(1.16f) for b <= b_cr, with Q = 6 D U_b/b_cr² (1.16b)",
+                using=((b_dot, _RATE), (Q, 6 * D * U_b / b_cr**2)),
+                spot={b: (0.1, 0.5), b_cr: (1.0, 3.0)},
+                by=("1.16f", "1.16b"),
+            ),
+            Step(_eq(b_dot, sp.Derivative(b_of(t), t)), "ḃ is the rate of the radius b(t)", premise=True),
+            Step(
+                _eq(b**2 / b_cr**2, 0),
+                "a small tumour, b ≪ b_cr: the term in b²/b_cr² is negligible",
+                premise=True,
             ),
             Step(
-                _eq(sp.Subs(_RATE_SMALL / b, b, _B_CR), k * U_b / 3),
-                "but at b = b_cr the specific rate is only k U_b/3",
-                op="identity",
+                _eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)),
+                "so ḃ = k U_b b: the specific rate ḃ/b is the constant k U_b",
+                using=(
+                    (sp.Derivative(b_of(t), t), b_dot),
+                    (b_dot, small),
+                    (b**2 / b_cr**2, sp.S.Zero),
+                    (b, b_of(t)),
+                ),
+                by=(2, 1, 3),
             ),
             Step(
                 sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
-                "while b ≪ b_cr, integrate ḃ = k U_b b from b(0) = R0",
+                "integrate from b(0) = R0: exponential growth",
                 ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
+                by=(4,),
             ),
         ),
         result=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
@@ -754,25 +829,38 @@ def sphere_linear_growth() -> Derivation:
     """A large sphere grows linearly, ḃ → k U_b √(2 D U_b/Q)/3 as b → ∞ (1.16h)."""
     rim = _RIM
     speed = k * U_b * _RIM_LIMIT / 3
+    shell = k * Q * rim**3 / (6 * D)
     return Derivation(
         title="Spherical tumour: the limiting linear speed",
         section="1.2.3",
         assumptions=("(1.16f) for b > b_cr with the rim a = b − ρ (1.16e).",),
         steps=(
             Step(
-                _eq(sp.Limit(_RATE_CORE.subs(rho, b - rim), b, sp.oo), k * Q * rim**3 / (6 * D)),
+                _eq(b_dot, _RATE_CORE),
+                "(1.16f) for b > b_cr, written with the core radius ρ of (1.16d)",
+                using=((b_dot, _RATE), (rho, _RHO)),
+                spot={b: (6.0, 9.0), D: (0.5, 1.5), Q: (0.5, 1.5), U_b: (0.5, 1.5)},
+                by=("1.16f", "1.16d"),
+            ),
+            Step(_eq(rho, b - rim), "the living rim a = b − ρ", premise=True),
+            Step(
+                _eq(sp.Limit(b_dot, b, sp.oo), shell),
                 "as b → ∞ at bounded rim a the rate tends to k Q a³/(6D): a thin shell",
-                op="identity",
+                using=((b_dot, _RATE_CORE), (rho, b - rim)),
+                by=(1, 2),
+                op="limit",
             ),
             Step(
-                _eq(sp.Subs(k * Q * rim**3 / (6 * D), rim, _RIM_LIMIT), speed),
-                "with the limiting rim a = √(2 D U_b/Q) (1.16e)",
-                op="identity",
+                _eq(sp.Limit(rim, b, sp.oo), _RIM_LIMIT),
+                "the rim tends to √(2 D U_b/Q) (1.16e)",
+                using=((rim, b - rho), (sp.Limit(b - rho, b, sp.oo), _RIM_LIMIT)),
+                by=(2, "1.16e"),
             ),
             Step(
                 sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
                 "so ḃ tends to a constant speed: growth becomes linear",
-                using=((sp.Limit(b_dot, b, sp.oo), k * Q * rim**3 / (6 * D)), (rim, _RIM_LIMIT)),
+                using=((sp.Limit(b_dot, b, sp.oo), shell), (rim, _RIM_LIMIT)),
+                by=(3, 4),
             ),
         ),
         result=sp.Eq(sp.Limit(b_dot, b, sp.oo), speed),
