@@ -7,7 +7,8 @@ from functools import cache
 
 import sympy as sp
 
-from ..._derivation import chapter
+from ..._derivation import Step, chapter
+from ..._derivation import unevaluated_eq as _eq
 from ...symbols import _F_DOT as _F_DOT
 from ...symbols import _T_STAR_DOT as _T_STAR_DOT
 from ...symbols import T11 as T11
@@ -17,13 +18,16 @@ from ...symbols import _h as _h
 from ...symbols import (
     _symbol,
     alpha,
+    alpha_dot,
+    g_dot,
+    lambda_,
     mu,
     sigma,
+    t,
 )
 from ...symbols import conserved as conserved
 from ...symbols import e_diff as e_diff
 from ...symbols import e_star as e_star
-from ...symbols import g_dot as g_dot
 from ...symbols import gamma_0 as gamma_0
 from ...symbols import gamma_inf as gamma_inf
 from ...symbols import k_E as k_E
@@ -52,3 +56,57 @@ _NEO_ESHELBY = mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO  # E11 = W − T11 on 
 def _root(stress: sp.Symbol, modulus: sp.Symbol = mu) -> sp.Basic:
     """The positive root α of µ(α² − 1/α) = stress: the verified closed form of (1.2b)."""
     return chapter["1.2b"].result.rhs.subs({sigma: stress, mu: modulus}, simultaneous=True)
+
+
+# --- the steps the material-point records share: premises of the model, and the rate of α ----------
+f_gap = sp.Symbol("f", real=True)  #: the distance from homeostasis (T11 − t*, or E11 − E*11)
+#: the growth stretch, the elastic stretch and f along the path: the functions of t that the symbols g,
+#: α and f name (the same names, so that a symbol and its function are one quantity)
+g_t = sp.Function("g", positive=True)(t)
+alpha_t = sp.Function("alpha", positive=True)(t)
+f_t = sp.Function("f", real=True)(t)
+target_t = sp.Function("sigma_star", positive=True)(t)  #: Taber's evolving target stress t*(t)
+
+
+def kinematic_step() -> Step:
+    """α = λ/g: the axial elastic stretch of the material point (a premise)."""
+    return Step(
+        _eq(alpha, lambda_ / gamma),
+        "A = F G⁻¹ with F11 = λ: the axial elastic stretch α = λ/g; free lateral faces",
+        premise=True,
+    )
+
+
+_UNIAXIAL = (
+    "(1.48) with W = µ/2 (I1 − 3) on A = diag(α, α^−½, α^−½), p from T22 = 0: the uniaxial neo-Hookean "
+    "law of §1.2"
+)
+
+
+def uniaxial_step(
+    stress: sp.Symbol = T11, modulus: sp.Symbol = mu, stretch: sp.Symbol = alpha, reason: str = _UNIAXIAL
+) -> Step:
+    """The uniaxial neo-Hookean law T11 = µ(α² − 1/α) (a premise: the material)."""
+    law = _NEO.subs({mu: modulus, alpha: stretch}, simultaneous=True)
+    return Step(_eq(stress, law), reason, premise=True)
+
+
+def rate_step(rate: sp.Symbol, function: sp.Basic, words: str) -> Step:
+    """The definition of a rate along the path, ``rate = d function/dt`` (a premise)."""
+    return Step(_eq(rate, sp.Derivative(function, t)), words, premise=True)
+
+
+def stretch_rate_step(kinematics: int, g_rate: int, alpha_rate: int) -> Step:
+    """α̇ = −λ ġ/g²: α = λ/g differentiated at fixed λ (the steps of α = λ/g, ġ and α̇ by number)."""
+    return Step(
+        _eq(alpha_dot, -lambda_ * g_dot / gamma**2),
+        "α = λ/g differentiated at fixed λ: α̇ = −λ ġ/g²",
+        using=(
+            (alpha_dot, sp.Derivative(alpha_t, t)),
+            (alpha_t, lambda_ / g_t),
+            (g_dot, sp.Derivative(g_t, t)),
+            (gamma, g_t),
+        ),
+        by=(kinematics, g_rate, alpha_rate),
+        op="differentiate",
+    )

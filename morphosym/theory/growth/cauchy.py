@@ -24,7 +24,26 @@ from ...symbols import (
     sigma_star,
     t,
 )
-from ._common import _INF, _NEO, T11, _root, g_dot, gamma, gamma_0, gamma_inf, sigma_inf
+from ._common import (
+    _F_DOT,
+    _INF,
+    _NEO,
+    T11,
+    _root,
+    alpha_t,
+    f_gap,
+    f_t,
+    g_dot,
+    g_t,
+    gamma,
+    gamma_0,
+    gamma_inf,
+    kinematic_step,
+    rate_step,
+    sigma_inf,
+    stretch_rate_step,
+    uniaxial_step,
+)
 from ._point import _along, _fd_point, _simulate
 
 # ======================================================================= (1.50) the Cauchy law
@@ -34,21 +53,13 @@ _LAW_STEP = Step(
     "(1.50) on G = diag(g, 1, 1) with K = k e1⊗e1 (k > 0): ġ = k (T11 − t*) g",
     premise=True,
 )
-_KINEMATIC_STEP = Step(
-    _eq(alpha, lambda_ / gamma),
-    "A = F G⁻¹ with F11 = λ: the axial elastic stretch α = λ/g; free lateral faces",
-    premise=True,
-)
 
 
-def _uniaxial_law_step() -> Step:
-    from ..constitutive import neo_hookean, uniaxial_stress
-
-    return Step(
-        _eq(uniaxial_stress(neo_hookean(mu)), _NEO),
-        "T11 = µ(α² − 1/α) from (1.48) with W = µ/2 (I1 − 3), p from T22 = 0 (the uniaxial stress "
-        "of the constitutive module)",
-        by=(2,),
+def _steady_steps() -> tuple[Step, Step]:
+    """A steady state of the growth, and its growth stretch g∞ (premises)."""
+    return (
+        Step(_eq(g_dot, 0), "a steady state of the growth: ġ = 0", premise=True),
+        Step(_eq(gamma, gamma_inf), "g∞: the growth stretch at that steady state", premise=True),
     )
 
 
@@ -106,17 +117,38 @@ def cauchy_displacement_equilibrium() -> Derivation:
         ),
         steps=(
             _LAW_STEP,
-            _KINEMATIC_STEP,
-            _uniaxial_law_step(),
+            kinematic_step(),
+            uniaxial_step(),
+            *_steady_steps(),
+            Step(
+                _eq(T11, sigma_star),
+                "ġ = k (T11 − t*) g = 0 with k, g > 0: the stress is the homeostatic stress",
+                solves=_LAW_STEP.relation,
+                using=((g_dot, sp.S.Zero),),
+                by=(1, 4),
+                op="solve",
+            ),
             Step(
                 _eq(_NEO, sigma_star),
-                "ġ = 0 with g > 0 exactly when T11 = t*: its unique positive root α*(t*) is (1.2b)",
-                premise=True,
+                "so the elastic stretch satisfies µ(α² − 1/α) = t*",
+                using=((T11, sigma_star),),
+                by=(3, 6),
+                op="substitute",
+            ),
+            Step(
+                _eq(alpha, root),
+                "its unique positive root α*(t*): (1.2b) with σ = t*",
+                solves=sp.Eq(_NEO, sigma_star),
+                by=(7, "1.2b"),
+                op="solve",
             ),
             Step(
                 _eq(gamma_inf, lambda_ / root),
                 "α = λ/g∞ = α*(t*)",
                 solves=sp.Eq(lambda_ / gamma_inf, root),
+                using=((alpha, root), (gamma, gamma_inf)),
+                by=(8, 5, 2),
+                op="solve",
             ),
         ),
         result=sp.Eq(gamma_inf, lambda_ / root),
@@ -169,7 +201,7 @@ def _run_cauchy_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.50b")
 def cauchy_displacement_rate() -> Derivation:
     """Along every path, d ln|T11 − t*|/dt = −k µ (2α² + 1/α) < 0: homeostasis attracts (1.50b)."""
-    f = sp.Symbol("f", real=True)  # T11 − t*
+    f = f_gap  # T11 − t*
     law_prime = sp.diff(_NEO, alpha)
     return Derivation(
         title="Cauchy law, displacement control: the distance from homeostasis decays",
@@ -177,21 +209,44 @@ def cauchy_displacement_rate() -> Derivation:
         assumptions=("The material point of (1.50a); k > 0.",),
         steps=(
             _LAW_STEP,
-            _KINEMATIC_STEP,
+            kinematic_step(),
+            uniaxial_step(),
+            Step(_eq(f, T11 - sigma_star), "f := T11 − t*, the distance from homeostasis", premise=True),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            rate_step(alpha_dot, alpha_t, "α̇ = dα/dt"),
+            rate_step(_F_DOT, f_t, "ḟ = df/dt"),
+            Step(_eq(omega, _F_DOT / f), "the rate ω := d ln|f|/dt = ḟ/f", premise=True),
+            stretch_rate_step(2, 5, 6),
             Step(
-                _eq(alpha_dot, -alpha * k * f),
-                "α̇ = −λ ġ/g² = −α k f with f = T11 − t*",
-                premise=True,
+                _eq(f, _NEO - sigma_star),
+                "f in the elastic stretch",
+                using=((f, T11 - sigma_star), (T11, _NEO)),
+                by=(4, 3),
             ),
             Step(
-                _eq(law_prime * (-alpha * k * f) / f, -k * mu * (2 * alpha**2 + 1 / alpha)),
-                "ḟ = σ'(α) α̇, so ḟ/f = −k α σ'(α)",
-                by=(2,),
+                _eq(_F_DOT, law_prime * alpha_dot),
+                "differentiated (t* constant): ḟ = σ'(α) α̇",
+                using=(
+                    (_F_DOT, sp.Derivative(f_t, t)),
+                    (f_t, _NEO.subs(alpha, alpha_t) - sigma_star),
+                    (alpha_dot, sp.Derivative(alpha_t, t)),
+                    (alpha, alpha_t),
+                ),
+                by=(10, 7, 6),
+                op="differentiate",
             ),
             Step(
                 sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
-                "the rate ω = d ln|f|/dt = ḟ/f, negative for every α",
-                using=((omega, law_prime * alpha_dot / f), (alpha_dot, -alpha * k * f)),
+                "with ġ = k f g and λ = α g: ω = −k α σ'(α), negative for every α",
+                using=(
+                    (omega, _F_DOT / f),
+                    (_F_DOT, law_prime * alpha_dot),
+                    (alpha_dot, -lambda_ * g_dot / gamma**2),
+                    (g_dot, k * (T11 - sigma_star) * gamma),
+                    (T11, f + sigma_star),
+                    (lambda_, alpha * gamma),
+                ),
+                by=(8, 11, 9, 1, 4, 2),
             ),
         ),
         result=sp.Eq(omega, -k * mu * (2 * alpha**2 + 1 / alpha)),
@@ -230,7 +285,6 @@ def _run_cauchy_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.50c")
 def cauchy_load_growth() -> Derivation:
     """Load control: g = g₀ e^{k(σ − t*)t}, ever-growing for σ > t*, no attracting homeostasis (1.50c)."""
-    g_t = sp.Function("g", positive=True)(t)
     law = sp.Eq(sp.Derivative(g_t, t), k * (sigma - sigma_star) * g_t)
     solution = gamma_0 * sp.exp(k * (sigma - sigma_star) * t)
     return Derivation(
@@ -239,16 +293,24 @@ def cauchy_load_growth() -> Derivation:
         assumptions=("The material point of (1.50a), but the axial stress T11 = σ is prescribed.",),
         steps=(
             _LAW_STEP,
+            Step(_eq(T11, sigma), "load control: the axial stress T11 = σ is prescribed", premise=True),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
             Step(
                 law,
-                "T11 = σ whatever g (the load fixes α; growth only changes λ = α g)",
-                premise=True,
+                "T11 = σ whatever g (the load fixes α; growth only changes λ = α g): a linear ODE",
+                using=(
+                    (sp.Derivative(g_t, t), g_dot),
+                    (g_dot, k * (T11 - sigma_star) * gamma),
+                    (T11, sigma),
+                    (gamma, g_t),
+                ),
+                by=(3, 1, 2),
             ),
             Step(
                 sp.Eq(g_t, solution),
                 "solve the linear ODE with g(0) = g₀",
                 ode=(law, {g_t.subs(t, 0): gamma_0}),
-                by=(2,),
+                by=(4,),
             ),
         ),
         result=sp.Eq(gamma, solution),

@@ -14,11 +14,11 @@ from ..._derivation import Derivation, Step, chapter, definition
 from ..._derivation import unevaluated_eq as _eq
 from ..._numeric import Parameter
 from ...symbols import (  # defined once there
-    _AP11,
-    _AP11_STAR,
     _symbol,
     alpha,
     alpha_dot,
+    k,
+    lambda_,
     mu,
     omega,
     shown,
@@ -26,6 +26,7 @@ from ...symbols import (  # defined once there
     t,
 )
 from ._common import (
+    _F_DOT,
     _INF,
     _NEO,
     _NEO_ESHELBY,
@@ -33,20 +34,29 @@ from ._common import (
     W_s,
     _h,
     _root,
+    alpha_t,
     e_diff,
     e_star,
     eps,
     eps_s,
+    f_gap,
+    f_t,
+    g_dot,
+    g_t,
     gamma,
     gamma_0,
     gamma_inf,
     k_E,
+    kinematic_step,
     load_bar,
     mu_p,
     phi_p,
+    rate_step,
     remainder,
+    stretch_rate_step,
     t_1,
     t_1s,
+    uniaxial_step,
 )
 from ._point import (
     _along,
@@ -116,28 +126,70 @@ def _run_eshelby_diagonal(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return closed, [E[i, i] - Es[i, i] for i in range(3)]
 
 
+def _diagonal_state(before: int, homeostatic: bool = False) -> tuple[sp.Matrix, sp.MatrixSymbol, tuple]:
+    """A diagonal incompressible state, its Piola stress, and the steps (numbered after ``before``)
+    that give (Aᵀ P_r)11 = T11 there: A, T diagonal, P_r = J_A T A⁻ᵀ with J_A = 1."""
+    tail = "_star" if homeostatic else ""
+    star, mark = ("^*", "*") if homeostatic else ("", "")
+    a1, a2 = sp.symbols(f"a1{tail} a2{tail}", positive=True)
+    A = sp.ImmutableMatrix(sp.diag(a1, a2, 1 / (a1 * a2)))
+    lateral = sp.symbols(f"T2{tail} T3{tail}", real=True)
+    T = sp.ImmutableMatrix(sp.diag(t_1s if homeostatic else t_1, *lateral))
+    P_r = sp.MatrixSymbol(f"P_r{star}", 3, 3)
+    where = " at the homeostatic state" if homeostatic else ""
+    J = r"J_{A^*}" if homeostatic else "J_A"
+    steps = (
+        Step(
+            _eq(sp.Determinant(A), 1),
+            f"incompressible diagonal A{mark}{where}: J = det A{mark} = 1",
+            display=rf"{J} = \det\mathbf{{A}}{star} = 1",
+            op="identity",
+        ),
+        Step(
+            _eq(P_r, sp.Determinant(A) * T * A.inv().T),
+            f"T{mark} = J⁻¹ P{mark}_r A{mark}ᵀ: the Piola stress of the grown configuration{where}",
+            display=rf"\mathbf{{P}}{star}_r = {J}\,\mathbf{{T}}{star}"
+            rf"\big(\mathbf{{A}}{star}\big)^{{-\mathsf{{T}}}}",
+            premise=True,
+        ),
+        Step(
+            _eq(sp.MatMul(A.T, P_r, evaluate=False)[0, 0], T[0, 0]),
+            f"(A{mark}ᵀ P{mark}_r)11 = J (A{mark}ᵀ T{mark} A{mark}⁻ᵀ)11 = T{mark}11: J = 1 and diagonal "
+            "matrices commute",
+            display=rf"\big(\mathbf{{A}}^{{{mark}\mathsf{{T}}}}\mathbf{{P}}{star}_r\big)_{{11}}"
+            rf" = T{star}_{{11}}",
+            using=((sp.Determinant(A), sp.S.One),),
+            by=(before + 1, before + 2),
+        ),
+    )
+    return A, P_r, steps
+
+
 @chapter.register("1.51b")
 def eshelby_diagonal() -> Derivation:
     """Diagonal incompressible A: E − E* = −(T − T*) + (W − W*) 1, exactly (1.51b)."""
-    stretches = sp.symbols("a1:3", positive=True)
-    A = sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1]))
-    T = sp.diag(*sp.symbols("T1:4", real=True))
-    P_r = T * A.inv().T  # T = P_r Aᵀ
+    (A, P_r, steps_at), (A_s, P_s, steps_s) = _diagonal_state(0), _diagonal_state(3, homeostatic=True)
+    entry, entry_s = sp.MatMul(A.T, P_r, evaluate=False)[0, 0], sp.MatMul(A_s.T, P_s, evaluate=False)[0, 0]
+    definition_51a = (W_ - entry) - (W_s - entry_s)
     return Derivation(
         title="Eshelby against Cauchy stress for diagonal incompressible growth",
         section="1.3.4",
         assumptions=("(1.51a) with A and T diagonal (so G diagonal), J_A = 1; any isotropic W, any p.",),
         steps=(
-            Step(_eq(sp.Determinant(A), 1), "incompressible diagonal A", op="identity"),
+            *steps_at,
+            *steps_s,
             Step(
-                _eq(sp.MatMul(A.T, P_r, evaluate=False), T),
-                "Aᵀ P_r = Aᵀ T A⁻ᵀ = T: diagonal matrices commute",
-                op="identity",
+                _eq(e_diff, definition_51a),
+                "E = W 1 − Aᵀ P_r (1.51a), entry 11, at the state and at the homeostatic state",
+                display=r"E_{11} - E^*_{11} = \big(W - (\mathbf{A}^{\mathsf{T}}\mathbf{P}_r)_{11}\big)"
+                r" - \big(W^* - (\mathbf{A}^{*\mathsf{T}}\mathbf{P}^*_r)_{11}\big)",
+                premise=True,
             ),
             Step(
                 _eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
-                "so E = W 1 − Aᵀ P_r = W 1 − T, entry by entry, at the state and at the homeostatic state",
-                using=((e_diff, (W_ - _AP11) - (W_s - _AP11_STAR)), (_AP11, t_1), (_AP11_STAR, t_1s)),
+                "so E = W 1 − T, entry by entry, at the state and at the homeostatic state",
+                using=((e_diff, definition_51a), (entry, t_1), (entry_s, t_1s)),
+                by=(7, 3, 6),
             ),
         ),
         result=sp.Eq(e_diff, -(t_1 - t_1s) + W_ - W_s),
@@ -218,7 +270,9 @@ def eshelby_small_strain() -> Derivation:
     energy = mu / 2 * (first - 3)
     quadratic = 2 * mu * (eps[0] ** 2 + eps[0] * eps[1] + eps[1] ** 2)
     quadratic_s = quadratic.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True)
-    stress = mu * (B - B[2, 2] * sp.eye(3))  # (1.48), neo-Hookean, p fixed by T33 = 0
+    energy_s = energy.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True)
+    exact = sp.Function("R", real=True)(_h)  # the remainder at strain size h, exactly
+    leading = sp.Limit(exact / _h**2, _h, 0)
     return Derivation(
         title="Small deformations: the Eshelby law is the Cauchy law with the opposite sign",
         section="1.3.4",
@@ -229,34 +283,44 @@ def eshelby_small_strain() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.series(energy, _h, 0, 3).removeO(), _h**2 * quadratic),
-                "W = 2µ(ε1² + ε1ε2 + ε2²) h² + O(h³): no linear term (the stress-free state is a minimum)",
-                op="identity",
+                _eq(exact, e_diff + (t_1 - t_1s)),
+                "R(h) := (E − E*)11 + (T − T*)11 at the strains h ε, h ε*",
+                premise=True,
             ),
             Step(
-                _eq(sp.series(stress[0, 0], _h, 0, 2).removeO(), 2 * mu * _h * (2 * eps[0] + eps[1])),
-                "T11 = 2µ(2ε1 + ε2) h + O(h²) (T33 = 0): the stress is first order",
-                by=(1,),
+                _eq(exact, W_ - W_s),
+                "R(h) = W − W* by (1.51b)",
+                using=((exact, e_diff + (t_1 - t_1s)), (e_diff, -(t_1 - t_1s) + W_ - W_s)),
+                by=(1, "1.51b"),
             ),
             Step(
-                _eq(remainder, (W_ - W_s)),
-                "R = (E − E*) + (T − T*) = (W − W*) by (1.51b)",
+                _eq(W_, energy),
+                "W = µ/2 (I1 − 3), I1 = tr A Aᵀ, at A = diag(1 + hε1, 1 + hε2, ·)",
+                premise=True,
+            ),
+            Step(_eq(W_s, energy_s), "likewise W* at the homeostatic strains h ε*", premise=True),
+            Step(
+                _eq(exact, energy - energy_s),
+                "R(h) in the strains",
+                using=((W_, energy), (W_s, energy_s)),
+                by=(3, 4, 2),
+            ),
+            Step(
+                _eq(leading, quadratic - quadratic_s),
+                "W has no term linear in h (the stress-free state minimises W), so R(h)/h² has a limit",
+                by=(5,),
+                op="limit",
+            ),
+            Step(
+                _eq(remainder, _h**2 * leading),
+                "R := h² lim R(h)/h²: the remainder to leading order in h",
                 premise=True,
             ),
             Step(
                 sp.Eq(remainder / _h**2, quadratic - quadratic_s),
                 "so R/h² is, to leading order in h, the difference of the quadratic energies",
-                using=(
-                    (
-                        remainder,
-                        sp.series(
-                            energy - energy.subs({eps[0]: eps_s[0], eps[1]: eps_s[1]}, simultaneous=True),
-                            _h,
-                            0,
-                            3,
-                        ).removeO(),
-                    ),
-                ),
+                using=((remainder, _h**2 * leading), (leading, quadratic - quadratic_s)),
+                by=(7, 6),
             ),
         ),
         result=sp.Eq(remainder / _h**2, quadratic - quadratic_s),
@@ -284,6 +348,42 @@ def eshelby_small_strain() -> Derivation:
     )
 
 
+def _eshelby_path_steps(before: int, f: sp.Symbol = e_diff) -> tuple[Step, ...]:
+    """The Eshelby stress on the uniaxial path: the premises W(α), T11(α), e* and the step
+    f = E11 − E*11 = e(α) − e* by (1.51b), numbered after ``before``; ``f`` either E11 − E*11 itself or a
+    symbol f := E11 − E*11 (a premise, step ``before``)."""
+    own = f != e_diff
+    path = (
+        Step(
+            _eq(W_, mu / 2 * (alpha**2 + 2 / alpha - 3)),
+            "W = µ/2 (I1 − 3) on the uniaxial path A = diag(α, α^−½, α^−½)",
+            premise=True,
+        ),
+        uniaxial_step(t_1),
+        Step(
+            _eq(e_star, W_s - t_1s),
+            "the homeostatic Eshelby stress e* = E*11 = W* − T*11 (1.51b at the homeostatic state)",
+            premise=True,
+        ),
+    )
+    first = before + 1
+    return (
+        *path,
+        Step(
+            _eq(f, _NEO_ESHELBY - e_star),
+            "E11 − E*11 = (W − T11) − (W* − T*11) by (1.51b), on the path: e(α) − e*",
+            using=(
+                *(((f, e_diff),) if own else ()),
+                (e_diff, -(t_1 - t_1s) + W_ - W_s),
+                (W_, mu / 2 * (alpha**2 + 2 / alpha - 3)),
+                (t_1, _NEO),
+                (t_1s, W_s - e_star),
+            ),
+            by=(*((before,) if own else ()), "1.51b", first, first + 1, first + 2),
+        ),
+    )
+
+
 def _run_eshelby_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     point = _fd_point(p["mu"])
     rate = math.copysign(p["k_abs"], p["k_sign"])
@@ -306,7 +406,7 @@ def _run_eshelby_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.51d")
 def eshelby_displacement_rate() -> Derivation:
     """Displacement control, (1.51): d ln|E11 − e*|/dt = k_E µ(α² + 2/α), stable only for k_E < 0 (1.51d)."""
-    f = sp.Symbol("f", real=True)
+    f = f_gap
     return Derivation(
         title="Eshelby law, displacement control: homeostasis attracts only with the opposite sign of K",
         section="1.3.4",
@@ -315,19 +415,42 @@ def eshelby_displacement_rate() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO, sp.expand(_NEO_ESHELBY)),
-                "E11 = W − T11 (1.51b) on the uniaxial path, W = µ/2 (α² + 2/α − 3)",
-                op="identity",
+                _eq(g_dot, k_E * e_diff * gamma),
+                "(1.51) on G = diag(g, 1, 1) with K = k_E e1⊗e1: ġ = k_E (E11 − E*11) g",
+                premise=True,
             ),
+            kinematic_step(),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            rate_step(alpha_dot, alpha_t, "α̇ = dα/dt"),
+            rate_step(_F_DOT, f_t, "ḟ = df/dt"),
+            Step(_eq(omega, _F_DOT / f), "the rate ω := d ln|f|/dt = ḟ/f", premise=True),
+            Step(_eq(f, e_diff), "f := E11 − E*11, the distance from homeostasis", premise=True),
+            *_eshelby_path_steps(7, f),
+            stretch_rate_step(2, 3, 4),
             Step(
-                _eq(sp.diff(_NEO_ESHELBY, alpha) * (-alpha * k_E * f) / f, k_E * mu * (alpha**2 + 2 / alpha)),
-                "α̇ = −α k_E f with f = E11 − e*, so ḟ/f = −k_E α e'(α), and e'(α) = −µ(α + 2/α²) < 0",
-                by=(1,),
+                _eq(_F_DOT, sp.diff(_NEO_ESHELBY, alpha) * alpha_dot),
+                "differentiated (e* constant): ḟ = e'(α) α̇, e'(α) = −µ(α + 2/α²) < 0",
+                using=(
+                    (_F_DOT, sp.Derivative(f_t, t)),
+                    (f_t, _NEO_ESHELBY.subs(alpha, alpha_t) - e_star),
+                    (alpha_dot, sp.Derivative(alpha_t, t)),
+                    (alpha, alpha_t),
+                ),
+                by=(11, 5, 4),
+                op="differentiate",
             ),
             Step(
                 sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
-                "the rate ω = d ln|f|/dt = ḟ/f: of the sign of k_E",
-                using=((omega, sp.diff(_NEO_ESHELBY, alpha) * alpha_dot / f), (alpha_dot, -alpha * k_E * f)),
+                "with ġ = k_E f g and λ = α g: ω = −k_E α e'(α), of the sign of k_E",
+                using=(
+                    (omega, _F_DOT / f),
+                    (_F_DOT, sp.diff(_NEO_ESHELBY, alpha) * alpha_dot),
+                    (alpha_dot, -lambda_ * g_dot / gamma**2),
+                    (g_dot, k_E * e_diff * gamma),
+                    (e_diff, f),
+                    (lambda_, alpha * gamma),
+                ),
+                by=(6, 13, 12, 1, 7, 2),
             ),
         ),
         result=sp.Eq(omega, k_E * mu * (alpha**2 + 2 / alpha)),
@@ -375,7 +498,6 @@ def _run_eshelby_load(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.51e")
 def eshelby_load_growth() -> Derivation:
     """Load control, (1.51): g = g₀ exp(k_E (e(α) − e*) t), α fixed by the load: no homeostasis (1.51e)."""
-    g_t = sp.Function("g", positive=True)(t)
     drive = _NEO_ESHELBY - e_star
     law = sp.Eq(sp.Derivative(g_t, t), k_E * drive * g_t)
     solution = gamma_0 * sp.exp(k_E * drive * t)
@@ -384,12 +506,29 @@ def eshelby_load_growth() -> Derivation:
         section="1.3.4",
         assumptions=("The material point of (1.51d), but T11 = σ prescribed: α = α(σ) is constant.",),
         steps=(
-            Step(law, "E11 = e(α) is fixed with α by the load", premise=True),
+            Step(
+                _eq(g_dot, k_E * e_diff * gamma),
+                "(1.51) on G = diag(g, 1, 1) with K = k_E e1⊗e1: ġ = k_E (E11 − E*11) g",
+                premise=True,
+            ),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            *_eshelby_path_steps(2),
+            Step(
+                law,
+                "E11 = e(α) is fixed with α by the load: a linear ODE",
+                using=(
+                    (sp.Derivative(g_t, t), g_dot),
+                    (g_dot, k_E * e_diff * gamma),
+                    (e_diff, drive),
+                    (gamma, g_t),
+                ),
+                by=(2, 1, 6),
+            ),
             Step(
                 sp.Eq(g_t, solution),
                 "the linear ODE with g(0) = g₀",
                 ode=(law, {g_t.subs(t, 0): gamma_0}),
-                by=(1,),
+                by=(7,),
             ),
         ),
         result=sp.Eq(gamma, solution),
@@ -447,6 +586,8 @@ def passive_layer_equilibrium() -> Derivation:
     active = _root(sigma_star)
     lam = _symbol("lambda_inf", r"\lambda_{\infty}", "λ∞", positive=True)
     passive_load = _symbol("T_p", r"T_p", "T_p", real=True)
+    passive_root = _root(passive_load, mu_p)
+    active_load = _symbol("T_a", r"T_a", "T_a", real=True)
     return Derivation(
         title="An active and a passive layer in parallel under load: homeostasis is reached",
         section="1.3.4",
@@ -457,26 +598,85 @@ def passive_layer_equilibrium() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(passive_load, (load_bar - phi_p * sigma_star) / (1 - phi_p)),
-                "at equilibrium T_a = t*, so the load balance φ T_a + (1 − φ) T_p = σ̄ leaves the passive "
-                "layer this stress, at the stretch λ∞",
+                _eq(phi_p * active_load + (1 - phi_p) * passive_load, load_bar),
+                "the layers share the load: the mean stress φ T_a + (1 − φ) T_p = σ̄ is prescribed",
                 premise=True,
             ),
             Step(
-                _eq(lam, passive_stretch),
-                "λ∞ is the neo-Hookean root (1.2b) for that stress and µ_p",
+                _eq(g_dot, k * (active_load - sigma_star) * gamma),
+                "the active layer grows by (1.50): ġ = k (T_a − t*) g",
                 premise=True,
+            ),
+            Step(_eq(g_dot, 0), "a steady state of the growth: ġ = 0", premise=True),
+            uniaxial_step(
+                passive_load,
+                mu_p,
+                lambda_,
+                "the passive layer (modulus µ_p, no growth: its elastic stretch is λ), neo-Hookean",
+            ),
+            uniaxial_step(active_load, reason="the active layer, neo-Hookean, at its elastic stretch α"),
+            kinematic_step(),
+            Step(_eq(lambda_, lam), "λ∞: the shared stretch at that steady state", premise=True),
+            Step(_eq(gamma, gamma_inf), "g∞: the active layer's growth stretch there", premise=True),
+            Step(
+                _eq(active_load, sigma_star),
+                "ġ = 0 with k, g > 0: the active layer is at the homeostatic stress",
+                solves=sp.Eq(g_dot, k * (active_load - sigma_star) * gamma),
+                using=((g_dot, sp.S.Zero),),
+                by=(2, 3),
+                op="solve",
+            ),
+            Step(
+                _eq(passive_load, (load_bar - phi_p * sigma_star) / (1 - phi_p)),
+                "so the load balance leaves the passive layer this stress",
+                solves=sp.Eq(phi_p * active_load + (1 - phi_p) * passive_load, load_bar),
+                using=((active_load, sigma_star),),
+                by=(1, 9),
+                op="solve",
+            ),
+            Step(
+                _eq(mu_p * (lam**2 - 1 / lam), passive_load),
+                "the passive layer (no growth) at the stretch λ∞",
+                using=((lambda_, lam),),
+                by=(7, 4),
+            ),
+            Step(
+                _eq(lam, passive_root),
+                "λ∞ is the neo-Hookean root (1.2b) for the passive stress and µ_p",
+                solves=sp.Eq(mu_p * (lam**2 - 1 / lam), passive_load),
+                by=(11,),
+                op="solve",
+            ),
+            Step(
+                _eq(_NEO, sigma_star),
+                "the active layer's elastic stretch satisfies µ(α² − 1/α) = t*",
+                using=((active_load, sigma_star),),
+                by=(5, 9),
+            ),
+            Step(
+                _eq(alpha, active),
+                "its positive root α*(t*): (1.2b) with σ = t*",
+                solves=sp.Eq(_NEO, sigma_star),
+                by=(13, "1.2b"),
+                op="solve",
             ),
             Step(
                 _eq(gamma_inf, lam / active),
                 "the active layer's elastic stretch λ∞/g∞ = α*(t*)",
                 solves=sp.Eq(lam / gamma_inf, active),
+                using=((alpha, active), (lambda_, lam), (gamma, gamma_inf)),
+                by=(14, 7, 8, 6),
+                op="solve",
             ),
             Step(
                 sp.Eq(gamma_inf, passive_stretch / active),
-                "so the active layer stops growing at",
-                using=((gamma_inf, lam / active), (lam, passive_stretch)),
-                by=(2, 3),
+                "so the active layer stops growing at, with the passive stress of the load balance",
+                using=(
+                    (gamma_inf, lam / active),
+                    (lam, passive_root),
+                    (passive_load, (load_bar - phi_p * sigma_star) / (1 - phi_p)),
+                ),
+                by=(10, 12, 15),
             ),
         ),
         result=sp.Eq(gamma_inf, passive_stretch / active),

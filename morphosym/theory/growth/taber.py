@@ -17,6 +17,7 @@ from ...symbols import (
     alpha,
     alpha_dot,
     k,
+    lambda_,
     mu,
     omega,
     sigma,
@@ -29,13 +30,22 @@ from ._common import (
     _NEO,
     _T_STAR_DOT,
     T11,
+    alpha_t,
     conserved,
+    f_gap,
+    f_t,
     g_dot,
+    g_t,
     gamma,
     gamma_0,
     gamma_inf,
     k_target,
+    kinematic_step,
+    rate_step,
     sigma_star0,
+    stretch_rate_step,
+    target_t,
+    uniaxial_step,
 )
 from ._point import _along, _fd_point, _simulate
 
@@ -89,27 +99,46 @@ def _run_taber_conserved(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
 @chapter.register("1.50e")
 def taber_conserved() -> Derivation:
     """Taber's law conserves b ln g − k ln t*, so its equilibria depend on T*(0) (1.50e)."""
-    g_t, s_t = sp.Function("g", positive=True)(t), sp.Function("t^*", positive=True)(t)
-    f = sp.Function("f", real=True)(t)  # T11 − t*, any material, any control
+    s_t = target_t
     quantity = k_target * sp.log(g_t) - k * sp.log(s_t)
+    rates = k_target * sp.Derivative(g_t, t) / g_t - k * sp.Derivative(s_t, t) / s_t
+    value = sp.Function("C_T", real=True)(t)  # b ln g − k ln t* along the path: C_T names its value
+    initial = k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)
+    constant = sp.Eq(sp.Derivative(value, t), 0)
     return Derivation(
         title="Taber's law: a conserved quantity, and equilibria that remember T*(0)",
         section="1.3.4",
         assumptions=("(1.50d) on the material point, t* > 0; any material, any control.",),
         steps=(
+            Step(_eq(value, quantity), "C_T(t) := b ln g − k ln t* along the path", premise=True),
             Step(
-                _eq(sp.Derivative(quantity, t), 0),
-                "d/dt (b ln g − k ln t*) = b k f − k b f = 0 with ġ/g = k f, ṫ*/t* = b f",
-                using=((g_t, sp.exp(sp.Integral(k * f, t))), (s_t, sp.exp(sp.Integral(k_target * f, t)))),
+                _eq(sp.Derivative(value, t), rates),
+                "the chain rule: Ċ_T = b ġ/g − k ṫ*/t*",
+                using=((value, quantity),),
+                by=(1,),
+                op="differentiate",
+            ),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            rate_step(_T_STAR_DOT, s_t, "ṫ* = dt*/dt along the path"),
+            Step(
+                constant,
+                "with ġ/g = k (T11 − t*) and ṫ*/t* = b (T11 − t*) of (1.50d): b k f − k b f = 0",
+                using=(
+                    (sp.Derivative(value, t), rates),
+                    (sp.Derivative(g_t, t), g_dot),
+                    (sp.Derivative(s_t, t), _T_STAR_DOT),
+                    (g_t, gamma),
+                    (s_t, sigma_star),
+                    (g_dot, k * (T11 - sigma_star) * gamma),
+                    (_T_STAR_DOT, k_target * (T11 - sigma_star) * sigma_star),
+                ),
+                by=(2, 3, 4, "1.50d"),
             ),
             Step(
-                _eq(conserved, k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)),
-                "so it keeps its initial value, g(0) = g₀, t*(0) = t*₀",
-                using=(
-                    (conserved, quantity.subs(t, 0)),
-                    (g_t.subs(t, 0), gamma_0),
-                    (s_t.subs(t, 0), sigma_star0),
-                ),
+                _eq(value, initial),
+                "so C_T keeps its initial value, g(0) = g₀, t*(0) = t*₀",
+                ode=(constant, {value.subs(t, 0): initial}),
+                by=(5,),
             ),
         ),
         result=sp.Eq(conserved, k_target * sp.log(gamma_0) - k * sp.log(sigma_star0)),
@@ -157,9 +186,30 @@ def taber_load_equilibrium() -> Derivation:
         section="1.3.4",
         assumptions=("(1.50d) with T11 = σ > 0 prescribed, t*₀ > 0, b > 0 (so that t* → σ).",),
         steps=(
+            Step(_eq(T11, sigma), "load control: the axial stress T11 = σ is prescribed", premise=True),
             Step(
                 _eq(_T_STAR_DOT, k_target * (sigma - sigma_star) * sigma_star),
-                "under load ṫ* = b (σ − t*) t*: logistic, t* → σ for b > 0",
+                "under load (1.50d) gives ṫ* = b (σ − t*) t*: logistic, t* → σ for b > 0",
+                using=(
+                    (_T_STAR_DOT, k_target * (T11 - sigma_star) * sigma_star),
+                    (g_dot, k * (T11 - sigma_star) * gamma),
+                    (T11, sigma),
+                ),
+                by=("1.50d", 1),
+            ),
+            Step(_eq(_T_STAR_DOT, 0), "the equilibrium that t* tends to: ṫ* = 0", premise=True),
+            Step(
+                _eq(sigma_star, sigma),
+                "with t* > 0: the target reaches the load, t*(∞) = σ",
+                solves=sp.Eq(_T_STAR_DOT, k_target * (sigma - sigma_star) * sigma_star),
+                using=((_T_STAR_DOT, sp.S.Zero),),
+                by=(2, 3),
+                op="solve",
+            ),
+            Step(_eq(gamma, gamma_inf), "g∞: the growth stretch at that equilibrium", premise=True),
+            Step(
+                _eq(conserved, k_target * sp.log(gamma) - k * sp.log(sigma_star)),
+                "C_T: the value of b ln g − k ln t*, the same at every time (1.50e)",
                 premise=True,
             ),
             Step(
@@ -167,19 +217,24 @@ def taber_load_equilibrium() -> Derivation:
                     k_target * sp.log(gamma_inf) - k * sp.log(sigma),
                     k_target * sp.log(gamma_0) - k * sp.log(sigma_star0),
                 ),
-                "the conserved quantity (1.50e) at t = 0 and t → ∞, with g∞ below",
-                using=((gamma_inf, gamma_0 * (sigma / sigma_star0) ** (k / k_target)),),
-                spot={sigma: (0.2, 3.0), sigma_star0: (0.2, 3.0)},
+                "the conserved quantity (1.50e) at t → ∞ (g = g∞, t* = σ) and at t = 0",
+                using=(
+                    (gamma_inf, gamma),
+                    (sigma, sigma_star),
+                    (k_target * sp.log(gamma_0) - k * sp.log(sigma_star0), conserved),
+                    (conserved, k_target * sp.log(gamma) - k * sp.log(sigma_star)),
+                ),
+                by=(5, 4, "1.50e", 6),
             ),
             Step(
                 relation,
-                "solve it for g∞, with t*(∞) = σ",
+                "solve it for g∞",
                 solves=sp.Eq(
                     k_target * sp.log(gamma_inf) - k * sp.log(sigma),
                     k_target * sp.log(gamma_0) - k * sp.log(sigma_star0),
                 ),
                 spot={sigma: (0.2, 3.0), sigma_star0: (0.2, 3.0)},
-                by=(2,),
+                by=(7,),
             ),
         ),
         result=relation,
@@ -233,7 +288,7 @@ def _run_taber_rate(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.50g")
 def taber_rate() -> Derivation:
     """Taber's law, displacement control: d ln|T11 − t*|/dt = −(a µ(2α² + 1/α) + b t*) (1.50g)."""
-    f = sp.Symbol("f", real=True)
+    f = f_gap
     law_prime = sp.diff(_NEO, alpha)
     rate = -(k * mu * (2 * alpha**2 + 1 / alpha) + k_target * sigma_star)
     return Derivation(
@@ -241,25 +296,47 @@ def taber_rate() -> Derivation:
         section="1.3.4",
         assumptions=("(1.50d) on the material point of (1.50a), λ prescribed.",),
         steps=(
+            kinematic_step(),
+            uniaxial_step(),
+            Step(_eq(f, T11 - sigma_star), "f := T11 − t*, the distance from the target", premise=True),
+            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            rate_step(alpha_dot, alpha_t, "α̇ = dα/dt"),
+            rate_step(_T_STAR_DOT, target_t, "ṫ* = dt*/dt"),
+            rate_step(_F_DOT, f_t, "ḟ = df/dt"),
+            Step(_eq(omega, _F_DOT / f), "the rate ω := d ln|f|/dt = ḟ/f", premise=True),
+            stretch_rate_step(1, 4, 5),
             Step(
-                _eq(_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
-                "f = T11 − t*: ḟ = σ'(α) α̇ − ṫ*",
-                premise=True,
+                _eq(f, _NEO - sigma_star),
+                "f in the elastic stretch",
+                using=((f, T11 - sigma_star), (T11, _NEO)),
+                by=(3, 2),
             ),
             Step(
-                _eq((law_prime * (-alpha * k * f) - k_target * f * sigma_star) / f, rate),
-                "α̇ = −α k f and ṫ* = b f t*, so ḟ/f = −(k α σ'(α) + b t*)",
-                op="identity",
+                _eq(_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
+                "differentiated: ḟ = σ'(α) α̇ − ṫ*",
+                using=(
+                    (_F_DOT, sp.Derivative(f_t, t)),
+                    (f_t, _NEO.subs(alpha, alpha_t) - target_t),
+                    (alpha_dot, sp.Derivative(alpha_t, t)),
+                    (_T_STAR_DOT, sp.Derivative(target_t, t)),
+                    (alpha, alpha_t),
+                ),
+                by=(10, 7, 5, 6),
+                op="differentiate",
             ),
             Step(
                 sp.Eq(omega, rate),
-                "the rate ω = d ln|f|/dt = ḟ/f",
+                "(1.50d): ġ = k f g, ṫ* = b f t*; with λ = α g, ω = ḟ/f = −(k α σ'(α) + b t*)",
                 using=(
                     (omega, _F_DOT / f),
                     (_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
-                    (alpha_dot, -alpha * k * f),
-                    (_T_STAR_DOT, k_target * f * sigma_star),
+                    (alpha_dot, -lambda_ * g_dot / gamma**2),
+                    (g_dot, k * (T11 - sigma_star) * gamma),
+                    (_T_STAR_DOT, k_target * (T11 - sigma_star) * sigma_star),
+                    (T11, f + sigma_star),
+                    (lambda_, alpha * gamma),
                 ),
+                by=(8, 11, 9, "1.50d", 3, 1),
             ),
         ),
         result=sp.Eq(omega, rate),

@@ -25,6 +25,7 @@ from ..._derivation import Derivation, Step, chapter
 from ..._derivation import unevaluated_eq as _eq
 from ..._numeric import Parameter, lambdified
 from ...symbols import (
+    J_A,
     A_dot_entries,
     A_entries,
     J,
@@ -124,7 +125,14 @@ def clausius_duhem() -> Derivation:
     divergence = sum(sp.diff(f, c) for f, c in zip(fields, coordinates, strict=True))
     ratio_divergence = sum(sp.diff(f / temperature, c) for f, c in zip(fields, coordinates, strict=True))
     flux_gradient = sum(f * sp.diff(temperature, c) for f, c in zip(fields, coordinates, strict=True))
-    slack_46 = theta * (_ENTROPY_LOCAL.lhs - _ENTROPY_LOCAL.rhs)
+    fields_named = (_DIV_Q_OVER_THETA, div_q, q_grad_theta, theta)
+    fields_are = (ratio_divergence, divergence, flux_gradient, temperature)
+    # ψ, ε, θ, η along the motion (θ and η: the functions that the symbols θ, η name), and their rates
+    free = tuple(
+        sp.Function(name, **assumptions)(_T_TIME)
+        for name, assumptions in (("psi", {}), ("epsilon", {}), ("theta", {"positive": True}), ("eta", {}))
+    )
+    rates = (psi_dot, eps_dot, theta_dot, eta_dot)
     return Derivation(
         title="The free-energy imbalance (Clausius-Duhem)",
         section="1.3.2",
@@ -140,28 +148,66 @@ def clausius_duhem() -> Derivation:
                 op="identity",
             ),
             Step(
-                _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
-                "ψ = ε − θη, differentiated",
+                _eq(sp.Matrix(fields_named), sp.Matrix(fields_are)),
+                "the names: ∇·(q/θ), ∇·q and q·∇θ of the fields q(x), θ(x)",
+                display=(
+                    r"\nabla\cdot(\mathbf{q}/\theta),\ \nabla\cdot\mathbf{q},\ \mathbf{q}\cdot\nabla\theta,"
+                    r"\ \theta \text{ of the fields } \mathbf{q}(\mathbf{x}),\ \theta(\mathbf{x})"
+                ),
                 premise=True,
             ),
             Step(
-                _eq(_FREE_ENERGY_RHS - rho_mass * psi_dot, slack_46),
-                "the slack of (1.47) is θ times the slack of (1.46), by (1.44) and the identity above",
+                _eq(_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                "so ∇·(q/θ) = (∇·q − q·∇θ/θ)/θ",
+                using=tuple(zip(fields_named, fields_are, strict=True)),
+                by=(1, 2),
+            ),
+            Step(
+                _eq(free[0], free[1] - free[2] * free[3]),
+                "the free energy density ψ := ε − θη",
+                premise=True,
+            ),
+            Step(
+                _eq(sp.Matrix(rates), sp.Matrix([sp.Derivative(f, _T_TIME) for f in free])),
+                "the rates ψ̇, ε̇, θ̇, η̇ along the motion",
+                display=r"(\dot{\psi}, \dot{\varepsilon}, \dot{\theta}, \dot{\eta})"
+                r" = \frac{d}{dt}(\psi, \varepsilon, \theta, \eta)",
+                premise=True,
+            ),
+            Step(
+                _eq(psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
+                "ψ = ε − θη, differentiated",
                 using=(
-                    (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
-                    (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
-                    (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
+                    (psi_dot, sp.Derivative(free[0], _T_TIME)),
+                    (free[0], free[1] - free[2] * free[3]),
+                    *((r, sp.Derivative(f, _T_TIME)) for r, f in zip(rates[1:], free[1:], strict=True)),
+                    (theta, free[2]),
+                    (eta, free[3]),
                 ),
+                by=(4, 5),
+                op="differentiate",
+            ),
+            Step(
+                _eq(_ENTROPY_SLACK, _ENTROPY_LOCAL.lhs - _ENTROPY_LOCAL.rhs),
+                "s: the slack of the entropy imbalance (1.46)",
+                premise=True,
+            ),
+            Step(
+                sp.GreaterThan(_ENTROPY_SLACK, 0, evaluate=False),
+                "(1.46): s >= 0",
+                using=((_ENTROPY_SLACK, _ENTROPY_LOCAL.lhs - _ENTROPY_LOCAL.rhs),),
+                by=("1.46", 7),
             ),
             Step(
                 sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
-                "so with the slack s >= 0 of (1.46), the slack of (1.47) is θ s >= 0 (θ > 0)",
+                "with ψ̇, ε̇ from (1.44), η̇ from the slack and ∇·(q/θ): the slack of (1.47) is θ s >= 0",
                 using=(
                     (psi_dot, eps_dot - theta_dot * eta - theta * eta_dot),
                     (eps_dot, _ENERGY_LOCAL.rhs / rho_mass),
                     (eta_dot, (_ENTROPY_LOCAL.rhs + _ENTROPY_SLACK) / rho_mass),
                     (_DIV_Q_OVER_THETA, (div_q - q_grad_theta / theta) / theta),
                 ),
+                by=(6, "1.44", 7, 3, 8),
             ),
         ),
         result=sp.LessThan(rho_mass * psi_dot, _FREE_ENERGY_RHS),
@@ -198,6 +244,9 @@ def _double_dot(left: sp.Matrix, right: sp.Matrix) -> sp.Expr:
 
 
 _A_M, _G_M, _Ad_M, _Gd_M = (sp.MatrixSymbol(name, 3, 3) for name in ("A", "G", "Adot", "Gdot"))
+_F_M, _Fd_M, _V_M, _L_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "Fdot", "V", "L_G"))
+#: Ḟ F⁻¹ with Ḟ = ȦG + AĠ and F = AG, the inverse of the product left unevaluated
+_FDOT_FINV = sp.MatMul(_Ad_M * _G_M + _A_M * _Gd_M, sp.Inverse(_A_M * _G_M))
 
 
 def _run_power_split(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -223,8 +272,8 @@ def _run_power_split(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.55")
 def stress_power_split() -> Derivation:
     """The stress power of F = AG splits, J T : Ḟ F⁻¹ = J T A⁻ᵀ : Ȧ + J Aᵀ T A⁻ᵀ : Ġ G⁻¹ (1.55)."""
-    A, A_dot, T = (sp.Matrix(3, 3, entries) for entries in (A_entries, A_dot_entries, T_entries))
-    L = sp.Matrix(3, 3, L_entries)
+    A, A_dot, T = (sp.ImmutableMatrix(3, 3, entries) for entries in (A_entries, A_dot_entries, T_entries))
+    L = sp.ImmutableMatrix(3, 3, L_entries)
     A_inv = A.adjugate() / A.det()
     split = _double_dot(T * A_inv.T, A_dot) + _double_dot(A.T * T * A_inv.T, L)
     return Derivation(
@@ -236,12 +285,55 @@ def stress_power_split() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(
-                    (_Ad_M * _G_M + _A_M * _Gd_M) * (_A_M * _G_M).I,
-                    _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I,
-                ),
-                "Ḟ F⁻¹ = Ȧ A⁻¹ + A Ġ G⁻¹ A⁻¹, since Ḟ = ȦG + AĠ and (AG)⁻¹ = G⁻¹ A⁻¹ (matrix algebra)",
+                _eq(_V_M, _Fd_M * _F_M.I),
+                "V := Ḟ F⁻¹, the velocity gradient",
+                premise=True,
+            ),
+            Step(
+                _eq(_Fd_M, _Ad_M * _G_M + _A_M * _Gd_M),
+                "F = AG (1.35) differentiated in time: Ḟ = ȦG + AĠ",
+                premise=True,
+            ),
+            Step(
+                _eq(_FDOT_FINV, _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I),
+                "(ȦG + AĠ)(AG)⁻¹ = Ȧ A⁻¹ + A Ġ G⁻¹ A⁻¹, since (AG)⁻¹ = G⁻¹ A⁻¹ (matrix algebra)",
                 op="identity",
+            ),
+            Step(_eq(_L_M, _Gd_M * _G_M.I), "L_G := Ġ G⁻¹, the growth velocity gradient", premise=True),
+            Step(
+                _eq(_V_M, _Ad_M * _A_M.I + _A_M * _L_M * _A_M.I),
+                "so Ḟ F⁻¹ = Ȧ A⁻¹ + A L_G A⁻¹",
+                using=(
+                    (_V_M, _Fd_M * _F_M.I),
+                    (_Fd_M, _Ad_M * _G_M + _A_M * _Gd_M),
+                    (_F_M, _A_M * _G_M),
+                    (_FDOT_FINV, _Ad_M * _A_M.I + _A_M * _Gd_M * _G_M.I * _A_M.I),
+                    (_Gd_M * _G_M.I, _L_M),
+                ),
+                by=(1, 2, "1.35", 3, 4),
+            ),
+            Step(
+                _eq(stress_power_J, J * _double_dot(T, sp.Matrix(_V_M))),
+                "the stress power J T : Ḟ F⁻¹ = J Σ T_ij V_ij",
+                display=r"J\,\mathbf{T} : \dot{\mathbf{F}}\mathbf{F}^{-1} = J\,\mathbf{T} : \mathbf{V}",
+                premise=True,
+            ),
+            *(
+                Step(_eq(symbol, explicit), f"{name} in its entries", premise=True)
+                for symbol, explicit, name in ((_A_M, A, "A"), (_Ad_M, A_dot, "Ȧ"), (_L_M, L, "L_G"))
+            ),
+            Step(_eq(sp.Inverse(A), A_inv), "A⁻¹ = adj A / det A", op="identity"),
+            Step(
+                _eq(stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
+                "so J T : Ḟ F⁻¹ = J T : (Ȧ A⁻¹ + A L_G A⁻¹), in the entries",
+                using=(
+                    (_V_M, _Ad_M * _A_M.I + _A_M * _L_M * _A_M.I),
+                    (_A_M, A),
+                    (_Ad_M, A_dot),
+                    (_L_M, L),
+                    (sp.Inverse(A), A_inv),
+                ),
+                by=(7, 8, 9, 10, 5, 6),
             ),
             Step(
                 _eq(_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
@@ -259,14 +351,17 @@ def stress_power_split() -> Derivation:
                     r"\mathbf{T} : \mathbf{A}\mathbf{L}_G\mathbf{A}^{-1} = \mathbf{A}^{\mathsf{T}}"
                     r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \mathbf{L}_G"
                 ),
-                by=(2,),
+                op="identity",
             ),
             Step(
                 sp.Eq(stress_power_J, J * split),
-                "so J T : Ḟ F⁻¹ = J T : (Ȧ A⁻¹ + A L_G A⁻¹) splits into the two parts",
+                "so J T : Ḟ F⁻¹ splits into the two parts",
                 using=(
                     (stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
+                    (_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),
+                    (_double_dot(T, A * L * A_inv), _double_dot(A.T * T * A_inv.T, L)),
                 ),
+                by=(12, 13, 11),
             ),
         ),
         result=sp.Eq(stress_power_J, J * split),
@@ -323,9 +418,11 @@ def _run_dissipation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def growth_law_dissipation() -> Derivation:
     """The dissipation of Ġ = (T − T*) G for diagonal, incompressible growth, Σ tᵢ² − Σ tᵢ tᵢ* + η̄ (1.64)."""
     t_i, s_i = principal_stresses, target_stresses
-    T, T_star = sp.diag(*t_i), sp.diag(*s_i)
+    T, T_star = sp.ImmutableMatrix(sp.diag(*t_i)), sp.ImmutableMatrix(sp.diag(*s_i))
     stretches = sp.symbols("a1:3", positive=True)
-    A = sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1]))
+    A = sp.ImmutableMatrix(sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1])))
+    det_A = sp.Determinant(A)
+    P_M, M_M, L_M, T_M, Ts_M = (sp.MatrixSymbol(n, 3, 3) for n in ("P_r", "M_r", "L_G", "T", "T^*"))
     result = sum(x**2 for x in t_i) - sum(x * y for x, y in zip(t_i, s_i, strict=True)) + eta_bar
     plane = {t_i[2]: 0, s_i[2]: 0}
     printed = t_i[0] ** 2 + t_i[1] ** 2 + t_i[0] * s_i[0] + t_i[1] * s_i[1] + eta_bar
@@ -338,35 +435,49 @@ def growth_law_dissipation() -> Derivation:
             "The growth law (1.63) Ġ = (T − T*) G; G, Ġ, T, T* diagonal; incompressible, J_A = 1.",
         ),
         steps=(
+            Step(_eq(det_A, 1), "incompressible diagonal A: det A = 1", op="identity"),
+            Step(_eq(J_A, det_A), "J_A := det A", premise=True),
             Step(
-                _eq(sp.Determinant(sp.ImmutableMatrix(A)), 1),
-                "incompressible diagonal A: J_A = det A = 1",
-                op="identity",
+                _eq(P_M, J_A * T * A.inv().T),
+                "(1.60): the Piola stress P_r = J_A T A⁻ᵀ (ρ_r = 1)",
+                display=r"\mathbf{P}_r = J_A\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
+                premise=True,
             ),
             Step(
-                _eq(
-                    sp.MatMul(
-                        sp.ImmutableMatrix(A.T),
-                        sp.ImmutableMatrix(A.det() * T * A.inv().T),
-                        evaluate=False,
-                    ),
-                    T,
-                ),
-                "diagonal A and T commute: M_r = Aᵀ (J_A T A⁻ᵀ) = T",
-                display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}"
-                r"\big(J_A\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big) = \mathbf{T}"
-                r" = \operatorname{diag}(t_1, t_2, t_3)",
-                op="identity",
+                _eq(M_M, A.T * P_M),
+                "the Mandel stress M_r := Aᵀ P_r (1.61)",
+                display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}\mathbf{P}_r",
+                premise=True,
             ),
             Step(
-                _eq(_Gd_M * _G_M.I, sp.MatrixSymbol("T", 3, 3) - sp.MatrixSymbol("T^*", 3, 3)),
-                "(1.63): Ġ G⁻¹ = T − T*",
+                _eq(M_M, T),
+                "diagonal A and T commute: M_r = J_A Aᵀ T A⁻ᵀ = T",
+                display=r"\mathbf{M}_r = J_A\,\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                r" = \mathbf{T} = \operatorname{diag}(t_1, t_2, t_3)",
+                using=((P_M, J_A * T * A.inv().T), (J_A, det_A), (det_A, sp.S.One)),
+                by=(4, 3, 1, 2),
+            ),
+            Step(_eq(L_M, _Gd_M * _G_M.I), "L_G := Ġ G⁻¹", premise=True),
+            Step(_eq(T_M, T), "T = diag(t1, t2, t3)", premise=True),
+            Step(_eq(Ts_M, T_star), "T* = diag(t1*, t2*, t3*)", premise=True),
+            Step(
+                _eq(L_M, T - T_star),
+                "(1.63): Ġ G⁻¹ = (T − T*) G G⁻¹ = T − T*",
+                display=r"\dot{\mathbf{G}}\mathbf{G}^{-1} = \mathbf{T} - \mathbf{T}^*",
+                using=((_Gd_M, (T_M - Ts_M) * _G_M), (T_M, T), (Ts_M, T_star)),
+                by=(6, "1.63", 7, 8),
+            ),
+            Step(
+                _eq(dissipation, sp.Trace(M_M.T * L_M) + J_A * eta_bar),
+                "D_G := M_r : Ġ G⁻¹ + J_A η̄, the dissipation of (1.62)",
+                display=r"D_G = \mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1} + J_A\bar{\eta}",
                 premise=True,
             ),
             Step(
                 sp.Eq(dissipation, result),
-                "the dissipation M_r : Ġ G⁻¹ + J_A η̄ = T : (T − T*) + η̄",
-                using=((dissipation, _double_dot(T, T - T_star) + eta_bar),),
+                "so the dissipation is T : (T − T*) + η̄",
+                using=((M_M, T), (L_M, T - T_star), (J_A, det_A), (det_A, sp.S.One)),
+                by=(10, 5, 9, 1, 2),
             ),
         ),
         result=sp.Eq(dissipation, result),

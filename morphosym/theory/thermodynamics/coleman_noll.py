@@ -58,6 +58,7 @@ from ...symbols import (  # defined once there
     rho_r,
     shown,
     stress_power,
+    stress_power_J,
     target_stresses,
     theta,
     theta_dot,
@@ -72,12 +73,6 @@ _INF = math.inf
 Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
 grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
 
-#: the slack of an inequality of the chain, non-negative: what the next inequality inherits
-_SLACKS = {
-    label: _symbol(f"s_{label}", rf"s_{{({label})}}", f"s({label})", nonnegative=True)
-    for label in ("1.47", "1.53", "1.57", "1.61")
-}
-
 _A = sp.Matrix(3, 3, A_entries)
 _Ad = sp.Matrix(3, 3, A_dot_entries)
 _T = sp.Matrix(3, 3, T_entries)
@@ -85,6 +80,8 @@ _L = sp.Matrix(3, 3, L_entries)
 _PsiA = sp.Matrix(3, 3, PsiA_entries)
 _M = sp.Matrix(3, 3, M_entries)
 _A_inv = _A.adjugate() / _A.det()
+_P_M = sp.MatrixSymbol("P_r", 3, 3)  #: the Piola stress of the grown configuration
+_MR_M = sp.MatrixSymbol("M_r", 3, 3)  #: the Mandel stress
 
 
 def _entry_parameters(*groups: tuple[sp.Symbol, ...], what: str = "entry") -> tuple[Parameter, ...]:
@@ -145,27 +142,27 @@ def clausius_duhem_times_J() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(J * (rhs_47 - rho_mass * psi_dot), J * rhs_47 - J * rho_mass * psi_dot),
+                sp.LessThan(J * rho_mass * psi_dot, J * rhs_47),
                 "multiply (1.47) by J > 0: the inequality keeps its direction",
-                op="identity",
+                by=("1.47",),
             ),
             Step(
                 _eq(J * rho_mass, J_G * rho_r),
                 "J ρ = J_A J_G ρ = J_G ρ_r",
                 using=tuple(pulled.items()),
-                by=(1,),
+                by=("1.35a", "1.36"),
             ),
             Step(
                 _eq(J * rhs_47, rhs),
                 "the right side per unit initial volume",
                 using=tuple(pulled.items()),
-                by=(2,),
+                by=("1.35a", "1.36"),
             ),
             Step(
                 sp.LessThan(J_G * rho_r * psi_dot, rhs),
-                "so with the slack s >= 0 of (1.47), the slack here is J s >= 0",
-                using=((psi_dot, (rhs_47 - _SLACKS["1.47"]) / rho_mass), *pulled.items()),
-                by=(1, 3),
+                "so (1.47) times J, per unit initial volume",
+                using=((J * rho_mass, J_G * rho_r), (J * rhs_47, rhs)),
+                by=(2, 3, 1),
             ),
         ),
         result=sp.LessThan(J_G * rho_r * psi_dot, rhs),
@@ -215,6 +212,7 @@ def chain_rule() -> Derivation:
     tt = sp.Symbol("t", real=True)
     args = [sp.Function(f"a{i}")(tt) for i in range(13)]
     composed = sp.Function("Psi")(*args)
+    chain = sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)
     rule = (
         _double_dot(_PsiA, _Ad)
         + Psi_theta * theta_dot
@@ -226,7 +224,7 @@ def chain_rule() -> Derivation:
         assumptions=("Ψ̂(A, θ, ∇θ) differentiable; A, θ, ∇θ along a process in time.",),
         steps=(
             Step(
-                _eq(sp.Derivative(composed, tt), sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
+                _eq(sp.Derivative(composed, tt), chain),
                 "the chain rule for a function of 13 arguments (9 entries of A, θ, 3 of ∇θ)",
                 display=(
                     r"\frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big) = \sum_{k=1}^{13} \frac{"
@@ -235,19 +233,32 @@ def chain_rule() -> Derivation:
                 op="identity",
             ),
             Step(
-                sp.Eq(psi_dot, rule),
-                "with the arguments the entries of A, then θ, then ∇θ",
-                using=(
-                    (psi_dot, sum(sp.diff(composed, a) * sp.diff(a, tt) for a in args)),
-                    *(
-                        (sp.diff(composed, a), partial)
-                        for a, partial in zip(args, (*PsiA_entries, Psi_theta, *Psi_g), strict=True)
-                    ),
-                    *(
-                        (sp.diff(a, tt), rate)
-                        for a, rate in zip(args, (*A_dot_entries, theta_dot, *grad_rate), strict=True)
-                    ),
+                _eq(psi_dot, sp.Derivative(composed, tt)),
+                "ψ̇: the rate of Ψ̂(A, θ, ∇θ) along a process, its arguments a_k(t) the entries of A, then θ, "
+                "then ∇θ",
+                display=r"\dot{\psi} = \frac{d}{dt}\Psi\big(a_1(t), \dots, a_{13}(t)\big)",
+                premise=True,
+            ),
+            Step(
+                _eq(chain, rule),
+                "in the chapter's notation, the arguments a_k the entries of A, then θ, then ∇θ: ∂Ψ/∂A_ij, "
+                "∂Ψ/∂θ, ∂Ψ/∂(∇θ)_i and the rates Ȧ_ij, θ̇, (∇θ̇)_i",
+                display=(
+                    r"\sum_{k=1}^{13} \frac{\partial\Psi}{\partial a_k}\,\dot{a}_k = \frac{\partial\Psi}{"
+                    r"\partial\mathbf{A}} : \dot{\mathbf{A}} + \frac{\partial\Psi}{\partial\theta}"
+                    r"\,\dot{\theta} + \frac{\partial\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}"
                 ),
+                premise=True,
+            ),
+            Step(
+                sp.Eq(psi_dot, rule),
+                "so the chain rule in the rates of A, θ and ∇θ",
+                using=(
+                    (psi_dot, sp.Derivative(composed, tt)),
+                    (sp.Derivative(composed, tt), chain),
+                    (chain, rule),
+                ),
+                by=(3, 1, 2),
             ),
         ),
         result=sp.Eq(psi_dot, rule),
@@ -280,6 +291,24 @@ _LEFT_56 = (
     + rho_r * sum(x * y for x, y in zip(Psi_g, grad_rate, strict=True))
 )
 _RIGHT_57 = _double_dot(_A.T * J_A * _T * _A_inv.T, _L) - J_A * q_grad_theta / theta + J_A * eta_bar
+
+
+#: Λ: the terms of (1.53)/J_G in the rates, with the elastic part J_A T A⁻ᵀ : Ȧ of the stress power (1.55)
+_LAMBDA = rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot
+
+
+def _lambda_step() -> Step:
+    """The definition of Λ (a premise)."""
+    return Step(
+        _eq(left_56, _LAMBDA),
+        "Λ := ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇: the terms of (1.53)/J_G in the rates Ȧ, θ̇, ∇θ̇ (the "
+        "elastic part of the stress power (1.55))",
+        display=(
+            r"\Lambda := \rho_r\dot{\psi} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{"
+            r"\mathbf{A}} + \rho_r\eta\dot{\theta}"
+        ),
+        premise=True,
+    )
 
 
 def _run_left_56(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -337,32 +366,18 @@ def regrouped_left() -> Derivation:
             "(1.53) divided by J_G > 0, with (1.54) for ψ̇ and the elastic part J_A T A⁻ᵀ : Ȧ of (1.55).",
         ),
         steps=(
+            _lambda_step(),
             Step(
-                _eq(
-                    rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
-                    _LEFT_56,
-                ),
-                "ρ_r ψ̇ − J_A T A⁻ᵀ : Ȧ + ρ_r η θ̇ with ψ̇ from (1.54), regrouped by rate",
+                sp.Eq(left_56, _LEFT_56),
+                "with ψ̇ from the chain rule (1.54), regrouped by rate",
                 display=(
-                    r"\begin{aligned}&\rho_r\dot{\psi} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{"
-                    r"\mathbf{A}} + \rho_r\eta\dot{\theta} \\ &\quad= \Big(\rho_r\frac{\partial\Psi}{\partial"
+                    r"\begin{aligned}\Lambda &= \Big(\rho_r\frac{\partial\Psi}{\partial"
                     r"\mathbf{A}} - J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}} + \rho_r"
                     r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)\dot{\theta} + \rho_r\frac{\partial"
                     r"\Psi}{\partial\nabla\theta}\cdot\nabla\dot{\theta}\end{aligned}"
                 ),
-                using=((psi_dot, rule),),
-                by=("1.54",),
-            ),
-            Step(
-                sp.Eq(left_56, _LEFT_56),
-                "Λ, the terms of (1.53)/J_G in the rates, so regrouped",
-                using=(
-                    (
-                        left_56,
-                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
-                    ),
-                    (psi_dot, rule),
-                ),
+                using=((left_56, _LAMBDA), (psi_dot, rule)),
+                by=(1, "1.54"),
             ),
         ),
         result=sp.Eq(left_56, _LEFT_56),
@@ -430,16 +445,16 @@ def _run_inequality_57(d: Derivation, p: Mapping[str, float]) -> Slack:
 def regrouped_inequality() -> Derivation:
     """(1.53)/J_G regrouped: Λ ≤ Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹ − J_A q·∇θ/θ + J_A η̄ (1.57)."""
     power_split = _double_dot(_T * _A_inv.T, _Ad) + _double_dot(_A.T * _T * _A_inv.T, _L)
-    slack_53 = (
-        J_A * J_G * (stress_power - q_grad_theta / theta + eta_bar)
-        - J_G * rho_r * theta_dot * eta
-        - J_G * rho_r * psi_dot
-    )
     return Derivation(
         title="Coleman-Noll: the regrouped inequality",
         section="1.3.5",
         assumptions=("(1.53); J_G > 0; the split (1.55) of the stress power; Λ the left side (1.56).",),
         steps=(
+            Step(
+                _eq(stress_power_J, J * stress_power),
+                "J T : Ḟ F⁻¹ is J times the stress power P_T = T : Ḟ F⁻¹",
+                premise=True,
+            ),
             Step(
                 _eq(stress_power, power_split),
                 "(1.55) divided by J: T : Ḟ F⁻¹ = T A⁻ᵀ : Ȧ + Aᵀ T A⁻ᵀ : Ġ G⁻¹",
@@ -448,36 +463,15 @@ def regrouped_inequality() -> Derivation:
                     r"\mathsf{T}} : \dot{\mathbf{A}} + \mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-"
                     r"\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}"
                 ),
-                premise=True,
+                using=((stress_power, stress_power_J / J),),
+                by=(1, "1.55"),
             ),
-            Step(
-                _eq(
-                    slack_53 / J_G,
-                    _RIGHT_57
-                    - (rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot),
-                ),
-                "the slack of (1.53) over J_G is the right side of (1.57) minus Λ (before the chain rule)",
-                display=(
-                    r"\begin{aligned}\frac{s_{(1.53)}}{J_G} &= \mathbf{A}^{\mathsf{T}} J_A\mathbf{T}"
-                    r"\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1} - \frac{J_A}{\theta}\,"
-                    r"\mathbf{q}\cdot\nabla\theta + J_A\bar{\eta} \\ &\quad - \big(\rho_r\dot{\psi} - J_A"
-                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{A}} + \rho_r\eta\dot{\theta}\big)"
-                    r"\end{aligned}"
-                ),
-                using=((stress_power, power_split),),
-                by=(1,),
-            ),
+            _lambda_step(),
             Step(
                 sp.LessThan(left_56, _RIGHT_57),
-                "so with the slack s >= 0 of (1.53), the slack here is s/J_G >= 0",
-                using=(
-                    (
-                        left_56,
-                        rho_r * psi_dot - _double_dot(J_A * _T * _A_inv.T, _Ad) + rho_r * eta * theta_dot,
-                    ),
-                    (psi_dot, (slack_53 + J_G * rho_r * psi_dot - _SLACKS["1.53"]) / (J_G * rho_r)),
-                    (stress_power, power_split),
-                ),
+                "(1.53) divided by J_G > 0, with the split of the stress power: Λ on the left",
+                using=((left_56, _LAMBDA), (stress_power, power_split)),
+                by=(3, 2, "1.53"),
             ),
         ),
         result=sp.LessThan(left_56, _RIGHT_57),
@@ -611,56 +605,50 @@ def process_values() -> Derivation:
     """At (X0, t0) the process (1.58) takes the prescribed A, Ȧ, θ, θ̇, ∇θ and ∇θ̇ (1.59)."""
     A_field, theta_field = _fields_58()
     at = {_tt: _t0, **dict(zip(_X, _X0, strict=True))}
-    grad = [sp.diff(theta_field, x) for x in _X]
+    A_of, theta_of = (sp.Function(name)(*_X, _tt) for name in ("A", "theta"))  # the fields of (1.58)
 
     def _there(expr: sp.Basic) -> sp.Basic:  # the field evaluated at (X0, t0), shown unevaluated
         return sp.Subs(expr, tuple(at), tuple(at.values()))
 
+    values = [
+        _there(A_of),
+        _there(sp.Derivative(A_of, _tt)),
+        _there(theta_of),
+        _there(sp.Derivative(theta_of, _tt)),
+        *(_there(sp.Derivative(theta_of, x)) for x in _X),
+        *(_there(sp.Derivative(theta_of, x, _tt)) for x in _X),
+    ]
+    prescribed = [_under["A"], _under["A_dot"], _under["theta"], _under["theta_dot"], *_g_u, *_gd_u]
     return Derivation(
         title="The process takes the prescribed values: they are independent",
         section="1.3.5",
         assumptions=("The fields (1.58).",),
         steps=(
             Step(
-                _eq(_there(A_field), _under["A"]),
-                "A(X0, t0) = A",
-                display=_A_AT.format(op="", value=r"\underline{\mathbf{A}}"),
-                op="identity",
+                _eq(_grad_rate_1, values[7]),
+                "(∇θ̇)₁: the mixed derivative ∂²θ/∂X1∂t of the process at (X0, t0)",
+                display=r"(\nabla\dot{\theta})_1 = \frac{\partial^2\theta}{\partial X_1\,\partial t}"
+                r"\Big|_{(\mathbf{X}_0,\, t_0)}",
+                premise=True,
             ),
             Step(
-                _eq(_there(sp.Derivative(A_field, _tt)), _under["A_dot"]),
-                "Ȧ(X0, t0) = Ȧ",
-                display=_A_AT.format(op=r"\partial_t", value=r"\underline{\dot{\mathbf{A}}}"),
-                op="identity",
-            ),
-            Step(
-                _eq(_there(theta_field), _under["theta"]),
-                "θ(X0, t0) = θ",
-                display=_THETA_AT.format(op="", value=r"\underline{\theta}"),
-                op="identity",
-            ),
-            Step(
-                _eq(_there(sp.Derivative(theta_field, _tt)), _under["theta_dot"]),
-                "θ̇(X0, t0) = θ̇",
-                display=_THETA_AT.format(op=r"\partial_t", value=r"\underline{\dot{\theta}}"),
-                op="identity",
-            ),
-            Step(
-                _eq(_there(sp.Matrix(grad)), sp.Matrix(_g_u)),
-                "∇θ(X0, t0) = ∇θ",
-                display=_THETA_AT.format(op=r"\nabla", value=r"\underline{\nabla\theta}"),
-                op="identity",
-            ),
-            Step(
-                _eq(_there(sp.Matrix([sp.diff(g, _tt) for g in grad])), sp.Matrix(_gd_u)),
-                "∇θ̇(X0, t0) = ∇θ̇",
-                display=_THETA_AT.format(op=r"\partial_t\nabla", value=r"\underline{\nabla\dot{\theta}}"),
-                op="identity",
+                _eq(sp.Matrix(values), sp.Matrix(prescribed)),
+                "the fields (1.58) and their derivatives at (X0, t0): A, Ȧ, θ, θ̇, ∇θ and ∇θ̇ are the "
+                "prescribed values",
+                display=(
+                    r"\big(\mathbf{A}, \dot{\mathbf{A}}, \theta, \dot{\theta}, \nabla\theta,"
+                    r" \nabla\dot{\theta}\big)\big|_{(\mathbf{X}_0,\, t_0)} = \big(\underline{\mathbf{A}},"
+                    r" \underline{\dot{\mathbf{A}}}, \underline{\theta}, \underline{\dot{\theta}},"
+                    r" \underline{\nabla\theta}, \underline{\nabla\dot{\theta}}\big)"
+                ),
+                using=((A_of, A_field), (theta_of, theta_field)),
+                by=("1.58",),
             ),
             Step(
                 sp.Eq(_grad_rate_1, _gd_u[0]),
                 "in particular the mixed derivative ∂²θ/∂X1∂t at (X0, t0)",
-                using=((_grad_rate_1, sp.diff(grad[0], _tt).subs(at)),),
+                using=tuple(zip(values, prescribed, strict=True)),
+                by=(1, 2),
             ),
         ),
         result=sp.Eq(_grad_rate_1, _gd_u[0]),
@@ -714,9 +702,10 @@ def _run_coleman_noll(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.60")
 def coleman_noll() -> Derivation:
     """Coleman–Noll: P_r = J_A T A⁻ᵀ = ∂Ψ/∂A, η = −∂Ψ/∂θ, ∂Ψ/∂∇θ = 0 (1.60)."""
-    x, c, d0 = (sp.Symbol(n, real=True) for n in ("x", "c", "d"))
-    slack = d0 + c * x  # the inequality in one rate: d + c x >= 0 for every x
-    Ad_choice = -(d0 + 1) / c
+    d0 = sp.Symbol("d", real=True)  # the slack of (1.57) at θ̇ = 0
+    slope = -rho_r * (Psi_theta + eta)  # the θ̇-coefficient of the slack, −∂Λ/∂θ̇
+    choice = -(d0 + 1) / slope
+    coefficient = sp.Derivative(_LEFT_56, theta_dot)
     return Derivation(
         title="Coleman-Noll: the Piola stress, the entropy and no dependence on ∇θ",
         section="1.3.5",
@@ -726,37 +715,42 @@ def coleman_noll() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(sp.Derivative(_LEFT_56, theta_dot, 2), 0),
-                "the inequality is affine in each rate (no second derivative): Λ = c·rates with the right "
-                "side independent of the rates",
-                display=r"\frac{\partial^2 \Lambda}{\partial \dot{\theta}^2} = 0",
+                _eq(_LEFT_56, sp.Subs(_LEFT_56, theta_dot, 0) + theta_dot * coefficient),
+                "Λ is affine in θ̇ (the right side of (1.57) does not depend on the rates)",
+                display=r"\Lambda = \Lambda\big|_{\dot{\theta} = 0} + \dot{\theta}\,\frac{\partial"
+                r" \Lambda}{\partial \dot{\theta}}",
                 op="identity",
             ),
             Step(
-                _eq(sp.Subs(slack, x, Ad_choice), -1),
-                "if a coefficient c ≠ 0, the rate x = −(d + 1)/c makes the slack d + c x = −1 < 0",
+                _eq(sp.Subs(d0 + slope * theta_dot, theta_dot, choice), -1),
+                "so the slack of (1.57) is d + c θ̇ with c = −ρ_r(∂Ψ/∂θ + η); if c ≠ 0, the process with "
+                "θ̇ = −(d + 1)/c makes it −1 < 0",
+                display=r"\big(d + c\,\dot{\theta}\big)\big|_{\dot{\theta} = -(d + 1)/c} = -1",
                 op="identity",
             ),
             Step(
-                _eq(-sp.Derivative(_LEFT_56, theta_dot), -rho_r * (Psi_theta + eta)),
-                "so every coefficient vanishes; the θ̇ one: −ρ_r(∂Ψ/∂θ + η) = 0",
+                _eq(-coefficient, slope),
+                "the θ̇ coefficient: −∂Λ/∂θ̇ = −ρ_r(∂Ψ/∂θ + η)",
                 display=r"-\frac{\partial \Lambda}{\partial \dot{\theta}} = -\rho_r"
                 r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)",
                 op="identity",
             ),
             Step(
-                _eq(
-                    sp.diff(_LEFT_56, A_dot_entries[0]), rho_r * PsiA_entries[0] - J_A * (_T * _A_inv.T)[0, 0]
-                ),
-                "the Ȧ_ij ones: ρ_r ∂Ψ/∂A_ij = J_A (T A⁻ᵀ)_ij, i.e. P_r = ∂Ψ/∂A (ρ_r = 1); the ∇θ̇ ones: "
-                "∂Ψ/∂∇θ = 0",
-                display=(
-                    r"\frac{\partial\Lambda}{\partial\dot{A}_{ij}} = \rho_r\frac{\partial\Psi}{"
-                    r"\partial A_{ij}} - J_A\big(\mathbf{T}\mathbf{A}^{-\mathsf{T}}\big)_{ij}"
-                ),
-                op="identity",
+                _eq(coefficient, 0),
+                "Coleman-Noll: (1.57) holds for every process, and (1.58)–(1.59) give θ̇ any value at a "
+                "fixed state, so (steps 1–2) the coefficient of θ̇ vanishes",
+                display=r"\frac{\partial \Lambda}{\partial \dot{\theta}} = 0",
+                premise=True,
             ),
-            Step(_eq(eta, -Psi_theta), "solve the θ̇ coefficient for η", solves=sp.Eq(Psi_theta + eta, 0)),
+            Step(
+                _eq(eta, -Psi_theta),
+                "solve ρ_r(∂Ψ/∂θ + η) = 0 for η (the Ȧ and ∇θ̇ coefficients give P_r = ∂Ψ/∂A and "
+                "∂Ψ/∂∇θ = 0 alike)",
+                solves=_eq(coefficient, 0),
+                using=((coefficient, -slope),),
+                by=(4, 3, 2, 1, "1.57"),
+                op="solve",
+            ),
         ),
         result=sp.Eq(eta, -Psi_theta),
         printed=sp.Eq(eta, -Psi_theta),
@@ -812,38 +806,73 @@ def reduced_inequality() -> Derivation:
         assumptions=("(1.57) with (1.60): the left side Λ vanishes; ρ_r = 1; M_r := Aᵀ P_r (1.61a).",),
         steps=(
             Step(
-                _eq(
-                    sp.Subs(_LEFT_56, (eta, *Psi_g), (-Psi_theta, *(0 for _ in Psi_g))),
-                    _double_dot(rho_r * _PsiA - J_A * _T * _A_inv.T, _Ad),
-                ),
-                "(1.60) for η and ∂Ψ/∂∇θ removes the θ̇ and ∇θ̇ terms of Λ",
-                display=(
-                    r"\Lambda\Big|_{\eta = -\partial\Psi/\partial\theta,\ \partial\Psi/\partial\nabla"
-                    r"\theta = 0} = \Big(\rho_r\frac{\partial\Psi}{\partial\mathbf{A}} - J_A\mathbf{T}"
-                    r"\mathbf{A}^{-\mathsf{T}}\Big) : \dot{\mathbf{A}}"
-                ),
-                op="identity",
-            ),
-            Step(
-                _eq(left_56, 0),
-                "and J_A T A⁻ᵀ = ρ_r ∂Ψ/∂A removes the Ȧ terms: Λ = 0",
+                _eq(_P_M, J_A * _T * _A_inv.T),
+                "(1.60): the Piola stress P_r = J_A T A⁻ᵀ",
+                display=r"\mathbf{P}_r = J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
                 premise=True,
             ),
             Step(
-                _eq(_double_dot(_A.T * J_A * _T * _A_inv.T, _L), _double_dot(_M, _L)),
-                "Aᵀ J_A T A⁻ᵀ = Aᵀ P_r = M_r",
-                display=(
-                    r"\mathbf{A}^{\mathsf{T}} J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}"
-                    r"\mathbf{G}^{-1} = \mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                _eq(rho_r * _PsiA, sp.Matrix(_P_M)),
+                "(1.60): P_r = ρ_r ∂Ψ/∂A",
+                display=r"\rho_r\frac{\partial\Psi}{\partial\mathbf{A}} = \mathbf{P}_r",
+                premise=True,
+            ),
+            Step(
+                _eq(sp.Matrix(Psi_g), sp.zeros(3, 1)),
+                "(1.60): ∂Ψ/∂∇θ = 0",
+                display=r"\frac{\partial\Psi}{\partial\nabla\theta} = \mathbf{0}",
+                premise=True,
+            ),
+            Step(
+                _eq(left_56, 0),
+                "(1.60) in Λ (1.56): η = −∂Ψ/∂θ and ∂Ψ/∂∇θ = 0 remove the θ̇ and ∇θ̇ terms, ρ_r ∂Ψ/∂A = "
+                "J_A T A⁻ᵀ the Ȧ terms: Λ = 0",
+                using=(
+                    (left_56, _LEFT_56),
+                    (eta, -Psi_theta),
+                    *zip(Psi_g, (sp.S.Zero,) * 3, strict=True),
+                    *zip(PsiA_entries, sp.Matrix(_P_M) / rho_r, strict=True),
+                    (_P_M, J_A * _T * _A_inv.T),
                 ),
-                using=tuple(zip(M_entries, _A.T * J_A * _T * _A_inv.T, strict=True)),
+                by=(3, 1, 2, "1.60", "1.56"),
+            ),
+            Step(
+                sp.LessThan(0, _RIGHT_57),
+                "so (1.57) with Λ = 0",
+                using=((left_56, sp.S.Zero),),
+                by=("1.57", 4),
+            ),
+            Step(
+                _eq(_MR_M, sp.ImmutableMatrix(_A.T) * _P_M),
+                "the Mandel stress M_r := Aᵀ P_r (1.61a)",
+                display=r"\mathbf{M}_r = \mathbf{A}^{\mathsf{T}}\mathbf{P}_r",
+                premise=True,
+            ),
+            Step(
+                _eq(_M, sp.Matrix(_MR_M)),
+                "M_ij: the entries of M_r",
+                display=r"\mathbf{M}_r = (M_{ij})",
+                premise=True,
+            ),
+            Step(
+                _eq(_double_dot(_M, _L), _double_dot(_A.T * J_A * _T * _A_inv.T, _L)),
+                "the growth term: M_r : Ġ G⁻¹ = Aᵀ J_A T A⁻ᵀ : Ġ G⁻¹",
+                display=(
+                    r"\mathbf{M}_r : \dot{\mathbf{G}}\mathbf{G}^{-1} = \mathbf{A}^{\mathsf{T}} J_A"
+                    r"\mathbf{T}\mathbf{A}^{-\mathsf{T}} : \dot{\mathbf{G}}\mathbf{G}^{-1}"
+                ),
+                using=(
+                    *zip(M_entries, sp.Matrix(_MR_M), strict=True),
+                    (_MR_M, sp.ImmutableMatrix(_A.T) * _P_M),
+                    (_P_M, J_A * _T * _A_inv.T),
+                ),
+                by=(1, 6, 7),
             ),
             Step(
                 sp.LessThan(0, _RIGHT_61),
-                "so (1.57) with Λ = 0 and its slack s >= 0: the right side is s >= 0",
-                using=(
-                    (eta_bar, (_SLACKS["1.57"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
-                ),
+                "so the right side of (1.57), with the growth term in M_r, is >= 0",
+                using=((_double_dot(_M, _L), _double_dot(_A.T * J_A * _T * _A_inv.T, _L)),),
+                by=(8, 5),
             ),
         ),
         result=sp.LessThan(0, _RIGHT_61),
@@ -910,35 +939,29 @@ def _run_mandel(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def mandel_stress() -> Derivation:
     """The Mandel stress M_r = Aᵀ P_r = J_A Aᵀ T A⁻ᵀ; M_r − T = (J_A Aᵀ T − T Aᵀ) A⁻ᵀ (1.61a)."""
     difference = (J_A * _A.T * _T - _T * _A.T) * _A_inv.T
-    T_sym = sp.Matrix(3, 3, lambda i, j: T_entries[3 * min(i, j) + max(i, j)])
+    P_r = sp.MatrixSymbol("P_r", 3, 3)
     return Derivation(
         title="The Mandel stress, and exactly when it is the Cauchy stress",
         section="1.3.5",
         assumptions=("M_r := Aᵀ P_r (1.61) with P_r = J_A T A⁻ᵀ (1.60); T symmetric (1.42).",),
         steps=(
             Step(
-                _eq((_A.T * _T * _A_inv.T).trace(), _T.trace()),
-                "M_r is similar to J_A T: tr M_r = J_A tr T, and its eigenvalues are J_A times those of T; "
-                "so M_r = T ≠ 0 forces J_A = 1",
-                display=(
-                    r"\operatorname{tr}\big(\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
-                    r"\big) = \operatorname{tr}\mathbf{T}"
-                ),
-                op="identity",
+                _eq(P_r, J_A * _T * _A_inv.T),
+                "(1.60): the Piola stress P_r = J_A T A⁻ᵀ",
+                display=r"\mathbf{P}_r = J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
+                premise=True,
             ),
             Step(
-                _eq(sp.Transpose(sp.ImmutableMatrix(_A.T * T_sym - T_sym * _A.T)), T_sym * _A - _A * T_sym),
-                "with J_A = 1: M_r = T ⇔ Aᵀ T = T Aᵀ ⇔ (transposing, T = Tᵀ) T A = A T",
-                display=(
-                    r"\big(\mathbf{A}^{\mathsf{T}}\mathbf{T} - \mathbf{T}\mathbf{A}^{\mathsf{T}}"
-                    r"\big)^{\mathsf{T}} = \mathbf{T}\mathbf{A} - \mathbf{A}\mathbf{T}"
-                ),
-                op="identity",
+                _eq(_MANDEL_MINUS_T, sp.ImmutableMatrix(_A.T) * P_r - _T),
+                "the Mandel stress M_r := Aᵀ P_r (1.61), less T",
+                display=r"\mathbf{M}_r - \mathbf{T} = \mathbf{A}^{\mathsf{T}}\mathbf{P}_r - \mathbf{T}",
+                premise=True,
             ),
             Step(
                 _eq(_MANDEL_MINUS_T, difference),
                 "M_r − T = J_A Aᵀ T A⁻ᵀ − T Aᵀ A⁻ᵀ",
-                using=((_MANDEL_MINUS_T, J_A * _A.T * _T * _A_inv.T - _T),),
+                using=((P_r, J_A * _T * _A_inv.T),),
+                by=(2, 1),
             ),
         ),
         result=_eq(_MANDEL_MINUS_T, difference),
@@ -985,18 +1008,12 @@ def isothermal_inequality() -> Derivation:
         section="1.3.5",
         assumptions=("(1.61) with ∇θ = 0.",),
         steps=(
-            Step(
-                _eq(_RIGHT_61.subs(q_grad_theta, 0), dissipation),
-                "the heat-conduction term vanishes (whatever its sign)",
-                using=((dissipation, _double_dot(_M, _L) + J_A * eta_bar),),
-            ),
+            Step(_eq(q_grad_theta, 0), "a uniform temperature: ∇θ = 0, so q·∇θ = 0", premise=True),
             Step(
                 sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
-                "so (1.61) with ∇θ = 0 and its slack s >= 0: the right side is s >= 0",
-                using=(
-                    (eta_bar, (_SLACKS["1.61"] - _double_dot(_M, _L) + J_A * q_grad_theta / theta) / J_A),
-                    (q_grad_theta, 0),
-                ),
+                "so (1.61) without its heat-conduction term (whatever its sign)",
+                using=((q_grad_theta, sp.S.Zero),),
+                by=("1.61", 1),
             ),
         ),
         result=sp.LessThan(0, _double_dot(_M, _L) + J_A * eta_bar),
@@ -1059,16 +1076,15 @@ def dissipation_sign() -> Derivation:
     """T : (T − T*) = |T − T*/2|² − |T*|²/4: negative exactly inside a ball, where η̄ > 0 is needed (1.64a)."""
     t_i, s_i = principal_stresses, target_stresses
     ball = sum((x - y / 2) ** 2 for x, y in zip(t_i, s_i, strict=True)) - sum(y**2 for y in s_i) / 4
-    growth_part = sum(x**2 for x in t_i)
     return Derivation(
         title="Where the growth law (1.63) needs an entropy source",
         section="1.3.5",
         assumptions=("(1.64) corrected: M_r : Ġ G⁻¹ = T : (T − T*), diagonal, J_A = 1.",),
         steps=(
             Step(
-                sp.GreaterThan(growth_part, 0, evaluate=False),
-                "the part T : T of Ġ = T G alone is >= 0 for every state: it never needs a source",
-                op="identity",
+                _eq(_T_DISSIPATION, dissipation - eta_bar),
+                "T : (T − T*) = M_r : Ġ G⁻¹, the dissipation D_G of (1.64) less the source J_A η̄ (J_A = 1)",
+                premise=True,
             ),
             Step(
                 _eq(sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True)), ball),
@@ -1078,7 +1094,15 @@ def dissipation_sign() -> Derivation:
             Step(
                 sp.Eq(_T_DISSIPATION, ball),
                 "so T : (T − T*) is the square of the distance to T*/2, less |T*|²/4",
-                using=((_T_DISSIPATION, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),),
+                using=(
+                    (_T_DISSIPATION, dissipation - eta_bar),
+                    (
+                        dissipation,
+                        sum(x**2 for x in t_i) - sum(x * y for x, y in zip(t_i, s_i, strict=True)) + eta_bar,
+                    ),
+                    (ball, sum(x * (x - y) for x, y in zip(t_i, s_i, strict=True))),
+                ),
+                by=(1, "1.64", 2),
             ),
         ),
         result=sp.Eq(_T_DISSIPATION, ball),
