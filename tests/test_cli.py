@@ -153,7 +153,8 @@ def test_a_failing_check_exits_1(monkeypatch, capsys) -> None:
 def test_the_mutants_command(capsys) -> None:
     assert main(["verify", "--mutants", "1.31", "1.61", "--jobs", "1"]) == 0
     out = capsys.readouterr().out
-    assert "killed" in out.splitlines()[0] and "100.0%" in out and "equivalent" in out
+    assert "killed" in out.splitlines()[1] and "100.0%" in out and "equivalent" in out
+    assert "Plantings in the derivations" in out and "step-identity" in out and "SURVIVED" not in out
 
 
 def test_unknown_label_exits_2_naming_the_nearest() -> None:

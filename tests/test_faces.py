@@ -120,4 +120,6 @@ def test_a_writer_that_drops_a_part_is_caught(outcomes, monkeypatch) -> None:
     monkeypatch.setattr(
         myst, "outline", lambda *a, **k: tuple(p for p in real(*a, **k) if not isinstance(p, outline.Reading))
     )
-    assert reading.tex not in myst.to_markdown(d, outcomes["1.19"].steps, outcomes["1.19"].verification)
+    dropped = myst.to_markdown(d, outcomes["1.19"].steps, outcomes["1.19"].verification)
+    # the reading's form is also a step of the derivation now (the chain states it): one fewer display
+    assert dropped.count(reading.tex) < written.count(reading.tex) and "Reading taken" not in dropped

@@ -58,7 +58,7 @@ FLOORS = (
     ("symbols", "notation", "contents", "_version", "_numeric", "_progress", "_cache", "_threads"),  # ground
     ("_checks", "_steps", "_chain", "_derivation"),  # the record and its checks
     ("rod", "tumour", "theory", "tube"),  # the chapter's records, a package per part
-    ("verification", "_mutation", "_planted", "fe", "export"),  # verifying; the FE benchmarks; generated FE code
+    ("verification", "_mutation", "_planted", "fe", "export"),  # verifying; FE benchmarks; generated code
     ("faces",),  # the faces: the outline and its writers, PDF, web, figures, notebooks
     ("cli", "__main__", "_ship", ""),  # the doors: the command, the package's own names
 )

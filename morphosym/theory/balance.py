@@ -911,7 +911,8 @@ def _entropy_steps() -> tuple[Step, ...]:
         Step(
             _eq(_integral(production), production * _dV),
             "localisation: Ωt arbitrary, so take a small domain of volume dV around x, on which the "
-            "continuous integrand is constant to first order",
+            "continuous integrand φ (the entropy production) is constant to first order",
+            display=r"\int_{\delta\Omega_t} \varphi\,dV_t = \varphi\,\delta V_t",
             premise=True,
         ),
         Step(

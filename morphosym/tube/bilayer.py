@@ -401,18 +401,16 @@ _SMALL = 1e-3
 
 def _stress_scale(t: Bilayer) -> float:
     """The largest stress component over the wall (faces and interface), over the smaller modulus."""
-    radii = (t.a, t.h, t.b)
-    values = [abs(v) for radius in radii for v in _float_stress(t, radius)]
+    points = (("inner", t.a), ("inner", t.h), ("outer", t.h), ("outer", t.b))
+    values = [abs(v) for which, radius in points for v in _float_stress(t, which, radius)]
     return max(values) / min(t.mu_inner, t.mu_outer)
 
 
-def _float_stress(t: Bilayer, radius: float) -> list[float]:
-    out = []
-    for which in ("inner", "outer"):
-        values = t._layer(which, radius)
-        out += [float(_FORMULA["T.2"](**values)), float(_FORMULA["T.3"](**values))]
-        out.append(float(_AXIAL_STRESS(*(values[name] for name in _ORDER))))
-    return out
+def _float_stress(t: Bilayer, which: str, radius: float) -> list[float]:
+    """(σ_rr, σ_θθ, σ_zz) at a radius of the named layer, by its own formulas, in float64."""
+    values = t._layer(which, radius)
+    stresses = (_FORMULA["T.2"](**values), _FORMULA["T.3"](**values))
+    return [*(float(v) for v in stresses), float(_AXIAL_STRESS(*(values[name] for name in _ORDER)))]
 
 
 def _small_stress(t: Bilayer) -> bool:

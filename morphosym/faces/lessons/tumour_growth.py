@@ -34,9 +34,9 @@ EXERCISES = (
         "$\\dot l = \\kappa u_0 l (1 - 2l^2/(3a^2))$. Give the speed at $l = a$ as a SymPy expression in "
         "`kappa`, `u0`, `a` (its symbols: `exercise(KEY).symbols`).",
         hint="substitute l = a in the Phase 1 speed.",
-        expected=lambda: chapter["1.14c"].steps[0].relation.rhs,
+        expected=lambda: chapter["1.14c"].steps[1].relation.rhs,
         explain=lambda: (
-            f"At l = a the speed is κ u0 a (1 − 2/3) = {_m(chapter['1.14c'].steps[0].relation.rhs)}, the "
+            f"At l = a the speed is κ u0 a (1 − 2/3) = {_m(chapter['1.14c'].steps[1].relation.rhs)}, the "
             "Phase 2 speed: the front's speed is continuous at the switch (1.14c)."
         ),
     ),

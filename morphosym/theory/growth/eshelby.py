@@ -154,7 +154,7 @@ def _diagonal_state(before: int, homeostatic: bool = False) -> tuple[sp.Matrix, 
         ),
         Step(
             _eq(sp.MatMul(A.T, P_r, evaluate=False)[0, 0], T[0, 0]),
-            f"(A{mark}ᵀ P{mark}_r)11 = J (A{mark}ᵀ T{mark} A{mark}⁻ᵀ)11 = T{mark}11: J = 1 and diagonal "
+            f"(A{mark}ᵀ P{mark}_r)11 = J (A{mark}ᵀ T{mark} (A{mark})⁻ᵀ)11 = T{mark}11: J = 1 and diagonal "
             "matrices commute",
             display=rf"\big(\mathbf{{A}}^{{{mark}\mathsf{{T}}}}\mathbf{{P}}{star}_r\big)_{{11}}"
             rf" = T{star}_{{11}}",

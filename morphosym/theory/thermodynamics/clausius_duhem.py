@@ -322,10 +322,19 @@ def stress_power_split() -> Derivation:
                 Step(_eq(symbol, explicit), f"{name} in its entries", premise=True)
                 for symbol, explicit, name in ((_A_M, A, "A"), (_Ad_M, A_dot, "Ȧ"), (_L_M, L, "L_G"))
             ),
-            Step(_eq(sp.Inverse(A), A_inv), "A⁻¹ = adj A / det A", op="identity"),
+            Step(
+                _eq(sp.Inverse(A), A_inv),
+                "A⁻¹ = adj A / det A",
+                display=r"\mathbf{A}^{-1} = \operatorname{adj}\mathbf{A}\,/\det\mathbf{A}",
+                op="identity",
+            ),
             Step(
                 _eq(stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
                 "so J T : Ḟ F⁻¹ = J T : (Ȧ A⁻¹ + A L_G A⁻¹), in the entries",
+                display=(
+                    r"J\,\mathbf{T}:\dot{\mathbf{F}}\mathbf{F}^{-1} = J\,\mathbf{T}:\big(\dot{\mathbf{A}}"
+                    r"\mathbf{A}^{-1} + \mathbf{A}\mathbf{L}_G\mathbf{A}^{-1}\big)"
+                ),
                 using=(
                     (_V_M, _Ad_M * _A_M.I + _A_M * _L_M * _A_M.I),
                     (_A_M, A),
@@ -356,6 +365,11 @@ def stress_power_split() -> Derivation:
             Step(
                 sp.Eq(stress_power_J, J * split),
                 "so J T : Ḟ F⁻¹ splits into the two parts",
+                display=(
+                    r"J\,\mathbf{T}:\dot{\mathbf{F}}\mathbf{F}^{-1} = J\,\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                    r":\dot{\mathbf{A}} + J\,\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}"
+                    r":\mathbf{L}_G"
+                ),
                 using=(
                     (stress_power_J, J * (_double_dot(T, A_dot * A_inv) + _double_dot(T, A * L * A_inv))),
                     (_double_dot(T, A_dot * A_inv), _double_dot(T * A_inv.T, A_dot)),

@@ -839,6 +839,10 @@ def reduced_inequality() -> Derivation:
             Step(
                 sp.LessThan(0, _RIGHT_57),
                 "so (1.57) with Λ = 0",
+                display=(
+                    r"0 \le J_A\,\bar\eta - J_A\,\frac{\mathbf{q}\cdot\nabla\theta}{\theta} + J_A\,"
+                    r"\mathbf{A}^{\mathsf{T}}\mathbf{T}\mathbf{A}^{-\mathsf{T}}:\mathbf{L}_G"
+                ),
                 using=((left_56, sp.S.Zero),),
                 by=("1.57", 4),
             ),
