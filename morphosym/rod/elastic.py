@@ -285,7 +285,8 @@ def _root_steps(unknown: sp.Symbol, stress: sp.Symbol, origin: tuple[Step, ...])
             f"assemble the three branches: the positive root over the whole range of {q}",
             solves=cubic,
             using=ratio,
-            spot={_q: (-40.0, 40.0), mu: (0.2, 5.0)},
+            # q over all three branches, each a good share of the draws (the middle one is narrow)
+            spot={_q: (-3.0, 4.0), mu: (0.2, 5.0)},
             # the cubic, q, its three branches; the monotonicity and limits (one positive root) and
             # the branches' meeting at 3/∛4 back the choice of the root and of the splits
             by=(n, n + 1, n + 2, n + 3, scale, scale + 1, scale + 2, scale + 3, scale + 4),
