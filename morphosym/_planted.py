@@ -119,14 +119,16 @@ def _perturbed(rhs: sp.Basic) -> sp.Basic | None:
     return _replace_at(rhs, path, new)
 
 
-def plantings(d: Derivation) -> list[Planting]:
-    """Every planting of a record (see the module docstring); none for a definition."""
+def plantings(d: Derivation, every_step: bool = True) -> list[Planting]:
+    """Every planting of a record (see the module docstring); none for a definition. With
+    ``every_step=False`` one step-identity planting only, the middle step before the last."""
     if d.verdict == "definition" or not d.steps:
         return []
     result, steps, last = d.result, d.steps, d.steps[-1]
     kind, lhs, rhs = type(result), result.lhs, result.rhs
     out = []
-    for k in range(1, len(steps)):
+    chosen = range(1, len(steps)) if every_step else ([len(steps) // 2] if len(steps) > 1 else [])
+    for k in chosen:
         planted = list(steps)
         planted[k - 1] = dataclasses.replace(steps[k - 1], relation=_IDENTITY, display=None)
         where = f"step {k} replaced by sin²x + cos²x = 1"
@@ -195,7 +197,7 @@ def judge(d: Derivation, planting: Planting) -> PlantedOutcome:
     )
 
 
-def _judge_label(label: str) -> list[PlantedOutcome]:
+def _judge_label(label: str, every_step: bool = True) -> list[PlantedOutcome]:
     d = chapter[label]
     failed = [c for c in d.verify_steps() if not c.passed]
     if failed or not d.verify_conclusion().passed:  # a faked proof of a broken proof shows nothing
@@ -204,16 +206,20 @@ def _judge_label(label: str) -> list[PlantedOutcome]:
             if failed
             else "its conclusion fails"
         )
-        return [PlantedOutcome(label, p.operator, "invalid", (), why, p.where) for p in plantings(d)]
-    return [judge(d, p) for p in plantings(d)]
+        return [
+            PlantedOutcome(label, p.operator, "invalid", (), why, p.where) for p in plantings(d, every_step)
+        ]
+    return [judge(d, p) for p in plantings(d, every_step)]
 
 
 def planted_report(
     labels: Iterable[str] | None = None,
     jobs: int | None = None,
     progress: Callable[[str], None] | None = None,
+    every_step: bool = True,
 ) -> list[PlantedOutcome]:
-    """Every planting of every record that is no definition (or of ``labels``), in ``jobs`` processes."""
+    """Every planting of every record that is no definition (or of ``labels``), in ``jobs`` processes
+    (``every_step=False``: one step-identity planting per record, its middle step)."""
     chosen = [lab for lab in (labels or chapter.labels()) if chapter[lab].verdict != "definition"]
     workers = jobs if jobs is not None else min(4, os.cpu_count() or 1)
     outcomes: list[PlantedOutcome] = []
@@ -222,13 +228,14 @@ def planted_report(
         from concurrent.futures import ProcessPoolExecutor
 
         with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as pool:
-            for index, batch in enumerate(pool.map(_judge_label, chosen, chunksize=1), start=1):
+            judged = pool.map(_judge_label, chosen, [every_step] * len(chosen), chunksize=1)
+            for index, batch in enumerate(judged, start=1):
                 outcomes += batch
                 if progress:
                     progress(f"{index}/{len(chosen)} records")
     else:
         for index, label in enumerate(chosen, start=1):
-            outcomes += _judge_label(label)
+            outcomes += _judge_label(label, every_step)
             if progress:
                 progress(f"{index}/{len(chosen)} records")
     return outcomes

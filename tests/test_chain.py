@@ -205,7 +205,9 @@ def test_a_planting_that_the_steps_miss_is_reported_as_survived(monkeypatch) -> 
 
 @pytest.mark.slow
 def test_every_planting_of_every_record_is_caught() -> None:
-    outcomes = planted_report(jobs=2)
+    # one step-identity planting per record (its middle step) keeps CI's slow set in time; every
+    # step is planted by morphosym verify --mutants (the README's table)
+    outcomes = planted_report(jobs=2, every_step=False)
     assert [(o.label, o.operator, o.why) for o in outcomes if o.status not in ("caught", "equivalent")] == []
 
 
