@@ -31,6 +31,7 @@ from collections.abc import Callable, Sequence
 import sympy as sp
 
 from ._steps import Step, StepCheck, normal_form, verify_step, zero_test
+from .notation import one_line
 
 #: a cited record's result by label (None: the registry lacks the label)
 Cite = Callable[[str], "sp.Basic | None"]
@@ -61,10 +62,23 @@ def _notation(pair: tuple[sp.Basic, sp.Basic]) -> bool:
 
 
 def _vanishes(expr: sp.Basic) -> bool:
+    """Whether ``expr`` is zero (zero_test): a few numeric draws first, so that a difference that
+    clearly does not vanish is rejected before SymPy's slower simplifications are tried."""
     try:
+        expr = sp.sympify(expr)
+        if not isinstance(expr, sp.MatrixBase) and not _unevaluated(expr):
+            status, why = zero_test(expr, draws=4, symbolic=False)
+            if status == "failed" and why.startswith("relative difference"):
+                return False
         return zero_test(expr)[0] != "failed"
     except Exception:  # an expression SymPy cannot evaluate here: not established
         return False
+
+
+def _unevaluated(expr: sp.Basic) -> bool:
+    return bool(expr.atoms(sp.Derivative, sp.Integral, sp.Limit, sp.Subs)) or any(
+        isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)
+    )
 
 
 def _residual(relation: sp.Basic) -> sp.Basic | None:
@@ -115,6 +129,14 @@ def _establishes(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Se
     return read != tuple(pair) and _plain(read, relation, ())
 
 
+def _states(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic) -> bool:
+    """Whether ``relation`` is the equation ``old = new`` itself (either way round)."""
+    return isinstance(relation, sp.Equality) and tuple(pair) in (
+        (relation.lhs, relation.rhs),
+        (relation.rhs, relation.lhs),
+    )
+
+
 def _plain(pair: tuple[sp.Basic, sp.Basic], relation: sp.Basic, others: Sequence) -> bool:
     old, new = pair
     lhs, rhs = relation.lhs, relation.rhs
@@ -161,19 +183,37 @@ def _proportional(first: sp.Basic, second: sp.Basic, pairs: Sequence) -> bool:
     return bool(ratio.is_positive)
 
 
-def _backs_a_choice(step: Step, source: sp.Basic, context: Sequence[sp.Basic]) -> bool:
+def _backs_a_choice(step: Step, source: sp.Basic, named: Sequence[sp.Basic]) -> bool:
     """Whether a named fact (an inequality, a limit, a value at a point) backs the step's choice of a
-    root or branch: the step solves for an unknown, or selects among branches (op solve or
-    combine), and the fact speaks of what the step or the equations it uses speak of (a symbol
-    occurs in both, bound or free)."""
+    root or branch: the step solves for an unknown (op solve) or selects among branches (op solve
+    or combine), and the fact speaks of what is chosen: the unknown on the step's left side, or a
+    quantity that one of its branch conditions tests, directly or through a named definition
+    (``q = σ/µ`` among ``named``, where the conditions test σ/µ)."""
     if step.operation not in ("solve", "combine") or not isinstance(step.relation, sp.Equality):
         return False
     if isinstance(source, sp.Equality) and not source.has(sp.Limit, sp.Subs):
         return False
-    spoken = {s.name for s in sp.sympify(step.relation).atoms(sp.Symbol)}
-    for relation in context:
-        spoken |= {s.name for s in sp.sympify(relation).atoms(sp.Symbol)}
-    return any(s.name in spoken for s in sp.sympify(source).atoms(sp.Symbol))
+    chosen = _names(step.relation.lhs)
+    tested: set[str] = set()
+    for piecewise in sp.sympify(step.relation.rhs).atoms(sp.Piecewise):
+        for _, condition in piecewise.args:
+            if condition is not sp.true:
+                tested |= _names(condition)
+    for relation in named:  # a quantity defined from the tested ones is tested too
+        if (
+            isinstance(relation, sp.Equality)
+            and isinstance(relation.lhs, sp.Symbol)
+            and tested & _names(relation.rhs)
+        ):
+            tested.add(relation.lhs.name)
+    return bool(_names(source) & (chosen | tested))
+
+
+def _names(expr: sp.Basic) -> set[str]:
+    """The names of the symbols and the undefined functions in ``expr``, bound ones included."""
+    expr = sp.sympify(expr)
+    names = {s.name for s in expr.atoms(sp.Symbol)}
+    return names | {f.func.__name__ for f in expr.atoms(sp.core.function.AppliedUndef)}
 
 
 def _equation_named(equation: sp.Basic, relation: sp.Basic, pairs: Sequence) -> bool:
@@ -249,6 +289,8 @@ def _check_step(
         if check.passed:
             check = dataclasses.replace(check, detail=f"a standard identity: {check.detail}")
         return check, set()
+    if step.op == "arbitrary":
+        return _check_arbitrary(index, step, steps, cite, own)
     if not step.by:
         return StepCheck(
             index,
@@ -263,7 +305,8 @@ def _check_step(
     for pair in step.using:
         if _notation(pair):
             continue
-        for key, _, relation in sources:
+        # a source that states the pair itself first, then one that establishes it
+        for key, _, relation in [s for s in sources if _states(pair, s[2])] + sources:
             if _establishes(pair, relation, step.using):
                 used.add(key)
                 break
@@ -299,7 +342,7 @@ def _check_step(
         elif step.solves is None and step.ode is None and _proportional(step.relation, source, step.using):
             used.add(key)
             rearranged = name
-        elif _backs_a_choice(step, source, [r for k, _, r in sources if k in used and k != key]):
+        elif _backs_a_choice(step, source, [r for _, _, r in sources]):
             used.add(key)
     unused = [name for key, name, _ in sources if key not in used]
     if unused:
@@ -322,6 +365,66 @@ def _check_step(
     if not check.passed and rearranged:
         return StepCheck(index, "symbolic", f"{rearranged} rearranged (times a nonzero factor)"), numbers
     return check, numbers
+
+
+_INEQUALITIES = (sp.LessThan, sp.GreaterThan, sp.StrictLessThan, sp.StrictGreaterThan)
+
+
+def _check_arbitrary(
+    index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str
+) -> tuple[StepCheck, set[int]]:
+    """``a + c·x ≤ 0`` for every real ``x`` (``step.every``), with ``a`` and ``c`` free of ``x``,
+    gives ``c = 0``: the step names exactly one such inequality (and the equalities that define
+    its terms), and states ``c = 0`` up to a nonzero constant factor."""
+    x = step.every
+
+    def failed(why: str) -> tuple[StepCheck, set[int]]:
+        return StepCheck(index, "failed", why), set()
+
+    if x is None or not isinstance(x, sp.Symbol):
+        return failed("an arbitrary-variable step names the variable that takes every value (every=...)")
+    if x.is_positive or x.is_nonnegative or x.is_negative or x.is_nonpositive or x.is_real is False:
+        return failed(f"{one_line(x)} does not take every real value (its assumptions fix its sign)")
+    if step.using or step.solves is not None or step.ode is not None:
+        return failed("an arbitrary-variable step substitutes and solves nothing")
+    if not isinstance(step.relation, sp.Equality):
+        return failed("an arbitrary-variable step states that a coefficient vanishes: c = 0")
+    sources, problem = _sources(index, step, steps, cite, own)
+    if problem:
+        return failed(problem)
+    inequalities = [s for s in sources if isinstance(s[2], _INEQUALITIES)]
+    if len(inequalities) != 1:
+        return failed(f"names {len(inequalities)} inequalities: it rests on exactly one")
+    key, name, inequality = inequalities[0]
+    expr = inequality.lhs - inequality.rhs
+    used = {key}
+    for other_key, other_name, relation in sources:
+        if other_key == key:
+            continue
+        if not isinstance(relation, sp.Equality) or not expr.has(relation.lhs):
+            return failed(f"names {other_name} but uses nothing from it")
+        expr = expr.subs(relation.lhs, relation.rhs)
+        used.add(other_key)
+    expr = sp.expand(sp.sympify(expr).doit())
+    if not expr.has(x):
+        return failed(f"{name} does not depend on {one_line(x)}")
+    if not _vanishes(sp.diff(expr, x, 2)):
+        return failed(f"{name} is not affine in {one_line(x)}: its coefficient is not fixed")
+    coefficient = sp.diff(expr, x)
+    claimed = sp.sympify(step.relation.lhs - step.relation.rhs).doit()
+    if claimed.has(x) or claimed == 0:
+        return failed(f"states {one_line(step.relation)}, not the coefficient of {one_line(x)} in {name}")
+    ratio = sp.cancel(sp.together(claimed / coefficient))
+    if not (ratio.is_number and ratio != 0 and ratio.is_finite):
+        return failed(
+            f"states {one_line(step.relation)}, not the coefficient of {one_line(x)} in {name} (= 0)"
+        )
+    numbers = {k for k in used if isinstance(k, int)}
+    return StepCheck(
+        index,
+        "symbolic",
+        f"{name} is affine in {one_line(x)}, which takes every value: its coefficient vanishes",
+    ), numbers
 
 
 def verify_chain(

@@ -86,6 +86,12 @@ class Check:
     details
         Optional ``details(derivation, params) -> str``: a table (a convergence study, say) shown
         with the report.
+    atol
+        Optional ``atol(params) -> float``: the reference's own absolute accuracy, in the result's
+        units (an ODE's absolute tolerance times the stress scale, say). A point passes where
+        ``|closed − reference| <= tolerance·|reference|`` or the difference is within ``atol``
+        (numpy's ``isclose``), so that a state whose values vanish (a stress-free tube) is judged
+        by the reference's accuracy, not by its rounding noise.
     """
 
     method: str
@@ -95,6 +101,7 @@ class Check:
     tolerance: float = 1e-8
     precision: str = "float64"
     details: Callable[[Derivation, Mapping[str, float]], str] | None = None
+    atol: Callable[[Mapping[str, float]], float] | None = None
 
     def __post_init__(self) -> None:
         if self.precision not in ("float64", "mpmath"):
@@ -121,11 +128,12 @@ def sampled_check(
     extra: tuple[Mapping[str, float], ...] = (),
     draws: int = 3,
     details: Callable[[Derivation, Mapping[str, float]], str] | None = None,
+    atol: Callable[[Mapping[str, float]], float] | None = None,
 ) -> Check:
     """A :class:`Check` whose default samples are ``extra`` plus seeded draws from ``space``."""
     rng = random.Random(zlib.crc32(method.encode()))
     drawn = tuple({name: rng.uniform(low, high) for name, (low, high) in space.items()} for _ in range(draws))
-    return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details)
+    return Check(method, run, dict(space), tuple(extra) + drawn, tolerance, precision, details, atol)
 
 
 @dataclass(frozen=True)
@@ -215,11 +223,12 @@ def _flat_mp(value: Any) -> list[Any]:
     return [mpmath.mpmathify(value)]
 
 
-def relative_error(closed: Any, reference: Any) -> float:
+def relative_error(closed: Any, reference: Any, floor: float = 0.0) -> float:
     """Largest pointwise relative error of ``closed`` against ``reference``.
 
-    Each point is measured against ``max(|reference_i|, 1e-6 max|reference|)`` so that a curve
-    passing through zero is judged against its own scale; a NaN anywhere counts as an infinite
+    Each point is measured against ``max(|reference_i|, 1e-6 max|reference|, floor)`` so that a
+    curve passing through zero is judged against its own scale (and a vanishing one against
+    ``floor``, a check's ``atol`` over its tolerance); a NaN anywhere counts as an infinite
     error. Where either side holds mpmath numbers the error is computed in mpmath at the working
     precision (``mpmath.mp.dps``), so that a difference of 1e-18 is not lost to float64 rounding.
     """
@@ -232,10 +241,10 @@ def relative_error(closed: Any, reference: Any) -> float:
         if not all(mpmath.isfinite(x) for x in ref + val):
             return math.inf
         scale = max(abs(r) for r in ref)
-        if scale == 0:
+        if scale == 0 and not floor:
             return float(max(abs(v) for v in val))
-        floor = scale * mpmath.mpf("1e-6")
-        return float(max(abs(v - r) / max(abs(r), floor) for v, r in zip(val, ref, strict=True)))
+        least = max(scale * mpmath.mpf("1e-6"), mpmath.mpf(floor))
+        return float(max(abs(v - r) / max(abs(r), least) for v, r in zip(val, ref, strict=True)))
     ref = np.atleast_1d(np.asarray(reference, dtype=float))
     val = np.atleast_1d(np.asarray(closed, dtype=float))
     if ref.shape != val.shape:
@@ -243,9 +252,9 @@ def relative_error(closed: Any, reference: Any) -> float:
     if not (np.all(np.isfinite(ref)) and np.all(np.isfinite(val))):
         return math.inf
     scale = float(np.max(np.abs(ref)))
-    if scale == 0.0:
+    if scale == 0.0 and not floor:
         return float(np.max(np.abs(val)))
-    return float(np.max(np.abs(val - ref) / np.maximum(np.abs(ref), 1e-6 * scale)))
+    return float(np.max(np.abs(val - ref) / np.maximum(np.abs(ref), max(1e-6 * scale, floor))))
 
 
 def smallest(values: Any) -> float:

@@ -453,7 +453,8 @@ class Derivation:
                 try:
                     with np.errstate(invalid="raise", divide="raise"), mpmath.workdps(check.digits):
                         evidence = check.run(self, params)
-                        error = self._judge(evidence, check, mp)
+                        floor = check.atol(params) / check.tolerance if check.atol is not None else 0.0
+                        error = self._judge(evidence, check, mp, floor)
                 except (ArithmeticError, ValueError, RuntimeError, TypeError, CheckError) as exc:
                     # A result that cannot even be evaluated along the reference fails its check.
                     failure = f"{type(exc).__name__} at {dict(params)}: {exc}"
@@ -473,7 +474,7 @@ class Derivation:
         passed = bool(worst <= check.tolerance)
         return report(worst, passed, "" if passed else "error beyond the tolerance", details)
 
-    def _judge(self, evidence: Any, check: Check, mp: bool) -> float:
+    def _judge(self, evidence: Any, check: Check, mp: bool, floor: float = 0.0) -> float:
         """The relative error of one piece of evidence (see :mod:`morphosym._checks`)."""
         inequality = is_inequality(self.result)
         if isinstance(evidence, Slack):
@@ -501,7 +502,7 @@ class Derivation:
                 f"the check declares {check.precision_text} but returned float64 values: the precision "
                 "was not kept end to end"
             )
-        return relative_error(closed, reference)
+        return relative_error(closed, reference, floor)
 
     def agrees_with_printed(self) -> bool:
         """Whether ``printed`` (or, for an ambiguous print, ``reading``) matches ``result``.

@@ -56,6 +56,10 @@ class Step:
     op
         How the step follows from ``by``: one of :data:`OPERATIONS` (``"identity"``: a standard
         identity of algebra or calculus, true on its own, that names nothing).
+    every
+        For ``op="arbitrary"``: the variable that takes every real value while the rest is held
+        fixed (a rate in the Coleman–Noll argument). The step's relation is ``c = 0``, where the
+        named inequality is affine in it with coefficient ``c``.
     """
 
     relation: sp.Basic
@@ -68,6 +72,7 @@ class Step:
     display: sp.Basic | str | None = None
     by: tuple[int | str, ...] = ()
     op: str = ""
+    every: sp.Symbol | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.by, tuple):
@@ -99,6 +104,7 @@ OPERATIONS = (
     "integrate",  # integrate a named relation
     "limit",  # take a limit of a named relation
     "combine",  # combine several named relations into one
+    "arbitrary",  # an inequality affine in a variable that takes every value: its coefficient is 0
     "identity",  # a standard identity of algebra or calculus, true on its own: it names nothing
 )
 
@@ -206,6 +212,35 @@ def _mp_sum(numbers: Sequence[Any]) -> Any:
         return mpmath.fsum(numbers)
 
 
+def _branches_vanish(expr: sp.Basic) -> str:
+    """``"every branch vanishes (how)"`` where the Piecewise folded out of ``expr`` is zero on every
+    branch by SymPy's simplifications, else ``""``."""
+    try:
+        folded = sp.piecewise_fold(expr)
+    except Exception:  # a Piecewise that cannot be folded decides nothing
+        return ""
+    if not isinstance(folded, sp.Piecewise):
+        return ""
+    ways = []
+    for branch, _ in folded.args:
+        if branch.has(sp.Piecewise):
+            return ""
+        for name, transform in (
+            ("expand", sp.expand),
+            ("cancel", lambda e: sp.cancel(sp.together(e))),
+            ("simplify", sp.simplify),
+        ):
+            try:
+                if transform(branch) == 0:
+                    ways.append(name)
+                    break
+            except Exception:  # a transform that SymPy cannot carry out decides nothing
+                continue
+        else:
+            return ""
+    return f"difference vanishes on every branch ({', '.join(sorted(set(ways)))})"
+
+
 def zero_test(
     expr: sp.Basic,
     spot: Mapping[sp.Symbol, tuple[float, float]] | None = None,
@@ -240,6 +275,12 @@ def zero_test(
         )
     ):
         if name == "simplify" and sp.count_ops(expr) > 400:
+            continue
+        if name == "simplify" and expr.has(sp.Piecewise):
+            # branch by branch (SymPy's piecewise_simplify is slow and rarely decides more)
+            branches = _branches_vanish(expr)
+            if branches:
+                return "symbolic", branches
             continue
         try:
             reduced = transform(expr)

@@ -166,13 +166,19 @@ def test_every_derived_step_of_the_registry_names_its_sources_and_its_operation(
     assert unnamed == []
 
 
-def test_every_record_is_a_chain() -> None:
+def test_every_record_is_a_chain(outcomes) -> None:
+    # the shared verification (conftest.outcomes) holds every record's chain checks and conclusion
     broken = {
-        d.label: [(c.index, c.detail[:80]) for c in d.verify_steps() if not c.passed]
-        for d in chapter
-        if not all(c.passed for c in d.verify_steps()) or not d.verify_conclusion().passed
+        label: [(c.index, c.detail[:80]) for c in o.steps if not c.passed]
+        for label, o in outcomes.items()
+        if not all(c.passed for c in o.steps) or not o.conclusion.passed
     }
-    assert broken == {}
+    assert broken == {} and set(outcomes) == set(chapter.labels())
+
+
+def test_the_shared_chain_checks_are_this_code_s(outcomes) -> None:
+    for label in ("1.21", "1.60", "T.5"):
+        assert chapter[label].verify_steps() == outcomes[label].steps
 
 
 SAMPLE = ("1.2", "1.21", "1.31", "1.12", "1.47", "1.57")
@@ -237,3 +243,52 @@ def test_a_last_step_on_the_wrong_cardano_root_is_caught_by_the_conclusion(label
     faked = dataclasses.replace(d, steps=(*d.steps[:-1], planted))
     assert d.verify_conclusion().passed
     assert not faked.verify_conclusion().passed
+
+
+def test_an_arbitrary_rate_makes_its_coefficient_vanish() -> None:
+    """Coleman–Noll's argument as a rule: a + c·r ≤ 0 for every real r gives c = 0, and nothing
+    else: a wrong coefficient, a variable of fixed sign, a term in r², no inequality are refused."""
+    r = sp.Symbol("r", real=True)
+    c, d = sp.symbols("c d", real=True)
+    lam = sp.Symbol("Lambda", real=True)
+    base = (
+        Step(sp.Le(lam, d), "the inequality, for every process", premise=True),
+        Step(sp.Eq(lam, a + (c + y) * r), "Λ, affine in the rate r", premise=True),
+    )
+    good = Step(sp.Eq(c + y, 0), "r is arbitrary", by=(1, 2), op="arbitrary", every=r)
+    result = sp.Eq(c + y, 0)
+
+    def detail(step, steps=base, relation=result):
+        return verify_chain((*steps, step), relation, "derived", _cite)[-1]
+
+    assert detail(good).passed and "every value" in detail(good).detail
+    assert detail(dataclasses.replace(good, relation=sp.Eq(-3 * c - 3 * y, 0))).passed  # a nonzero factor
+    assert not detail(dataclasses.replace(good, relation=sp.Eq(c - y, 0))).passed
+    assert not detail(dataclasses.replace(good, relation=sp.Eq(a, 0))).passed
+    positive = sp.Symbol("r", positive=True)
+    assert "does not take every real value" in detail(dataclasses.replace(good, every=positive)).detail
+    assert "names" in detail(dataclasses.replace(good, every=None)).detail
+    squared = (base[0], Step(sp.Eq(lam, a + (c + y) * r + r**2), "Λ with r²", premise=True))
+    assert "not affine" in detail(good, steps=squared).detail
+    equalities = (Step(sp.Eq(lam, d), "an equality", premise=True), base[1])
+    assert "inequalities" in detail(good, steps=equalities).detail
+    assert "uses nothing" in detail(dataclasses.replace(good, by=(1, 2, "9.9"))).detail
+
+
+def test_coleman_noll_s_argument_is_checked_not_stated() -> None:
+    d = chapter["1.60"]
+    assert not any(s.premise for s in d.steps)
+    assert d.steps[0].operation == "arbitrary" and all(c.status == "symbolic" for c in d.verify_steps())
+
+
+def test_a_fact_backs_a_root_only_where_it_speaks_of_the_unknown() -> None:
+    """A named inequality counts as used by a solve step only when it speaks of what is chosen:
+    the unknown, or a quantity a branch condition tests; a side fact kept alive by naming it there
+    is refused (it was accepted while the rule asked only for a shared symbol anywhere)."""
+    z = sp.Symbol("z", real=True)
+    square = Step(sp.Eq(z**2, a), "the model", premise=True)
+    root = Step(sp.Eq(z, sp.sqrt(a)), "the positive root", solves=sp.Eq(z**2, a), by=(1, 2), op="solve")
+    backed = (square, Step(z > 0, "z is a length", premise=True), root)
+    assert _failed(backed, result=root.relation) == {}
+    side = (square, Step(a > 1, "a fact of the data, not of the root", premise=True), root)
+    assert "uses nothing" in _failed(side, result=root.relation)[3]

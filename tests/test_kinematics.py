@@ -84,3 +84,11 @@ class TestGrowthLawDissipation:
         aligned = twin(t1=1.0, t2=1.0, t3=0.0, t1_star=2.0, t2_star=2.0, t3_star=0.0, eta_bar=0.0)
         assert aligned < 0
         assert twin(t1=1.0, t2=1.0, t3=0.0, t1_star=2.0, t2_star=2.0, t3_star=0.0, eta_bar=2.5) >= 0
+
+
+def test_the_mass_check_keeps_its_digits_at_the_edge_of_its_space() -> None:
+    """The Cayley–Menger determinant of a small tetrahedron cancels by ten orders: evaluated in
+    float64 it lost digits at scale_A = 0.5 (2e-9 against a 1e-9 tolerance, found by hypothesis)."""
+    d = chapter["1.36"]
+    report = d.run_check(d.checks[0], [{"scale_A": 0.5, "rho_r": 8.13574342791059}])
+    assert report.passed and report.max_rel_error < 1e-11

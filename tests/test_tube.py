@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 
 import numpy as np
 import pytest
+import sympy as sp
 
-from morphosym import tube
+from morphosym import chapter, tube
 from morphosym.tube import _energy
 from morphosym.tube.layers import integrate_layer
 
@@ -321,3 +323,21 @@ def test_the_precise_path_agrees_with_float64_where_float64_still_holds(monkeypa
     for exact, rounded in zip(t.stress(where), f.stress(where), strict=True):
         assert np.allclose(exact, rounded, rtol=1e-9, atol=0)
     assert t.opening_angle() == pytest.approx(f.opening_angle(), rel=1e-9)
+
+
+STRESS_FREE = {
+    "R0": 1.0, "r0_over_R0": 1.0, "gamma_r": 1.0, "gamma_theta": 1.0, "gamma_z": 1.0,
+    "lambda": 1.0, "kappa": 1.0, "mu": 1.0, "sigma_0": 0.0, "thickness": 1.0,
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("label", ["T.2", "T.3", "T.5", "T.6", "T.7"])
+def test_a_stress_free_tube_is_judged_by_the_reference_s_accuracy(label: str) -> None:
+    """No growth, no load: every stress and integral vanishes, and the ODE's values are rounding
+    noise (1e-16); the check passes on the integration's own absolute accuracy (its atol), and a
+    result off by 1e-6 of µ still fails there."""
+    d = chapter[label]
+    check = d.checks[0]
+    assert d.run_check(check, [STRESS_FREE]).passed
+    shifted = dataclasses.replace(d, result=sp.Eq(d.result.lhs, d.result.rhs + sp.Rational(1, 10**6)))
+    assert not shifted.run_check(check, [STRESS_FREE]).passed

@@ -88,6 +88,7 @@ _BY = {
     "integrate": "integration",
     "limit": "a limit",
     "combine": "combining them",
+    "arbitrary": "the rate's arbitrariness (its coefficient vanishes)",
 }
 
 

@@ -13,6 +13,7 @@ import zlib
 from collections.abc import Mapping
 from typing import Any
 
+import mpmath
 import numpy as np
 import sympy as sp
 
@@ -146,12 +147,17 @@ def jacobian_product() -> Derivation:
 
 
 def _tetrahedron_volume(vertices: np.ndarray) -> float:
-    """The volume of a tetrahedron from its six edge lengths alone (the Cayley-Menger determinant)."""
-    squared = np.array([[float(np.sum((u - w) ** 2)) for w in vertices] for u in vertices])
-    menger = np.ones((5, 5))
-    menger[0, 0] = 0.0
-    menger[1:, 1:] = squared
-    return math.sqrt(np.linalg.det(menger) / 288.0)
+    """The volume of a tetrahedron from its six edge lengths alone (the Cayley-Menger determinant),
+    evaluated at 40 digits: the determinant cancels by many orders for a small tetrahedron, which
+    float64 would lose."""
+    with mpmath.workdps(40):
+        points = [[mpmath.mpf(float(c)) for c in vertex] for vertex in vertices]
+        menger = mpmath.ones(5, 5)
+        menger[0, 0] = 0
+        for i, u in enumerate(points):
+            for j, w in enumerate(points):
+                menger[i + 1, j + 1] = mpmath.fsum((a - b) ** 2 for a, b in zip(u, w, strict=True))
+        return float(mpmath.sqrt(mpmath.det(menger) / 288))
 
 
 def _run_mass(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:

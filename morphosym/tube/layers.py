@@ -9,7 +9,7 @@ stretches from their definitions), never the closed forms, and compare at the sa
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
@@ -91,6 +91,19 @@ _LAYER = {
     "sigma_0": (-0.5, 0.5),
     "thickness": (0.2, 1.0),
 }
+
+
+def _accuracy(power: int) -> Callable[[Mapping[str, float]], float]:
+    """The layer integration's own absolute accuracy (its atol of 1e-15 over a few hundred steps,
+    with a margin) in units of stress × R0**power: a difference below it is the reference's noise,
+    which is all a stress-free layer has (a check's ``atol``)."""
+
+    def atol(p: Mapping[str, float]) -> float:
+        return 1e-13 * max(p["mu"], abs(p["sigma_0"])) * p["R0"] ** power
+
+    return atol
+
+
 _LAYER_PARAMETERS = (P_R0, P_r0, P_gr, P_gt, P_gz, P_lam, P_kappa, P_mu)
 #: where the layer formulas hold: the layer from its inner radius outward (r >= r0), its bore
 #: stretch r0/R0 within three decades of 1
@@ -436,6 +449,7 @@ def layer_radial_stress() -> Derivation:
                 _run_radial,
                 _LAYER,
                 tolerance=1e-10,
+                atol=_accuracy(0),
             ),
         ),
     )
@@ -484,6 +498,7 @@ def layer_hoop_stress() -> Derivation:
                 _run_hoop,
                 _LAYER,
                 tolerance=1e-10,
+                atol=_accuracy(0),
             ),
         ),
     )
@@ -579,6 +594,7 @@ def hoop_force_identity() -> Derivation:
                 _run_hoop_force,
                 _LAYER,
                 tolerance=1e-8,
+                atol=_accuracy(1),
             ),
         ),
     )
@@ -659,6 +675,7 @@ def hoop_moment_identity() -> Derivation:
                 _run_hoop_moment,
                 _LAYER,
                 tolerance=1e-8,
+                atol=_accuracy(2),
             ),
         ),
     )
@@ -760,6 +777,7 @@ def layer_axial_force() -> Derivation:
                 _run_force,
                 _LAYER,
                 tolerance=1e-9,
+                atol=_accuracy(2),
             ),
         ),
     )
@@ -829,6 +847,7 @@ def layer_radial_moment() -> Derivation:
                 _run_moment,
                 _LAYER,
                 tolerance=1e-9,
+                atol=_accuracy(2),
             ),
         ),
     )

@@ -702,10 +702,7 @@ def _run_coleman_noll(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 @chapter.register("1.60")
 def coleman_noll() -> Derivation:
     """Coleman–Noll: P_r = J_A T A⁻ᵀ = ∂Ψ/∂A, η = −∂Ψ/∂θ, ∂Ψ/∂∇θ = 0 (1.60)."""
-    d0 = sp.Symbol("d", real=True)  # the slack of (1.57) at θ̇ = 0
-    slope = -rho_r * (Psi_theta + eta)  # the θ̇-coefficient of the slack, −∂Λ/∂θ̇
-    choice = -(d0 + 1) / slope
-    coefficient = sp.Derivative(_LEFT_56, theta_dot)
+    coefficient = rho_r * (Psi_theta + eta)  # the θ̇-coefficient of Λ in (1.56)
     return Derivation(
         title="Coleman-Noll: the Piola stress, the entropy and no dependence on ∇θ",
         section="1.3.5",
@@ -715,40 +712,23 @@ def coleman_noll() -> Derivation:
         ),
         steps=(
             Step(
-                _eq(_LEFT_56, sp.Subs(_LEFT_56, theta_dot, 0) + theta_dot * coefficient),
-                "Λ is affine in θ̇ (the right side of (1.57) does not depend on the rates)",
-                display=r"\Lambda = \Lambda\big|_{\dot{\theta} = 0} + \dot{\theta}\,\frac{\partial"
-                r" \Lambda}{\partial \dot{\theta}}",
-                op="identity",
-            ),
-            Step(
-                _eq(sp.Subs(d0 + slope * theta_dot, theta_dot, choice), -1),
-                "so the slack of (1.57) is d + c θ̇ with c = −ρ_r(∂Ψ/∂θ + η); if c ≠ 0, the process with "
-                "θ̇ = −(d + 1)/c makes it −1 < 0",
-                display=r"\big(d + c\,\dot{\theta}\big)\big|_{\dot{\theta} = -(d + 1)/c} = -1",
-                op="identity",
-            ),
-            Step(
-                _eq(-coefficient, slope),
-                "the θ̇ coefficient: −∂Λ/∂θ̇ = −ρ_r(∂Ψ/∂θ + η)",
-                display=r"-\frac{\partial \Lambda}{\partial \dot{\theta}} = -\rho_r"
-                r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big)",
-                op="identity",
-            ),
-            Step(
-                _eq(coefficient, 0),
-                "Coleman-Noll: (1.57) holds for every process, and (1.58)–(1.59) give θ̇ any value at a "
-                "fixed state, so (steps 1–2) the coefficient of θ̇ vanishes",
-                display=r"\frac{\partial \Lambda}{\partial \dot{\theta}} = 0",
-                premise=True,
+                sp.Eq(coefficient, 0),
+                "Coleman-Noll: (1.57) holds for every process, and by (1.58)–(1.59) θ̇ takes any value "
+                "at a fixed state while the right side of (1.57) does not change; Λ of (1.56) is "
+                "affine in θ̇, so its coefficient vanishes (were it c ≠ 0, θ̇ = −(Λ|θ̇=0 + 1)/c would "
+                "break (1.57))",
+                display=r"\frac{\partial \Lambda}{\partial \dot{\theta}} = \rho_r"
+                r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big) = 0",
+                by=("1.57", "1.56"),
+                op="arbitrary",
+                every=theta_dot,
             ),
             Step(
                 _eq(eta, -Psi_theta),
                 "solve ρ_r(∂Ψ/∂θ + η) = 0 for η (the Ȧ and ∇θ̇ coefficients give P_r = ∂Ψ/∂A and "
                 "∂Ψ/∂∇θ = 0 alike)",
-                solves=_eq(coefficient, 0),
-                using=((coefficient, -slope),),
-                by=(4, 3, 2, 1, "1.57"),
+                solves=sp.Eq(coefficient, 0),
+                by=(1,),
                 op="solve",
             ),
         ),
