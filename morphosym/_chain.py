@@ -62,23 +62,10 @@ def _notation(pair: tuple[sp.Basic, sp.Basic]) -> bool:
 
 
 def _vanishes(expr: sp.Basic) -> bool:
-    """Whether ``expr`` is zero (zero_test): a few numeric draws first, so that a difference that
-    clearly does not vanish is rejected before SymPy's slower simplifications are tried."""
     try:
-        expr = sp.sympify(expr)
-        if not isinstance(expr, sp.MatrixBase) and not _unevaluated(expr):
-            status, why = zero_test(expr, draws=4, symbolic=False)
-            if status == "failed" and why.startswith("relative difference"):
-                return False
         return zero_test(expr)[0] != "failed"
     except Exception:  # an expression SymPy cannot evaluate here: not established
         return False
-
-
-def _unevaluated(expr: sp.Basic) -> bool:
-    return bool(expr.atoms(sp.Derivative, sp.Integral, sp.Limit, sp.Subs)) or any(
-        isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)
-    )
 
 
 def _residual(relation: sp.Basic) -> sp.Basic | None:

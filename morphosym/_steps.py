@@ -212,6 +212,38 @@ def _mp_sum(numbers: Sequence[Any]) -> Any:
         return mpmath.fsum(numbers)
 
 
+def _unevaluated(expr: sp.Basic) -> bool:
+    """Whether ``expr`` holds what a number cannot stand for: a derivative, an integral, a limit or
+    an undefined function."""
+    return bool(expr.atoms(sp.Derivative, sp.Integral, sp.Limit)) or any(
+        isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)
+    )
+
+
+def _concrete(expr: sp.Basic) -> sp.Basic | None:
+    """``expr`` with each undefined function f(x, …) replaced by a fixed positive function of its
+    arguments (3/2 + exp(x/3 + …)/2, different for each name) and its derivatives evaluated;
+    ``None`` where an integral or a limit is left (too slow to evaluate here), or nothing numeric
+    remains."""
+    if expr.has(sp.Integral, sp.Limit):
+        return None
+    applied = sorted(
+        (f for f in expr.atoms(sp.Function) if isinstance(f, sp.core.function.AppliedUndef)), key=sp.sstr
+    )
+    if not applied:
+        return expr
+    replacements = {}
+    for f in applied:
+        seed = sum(map(ord, f.func.__name__)) % 7 + 2
+        arguments = sum((sp.Rational(k + 1, 3 * seed) * x for k, x in enumerate(f.args)), sp.Integer(0))
+        replacements[f.func] = sp.Lambda(f.args, sp.Rational(3, 2) + sp.exp(arguments) / 2)
+    try:
+        concrete = expr.subs({f: replacements[f.func](*f.args) for f in applied}).doit()
+    except Exception:  # a substitution SymPy cannot make: no probe
+        return None
+    return None if _unevaluated(concrete) else concrete
+
+
 def _branches_vanish(expr: sp.Basic) -> str:
     """``"every branch vanishes (how)"`` where the Piecewise folded out of ``expr`` is zero on every
     branch by SymPy's simplifications, else ``""``."""
@@ -225,6 +257,10 @@ def _branches_vanish(expr: sp.Basic) -> str:
     for branch, _ in folded.args:
         if branch.has(sp.Piecewise):
             return ""
+        if not _unevaluated(branch):  # a branch off zero (an impossible combination, say): undecided
+            status, why = zero_test(branch, draws=4, symbolic=False)
+            if status == "failed" and why.startswith("relative difference"):
+                return ""
         for name, transform in (
             ("expand", sp.expand),
             ("cancel", lambda e: sp.cancel(sp.together(e))),
@@ -264,6 +300,16 @@ def zero_test(
         return "symbolic", f"entry by entry ({len(verdicts)} entries): {verdicts[0][1]}"
     if expr == 0:
         return "symbolic", "identical"
+    if symbolic:
+        # a few numeric draws first: a difference that clearly does not vanish is refused before
+        # SymPy's slower simplifications are tried (they can only fail on it); where it holds
+        # undefined functions, at one concrete positive function each (a counterexample there
+        # shows that it does not vanish for every function)
+        probe = _concrete(expr)
+        if probe is not None:
+            status, why = zero_test(probe, spot, draws=4, symbolic=False)
+            if status == "failed" and why.startswith("relative difference"):
+                return status, why if probe is expr else f"{why} (at concrete functions)"
     for name, transform in (
         ()
         if not symbolic
@@ -288,10 +334,7 @@ def zero_test(
             continue
         if reduced == 0 or getattr(sp.sympify(reduced).doit(), "is_ZeroMatrix", False):
             return "symbolic", f"difference vanishes ({name})"
-    unevaluated = expr.atoms(sp.Derivative, sp.Integral, sp.Limit) or any(
-        isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)
-    )
-    if unevaluated:
+    if _unevaluated(expr):
         return "failed", f"difference does not vanish: {sp.sstr(expr)}"
     rng = random.Random(20261214)
     worst = 0.0

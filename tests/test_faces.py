@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
 import pytest
 
 from morphosym import chapter, teaching
@@ -80,19 +82,28 @@ def _pieces(part, face: str, d, prose, error, math) -> list[str]:
     raise AssertionError(part)
 
 
+def _missing(label: str, faces: dict[str, str], outcome) -> list[tuple[str, str, str]]:
+    """The parts of the record's outline that a face does not show: each piece must appear in the
+    face at least as often as the outline holds it (so that a reading whose form is also a step
+    of the derivation is still missed when a writer drops it)."""
+    d = chapter[label]
+    parts = outline.outline(d, outcome.steps, outcome.verification)
+    missing = []
+    for face, written in faces.items():
+        flat = _flat(written)
+        wanted = Counter()
+        owner = {}
+        for part in parts:
+            for piece in _expected(part, face, d):
+                wanted[piece] += 1
+                owner[piece] = type(part).__name__
+        missing += [(face, owner[piece], piece[:60]) for piece, n in wanted.items() if flat.count(piece) < n]
+    return missing
+
+
 @pytest.mark.parametrize("label", chapter.labels())
 def test_every_part_reaches_every_face(label: str, outcomes) -> None:
-    d = chapter[label]
-    faces = _faces(label, outcomes[label])
-    parts = outline.outline(d, outcomes[label].steps, outcomes[label].verification)
-    missing = [
-        (face, type(part).__name__, piece[:60])
-        for part in parts
-        for face, written in faces.items()
-        for piece in _expected(part, face, d)
-        if piece not in _flat(written)
-    ]
-    assert missing == []
+    assert _missing(label, _faces(label, outcomes[label]), outcomes[label]) == []
 
 
 def test_the_ambiguous_reading_and_the_corrected_form_are_on_every_face(outcomes) -> None:
@@ -111,15 +122,12 @@ def test_the_ambiguous_reading_and_the_corrected_form_are_on_every_face(outcomes
 
 
 def test_a_writer_that_drops_a_part_is_caught(outcomes, monkeypatch) -> None:
-    """Mutate the Markdown writer to drop the reading: the face test's comparison finds it missing."""
-    d = chapter["1.19"]
-    written = myst.to_markdown(d, outcomes["1.19"].steps, outcomes["1.19"].verification)
-    reading = next(p for p in outline.outline(d) if isinstance(p, outline.Reading))
-    assert reading.tex in written
+    """Mutate the Markdown writer to drop the reading: the face test's comparison finds it missing
+    on the web page and in the notebook, though (1.19)'s reading is also one of its steps."""
     real = outline.outline
     monkeypatch.setattr(
         myst, "outline", lambda *a, **k: tuple(p for p in real(*a, **k) if not isinstance(p, outline.Reading))
     )
-    dropped = myst.to_markdown(d, outcomes["1.19"].steps, outcomes["1.19"].verification)
-    # the reading's form is also a step of the derivation now (the chain states it): one fewer display
-    assert dropped.count(reading.tex) < written.count(reading.tex) and "Reading taken" not in dropped
+    missing = _missing("1.19", _faces("1.19", outcomes["1.19"]), outcomes["1.19"])
+    assert {(face, part) for face, part, _ in missing} >= {("web", "Reading"), ("notebook", "Reading")}
+    assert {face for face, _, _ in missing} == {"web", "notebook"}
