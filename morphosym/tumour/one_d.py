@@ -1,19 +1,17 @@
-"""§1.2.3, the 1D tumour: the nutrient profiles of both phases, the front laws, t_cr (1.6)-(1.14c)."""
+"""§1.2.3, the 1D tumour: the nutrient profiles of both phases, the front laws, t_cr (1.6)-(1.14c).
+
+The records' numeric checks and the public functions (:func:`front_1d`, :func:`crossover_time`,
+:func:`timescale_study`) live in :mod:`morphosym.tumour._one_d_numeric`; the functions are importable
+from here."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
-from typing import Any
-
-import mpmath
-import numpy as np
 import sympy as sp
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
-from .._numeric import ArrayLike, Constraint, call_as
-from .._numeric import solve_ivp_strict as _solve_ivp
+from .._numeric import Constraint
 from ..symbols import (
     S0,
     D,
@@ -41,7 +39,6 @@ from ..symbols import (
     u_of,
     x,
 )
-from . import _nutrient
 from ._common import (
     _SLACK,
     _X,
@@ -60,9 +57,36 @@ from ._common import (
     P_u,
     P_u0,
     P_x,
-    _bvp_line,
-    _line_state,
+    _core_boundary,
+    _core_constants,
+    _exponential_while_small,
+    _quasi_static,
 )
+from ._one_d_numeric import (
+    _FRONT_SPACE,
+    _LINE_SPACE,
+    _START_SPACE,
+    _run_crossover,
+    _run_exponential,
+    _run_front1,
+    _run_front2,
+    _run_front_both,
+    _run_local_law,
+    _run_permeation,
+    _run_phase1_profile,
+    _run_phase2_profile,
+    _run_profiles_meet,
+    _run_solution1,
+    _run_solution2,
+    _run_speed_at_crossover,
+    _run_velocity1,
+)
+
+# the public functions and the front simulation (read by faces.figures), importable from here
+from ._one_d_numeric import _front_simulation as _front_simulation
+from ._one_d_numeric import crossover_time as crossover_time
+from ._one_d_numeric import front_1d as front_1d
+from ._one_d_numeric import timescale_study as timescale_study
 
 # ===================================================================== §1.2.3 the 1D tumour
 
@@ -89,28 +113,6 @@ def nutrient_growth_law() -> Derivation:
         note="The left-hand side is the rate of the grown reference length S (not of the current "
         "length s): differentiating in S0 gives (1.7) with its factor α.",
     )
-
-
-def _run_local_law(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    kappa_ = mpmath.mpf(p["kappa"])
-    c1, c2, where = mpmath.mpf(p["c1"]), mpmath.mpf(p["c2"]), mpmath.mpf(p["S0"])
-
-    def growth(X: Any) -> Any:
-        return 1 + c1 * X**2
-
-    def stretch(X: Any) -> Any:
-        return 1 + c2 * mpmath.sin(X)
-
-    def nutrient(y: Any) -> Any:
-        return mpmath.exp(-y / 2) * (1 + y)
-
-    def position(X: Any) -> Any:
-        return mpmath.quad(lambda z: stretch(z) * growth(z), [0, X])
-
-    # (1.6): the rate of S at S0 is κ ∫_0^{s(S0)} u; its S0-derivative is the rate of γ
-    reference = mpmath.diff(lambda X: kappa_ * mpmath.quad(nutrient, [0, position(X)]), where)
-    closed = d.twin.mp(kappa=kappa_, alpha=stretch(where), gamma=growth(where), u=nutrient(position(where)))
-    return [closed], [reference]
 
 
 @chapter.register("1.7")
@@ -230,20 +232,30 @@ _STEADY = sp.Eq(D * sp.Derivative(u_of(s), (s, 2)), Q)
 _A1, _B1 = sp.symbols("A B", real=True)  # the constants of the general quasi-static profile
 _GENERAL1 = Q * s**2 / (2 * D) + _A1 + _B1 * s
 _CENTRE1 = u0 - Q * l**2 / (2 * D)  # the constant A of the Phase 1 profile: its value at the centre
+_SOLUTION = "the general solution"
+
+
+def _bath_at_front(where: sp.Symbol) -> Step:
+    """The premise u(l) = u0: the bath at the front, for the profile in the variable ``where``."""
+    return Step(_eq(sp.Subs(u_of(where), where, l), u0), "the bath at the front: u(l) = u0", premise=True)
 
 
 def _phase1_constants() -> tuple[Step, ...]:
     """Steps 1-6 of (1.9) and (1.9a): quasi-static (1.8), its general solution, and the constants
     fixed by no flux through the centre and the bath at the front."""
     return (
-        Step(_STEADY, "quasi-static (1.8): u_t negligible on the growth timescale", premise=True),
-        Step(_eq(u_of(s), _GENERAL1), "the general solution", ode=(_STEADY, {}), by=(1,)),
+        *_quasi_static(
+            _STEADY,
+            "quasi-static (1.8): u_t negligible on the growth timescale",
+            _eq(u_of(s), _GENERAL1),
+            _SOLUTION,
+        ),
         Step(
             _eq(sp.Subs(sp.Derivative(u_of(s), s), s, 0), 0),
             "no flux of nutrient through the centre: u'(0) = 0",
             premise=True,
         ),
-        Step(_eq(sp.Subs(u_of(s), s, l), u0), "the bath at the front: u(l) = u0", premise=True),
+        _bath_at_front(s),
         Step(
             _eq(_B1, sp.S.Zero),
             "u'(0) = 0 removes the odd term",
@@ -259,19 +271,6 @@ def _phase1_constants() -> tuple[Step, ...]:
             by=(2, 4, 5),
         ),
     )
-
-
-def _run_phase1_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    D_, u0_ = p["D"], p["u0"]
-    a_ = p["a"]
-    Q_ = 2 * D_ * u0_ / a_**2
-    length = p["l_over_a"] * a_
-    where = np.linspace(0.0, 1.5 * length, 13)
-    profile = _bvp_line(length, D_, Q_, u0_, necrotic=False)
-    return d.twin(s=where, l=length, a=a_, u0=u0_), profile(where)
-
-
-_LINE_SPACE = {"D": (0.1, 5.0), "u0": (0.1, 5.0), "a": (0.2, 5.0)}
 
 
 @chapter.register("1.9")
@@ -331,18 +330,6 @@ def phase1_nutrient_profile() -> Derivation:
     )
 
 
-def _run_permeation(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    D_, Q_, u0_ = p["D"], p["Q"], p["u0"]
-
-    def centre(length: float) -> float:
-        return float(_nutrient.line_nutrient(length, D_, Q_, u0_, phase=1).values[-1])
-
-    high = 1.0
-    while centre(high) > 0:
-        high *= 2.0
-    return d.twin(D=D_, Q=Q_, u0=u0_), _nutrient._root(centre, 1e-12 * high, high)
-
-
 @chapter.register("1.9a")
 def permeation_length() -> Derivation:
     """Permeation length a = √(2 D u0/Q): the longest tumour the nutrient still reaches (1.9a)."""
@@ -382,22 +369,15 @@ def permeation_length() -> Derivation:
     )
 
 
+#: α = 1 in §1.2.3: the current length s and the grown length S coincide
+_NO_COMPRESSION = Step(
+    _eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True
+)
+#: the crossover between the phases
+_CROSSOVER = Step(_eq(l, a), "the crossover: the front at the permeation length", premise=True)
 _VELOCITY1 = kappa * u0 / a**2 * (S**3 / 3 + (a**2 - l**2) * S)
 _INTAKE = kappa * sp.Integral(u_of(x, t), (x, 0, s_of(S0, t)))  # the right-hand side of (1.6)
 _INTAKE_S = _INTAKE.subs(s_of(S0, t), S)
-
-
-def _run_velocity1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    from scipy.integrate import quad
-
-    length = p["l_over_a"] * p["a"]
-    state = _line_state(length, p, phase=1)
-    where = p["S_over_l"] * length * np.linspace(0.2, 1.0, 5)
-    reference = [p["kappa"] * quad(state, 0.0, w, epsabs=0, epsrel=1e-13)[0] for w in where]
-    return d.twin(S=where, l=length, a=p["a"], kappa=p["kappa"], u0=p["u0"]), reference
-
-
-_FRONT_SPACE = {"a": (0.2, 5.0), "kappa": (0.1, 3.0), "u0": (0.1, 3.0)}
 
 
 @chapter.register("1.10")
@@ -408,7 +388,7 @@ def phase1_material_velocity() -> Derivation:
         section="1.2.3",
         assumptions=("(1.6) with the Phase 1 profile (1.9); α = 1, so S and s coincide.",),
         steps=(
-            Step(_eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True),
+            _NO_COMPRESSION,
             Step(
                 _eq(sp.Derivative(S_of(S0, t), t), _INTAKE_S),
                 "(1.6) with s = S: the rate is κ times the intake over [0, S]",
@@ -469,12 +449,6 @@ _AT_THE_FRONT = (
 )
 
 
-def _run_front1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    lengths = p["a"] * np.linspace(0.05, p["l_over_a"], 6)
-    reference = [p["kappa"] * _line_state(x_, p, phase=1).intake for x_ in lengths]
-    return d.twin(l=lengths, a=p["a"], kappa=p["kappa"], u0=p["u0"]), reference
-
-
 @chapter.register("1.11")
 def phase1_front_law() -> Derivation:
     """Phase 1 front law ∂t l = κ u0 l (1 − 2 l²/(3 a²)) (1.11)."""
@@ -517,47 +491,6 @@ _FRONT_RATE = Step(
 )
 _SOLUTION1 = l0 * _GROWTH / sp.sqrt(1 + 2 * l0**2 * (_GROWTH**2 - 1) / (3 * a**2))
 _T_CR = sp.log((3 * a**2 - 2 * l0**2) / l0**2) / (2 * kappa * u0)
-
-
-def _front_simulation(
-    p: Mapping[str, float], t_end: float | None = None
-) -> tuple[float, Callable[[Any], Any]]:
-    """The quasi-static front: l̇ = κ ∫_0^l u with u from the numeric nutrient BVP at every instant;
-    Phase 1 until the event l = a, Phase 2 after. Returns the event time and l(t)."""
-    a_, rate = p["a"], p["kappa"]
-    start = p["l0_over_a"] * a_
-
-    def phase1(_: float, y: np.ndarray) -> list[float]:
-        return [rate * _line_state(float(y[0]), p, phase=1).intake]
-
-    def phase2(_: float, y: np.ndarray) -> list[float]:
-        return [rate * _line_state(float(y[0]), p, phase=2).intake]
-
-    def reaches(_: float, y: np.ndarray) -> float:
-        return float(y[0]) - a_
-
-    reaches.terminal = True  # type: ignore[attr-defined]
-    first = _solve_ivp(phase1, (0.0, 1e6), [start], events=reaches, dense_output=True)
-    switch = float(first.t_events[0][0])
-    end = switch + 1.0 if t_end is None else max(t_end, switch)
-    second = _solve_ivp(phase2, (switch, end), [a_], dense_output=True)
-
-    def front(time: Any) -> Any:
-        time = np.asarray(time, dtype=float)
-        return np.where(
-            time <= switch, first.sol(np.minimum(time, switch))[0], second.sol(np.maximum(time, switch))[0]
-        )
-
-    return switch, front
-
-
-def _run_solution1(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    switch, front = _front_simulation(p)
-    times = switch * np.linspace(0.0, 0.999, 9)  # inside Phase 1 whatever the event's round-off
-    return d.twin(t=times, l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), front(times)
-
-
-_START_SPACE = {**_FRONT_SPACE, "l0_over_a": (0.02, 0.95)}
 
 
 @chapter.register("1.11a")
@@ -637,13 +570,6 @@ def phase1_front_solution() -> Derivation:
     )
 
 
-def _run_exponential(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    _, front = _front_simulation(p)
-    times = np.log(10.0) / (p["kappa"] * p["u0"]) * np.linspace(0.0, 1.0, 7)  # grows tenfold
-    closed = d.twin(t=times, l0=p["l0_over_a"] * p["a"], kappa=p["kappa"], u0=p["u0"])
-    return closed, front(times)
-
-
 @chapter.register("1.11b")
 def phase1_exponential_growth() -> Derivation:
     """Phase 1 grows exponentially, l ≈ l0 e^{κ u0 t}, only while l ≪ a (1.11b)."""
@@ -653,27 +579,20 @@ def phase1_exponential_growth() -> Derivation:
         assumptions=("The closed form (1.11a); the claim below (1.11) that Phase 1 grows exponentially.",),
         steps=(
             _FRONT_RATE,
-            Step(
-                _eq(l**2 / a**2, 0),
-                "far below the permeation length, l ≪ a: the term in l²/a² of (1.11) is negligible",
-                premise=True,
-            ),
-            Step(
-                _eq(sp.Derivative(l_of(t), t), kappa * u0 * l_of(t)),
-                "so (1.11) reads l̇ = κ u0 l: the specific rate l̇/l is the constant κ u0",
-                using=(
-                    (sp.Derivative(l_of(t), t), l_dot),
-                    (l_dot, _FRONT1),
-                    (l**2 / a**2, sp.S.Zero),
-                    (l, l_of(t)),
+            *_exponential_while_small(
+                (l, l_of, l_dot),
+                _FRONT1,
+                l**2 / a**2,
+                kappa * u0,
+                l0,
+                (
+                    "far below the permeation length, l ≪ a: the term in l²/a² of (1.11) is negligible",
+                    "so (1.11) reads l̇ = κ u0 l: the specific rate l̇/l is the constant κ u0",
+                    "integrate from l(0) = l0: exponential growth",
                 ),
-                by=(1, "1.11", 2),
-            ),
-            Step(
+                (1, "1.11", 2),
+                2,
                 _eq(l_of(t), l0 * _GROWTH),
-                "integrate from l(0) = l0: exponential growth",
-                ode=(sp.Eq(sp.Derivative(l_of(t), t), kappa * u0 * l_of(t)), {l_of(0): l0}),
-                by=(3,),
             ),
         ),
         result=sp.Eq(l, l0 * _GROWTH),
@@ -698,15 +617,6 @@ def phase1_exponential_growth() -> Derivation:
 _PHASE2 = u0 * (x - (l - a)) ** 2 / a**2
 
 
-def _run_phase2_profile(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    D_, u0_, a_ = p["D"], p["u0"], p["a"]
-    Q_ = 2 * D_ * u0_ / a_**2
-    length = p["l_over_a"] * a_
-    where = np.linspace(0.0, 1.3 * length, 14)
-    profile = _bvp_line(length, D_, Q_, u0_, necrotic=True)
-    return d.twin(x=where, l=length, a=a_, u0=u0_), profile(where)
-
-
 @chapter.register("1.12")
 def phase2_nutrient_profile() -> Derivation:
     """Phase 2 nutrient profile u = u0 (x − (l − a))²/a² on [l − a, l], 0 in the necrotic core (1.12)."""
@@ -724,33 +634,14 @@ def phase2_nutrient_profile() -> Derivation:
             "continuous and vanishes in the core); u(ρ) = 0 alone would leave ρ undetermined.",
         ),
         steps=(
-            Step(steady, "quasi-static (1.8) in the living rim", premise=True),
-            Step(_eq(u_of(x), general), "the general solution", ode=(steady, {}), by=(1,)),
-            Step(
-                _eq(sp.Subs(sp.Derivative(u_of(x), x), x, rho), 0),
+            *_quasi_static(steady, "quasi-static (1.8) in the living rim", _eq(u_of(x), general), _SOLUTION),
+            *_core_boundary(
+                x,
                 "zero flux at the necrotic boundary: the flux −D u' is continuous and vanishes in the core",
-                premise=True,
-            ),
-            Step(
-                _eq(sp.Subs(u_of(x), x, rho), 0),
                 "the nutrient is exhausted at the necrotic boundary",
-                premise=True,
             ),
-            Step(_eq(sp.Subs(u_of(x), x, l), u0), "the bath at the front: u(l) = u0", premise=True),
-            Step(
-                _eq(_B1, slope),
-                "u'(ρ) = 0",
-                solves=sp.Eq(sp.Subs(sp.Derivative(general, x), x, rho), 0),
-                using=((u_of(x), general),),
-                by=(2, 3),
-            ),
-            Step(
-                _eq(_A1, level),
-                "u(ρ) = 0",
-                solves=sp.Eq(sp.Subs(general.subs(_B1, slope), x, rho), 0),
-                using=((u_of(x), general), (_B1, slope)),
-                by=(2, 4, 6),
-            ),
+            _bath_at_front(x),
+            *_core_constants(general, x, (_B1, slope), (_A1, level), 6),
             Step(
                 _eq(u_of(x), quadratic),
                 "the profile vanishes with its slope at ρ",
@@ -812,16 +703,6 @@ def phase2_nutrient_profile() -> Derivation:
     )
 
 
-def _run_profiles_meet(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    D_, u0_, a_ = p["D"], p["u0"], p["a"]
-    Q_ = 2 * D_ * u0_ / a_**2
-    where = np.linspace(0.0, 1.2 * a_, 13)
-    first = _bvp_line(a_, D_, Q_, u0_, necrotic=False)(where)
-    second = _bvp_line(a_, D_, Q_, u0_, necrotic=True)(where)
-    closed = d.twin(s=where, a=a_, u0=u0_)
-    return np.concatenate((closed, closed)), np.concatenate((first, second))
-
-
 @chapter.register("1.12a")
 def profiles_meet() -> Derivation:
     """At l = a the Phase 1 and Phase 2 profiles coincide, u = u0 s²/a² (1.12a)."""
@@ -832,7 +713,7 @@ def profiles_meet() -> Derivation:
         section="1.2.3",
         assumptions=("(1.9) and (1.12) at the crossover l = a.",),
         steps=(
-            Step(_eq(l, a), "the crossover: the front at the permeation length", premise=True),
+            _CROSSOVER,
             Step(_eq(x, s), "(1.12) writes the position s of (1.9) as x", premise=True),
             Step(
                 _eq(u, profile),
@@ -871,12 +752,6 @@ def profiles_meet() -> Derivation:
     )
 
 
-def _run_front2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    lengths = p["a"] * np.linspace(1.0 + 1e-6, p["l_over_a"], 5)
-    reference = [p["kappa"] * _line_state(x_, p, phase=2).intake for x_ in lengths]
-    return d.twin(a=p["a"], kappa=p["kappa"], u0=p["u0"]) * np.ones(lengths.size), reference
-
-
 @chapter.register("1.13")
 def phase2_front_law() -> Derivation:
     """Phase 2 front law ∂t l = κ u0 a/3, independent of l (1.13)."""
@@ -887,7 +762,7 @@ def phase2_front_law() -> Derivation:
         section="1.2.3",
         assumptions=("(1.6) at the front with the Phase 2 profile (1.12).",),
         steps=(
-            Step(_eq(s, S), "no compression (α = 1): the current and grown lengths coincide", premise=True),
+            _NO_COMPRESSION,
             *_AT_THE_FRONT,
             Step(
                 _eq(l_dot, front),
@@ -930,15 +805,6 @@ def phase2_front_law() -> Derivation:
 
 
 _SOLUTION2 = a + kappa * u0 * a * (t - t_cr) / 3
-
-
-def _run_solution2(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    def phase2(_: float, y: np.ndarray) -> list[float]:
-        return [p["kappa"] * _line_state(float(y[0]), p, phase=2).intake]
-
-    times = p["t_cr"] + np.linspace(0.0, p["T"], 7)
-    numeric = _solve_ivp(phase2, (times[0], times[-1]), [p["a"]], t_eval=times)
-    return d.twin(t=times, t_cr=p["t_cr"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), numeric.y[0]
 
 
 @chapter.register("1.14")
@@ -996,11 +862,6 @@ def phase2_front_solution() -> Derivation:
     )
 
 
-def _run_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    switch, _ = _front_simulation(p)
-    return d.twin(l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"]), switch
-
-
 @chapter.register("1.14a")
 def crossover() -> Derivation:
     """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the Phase 1 front reaches a (1.14a)."""
@@ -1047,13 +908,6 @@ def crossover() -> Derivation:
 
 _FRONT_BOTH = sp.Piecewise((_SOLUTION1, t <= _T_CR), (_SOLUTION2.subs(t_cr, _T_CR), True))
 _L1, _L2 = sp.Symbol("l_1", positive=True), sp.Symbol("l_2", positive=True)  # the fronts of the two phases
-
-
-def _run_front_both(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    switch, front = _front_simulation(p, t_end=None)
-    times = np.linspace(0.0, switch + 1.0, 13)
-    closed = d.twin(t=times, l0=p["l0_over_a"] * p["a"], a=p["a"], kappa=p["kappa"], u0=p["u0"])
-    return closed, front(times)
 
 
 @chapter.register("1.14b")
@@ -1114,14 +968,6 @@ def front_both_phases() -> Derivation:
     )
 
 
-def _run_speed_at_crossover(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
-    a_ = p["a"]
-    below = p["kappa"] * _line_state(a_, p, phase=1).intake
-    above = p["kappa"] * _line_state(a_ * (1 + 1e-12), p, phase=2).intake
-    closed = d.twin(a=a_, kappa=p["kappa"], u0=p["u0"])
-    return [closed, closed], [below, above]
-
-
 @chapter.register("1.14c")
 def speed_at_crossover() -> Derivation:
     """At l = a the front speed is continuous, κ u0 a/3; its acceleration jumps to 0 (1.14c)."""
@@ -1130,7 +976,7 @@ def speed_at_crossover() -> Derivation:
         section="1.2.3",
         assumptions=("(1.11) and (1.13) at l = a; the profiles meet there (1.12a).",),
         steps=(
-            Step(_eq(l, a), "the crossover: the front at the permeation length", premise=True),
+            _CROSSOVER,
             Step(
                 _eq(l_dot, kappa * u0 * a / 3),
                 "the Phase 1 speed (1.11) at l = a",
@@ -1159,99 +1005,3 @@ def speed_at_crossover() -> Derivation:
             ),
         ),
     )
-
-
-# ===================================================================== public functions
-_PUBLIC = {"kappa_u0": "kappa"}  # the results depend on κ and u0 through κ u0 only: u0 = 1
-_MEANINGS = {"kappa_u0": "growth rate kappa*u0 > 0"}
-
-
-def _phase1_start(l0: ArrayLike, a: ArrayLike) -> None:
-    start, length = P_l0.validate(l0), P_a.validate(a)
-    bad = np.broadcast_to(start >= length, np.broadcast_shapes(start.shape, length.shape))
-    if np.any(bad):
-        first = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
-        got_l0 = float(np.broadcast_to(start, bad.shape)[first])
-        got_a = float(np.broadcast_to(length, bad.shape)[first])
-        raise ValueError(
-            f"parameter 'l0' must be less than 'a': Phase 1 starts below the permeation length "
-            f"(for l0 >= a the front is linear from the start, (1.14)); got l0={got_l0!r}, a={got_a!r}"
-        )
-
-
-def front_1d(t: ArrayLike, l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
-    """Front l(t) of the 1D tumour across both phases, from l(0) = l0 < a (1.14b).
-
-    Parameters
-    ----------
-    t : float or array
-        Time, t >= 0.
-    l0 : float or array
-        Initial front position, 0 < l0 < a.
-    a : float or array
-        Permeation length √(2 D u0/Q) > 0.
-    kappa_u0 : float or array
-        Growth rate κ u0 > 0 (the results depend on κ and u0 through their product only).
-
-    Returns
-    -------
-    float or ndarray
-        (1.11a) until t_cr (1.14a), then a + κ u0 a (t − t_cr)/3 (1.14).
-
-    Raises
-    ------
-    ValueError
-        For l0 >= a (no Phase 1), a non-positive or non-finite parameter, or t < 0.
-    """
-    _phase1_start(l0, a)
-    return call_as(chapter["1.14b"].twin, _PUBLIC, {"u0": 1.0}, _MEANINGS, t=t, l0=l0, a=a, kappa_u0=kappa_u0)
-
-
-def crossover_time(l0: ArrayLike, a: ArrayLike, kappa_u0: ArrayLike) -> Any:
-    """Crossover time t_cr = ln((3a² − 2 l0²)/l0²)/(2 κ u0), when the front reaches a (1.14a).
-
-    Parameters
-    ----------
-    l0 : float or array
-        Initial front position, 0 < l0 < a.
-    a : float or array
-        Permeation length > 0.
-    kappa_u0 : float or array
-        Growth rate κ u0 > 0.
-
-    Returns
-    -------
-    float or ndarray
-        t_cr >= 0.
-    """
-    _phase1_start(l0, a)
-    return call_as(chapter["1.14a"].twin, _PUBLIC, {"u0": 1.0}, _MEANINGS, l0=l0, a=a, kappa_u0=kappa_u0)
-
-
-def timescale_study(
-    ratios: tuple[float, ...] = (0.1, 0.03, 0.01, 0.003), l0: float = 0.5, cells: int = 80
-) -> list[tuple[float, float]]:
-    """Error of the full problem (1.8) with growth against the quasi-static front, per ratio ε (1.14b).
-
-    Parameters
-    ----------
-    ratios : tuple of float
-        ε = κ u0 a²/D, the diffusion time over the growth time; the quasi-static limit is ε → 0.
-    l0 : float
-        Initial front, in units of a (0 < l0 < 1).
-    cells : int
-        Lagrangian cells of the method of lines (graded towards the front).
-
-    Returns
-    -------
-    list of (ε, error)
-        The largest relative difference of l(t) over [0, t_cr + 3] (units a and 1/(κu0)).
-    """
-    switch = float(crossover_time(l0, 1.0, 1.0))
-    times = np.linspace(0.0, switch + 3.0, 9)
-    closed = front_1d(times, l0, 1.0, 1.0)
-    rows = []
-    for ratio in ratios:
-        solution = _nutrient.full_problem(l0, ratio, float(times[-1]), times, cells=cells)
-        rows.append((ratio, float(np.max(np.abs(solution.front / closed - 1.0)))))
-    return rows

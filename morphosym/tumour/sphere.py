@@ -34,7 +34,17 @@ from ..symbols import (
     u_of,
 )
 from . import _nutrient
-from ._common import _INF, _SLACK, P_D, P_Q, P_t
+from ._common import (
+    _INF,
+    _SLACK,
+    P_D,
+    P_Q,
+    P_t,
+    _core_boundary,
+    _core_constants,
+    _exponential_while_small,
+    _quasi_static,
+)
 
 # ===================================================================== §1.2.3 the spherical tumour
 P_k = Parameter(k, 0, _INF, meaning="growth rate per unit nutrient k > 0")
@@ -49,6 +59,7 @@ _RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
 _RIM = _symbol("a_rim", "a", "a", positive=True)
 _A_SPH, _B_SPH = sp.symbols("A B", real=True)
 _GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
+_RADIAL = "the general radial solution"
 _STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
 _SMALL = U_b - Q * (b**2 - r**2) / (6 * D)
 _A_SMALL = U_b - Q * b**2 / (6 * D)  # the constant A of the regular profile
@@ -265,8 +276,7 @@ def sphere_profile_small() -> Derivation:
             "u(b) = U_b and 0 <= u(0) < ∞ (b small enough: no necrotic core).",
         ),
         steps=(
-            Step(_STEADY_SPH, "quasi-static (1.16)", premise=True),
-            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {}), by=(1,)),
+            *_quasi_static(_STEADY_SPH, "quasi-static (1.16)", sp.Eq(u_of(r), _GENERAL_SPH), _RADIAL),
             Step(
                 _eq(sp.Limit(r * u_of(r), r, 0), 0),
                 "u(0) finite (0 <= u(0) < ∞): r u(r) vanishes at the centre",
@@ -386,32 +396,15 @@ def sphere_necrotic_profile() -> Derivation:
             "condition is what fixes the rim width a.",
         ),
         steps=(
-            Step(_STEADY_SPH, "quasi-static (1.16) in the living rim", premise=True),
-            Step(sp.Eq(u_of(r), _GENERAL_SPH), "the general radial solution", ode=(_STEADY_SPH, {}), by=(1,)),
-            Step(
-                _eq(sp.Subs(sp.Derivative(u_of(r), r), r, rho), 0),
+            *_quasi_static(
+                _STEADY_SPH, "quasi-static (1.16) in the living rim", sp.Eq(u_of(r), _GENERAL_SPH), _RADIAL
+            ),
+            *_core_boundary(
+                r,
                 "zero flux into the core: the flux −D u' is continuous and vanishes in the core",
-                premise=True,
-            ),
-            Step(
-                _eq(sp.Subs(u_of(r), r, rho), 0),
                 "the nutrient is exhausted at the core: u(ρ) = 0",
-                premise=True,
             ),
-            Step(
-                _eq(_B_SPH, pole),
-                "u'(ρ) = 0",
-                solves=sp.Eq(sp.Subs(sp.Derivative(_GENERAL_SPH, r), r, rho), 0),
-                using=((u_of(r), _GENERAL_SPH),),
-                by=(2, 3),
-            ),
-            Step(
-                _eq(_A_SPH, level),
-                "u(ρ) = 0",
-                solves=sp.Eq(sp.Subs(_GENERAL_SPH.subs(_B_SPH, pole), r, rho), 0),
-                using=((u_of(r), _GENERAL_SPH), (_B_SPH, pole)),
-                by=(2, 4, 5),
-            ),
+            *_core_constants(_GENERAL_SPH, r, (_B_SPH, pole), (_A_SPH, level), 5),
             Step(
                 sp.Eq(u, _NECROTIC),
                 "the profile in the rim: the general solution with u(ρ) = u'(ρ) = 0",
@@ -775,27 +768,20 @@ def sphere_exponential_growth() -> Derivation:
                 by=("1.16f", "1.16b"),
             ),
             Step(_eq(b_dot, sp.Derivative(b_of(t), t)), "ḃ is the rate of the radius b(t)", premise=True),
-            Step(
-                _eq(b**2 / b_cr**2, 0),
-                "a small tumour, b ≪ b_cr: the term in b²/b_cr² is negligible",
-                premise=True,
-            ),
-            Step(
-                _eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)),
-                "so ḃ = k U_b b: the specific rate ḃ/b is the constant k U_b",
-                using=(
-                    (sp.Derivative(b_of(t), t), b_dot),
-                    (b_dot, small),
-                    (b**2 / b_cr**2, sp.S.Zero),
-                    (b, b_of(t)),
+            *_exponential_while_small(
+                (b, b_of, b_dot),
+                small,
+                b**2 / b_cr**2,
+                k * U_b,
+                R0,
+                (
+                    "a small tumour, b ≪ b_cr: the term in b²/b_cr² is negligible",
+                    "so ḃ = k U_b b: the specific rate ḃ/b is the constant k U_b",
+                    "integrate from b(0) = R0: exponential growth",
                 ),
-                by=(2, 1, 3),
-            ),
-            Step(
+                (2, 1, 3),
+                3,
                 sp.Eq(b_of(t), R0 * sp.exp(k * U_b * t)),
-                "integrate from b(0) = R0: exponential growth",
-                ode=(sp.Eq(sp.Derivative(b_of(t), t), k * U_b * b_of(t)), {b_of(0): R0}),
-                by=(4,),
             ),
         ),
         result=sp.Eq(b, R0 * sp.exp(k * U_b * t)),
