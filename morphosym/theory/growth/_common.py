@@ -22,7 +22,9 @@ from ...symbols import (
     g_dot,
     lambda_,
     mu,
+    omega,
     sigma,
+    sigma_star,
     t,
 )
 from ...symbols import conserved as conserved
@@ -109,4 +111,80 @@ def stretch_rate_step(kinematics: int, g_rate: int, alpha_rate: int) -> Step:
         ),
         by=(kinematics, g_rate, alpha_rate),
         op="differentiate",
+    )
+
+
+def growth_rate_step() -> Step:
+    """ġ = dg/dt along the path (a premise)."""
+    return rate_step(g_dot, g_t, "ġ = dg/dt along the path")
+
+
+def gap_rate_steps(*between: Step) -> tuple[Step, ...]:
+    """The rates along the path: ġ, α̇, the steps ``between``, ḟ and ω = d ln|f|/dt = ḟ/f (premises)."""
+    return (
+        growth_rate_step(),
+        rate_step(alpha_dot, alpha_t, "α̇ = dα/dt"),
+        *between,
+        rate_step(_F_DOT, f_t, "ḟ = df/dt"),
+        Step(_eq(omega, _F_DOT / f_gap), "the rate ω := d ln|f|/dt = ḟ/f", premise=True),
+    )
+
+
+def stress_gap_steps(words: str) -> tuple[Step, Step, Step]:
+    """α = λ/g, the uniaxial law and f := T11 − t* (premises; ``words`` name what t* is)."""
+    return (
+        kinematic_step(),
+        uniaxial_step(),
+        Step(_eq(f_gap, T11 - sigma_star), f"f := T11 − t*, the distance from {words}", premise=True),
+    )
+
+
+def gap_in_stretch_step(gap: int, law: int) -> Step:
+    """f = µ(α² − 1/α) − t*: the distance f (step ``gap``) through the uniaxial law (step ``law``)."""
+    return Step(
+        _eq(f_gap, _NEO - sigma_star),
+        "f in the elastic stretch",
+        using=((f_gap, T11 - sigma_star), (T11, _NEO)),
+        by=(gap, law),
+    )
+
+
+def load_growth_steps(
+    law: sp.Eq,
+    solution: sp.Basic,
+    rate: sp.Basic,
+    drive: tuple[sp.Basic, sp.Basic],
+    reasons: tuple[str, str],
+    by: tuple[int, ...],
+    first: int,
+) -> tuple[Step, Step]:
+    """Under load control the growth law is a linear ODE for g(t); its solution from g(0) = g₀.
+
+    Parameters
+    ----------
+    law
+        The linear ODE dg/dt = c g.
+    solution
+        Its solution from g(0) = g₀.
+    rate
+        The growth law's ġ in the symbols.
+    drive
+        The substitution that the load fixes: (the driving stress, its value).
+    reasons
+        The reasons of the two steps.
+    by
+        What the ODE follows from.
+    first
+        The ODE's step number (the solution names it).
+
+    Returns
+    -------
+    tuple of Step
+        The ODE and its solution.
+    """
+    return (
+        Step(
+            law, reasons[0], using=((sp.Derivative(g_t, t), g_dot), (g_dot, rate), drive, (gamma, g_t)), by=by
+        ),
+        Step(sp.Eq(g_t, solution), reasons[1], ode=(law, {g_t.subs(t, 0): gamma_0}), by=(first,)),
     )

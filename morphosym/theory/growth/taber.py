@@ -39,13 +39,15 @@ from ._common import (
     gamma,
     gamma_0,
     gamma_inf,
+    gap_in_stretch_step,
+    gap_rate_steps,
+    growth_rate_step,
     k_target,
-    kinematic_step,
     rate_step,
     sigma_star0,
+    stress_gap_steps,
     stretch_rate_step,
     target_t,
-    uniaxial_step,
 )
 from ._point import _along, _fd_point, _simulate
 
@@ -118,7 +120,7 @@ def taber_conserved() -> Derivation:
                 by=(1,),
                 op="differentiate",
             ),
-            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
+            growth_rate_step(),
             rate_step(_T_STAR_DOT, s_t, "ṫ* = dt*/dt along the path"),
             Step(
                 constant,
@@ -296,21 +298,10 @@ def taber_rate() -> Derivation:
         section="1.3.4",
         assumptions=("(1.50d) on the material point of (1.50a), λ prescribed.",),
         steps=(
-            kinematic_step(),
-            uniaxial_step(),
-            Step(_eq(f, T11 - sigma_star), "f := T11 − t*, the distance from the target", premise=True),
-            rate_step(g_dot, g_t, "ġ = dg/dt along the path"),
-            rate_step(alpha_dot, alpha_t, "α̇ = dα/dt"),
-            rate_step(_T_STAR_DOT, target_t, "ṫ* = dt*/dt"),
-            rate_step(_F_DOT, f_t, "ḟ = df/dt"),
-            Step(_eq(omega, _F_DOT / f), "the rate ω := d ln|f|/dt = ḟ/f", premise=True),
+            *stress_gap_steps("the target"),
+            *gap_rate_steps(rate_step(_T_STAR_DOT, target_t, "ṫ* = dt*/dt")),
             stretch_rate_step(1, 4, 5),
-            Step(
-                _eq(f, _NEO - sigma_star),
-                "f in the elastic stretch",
-                using=((f, T11 - sigma_star), (T11, _NEO)),
-                by=(3, 2),
-            ),
+            gap_in_stretch_step(3, 2),
             Step(
                 _eq(_F_DOT, law_prime * alpha_dot - _T_STAR_DOT),
                 "differentiated: ḟ = σ'(α) α̇ − ṫ*",
