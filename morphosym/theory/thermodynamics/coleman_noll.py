@@ -17,14 +17,14 @@ affected). The Mandel stress equals the Cauchy stress exactly when J_A = 1 and A
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import mpmath
 import numpy as np
 import sympy as sp
 
-from ..._checks import Slack
+from ..._checks import Check, Slack
 from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter, definition, same_relation
 from ..._derivation import unevaluated_eq as _eq
@@ -82,6 +82,22 @@ _M = sp.Matrix(3, 3, M_entries)
 _A_inv = _A.adjugate() / _A.det()
 _P_M = sp.MatrixSymbol("P_r", 3, 3)  #: the Piola stress of the grown configuration
 _MR_M = sp.MatrixSymbol("M_r", 3, 3)  #: the Mandel stress
+#: (1.60), the Piola stress, a premise of (1.61) and (1.61a)
+_PIOLA = Step(
+    _eq(_P_M, J_A * _T * _A_inv.T),
+    "(1.60): the Piola stress P_r = J_A T A⁻ᵀ",
+    display=r"\mathbf{P}_r = J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
+    premise=True,
+)
+#: the parameters of the heat and entropy terms of the dissipation inequalities
+_HEAT_PARAMETERS = (Parameter.of(q_grad_theta), Parameter.of(theta), Parameter.of(eta_bar))
+
+
+def _process_check(
+    method: str, run: Callable[[Derivation, Mapping[str, float]], Any], tolerance: float = 1e-20
+) -> Check:
+    """A 30-digit check of a record along the process (1.58), sampled from its space."""
+    return _check(method, run, _PROCESS_SPACE, tolerance=tolerance, precision="mpmath")
 
 
 def _entry_parameters(*groups: tuple[sp.Symbol, ...], what: str = "entry") -> tuple[Parameter, ...]:
@@ -178,19 +194,14 @@ def clausius_duhem_times_J() -> Derivation:
             Parameter.of(stress_power),
             Parameter.of(theta_dot),
             Parameter.of(eta),
-            Parameter.of(q_grad_theta),
-            Parameter.of(theta),
-            Parameter.of(eta_bar),
+            *_HEAT_PARAMETERS,
         ),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: admissible states of a growing thermo-viscoelastic material (Coleman-Noll stress "
                 "plus 2ν sym(Ȧ A⁻¹), Fourier's q = −k∇θ, Ġ G⁻¹ = c M_r, η̄ > 0) along the process (1.58), "
                 "ψ̇ and Ḟ by mpmath.diff: the record's slack against J_G times the material's dissipation",
                 _run_pulled_back,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -272,13 +283,10 @@ def chain_rule() -> Derivation:
             *_entry_parameters(Psi_g, grad_rate),
         ),
         checks=(
-            _check(
+            _process_check(
                 "mpmath (30 digits): d/dt Ψ along the process (1.58) through a random state, against the "
                 "13 partial derivatives of a thermoelastic Ψ, each by its own mpmath.diff",
                 _run_chain_rule,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -399,13 +407,10 @@ def regrouped_left() -> Derivation:
         "the dot of ∇θ̇.",
         parameters=_process_parameters(),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: ρ_r ψ̇ along the process (1.58) minus J_A (T : Ḟ F⁻¹ − Aᵀ T A⁻ᵀ : Ġ G⁻¹), Ḟ by "
                 "mpmath.diff of A(t) G(t), plus ρ_r η θ̇; partials of Ψ each by mpmath.diff",
                 _run_left_56,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -492,19 +497,14 @@ def regrouped_inequality() -> Derivation:
         parameters=(
             *_entry_parameters(T_entries, A_entries, L_entries),
             Parameter.of(J_A),
-            Parameter.of(q_grad_theta),
-            Parameter.of(theta),
-            Parameter.of(eta_bar),
+            *_HEAT_PARAMETERS,
         ),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: admissible states of a growing thermo-viscoelastic material (as for (1.53)), Λ from "
                 "its definition along the process (ψ̇ and Ḟ by mpmath.diff): the record's slack against the "
                 "material's dissipation",
                 _run_inequality_57,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -658,13 +658,11 @@ def process_values() -> Derivation:
         "∇θ̇ (first component), a mixed derivative.",
         parameters=(Parameter(_gd_u[0], meaning="prescribed rate of the temperature gradient (any real)"),),
         checks=(
-            _check(
+            _process_check(
                 "mpmath.diff of the fields (1.58) at (X0, t0), random prescribed values (the mixed "
                 "∂²θ/∂X∂t for ∇θ̇)",
                 _run_values_59,
-                _PROCESS_SPACE,
                 tolerance=1e-13,
-                precision="mpmath",
             ),
         ),
     )
@@ -741,13 +739,10 @@ def coleman_noll() -> Derivation:
         "and Ȧ, and compares them with −∂Ψ/∂θ and ∂Ψ/∂A.",
         parameters=(Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: the slack of (1.53)/J_G from primitives along (1.58) at θ̇ = 0, 1 and Ȧ = 0, E_ij; "
                 "the η and P_r that cancel the dependence, against −∂Ψ/∂θ and ρ_r ∂Ψ/∂A by mpmath.diff",
                 _run_coleman_noll,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -785,12 +780,7 @@ def reduced_inequality() -> Derivation:
         section="1.3.5",
         assumptions=("(1.57) with (1.60): the left side Λ vanishes; ρ_r = 1; M_r := Aᵀ P_r (1.61a).",),
         steps=(
-            Step(
-                _eq(_P_M, J_A * _T * _A_inv.T),
-                "(1.60): the Piola stress P_r = J_A T A⁻ᵀ",
-                display=r"\mathbf{P}_r = J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
-                premise=True,
-            ),
+            _PIOLA,
             Step(
                 _eq(rho_r * _PsiA, sp.Matrix(_P_M)),
                 "(1.60): P_r = ρ_r ∂Ψ/∂A",
@@ -879,19 +869,14 @@ def reduced_inequality() -> Derivation:
         parameters=(
             *_entry_parameters(M_entries, L_entries),
             Parameter.of(J_A),
-            Parameter.of(q_grad_theta),
-            Parameter.of(theta),
-            Parameter.of(eta_bar),
+            *_HEAT_PARAMETERS,
         ),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: admissible states of a material obeying (1.60) (T, η from Ψ, Fourier's q = −k∇θ, "
                 "Ġ G⁻¹ = c M_r, η̄ > 0), M_r = Aᵀ ρ_r ∂Ψ/∂A by mpmath.diff: the record's slack against the "
                 "material's dissipation",
                 _run_61,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
@@ -929,12 +914,7 @@ def mandel_stress() -> Derivation:
         section="1.3.5",
         assumptions=("M_r := Aᵀ P_r (1.61) with P_r = J_A T A⁻ᵀ (1.60); T symmetric (1.42).",),
         steps=(
-            Step(
-                _eq(P_r, J_A * _T * _A_inv.T),
-                "(1.60): the Piola stress P_r = J_A T A⁻ᵀ",
-                display=r"\mathbf{P}_r = J_A\mathbf{T}\mathbf{A}^{-\mathsf{T}}",
-                premise=True,
-            ),
+            _PIOLA,
             Step(
                 _eq(_MANDEL_MINUS_T, sp.ImmutableMatrix(_A.T) * P_r - _T),
                 "the Mandel stress M_r := Aᵀ P_r (1.61), less T",
@@ -1011,12 +991,9 @@ def isothermal_inequality() -> Derivation:
             Parameter.of(eta_bar),
         ),
         checks=(
-            _check(
+            _process_check(
                 "mpmath: as for (1.61), at uniform temperature (∇θ = 0)",
                 _run_62,
-                _PROCESS_SPACE,
-                tolerance=1e-20,
-                precision="mpmath",
             ),
         ),
     )
