@@ -49,9 +49,11 @@ from ._common import (
     P_sigma_star,
     P_t,
     _hooke,
+    _linearised_steps,
     _neo_hookean,
     _neo_hookean_mp,
     _neo_hookean_root_mp,
+    _reciprocal_rate_step,
 )
 from .elastic import _SPLIT, _positive_root, _root_range, _root_steps
 
@@ -437,6 +439,9 @@ _RATES = (
     Step(sp.Eq(alpha_dot, sp.Derivative(alpha_of(t), t)), "the rate α̇ = dα/dt", premise=True),
     Step(sp.Eq(gamma_dot, sp.Derivative(gamma_of(t), t)), "the rate γ̇ = dγ/dt", premise=True),
 )
+#: the two reciprocal stretches between walls, γ = 1/α: symbol, rate, function of t, name
+_ALPHA = (alpha, alpha_dot, alpha_of, "α")
+_GAMMA = (gamma, gamma_dot, gamma_of, "γ")
 #: the equilibrium of (1.21) as the chapter defines α*
 _EQUILIBRIUM = sp.Eq(alpha_star * sigma_star, mu * (alpha_star**3 - 1))
 _LAW_AT_STAR = NEO_HOOKEAN.subs(alpha, alpha_star)
@@ -631,19 +636,7 @@ def homeostatic_growth_direction() -> Derivation:
         steps=(
             *_walls_constraint(),
             *_RATES,
-            Step(
-                sp.Eq(gamma_dot, -gamma * alpha_dot / alpha),
-                "differentiate γ = 1/α in time",
-                using=(
-                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
-                    (gamma_of(t), 1 / alpha_of(t)),
-                    (alpha_dot, sp.Derivative(alpha_of(t), t)),
-                    (gamma, 1 / alpha),
-                    (alpha, alpha_of(t)),
-                ),
-                by=(4, 2, 3),
-                op="differentiate",
-            ),
+            _reciprocal_rate_step(_GAMMA, _ALPHA, (4, 2, 3)),
             Step(_EQUILIBRIUM, "α* is the equilibrium of (1.21): α σ* = µ(α³ − 1) at α*", premise=True),
             Step(
                 sp.Eq(alpha_dot, toward),
@@ -705,10 +698,6 @@ def _run_stability_mpmath(d: Derivation, p: Mapping[str, float]) -> tuple[Any, A
     return [d.twin.mp(k=rate, mu=modulus, alpha_star=root)], [eigenvalue]
 
 
-#: ω = ∂α̇/∂α at α*, the rate of the linearised (1.21)
-_LINEARISED = sp.Subs(sp.Derivative(alpha_dot, alpha), alpha, alpha_star)
-
-
 @chapter.register("1.21d")
 def homeostatic_stability() -> Derivation:
     """Linear stability of α*: perturbations decay at ω = −kµ(2α*² + 1/α*) < 0 (1.21d)."""
@@ -720,17 +709,11 @@ def homeostatic_stability() -> Derivation:
         section="1.2.4",
         assumptions=("As for (1.21a).",),
         steps=(
-            Step(
-                sp.Eq(omega, _LINEARISED),
-                "linearise (1.21) about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
-                premise=True,
-            ),
-            Step(
-                sp.Eq(omega, slope),
-                "differentiate (1.21) at α*",
-                using=((omega, _LINEARISED), (alpha_dot, rate)),
-                by=(1, "1.21"),
-                op="differentiate",
+            *_linearised_steps(
+                rate,
+                slope,
+                ("linearise (1.21) about α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*", "differentiate (1.21) at α*"),
+                (1, "1.21"),
             ),
             Step(_EQUILIBRIUM, "α* is the equilibrium of (1.21): α σ* = µ(α³ − 1) at α*", premise=True),
             Step(
@@ -803,19 +786,7 @@ def homeostatic_any_law() -> Derivation:
         steps=(
             *_walls_constraint(),
             *_RATES,
-            Step(
-                sp.Eq(alpha_dot, -alpha * gamma_dot / gamma),
-                "differentiate α = 1/γ in time",
-                using=(
-                    (alpha_dot, sp.Derivative(alpha_of(t), t)),
-                    (alpha_of(t), 1 / gamma_of(t)),
-                    (gamma_dot, sp.Derivative(gamma_of(t), t)),
-                    (alpha, 1 / gamma),
-                    (gamma, gamma_of(t)),
-                ),
-                by=(3, 2, 4),
-                op="differentiate",
-            ),
+            _reciprocal_rate_step(_ALPHA, _GAMMA, (3, 2, 4)),
             Step(
                 sp.Eq(alpha_dot, rate),
                 "with (1.20) and the law σ = σ(α): α̇ = −k α (σ(α) − σ*); for µ(α² − 1/α) this is (1.21)",
@@ -826,17 +797,11 @@ def homeostatic_any_law() -> Derivation:
                 ),
                 by=(5, "1.20"),
             ),
-            Step(
-                sp.Eq(omega, _LINEARISED),
-                "linearise about an equilibrium α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*",
-                premise=True,
-            ),
-            Step(
-                sp.Eq(omega, slope),
-                "differentiate at α*",
-                using=((omega, _LINEARISED), (alpha_dot, rate)),
-                by=(7, 6),
-                op="differentiate",
+            *_linearised_steps(
+                rate,
+                slope,
+                ("linearise about an equilibrium α*: δα̇ = ω δα with ω = ∂α̇/∂α at α*", "differentiate at α*"),
+                (7, 6),
             ),
             Step(
                 sp.Eq(sigma_prime, sp.Derivative(sigma_of(alpha_star), alpha_star)),
