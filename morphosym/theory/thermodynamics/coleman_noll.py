@@ -713,8 +713,8 @@ def coleman_noll() -> Derivation:
                 sp.Eq(coefficient, 0),
                 "Coleman-Noll: (1.57) holds for every process, and by (1.58)–(1.59) θ̇ takes any value "
                 "at a fixed state while the right side of (1.57) does not change; Λ of (1.56) is "
-                "affine in θ̇, so its coefficient vanishes (were it c ≠ 0, θ̇ = −(Λ|θ̇=0 + 1)/c would "
-                "break (1.57))",
+                "affine in θ̇, Λ = d + c θ̇, so its coefficient c vanishes (were c ≠ 0, the process "
+                "with θ̇ = −(d + 1)/c would break (1.57))",
                 display=r"\frac{\partial \Lambda}{\partial \dot{\theta}} = \rho_r"
                 r"\Big(\frac{\partial\Psi}{\partial\theta} + \eta\Big) = 0",
                 by=("1.57", "1.56"),
