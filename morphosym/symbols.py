@@ -40,11 +40,14 @@ def _entries(name: str, latex: str, unicode: str) -> tuple[sp.Symbol, ...]:
 S0 = _symbol("S0", r"S_0", "S₀", positive=True)  #: initial reference arc length
 s = _symbol("s", r"s", "s", positive=True)  #: current arc length
 S_a = _symbol("S_a", r"S_{a}", "Sₐ", positive=True)  #: material point at the growth-zone boundary
-L0 = _symbol("L0", r"L_0", "L₀", positive=True)  #: initial length of the rod
-l = _symbol("l", r"l", "l", positive=True)  # noqa: E741 (the chapter's name) current length
+#: initial length of the rod
+L0 = _symbol("L0", r"L_0", "L₀", positive=True, meaning="initial length L0 > 0")
+#: current length (the chapter's name)
+l = _symbol("l", r"l", "l", positive=True, meaning="front position l > 0")  # noqa: E741
 a = _symbol("a", r"a", "a", positive=True)  #: length of the growth zone (tip growth)
 t = _symbol("t", r"t", "t", nonnegative=True, meaning="time t >= 0")  #: time
-dt = _symbol("dt", r"\Delta t", "Δt", positive=True)  #: time step of the discrete process
+#: time step of the discrete process
+dt = _symbol("dt", r"\Delta t", "Δt", positive=True, meaning="time step dt > 0")
 t_a = _symbol("t_a", r"t_{a}", "tₐ", real=True)  #: time at which the rod outgrows the growth zone
 t_i = _symbol("t_i", r"t_{i}", "tᵢ", nonnegative=True)  #: time of step i
 t_prev = _symbol("t_prev", r"t_{i-1}", "tᵢ₋₁", nonnegative=True)  #: time of step i - 1
@@ -54,8 +57,11 @@ dl = _symbol("dl", r"\Delta l", "Δl", real=True)  #: extension of the rod in on
 lambda_ = _symbol("lambda", r"\lambda", "λ", positive=True)  #: geometric stretch (1.1)
 #: elastic stretch
 alpha = _symbol("alpha", r"\alpha", "α", positive=True, meaning="elastic stretch alpha > 0")
-gamma = _symbol("gamma", r"\gamma", "γ", positive=True)  #: growth stretch
-alpha_star = _symbol("alpha_star", r"\alpha^{*}", "α*", positive=True)  #: equilibrium stretch
+gamma = _symbol("gamma", r"\gamma", "γ", positive=True, meaning="growth stretch gamma > 0")  #: growth stretch
+#: equilibrium stretch
+alpha_star = _symbol(
+    "alpha_star", r"\alpha^{*}", "α*", positive=True, meaning="equilibrium stretch alpha_star > 0"
+)
 gamma_star = _symbol("gamma_star", r"\gamma^{*}", "γ*", positive=True)  #: equilibrium growth
 gamma_i = _symbol("gamma_i", r"\gamma_{i}", "γᵢ", positive=True)  #: growth at step i
 gamma_prev = _symbol("gamma_prev", r"\gamma_{i-1}", "γᵢ₋₁", positive=True)  #: growth at step i-1
@@ -65,30 +71,42 @@ step_stretch = _symbol("step_stretch", r"\frac{\partial s_{i+1}}{\partial s_{i}}
 # --- stresses and material constants -------------------------------------------------------------
 sigma = _symbol("sigma", r"\sigma", "σ", real=True)  #: Cauchy stress of the rod
 sigma_star = _symbol("sigma_star", r"\sigma^{*}", "σ*", real=True)  #: homeostatic stress (1.20)
-E = _symbol("E", r"E", "E", positive=True)  #: Young's modulus
+E = _symbol("E", r"E", "E", positive=True, meaning="Young's modulus E > 0")  #: Young's modulus
 mu = _symbol("mu", r"\mu", "µ", positive=True, meaning="modulus mu > 0")  #: neo-Hookean modulus
 k = _symbol("k", r"k", "k", positive=True)  #: growth rate constant
+#: the modulus of the walls' public functions: E (Hooke) or µ (neo-Hookean)
+walls_modulus = _symbol(
+    "modulus", "modulus", "modulus", positive=True, meaning="E for 'hooke', mu for 'neo-hookean', > 0"
+)
 
 # --- rates ---------------------------------------------------------------------------------------
 alpha_dot = _symbol("alpha_dot", r"\dot{\alpha}", "α̇", real=True)  #: dα/dt
 gamma_dot = _symbol("gamma_dot", r"\dot{\gamma}", "γ̇", real=True)  #: dγ/dt
 l_dot = _symbol("l_dot", r"\dot{l}", "l̇", real=True)  #: dl/dt
-#: growth rate of a small perturbation of the equilibrium α* (linear stability of (1.21))
+#: slope of the law at α*
 sigma_prime = _symbol(
-    "sigma_prime", r"\sigma'(\alpha^{*})", "σ'(α*)", positive=True
-)  #: slope of the law at α*
+    "sigma_prime", r"\sigma'(\alpha^{*})", "σ'(α*)", positive=True, meaning="slope of the law at α* > 0"
+)
+#: growth rate of a small perturbation of the equilibrium α* (linear stability of (1.21))
 omega = _symbol("omega", r"\omega", "ω", real=True)
 
 # --- tumour growth (§1.2.3, §1.2.5) --------------------------------------------------------------
-u = _symbol("u", r"u", "u", nonnegative=True)  #: nutrient concentration
-u0 = _symbol("u0", r"u_0", "u₀", positive=True)  #: nutrient concentration of the bath (1D)
-U_b = _symbol("U_b", r"U_b", "U_b", positive=True)  #: nutrient concentration of the bath (sphere)
+#: nutrient concentration
+u = _symbol("u", r"u", "u", nonnegative=True, meaning="nutrient concentration u >= 0")
+#: nutrient concentration of the bath (1D)
+u0 = _symbol("u0", r"u_0", "u₀", positive=True, meaning="bath concentration u0 > 0")
+#: nutrient concentration of the bath (sphere)
+U_b = _symbol("U_b", r"U_b", "U_b", positive=True, meaning="bath concentration U_b > 0")
 kappa = _symbol("kappa", r"\kappa", "κ", positive=True)  #: growth per unit nutrient intake (1.6)
-D = _symbol("D", r"D", "D", positive=True)  #: diffusion coefficient of the nutrient
-Q = _symbol("Q", r"Q", "Q", positive=True)  #: nutrient uptake per unit length or volume
-x = _symbol("x", r"x", "x", nonnegative=True)  #: current position (integration variable)
+#: diffusion coefficient of the nutrient
+D = _symbol("D", r"D", "D", positive=True, meaning="diffusion coefficient D > 0")
+#: nutrient uptake per unit length or volume
+Q = _symbol("Q", r"Q", "Q", positive=True, meaning="nutrient uptake Q > 0")
+#: current position (integration variable)
+x = _symbol("x", r"x", "x", nonnegative=True, meaning="position x >= 0")
 S = _symbol("S", r"S", "S", positive=True)  #: grown (stress-free) reference arc length
-l0 = _symbol("l0", r"l_0", "l₀", positive=True)  #: initial position of the tumour's forefront
+#: initial position of the tumour's forefront
+l0 = _symbol("l0", r"l_0", "l₀", positive=True, meaning="initial front position l0 > 0")
 t_cr = _symbol("t_cr", r"t_{\mathrm{cr}}", "t_cr", real=True)  #: crossover time, l(t_cr) = a
 r = _symbol("r", r"r", "r", positive=True)  #: current radius
 R0 = _symbol("R0", r"R_0", "R₀", positive=True)  #: initial radius
@@ -96,17 +114,38 @@ b = _symbol("b", r"b", "b", positive=True)  #: current radius of the spherical t
 b_cr = _symbol("b_cr", r"b_{\mathrm{cr}}", "b_cr", positive=True)  #: critical radius, u(0) = 0
 rho = _symbol("rho", r"\rho", "ρ", positive=True)  #: radius of the necrotic core, b - a
 b_dot = _symbol("b_dot", r"\dot{b}", "ḃ", real=True)  #: db/dt
-n = _symbol("n", r"n", "n", real=True)  #: dimensionless stress σ/|σ*| (1.23)
-d = _symbol("d", r"d", "d", positive=True)  #: distance from the tumour's centre to the wall
+#: dimensionless stress σ/|σ*| (1.23)
+n = _symbol("n", r"n", "n", real=True, meaning="dimensionless stress n = sigma/|sigma*| (any real)")
+#: distance from the tumour's centre to the wall
+d = _symbol("d", r"d", "d", positive=True, meaning="distance to the wall d > 0")
 L = _symbol("L", r"L", "L", positive=True)  #: grown reference length of the tumour (Phase 1)
 L_t = _symbol("L_t", r"L_t", "L_t", positive=True)  #: grown reference length of the tumorous layer
-L_n = _symbol("L_n", r"L_n", "L_n", nonnegative=True)  #: grown reference length of the necrotic core
-L_h = _symbol("L_h", r"L_h", "L_h", positive=True)  #: reference length of the healthy layer
-alpha_t = _symbol("alpha_t", r"\alpha_t", "αₜ", positive=True)  #: elastic stretch, tumorous tissue
-alpha_n = _symbol("alpha_n", r"\alpha_n", "αₙ", positive=True)  #: elastic stretch, necrotic tissue
-alpha_h = _symbol("alpha_h", r"\alpha_h", "αₕ", positive=True)  #: elastic stretch, healthy tissue
+#: grown reference length of the necrotic core
+L_n = _symbol(
+    "L_n", r"L_n", "L_n", nonnegative=True, meaning="reference length of the necrotic core L_n >= 0"
+)
+#: reference length of the healthy layer
+L_h = _symbol("L_h", r"L_h", "L_h", positive=True, meaning="reference length of the healthy layer L_h > 0")
+#: elastic stretch, tumorous tissue
+alpha_t = _symbol(
+    "alpha_t", r"\alpha_t", "αₜ", positive=True, meaning="stretch of the tumorous tissue alpha_t > 0"
+)
+#: elastic stretch, necrotic tissue
+alpha_n = _symbol(
+    "alpha_n", r"\alpha_n", "αₙ", positive=True, meaning="stretch of the necrotic tissue alpha_n > 0"
+)
+#: elastic stretch, healthy tissue
+alpha_h = _symbol(
+    "alpha_h", r"\alpha_h", "αₕ", positive=True, meaning="stretch of the healthy tissue alpha_h > 0"
+)
 #: the healthy tissue's stretch at the homeostatic stress, α_h(σ*)
-alpha_h_star = _symbol("alpha_h_star", r"\alpha_h(\sigma^{*})", "αₕ(σ*)", positive=True)
+alpha_h_star = _symbol(
+    "alpha_h_star",
+    r"\alpha_h(\sigma^{*})",
+    "αₕ(σ*)",
+    positive=True,
+    meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0",
+)
 
 # --- 3D constitutive laws (§1.3.3) ----------------------------------------------------------------
 I1 = _symbol("I1", r"I_1", "I₁", positive=True)  #: first invariant of B = A Aᵀ (or C = Aᵀ A)
@@ -114,7 +153,7 @@ I2 = _symbol("I2", r"I_2", "I₂", positive=True)  #: second invariant
 p_lagrange = _symbol("p", r"p", "p", real=True)  #: the Lagrange multiplier of incompressibility (1.48)
 
 # --- 3D kinematics (§1.3.1, §1.3.2) ---------------------------------------------------------------
-J = _symbol("J", r"J", "J", positive=True)  #: det F
+J = _symbol("J", r"J", "J", positive=True, meaning="J = det F > 0")  #: det F
 J_A = _symbol("J_A", r"J_A", "J_A", positive=True, meaning="det A > 0")  #: det A
 J_G = _symbol("J_G", r"J_G", "J_G", positive=True, meaning="det G > 0")  #: det G
 #: current mass density (ρ in the chapter)
@@ -157,7 +196,8 @@ stress_power = _symbol(
 )
 #: volumetric heat source (radiation)
 r_heat = _symbol("r_heat", r"r", "r", real=True, meaning="heat source r (any real)")
-div_q = _symbol("div_q", r"\nabla\cdot\mathbf{q}", "∇·q", real=True)  #: divergence of the heat flux
+#: divergence of the heat flux
+div_q = _symbol("div_q", r"\nabla\cdot\mathbf{q}", "∇·q", real=True, meaning="div q (any real)")
 q_grad_theta = _symbol(
     "q_grad_theta", r"\mathbf{q}\cdot\nabla_x\theta", "q·∇θ", real=True, meaning="q . grad theta (any real)"
 )
@@ -173,11 +213,24 @@ velocity = _symbol("v", r"v", "v", real=True)  #: a component of the velocity v
 accel = _symbol("v_dot", r"\dot{v}", "v̇", real=True)  #: the material acceleration v̇
 rho_dot = _symbol("rho_dot", r"\dot{\rho}", "ρ̇", real=True)  #: material rate of the density
 div_v = _symbol("div_v", r"\nabla\cdot\mathbf{v}", "∇·v", real=True)  #: divergence of the velocity
-b_force = _symbol("b_f", r"b", "b", real=True)  #: body force density (a component)
-div_T = _symbol("div_T", r"(\nabla\cdot\mathbf{T})", "(∇·T)", real=True)  #: divergence of T (a component)
-p_bar = _symbol("p_bar", r"\bar{p}", "p̄", real=True)  #: non-compliant momentum source (a component)
+#: body force density (a component)
+b_force = _symbol("b_f", r"b", "b", real=True, meaning="body force component (any real)")
+#: divergence of T (a component)
+div_T = _symbol(
+    "div_T", r"(\nabla\cdot\mathbf{T})", "(∇·T)", real=True, meaning="component of div T (any real)"
+)
+#: non-compliant momentum source (a component)
+p_bar = _symbol(
+    "p_bar", r"\bar{p}", "p̄", real=True, meaning="non-compliant momentum source component (any real)"
+)
 angular_residual = _symbol("m_1", r"m_1", "m₁", real=True)  #: first component of the local (1.42) residual
-div_q_over_theta = _symbol("div_q_over_theta", r"\nabla\cdot(\mathbf{q}/\theta)", "∇·(q/θ)", real=True)
+div_q_over_theta = _symbol(
+    "div_q_over_theta",
+    r"\nabla\cdot(\mathbf{q}/\theta)",
+    "∇·(q/θ)",
+    real=True,
+    meaning="div(q/theta) (any real)",
+)
 
 # --- the growing tube (§1.4): Euler's column (T.8) ------------------------------------------------
 A_tube = _symbol("A", "A", "A", positive=True, meaning="reference inner radius A > 0")
@@ -196,17 +249,27 @@ T11 = _symbol("T11", r"T_{11}", "T11", real=True)  #: the axial Cauchy stress
 gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True, meaning="initial growth stretch g0 > 0")
 gamma_inf = _symbol("gamma_inf", r"g_{\infty}", "g∞", positive=True)  #: growth stretch at t → ∞
 sigma_inf = _symbol("sigma_inf", r"T_{11}(\infty)", "T11(∞)", real=True)  #: axial stress at t → ∞
-sigma_star0 = _symbol("sigma_star0", r"t^{*}_0", "t*₀", positive=True)  #: initial target stress (Taber)
+#: initial target stress (Taber)
+sigma_star0 = _symbol(
+    "sigma_star0", r"t^{*}_0", "t*₀", positive=True, meaning="initial target stress t*0 > 0"
+)
 k_target = _symbol("k_target", r"b", "b", real=True)  #: rate of the target stress (Taber's 𝔹)
-k_E = _symbol("k_E", r"k_E", "k_E", real=True)  #: rate constant of the Eshelby law (any sign)
-e_star = _symbol("e_star", r"e^{*}", "e*", real=True)  #: homeostatic Eshelby stress E*11
+#: rate constant of the Eshelby law (any sign)
+k_E = _symbol("k_E", r"k_E", "k_E", real=True, meaning="Eshelby rate constant k_E (any real)")
+#: homeostatic Eshelby stress E*11
+e_star = _symbol("e_star", r"e^{*}", "e*", real=True, meaning="homeostatic Eshelby stress e* (any real)")
 conserved = _symbol("C_T", r"C_T", "C_T", real=True)  #: Taber's conserved quantity
 phi_p = _symbol("phi_p", r"\phi", "φ", positive=True)  #: area fraction of the active layer
-mu_p = _symbol("mu_p", r"\mu_p", "µ_p", positive=True)  #: modulus of the passive layer
-load_bar = _symbol("sigma_bar", r"\bar{\sigma}", "σ̄", real=True)  #: mean axial stress carried by the layers
+#: modulus of the passive layer
+mu_p = _symbol("mu_p", r"\mu_p", "µ_p", positive=True, meaning="passive modulus mu_p > 0")
+#: mean axial stress carried by the layers
+load_bar = _symbol(
+    "sigma_bar", r"\bar{\sigma}", "σ̄", real=True, meaning="mean prescribed stress sigma_bar (any real)"
+)
 e_diff = _symbol("dE11", r"E_{11} - E^{*}_{11}", "E11 − E*11", real=True)
 t_1, t_1s = _symbol("t1", "t_1", "t1", real=True), _symbol("t1_star", r"t^{*}_1", "t1*", real=True)
-W_, W_s = _symbol("W", "W", "W", real=True), _symbol("W_star", r"W^{*}", "W*", real=True)
+W_ = _symbol("W", "W", "W", real=True, meaning="strain energy W at the state")
+W_s = _symbol("W_star", r"W^{*}", "W*", real=True, meaning="strain energy W* at the homeostatic state")
 remainder = _symbol("R_E", r"R_E", "R", real=True)  #: (E − E*) + (T − T*) per diagonal entry
 _h = sp.Symbol("h", positive=True)
 _T_STAR_DOT = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)  #: rate of the target stress
@@ -232,7 +295,8 @@ rho_named = _symbol("rho_layer", r"\rho", "ρ", positive=True)
 # --- the Coleman–Noll procedure (§1.3.5) -------------------------------------------------------------
 PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
 M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
-Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True)  #: ∂Ψ/∂θ
+#: ∂Ψ/∂θ
+Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True, meaning="dPsi/dtheta (any real)")
 left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
 _tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
 #: the prescribed (underlined) values of the process (1.58)
@@ -274,11 +338,21 @@ _NONCOMPLIANT = _symbol("N_e", r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t"
 _ALPHA_R = _symbol("alpha_r", r"\alpha_r", "α_r", positive=True)
 _ALPHA_T = _symbol("alpha_theta", r"\alpha_\theta", "α_θ", positive=True)
 _a, _b = (_symbol(n, n, n, positive=True) for n in ("a", "b"))
-_sa = _symbol("sigma_a", r"\sigma_{rr}(a)", "σ_rr(a)", real=True)
-_sb = _symbol("sigma_b", r"\sigma_{rr}(b)", "σ_rr(b)", real=True)
+_sa = _symbol(
+    "sigma_a", r"\sigma_{rr}(a)", "σ_rr(a)", real=True, meaning="radial stress at the inner face (any real)"
+)
+_sb = _symbol(
+    "sigma_b", r"\sigma_{rr}(b)", "σ_rr(b)", real=True, meaning="radial stress at the outer face (any real)"
+)
 _HOOP_FORCE = _symbol("hoop_force", r"\int_a^b \sigma_{\theta\theta}\,dr", "∫σ_θθ dr", real=True)
 _HOOP_MOMENT = _symbol("hoop_moment", r"\int_a^b \sigma_{\theta\theta}\,r\,dr", "∫σ_θθ r dr", real=True)
-_RADIAL_MOMENT = _symbol("radial_moment", r"\int_a^b \sigma_{rr}\,r\,dr", "∫σ_rr r dr", real=True)
+_RADIAL_MOMENT = _symbol(
+    "radial_moment",
+    r"\int_a^b \sigma_{rr}\,r\,dr",
+    "∫σ_rr r dr",
+    real=True,
+    meaning="the integral of σ_rr r over the wall (any real)",
+)
 _MOMENT = _symbol("layer_moment", r"\int_{r_0}^{r} \sigma_{rr}\,\rho\,d\rho", "∫σ_rr ρ dρ", real=True)
 _FORCE = _symbol("layer_force", r"2\pi\int_{r_0}^{r} \sigma_{zz}\,\rho\,d\rho", "2π∫σ_zz ρ dρ", real=True)
 _RHO = sp.Symbol("rho", positive=True)

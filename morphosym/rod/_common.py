@@ -68,18 +68,18 @@ def _neo_hookean_root_mp(stress: Any, modulus: Any) -> Any:
 
 # ------------------------------------------------------------------------------------- parameters
 _INF = math.inf
-P_E = Parameter(E, 0, _INF, meaning="Young's modulus E > 0")
+P_E = Parameter.of(E)
 P_mu = Parameter(mu, 0, _INF, meaning="neo-Hookean modulus mu > 0")
 P_k = Parameter(k, 0, _INF, meaning="growth rate constant k > 0")
 P_t = Parameter.of(t)
 P_S0 = Parameter(S0, 0, _INF, lower_open=False, meaning="reference position S0 >= 0")
-P_L0 = Parameter(L0, 0, _INF, meaning="initial length L0 > 0")
+P_L0 = Parameter.of(L0)
 P_a = Parameter(a, 0, _INF, meaning="length of the growth zone a > 0")
-P_dt = Parameter(dt, 0, _INF, meaning="time step dt > 0")
+P_dt = Parameter.of(dt)
 P_sigma = Parameter(sigma, meaning="stress sigma (any real)")
 P_sigma_star = Parameter(sigma_star, meaning="homeostatic stress sigma_star (any real)")
 P_alpha = Parameter.of(alpha)
-P_alpha_star = Parameter(alpha_star, 0, _INF, meaning="equilibrium stretch alpha_star > 0")
+P_alpha_star = Parameter.of(alpha_star)
 
 
 # ------------------------------------------------------------------------- steps of the wall records

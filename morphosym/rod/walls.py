@@ -34,9 +34,9 @@ from ..symbols import (
     sigma_prime,
     sigma_star,
     t,
+    walls_modulus,
 )
 from ._common import (
-    _INF,
     HOOKE,
     LAWS,
     NEO_HOOKEAN,
@@ -740,7 +740,7 @@ def homeostatic_any_law() -> Derivation:
         parameters=(
             P_k,
             P_alpha_star,
-            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at α* > 0"),
+            Parameter.of(sigma_prime),
         ),
         checks=(
             _check(
@@ -756,10 +756,8 @@ def homeostatic_any_law() -> Derivation:
 
 
 # ===================================================================== public functions
-_TIME = Parameter(sp.Symbol("t", nonnegative=True), 0, _INF, lower_open=False, meaning="time t >= 0")
-_MODULUS = Parameter(
-    sp.Symbol("modulus", positive=True), 0, _INF, meaning="E for 'hooke', mu for 'neo-hookean', > 0"
-)
+_TIME = Parameter.of(t)
+_MODULUS = Parameter.of(walls_modulus)
 
 
 def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> Any:

@@ -408,9 +408,9 @@ def momentum_local() -> Derivation:
         note="Written for one component (v, b, ∇·T, p̄ stand for the i-th components). The compliant "
         "momentum source γρv cancels against the mass added to the domain, as the chapter says.",
         parameters=(
-            Parameter(b_force, meaning="body force component (any real)"),
-            Parameter(div_T, meaning="component of div T (any real)"),
-            Parameter(p_bar, meaning="non-compliant momentum source component (any real)"),
+            Parameter.of(b_force),
+            Parameter.of(div_T),
+            Parameter.of(p_bar),
         ),
         checks=(
             _check(
@@ -828,7 +828,7 @@ def local_energy_balance() -> Derivation:
             Parameter.of(stress_power),
             Parameter.of(rho_mass),
             Parameter.of(r_heat),
-            Parameter(div_q, meaning="div q (any real)"),
+            Parameter.of(div_q),
             Parameter.of(eps_bar),
         ),
         checks=(
@@ -940,7 +940,7 @@ def local_entropy_imbalance() -> Derivation:
             Parameter.of(rho_mass),
             Parameter.of(r_heat),
             Parameter.of(theta),
-            Parameter(div_q_over_theta, meaning="div(q/theta) (any real)"),
+            Parameter.of(div_q_over_theta),
             Parameter.of(eps_bar),
             Parameter.of(eta_bar),
         ),

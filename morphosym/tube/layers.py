@@ -508,8 +508,8 @@ def layer_hoop_stress() -> Derivation:
 _WALL_PARAMETERS = (
     Parameter(_a, 0, _INF, meaning="current inner radius a > 0"),
     Parameter(_b, 0, _INF, meaning="current outer radius b > a"),
-    Parameter(_sa, meaning="radial stress at the inner face (any real)"),
-    Parameter(_sb, meaning="radial stress at the outer face (any real)"),
+    Parameter.of(_sa),
+    Parameter.of(_sb),
 )
 
 
@@ -666,7 +666,7 @@ def hoop_moment_identity() -> Derivation:
         "two algebraic equations.",
         parameters=(
             *_WALL_PARAMETERS,
-            Parameter(_RADIAL_MOMENT, meaning="the integral of σ_rr r over the wall (any real)"),
+            Parameter.of(_RADIAL_MOMENT),
         ),
         checks=(
             _check(

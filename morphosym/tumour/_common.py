@@ -42,20 +42,20 @@ _SLACK = sp.Rational(1, 10**12)
 
 # ------------------------------------------------------------------------------------- parameters
 P_kappa = Parameter(kappa, 0, _INF, meaning="growth per unit nutrient kappa > 0")
-P_u0 = Parameter(u0, 0, _INF, meaning="bath concentration u0 > 0")
+P_u0 = Parameter.of(u0)
 P_a = Parameter(a, 0, _INF, meaning="permeation length a > 0")
-P_D = Parameter(D, 0, _INF, meaning="diffusion coefficient D > 0")
-P_Q = Parameter(Q, 0, _INF, meaning="nutrient uptake Q > 0")
-P_l = Parameter(l, 0, _INF, meaning="front position l > 0")
-P_l0 = Parameter(l0, 0, _INF, meaning="initial front position l0 > 0")
+P_D = Parameter.of(D)
+P_Q = Parameter.of(Q)
+P_l = Parameter.of(l)
+P_l0 = Parameter.of(l0)
 P_s = Parameter(s, 0, _INF, lower_open=False, meaning="position s >= 0")
-P_x = Parameter(x, 0, _INF, lower_open=False, meaning="position x >= 0")
+P_x = Parameter.of(x)
 P_S = Parameter(S, 0, _INF, lower_open=False, meaning="grown reference position S >= 0")
 P_t = Parameter.of(t)
 P_t_cr = Parameter(t_cr, 0, _INF, lower_open=False, meaning="crossover time t_cr >= 0")
 P_alpha = Parameter.of(alpha)
-P_gamma = Parameter(gamma, 0, _INF, meaning="growth stretch gamma > 0")
-P_u = Parameter(u, 0, _INF, lower_open=False, meaning="nutrient concentration u >= 0")
+P_gamma = Parameter.of(gamma)
+P_u = Parameter.of(u)
 
 
 # ------------------------------------------------------------------------------- shared steps

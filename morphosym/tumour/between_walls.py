@@ -52,17 +52,15 @@ from ._walls_model import _DIMENSIONAL, _bar_equilibrium, _cells, _dimensional_m
 from .one_d import _PHASE1, _PHASE2
 
 # ===================================================================== §1.2.5 the layered tumour
-P_n = Parameter(n, -_INF, _INF, meaning="dimensionless stress n = sigma/|sigma*| (any real)")
+P_n = Parameter.of(n)
 P_L = Parameter(L, 0, _INF, meaning="grown reference length of the tumour L > 0")
-P_Ln = Parameter(L_n, 0, _INF, lower_open=False, meaning="reference length of the necrotic core L_n >= 0")
-P_Lh = Parameter(L_h, 0, _INF, meaning="reference length of the healthy layer L_h > 0")
-P_d = Parameter(d_wall, 0, _INF, meaning="distance to the wall d > 0")
-P_at = Parameter(alpha_t, 0, _INF, meaning="stretch of the tumorous tissue alpha_t > 0")
-P_an = Parameter(alpha_n, 0, _INF, meaning="stretch of the necrotic tissue alpha_n > 0")
-P_ah = Parameter(alpha_h, 0, _INF, meaning="stretch of the healthy tissue alpha_h > 0")
-P_ahs = Parameter(
-    alpha_h_star, 0, _INF, meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0"
-)
+P_Ln = Parameter.of(L_n)
+P_Lh = Parameter.of(L_h)
+P_d = Parameter.of(d_wall)
+P_at = Parameter.of(alpha_t)
+P_an = Parameter.of(alpha_n)
+P_ah = Parameter.of(alpha_h)
+P_ahs = Parameter.of(alpha_h_star)
 
 _MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
 _U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration

@@ -48,7 +48,7 @@ from ._common import (
 
 # ===================================================================== §1.2.3 the spherical tumour
 P_k = Parameter(k, 0, _INF, meaning="growth rate per unit nutrient k > 0")
-P_Ub = Parameter(U_b, 0, _INF, meaning="bath concentration U_b > 0")
+P_Ub = Parameter.of(U_b)
 P_b = Parameter(b, 0, _INF, meaning="tumour radius b > 0")
 P_r = Parameter(r, 0, _INF, lower_open=False, meaning="radius r >= 0")
 P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >= 0")

@@ -202,8 +202,8 @@ def eshelby_diagonal() -> Derivation:
         parameters=(
             Parameter(t_1, meaning="T11 (any real)"),
             Parameter(t_1s, meaning="homeostatic T*11 (any real)"),
-            Parameter(W_, meaning="strain energy W at the state"),
-            Parameter(W_s, meaning="strain energy W* at the homeostatic state"),
+            Parameter.of(W_),
+            Parameter.of(W_s),
         ),
         checks=(
             _check(
@@ -461,7 +461,7 @@ def eshelby_displacement_rate() -> Derivation:
         "state repels (the Eshelby stress grows with g, where the Cauchy stress falls). At α = 1 the "
         "two rates agree to first order: 3k_E µ against −3kµ.",
         parameters=(
-            Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
+            Parameter.of(k_E),
             Parameter.of(mu),
             Parameter.of(alpha),
         ),
@@ -529,10 +529,10 @@ def eshelby_load_growth() -> Derivation:
         "exactly, g grows or resorbs exponentially, for either sign of k_E.",
         parameters=(
             Parameter.of(gamma_0),
-            Parameter(k_E, meaning="Eshelby rate constant k_E (any real)"),
+            Parameter.of(k_E),
             Parameter.of(mu),
             Parameter(alpha, 0, _INF, meaning="elastic stretch alpha > 0 set by the load"),
-            Parameter(e_star, meaning="homeostatic Eshelby stress e* (any real)"),
+            Parameter.of(e_star),
             Parameter.of(t),
         ),
         checks=(
@@ -689,11 +689,11 @@ def passive_layer_equilibrium() -> Derivation:
         "the Cauchy law; the public material point also runs the Eshelby law with a passive layer (a "
         "test shows convergence for k_E < 0).",
         parameters=(
-            Parameter(load_bar, meaning="mean prescribed stress sigma_bar (any real)"),
+            Parameter.of(load_bar),
             Parameter(sigma_star, meaning="homeostatic stress t* (any real)"),
             Parameter(phi_p, 0, 1, meaning="active area fraction 0 < phi < 1"),
             Parameter(mu, 0, _INF, meaning="active modulus mu > 0"),
-            Parameter(mu_p, 0, _INF, meaning="passive modulus mu_p > 0"),
+            Parameter.of(mu_p),
         ),
         checks=(
             _check(

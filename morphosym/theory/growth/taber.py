@@ -154,7 +154,7 @@ def taber_conserved() -> Derivation:
             Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, meaning="target-stress rate b (any real)"),
             Parameter.of(gamma_0),
-            Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
+            Parameter.of(sigma_star0),
         ),
         checks=(
             _check(
@@ -247,7 +247,7 @@ def taber_load_equilibrium() -> Derivation:
         parameters=(
             Parameter.of(gamma_0),
             Parameter(sigma, 0, _INF, meaning="prescribed axial stress sigma > 0"),
-            Parameter(sigma_star0, 0, _INF, meaning="initial target stress t*0 > 0"),
+            Parameter.of(sigma_star0),
             Parameter(k, 0, _INF, meaning="growth rate k > 0"),
             Parameter(k_target, 0, _INF, meaning="target-stress rate b > 0"),
         ),

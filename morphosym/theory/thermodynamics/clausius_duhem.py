@@ -394,7 +394,7 @@ def stress_power_split() -> Derivation:
         "T_ij, A_ij, Ȧ_ij and L_ij, with L = Ġ G⁻¹, by name). Aᵀ T A⁻ᵀ is the stress conjugate to "
         "growth; it is not symmetric in general.",
         parameters=(
-            Parameter(J, 0, math.inf, meaning="J = det F > 0"),
+            Parameter.of(J),
             *(
                 Parameter(s, meaning=f"entry {s.name} (any real)")
                 for s in (*T_entries, *A_entries, *A_dot_entries, *L_entries)

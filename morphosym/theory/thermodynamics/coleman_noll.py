@@ -278,7 +278,7 @@ def chain_rule() -> Derivation:
         note="The extraction loses the dot of the last factor (∇θ̇) and writes ':' before θ̇, a scalar.",
         parameters=(
             *_entry_parameters(PsiA_entries, A_dot_entries),
-            Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+            Parameter.of(Psi_theta),
             Parameter.of(theta_dot),
             *_entry_parameters(Psi_g, grad_rate),
         ),
@@ -350,7 +350,7 @@ def _run_left_56(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def _process_parameters() -> tuple[Parameter, ...]:
     return (
         *_entry_parameters(PsiA_entries, A_dot_entries, T_entries, A_entries),
-        Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),
+        Parameter.of(Psi_theta),
         Parameter.of(theta_dot),
         *_entry_parameters(Psi_g, grad_rate),
         Parameter.of(rho_r),
@@ -737,7 +737,7 @@ def coleman_noll() -> Derivation:
         "recovers P_r. The check runs the argument itself: for a thermoelastic Ψ and a trial T, η, it "
         "finds from the primitive slack of (1.53) the η and P_r that make the slack independent of θ̇ "
         "and Ȧ, and compares them with −∂Ψ/∂θ and ∂Ψ/∂A.",
-        parameters=(Parameter(Psi_theta, meaning="dPsi/dtheta (any real)"),),
+        parameters=(Parameter.of(Psi_theta),),
         checks=(
             _process_check(
                 "mpmath: the slack of (1.53)/J_G from primitives along (1.58) at θ̇ = 0, 1 and Ȧ = 0, E_ij; "
