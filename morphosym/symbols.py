@@ -292,13 +292,30 @@ az_named = _symbol("alpha_z", r"\alpha_z", "α_z", positive=True)
 R_named = _symbol("R_of_r", "R", "R", positive=True)
 rho_named = _symbol("rho_layer", r"\rho", "ρ", positive=True)
 
+# --- names inside the derivations: constants, placeholders and values (no typeset name of their own) -----
+constant_A, constant_B = sp.symbols("A B", real=True)  #: the constants of a general quasi-static profile
+beta_core = sp.Symbol("beta", positive=True)  #: (b_cr/b)², in (0, 1) when a core exists
+xi_core = sp.Symbol("xi", positive=True)  #: ρ/b
+l_1, l_2 = sp.Symbol("l_1", positive=True), sp.Symbol("l_2", positive=True)  #: the fronts of the two phases
+U_dim = sp.Symbol("U", positive=True)  #: the dimensional nutrient concentration
+X_pos = sp.Symbol("X", positive=True)  #: a dummy reference position under an integral
+q_ratio = sp.Symbol("q", real=True)  #: σ/µ, the stress in units of the modulus
+t_switch = sp.Symbol("t_1", nonnegative=True)  #: the time the tip growth turns from exponential to linear
+W_value = sp.Symbol("W")  #: the value W(α1, α2, α3) of the energy
+x_real = sp.Symbol("x", real=True)  #: a position on the real line
+X_real = sp.Symbol("X", real=True)  #: a reference position on the real line
+t_real = sp.Symbol("t", real=True)  #: time as any real
+L_of = sp.Function("L", positive=True)  #: L(t): the grown reference length of the tumour
+W_of = sp.Function("W")  #: the strain energy W(α)
+l1_of, l2_of = sp.Function("l_1", positive=True), sp.Function("l_2", positive=True)  #: the two laws' l(t)
+
 # --- the Coleman–Noll procedure (§1.3.5) -------------------------------------------------------------
 PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
 M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
 #: ∂Ψ/∂θ
 Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True, meaning="dPsi/dtheta (any real)")
 left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
-_tt, _t0 = sp.Symbol("t", real=True), sp.Symbol("t_0", real=True)
+_tt, _t0 = t_real, sp.Symbol("t_0", real=True)
 #: the prescribed (underlined) values of the process (1.58)
 _under = {
     "A": _symbol("A_u", r"\underline{A}", "A̲", real=True),
@@ -389,6 +406,10 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "u_of",
     "S_of",
     "b_of",
+    "L_of",
+    "W_of",
+    "l1_of",
+    "l2_of",
     "G_entries",
     "G_dot_entries",
     "A_entries",

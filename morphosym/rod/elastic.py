@@ -28,6 +28,7 @@ from ..symbols import (
     s_of,
     sigma,
 )
+from ..symbols import q_ratio as _q
 from ._common import (
     HOOKE,
     NEO_HOOKEAN,
@@ -176,7 +177,6 @@ def hooke_rod_length() -> Derivation:
 
 
 # ----------------------------------------------------------- the real positive root of a cubic
-_q = sp.Symbol("q", real=True)  # σ/µ, the stress in units of the modulus
 _SPLIT = 3 * sp.Integer(2) ** sp.Rational(-2, 3)  # 3/∛4: the cubic's discriminant vanishes
 
 

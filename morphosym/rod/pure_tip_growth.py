@@ -37,6 +37,9 @@ from ..symbols import (
     t_i,
     t_prev,
 )
+from ..symbols import l1_of as _L_EXP
+from ..symbols import l2_of as _L_LIN
+from ..symbols import t_switch as _T_S
 from ._common import P_L0, P_S0, P_a, P_dt, P_k, P_t
 
 # ===================================================================== §1.2.2 pure growth
@@ -571,8 +574,6 @@ def _run_tip_length(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 #: the rod length in the exponential phase (l₁) and in the linear phase (l₂), and the time t_s at
 #: which the linear phase starts (the end of the exponential one)
-_L_EXP, _L_LIN = sp.Function("l_1", positive=True), sp.Function("l_2", positive=True)
-_T_S = sp.Symbol("t_1", nonnegative=True)
 
 
 @chapter.register("1.5c")

@@ -36,6 +36,7 @@ from ..symbols import (
     t,
     walls_modulus,
 )
+from ..symbols import W_of as _W_OF
 from ._common import (
     HOOKE,
     LAWS,
@@ -243,7 +244,6 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return closed, reference
 
 
-_W_OF = sp.Function("W")  #: the strain energy W(α) along the uniaxial path
 _UNIAXIAL_ENERGY = mu / 2 * (alpha**2 + 2 / alpha - 3)
 
 

@@ -13,9 +13,9 @@ import sympy as sp
 
 from .._numeric import lambdified
 from .._numeric import solve_ivp_strict as _solve_ivp
+from ..symbols import t_real as _tt
+from ..symbols import x_real as _x
 
-_x = sp.Symbol("x", real=True)
-_tt = sp.Symbol("t", real=True)
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(40)
 
 

@@ -24,6 +24,8 @@ from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter, definition
 from .._numeric import Parameter
 from ..symbols import I1, I2, _symbol, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
+from ..symbols import W_of as _W_OF
+from ..symbols import W_value as _W
 
 _T11 = _symbol("T11", "T_{11}", "T₁₁", real=True)  #: the axial entry of the Cauchy stress
 _T22 = _symbol("T22", "T_{22}", "T₂₂", real=True)  #: a lateral entry
@@ -422,8 +424,6 @@ def parse_energy(text: str, constants: Mapping[str, sp.Symbol] | None = None) ->
 
 
 # ===================================================================== §1.3.3 the records
-_W_OF = sp.Function("W")
-_W = sp.Symbol("W")  # the value W(α1, α2, α3) of the energy
 _A = sp.MatrixSymbol("A", 3, 3)  # the elastic deformation gradient
 _T = sp.MatrixSymbol("T", 3, 3)  # the Cauchy stress
 _DW_DA = sp.MatrixSymbol("W_A", 3, 3)  # ∂W/∂A

@@ -36,7 +36,6 @@ from ..symbols import (
 from . import _nutrient
 
 _INF = math.inf
-_X = sp.Symbol("X", positive=True)  # a dummy reference position under an integral
 #: relative slack on a phase boundary, so that round-off at the boundary itself is not refused
 _SLACK = sp.Rational(1, 10**12)
 

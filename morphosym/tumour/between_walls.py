@@ -45,6 +45,8 @@ from ..symbols import (
     u_of,
     x,
 )
+from ..symbols import L_of as _L_of
+from ..symbols import U_dim as _U_DIM
 from ..symbols import d as d_wall
 from . import _nutrient
 from ._common import _INF, _SLACK, P_alpha, P_gamma, P_l, P_u, P_x
@@ -63,10 +65,8 @@ P_ah = Parameter.of(alpha_h)
 P_ahs = Parameter.of(alpha_h_star)
 
 _MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
-_U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration
 _LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
-_L_of = sp.Function("L", positive=True)
 # the dimensional variables that (1.23) scales (their dimensionless counterparts keep the chapter's names)
 _RATE_DIM = _symbol("Gamma_dot", r"\partial_{\hat t}\gamma", "∂γ/∂t̂", real=True)  # ∂γ/∂t, dimensional t
 _FRONT_DIM = _symbol("l_hat", r"\hat{l}", "l̂", positive=True)  # the dimensional front

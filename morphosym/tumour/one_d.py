@@ -39,9 +39,13 @@ from ..symbols import (
     u_of,
     x,
 )
+from ..symbols import X_pos as _X
+from ..symbols import constant_A as _A1
+from ..symbols import constant_B as _B1
+from ..symbols import l_1 as _L1
+from ..symbols import l_2 as _L2
 from ._common import (
     _SLACK,
-    _X,
     P_D,
     P_Q,
     P_S,
@@ -229,7 +233,6 @@ def nutrient_diffusion() -> Derivation:
 _PERMEATION = sp.sqrt(2 * D * u0 / Q)
 _PHASE1 = u0 * (s**2 + a**2 - l**2) / a**2
 _STEADY = sp.Eq(D * sp.Derivative(u_of(s), (s, 2)), Q)
-_A1, _B1 = sp.symbols("A B", real=True)  # the constants of the general quasi-static profile
 _GENERAL1 = Q * s**2 / (2 * D) + _A1 + _B1 * s
 _CENTRE1 = u0 - Q * l**2 / (2 * D)  # the constant A of the Phase 1 profile: its value at the centre
 _SOLUTION = "the general solution"
@@ -907,7 +910,6 @@ def crossover() -> Derivation:
 
 
 _FRONT_BOTH = sp.Piecewise((_SOLUTION1, t <= _T_CR), (_SOLUTION2.subs(t_cr, _T_CR), True))
-_L1, _L2 = sp.Symbol("l_1", positive=True), sp.Symbol("l_2", positive=True)  # the fronts of the two phases
 
 
 @chapter.register("1.14b")

@@ -33,6 +33,10 @@ from ..symbols import (
     u,
     u_of,
 )
+from ..symbols import beta_core as _beta
+from ..symbols import constant_A as _A_SPH
+from ..symbols import constant_B as _B_SPH
+from ..symbols import xi_core as _xi
 from . import _nutrient
 from ._common import (
     _INF,
@@ -57,7 +61,6 @@ _B_CR = sp.sqrt(6 * D * U_b / Q)
 _RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
 #: the rim width a = b − ρ of a sphere with a core
 _RIM = _symbol("a_rim", "a", "a", positive=True)
-_A_SPH, _B_SPH = sp.symbols("A B", real=True)
 _GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
 _RADIAL = "the general radial solution"
 _STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
@@ -76,8 +79,6 @@ _CUBIC = (
         by=(1, "1.16c", "1.16b"),
     ),
 )
-_beta = sp.Symbol("beta", positive=True)  # (b_cr/b)², in (0, 1) when a core exists
-_xi = sp.Symbol("xi", positive=True)  # ρ/b
 _ROOT = sp.Rational(1, 2) + sp.cos((sp.pi + sp.acos(1 - 2 * _beta)) / 3)
 _RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
 #: the rates of regimes (i) (no core) and (iii) (a necrotic core) of Fig 1.3

@@ -49,16 +49,14 @@ from ...symbols import (
     theta,
     theta_dot,
 )
+from ...symbols import X_real as _X_REF
+from ...symbols import t_real as _T_TIME
 from ..balance import _ENTROPY_SLACK, ENERGY_LOCAL, ENTROPY_LOCAL
 
 __all__: list[str] = []
 
 _ENERGY_LOCAL, _ENTROPY_LOCAL, _DIV_Q_OVER_THETA = ENERGY_LOCAL, ENTROPY_LOCAL, div_q_over_theta
 _FREE_ENERGY_RHS = stress_power - rho_mass * theta_dot * eta - q_grad_theta / theta + eta_bar
-
-
-_X_REF = sp.Symbol("X", real=True)
-_T_TIME = sp.Symbol("t", real=True)
 
 
 @cache
