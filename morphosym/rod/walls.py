@@ -34,9 +34,10 @@ from ..symbols import (
     sigma_prime,
     sigma_star,
     t,
+    walls_modulus,
 )
+from ..symbols import W_of as _W_OF
 from ._common import (
-    _INF,
     HOOKE,
     LAWS,
     NEO_HOOKEAN,
@@ -243,7 +244,6 @@ def _run_law_from_energy(d: Derivation, p: Mapping[str, float]) -> tuple[Any, An
     return closed, reference
 
 
-_W_OF = sp.Function("W")  #: the strain energy W(α) along the uniaxial path
 _UNIAXIAL_ENERGY = mu / 2 * (alpha**2 + 2 / alpha - 3)
 
 
@@ -740,7 +740,7 @@ def homeostatic_any_law() -> Derivation:
         parameters=(
             P_k,
             P_alpha_star,
-            Parameter(sigma_prime, 0, _INF, meaning="slope of the law at α* > 0"),
+            Parameter.of(sigma_prime),
         ),
         checks=(
             _check(
@@ -756,10 +756,8 @@ def homeostatic_any_law() -> Derivation:
 
 
 # ===================================================================== public functions
-_TIME = Parameter(sp.Symbol("t", nonnegative=True), 0, _INF, lower_open=False, meaning="time t >= 0")
-_MODULUS = Parameter(
-    sp.Symbol("modulus", positive=True), 0, _INF, meaning="E for 'hooke', mu for 'neo-hookean', > 0"
-)
+_TIME = Parameter.of(t)
+_MODULUS = Parameter.of(walls_modulus)
 
 
 def walls_stress(t: ArrayLike, law: Any, modulus: ArrayLike | None = None) -> Any:

@@ -45,6 +45,8 @@ from ..symbols import (
     u_of,
     x,
 )
+from ..symbols import L_of as _L_of
+from ..symbols import U_dim as _U_DIM
 from ..symbols import d as d_wall
 from . import _nutrient
 from ._common import _INF, _SLACK, P_alpha, P_gamma, P_l, P_u, P_x
@@ -52,23 +54,19 @@ from ._walls_model import _DIMENSIONAL, _bar_equilibrium, _cells, _dimensional_m
 from .one_d import _PHASE1, _PHASE2
 
 # ===================================================================== §1.2.5 the layered tumour
-P_n = Parameter(n, -_INF, _INF, meaning="dimensionless stress n = sigma/|sigma*| (any real)")
+P_n = Parameter.of(n)
 P_L = Parameter(L, 0, _INF, meaning="grown reference length of the tumour L > 0")
-P_Ln = Parameter(L_n, 0, _INF, lower_open=False, meaning="reference length of the necrotic core L_n >= 0")
-P_Lh = Parameter(L_h, 0, _INF, meaning="reference length of the healthy layer L_h > 0")
-P_d = Parameter(d_wall, 0, _INF, meaning="distance to the wall d > 0")
-P_at = Parameter(alpha_t, 0, _INF, meaning="stretch of the tumorous tissue alpha_t > 0")
-P_an = Parameter(alpha_n, 0, _INF, meaning="stretch of the necrotic tissue alpha_n > 0")
-P_ah = Parameter(alpha_h, 0, _INF, meaning="stretch of the healthy tissue alpha_h > 0")
-P_ahs = Parameter(
-    alpha_h_star, 0, _INF, meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0"
-)
+P_Ln = Parameter.of(L_n)
+P_Lh = Parameter.of(L_h)
+P_d = Parameter.of(d_wall)
+P_at = Parameter.of(alpha_t)
+P_an = Parameter.of(alpha_n)
+P_ah = Parameter.of(alpha_h)
+P_ahs = Parameter.of(alpha_h_star)
 
 _MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
-_U_DIM = sp.Symbol("U", positive=True)  # the dimensional nutrient concentration
 _LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
-_L_of = sp.Function("L", positive=True)
 # the dimensional variables that (1.23) scales (their dimensionless counterparts keep the chapter's names)
 _RATE_DIM = _symbol("Gamma_dot", r"\partial_{\hat t}\gamma", "∂γ/∂t̂", real=True)  # ∂γ/∂t, dimensional t
 _FRONT_DIM = _symbol("l_hat", r"\hat{l}", "l̂", positive=True)  # the dimensional front
