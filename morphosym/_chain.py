@@ -278,6 +278,8 @@ def _check_step(
         return check, set()
     if step.op == "arbitrary":
         return _check_arbitrary(index, step, steps, cite, own)
+    if step.op == "localise":
+        return _check_localise(index, step, steps, cite, own)
     if not step.by:
         return StepCheck(
             index,
@@ -411,6 +413,59 @@ def _check_arbitrary(
         index,
         "symbolic",
         f"{name} is affine in {one_line(x)}, which takes every value: its coefficient vanishes",
+    ), numbers
+
+
+def _check_localise(
+    index: int, step: Step, steps: Sequence[Step], cite: Cite, own: str
+) -> tuple[StepCheck, set[int]]:
+    """``∫_Ω L dV ⋈ ∫_Ω R dV`` for every domain Ω, the integrands continuous, gives ``L ⋈ R`` at
+    every point: the step names exactly one such relation, every term of which is an integral
+    over the measure ``step.every``, and states the relation of the integrands (rearranged, times a
+    positive factor for an inequality)."""
+    measure = step.every
+
+    def failed(why: str) -> tuple[StepCheck, set[int]]:
+        return StepCheck(index, "failed", why), set()
+
+    if measure is None or not isinstance(measure, sp.Symbol):
+        return failed("a localisation names the measure of the arbitrary domain (every=dV)")
+    if step.using or step.solves is not None or step.ode is not None:
+        return failed("a localisation substitutes and solves nothing")
+    sources, problem = _sources(index, step, steps, cite, own)
+    if problem:
+        return failed(problem)
+    if len(sources) != 1:
+        return failed(f"names {len(sources)} relations: a localisation rests on exactly one")
+    key, name, relation = sources[0]
+    try:
+        kind, small, large = normal_form(relation)
+        claimed = normal_form(step.relation)[0]
+    except TypeError:
+        return failed(f"{name} or the step is not a relation")
+    if kind != claimed:
+        return failed(f"{name} is a '{kind}' relation and the step a '{claimed}' one")
+    terms = sp.Add.make_args(sp.expand(large - small))
+    local = []
+    for term in terms:
+        factor, integrals = term.as_independent(sp.Integral, as_Add=False)
+        if not (
+            isinstance(integrals, sp.Integral)
+            and integrals.limits == ((measure,),)
+            and not factor.has(measure)
+        ):
+            return failed(f"{one_line(term)} in {name} is not an integral over {one_line(measure)}")
+        local.append(factor * integrals.function)
+    if sp.Add(*local).has(measure):
+        return failed(f"an integrand of {name} depends on {one_line(measure)}")
+    localised = {"=": sp.Eq, "<=": sp.Le, "<": sp.Lt}[kind](0, sp.Add(*local))
+    if not _proportional(step.relation, localised, ()):
+        return failed(f"states {one_line(step.relation)}, not {name} between its integrands")
+    numbers = {key} if isinstance(key, int) else set()
+    return StepCheck(
+        index,
+        "symbolic",
+        f"{name} holds over every domain: its integrands obey it at every point (localisation)",
     ), numbers
 
 

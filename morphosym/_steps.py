@@ -59,7 +59,9 @@ class Step:
     every
         For ``op="arbitrary"``: the variable that takes every real value while the rest is held
         fixed (a rate in the Coleman–Noll argument). The step's relation is ``c = 0``, where the
-        named inequality is affine in it with coefficient ``c``.
+        named inequality is affine in it with coefficient ``c``. For ``op="localise"``: the
+        measure (``dV_t``) of the domain that is arbitrary; the step's relation is the named
+        relation of integrals over it, read between the integrands.
     """
 
     relation: sp.Basic
@@ -105,6 +107,7 @@ OPERATIONS = (
     "limit",  # take a limit of a named relation
     "combine",  # combine several named relations into one
     "arbitrary",  # an inequality affine in a variable that takes every value: its coefficient is 0
+    "localise",  # a relation of integrals over every domain: the same relation of the integrands
     "identity",  # a standard identity of algebra or calculus, true on its own: it names nothing
 )
 

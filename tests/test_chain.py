@@ -292,3 +292,33 @@ def test_a_fact_backs_a_root_only_where_it_speaks_of_the_unknown() -> None:
     assert _failed(backed, result=root.relation) == {}
     side = (square, Step(a > 1, "a fact of the data, not of the root", premise=True), root)
     assert "uses nothing" in _failed(side, result=root.relation)[3]
+
+
+def test_a_relation_over_every_domain_localises_to_its_integrands() -> None:
+    """Localisation as a rule: ∫ L dV ≥ ∫ R dV over every domain gives L ≥ R; a term outside the
+    integrals, a reversed or rescaled integrand, an integrand in dV are refused (the solve step that
+    did this before checked only that the integrands' relation implies the integrals')."""
+    dv = sp.Symbol("dV", positive=True)
+    f, g = sp.symbols("f g", real=True)
+    source = Step(sp.Ge(sp.Integral(f, dv), sp.Integral(g, dv)), "for every domain", premise=True)
+    good = Step(sp.Ge(f, g), "localise", by=(1,), op="localise", every=dv)
+
+    def check(step, first=source):
+        return verify_chain((first, step), step.relation, "derived", _cite)[-1]
+
+    assert check(good).passed and "localisation" in check(good).detail
+    assert check(dataclasses.replace(good, relation=sp.Ge(2 * f, 2 * g))).passed  # a positive factor
+    assert not check(dataclasses.replace(good, relation=sp.Le(f, g))).passed
+    assert not check(dataclasses.replace(good, relation=sp.Ge(f, 2 * g))).passed
+    assert "names the measure" in check(dataclasses.replace(good, every=None)).detail
+    loose = Step(sp.Ge(sp.Integral(f, dv), g), "a term outside the integral", premise=True)
+    assert "is not an integral" in check(good, first=loose).detail
+    inside = Step(sp.Ge(sp.Integral(f * dv, dv), sp.Integral(g, dv)), "an integrand in dV", premise=True)
+    assert not check(good, first=inside).passed
+
+
+def test_the_balance_laws_localise_by_the_rule() -> None:
+    kinds = {chapter[label].steps[i].operation for label, i in (("1.41", 2), ("1.44", 2), ("1.46", 7))}
+    assert kinds == {"localise"} and not any(
+        s.premise and "localisation" in s.reason for s in chapter["1.46"].steps
+    )

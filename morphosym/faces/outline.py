@@ -89,6 +89,7 @@ _BY = {
     "limit": "a limit",
     "combine": "combining them",
     "arbitrary": "the rate's arbitrariness (its coefficient vanishes)",
+    "localise": "localisation (the domain is arbitrary)",
 }
 
 

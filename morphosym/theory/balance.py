@@ -299,8 +299,9 @@ def _mass_steps() -> tuple[Step, ...]:
         Step(
             MASS_LOCAL,
             "Ωt is arbitrary and the integrands continuous, so they agree: the local mass balance",
-            solves=balance,
             by=(2,),
+            op="localise",
+            every=_dV,
         ),
     )
 
@@ -385,8 +386,9 @@ def _momentum_steps() -> tuple[Step, ...]:
         Step(
             MOMENTUM_LOCAL,
             "Ωt is arbitrary and the integrands continuous, so they agree",
-            solves=integral,
             by=(9,),
+            op="localise",
+            every=_dV,
         ),
     )
 
@@ -765,8 +767,9 @@ def _energy_steps() -> tuple[Step, ...]:
             density_form,
             "Ωt is arbitrary and the integrands continuous, so they agree: ρ(ε̇ + v·v̇) = b·v + v·∇·T + "
             "T:ḞF⁻¹ + ρr − ∇·q + ε̄ + p̄·v",
-            solves=integral,
             by=(25,),
+            op="localise",
+            every=_dV,
         ),
         Step(
             _eq(rho_mass * kinetic, b_v + divT_v + pbar_v),
@@ -870,13 +873,6 @@ def _entropy_steps() -> tuple[Step, ...]:
     """(1.46) from (1.45): Reynolds' theorem with the mass balance, the divergence theorem, and the
     localisation of an integral inequality over an arbitrary domain."""
     change, rate = _transport(eta, eta_dot)
-    production = rho_mass * eta_dot - ENTROPY_LOCAL.rhs
-    spread = (
-        _integral(rho_mass * eta_dot)
-        - _integral(rho_mass * r_heat / theta)
-        + _integral(div_q_over_theta)
-        - _integral((eps_bar - eta_bar) / theta)
-    )
     return (
         *_mass_steps(),
         *_transport_steps(eta, eta_dot, "ρη"),
@@ -901,25 +897,13 @@ def _entropy_steps() -> tuple[Step, ...]:
             ),
             by=("1.45", 4, 5, 6),
         ),
-        Step(_eq(_integral(production), spread), "the integral is linear", op="identity"),
-        Step(
-            sp.GreaterThan(_integral(production), 0),
-            "one integral over Ωt, non-negative for every material domain",
-            using=((_integral(production), spread),),
-            by=(7, 8),
-        ),
-        Step(
-            _eq(_integral(production), production * _dV),
-            "localisation: Ωt arbitrary, so take a small domain of volume dV around x, on which the "
-            "continuous integrand φ (the entropy production) is constant to first order",
-            display=r"\int_{\delta\Omega_t} \varphi\,dV_t = \varphi\,\delta V_t",
-            premise=True,
-        ),
         Step(
             ENTROPY_LOCAL,
-            "so the integrand is non-negative at every point",
-            using=((_integral(production), production * _dV),),
-            by=(9, 10),
+            "localisation: the imbalance holds for every material domain Ωt and its integrands are "
+            "continuous, so they obey it at every point",
+            by=(7,),
+            op="localise",
+            every=_dV,
         ),
     )
 
