@@ -308,6 +308,12 @@ t_real = sp.Symbol("t", real=True)  #: time as any real
 L_of = sp.Function("L", positive=True)  #: L(t): the grown reference length of the tumour
 W_of = sp.Function("W")  #: the strain energy W(α)
 l1_of, l2_of = sp.Function("l_1", positive=True), sp.Function("l_2", positive=True)  #: the two laws' l(t)
+eps_strains = sp.symbols("epsilon1:3", real=True)  #: the strains ε1, ε2 of a material point (§1.3.4)
+eps_star_strains = sp.symbols("epsilon1_star epsilon2_star", real=True)  #: their homeostatic values ε*1, ε*2
+f_gap = sp.Symbol("f", real=True)  #: the distance from homeostasis (T11 − t*, or E11 − E*11)
+X_coords = sp.symbols("X1:4", real=True)  #: the reference coordinates X1, X2, X3 of the process (1.58)
+X0_coords = sp.symbols("X0_1:4", real=True)  #: the reference point X0 of the process (1.58)
+x_coords = sp.symbols("x1:4", real=True)  #: the current coordinates x1, x2, x3 of angular momentum (1.42)
 
 # --- the Coleman–Noll procedure (§1.3.5) -------------------------------------------------------------
 PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
@@ -391,6 +397,13 @@ G_of = sp.Function("G")  #: growth function of (1.3)
 u_of = sp.Function("u", nonnegative=True)  #: u(s) or u(r): the nutrient profile
 S_of = sp.Function("S", positive=True)  #: S(S0, t): the grown reference arc length (1.6)
 b_of = sp.Function("b", positive=True)  #: b(t): the radius of the spherical tumour
+g_of = sp.Function("g", positive=True)  #: g(t): the growth stretch of a material point along its path
+f_of = sp.Function("f", real=True)  #: f(t): the distance from homeostasis along the path
+sigma_star_of = sp.Function("sigma_star", positive=True)  #: t*(t): Taber's evolving target stress
+varphi_of = sp.Function("varphi")  #: φ(X, t): the deformation map (1.33)
+r_of = sp.Function("r", positive=True)  #: r(R): the current radius of a tube layer
+sigma_rr_of = sp.Function("sigma_rr")  #: σ_rr(r): the radial stress of a tube layer
+sigma_zz_of = sp.Function("sigma_zz")  #: σ_zz(r): the axial stress of a tube layer
 
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)] + [
     "LATEX_NAMES",
@@ -410,6 +423,18 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "W_of",
     "l1_of",
     "l2_of",
+    "g_of",
+    "f_of",
+    "sigma_star_of",
+    "varphi_of",
+    "r_of",
+    "sigma_rr_of",
+    "sigma_zz_of",
+    "eps_strains",
+    "eps_star_strains",
+    "X_coords",
+    "X0_coords",
+    "x_coords",
     "G_entries",
     "G_dot_entries",
     "A_entries",

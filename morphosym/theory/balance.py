@@ -70,6 +70,7 @@ from ..symbols import (  # defined once there
     theta,
     velocity,
 )
+from ..symbols import x_coords as _X
 from ._body import _BODY_SPACE, _args, _Body1D, _x
 
 __all__: list[str] = []
@@ -429,9 +430,6 @@ def momentum_local() -> Derivation:
 
 
 # ----------------------------------------------------------------- angular momentum (1.42)
-_X = sp.symbols("x1:4", real=True)
-
-
 def _stress_fields() -> sp.Matrix:
     return sp.Matrix(3, 3, lambda i, j: sp.Function(f"T{i + 1}{j + 1}")(*_X))
 

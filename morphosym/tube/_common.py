@@ -31,6 +31,7 @@ from ..symbols import (  # defined once there
     rho_named,
     sigma0,
 )
+from ..symbols import r_of as r_of
 from ..symbols import sigma_rr as sigma_rr
 from ..symbols import sigma_tt as sigma_tt
 from ..symbols import sigma_zz as sigma_zz
@@ -39,7 +40,6 @@ _INF = math.inf
 
 r = _symbol("r", "r", "r", positive=True)  #: current radius
 R0 = _symbol("R0", "R_0", "R₀", positive=True)  #: the layer's reference inner radius
-r_of = sp.Function("r", positive=True)
 
 #: κ is the opening factor θ = κΘ of the cut ring (1 for the intact tube)
 opening = kappa

@@ -35,6 +35,8 @@ from ..symbols import (  # defined once there
     mu,
     p_lagrange,
 )
+from ..symbols import sigma_rr_of as _SIGMA_OF
+from ..symbols import sigma_zz_of as _SIGMA_ZZ_OF
 from ._common import (
     _INF,
     J_G,
@@ -369,10 +371,6 @@ def _run_radial(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 def _run_hoop(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     return _at_layer_points(d, p, "sigma_tt")
-
-
-_SIGMA_OF = sp.Function("sigma_rr")
-_SIGMA_ZZ_OF = sp.Function("sigma_zz")
 
 
 @chapter.register("T.2")

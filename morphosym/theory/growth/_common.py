@@ -19,12 +19,17 @@ from ...symbols import (
     _symbol,
     alpha,
     alpha_dot,
+    alpha_of,
+    f_gap,
+    f_of,
     g_dot,
+    g_of,
     lambda_,
     mu,
     omega,
     sigma,
     sigma_star,
+    sigma_star_of,
     t,
 )
 from ...symbols import conserved as conserved
@@ -47,8 +52,6 @@ _INF = math.inf
 
 # --- symbols of the material point -----------------------------------------------------------------
 gamma = _symbol("g", r"g", "g", positive=True)  #: growth stretch of the material point, G = diag(g, 1, 1)
-eps = sp.symbols("epsilon1:3", real=True)
-eps_s = sp.symbols("epsilon1_star epsilon2_star", real=True)
 
 _NEO = mu * (alpha**2 - 1 / alpha)  # §1.2's uniaxial law, W = µ/2 (I1 − 3)
 _NEO_ESHELBY = mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO  # E11 = W − T11 on the uniaxial path
@@ -61,13 +64,12 @@ def _root(stress: sp.Symbol, modulus: sp.Symbol = mu) -> sp.Basic:
 
 
 # --- the steps the material-point records share: premises of the model, and the rate of α ----------
-f_gap = sp.Symbol("f", real=True)  #: the distance from homeostasis (T11 − t*, or E11 − E*11)
 #: the growth stretch, the elastic stretch and f along the path: the functions of t that the symbols g,
 #: α and f name (the same names, so that a symbol and its function are one quantity)
-g_t = sp.Function("g", positive=True)(t)
-alpha_t = sp.Function("alpha", positive=True)(t)
-f_t = sp.Function("f", real=True)(t)
-target_t = sp.Function("sigma_star", positive=True)(t)  #: Taber's evolving target stress t*(t)
+g_t = g_of(t)
+alpha_t = alpha_of(t)
+f_t = f_of(t)
+target_t = sigma_star_of(t)  #: Taber's evolving target stress t*(t)
 
 
 def kinematic_step() -> Step:

@@ -25,6 +25,8 @@ from ...symbols import (  # defined once there
     sigma_star,
     t,
 )
+from ...symbols import eps_star_strains as eps_s
+from ...symbols import eps_strains as eps
 from ._common import (
     _F_DOT,
     _INF,
@@ -37,8 +39,6 @@ from ._common import (
     alpha_t,
     e_diff,
     e_star,
-    eps,
-    eps_s,
     f_gap,
     f_t,
     g_dot,

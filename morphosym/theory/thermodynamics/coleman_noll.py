@@ -63,6 +63,8 @@ from ...symbols import (  # defined once there
     theta,
     theta_dot,
 )
+from ...symbols import X0_coords as _X0
+from ...symbols import X_coords as _X
 from ._process import _PROCESS_SPACE, _ddot, _names, _Process
 from .clausius_duhem import _double_dot
 
@@ -511,7 +513,6 @@ def regrouped_inequality() -> Derivation:
 
 
 # ======================================================================= (1.58), (1.59)
-_X, _X0 = sp.symbols("X1:4", real=True), sp.symbols("X0_1:4", real=True)
 _g_u = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
 _gd_u = tuple(_symbol(f"gd_u{i}", rf"\underline{{\dot{{g}}}}_{i}", f"ġ̲{i}", real=True) for i in range(1, 4))
 
