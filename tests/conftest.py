@@ -42,7 +42,10 @@ def outcomes(tmp_path_factory):
     verifying the registry again."""
     from morphosym.verification import verify_all
 
-    root = tmp_path_factory.getbasetemp().parent
+    # this run's folder: under xdist the workers' basetemps share their parent (pytest-N), without it
+    # the basetemp is pytest-N itself (its parent is shared by every run, and held a stale file)
+    base = tmp_path_factory.getbasetemp()
+    root = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
     with open(root / "outcomes.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         path = root / "outcomes.pkl"
