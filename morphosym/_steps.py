@@ -344,32 +344,86 @@ def zero_test(
     evaluated = 0
     terms = sp.Add.make_args(expr)
     at = _spot_evaluator(terms, expr.free_symbols)
-    for _ in range(2 * draws):
-        if evaluated == draws:
-            break
-        values = _spot_values(expr.free_symbols, spot, rng)
+
+    def measure(values: dict[sp.Symbol, sp.Float]) -> float | str | None:
+        """The relative difference at ``values``; None outside the domain; a message where a
+        number cannot be had."""
         try:
             numbers = at(values) if at is not None else None
             compiled = numbers is not None
             if not compiled:  # SymPy evaluates where the compiled terms cannot
                 numbers = [sp.N(term.subs(values), 30) for term in terms]
         except (TypeError, ValueError, ZeroDivisionError):
-            continue  # a point outside the expression's domain (a comparison made complex): skip it
+            return None  # a point outside the expression's domain (a comparison made complex): skip it
         if not all(number.is_number for number in numbers if isinstance(number, sp.Basic)):
-            return "failed", f"cannot evaluate {sp.sstr(expr)}"
-        evaluated += 1
+            return f"cannot evaluate {sp.sstr(expr)}"
         # relative to the size of the terms that cancel, so that large values are judged fairly
         scale = max(1.0, sum(abs(complex(number)) for number in numbers))
         total = _mp_sum(numbers) if compiled else sp.Add(*numbers)
-        magnitude = abs(complex(total)) / scale
+        return abs(complex(total)) / scale
+
+    points = []
+    for _ in range(2 * draws):
+        if evaluated == draws:
+            break
+        values = _spot_values(expr.free_symbols, spot, rng)
+        magnitude = measure(values)
+        if magnitude is None:
+            continue
+        if isinstance(magnitude, str):
+            return "failed", magnitude
+        evaluated += 1
+        points.append(values)
         worst = max(worst, magnitude)
         if not magnitude <= 1e-20:  # also catches a NaN
             return "failed", f"relative difference {magnitude:.3g} at {values}"
     if evaluated < draws // 2:
         return "failed", f"cannot evaluate {sp.sstr(expr)} at enough random points ({evaluated})"
-    return "numeric", (
-        f"spot check at {evaluated} random points, relative difference <= {worst:.1e} (30 digits)"
-    )
+    how = f"spot check at {evaluated} random points, relative difference <= {worst:.1e} (30 digits)"
+    if not expr.has(sp.Piecewise):
+        return "numeric", how
+    # every branch of every Piecewise sampled: points drawn on for the branches not yet reached
+    missed = _branches_missed(expr, points)
+    search = random.Random(20261215)
+    for _ in range(400 if missed else 0):
+        values = _spot_values(expr.free_symbols, spot, search)
+        reached = _branches_missed(expr, [values])
+        if all(key in reached for key in missed):  # this point takes none of the missed branches
+            continue
+        magnitude = measure(values)
+        if magnitude is None or isinstance(magnitude, str):
+            continue
+        if not magnitude <= 1e-20:
+            return "failed", f"relative difference {magnitude:.3g} at {values} (a branch the draws missed)"
+        worst = max(worst, magnitude)
+        evaluated += 1
+        missed &= reached
+        if not missed:
+            break
+    how = f"spot check at {evaluated} random points, relative difference <= {worst:.1e} (30 digits)"
+    if missed and spot:
+        return "numeric", f"{how}; {len(missed)} branch(es) not reached within the step's ranges"
+    if missed:
+        return "numeric", f"{how}; {len(missed)} branch(es) not reached in the sampled ranges"
+    return "numeric", f"{how}, every branch reached"
+
+
+def _branches_missed(expr: sp.Basic, points: Sequence[Mapping[sp.Symbol, Any]]) -> set[tuple[int, int]]:
+    """``(piecewise, branch)`` pairs of the Piecewise in ``expr`` that none of ``points`` takes
+    (each point takes the first branch whose condition holds there)."""
+    pieces = sorted(sp.sympify(expr).atoms(sp.Piecewise), key=sp.sstr)
+    missed = {(i, j) for i, piece in enumerate(pieces) for j in range(len(piece.args))}
+    for values in points:
+        for i, piece in enumerate(pieces):
+            for j, (_, condition) in enumerate(piece.args):
+                try:
+                    holds = bool(condition.subs(values))
+                except (TypeError, ValueError):
+                    break  # a condition that cannot be decided there: no branch counted
+                if holds:
+                    missed.discard((i, j))
+                    break
+    return missed
 
 
 def verify_step(index: int, step: Step) -> StepCheck:

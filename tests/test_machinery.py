@@ -211,7 +211,8 @@ def test_the_conclusion_sees_every_branch() -> None:
     d = chapter["1.14b"]
     assert d.verify_conclusion().passed
     altered = _branch_altered(d, 0).verify_conclusion()
-    assert not altered.passed and "on a branch" in altered.detail
+    # caught by the zero test's draws aimed at a missed branch, or by the branch-by-branch comparison
+    assert not altered.passed and "branch" in altered.detail, altered.detail
 
 
 @pytest.mark.slow
@@ -220,3 +221,21 @@ def test_the_conclusion_sees_every_branch_everywhere(label: str) -> None:
     d = chapter[label]
     for index in range(len(sp.piecewise_fold(d.result.rhs).args)):
         assert not _branch_altered(d, index).verify_conclusion().passed, (label, index)
+
+
+def test_a_numeric_zero_test_samples_every_branch() -> None:
+    """A difference that is off zero only on a narrow branch (x < 0.3 of x in (0.2, 5)) is found by
+    the draws aimed at the branches the first draws missed; one that vanishes on every branch says
+    so, and one with a branch out of reach says that too."""
+    from morphosym._steps import zero_test
+
+    x = sp.Symbol("x", positive=True)
+    narrow = sp.Piecewise((1, x < sp.Rational(3, 10)), (0, True))
+    status, how = zero_test(narrow, symbolic=False)
+    assert status == "failed", how
+    both = sp.Piecewise((sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1, x < 1), (0, True))
+    status, how = zero_test(both, symbolic=False)
+    assert status == "numeric" and "every branch reached" in how, how
+    unreachable = sp.Piecewise((sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1, x < 1), (0, True))
+    status, how = zero_test(unreachable, {x: (2.0, 3.0)}, symbolic=False)
+    assert status == "numeric" and "not reached within the step's ranges" in how, how
