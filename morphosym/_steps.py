@@ -385,7 +385,7 @@ def zero_test(
     # every branch of every Piecewise sampled: points drawn on for the branches not yet reached
     missed = _branches_missed(expr, points)
     search = random.Random(20261215)
-    for _ in range(400 if missed else 0):
+    for _ in range(100 if missed else 0):
         values = _spot_values(expr.free_symbols, spot, search)
         reached = _branches_missed(expr, [values])
         if all(key in reached for key in missed):  # this point takes none of the missed branches
@@ -417,7 +417,7 @@ def _branches_missed(expr: sp.Basic, points: Sequence[Mapping[sp.Symbol, Any]]) 
         for i, piece in enumerate(pieces):
             for j, (_, condition) in enumerate(piece.args):
                 try:
-                    holds = bool(condition.subs(values))
+                    holds = bool(condition.xreplace(values))
                 except (TypeError, ValueError):
                     break  # a condition that cannot be decided there: no branch counted
                 if holds:

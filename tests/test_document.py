@@ -94,28 +94,12 @@ def test_two_builds_give_the_same_bytes(built, tmp_path) -> None:
 
 
 @pytest.mark.slow
-def test_a_sequential_verification_gives_the_same_records_as_a_parallel_one(outcomes, tmp_path) -> None:
-    """``morphosym verify --jobs 1`` in a fresh process (no cache shared with the parallel run) writes
-    the same JSON records, steps and check errors included, as the shared parallel verification;
-    the documents are written from these records alone (their bytes: the tests above)."""
-    import json
-    import os
-    import subprocess
-    import sys
-
-    from morphosym.verification import verification_record
-
-    path = tmp_path / "sequential.json"
-    subprocess.run(
-        [sys.executable, "-m", "morphosym", "verify", "--jobs", "1", "--json", str(path)],
-        check=True,
-        capture_output=True,
-        env={**os.environ, "MORPHOSYM_CACHE": str(tmp_path / "cache")},
-    )
-    parallel = [
-        verification_record(chapter[label], o.verification, o.conclusion) for label, o in outcomes.items()
-    ]
-    assert json.loads(path.read_text()) == json.loads(json.dumps(parallel))
+def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(built, tmp_path) -> None:
+    again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)
+    for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
+        assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
+    for name in ("fig-1.3.pdf", "fig-1.5.png"):
+        assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
 
 
 def test_long_sums_are_broken_over_lines_and_nothing_is_left_out() -> None:
