@@ -280,11 +280,45 @@ def _branches_vanish(expr: sp.Basic) -> str:
     return f"difference vanishes on every branch ({', '.join(sorted(set(ways)))})"
 
 
+#: verdicts of :func:`zero_test` already reached in this process, by expression and arguments: the
+#: test is deterministic (seeded draws), and the chain rules and the step checks ask it about the
+#: same differences again and again (a third of the calls over the registry are repeats)
+_VERDICTS: dict[tuple[Any, ...], tuple[str, str]] = {}
+_VERDICTS_MAX = 20000
+
+
 def zero_test(
     expr: sp.Basic,
     spot: Mapping[sp.Symbol, tuple[float, float]] | None = None,
     draws: int = 24,
     symbolic: bool = True,
+) -> tuple[str, str]:
+    """Decide whether ``expr`` is zero: ``("symbolic", how)``, ``("numeric", how)`` or ``("failed", why)``.
+
+    A ladder of cheap SymPy simplifications first (skipped with ``symbolic=False``); where none
+    decides, a numeric spot check at ``draws`` random admissible values of the free symbols,
+    evaluated at 30 digits. A matrix is zero when every entry is (the weakest entry's verdict is
+    returned). The verdict is remembered for the same arguments (the draws are seeded, so asking
+    again gives the same verdict).
+    """
+    try:
+        key = (expr, tuple(sorted((spot or {}).items(), key=lambda item: sp.sstr(item[0]))), draws, symbolic)
+        known = _VERDICTS.get(key)
+    except TypeError:  # an unhashable expression or range: decided afresh
+        key, known = None, None
+    if known is not None:
+        return known
+    verdict = _zero_test(expr, spot, draws, symbolic)
+    if key is not None and len(_VERDICTS) < _VERDICTS_MAX:
+        _VERDICTS[key] = verdict
+    return verdict
+
+
+def _zero_test(
+    expr: sp.Basic,
+    spot: Mapping[sp.Symbol, tuple[float, float]] | None,
+    draws: int,
+    symbolic: bool,
 ) -> tuple[str, str]:
     """Decide whether ``expr`` is zero: ``("symbolic", how)``, ``("numeric", how)`` or ``("failed", why)``.
 
@@ -408,10 +442,21 @@ def zero_test(
     return "numeric", f"{how}, every branch reached"
 
 
+_PIECES: dict[sp.Basic, list[sp.Piecewise]] = {}
+
+
+def _pieces(expr: sp.Basic) -> list[sp.Piecewise]:
+    """The Piecewise in ``expr``, in a fixed order (remembered: the branch search asks again per draw)."""
+    expr = sp.sympify(expr)
+    if expr not in _PIECES:
+        _PIECES[expr] = sorted(expr.atoms(sp.Piecewise), key=sp.sstr)
+    return _PIECES[expr]
+
+
 def _branches_missed(expr: sp.Basic, points: Sequence[Mapping[sp.Symbol, Any]]) -> set[tuple[int, int]]:
     """``(piecewise, branch)`` pairs of the Piecewise in ``expr`` that none of ``points`` takes
     (each point takes the first branch whose condition holds there)."""
-    pieces = sorted(sp.sympify(expr).atoms(sp.Piecewise), key=sp.sstr)
+    pieces = _pieces(expr)
     missed = {(i, j) for i, piece in enumerate(pieces) for j in range(len(piece.args))}
     for values in points:
         for i, piece in enumerate(pieces):
