@@ -93,7 +93,7 @@ PARTS: tuple[Part, ...] = (
         ("morphosym.tube",),
         "growing-tube",
         "The growing tube (§1.4, morphosym's addition)",
-        ("morphosym.tube", "morphosym.tube.buckling"),
+        ("morphosym.tube", "morphosym.tube.buckling", "morphosym.tube.wrinkling"),
     ),
 )
 

@@ -2,8 +2,9 @@
 text lacks it): residual stress in a grown bilayer, the opening-angle experiment, and buckling.
 
 One module per part: :mod:`~morphosym.tube.layers` (one layer's closed forms, T.1–T.7),
-:mod:`~morphosym.tube.bilayer` (the two-layer tube, :func:`bilayer`), and
-:mod:`~morphosym.tube.buckling` (Euler buckling, :func:`euler_buckling`).
+:mod:`~morphosym.tube.bilayer` (the two-layer tube, :func:`bilayer`),
+:mod:`~morphosym.tube.buckling` (Euler buckling, :func:`euler_buckling`) and
+:mod:`~morphosym.tube.wrinkling` (circumferential wrinkling, mucosal folding: :func:`folding`).
 """
 
 from __future__ import annotations
@@ -11,5 +12,6 @@ from __future__ import annotations
 from . import buckling, layers  # noqa: F401  (the records register on import)
 from .bilayer import Bilayer, bilayer
 from .buckling import euler_buckling
+from .wrinkling import Folding, folding
 
-__all__ = ["Bilayer", "bilayer", "euler_buckling"]
+__all__ = ["Bilayer", "Folding", "bilayer", "euler_buckling", "folding"]

@@ -1,0 +1,300 @@
+"""The plane-strain incremental equations of a pre-stressed incompressible tube for a circumferential
+mode n, derived with SymPy in Stroh form y' = M(r) y, and two independent solvers of their
+bifurcation problem (T.9, the mucosal-folding analysis of :mod:`~morphosym.tube.wrinkling`).
+
+Derivation (done once, symbolically, for any isotropic energy): about a base state with principal
+axes (e_r, e_θ, e_z) and pressure p̄(r), the incremental nominal stress of an incompressible solid is
+ṡ_pi = A_piqj ∂u_j/∂x_q + p̄ ∂u_p/∂x_i − ṗ δ_pi, with the instantaneous moduli A_piqj of the base
+state (in plane strain the six A_rrrr, A_θθθθ, A_rrθθ = A_θθrr, A_rθrθ, A_θrθr, A_rθθr = A_θrrθ, each a
+function of r); equilibrium is div ṡ = 0 (first index) and incompressibility div u = 0, in
+cylindrical components. The mode u = (U(r) cos nθ, V(r) sin nθ, 0), ṗ = Q(r) cos nθ separates them
+into two second-order ODEs and one first-order constraint, which SymPy solves for (U', V'', Q'): the
+state y = (U, V, V', Q). The tractions on r = const are ṡ_rr, ṡ_rθ. A neo-Hookean layer has
+A_piqj = µ δ_ij B_pq (A_rrrr = A_rθrθ = µ b_r, A_θθθθ = A_θrθr = µ b_θ, the others zero).
+
+Solvers, sharing nothing but M and the face rows:
+
+- **compound matrix**: the 2-compound φ = y⁽¹⁾ ∧ y⁽²⁾ of the two solutions that leave the bore
+  traction-free, integrated by SciPy (φ' = M⁽²⁾ φ, renormalised on the way; the exterior product
+  removes the parasitic growth r^{±n} that ruins plain shooting at large n), carried across the
+  interface by the compound of the continuity map; the condition is the 2×2 minor of the outer
+  face's tractions (free face) or displacements (fixed face).
+- **Chebyshev collocation**: y' = M y collocated on each layer, with the face and interface rows in
+  place of one row per component and end; the condition is its scaled determinant.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import cache
+from itertools import combinations, pairwise
+
+import numpy as np
+import sympy as sp
+from scipy.integrate import solve_ivp
+
+from .._numeric import lambdified
+
+__all__ = ["PlaneLayer", "collocation_condition", "compound_condition", "plane_system"]
+
+#: the coefficients a layer supplies at each r: the six moduli, p̄, and the derivatives
+#: A_rrrr', A_rrθθ', A_rθrθ', A_rθθr', p̄'
+Coefficients = Callable[[float], Sequence[float]]
+
+MODULI = ("A_rrrr", "A_tttt", "A_rrtt", "A_rtrt", "A_trtr", "A_rttr")
+#: the face conditions: traction-free, or held (zero displacement)
+FACES = ("free", "fixed")
+
+
+@dataclass(frozen=True)
+class PlaneLayer:
+    """A layer of the base state: its current radii [inner, outer] and its coefficients at r."""
+
+    inner: float
+    outer: float
+    coefficients: Coefficients
+
+
+@cache
+def plane_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray], dict[str, sp.Expr]]:
+    """The plane-strain incremental equations of mode n solved for y' = M y, and the face tractions (T.9).
+
+    Returns
+    -------
+    (matrix, tractions, equations)
+        ``matrix(r, n, *c)`` is M (4×4) and ``tractions(r, n, *c)`` the 2×4 map from y = (U, V, V', Q)
+        to (ṡ_rr, ṡ_rθ), for the coefficients c of :data:`Coefficients`; ``equations`` the separated
+        equilibrium and incompressibility.
+    """
+    r = sp.Symbol("r", positive=True)
+    n = sp.Symbol("n", positive=True)
+    theta = sp.Symbol("theta", real=True)
+    U, V, Q = (sp.Function(name)(r) for name in "UVQ")
+    a = {name: sp.Function(name)(r) for name in MODULI}
+    pb = sp.Function("pbar")(r)
+    ur, ut = U * sp.cos(n * theta), V * sp.sin(n * theta)
+    pdot = Q * sp.cos(n * theta)
+    grad = {  # ∂u_i/∂x_p, (i, p)
+        ("r", "r"): sp.diff(ur, r),
+        ("r", "t"): (sp.diff(ur, theta) - ut) / r,
+        ("t", "r"): sp.diff(ut, r),
+        ("t", "t"): (sp.diff(ut, theta) + ur) / r,
+    }
+    stress = {  # ṡ_pi = A_piqj u_j,q + p̄ u_p,i − ṗ δ_pi
+        ("r", "r"): a["A_rrrr"] * grad[("r", "r")]
+        + a["A_rrtt"] * grad[("t", "t")]
+        + pb * grad[("r", "r")]
+        - pdot,
+        ("t", "t"): a["A_rrtt"] * grad[("r", "r")]
+        + a["A_tttt"] * grad[("t", "t")]
+        + pb * grad[("t", "t")]
+        - pdot,
+        ("r", "t"): a["A_rtrt"] * grad[("t", "r")] + a["A_rttr"] * grad[("r", "t")] + pb * grad[("r", "t")],
+        ("t", "r"): a["A_trtr"] * grad[("r", "t")] + a["A_rttr"] * grad[("t", "r")] + pb * grad[("t", "r")],
+    }
+    s = stress
+    div_r = (
+        sp.diff(s[("r", "r")], r) + sp.diff(s[("t", "r")], theta) / r + (s[("r", "r")] - s[("t", "t")]) / r
+    )
+    div_t = (
+        sp.diff(s[("r", "t")], r) + sp.diff(s[("t", "t")], theta) / r + (s[("r", "t")] + s[("t", "r")]) / r
+    )
+    incompressible = grad[("r", "r")] + grad[("t", "t")]
+    at = {theta: sp.Rational(1, 7) / n}  # a generic angle: the mode's factor divides out
+    separated = [
+        sp.expand(sp.simplify((e / mode).subs(at)))
+        for e, mode in (
+            (div_r, sp.cos(n * theta)),
+            (div_t, sp.sin(n * theta)),
+            (incompressible, sp.cos(n * theta)),
+        )
+    ]
+    y = sp.symbols("U V dV Q")
+    c = sp.symbols(" ".join(MODULI) + " pbar dA_rrrr dA_rrtt dA_rtrt dA_rttr dpbar")
+    dU, d2U, d2V, dQ = sp.symbols("dU d2U d2V dQ")
+    replace = {
+        sp.Derivative(U, (r, 2)): d2U,
+        sp.Derivative(V, (r, 2)): d2V,
+        sp.Derivative(U, r): dU,
+        sp.Derivative(V, r): y[2],
+        sp.Derivative(Q, r): dQ,
+        sp.Derivative(a["A_rrrr"], r): c[7],
+        sp.Derivative(a["A_rrtt"], r): c[8],
+        sp.Derivative(a["A_rtrt"], r): c[9],
+        sp.Derivative(a["A_rttr"], r): c[10],
+        sp.Derivative(pb, r): c[11],
+    }
+    functions = {U: y[0], V: y[1], Q: y[3], pb: c[6], **{a[name]: c[i] for i, name in enumerate(MODULI)}}
+    plain = [e.subs(replace).subs(functions) for e in separated]
+    leftover = set().union(*(e.atoms(sp.Derivative) for e in plain))
+    if leftover:  # a derivative of a modulus the coefficients do not supply
+        raise RuntimeError(f"the incremental equations need derivatives not supplied: {leftover}")
+    first = sp.solve(plain[2], dU)[0]
+    second = sp.diff(first.subs({y[0]: U, y[1]: V}), r)  # U'' from the constraint
+    second = second.subs({sp.Derivative(U, r): first, sp.Derivative(V, r): y[2]}).subs({U: y[0], V: y[1]})
+    solved = sp.solve([e.subs({dU: first, d2U: second}) for e in plain[:2]], [dQ, d2V], dict=True)[0]
+    rates = [first, y[2], solved[d2V], solved[dQ]]
+    matrix = sp.Matrix([[sp.diff(rate, v) for v in y] for rate in rates])
+    faces = [
+        (s[("r", "r")] / sp.cos(n * theta)).subs(at),
+        (s[("r", "t")] / sp.sin(n * theta)).subs(at),
+    ]
+    traction = [sp.expand(sp.simplify(f)).subs(replace).subs(functions).subs(dU, first) for f in faces]
+    traction_matrix = sp.Matrix([[sp.diff(t, v) for v in y] for t in traction])
+    arguments = (r, n, *c)
+    return (
+        lambdified(arguments, matrix, "numpy"),
+        lambdified(arguments, traction_matrix, "numpy"),
+        {"r": separated[0], "theta": separated[1], "div u": separated[2]},
+    )
+
+
+def _m(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
+    return np.asarray(plane_system()[0](r, n, *layer.coefficients(r)), dtype=float)
+
+
+def _t(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
+    return np.asarray(plane_system()[1](r, n, *layer.coefficients(r)), dtype=float)
+
+
+# ------------------------------------------------------------------------------- compound matrix
+_PAIRS = tuple(combinations(range(4), 2))  #: the 2-compound's components φ_ij, i < j
+
+
+def _compound(matrix: np.ndarray) -> np.ndarray:
+    """The 6×6 map of φ = y ∧ z induced by y' = M y, z' = M z: (M y) ∧ z + y ∧ (M z)."""
+    out = np.zeros((6, 6))
+    for row, (i, j) in enumerate(_PAIRS):
+        for col, (k, m) in enumerate(_PAIRS):
+            # d φ_ij = Σ_s M_is φ_sj + M_js φ_is
+            value = 0.0
+            if m == j:
+                value += matrix[i, k]
+            if k == j:
+                value -= matrix[i, m]
+            if k == i:
+                value += matrix[j, m]
+            if m == i:
+                value -= matrix[j, k]
+            out[row, col] = value
+    return out
+
+
+def _wedge(y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    return np.array([y[i] * z[j] - y[j] * z[i] for i, j in _PAIRS])
+
+
+def _minors(rows: np.ndarray) -> np.ndarray:
+    """The linear form φ ↦ det[rows y, rows z] for φ = y ∧ z (rows: 2×4)."""
+    return np.array([rows[0, i] * rows[1, j] - rows[0, j] * rows[1, i] for i, j in _PAIRS])
+
+
+def _compound_map(c: np.ndarray) -> np.ndarray:
+    """The 6×6 second compound of a 4×4 map: (C y) ∧ (C z) = C⁽²⁾ (y ∧ z)."""
+    return np.array([[c[i, k] * c[j, m] - c[i, m] * c[j, k] for k, m in _PAIRS] for i, j in _PAIRS])
+
+
+def _across(r: float, n: float, left: PlaneLayer, right: PlaneLayer) -> np.ndarray:
+    """The map y_left ↦ y_right at an interface: U, V continuous, the tractions continuous."""
+    t_left, t_right = _t(r, n, left), _t(r, n, right)
+    c = np.zeros((4, 4))
+    c[0, 0] = c[1, 1] = 1.0
+    # t_right[:, [0, 1]] (U, V) + t_right[:, [2, 3]] (V', Q) = t_left y
+    rest = np.linalg.solve(t_right[:, 2:], t_left - t_right[:, :2] @ np.eye(4)[:2])
+    c[2:] = rest
+    return c
+
+
+def compound_condition(layers: Sequence[PlaneLayer], n: float, outer_face: str = "free") -> float:
+    """The bifurcation condition by the compound matrix method: the outer face's 2×2 minor of the two
+    bore-free solutions (their tractions for a free face, their displacements for a fixed one), the
+    compound normalised to unit length (T.9)."""
+    first = layers[0]
+    bore = _t(first.inner, n, first)
+    # the bore-free solutions with (U, V) = (1, 0) and (0, 1): a basis that varies smoothly with the
+    # base state (an SVD's null space may flip its orientation between two states, and the
+    # condition's sign with it)
+    rest = np.linalg.solve(bore[:, 2:], -bore[:, :2])
+    phi = _wedge(np.r_[1.0, 0.0, rest[:, 0]], np.r_[0.0, 1.0, rest[:, 1]])
+    phi /= np.linalg.norm(phi)
+    for index, layer in enumerate(layers):
+        if index:
+            phi = _compound_map(_across(layer.inner, n, layers[index - 1], layer)) @ phi
+            phi /= np.linalg.norm(phi)
+        pieces = np.linspace(layer.inner, layer.outer, 9)
+        for low, high in pairwise(pieces):
+            solution = solve_ivp(
+                lambda r, v, layer=layer: _compound(_m(r, n, layer)) @ v,
+                (low, high),
+                phi,
+                method="DOP853",
+                rtol=1e-11,
+                atol=1e-14,
+            )
+            phi = solution.y[:, -1]
+            phi /= np.linalg.norm(phi)
+    last = layers[-1]
+    rows = _t(last.outer, n, last) if outer_face == "free" else np.eye(4)[:2]
+    form = _minors(rows)
+    return float(form @ phi / np.linalg.norm(form))
+
+
+# ------------------------------------------------------------------------- Chebyshev collocation
+def _chebyshev(points: int, a: float, b: float) -> tuple[np.ndarray, np.ndarray]:
+    x = np.cos(np.pi * np.arange(points + 1) / points)
+    c = np.hstack([2.0, np.ones(points - 1), 2.0]) * (-1.0) ** np.arange(points + 1)
+    dx = x[:, None] - x[None, :]
+    d = np.outer(c, 1.0 / c) / (dx + np.eye(points + 1))
+    d -= np.diag(d.sum(axis=1))
+    return a + (b - a) * (1.0 - x) / 2.0, -2.0 / (b - a) * d
+
+
+def collocation_condition(
+    layers: Sequence[PlaneLayer], n: float, outer_face: str = "free", points: int = 40
+) -> float:
+    """The bifurcation condition by Chebyshev collocation of y' = M y on every layer: the scaled
+    determinant of the collocation matrix with the faces' and interfaces' rows (T.9)."""
+    m = points + 1
+    block = 4 * m
+    size = block * len(layers)
+    matrix = np.zeros((size, size))
+    for index, layer in enumerate(layers):
+        radii, d1 = _chebyshev(points, layer.inner, layer.outer)
+        base = index * block
+        for i in range(4):
+            matrix[base + i * m : base + (i + 1) * m, base + i * m : base + (i + 1) * m] += d1
+        for p, radius in enumerate(radii):
+            coefficients = _m(radius, n, layer)
+            for i in range(4):
+                matrix[base + i * m + p, base + p : base + block : m] -= coefficients[i]
+
+    def put(row: int, layer: int, point: int, values: np.ndarray) -> None:
+        matrix[row] = 0.0
+        matrix[row, layer * block + point : (layer + 1) * block : m] += values
+
+    first, last = layers[0], layers[-1]
+    faces = _t(first.inner, n, first)
+    for j in range(2):
+        put(j * m, 0, 0, faces[j])  # the bore: rows of components 0, 1 at the first point
+    faces = _t(last.outer, n, last) if outer_face == "free" else np.eye(4)[:2]
+    end = len(layers) - 1
+    for j in range(2):
+        put(end * block + (2 + j) * m + points, end, points, faces[j])
+    for index in range(1, len(layers)):
+        left, right = layers[index - 1], layers[index]
+        t_left, t_right = _t(left.outer, n, left), _t(right.inner, n, right)
+        for j in range(2):  # displacement continuity in the left layer's rows 2, 3 at its last point
+            row = (index - 1) * block + (2 + j) * m + points
+            matrix[row] = 0.0
+            matrix[row, (index - 1) * block + j * m + points] = 1.0
+            matrix[row, index * block + j * m] = -1.0
+        for j in range(2):  # traction continuity in the right layer's rows 0, 1 at its first point
+            row = index * block + j * m
+            matrix[row] = 0.0
+            matrix[row, (index - 1) * block + points : index * block : m] += t_left[j]
+            matrix[row, index * block : (index + 1) * block : m] -= t_right[j]
+    scale = np.linalg.norm(matrix, axis=1)
+    sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
+    return float(sign * math.exp(logdet / size))

@@ -1,0 +1,341 @@
+"""Mucosal folding: circumferential wrinkling of a growing bilayer tube in plane strain, the
+stability analysis the chapter's conclusion names (§1.4.4, morphosym's addition).
+
+The tube of :func:`~morphosym.tube.bilayer` in plane strain: the inner layer A <= R <= H (the
+mucosa) grows by G = diag(γ_r, γ_θ, 1) along a path set by one growth factor g, ``"isotropic"``
+(γ_r = γ_θ = g) or ``"hoop"`` (γ_r = 1, γ_θ = g); the outer layer H <= R <= B (the submucosa) does
+not grow, or grows by a fixed G of its own. Neo-Hookean layers with moduli µ_inner, µ_outer. The
+inner face is traction-free; the outer face is traction-free (``"free"``) or held at its reference
+radius (``"fixed"``, r(B) = B). The base state is the bilayer's residual stress (records T.1–T.3);
+on it, the incremental displacement (U(r) cos nθ, V(r) sin nθ) with the incremental pressure
+Q(r) cos nθ satisfies the plane-strain incremental equations of :mod:`._plane` (derived with
+SymPy), with continuous displacement and traction at the interface and the face conditions above.
+
+For each mode n >= 2 the critical growth g_cr(n) is the first g > 1 at which a non-trivial
+increment exists; the selected pattern is n_cr = argmin g_cr(n). Two independent solvers find it
+(the compound matrix method and Chebyshev collocation); they share only the derived system.
+
+For many folds the mode lives in a boundary layer at the inner face, whose local state is a
+half-space compressed along the face: the critical hoop stretch of the face then tends to Biot's
+surface-instability stretch, the real root of λ³ + λ² + λ − 1 = 0 (:func:`biot_stretch`, derived
+here from the half-space's own incremental problem).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+from scipy.optimize import brentq
+
+from .._numeric import number_triple, positive_number
+from . import _plane
+
+__all__ = ["Folding", "biot_condition", "biot_stretch", "folding"]
+
+GROWTH = ("isotropic", "hoop")
+OUTER_FACES = _plane.FACES
+METHODS = ("collocation", "compound")
+
+#: the growth factors scanned for the first root: from 1 to this bound
+_G_MAX = 8.0
+#: the scan's step in g (each bracket is then refined to float64 by Brent's method)
+_G_STEP = 0.02
+
+
+@cache
+def biot_condition() -> sp.Expr:
+    """Biot's surface-instability condition of a neo-Hookean half-space in plane strain, derived.
+
+    The half-space x₂ < 0 is compressed along its face to the stretch λ (B = diag(λ², λ⁻²), the face
+    traction-free, p̄ = µλ⁻²). An increment u ∝ exp(ikx₁ + ksx₂) solves µ(b₁∂₁² + b₂∂₂²)u = ∇ṗ and
+    div u = 0; the solutions that decay into the solid have s = 1 (with ṗ ≠ 0) and s = λ² (ṗ = 0).
+    The face's incremental tractions ṡ₂₁ = µb₂(∂₂u₁ + ∂₁u₂), ṡ₂₂ = 2µb₂∂₂u₂ − ṗ of the two must be
+    dependent: the determinant, with its factors that cannot vanish for 0 < λ < 1 removed.
+
+    Returns
+    -------
+    sympy.Expr
+        The polynomial in λ whose root in (0, 1) is Biot's critical stretch: λ³ + λ² + λ − 1.
+    """
+    lam, k, mu = sp.symbols("lambda k mu", positive=True)
+    x1, x2 = sp.symbols("x1 x2", real=True)
+    b1, b2 = lam**2, lam**-2
+    rows = []
+    for s, with_pressure in ((sp.Integer(1), True), (lam**2, False)):
+        wave = sp.exp(sp.I * k * x1 + k * s * x2)
+        u2 = wave
+        u1 = sp.I * s * wave  # div u = 0: i k u1 + k s u2 = 0
+        # the x₂ equation gives ṗ (∂₂ṗ = k s ṗ); ṗ = 0 where b₂ s² = b₁
+        pdot = mu * (-b1 + b2 * s**2) * k**2 * u2 / (k * s) if with_pressure else sp.Integer(0)
+        first = mu * (-b1 + b2 * s**2) * k**2 * u1 - sp.diff(pdot, x1)  # the x₁ equation
+        if sp.simplify(first) != 0:
+            raise RuntimeError("the half-space mode does not satisfy the x₁ equation")
+        t21 = mu * b2 * (sp.diff(u1, x2) + sp.diff(u2, x1))
+        t22 = 2 * mu * b2 * sp.diff(u2, x2) - pdot
+        rows.append([sp.simplify(t.subs(x2, 0) / sp.exp(sp.I * k * x1)) for t in (t21, t22)])
+    determinant = sp.factor(sp.simplify(sp.Matrix(rows).det()))
+    factors = [f for f, _ in sp.factor_list(sp.numer(sp.together(determinant)))[1] if f.has(lam)]
+    # λ − 1, λ + 1 and λ³ − λ² + λ + 1 have no root in (0, 1): the one factor left is Biot's
+    left = [f for f in factors if any(0 < r < 1 for r in sp.Poly(f, lam).real_roots())]
+    if len(left) != 1:
+        raise RuntimeError(f"expected one factor with a root in (0, 1), got {left}")
+    return sp.expand(left[0].subs(lam, sp.Symbol("lambda", positive=True)))
+
+
+def biot_stretch() -> float:
+    """Biot's critical stretch of a compressed neo-Hookean half-space, the root of λ³ + λ² + λ − 1 in (0, 1).
+
+    Returns
+    -------
+    float
+        λ_B ≈ 0.543689 (a compressive strain of about 46 %).
+    """
+    polynomial = biot_condition()
+    (root,) = [r for r in sp.Poly(polynomial, *polynomial.free_symbols).real_roots() if 0 < r < 1]
+    return float(sp.N(root, 30))
+
+
+@dataclass(frozen=True)
+class Folding:
+    """The circumferential wrinkling of a growing bilayer tube: g_cr(n) for each mode, and the pattern.
+
+    Attributes
+    ----------
+    A, H, B : float
+        Reference radii of the inner face, the interface and the outer face.
+    growth : str
+        ``"isotropic"`` or ``"hoop"``: the inner layer's growth path.
+    mu_inner, mu_outer : float
+        The layers' shear moduli.
+    outer_face : str
+        ``"free"`` or ``"fixed"``.
+    modes : tuple of int
+        The modes n compared.
+    method : str
+        ``"collocation"`` or ``"compound"``: the solver of the incremental problem.
+    """
+
+    A: float
+    H: float
+    B: float
+    path: str
+    mu_inner: float
+    mu_outer: float
+    outer_face: str
+    modes: tuple[int, ...]
+    method: str
+    outer_growth: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    _cache: dict[Any, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def critical(self, n: int) -> float:
+        """The critical growth g_cr(n) of mode n: the first g > 1 with a non-trivial increment.
+
+        Parameters
+        ----------
+        n : int
+            The number of folds, n >= 2.
+
+        Returns
+        -------
+        float
+            g_cr(n); ``math.inf`` where no g up to 8 makes mode n unstable (the base state stays
+            stable, or the bore closes first).
+        """
+        if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
+            raise ValueError(f"n must be an integer >= 2 (the number of folds), got {n!r}")
+        n = int(n)
+        if n not in self._cache:
+            from .._threads import one_blas_thread
+
+            with one_blas_thread():  # small dense factorisations: threads cost more than they give
+                self._cache[n] = _critical(self, n)
+        return self._cache[n]
+
+    def curve(self) -> dict[int, float]:
+        """g_cr(n) for every mode of :attr:`modes`, by mode."""
+        return {n: self.critical(n) for n in self.modes}
+
+    @property
+    def mode(self) -> int:
+        """The selected pattern n_cr = argmin g_cr(n) over :attr:`modes` (the smallest n on a tie)."""
+        curve = self.curve()
+        best = min(curve.values())
+        if not math.isfinite(best):
+            raise ValueError(
+                f"no mode in {self.modes[0]}..{self.modes[-1]} becomes unstable for growth up to {_G_MAX}"
+            )
+        return min(n for n, g in curve.items() if g == best)
+
+    @property
+    def growth(self) -> float:
+        """The critical growth of the selected pattern, g_cr(n_cr)."""
+        return self.critical(self.mode)
+
+    def base(self, g: float) -> Any:
+        """The base state at growth g: the :class:`~morphosym.tube.Bilayer` in plane strain."""
+        return _base(self, g)[1]
+
+    def surface_stretch(self, n: int) -> float:
+        """The inner face's elastic hoop stretch α_θ(a) = a/(A γ_θ) at the onset of mode n."""
+        g = self.critical(n)
+        if not math.isfinite(g):
+            raise ValueError(f"mode n = {n} does not become unstable for growth up to {_G_MAX}")
+        state = self.base(g)
+        return state.a / (self.A * state.inner[1])
+
+
+def _inner_growth(path: str, g: float) -> tuple[float, float, float]:
+    return (g, g, 1.0) if path == "isotropic" else (1.0, g, 1.0)
+
+
+def _base(f: Folding, g: float) -> tuple[list[_plane.PlaneLayer], Any]:
+    """The base state at g and its layers' incremental coefficients (neo-Hookean moduli)."""
+    key = ("base", g)
+    if key in f._cache:
+        return f._cache[key]
+    from .bilayer import _solve_inner_radius, _state
+    from .buckling import _grown_layers
+
+    inner = _inner_growth(f.path, g)
+    spec = {
+        "A": f.A,
+        "H": f.H,
+        "B": f.B,
+        "inner": inner,
+        "outer": f.outer_growth,
+        "mu_inner": f.mu_inner,
+        "mu_outer": f.mu_outer,
+        "axial": "plane-strain",
+        "pressure": 0.0,
+    }
+    if f.outer_face == "free":
+        a = _solve_inner_radius(spec, 1.0, 1.0)
+    else:  # r(B) = B: the radii follow from incompressibility alone
+        h2 = f.B**2 - math.prod(f.outer_growth) * (f.B**2 - f.H**2)
+        a2 = h2 - math.prod(inner) * (f.H**2 - f.A**2)
+        if not (h2 > 0 and a2 > 0):
+            raise ValueError("the growth closes the bore of the tube held at its outer radius")
+        a = math.sqrt(a2)
+    state = _state(a, spec, 1.0, 1.0)
+    layers = []
+    for layer in _grown_layers(state):
+
+        def coefficients(r: float, layer: Any = layer) -> tuple[float, ...]:
+            b_r, db_r, b_t, _, pbar, dpbar = layer.coefficients(r)
+            mu = layer.mu
+            # neo-Hookean: A_piqj = µ δ_ij B_pq
+            return (
+                mu * b_r,
+                mu * b_t,
+                0.0,
+                mu * b_r,
+                mu * b_t,
+                0.0,
+                pbar,
+                mu * db_r,
+                0.0,
+                mu * db_r,
+                0.0,
+                dpbar,
+            )
+
+        layers.append(_plane.PlaneLayer(layer.inner, layer.outer, coefficients))
+    f._cache[key] = (layers, state)
+    return layers, state
+
+
+def _condition(f: Folding, g: float, n: int) -> float:
+    layers, _ = _base(f, g)
+    if f.method == "compound":
+        return _plane.compound_condition(layers, n, f.outer_face)
+    return _plane.collocation_condition(layers, n, f.outer_face, points=_points(n))
+
+
+def _points(n: int) -> int:
+    """Collocation points per layer: enough for the boundary layer of mode n (width about r/n)."""
+    return max(40, min(120, 24 + 2 * n))
+
+
+def _critical(f: Folding, n: int) -> float:
+    """The first root of the condition in g > 1: a scan in steps of 0.02, then Brent's method."""
+    previous_g = 1.0 + 1e-6
+    try:
+        previous = _condition(f, previous_g, n)
+    except ValueError:
+        return math.inf
+    for g in np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP):
+        try:
+            value = _condition(f, float(g), n)
+        except ValueError:  # the base state ends (the bore closes) before the mode is unstable
+            return math.inf
+        if value == 0.0:
+            return float(g)
+        if np.sign(value) != np.sign(previous):
+            return float(brentq(lambda x: _condition(f, x, n), previous_g, float(g), xtol=1e-13, rtol=1e-14))
+        previous_g, previous = float(g), value
+    return math.inf
+
+
+def folding(
+    A: float,
+    H: float,
+    B: float,
+    growth: str = "isotropic",
+    mu_inner: float = 1.0,
+    mu_outer: float = 1.0,
+    outer_face: str = "free",
+    modes: Iterable[int] = range(2, 31),
+    method: str = "collocation",
+    outer_growth: Any = (1.0, 1.0, 1.0),
+) -> Folding:
+    """The circumferential wrinkling (mucosal folding) of a growing bilayer tube in plane strain (§1.4.4).
+
+    Parameters
+    ----------
+    A, H, B : float
+        Reference radii, 0 < A < H < B: the inner face, the interface, the outer face.
+    growth : str
+        The inner layer's growth path: ``"isotropic"`` (γ_r = γ_θ = g) or ``"hoop"`` (γ_r = 1, γ_θ = g).
+    mu_inner, mu_outer : float
+        Shear moduli of the inner (mucosa) and outer (submucosa) layers, > 0.
+    outer_face : str
+        ``"free"`` (traction-free) or ``"fixed"`` (held at its reference radius, r(B) = B).
+    modes : iterable of int
+        The modes n >= 2 compared for the pattern (default 2 to 30).
+    method : str
+        ``"collocation"`` (Chebyshev, default) or ``"compound"`` (the compound matrix method).
+    outer_growth : sequence of 3 floats
+        The outer layer's own growth (γ_r, γ_θ, γ_z), held fixed (default none: 1, 1, 1).
+
+    Returns
+    -------
+    Folding
+        With ``critical(n)`` (g_cr of mode n), ``curve()``, ``mode`` (n_cr) and ``growth`` (g_cr(n_cr)).
+    """
+    A_ = positive_number("A", A)
+    H_ = positive_number("H", H)
+    B_ = positive_number("B", B)
+    if not A_ < H_ < B_:
+        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
+    if growth not in GROWTH:
+        raise ValueError(f"growth must be one of {', '.join(GROWTH)}, got {growth!r}")
+    if outer_face not in OUTER_FACES:
+        raise ValueError(f"outer_face must be one of {', '.join(OUTER_FACES)}, got {outer_face!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    moduli = (positive_number("mu_inner", mu_inner), positive_number("mu_outer", mu_outer))
+    chosen = tuple(modes)
+    if not chosen or any(isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2 for n in chosen):
+        raise ValueError(f"modes must be integers >= 2 (the numbers of folds), got {modes!r}")
+    outer = number_triple("outer_growth", outer_growth)
+    if any(not 0 < x for x in outer):
+        raise ValueError(f"outer_growth must be three positive growth factors, got {outer_growth!r}")
+    return Folding(
+        A_, H_, B_, growth, *moduli, outer_face, tuple(sorted({int(n) for n in chosen})), method, outer
+    )

@@ -1,0 +1,135 @@
+"""Mucosal folding of the growing bilayer tube (§1.4.4): two solvers, and the limits from the literature."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from morphosym.tube.wrinkling import biot_condition, biot_stretch, folding
+
+
+@pytest.mark.parametrize(
+    ("radii", "growth", "moduli", "face", "n"),
+    [
+        ((1.0, 1.2, 2.0), "isotropic", (1.0, 1.0), "fixed", 3),
+        ((1.0, 1.2, 2.0), "isotropic", (1.0, 1.0), "fixed", 7),
+        ((1.0, 1.2, 2.0), "isotropic", (0.1, 1.0), "free", 8),
+        ((1.0, 1.3, 2.0), "hoop", (0.5, 1.0), "fixed", 5),
+        ((1.0, 1.5, 2.5), "isotropic", (2.0, 1.0), "fixed", 4),
+    ],
+)
+def test_the_two_solvers_agree(radii, growth, moduli, face, n) -> None:
+    # compound matrix (ODE integration) and Chebyshev collocation share only the derived system
+    args = {"growth": growth, "mu_inner": moduli[0], "mu_outer": moduli[1], "outer_face": face}
+    by_collocation = folding(*radii, **args, method="collocation").critical(n)
+    by_compound = folding(*radii, **args, method="compound").critical(n)
+    assert math.isfinite(by_collocation) and by_collocation > 1.0
+    assert by_collocation == pytest.approx(by_compound, abs=1e-9)
+
+
+def test_biot_condition_is_the_half_space_cubic() -> None:
+    lam = next(iter(biot_condition().free_symbols))
+    assert biot_condition() - (lam**3 + lam**2 + lam - 1) == 0
+    # Biot (1963): a compressed neo-Hookean half-space wrinkles at the stretch 0.5437
+    assert biot_stretch() == pytest.approx(0.5437, abs=5e-5)
+
+
+@pytest.mark.slow
+def test_many_folds_approach_biot_at_the_inner_face() -> None:
+    # a mode of many folds lives in a boundary layer at the inner face, whose local state is a
+    # compressed half-space: the face's hoop stretch at onset tends to Biot's from above
+    f = folding(1.0, 1.2, 2.0, outer_face="fixed")
+    stretches = [f.surface_stretch(n) for n in (32, 64, 128)]
+    assert stretches[0] > stretches[1] > stretches[2] > biot_stretch()
+    # the approach is algebraic in 1/n: the extrapolation from the last three lands on Biot's
+    d1, d2 = stretches[0] - stretches[1], stretches[1] - stretches[2]
+    limit = stretches[2] - d2 * d2 / (d1 - d2)
+    assert limit == pytest.approx(biot_stretch(), abs=3e-3)
+    assert abs(limit - biot_stretch()) < abs(stretches[2] - biot_stretch())
+
+
+@pytest.mark.slow
+def test_a_thin_stiff_mucosa_wrinkles_like_a_film_on_a_substrate() -> None:
+    # a film of modulus µ_f, thickness h on a deep substrate µ_s (both incompressible, plane strain)
+    # wrinkles at the strain (3µ_s/µ_f)^(2/3)/4 with the wavelength 2πh (µ_f/(3µ_s))^(1/3)
+    # (Allen 1969; Chen & Hutchinson 2004): the tube's inner face a ≈ A carries 2πA/wavelength folds
+    ratio, h = 100.0, 0.01
+    f = folding(1.0, 1.0 + h, 2.0, mu_inner=ratio, mu_outer=1.0, outer_face="fixed", modes=range(26, 37))
+    strain = 1.0 - f.surface_stretch(f.mode)
+    assert strain == pytest.approx(0.25 * (3.0 / ratio) ** (2.0 / 3.0), rel=0.01)
+    folds = 1.0 / (h * (ratio / 3.0) ** (1.0 / 3.0))
+    assert abs(f.mode - folds) < 2.0
+
+
+def test_the_growth_free_tube_is_stable() -> None:
+    f = folding(1.0, 1.2, 2.0, outer_face="fixed", modes=range(2, 6))
+    assert all(g > 1.05 for g in f.curve().values())
+    assert f.mode == min(f.curve(), key=f.curve().get)
+    assert f.growth == min(f.curve().values())
+
+
+@pytest.mark.slow
+def test_thinner_and_softer_mucosa_more_folds() -> None:
+    # the literature's trend (Li et al. 2011; Moulton & Goriely 2011): the thinner and the softer
+    # the mucosa, the more folds
+    thin = folding(1.0, 1.1, 2.0, outer_face="fixed", modes=range(2, 16)).mode
+    thick = folding(1.0, 1.4, 2.0, outer_face="fixed", modes=range(2, 16)).mode
+    assert thin > thick
+    soft = folding(1.0, 1.2, 2.0, mu_inner=0.3, outer_face="fixed", modes=range(2, 25)).mode
+    stiff = folding(1.0, 1.2, 2.0, mu_inner=3.0, outer_face="fixed", modes=range(2, 16)).mode
+    assert soft > stiff
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "named"),
+    [
+        ({"A": 1.0, "H": 0.9, "B": 2.0}, "0 < A < H < B"),
+        ({"A": -1.0, "H": 1.2, "B": 2.0}, "A"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "growth": "radial"}, "growth"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "outer_face": "clamped"}, "outer_face"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "mu_inner": 0.0}, "mu_inner"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "mu_outer": math.nan}, "mu_outer"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "modes": [1, 2]}, "modes"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "modes": []}, "modes"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "method": "shooting"}, "method"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "outer_growth": (1.0, -1.0, 1.0)}, "outer_growth"),
+    ],
+)
+def test_bad_input_is_named(kwargs, named) -> None:
+    with pytest.raises(ValueError, match=named):
+        folding(**kwargs)
+
+
+def test_a_mode_below_two_is_refused() -> None:
+    f = folding(1.0, 1.2, 2.0)
+    for n in (1, 0, 2.5, True):
+        with pytest.raises(ValueError, match="n must be an integer >= 2"):
+            f.critical(n)
+
+
+def test_a_stable_tube_says_so() -> None:
+    # a stiff mucosa inside a free soft submucosa only expands it: no mode within the growth scanned
+    f = folding(1.0, 1.2, 2.0, mu_inner=10.0, outer_face="free", modes=(4,))
+    assert f.critical(4) == math.inf
+    with pytest.raises(ValueError, match="no mode"):
+        _ = f.mode
+
+
+@pytest.mark.parametrize("face", ["free", "fixed"])
+def test_the_supplied_derivatives_are_the_derivatives(face) -> None:
+    # the moduli's and p̄'s r-derivatives in the coefficients against a central difference of the
+    # supplied values (a sign slip in p̄' moves g_cr at moderate n but not the local limits above)
+    from morphosym.tube.wrinkling import _base
+
+    f = folding(1.0, 1.2, 2.0, mu_inner=0.5, outer_face=face)
+    layers, _ = _base(f, 1.3)
+    for layer in layers:
+        for r in np.linspace(layer.inner, layer.outer, 7)[1:-1]:
+            h = 1e-5 * r
+            up, down = np.array(layer.coefficients(r + h)), np.array(layer.coefficients(r - h))
+            difference = (up - down) / (2 * h)
+            supplied = np.array(layer.coefficients(r))
+            for value, derivative in ((0, 7), (2, 8), (3, 9), (5, 10), (6, 11)):
+                assert supplied[derivative] == pytest.approx(difference[value], rel=1e-6, abs=1e-8)
