@@ -146,11 +146,28 @@ alpha_h_star = _symbol(
     positive=True,
     meaning="healthy stretch at the homeostatic stress alpha_h(sigma*) > 0",
 )
+#: the rim width a = b − ρ of a sphere with a core (1.16c)
+_RIM = _symbol("a_rim", "a", "a", positive=True)
+#: the rates of regimes (i) (no core) and (iii) (a necrotic core) of Fig 1.3
+_RATE_I = _symbol("bdot_i", r"\dot{b}_{\mathrm{i}}", "ḃ_i", real=True)
+_RATE_III = _symbol("bdot_iii", r"\dot{b}_{\mathrm{iii}}", "ḃ_iii", real=True)
+_MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  #: |σ*|, with σ* = −|σ*| < 0 (1.23)
+# the dimensional variables that (1.23) scales (their dimensionless counterparts keep the chapter's names)
+_RATE_DIM = _symbol("Gamma_dot", r"\partial_{\hat t}\gamma", "∂γ/∂t̂", real=True)  #: ∂γ/∂t, dimensional t
+_FRONT_DIM = _symbol("l_hat", r"\hat{l}", "l̂", positive=True)  #: the dimensional front
+_X_DIM = _symbol("x_hat", r"\hat{x}", "x̂", nonnegative=True)  #: the dimensional position
+#: the current lengths ℓ_n, ℓ_t, ℓ_h of the layers of the layered tumour (§1.2.5)
+_LENGTH = {
+    name: _symbol(f"ell_{name}", rf"\ell_{name}", f"ℓ_{name}", positive=True) for name in ("n", "t", "h")
+}
 
 # --- 3D constitutive laws (§1.3.3) ----------------------------------------------------------------
 I1 = _symbol("I1", r"I_1", "I₁", positive=True)  #: first invariant of B = A Aᵀ (or C = Aᵀ A)
 I2 = _symbol("I2", r"I_2", "I₂", positive=True)  #: second invariant
 p_lagrange = _symbol("p", r"p", "p", real=True)  #: the Lagrange multiplier of incompressibility (1.48)
+A11 = _symbol("A11", "A_{11}", "A₁₁", positive=True)  #: the axial entry of a diagonal A
+A22 = _symbol("A22", "A_{22}", "A₂₂", positive=True)  #: a lateral entry of a diagonal A
+W_1 = _symbol("W_1", "W_1", "W₁", real=True)  #: ∂W/∂I1
 
 # --- 3D kinematics (§1.3.1, §1.3.2) ---------------------------------------------------------------
 J = _symbol("J", r"J", "J", positive=True, meaning="J = det F > 0")  #: det F
@@ -244,7 +261,8 @@ epsilon_cr = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positi
 
 # --- the growth laws on a material point (§1.3.4) ----------------------------------------------------
 g_dot = _symbol("g_dot", r"\dot{g}", "ġ", real=True)  #: its rate
-T11 = _symbol("T11", r"T_{11}", "T11", real=True)  #: the axial Cauchy stress
+T11 = _symbol("T11", r"T_{11}", "T₁₁", real=True)  #: the axial Cauchy stress (the entry T_entries[0])
+T22 = _symbol("T22", r"T_{22}", "T₂₂", real=True)  #: a lateral entry of the Cauchy stress (T_entries[4])
 #: initial growth stretch
 gamma_0 = _symbol("gamma_0", r"g_0", "g₀", positive=True, meaning="initial growth stretch g0 > 0")
 gamma_inf = _symbol("gamma_inf", r"g_{\infty}", "g∞", positive=True)  #: growth stretch at t → ∞
@@ -274,6 +292,23 @@ remainder = _symbol("R_E", r"R_E", "R", real=True)  #: (E − E*) + (T − T*) p
 _h = sp.Symbol("h", positive=True)
 _T_STAR_DOT = _symbol("t_star_dot", r"\dot{t}^{*}", "ṫ*", real=True)  #: rate of the target stress
 _F_DOT = _symbol("f_dot", r"\dot{f}", "ḟ", real=True)  #: rate of f = T11 − t*
+g_stretch = _symbol("g", r"g", "g", positive=True)  #: growth stretch of the material point, G = diag(g, 1, 1)
+#: the total stretch at t → ∞ (1.51f)
+lambda_inf = _symbol("lambda_inf", r"\lambda_{\infty}", "λ∞", positive=True)
+T_passive = _symbol("T_p", r"T_p", "T_p", real=True)  #: the axial stress of the passive layer (1.51f)
+T_active = _symbol("T_a", r"T_a", "T_a", real=True)  #: the axial stress of the active layer (1.51f)
+#: the rate and the state of the general growth law (1.65)
+G_rate_law = _symbol("G_dot", r"\dot{\mathbf{G}}", "Ġ", commutative=True)
+G_state, A_state, T_state, X_point = (
+    _symbol(name, latex, text)
+    for name, latex, text in (
+        ("G_state", r"\mathbf{G}", "G"),
+        ("A_state", r"\mathbf{A}", "A"),
+        ("T_state", r"\mathbf{T}", "T"),
+        ("X_point", r"\mathbf{X}", "X"),
+    )
+)
+t_law = _symbol("t_law", "t", "t", real=True)  #: time as an argument of the general law (1.65)
 
 # --- the growing tube (§1.4) -------------------------------------------------------------------------
 R = _symbol("R", "R", "R", positive=True)  #: reference radius
@@ -314,6 +349,21 @@ f_gap = sp.Symbol("f", real=True)  #: the distance from homeostasis (T11 − t*,
 X_coords = sp.symbols("X1:4", real=True)  #: the reference coordinates X1, X2, X3 of the process (1.58)
 X0_coords = sp.symbols("X0_1:4", real=True)  #: the reference point X0 of the process (1.58)
 x_coords = sp.symbols("x1:4", real=True)  #: the current coordinates x1, x2, x3 of angular momentum (1.42)
+p_any = sp.Symbol("p")  #: the pressure of (1.51a) as stated (no assumptions: not p_lagrange, which is real)
+calG_of = sp.Function("calG")  #: 𝒢, the function of the general growth law (1.65)
+
+# --- the 3×3 matrices of §1.3 as matrix symbols (no typeset name: SymPy prints their names) ----------
+F_mat, F_dot_mat = sp.MatrixSymbol("F", 3, 3), sp.MatrixSymbol("Fdot", 3, 3)  #: F = AG and Ḟ (1.34)
+A_mat, A_dot_mat = sp.MatrixSymbol("A", 3, 3), sp.MatrixSymbol("Adot", 3, 3)  #: the elastic A and Ȧ
+G_mat, G_dot_mat = sp.MatrixSymbol("G", 3, 3), sp.MatrixSymbol("Gdot", 3, 3)  #: the growth G and Ġ
+T_mat, T_star_mat = sp.MatrixSymbol("T", 3, 3), sp.MatrixSymbol("T^*", 3, 3)  #: the Cauchy stress T, T*
+E_mat, E_star_mat = sp.MatrixSymbol("E", 3, 3), sp.MatrixSymbol("E^*", 3, 3)  #: the Eshelby stress E, E*
+K_mat = sp.MatrixSymbol("K", 3, 3)  #: the coefficients of the growth laws (1.50), (1.51)
+P_mat = sp.MatrixSymbol("P_r", 3, 3)  #: the Piola stress of the grown configuration (1.60)
+M_mat = sp.MatrixSymbol("M_r", 3, 3)  #: the Mandel stress (1.61)
+V_mat = sp.MatrixSymbol("V", 3, 3)  #: the velocity gradient Ḟ F⁻¹ (1.55)
+L_G_mat = sp.MatrixSymbol("L_G", 3, 3)  #: the growth velocity gradient L_G = Ġ G⁻¹
+W_A_mat = sp.MatrixSymbol("W_A", 3, 3)  #: ∂W/∂A
 
 # --- the Coleman–Noll procedure (§1.3.5) -------------------------------------------------------------
 PsiA_entries = _entries("PsiA", r"\Psi^{A}", "Ψ_A")  #: entries of ∂Ψ/∂A
@@ -321,6 +371,10 @@ M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
 #: ∂Ψ/∂θ
 Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True, meaning="dPsi/dtheta (any real)")
 left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
+#: ∂Ψ/∂∇θ, the entries of Ψ's gradient in ∇θ
+Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
+#: ∇θ̇
+grad_theta_dot = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))
 _tt, _t0 = t_real, sp.Symbol("t_0", real=True)
 #: the prescribed (underlined) values of the process (1.58)
 _under = {
@@ -331,6 +385,17 @@ _under = {
 }
 #: the first component of ∇θ̇ at (X0, t0), the value (1.59) records
 _grad_rate_1 = _symbol("grad_theta_dot_1", r"(\nabla\dot{\theta})_1", "(∇θ̇)₁", real=True)
+#: the prescribed ∇θ and ∇θ̇ of the process (1.58)
+grad_theta_under = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
+grad_theta_dot_under = tuple(
+    _symbol(
+        f"gd_u{i}",
+        rf"\underline{{\dot{{g}}}}_{i}",
+        f"ġ̲{i}",
+        real=True,
+    )
+    for i in range(1, 4)
+)
 _MANDEL_MINUS_T = _symbol("M_r - T", r"\mathbf{M}_r - \mathbf{T}", "M_r − T", real=True)
 _T_DISSIPATION = _symbol(
     "T:(T - T^*)", r"\mathbf{T} : (\mathbf{T} - \mathbf{T}^{*})", "T : (T − T*)", real=True
@@ -356,6 +421,32 @@ _COMPLIANT = _symbol(
     "C_e", r"\int \gamma\rho(\varepsilon + \frac{1}{2}|v|^2)dV_t", "∫γρ(ε+½|v|²)dV", real=True
 )
 _NONCOMPLIANT = _symbol("N_e", r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t", "∫(ε̄+p̄·v)dV", real=True)
+#: the heat entering the domain through its boundary (1.43)
+_HEAT_IN = _symbol("Q_in", r"\mathcal{Q}_{\partial}", "Q_∂", real=True)
+# quantities that premises state in words of vectors and tensors (displayed, never computed with)
+#: x × v, x × b, x × Tn, x × p̄ of the angular momentum balance (1.42)
+_X_CROSS = {
+    name: _symbol(f"x_cross_{name}", rf"\mathbf{{x}}\times{latex}", f"x×{text}", real=True)
+    for name, latex, text in (
+        ("v", r"\mathbf{v}", "v"),
+        ("b", r"\mathbf{b}", "b"),
+        ("Tn", r"\mathbf{T}\mathbf{n}", "Tn"),
+        ("p", r"\bar{\mathbf{p}}", "p̄"),
+    )
+}
+#: the dot products of the local energy balance (1.44): v·v̇, b·v, (∇·T)·v, p̄·v
+_ENERGY_DOTS = (
+    _symbol("v_dot_vdot", r"\mathbf{v}\cdot\dot{\mathbf{v}}", "v·v̇", real=True),
+    _symbol("b_dot_v", r"\mathbf{b}\cdot\mathbf{v}", "b·v", real=True),
+    _symbol("divT_dot_v", r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v}", "(∇·T)·v", real=True),
+    _symbol("pbar_dot_v", r"\bar{\mathbf{p}}\cdot\mathbf{v}", "p̄·v", real=True),
+)
+_EPS = _symbol("epsilon_e", r"\varepsilon", "ε", real=True)  #: the internal energy per unit mass
+_KIN = _symbol("kinetic_e", r"\tfrac{1}{2}|\mathbf{v}|^2", "½|v|²", real=True)  #: kinetic energy per mass
+_KIN_DOT = _symbol("kinetic_e_dot", r"(\tfrac{1}{2}|\mathbf{v}|^2)\dot{}", "(½|v|²)˙", real=True)
+_N_TV = _symbol("n_Tv", r"\mathbf{n}\cdot\mathbf{T}\mathbf{v}", "n·Tv", real=True)
+_DIV_TV = _symbol("div_Tv", r"\nabla\cdot(\mathbf{T}\mathbf{v})", "∇·(Tv)", real=True)
+_T_GRAD_V = _symbol("T_grad_v", r"\mathbf{T}:\nabla\mathbf{v}", "T : ∇v", real=True)
 
 # --- the tube's layers (§1.4, T.1–T.7) ---------------------------------------------------------------
 _ALPHA_R = _symbol("alpha_r", r"\alpha_r", "α_r", positive=True)
@@ -443,6 +534,27 @@ __all__ = [name for name, value in dict(globals()).items() if isinstance(value, 
     "L_entries",
     "principal_stresses",
     "target_stresses",
+    "Psi_g",
+    "grad_theta_dot",
+    "grad_theta_under",
+    "grad_theta_dot_under",
+    "calG_of",
+    "F_mat",
+    "F_dot_mat",
+    "A_mat",
+    "A_dot_mat",
+    "G_mat",
+    "G_dot_mat",
+    "T_mat",
+    "T_star_mat",
+    "E_mat",
+    "E_star_mat",
+    "K_mat",
+    "P_mat",
+    "M_mat",
+    "V_mat",
+    "L_G_mat",
+    "W_A_mat",
 ]
 
 

@@ -36,18 +36,25 @@ from .._numeric import Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (  # defined once there
     _COMPLIANT,
+    _DIV_TV,
+    _ENERGY_DOTS,
     _ENERGY_RATE,
     _ENTROPY_SLACK,  # noqa: F401  (the thermodynamics module takes it from here)
+    _EPS,
+    _HEAT_IN,
     _HEAT_OUT,
     _HEAT_VOLUME,
+    _KIN,
+    _KIN_DOT,
+    _N_TV,
     _NONCOMPLIANT,
     _POWER,
     _Q_NORMAL,
+    _T_GRAD_V,
     _TRACTION,
     T_entries,
     _dA,
     _dV,
-    _symbol,
     accel,
     angular_residual,
     b_force,
@@ -84,19 +91,6 @@ ENTROPY_LOCAL = sp.GreaterThan(
 )
 MOMENTUM_LOCAL = sp.Eq(rho_mass * accel, b_force + div_T + p_bar)
 MASS_LOCAL = sp.Eq(rho_dot + rho_mass * div_v, growth_rate * rho_mass)
-
-
-# quantities that premises state in words of vectors and tensors (displayed, never computed with)
-_F_DOT = _symbol("F_dot", r"\dot{\mathbf{F}}", "Ḟ", commutative=False)
-_X_CROSS = {
-    name: _symbol(f"x_cross_{name}", rf"\mathbf{{x}}\times{latex}", f"x×{text}", real=True)
-    for name, latex, text in (
-        ("v", r"\mathbf{v}", "v"),
-        ("b", r"\mathbf{b}", "b"),
-        ("Tn", r"\mathbf{T}\mathbf{n}", "Tn"),
-        ("p", r"\bar{\mathbf{p}}", "p̄"),
-    )
-}
 
 
 def _integral(expr: sp.Expr, element: sp.Symbol = _dV) -> sp.Integral:
@@ -549,8 +543,6 @@ def angular_momentum() -> Derivation:
 
 
 # ----------------------------------------------------------------- energy (1.43), (1.44)
-#: the heat entering the domain through its boundary
-_HEAT_IN = _symbol("Q_in", r"\mathcal{Q}_{\partial}", "Q_∂", real=True)
 _ENERGY_INTEGRAL = sp.Eq(_ENERGY_RATE, _POWER + _HEAT_VOLUME - _HEAT_OUT + _COMPLIANT + _NONCOMPLIANT)
 _ENERGY_INTEGRAL_PRINTED = sp.Eq(_ENERGY_RATE, _POWER + _HEAT_VOLUME + _HEAT_OUT + _COMPLIANT + _NONCOMPLIANT)
 
@@ -784,21 +776,6 @@ def _energy_steps() -> tuple[Step, ...]:
             by=(26, 27),
         ),
     )
-
-
-#: the dot products of the local energy balance (1.44): v·v̇, b·v, (∇·T)·v, p̄·v
-_ENERGY_DOTS = (
-    _symbol("v_dot_vdot", r"\mathbf{v}\cdot\dot{\mathbf{v}}", "v·v̇", real=True),
-    _symbol("b_dot_v", r"\mathbf{b}\cdot\mathbf{v}", "b·v", real=True),
-    _symbol("divT_dot_v", r"(\nabla\cdot\mathbf{T})\cdot\mathbf{v}", "(∇·T)·v", real=True),
-    _symbol("pbar_dot_v", r"\bar{\mathbf{p}}\cdot\mathbf{v}", "p̄·v", real=True),
-)
-_EPS = _symbol("epsilon_e", r"\varepsilon", "ε", real=True)  #: the internal energy per unit mass
-_KIN = _symbol("kinetic_e", r"\tfrac{1}{2}|\mathbf{v}|^2", "½|v|²", real=True)  #: kinetic energy per mass
-_KIN_DOT = _symbol("kinetic_e_dot", r"(\tfrac{1}{2}|\mathbf{v}|^2)\dot{}", "(½|v|²)˙", real=True)
-_N_TV = _symbol("n_Tv", r"\mathbf{n}\cdot\mathbf{T}\mathbf{v}", "n·Tv", real=True)
-_DIV_TV = _symbol("div_Tv", r"\nabla\cdot(\mathbf{T}\mathbf{v})", "∇·(Tv)", real=True)
-_T_GRAD_V = _symbol("T_grad_v", r"\mathbf{T}:\nabla\mathbf{v}", "T : ∇v", real=True)
 
 
 def _energy_density_form() -> sp.Equality:

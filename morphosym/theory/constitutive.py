@@ -23,14 +23,16 @@ import sympy as sp
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter, definition
 from .._numeric import Parameter
-from ..symbols import I1, I2, _symbol, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
+from ..symbols import A11 as _A11  # the axial entry of a diagonal A
+from ..symbols import A22 as _A22  # a lateral entry
+from ..symbols import I1, I2, W_1, alpha, gamma, l, lambda_, mu, p_lagrange, s, sigma, t
+from ..symbols import T11 as _T11  # the axial entry of the Cauchy stress
+from ..symbols import T22 as _T22  # a lateral entry
+from ..symbols import A_mat as _A  # the elastic deformation gradient
+from ..symbols import T_mat as _T  # the Cauchy stress
+from ..symbols import W_A_mat as _DW_DA  # ∂W/∂A
 from ..symbols import W_of as _W_OF
 from ..symbols import W_value as _W
-
-_T11 = _symbol("T11", "T_{11}", "T₁₁", real=True)  #: the axial entry of the Cauchy stress
-_T22 = _symbol("T22", "T_{22}", "T₂₂", real=True)  #: a lateral entry
-_A11 = _symbol("A11", "A_{11}", "A₁₁", positive=True)  #: the axial entry of a diagonal A
-_A22 = _symbol("A22", "A_{22}", "A₂₂", positive=True)  #: a lateral entry
 
 __all__ = [
     "ENERGIES",
@@ -424,9 +426,6 @@ def parse_energy(text: str, constants: Mapping[str, sp.Symbol] | None = None) ->
 
 
 # ===================================================================== §1.3.3 the records
-_A = sp.MatrixSymbol("A", 3, 3)  # the elastic deformation gradient
-_T = sp.MatrixSymbol("T", 3, 3)  # the Cauchy stress
-_DW_DA = sp.MatrixSymbol("W_A", 3, 3)  # ∂W/∂A
 
 
 @chapter.register("1.48")
@@ -506,7 +505,7 @@ def _run_uniaxial_virtual_work(d: Derivation, p: Mapping[str, float]) -> tuple[A
 def neo_hookean_uniaxial() -> Derivation:
     """Uniaxial tension of the neo-Hookean solid (1.49) by (1.48): σ = 2µ (α² − 1/α) (1.49a)."""
     pressure = p_lagrange
-    w1 = _symbol("W_1", "W_1", "W₁", real=True)  # ∂W/∂I1
+    w1 = W_1  # ∂W/∂I1
     lateral = 2 * mu / alpha
     law = 2 * mu * (alpha**2 - 1 / alpha)
     return Derivation(

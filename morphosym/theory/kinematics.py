@@ -35,6 +35,10 @@ from ..symbols import (  # defined once there
     rho_r,
     t,
 )
+from ..symbols import A_mat as _A_M
+from ..symbols import F_mat as _F_M
+from ..symbols import G_dot_mat as _GD_M
+from ..symbols import G_mat as _G_M
 from ..symbols import varphi_of as _phi
 
 __all__: list[str] = []
@@ -43,8 +47,6 @@ _INF = math.inf
 _G = sp.Matrix(3, 3, G_entries)
 _G_DOT = sp.Matrix(3, 3, G_dot_entries)
 _A_GENERAL = sp.Matrix(3, 3, A_entries)
-_F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
-_GD_M = sp.MatrixSymbol("Gdot", 3, 3)
 
 
 @chapter.register("1.33")

@@ -16,6 +16,11 @@ from .._derivation import unevaluated_eq as _eq
 from .._numeric import Constraint, Parameter
 from .._numeric import solve_ivp_strict as _solve_ivp
 from ..symbols import (
+    _FRONT_DIM,
+    _LENGTH,
+    _MAGNITUDE,
+    _RATE_DIM,
+    _X_DIM,
     L0,
     S0,
     L,
@@ -23,7 +28,6 @@ from ..symbols import (
     L_n,
     L_t,
     S,
-    _symbol,
     a,
     alpha,
     alpha_h,
@@ -64,17 +68,8 @@ P_an = Parameter.of(alpha_n)
 P_ah = Parameter.of(alpha_h)
 P_ahs = Parameter.of(alpha_h_star)
 
-_MAGNITUDE = _symbol("|sigma*|", r"|\sigma^{*}|", "|σ*|", positive=True)  # |σ*|, with σ* = −|σ*| < 0
 _LAW_22 = kappa * alpha * gamma * _U_DIM * (1 - sigma / sigma_star) * sp.Heaviside(1 - sigma / sigma_star)
 _STOP = (1 + n) * sp.Heaviside(1 + n)
-# the dimensional variables that (1.23) scales (their dimensionless counterparts keep the chapter's names)
-_RATE_DIM = _symbol("Gamma_dot", r"\partial_{\hat t}\gamma", "∂γ/∂t̂", real=True)  # ∂γ/∂t, dimensional t
-_FRONT_DIM = _symbol("l_hat", r"\hat{l}", "l̂", positive=True)  # the dimensional front
-_X_DIM = _symbol("x_hat", r"\hat{x}", "x̂", nonnegative=True)  # the dimensional position
-# the current lengths of the layers
-_LENGTH = {
-    name: _symbol(f"ell_{name}", rf"\ell_{name}", f"ℓ_{name}", positive=True) for name in ("n", "t", "h")
-}
 
 
 def _length_steps(first: int, layers: tuple[tuple[str, sp.Symbol, sp.Symbol], ...]) -> tuple[Step, ...]:

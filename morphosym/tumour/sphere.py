@@ -15,12 +15,14 @@ from .._derivation import Derivation, Step, chapter
 from .._derivation import unevaluated_eq as _eq
 from .._numeric import ArrayLike, Constraint, Parameter, Twin, call_as
 from .._numeric import solve_ivp_strict as _solve_ivp
-from ..symbols import (
+from ..symbols import (  # defined once there
+    _RATE_I,
+    _RATE_III,
+    _RIM,
     R0,
     D,
     Q,
     U_b,
-    _symbol,
     b,
     b_cr,
     b_dot,
@@ -59,8 +61,6 @@ P_rho = Parameter(rho, 0, _INF, lower_open=False, meaning="necrotic radius rho >
 
 _B_CR = sp.sqrt(6 * D * U_b / Q)
 _RIM_LIMIT = sp.sqrt(2 * D * U_b / Q)
-#: the rim width a = b − ρ of a sphere with a core
-_RIM = _symbol("a_rim", "a", "a", positive=True)
 _GENERAL_SPH = Q * r**2 / (6 * D) + _A_SPH + _B_SPH / r
 _RADIAL = "the general radial solution"
 _STEADY_SPH = sp.Eq(D / r**2 * sp.Derivative(r**2 * sp.Derivative(u_of(r), r), r), Q)
@@ -81,9 +81,6 @@ _CUBIC = (
 )
 _ROOT = sp.Rational(1, 2) + sp.cos((sp.pi + sp.acos(1 - 2 * _beta)) / 3)
 _RHO = b * _ROOT.subs(_beta, _B_CR**2 / b**2)
-#: the rates of regimes (i) (no core) and (iii) (a necrotic core) of Fig 1.3
-_RATE_I = _symbol("bdot_i", r"\dot{b}_{\mathrm{i}}", "ḃ_i", real=True)
-_RATE_III = _symbol("bdot_iii", r"\dot{b}_{\mathrm{iii}}", "ḃ_iii", real=True)
 _RATE_SMALL = k * U_b * b * (1 - 2 * b**2 / (3 * _B_CR**2))
 _RATE_CORE = k * Q / (18 * D) * (b**3 - 9 * b * rho**2 + 8 * rho**3 + 6 * rho**3 * sp.log(b / rho))
 _RATE = sp.Piecewise((_RATE_SMALL, b <= _B_CR), (_RATE_CORE.subs(rho, _RHO), True))

@@ -16,7 +16,6 @@ from ...symbols import W_ as W_
 from ...symbols import W_s as W_s
 from ...symbols import _h as _h
 from ...symbols import (
-    _symbol,
     alpha,
     alpha_dot,
     alpha_of,
@@ -35,6 +34,7 @@ from ...symbols import (
 from ...symbols import conserved as conserved
 from ...symbols import e_diff as e_diff
 from ...symbols import e_star as e_star
+from ...symbols import g_stretch as gamma  # growth stretch of the material point, G = diag(g, 1, 1)
 from ...symbols import gamma_0 as gamma_0
 from ...symbols import gamma_inf as gamma_inf
 from ...symbols import k_E as k_E
@@ -49,9 +49,6 @@ from ...symbols import t_1 as t_1
 from ...symbols import t_1s as t_1s
 
 _INF = math.inf
-
-# --- symbols of the material point -----------------------------------------------------------------
-gamma = _symbol("g", r"g", "g", positive=True)  #: growth stretch of the material point, G = diag(g, 1, 1)
 
 _NEO = mu * (alpha**2 - 1 / alpha)  # §1.2's uniaxial law, W = µ/2 (I1 − 3)
 _NEO_ESHELBY = mu / 2 * (alpha**2 + 2 / alpha - 3) - _NEO  # E11 = W − T11 on the uniaxial path

@@ -13,6 +13,11 @@ from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter, definition
 from ..._derivation import unevaluated_eq as _eq
 from ..._numeric import Parameter
+from ...symbols import G_dot_mat as _Gd
+from ...symbols import G_mat as _G
+from ...symbols import K_mat as _K
+from ...symbols import T_mat as _T
+from ...symbols import T_star_mat as _Ts
 from ...symbols import (
     alpha,
     alpha_dot,
@@ -51,7 +56,6 @@ from ._common import (
 from ._point import _along, _fd_point, _simulate
 
 # ======================================================================= (1.50) the Cauchy law
-_Gd, _G, _T, _Ts, _K = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*", "K"))
 _LAW_STEP = Step(
     _eq(g_dot, k * (T11 - sigma_star) * gamma),
     "(1.50) on G = diag(g, 1, 1) with K = k e1⊗e1 (k > 0): ġ = k (T11 − t*) g",

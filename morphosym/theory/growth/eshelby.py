@@ -13,8 +13,16 @@ from ..._checks import sampled_check as _check
 from ..._derivation import Derivation, Step, chapter, definition
 from ..._derivation import unevaluated_eq as _eq
 from ..._numeric import Parameter
+from ...symbols import A_mat as _A
+from ...symbols import E_mat as _E
+from ...symbols import E_star_mat as _Es
+from ...symbols import G_dot_mat as _Gd
+from ...symbols import G_mat as _G
+from ...symbols import K_mat as _K
+from ...symbols import T_active as _T_ACTIVE
+from ...symbols import T_passive as _T_PASSIVE
+from ...symbols import W_A_mat as _W_A
 from ...symbols import (  # defined once there
-    _symbol,
     alpha,
     alpha_dot,
     k,
@@ -27,6 +35,8 @@ from ...symbols import (  # defined once there
 )
 from ...symbols import eps_star_strains as eps_s
 from ...symbols import eps_strains as eps
+from ...symbols import lambda_inf as _LAMBDA_INF
+from ...symbols import p_any as _p
 from ._common import (
     _F_DOT,
     _INF,
@@ -70,10 +80,8 @@ from ._point import (
     _simulate,
     _uniaxial_numeric,
 )
-from .cauchy import _G, _K, _Gd
 
 # ======================================================================= (1.51) the Eshelby law
-_E, _Es, _P, _A = (sp.MatrixSymbol(n, 3, 3) for n in ("E", "E^*", "P_r", "A"))
 
 
 @chapter.register("1.51")
@@ -93,8 +101,7 @@ def eshelby_growth_law() -> Derivation:
 @chapter.register("1.51a")
 def eshelby_stress() -> Derivation:
     """The Eshelby stress E = W 1 − Aᵀ P_r, P_r = ∂W/∂A − p A⁻ᵀ (1.51a)."""
-    W_A = sp.MatrixSymbol("W_A", 3, 3)
-    relation = _eq(_E, W_ * sp.Identity(3) - _A.T * (W_A - sp.Symbol("p") * _A.inverse().T))
+    relation = _eq(_E, W_ * sp.Identity(3) - _A.T * (_W_A - _p * _A.inverse().T))
     return definition(
         "The Eshelby stress and its sign convention",
         "1.3.4",
@@ -575,10 +582,10 @@ def passive_layer_equilibrium() -> Derivation:
     """A passive layer in parallel restores homeostasis under load: g∞ = λ∞/α*(t*) (1.51f)."""
     passive_stretch = _root((load_bar - phi_p * sigma_star) / (1 - phi_p), mu_p)
     active = _root(sigma_star)
-    lam = _symbol("lambda_inf", r"\lambda_{\infty}", "λ∞", positive=True)
-    passive_load = _symbol("T_p", r"T_p", "T_p", real=True)
+    lam = _LAMBDA_INF
+    passive_load = _T_PASSIVE
     passive_root = _root(passive_load, mu_p)
-    active_load = _symbol("T_a", r"T_a", "T_a", real=True)
+    active_load = _T_ACTIVE
     return Derivation(
         title="An active and a passive layer in parallel under load: homeostasis is reached",
         section="1.3.4",

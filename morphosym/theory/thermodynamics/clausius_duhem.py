@@ -49,6 +49,18 @@ from ...symbols import (
     theta,
     theta_dot,
 )
+from ...symbols import A_dot_mat as _Ad_M
+from ...symbols import A_mat as _A_M
+from ...symbols import F_dot_mat as _Fd_M
+from ...symbols import F_mat as _F_M
+from ...symbols import G_dot_mat as _Gd_M
+from ...symbols import G_mat as _G_M
+from ...symbols import L_G_mat as _L_M
+from ...symbols import M_mat as _MR_M
+from ...symbols import P_mat as _P_M
+from ...symbols import T_mat as _T_M
+from ...symbols import T_star_mat as _Ts_M
+from ...symbols import V_mat as _V_M
 from ...symbols import X_real as _X_REF
 from ...symbols import t_real as _T_TIME
 from ..balance import _ENTROPY_SLACK, ENERGY_LOCAL, ENTROPY_LOCAL
@@ -241,8 +253,6 @@ def _double_dot(left: sp.Matrix, right: sp.Matrix) -> sp.Expr:
     return sum(left[i, j] * right[i, j] for i in range(3) for j in range(3))
 
 
-_A_M, _G_M, _Ad_M, _Gd_M = (sp.MatrixSymbol(name, 3, 3) for name in ("A", "G", "Adot", "Gdot"))
-_F_M, _Fd_M, _V_M, _L_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "Fdot", "V", "L_G"))
 #: Ḟ F⁻¹ with Ḟ = ȦG + AĠ and F = AG, the inverse of the product left unevaluated
 _FDOT_FINV = sp.MatMul(_Ad_M * _G_M + _A_M * _Gd_M, sp.Inverse(_A_M * _G_M))
 
@@ -434,7 +444,7 @@ def growth_law_dissipation() -> Derivation:
     stretches = sp.symbols("a1:3", positive=True)
     A = sp.ImmutableMatrix(sp.diag(stretches[0], stretches[1], 1 / (stretches[0] * stretches[1])))
     det_A = sp.Determinant(A)
-    P_M, M_M, L_M, T_M, Ts_M = (sp.MatrixSymbol(n, 3, 3) for n in ("P_r", "M_r", "L_G", "T", "T^*"))
+    P_M, M_M, L_M, T_M, Ts_M = _P_M, _MR_M, _L_M, _T_M, _Ts_M
     result = sum(x**2 for x in t_i) - sum(x * y for x, y in zip(t_i, s_i, strict=True)) + eta_bar
     plane = {t_i[2]: 0, s_i[2]: 0}
     printed = t_i[0] ** 2 + t_i[1] ** 2 + t_i[0] * s_i[0] + t_i[1] * s_i[1] + eta_bar

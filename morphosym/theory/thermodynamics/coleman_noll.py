@@ -33,11 +33,11 @@ from ...symbols import (  # defined once there
     J,
     L_entries,
     M_entries,
+    Psi_g,
     Psi_theta,
     PsiA_entries,
     T_entries,
     _grad_rate_1,
-    _symbol,
     _t0,
     _tt,
     _under,
@@ -54,17 +54,18 @@ from ...symbols import (  # defined once there
     theta,
     theta_dot,
 )
+from ...symbols import P_mat as _P_M  # the Piola stress of the grown configuration
 from ...symbols import X0_coords as _X0
 from ...symbols import X_coords as _X
+from ...symbols import grad_theta_dot as grad_rate  # ∇θ̇
+from ...symbols import grad_theta_dot_under as _gd_u
+from ...symbols import grad_theta_under as _g_u
 from ._process import _PROCESS_SPACE, _ddot, _names, _Process
 from .clausius_duhem import _double_dot
 
 __all__: list[str] = []
 
 _INF = math.inf
-
-Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
-grad_rate = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))  #: ∇θ̇
 
 _A = sp.Matrix(3, 3, A_entries)
 _Ad = sp.Matrix(3, 3, A_dot_entries)
@@ -73,8 +74,6 @@ _L = sp.Matrix(3, 3, L_entries)
 _PsiA = sp.Matrix(3, 3, PsiA_entries)
 _M = sp.Matrix(3, 3, M_entries)
 _A_inv = _A.adjugate() / _A.det()
-_P_M = sp.MatrixSymbol("P_r", 3, 3)  #: the Piola stress of the grown configuration
-_MR_M = sp.MatrixSymbol("M_r", 3, 3)  #: the Mandel stress
 #: (1.60), the Piola stress, a premise of (1.61) and (1.61a)
 _PIOLA = Step(
     _eq(_P_M, J_A * _T * _A_inv.T),
@@ -504,8 +503,6 @@ def regrouped_inequality() -> Derivation:
 
 
 # ======================================================================= (1.58), (1.59)
-_g_u = tuple(_symbol(f"g_u{i}", rf"\underline{{g}}_{i}", f"g̲{i}", real=True) for i in range(1, 4))
-_gd_u = tuple(_symbol(f"gd_u{i}", rf"\underline{{\dot{{g}}}}_{i}", f"ġ̲{i}", real=True) for i in range(1, 4))
 
 
 def _fields_58() -> tuple[sp.Expr, sp.Expr]:

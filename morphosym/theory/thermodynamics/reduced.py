@@ -32,11 +32,16 @@ from ...symbols import (  # defined once there
     _T_DISSIPATION,
     J_A,
     A_entries,
+    G_dot_mat,
+    G_mat,
     L_entries,
     M_entries,
+    Psi_g,
     Psi_theta,
     PsiA_entries,
     T_entries,
+    T_mat,
+    T_star_mat,
     dissipation,
     eta,
     eta_bar,
@@ -48,6 +53,8 @@ from ...symbols import (  # defined once there
     target_stresses,
     theta,
 )
+from ...symbols import M_mat as _MR_M  # the Mandel stress
+from ...symbols import P_mat as _P_M  # the Piola stress of the grown configuration
 from ._process import _names, _Process
 from .clausius_duhem import _double_dot
 from .coleman_noll import (  # the procedure's matrices, steps and checks
@@ -56,12 +63,9 @@ from .coleman_noll import (  # the procedure's matrices, steps and checks
     _L,
     _LEFT_56,
     _M,
-    _MR_M,
-    _P_M,
     _PIOLA,
     _RIGHT_57,
     _T,
-    Psi_g,
     _A_inv,
     _entry_parameters,
     _process_check,
@@ -233,7 +237,7 @@ def _run_mandel(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def mandel_stress() -> Derivation:
     """The Mandel stress M_r = Aᵀ P_r = J_A Aᵀ T A⁻ᵀ; M_r − T = (J_A Aᵀ T − T Aᵀ) A⁻ᵀ (1.61a)."""
     difference = (J_A * _A.T * _T - _T * _A.T) * _A_inv.T
-    P_r = sp.MatrixSymbol("P_r", 3, 3)
+    P_r = _P_M
     return Derivation(
         title="The Mandel stress, and exactly when it is the Cauchy stress",
         section="1.3.5",
@@ -327,7 +331,7 @@ def isothermal_inequality() -> Derivation:
 @chapter.register("1.63")
 def simple_growth_law() -> Derivation:
     """The simple growth law Ġ = (T − T*) G (1.63)."""
-    Gd, G, T, Ts = (sp.MatrixSymbol(n, 3, 3) for n in ("Gdot", "G", "T", "T^*"))
+    Gd, G, T, Ts = G_dot_mat, G_mat, T_mat, T_star_mat
     relation = _eq(Gd, (T - Ts) * G)
     return definition(
         "A simple stress-driven growth law",
