@@ -28,9 +28,16 @@ def _symbol(name: str, latex: str, unicode: str, *, meaning: str = "", **assumpt
 
 
 def _entries(name: str, latex: str, unicode: str) -> tuple[sp.Symbol, ...]:
-    """The nine real entries of a general 3×3 matrix, row by row: ``G11`` … ``G33``."""
+    """The nine real entries of a general 3×3 matrix, row by row: ``G11`` … ``G33``, each a parameter
+    meaning "entry G11 (any real)"."""
     return tuple(
-        _symbol(f"{name}{i}{j}", f"{latex}_{{{i}{j}}}", f"{unicode}{i}{j}", real=True)
+        _symbol(
+            f"{name}{i}{j}",
+            f"{latex}_{{{i}{j}}}",
+            f"{unicode}{i}{j}",
+            real=True,
+            meaning=f"entry {name}{i}{j} (any real)",
+        )
         for i in range(1, 4)
         for j in range(1, 4)
     )
@@ -345,6 +352,7 @@ W_of = sp.Function("W")  #: the strain energy W(α)
 l1_of, l2_of = sp.Function("l_1", positive=True), sp.Function("l_2", positive=True)  #: the two laws' l(t)
 eps_strains = sp.symbols("epsilon1:3", real=True)  #: the strains ε1, ε2 of a material point (§1.3.4)
 eps_star_strains = sp.symbols("epsilon1_star epsilon2_star", real=True)  #: their homeostatic values ε*1, ε*2
+MEANINGS.update({s: f"strain {s.name} (any real)" for s in (*eps_strains, *eps_star_strains)})
 f_gap = sp.Symbol("f", real=True)  #: the distance from homeostasis (T11 − t*, or E11 − E*11)
 X_coords = sp.symbols("X1:4", real=True)  #: the reference coordinates X1, X2, X3 of the process (1.58)
 X0_coords = sp.symbols("X0_1:4", real=True)  #: the reference point X0 of the process (1.58)
@@ -372,9 +380,15 @@ M_entries = _entries("M", "M", "M")  #: entries of the Mandel stress
 Psi_theta = _symbol("Psi_theta", r"\Psi_{\theta}", "Ψ_θ", real=True, meaning="dPsi/dtheta (any real)")
 left_56 = _symbol("Lambda_56", r"\Lambda", "Λ", real=True)  #: the left side of (1.56)
 #: ∂Ψ/∂∇θ, the entries of Ψ's gradient in ∇θ
-Psi_g = tuple(_symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True) for i in range(1, 4))
+Psi_g = tuple(
+    _symbol(f"Psi_g{i}", rf"\Psi_{{g_{i}}}", f"Ψ_g{i}", real=True, meaning=f"entry Psi_g{i} (any real)")
+    for i in range(1, 4)
+)
 #: ∇θ̇
-grad_theta_dot = tuple(_symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True) for i in range(1, 4))
+grad_theta_dot = tuple(
+    _symbol(f"gd{i}", rf"\dot{{g}}_{i}", f"ġ{i}", real=True, meaning=f"entry gd{i} (any real)")
+    for i in range(1, 4)
+)
 _tt, _t0 = t_real, sp.Symbol("t_0", real=True)
 #: the prescribed (underlined) values of the process (1.58)
 _under = {
@@ -393,6 +407,7 @@ grad_theta_dot_under = tuple(
         rf"\underline{{\dot{{g}}}}_{i}",
         f"ġ̲{i}",
         real=True,
+        meaning="prescribed rate of the temperature gradient (any real)",
     )
     for i in range(1, 4)
 )
@@ -414,13 +429,42 @@ _F_INV = _symbol("F_inv", r"\mathbf{F}^{-1}", "F⁻¹", commutative=False)
 #: the slack of the entropy imbalance, a name for the integrand that (1.45) makes non-negative
 _ENTROPY_SLACK = _symbol("s_eta", "s", "s", nonnegative=True)
 _ENERGY_RATE = _symbol("dEK", r"\frac{d}{dt}(E + K)", "d(E+K)/dt", real=True)
-_POWER = _symbol("P_mech", r"\mathcal{P}", "P", real=True)
-_HEAT_VOLUME = _symbol("H_r", r"\int \rho r\,dV_t", "∫ρr dV", real=True)
-_HEAT_OUT = _symbol("H_q", r"\oint \mathbf{q}\cdot\mathbf{n}\,dA_t", "∮q·n dA", real=True)
-_COMPLIANT = _symbol(
-    "C_e", r"\int \gamma\rho(\varepsilon + \frac{1}{2}|v|^2)dV_t", "∫γρ(ε+½|v|²)dV", real=True
+#: the terms of the energy balance (1.43), integrals over the domain (the parameters of its twin)
+_POWER = _symbol(
+    "P_mech",
+    r"\mathcal{P}",
+    "P",
+    real=True,
+    meaning="P_mech: an integral over the domain at time t (any real)",
 )
-_NONCOMPLIANT = _symbol("N_e", r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t", "∫(ε̄+p̄·v)dV", real=True)
+_HEAT_VOLUME = _symbol(
+    "H_r",
+    r"\int \rho r\,dV_t",
+    "∫ρr dV",
+    real=True,
+    meaning="H_r: an integral over the domain at time t (any real)",
+)
+_HEAT_OUT = _symbol(
+    "H_q",
+    r"\oint \mathbf{q}\cdot\mathbf{n}\,dA_t",
+    "∮q·n dA",
+    real=True,
+    meaning="H_q: an integral over the domain at time t (any real)",
+)
+_COMPLIANT = _symbol(
+    "C_e",
+    r"\int \gamma\rho(\varepsilon + \frac{1}{2}|v|^2)dV_t",
+    "∫γρ(ε+½|v|²)dV",
+    real=True,
+    meaning="C_e: an integral over the domain at time t (any real)",
+)
+_NONCOMPLIANT = _symbol(
+    "N_e",
+    r"\int (\bar{\varepsilon} + \bar{p}\cdot v) dV_t",
+    "∫(ε̄+p̄·v)dV",
+    real=True,
+    meaning="N_e: an integral over the domain at time t (any real)",
+)
 #: the heat entering the domain through its boundary (1.43)
 _HEAT_IN = _symbol("Q_in", r"\mathcal{Q}_{\partial}", "Q_∂", real=True)
 # quantities that premises state in words of vectors and tensors (displayed, never computed with)

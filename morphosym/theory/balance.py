@@ -592,8 +592,7 @@ def energy_integral() -> Derivation:
         "printed explicitly (the extraction keeps the minus signs of (1.45)). Only the statement of the "
         "balance is affected; (1.44) onwards are right.",
         parameters=tuple(
-            Parameter(s, meaning=f"{s.name}: an integral over the domain at time t (any real)")
-            for s in (_POWER, _HEAT_VOLUME, _HEAT_OUT, _COMPLIANT, _NONCOMPLIANT)
+            Parameter.of(s) for s in (_POWER, _HEAT_VOLUME, _HEAT_OUT, _COMPLIANT, _NONCOMPLIANT)
         ),
         checks=(
             _check(

@@ -395,10 +395,7 @@ def growth_rate_from_mass() -> Derivation:
         agreement=_trace_form,
         note="The result is written out in the entries G_ij, Ġ_ij of general 3×3 matrices (its numeric "
         "twin takes the entries by name); it is tr(Ġ G⁻¹), the printed form.",
-        parameters=tuple(
-            Parameter(symbol, meaning=f"entry {symbol.name} (any real)")
-            for symbol in (*G_entries, *G_dot_entries)
-        ),
+        parameters=tuple(Parameter.of(symbol) for symbol in (*G_entries, *G_dot_entries)),
         checks=(
             _check(
                 "scipy quad of the formula along G(t) = G0 + c1 t M1 + c2 t² M2 (general random G0, M1, "

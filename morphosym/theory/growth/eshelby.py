@@ -341,7 +341,7 @@ def eshelby_small_strain() -> Derivation:
         "with the same K the two laws have opposite stability (1.50b, 1.51d).",
         parameters=(
             Parameter(mu, 0, _INF, meaning="shear modulus mu > 0"),
-            *(Parameter(s, meaning=f"strain {s.name} (any real)") for s in (*eps, *eps_s)),
+            *(Parameter.of(s) for s in (*eps, *eps_s)),
         ),
         checks=(
             _check(

@@ -403,10 +403,7 @@ def stress_power_split() -> Derivation:
         "growth; it is not symmetric in general.",
         parameters=(
             Parameter.of(J),
-            *(
-                Parameter(s, meaning=f"entry {s.name} (any real)")
-                for s in (*T_entries, *A_entries, *A_dot_entries, *L_entries)
-            ),
+            *(Parameter.of(s) for s in (*T_entries, *A_entries, *A_dot_entries, *L_entries)),
         ),
         checks=(
             _check(

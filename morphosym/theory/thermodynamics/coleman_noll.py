@@ -92,8 +92,8 @@ def _process_check(
     return _check(method, run, _PROCESS_SPACE, tolerance=tolerance, precision="mpmath")
 
 
-def _entry_parameters(*groups: tuple[sp.Symbol, ...], what: str = "entry") -> tuple[Parameter, ...]:
-    return tuple(Parameter(s, meaning=f"{what} {s.name} (any real)") for group in groups for s in group)
+def _entry_parameters(*groups: tuple[sp.Symbol, ...]) -> tuple[Parameter, ...]:
+    return tuple(Parameter.of(s) for group in groups for s in group)
 
 
 # ======================================================================= (1.52)–(1.54)
@@ -645,7 +645,7 @@ def process_values() -> Derivation:
         verdict="agrees",
         note="All six values are verified symbolically (steps); the result records the least obvious, "
         "∇θ̇ (first component), a mixed derivative.",
-        parameters=(Parameter(_gd_u[0], meaning="prescribed rate of the temperature gradient (any real)"),),
+        parameters=(Parameter.of(_gd_u[0]),),
         checks=(
             _process_check(
                 "mpmath.diff of the fields (1.58) at (X0, t0), random prescribed values (the mixed "
