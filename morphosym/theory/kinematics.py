@@ -35,6 +35,10 @@ from ..symbols import (  # defined once there
     rho_r,
     t,
 )
+from ..symbols import A_mat as _A_M
+from ..symbols import F_mat as _F_M
+from ..symbols import G_dot_mat as _GD_M
+from ..symbols import G_mat as _G_M
 from ..symbols import varphi_of as _phi
 
 __all__: list[str] = []
@@ -43,8 +47,6 @@ _INF = math.inf
 _G = sp.Matrix(3, 3, G_entries)
 _G_DOT = sp.Matrix(3, 3, G_dot_entries)
 _A_GENERAL = sp.Matrix(3, 3, A_entries)
-_F_M, _A_M, _G_M = (sp.MatrixSymbol(name, 3, 3) for name in ("F", "A", "G"))
-_GD_M = sp.MatrixSymbol("Gdot", 3, 3)
 
 
 @chapter.register("1.33")
@@ -393,10 +395,7 @@ def growth_rate_from_mass() -> Derivation:
         agreement=_trace_form,
         note="The result is written out in the entries G_ij, Ġ_ij of general 3×3 matrices (its numeric "
         "twin takes the entries by name); it is tr(Ġ G⁻¹), the printed form.",
-        parameters=tuple(
-            Parameter(symbol, meaning=f"entry {symbol.name} (any real)")
-            for symbol in (*G_entries, *G_dot_entries)
-        ),
+        parameters=tuple(Parameter.of(symbol) for symbol in (*G_entries, *G_dot_entries)),
         checks=(
             _check(
                 "scipy quad of the formula along G(t) = G0 + c1 t M1 + c2 t² M2 (general random G0, M1, "
