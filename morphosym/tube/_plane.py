@@ -145,14 +145,22 @@ def plane_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     traction_matrix = sp.Matrix([[sp.diff(t, v) for v in y] for t in traction])
     arguments = (r, n, *c)
     return (
-        lambdified(arguments, matrix, "numpy"),
-        lambdified(arguments, traction_matrix, "numpy"),
+        # nested lists, not arrays: an entry that is a constant stays a number when r is an array
+        lambdified(arguments, matrix.tolist(), "numpy"),
+        lambdified(arguments, traction_matrix.tolist(), "numpy"),
         {"r": separated[0], "theta": separated[1], "div u": separated[2]},
     )
 
 
 def _m(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
     return np.asarray(plane_system()[0](r, n, *layer.coefficients(r)), dtype=float)
+
+
+def _m_at(radii: np.ndarray, n: float, layer: PlaneLayer) -> np.ndarray:
+    """M at every radius of ``radii`` at once, shape (len(radii), 4, 4) (coefficients that accept arrays)."""
+    rows = plane_system()[0](radii, n, *layer.coefficients(radii))
+    entries = np.array([[np.broadcast_to(np.asarray(e, dtype=float), radii.shape) for e in row] for row in rows])
+    return np.moveaxis(entries, -1, 0)
 
 
 def _t(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
@@ -260,15 +268,18 @@ def collocation_condition(
     block = 4 * m
     size = block * len(layers)
     matrix = np.zeros((size, size))
+    nodes = np.arange(m)
+    components = np.arange(4)
+    # rows base + i m + p, columns base + j m + p: −M_ij(r_p), for every i, j, p at once
+    rows = (components[:, None, None] * m + nodes[None, None, :]).repeat(4, axis=1)
+    cols = (components[None, :, None] * m + nodes[None, None, :]).repeat(4, axis=0)
     for index, layer in enumerate(layers):
         radii, d1 = _chebyshev(points, layer.inner, layer.outer)
         base = index * block
         for i in range(4):
             matrix[base + i * m : base + (i + 1) * m, base + i * m : base + (i + 1) * m] += d1
-        for p, radius in enumerate(radii):
-            coefficients = _m(radius, n, layer)
-            for i in range(4):
-                matrix[base + i * m + p, base + p : base + block : m] -= coefficients[i]
+        coefficients = np.moveaxis(_m_at(radii, n, layer), 0, -1)  # (4, 4, m): M_ij at r_p
+        matrix[base + rows, base + cols] -= coefficients
 
     def put(row: int, layer: int, point: int, values: np.ndarray) -> None:
         matrix[row] = 0.0

@@ -323,13 +323,13 @@ def _grown_layers(state: Any) -> list[Any]:
         start = (values["lambda"], values["kappa"], modulus, values["sigma_0"])
 
         def coefficients(
-            r: float, gt=gt, modulus=modulus, jacobian=jacobian, axial=axial, arguments=arguments, start=start
-        ) -> tuple[float, ...]:
+            r: Any, gt=gt, modulus=modulus, jacobian=jacobian, axial=axial, arguments=arguments, start=start
+        ) -> tuple[Any, ...]:  # r a float or an array of radii
             big2 = arguments[0] ** 2 + kappa * lam * (r**2 - arguments[1] ** 2) / jacobian
             hoop2 = kappa**2 * r**2 / (gt**2 * big2)
             radial2 = 1.0 / (hoop2 * axial**2)
             d_radial2 = gt**2 / (kappa**2 * axial**2) * 2.0 * (kappa * lam / jacobian - big2 / r**2) / r
-            pbar = modulus * radial2 - float(stress(r, *arguments, *start))
+            pbar = modulus * radial2 - np.asarray(stress(r, *arguments, *start), dtype=float)
             d_pbar = modulus * d_radial2 - modulus * (hoop2 - radial2) / r
             return radial2, d_radial2, hoop2, axial**2, pbar, d_pbar
 
