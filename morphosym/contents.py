@@ -89,6 +89,7 @@ PARTS: tuple[Part, ...] = (
             "1.4.1": "Residual stress in a grown bilayer",
             "1.4.2": "The opening-angle experiment",
             "1.4.3": "Stability: Euler buckling of the tube",
+            "1.4.4": "Stability: mucosal folding, the circumferential wrinkling of a growing tube",
         },
         ("morphosym.tube",),
         "growing-tube",
@@ -144,6 +145,12 @@ FIGURE_AFTER: dict[str, tuple[str, str] | tuple[tuple[str, str], ...]] = {
             "Euler's strain for its grown shape; hoop growth of the inner layer (tension outside) lowers it, "
             "hoop growth of the outer layer (tension inside) raises it",
         ),
+    ),
+    "T.11": (
+        "tube-folding",
+        "Mucosal folding of a growing tube held at its outer face: the critical growth of each mode n, "
+        "for three thicknesses of the mucosa (equal moduli, isotropic growth); the pattern n_cr is the "
+        "minimum, and the thinner mucosa folds into more wrinkles",
     ),
 }
 

@@ -318,6 +318,30 @@ def figure_fe_mesh() -> Any:
 #: the figures that need felupe (the FE benchmarks)
 FE_FIGURES = ("fe-convergence", "fe-mesh")
 
+@styled
+def figure_tube_folding() -> Any:
+    """Mucosal folding: the critical growth g_cr(n) of each mode, three mucosa thicknesses (§1.4.4)."""
+    from ..tube import folding
+
+    figure, axes = house_figure(COLUMN, 2.6)
+    modes = range(2, 19)
+    for colour, inner in zip(PALETTE[:3], (1.1, 1.2, 1.4), strict=True):
+        tube = folding(1.0, inner, 2.0, outer_face="fixed", modes=modes)
+        curve = tube.curve()
+        axes.plot(list(curve), list(curve.values()), "-", color=colour, label=f"$H = {inner:g}$")
+        axes.plot([tube.mode], [tube.growth], "v", color=colour, ms=5)
+        check = folding(1.0, inner, 2.0, outer_face="fixed", method="compound")
+        marks = [2, 10, 18]
+        axes.plot(marks, [check.critical(n) for n in marks], color=colour, **MARKERS)
+    axes.plot([], [], color="0.3", label="compound matrix (lines: collocation)", **MARKERS)
+    axes.plot([], [], "v", color="0.3", ms=5, label=r"the pattern $n_{\mathrm{cr}}$")
+    axes.set_xlabel(r"number of folds $n$")
+    axes.set_ylabel(r"critical growth $g_{\mathrm{cr}}(n)$")
+    axes.set_title(r"Mucosal folding: $A = 1$, $B = 2$ held, $\mu_i = \mu_o$, isotropic growth")
+    axes.legend(loc="upper right")
+    return figure
+
+
 FIGURES: dict[str, Callable[[], Any]] = {
     "1.3": figure_1_3,
     "1.5": figure_1_5,
@@ -326,6 +350,7 @@ FIGURES: dict[str, Callable[[], Any]] = {
     "tube-opening": figure_tube_opening,
     "tube-buckling": figure_tube_buckling,
     "tube-growth-buckling": figure_tube_growth_buckling,
+    "tube-folding": figure_tube_folding,
     "fe-convergence": figure_fe_convergence,
     "fe-mesh": figure_fe_mesh,
 }

@@ -9,7 +9,7 @@ One module per part: :mod:`~morphosym.tube.layers` (one layer's closed forms, T.
 
 from __future__ import annotations
 
-from . import buckling, layers  # noqa: F401  (the records register on import)
+from . import buckling, layers, limits  # noqa: F401  (the records register on import)
 from .bilayer import Bilayer, bilayer
 from .buckling import euler_buckling
 from .wrinkling import Folding, folding

@@ -228,3 +228,22 @@ def force_difference() -> sp.Expr:
     spread = (r - r0) * (r + r0)
     radial_squared = gamma_theta**2 / (opening**2 * axial**2) * (c_ * sp.log(r / r0) + k_ * spread / 2)
     return 2 * sp.pi * (moment_difference() + mu * (axial**2 * spread / 2 - radial_squared))
+
+
+# ----------------------------------------------------------------- the folding limits (T.10, T.11)
+lam_face = _symbol("lambda_face", r"\lambda", "λ", positive=True)  #: the face's stretch along it
+s_a = _symbol("s_a", "s_a", "s_a", positive=True)  #: the decay into the solid of the mode with pressure
+s_b = _symbol("s_b", "s_b", "s_b", positive=True)  #: the decay of the pressure-free mode
+k_wave = _symbol("k", "k", "k", positive=True)  #: the wavenumber along the face
+P_fold = _symbol("P", "P", "P", real=True)  #: the incremental pressure's amplitude
+t21_a, t22_a, t21_b, t22_b = (
+    _symbol(f"t{ij}_{m}", rf"\dot{{s}}_{{{ij}}}^{{({m})}}", f"ṡ{ij}({m})")
+    for m in ("a", "b")
+    for ij in ("21", "22")
+)  #: the face tractions of the two decaying modes (a: s = 1, b: pressure-free)
+D_biot = _symbol("D", "D", "D")  #: the determinant of the face tractions
+eps_film = _symbol("epsilon_f", r"\varepsilon", "ε", positive=True)  #: the film's compressive strain
+h_film = _symbol("h_f", "h", "h", positive=True)  #: the film's thickness
+E_film = _symbol("E_f", r"\bar{E}_f", "Ē_f", positive=True)  #: the film's plane-strain modulus
+E_substrate = _symbol("E_s", r"\bar{E}_s", "Ē_s", positive=True)  #: the substrate's plane-strain modulus
+w_amp = _symbol("w_0", "w_0", "w₀", positive=True)  #: the wrinkle's amplitude

@@ -159,7 +159,9 @@ def _m(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
 def _m_at(radii: np.ndarray, n: float, layer: PlaneLayer) -> np.ndarray:
     """M at every radius of ``radii`` at once, shape (len(radii), 4, 4) (coefficients that accept arrays)."""
     rows = plane_system()[0](radii, n, *layer.coefficients(radii))
-    entries = np.array([[np.broadcast_to(np.asarray(e, dtype=float), radii.shape) for e in row] for row in rows])
+    entries = np.array(
+        [[np.broadcast_to(np.asarray(e, dtype=float), radii.shape) for e in row] for row in rows]
+    )
     return np.moveaxis(entries, -1, 0)
 
 
