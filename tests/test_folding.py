@@ -133,3 +133,22 @@ def test_the_supplied_derivatives_are_the_derivatives(face) -> None:
             supplied = np.array(layer.coefficients(r))
             for value, derivative in ((0, 7), (2, 8), (3, 9), (5, 10), (6, 11)):
                 assert supplied[derivative] == pytest.approx(difference[value], rel=1e-6, abs=1e-8)
+
+
+@pytest.mark.slow
+def test_felupe_onset_converges_to_the_closed_analysis() -> None:
+    # the grown quarter ring on felupe (mixed u, p, J̄; nearly incompressible): the growth at which its
+    # condensed tangent first loses definiteness, on two meshes, against g_cr of the even modes
+    from morphosym.fe import folding_onset
+
+    closed = folding(1.0, 1.2, 2.0, outer_face="fixed", modes=range(2, 21, 2))
+    coarse, fine = (
+        folding_onset(1.0, 1.2, 2.0, outer_face="fixed", radial=r, angular=3 * r, tolerance=1e-8)
+        for r in (8, 16)
+    )
+    assert coarse.mode == fine.mode == closed.mode == 6
+    errors = [abs(onset.growth - closed.growth) for onset in (coarse, fine)]
+    assert errors[1] < 4e-3 * closed.growth
+    order = math.log(errors[0] / errors[1]) / math.log(coarse.size / fine.size)
+    assert order > 1.0  # the FE onset converges to the closed analysis (Q1/P0: about h²)
+    assert fine.spectrum[6] > 0.95

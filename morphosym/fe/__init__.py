@@ -45,6 +45,7 @@ from ._engine import (
     growth_tensor,
     small_strain_material,
 )
+from ._folding import FoldingOnset, folding_onset
 from ._study import Benchmark, mesh_exact, observed_order, study
 from ._tube import RingSolution, ring
 
@@ -54,10 +55,12 @@ __all__ = [
     "TUBE",
     "Benchmark",
     "FEMissing",
+    "FoldingOnset",
     "NotConverged",
     "RingSolution",
     "affine_growth",
     "energy_material",
+    "folding_onset",
     "free_growth",
     "free_stress",
     "grow",

@@ -1,0 +1,245 @@
+"""The onset of mucosal folding on felupe: the grown ring's tangent stiffness loses its definiteness
+(§1.4.4), against :func:`morphosym.tube.folding`.
+
+The quarter ring A <= R <= B (the interface at H on element edges) in plane strain, its inner layer
+grown by G = diag(γ_r, γ_θ, 1) along the folding path, in the mixed (u, p, J̄) form of the FE
+benchmarks; the straight edges are lines of symmetry, so that the ring holds every mode with an even
+number of folds n. The outer face is free or held (both components). The base state is followed in
+growth by Newton's method; at each growth the tangent matrix of the active degrees of freedom is
+factorised (SuperLU) and the sign of its determinant read off: a saddle matrix (the pressures) whose
+number of negative eigenvalues grows by one where a mode becomes unstable. The first sign change,
+refined by bisection, is the FE g_cr; the eigenvector of the tangent's eigenvalue nearest zero there,
+its radial displacement on the inner face expanded in cos nΘ, gives the mode.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .._numeric import positive_number as _positive
+from ._block import solve
+from ._engine import count, felupe, growth_mixed
+from ._tube import _mesh
+
+__all__ = ["FoldingOnset", "folding_onset"]
+
+
+@dataclass(frozen=True)
+class FoldingOnset:
+    """The FE onset of folding.
+
+    Attributes
+    ----------
+    growth : float
+        g at which the tangent first loses its definiteness (bisection to ``tolerance``).
+    mode : int
+        The even number of folds whose cos nΘ carries most of the critical eigenvector's radial
+        displacement on the inner face.
+    spectrum : dict
+        n → the share of that displacement's energy in cos nΘ (even n up to 40).
+    size : float
+        The element size h: the longest cell edge in the reference ring.
+    """
+
+    growth: float
+    mode: int
+    spectrum: dict[int, float]
+    size: float
+
+
+def _condensed(matrix: Any, dof1: np.ndarray, displacements: int, cells: int) -> Any:
+    """The tangent of the active displacements, the cells' pressures and volume ratios condensed out
+    (each cell's (p, J̄) block is 2×2 and couples to no other cell's): K_uu − K_ua K_aa⁻¹ K_au."""
+    from scipy import sparse
+
+    active = matrix[dof1][:, dof1].tocsr()
+    u = np.flatnonzero(dof1 < displacements)
+    a = np.flatnonzero(dof1 >= displacements)
+    k_aa = active[a][:, a].tocsr()
+    # each cell's block: rows p_c, J̄_c (in that order along ``a``: the pressures, then the volumes)
+    p_index, j_index = np.arange(cells), cells + np.arange(cells)
+    entry = lambda i, j: np.asarray(k_aa[i, j]).ravel()  # noqa: E731
+    pp, pj, jp, jj = (
+        entry(p_index, p_index),
+        entry(p_index, j_index),
+        entry(j_index, p_index),
+        entry(j_index, j_index),
+    )
+    blocks = sparse.csr_matrix(
+        (
+            np.concatenate([pp, pj, jp, jj]),
+            (
+                np.concatenate([p_index, p_index, j_index, j_index]),
+                np.concatenate([p_index, j_index, p_index, j_index]),
+            ),
+        ),
+        shape=k_aa.shape,
+    )
+    if abs(k_aa - blocks).max() > 1e-12 * abs(k_aa).max():
+        raise RuntimeError("the pressure and volume unknowns couple across cells: no cell-wise condensation")
+    det = pp * jj - pj * jp
+    inverse = sparse.csr_matrix(
+        (
+            np.concatenate([jj, -pj, -jp, pp]) / np.concatenate([det] * 4),
+            (
+                np.concatenate([p_index, p_index, j_index, j_index]),
+                np.concatenate([p_index, j_index, p_index, j_index]),
+            ),
+        ),
+        shape=k_aa.shape,
+    )
+    k_ua, k_au = active[u][:, a], active[a][:, u]
+    condensed = active[u][:, u] - k_ua @ inverse @ k_au
+    return 0.5 * (condensed + condensed.T)
+
+
+def _lowest(matrix: Any, count_: int = 3) -> tuple[float, np.ndarray]:
+    """The smallest eigenvalue of a symmetric sparse matrix (shift-invert about 0), with its vector."""
+    from scipy.sparse.linalg import eigsh
+
+    values, vectors = eigsh(matrix.tocsc(), k=count_, sigma=0.0, which="LM")
+    index = int(np.argmin(values))
+    return float(values[index]), vectors[:, index]
+
+
+def folding_onset(
+    A: float,
+    H: float,
+    B: float,
+    growth: str = "isotropic",
+    mu_inner: float = 1.0,
+    mu_outer: float = 1.0,
+    outer_face: str = "fixed",
+    radial: int = 16,
+    angular: int = 48,
+    bulk: float = 1e5,
+    step: float = 0.02,
+    g_max: float = 3.0,
+    tolerance: float = 1e-6,
+) -> FoldingOnset:
+    """The growth at which the grown quarter ring on felupe first admits an even folding mode (§1.4.4).
+
+    Parameters
+    ----------
+    A, H, B : float
+        Reference radii, 0 < A < H < B.
+    growth : str
+        ``"isotropic"`` (γ_r = γ_θ = g) or ``"hoop"`` (γ_r = 1, γ_θ = g) in the inner layer.
+    mu_inner, mu_outer : float
+        Neo-Hookean shear moduli, > 0.
+    outer_face : str
+        ``"free"`` or ``"fixed"`` (both displacement components held).
+    radial, angular : int
+        Cells across the wall (>= 4) and along the quarter ring (>= 8).
+    bulk : float
+        Bulk modulus, at least 100 times the larger µ.
+    step, g_max : float
+        The growth scanned from 1 in steps of ``step`` up to ``g_max``.
+    tolerance : float
+        The bisection's width in g.
+
+    Returns
+    -------
+    FoldingOnset
+    """
+    fem = felupe()
+    A_, H_, B_ = (_positive(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
+    if not A_ < H_ < B_:
+        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
+    if growth not in ("isotropic", "hoop"):
+        raise ValueError(f"growth must be 'isotropic' or 'hoop', got {growth!r}")
+    if outer_face not in ("free", "fixed"):
+        raise ValueError(f"outer_face must be 'free' or 'fixed', got {outer_face!r}")
+    moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
+    radial, angular = count("radial", radial, 4), count("angular", angular, 8)
+    mesh = _mesh(fem, A_, H_, B_, radial, angular, math.pi / 2)
+    region = fem.RegionQuad(mesh)
+    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
+    R = np.hypot(X[0], X[1])
+    c, s = X[0] / R, X[1] / R
+    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
+    in_inner = np.broadcast_to(centre < H_, R.shape)
+    scale = max(moduli)
+    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :] / scale
+    ratio = float(bulk) / scale
+    growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk
+    points = mesh.points
+    radius = np.hypot(points[:, 0], points[:, 1])
+
+    def tensor(g: float) -> np.ndarray:
+        g_r = np.where(in_inner, g if growth == "isotropic" else 1.0, 1.0)
+        g_t = np.where(in_inner, g, 1.0)
+        G = np.zeros((3, 3, *R.shape))
+        G[0, 0] = g_r * c * c + g_t * s * s
+        G[1, 1] = g_r * s * s + g_t * c * c
+        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
+        G[2, 2] = 1.0
+        return G
+
+    field = fem.FieldsMixed(region, n=3, planestrain=True)
+    bounds = {
+        "symmetry": fem.Boundary(
+            field[0], mask=np.isclose(points[:, 1], 0.0) & (points[:, 0] > 0), skip=(1, 0)
+        ),
+        "edge": fem.Boundary(field[0], mask=np.isclose(points[:, 0], 0.0), skip=(0, 1)),
+    }
+    if outer_face == "fixed":
+        bounds["outer"] = fem.Boundary(field[0], mask=np.isclose(radius, B_), skip=(0, 0))
+    solid = fem.SolidBody(growth_mixed(mu, ratio, np.eye(3)), field)
+    _, dof1 = fem.dof.partition(field, bounds)
+    context = f"folding_onset(A={A!r}, H={H!r}, B={B!r})"
+    states: dict[float, list[np.ndarray]] = {1.0: [f.values.copy() for f in field.fields]}
+
+    displacements, cells = field.fields[0].values.size, mesh.ncells
+    u_dofs = dof1[dof1 < displacements]
+
+    def at(g: float) -> tuple[float, np.ndarray]:
+        """The base state at g (Newton from the nearest state solved), and the lowest eigenvalue of
+        its condensed tangent with the eigenvector."""
+        nearest = min(states, key=lambda known: abs(known - g))
+        for f, values in zip(field.fields, states[nearest], strict=True):
+            f.values[:] = values
+        for fraction in np.linspace(nearest, g, max(1, math.ceil(abs(g - nearest) / step)) + 1)[1:]:
+            solid.umat = growth_mixed(mu, ratio, tensor(float(fraction)))
+            solve(fem, [solid], bounds, ratio, context)
+        states[g] = [f.values.copy() for f in field.fields]
+        return _lowest(_condensed(solid.assemble.matrix(), dof1, displacements, cells))
+
+    from scipy.optimize import brentq
+
+    previous_g, g = 1.0, 1.0
+    while True:
+        g = round(g + step, 12)
+        if g > g_max:
+            raise ValueError(f"no folding onset for growth up to {g_max}")
+        if at(g)[0] < 0:
+            break
+        previous_g = g
+    onset = float(brentq(lambda x: at(x)[0], previous_g, g, xtol=tolerance))
+    _, vector = at(onset)
+    full = np.zeros(displacements)
+    full[u_dofs] = vector
+    displacement = full.reshape(-1, 2)
+    face = np.isclose(radius, A_)
+    theta = np.arctan2(points[face, 1], points[face, 0])
+    order = np.argsort(theta)
+    theta = theta[order]
+    u_r = (
+        displacement[face, 0] * np.cos(np.arctan2(points[face, 1], points[face, 0]))
+        + displacement[face, 1] * np.sin(np.arctan2(points[face, 1], points[face, 0]))
+    )[order]
+    # the quarter ring's even modes: cos nΘ, n = 0, 2, 4, ..., projected by the trapezoidal rule
+    weights = np.gradient(theta)
+    spectrum = {}
+    for n in range(2, 42, 2):
+        basis = np.cos(n * theta)
+        spectrum[n] = float(np.sum(weights * u_r * basis) ** 2 / np.sum(weights * basis * basis))
+    total = sum(spectrum.values()) or 1.0
+    spectrum = {n: value / total for n, value in spectrum.items()}
+    radii = np.unique(np.round(radius, 12))
+    size = max(float(np.max(np.diff(radii))), B_ * (math.pi / 2) / angular)
+    return FoldingOnset(onset, max(spectrum, key=spectrum.get), spectrum, size)
