@@ -112,6 +112,27 @@ for name, layers in (("inner", ((1, 1.1, 1), (1, 1, 1))), ("outer", ((1, 1, 1), 
     print(f"hoop growth of the {name} layer: critical strain / Euler's = {result.strain / shape:.5f}")
 
 # %% [markdown]
+# ## 5. Stability: mucosal folding
+#
+# Grow only the inner layer (the mucosa) of a tube held at its outer face, in plane strain: its
+# inner face is compressed along the hoop and, at a critical growth $g_{\mathrm{cr}}(n)$, wrinkles
+# into $n$ folds. The pattern is the mode that goes first. Two limits are closed forms: many folds
+# live in a boundary layer at the face, which wrinkles like a compressed half-space at Biot's stretch
+# (T.10); a thin stiff mucosa wrinkles like a film on a substrate (T.11).
+
+# %%
+show("T.10")
+
+# %%
+show("T.11")
+
+# %%
+folds = tube.folding(1.0, 1.2, 2.0, outer_face="fixed", modes=range(2, 11))
+print({n: round(g, 5) for n, g in folds.curve().items()})
+print(f"the pattern: n_cr = {folds.mode} folds at g_cr = {folds.growth:.6f}")
+print(f"the inner face's hoop stretch at onset: {folds.surface_stretch(folds.mode):.4f}")
+
+# %% [markdown]
 # ## Exercises
 
 # %%

@@ -174,6 +174,32 @@ def test_growth_alters_buckling_and_two_solvers_agree() -> None:
         grown_buckling(*radii, (1, 1, 1), (1, 1, 1), length, method="guess")
 
 
+def test_with_unequal_moduli_the_direction_holds_against_the_weighted_euler_strain() -> None:
+    # µ_inner/µ_outer = 1/2: against the plain Euler strain π²(a² + b²)/(4ℓ²) of the grown shape, hoop
+    # growth of the outer layer lowers the ratio as inner growth does (the claim above fails); against
+    # the modulus-weighted strain π² Σµ(r₁⁴ − r₀⁴)/(4ℓ² Σµ(r₁² − r₀²)) the direction holds
+    from morphosym.tube.buckling import euler_strain, grown_buckling, weighted_euler_strain
+
+    radii, length, moduli = (0.5, 0.75, 1.0), 20.0, (0.5, 1.0)
+    plain, weighted = {}, {}
+    for which, layers in (
+        ("none", ((1, 1, 1), (1, 1, 1))),
+        ("inner", ((1, 1.1, 1), (1, 1, 1))),
+        ("outer", ((1, 1, 1), (1, 1.1, 1))),
+    ):
+        result = grown_buckling(*radii, *layers, length, *moduli)
+        free = tube.bilayer(*radii, *layers, *moduli, axial="free")
+        ell = free.axial_stretch * length
+        plain[which] = result.strain / euler_strain(free.a, free.b, ell)
+        weighted[which] = result.strain / weighted_euler_strain(free.a, free.h, free.b, ell, *moduli)
+    assert weighted["inner"] < weighted["none"] < weighted["outer"]
+    assert plain["outer"] < plain["none"] and plain["inner"] < plain["none"]
+    # one modulus: the weighted strain is Euler's
+    assert weighted_euler_strain(0.5, 0.7, 1.0, 20.0, 2.0, 2.0) == pytest.approx(euler_strain(0.5, 1.0, 20.0))
+    with pytest.raises(ValueError, match="0 < a < h < b"):
+        weighted_euler_strain(0.5, 1.2, 1.0, 20.0, 1.0, 1.0)
+
+
 def test_the_printed_layer_formulas_name_c_k_and_are_the_records() -> None:
     import random
 

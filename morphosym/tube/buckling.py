@@ -38,6 +38,7 @@ __all__ = [
     "euler_buckling",
     "euler_strain",
     "grown_buckling",
+    "weighted_euler_strain",
 ]
 
 
@@ -79,6 +80,47 @@ def _bracket(f: Callable[[float], float], L: float, A: float, B: float) -> tuple
 def euler_strain(A: float, B: float, L: float) -> float:
     """Euler's critical strain of the incompressible tube, π²(A² + B²)/(4L²) (T.8)."""
     return math.pi**2 * (A**2 + B**2) / (4 * L**2)
+
+
+def weighted_euler_strain(a: float, h: float, b: float, L: float, mu_inner: float, mu_outer: float) -> float:
+    """Euler's strain of a two-layer column, π² Σµ(r₁⁴ − r₀⁴)/(4L² Σµ(r₁² − r₀²)) (T.8).
+
+    Euler's load π² Σ E I / L² over the column's axial stiffness Σ E S, each layer with its own
+    E = 3µ (incompressible), I = π(r₁⁴ − r₀⁴)/4 and S = π(r₁² − r₀²); with one modulus it is
+    :func:`euler_strain`. The yardstick against which growth's effect on buckling reads true for
+    layers of unequal moduli.
+
+    Parameters
+    ----------
+    a, h, b : float
+        Radii of the inner face, the interface and the outer face, 0 < a < h < b.
+    L : float
+        Length, > 0.
+    mu_inner, mu_outer : float
+        The layers' shear moduli, > 0.
+
+    Returns
+    -------
+    float
+    """
+    from .._numeric import positive_number
+
+    a_, h_, b_, L_, m_i, m_o = (
+        positive_number(name, value)
+        for name, value in (
+            ("a", a),
+            ("h", h),
+            ("b", b),
+            ("L", L),
+            ("mu_inner", mu_inner),
+            ("mu_outer", mu_outer),
+        )
+    )
+    if not a_ < h_ < b_:
+        raise ValueError(f"the radii must satisfy 0 < a < h < b, got a={a!r}, h={h!r}, b={b!r}")
+    bending = m_i * (h_**4 - a_**4) + m_o * (b_**4 - h_**4)
+    axial = m_i * (h_**2 - a_**2) + m_o * (b_**2 - h_**2)
+    return math.pi**2 * bending / (4 * L_**2 * axial)
 
 
 #: the thinnest bore the shooting resolves, as a fraction of the outer radius (thinner: a stiff, slow
