@@ -106,6 +106,122 @@ def _lowest(matrix: Any, count_: int = 3) -> tuple[float, np.ndarray]:
     return float(values[index]), vectors[:, index]
 
 
+@dataclass
+class _Ring:
+    """The grown quarter ring on felupe: its mesh, fields, boundaries and growth, solved by continuation."""
+
+    fem: Any
+    A: float
+    H: float
+    B: float
+    mesh: Any
+    field: Any
+    solid: Any
+    bounds: dict[str, Any]
+    dof1: np.ndarray
+    mu: Any
+    ratio: float
+    scale: float
+    tensor: Any
+    step: float
+    context: str
+    states: dict[float, list[np.ndarray]]
+
+    def grow(self, g: float) -> None:
+        """The state at growth g, by Newton in steps from the nearest state solved."""
+        nearest = min(self.states, key=lambda known: abs(known - g))
+        for f, values in zip(self.field.fields, self.states[nearest], strict=True):
+            f.values[:] = values
+        steps = max(1, math.ceil(abs(g - nearest) / self.step))
+        for fraction in np.linspace(nearest, g, steps + 1)[1:]:
+            self.solid.umat = growth_mixed(self.mu, self.ratio, self.tensor(float(fraction)))
+            solve(self.fem, [self.solid], self.bounds, self.ratio, self.context)
+        self.states[g] = [f.values.copy() for f in self.field.fields]
+
+
+def _ring(
+    A: float,
+    H: float,
+    B: float,
+    growth: str,
+    mu_inner: float,
+    mu_outer: float,
+    outer_face: str,
+    radial: int,
+    angular: int,
+    bulk: float,
+    step: float,
+    imperfection: tuple[float, int] = (0.0, 0),
+) -> _Ring:
+    """The quarter ring, its inner layer grown by g (times 1 + ε cos nΘ for an imperfection (ε, n))."""
+    fem = felupe()
+    A_, H_, B_ = (_positive(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
+    if not A_ < H_ < B_:
+        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
+    if growth not in ("isotropic", "hoop"):
+        raise ValueError(f"growth must be 'isotropic' or 'hoop', got {growth!r}")
+    if outer_face not in ("free", "fixed"):
+        raise ValueError(f"outer_face must be 'free' or 'fixed', got {outer_face!r}")
+    moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
+    radial, angular = count("radial", radial, 4), count("angular", angular, 8)
+    mesh = _mesh(fem, A_, H_, B_, radial, angular, math.pi / 2)
+    region = fem.RegionQuad(mesh)
+    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
+    R = np.hypot(X[0], X[1])
+    c, s = X[0] / R, X[1] / R
+    Theta = np.arctan2(X[1], X[0])
+    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
+    in_inner = np.broadcast_to(centre < H_, R.shape)
+    scale = max(moduli)
+    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :] / scale
+    ratio = float(bulk) / scale
+    growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk
+    points = mesh.points
+    radius = np.hypot(points[:, 0], points[:, 1])
+    amplitude, folds = imperfection
+
+    def tensor(g: float) -> np.ndarray:
+        local = (g - 1.0) * (1.0 + amplitude * np.cos(folds * Theta)) + 1.0
+        g_r = np.where(in_inner, local if growth == "isotropic" else 1.0, 1.0)
+        g_t = np.where(in_inner, local, 1.0)
+        G = np.zeros((3, 3, *R.shape))
+        G[0, 0] = g_r * c * c + g_t * s * s
+        G[1, 1] = g_r * s * s + g_t * c * c
+        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
+        G[2, 2] = 1.0
+        return G
+
+    field = fem.FieldsMixed(region, n=3, planestrain=True)
+    bounds = {
+        "symmetry": fem.Boundary(
+            field[0], mask=np.isclose(points[:, 1], 0.0) & (points[:, 0] > 0), skip=(1, 0)
+        ),
+        "edge": fem.Boundary(field[0], mask=np.isclose(points[:, 0], 0.0), skip=(0, 1)),
+    }
+    if outer_face == "fixed":
+        bounds["outer"] = fem.Boundary(field[0], mask=np.isclose(radius, B_), skip=(0, 0))
+    solid = fem.SolidBody(growth_mixed(mu, ratio, np.eye(3)), field)
+    _, dof1 = fem.dof.partition(field, bounds)
+    return _Ring(
+        fem,
+        A_,
+        H_,
+        B_,
+        mesh,
+        field,
+        solid,
+        bounds,
+        dof1,
+        mu,
+        ratio,
+        scale,
+        tensor,
+        step,
+        f"folding on felupe (A={A!r}, H={H!r}, B={B!r})",
+        {1.0: [f.values.copy() for f in field.fields]},
+    )
+
+
 def folding_onset(
     A: float,
     H: float,
@@ -146,68 +262,18 @@ def folding_onset(
     -------
     FoldingOnset
     """
-    fem = felupe()
-    A_, H_, B_ = (_positive(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
-    if not A_ < H_ < B_:
-        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
-    if growth not in ("isotropic", "hoop"):
-        raise ValueError(f"growth must be 'isotropic' or 'hoop', got {growth!r}")
-    if outer_face not in ("free", "fixed"):
-        raise ValueError(f"outer_face must be 'free' or 'fixed', got {outer_face!r}")
-    moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
-    radial, angular = count("radial", radial, 4), count("angular", angular, 8)
-    mesh = _mesh(fem, A_, H_, B_, radial, angular, math.pi / 2)
-    region = fem.RegionQuad(mesh)
-    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
-    R = np.hypot(X[0], X[1])
-    c, s = X[0] / R, X[1] / R
-    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
-    in_inner = np.broadcast_to(centre < H_, R.shape)
-    scale = max(moduli)
-    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :] / scale
-    ratio = float(bulk) / scale
-    growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk
+    ring = _ring(A, H, B, growth, mu_inner, mu_outer, outer_face, radial, angular, bulk, step)
+    field, mesh, dof1 = ring.field, ring.mesh, ring.dof1
     points = mesh.points
     radius = np.hypot(points[:, 0], points[:, 1])
-
-    def tensor(g: float) -> np.ndarray:
-        g_r = np.where(in_inner, g if growth == "isotropic" else 1.0, 1.0)
-        g_t = np.where(in_inner, g, 1.0)
-        G = np.zeros((3, 3, *R.shape))
-        G[0, 0] = g_r * c * c + g_t * s * s
-        G[1, 1] = g_r * s * s + g_t * c * c
-        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
-        G[2, 2] = 1.0
-        return G
-
-    field = fem.FieldsMixed(region, n=3, planestrain=True)
-    bounds = {
-        "symmetry": fem.Boundary(
-            field[0], mask=np.isclose(points[:, 1], 0.0) & (points[:, 0] > 0), skip=(1, 0)
-        ),
-        "edge": fem.Boundary(field[0], mask=np.isclose(points[:, 0], 0.0), skip=(0, 1)),
-    }
-    if outer_face == "fixed":
-        bounds["outer"] = fem.Boundary(field[0], mask=np.isclose(radius, B_), skip=(0, 0))
-    solid = fem.SolidBody(growth_mixed(mu, ratio, np.eye(3)), field)
-    _, dof1 = fem.dof.partition(field, bounds)
-    context = f"folding_onset(A={A!r}, H={H!r}, B={B!r})"
-    states: dict[float, list[np.ndarray]] = {1.0: [f.values.copy() for f in field.fields]}
-
+    A_, B_ = ring.A, ring.B
     displacements, cells = field.fields[0].values.size, mesh.ncells
     u_dofs = dof1[dof1 < displacements]
 
     def at(g: float) -> tuple[float, np.ndarray]:
-        """The base state at g (Newton from the nearest state solved), and the lowest eigenvalue of
-        its condensed tangent with the eigenvector."""
-        nearest = min(states, key=lambda known: abs(known - g))
-        for f, values in zip(field.fields, states[nearest], strict=True):
-            f.values[:] = values
-        for fraction in np.linspace(nearest, g, max(1, math.ceil(abs(g - nearest) / step)) + 1)[1:]:
-            solid.umat = growth_mixed(mu, ratio, tensor(float(fraction)))
-            solve(fem, [solid], bounds, ratio, context)
-        states[g] = [f.values.copy() for f in field.fields]
-        return _lowest(_condensed(solid.assemble.matrix(), dof1, displacements, cells))
+        """The lowest eigenvalue of the condensed tangent at growth g, with its eigenvector."""
+        ring.grow(g)
+        return _lowest(_condensed(ring.solid.assemble.matrix(), dof1, displacements, cells))
 
     from scipy.optimize import brentq
 
@@ -243,3 +309,4 @@ def folding_onset(
     radii = np.unique(np.round(radius, 12))
     size = max(float(np.max(np.diff(radii))), B_ * (math.pi / 2) / angular)
     return FoldingOnset(onset, max(spectrum, key=spectrum.get), spectrum, size)
+
