@@ -367,3 +367,32 @@ def test_a_stress_free_tube_is_judged_by_the_reference_s_accuracy(label: str) ->
     assert d.run_check(check, [STRESS_FREE]).passed
     shifted = dataclasses.replace(d, result=sp.Eq(d.result.lhs, d.result.rhs + sp.Rational(1, 10**6)))
     assert not shifted.run_check(check, [STRESS_FREE]).passed
+
+
+@pytest.mark.slow
+def test_wilkes_bessel_condition_is_met_by_both_numerical_solvers() -> None:
+    # Wilkes (1955): the closed form of the growth-free tube's buckling condition, in modified Bessel
+    # functions; its field satisfies the incremental equations exactly, and its root is T.8's
+    import mpmath
+    import sympy as sp
+
+    from morphosym.tube import wilkes
+    from morphosym.tube.buckling import collocation_buckling
+
+    _, residual = wilkes._system()
+    symbols = sorted(residual.free_symbols, key=str)
+    at = sp.lambdify(symbols, residual, "mpmath")
+    for point in (
+        {"r": "1.3", "k": "0.7", "lambda": "0.8", "theta": "0.4", "z": "0.9"},
+        {"r": "0.6", "k": "2.1", "lambda": "0.93", "theta": "1.9", "z": "-0.3"},
+    ):
+        with mpmath.workdps(40):
+            values = at(*(mpmath.mpf(point.get(symbol.name, "1")) for symbol in symbols))
+            assert max(abs(v) for v in values) < mpmath.mpf(10) ** -30
+    for A, B, L in ((0.5, 1.0, 10.0), (0.8, 1.0, 6.0), (0.2, 1.0, 30.0)):
+        exact = wilkes.wilkes_buckling(A, B, L)
+        assert tube.euler_buckling(A, B, L) == pytest.approx(exact, abs=1e-12)
+        assert collocation_buckling(A, B, L) == pytest.approx(exact, abs=1e-10)
+        with mpmath.workdps(30):  # a sign change across the root: a simple zero, not a touch
+            low, high = (wilkes.wilkes_determinant(exact * (1 + d), A, B, L) for d in (-1e-7, 1e-7))
+            assert low * high < 0
