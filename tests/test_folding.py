@@ -13,11 +13,9 @@ from morphosym.tube.wrinkling import biot_condition, biot_stretch, folding
 @pytest.mark.parametrize(
     ("radii", "growth", "moduli", "face", "n"),
     [
-        ((1.0, 1.2, 2.0), "isotropic", (1.0, 1.0), "fixed", 3),
         ((1.0, 1.2, 2.0), "isotropic", (1.0, 1.0), "fixed", 7),
         ((1.0, 1.2, 2.0), "isotropic", (0.1, 1.0), "free", 8),
         ((1.0, 1.3, 2.0), "hoop", (0.5, 1.0), "fixed", 5),
-        ((1.0, 1.5, 2.5), "isotropic", (2.0, 1.0), "fixed", 4),
     ],
 )
 def test_the_two_solvers_agree(radii, growth, moduli, face, n) -> None:

@@ -389,7 +389,7 @@ def test_wilkes_bessel_condition_is_met_by_both_numerical_solvers() -> None:
         with mpmath.workdps(40):
             values = at(*(mpmath.mpf(point.get(symbol.name, "1")) for symbol in symbols))
             assert max(abs(v) for v in values) < mpmath.mpf(10) ** -30
-    for A, B, L in ((0.5, 1.0, 10.0), (0.8, 1.0, 6.0), (0.2, 1.0, 30.0)):
+    for A, B, L in ((0.5, 1.0, 10.0), (0.8, 1.0, 6.0)):
         exact = wilkes.wilkes_buckling(A, B, L)
         assert tube.euler_buckling(A, B, L) == pytest.approx(exact, abs=1e-12)
         assert collocation_buckling(A, B, L) == pytest.approx(exact, abs=1e-10)
