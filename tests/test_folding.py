@@ -91,6 +91,7 @@ def test_thinner_and_softer_mucosa_more_folds() -> None:
         ({"A": 1.0, "H": 1.2, "B": 2.0, "mu_outer": math.nan}, "mu_outer"),
         ({"A": 1.0, "H": 1.2, "B": 2.0, "modes": [1, 2]}, "modes"),
         ({"A": 1.0, "H": 1.2, "B": 2.0, "modes": []}, "modes"),
+        ({"A": 1.0, "H": 1.2, "B": 2.0, "modes": [2, 201]}, "modes must be integers from 2 to 200"),
         ({"A": 1.0, "H": 1.2, "B": 2.0, "method": "shooting"}, "method"),
         ({"A": 1.0, "H": 1.2, "B": 2.0, "outer_growth": (1.0, -1.0, 1.0)}, "outer_growth"),
     ],
@@ -102,8 +103,8 @@ def test_bad_input_is_named(kwargs, named) -> None:
 
 def test_a_mode_below_two_is_refused() -> None:
     f = folding(1.0, 1.2, 2.0)
-    for n in (1, 0, 2.5, True):
-        with pytest.raises(ValueError, match="n must be an integer >= 2"):
+    for n in (1, 0, 2.5, True, 201):
+        with pytest.raises(ValueError, match="n must be an integer >= 2 and <= 200"):
             f.critical(n)
 
 

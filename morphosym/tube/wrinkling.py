@@ -41,6 +41,9 @@ __all__ = ["Folding", "biot_condition", "biot_stretch", "folding"]
 GROWTH = ("isotropic", "hoop")
 OUTER_FACES = _plane.FACES
 METHODS = ("collocation", "compound")
+#: the most folds solved: the two solvers agree to 5e-13 at n = 200 (collocation with its 120
+#: points per layer resolves the face's boundary layer of width about r/n); beyond, it is untested
+MAX_FOLDS = 200
 
 #: the growth factors scanned for the first root: from 1 to this bound
 _G_MAX = 8.0
@@ -139,7 +142,7 @@ class Folding:
         Parameters
         ----------
         n : int
-            The number of folds, n >= 2.
+            The number of folds, 2 <= n <= 200.
 
         Returns
         -------
@@ -147,8 +150,8 @@ class Folding:
             g_cr(n); ``math.inf`` where no g up to 8 makes mode n unstable (the base state stays
             stable, or the bore closes first).
         """
-        if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
-            raise ValueError(f"n must be an integer >= 2 (the number of folds), got {n!r}")
+        if isinstance(n, bool) or not isinstance(n, int | np.integer) or not 2 <= n <= MAX_FOLDS:
+            raise ValueError(f"n must be an integer >= 2 and <= {MAX_FOLDS} (the number of folds), got {n!r}")
         n = int(n)
         if n not in self._cache:
             from .._threads import one_blas_thread
@@ -307,7 +310,7 @@ def folding(
     outer_face : str
         ``"free"`` (traction-free) or ``"fixed"`` (held at its reference radius, r(B) = B).
     modes : iterable of int
-        The modes n >= 2 compared for the pattern (default 2 to 30).
+        The modes n compared for the pattern, 2 <= n <= 200 (default 2 to 30).
     method : str
         ``"collocation"`` (Chebyshev, default) or ``"compound"`` (the compound matrix method).
     outer_growth : sequence of 3 floats
@@ -331,8 +334,12 @@ def folding(
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
     moduli = (positive_number("mu_inner", mu_inner), positive_number("mu_outer", mu_outer))
     chosen = tuple(modes)
-    if not chosen or any(isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2 for n in chosen):
-        raise ValueError(f"modes must be integers >= 2 (the numbers of folds), got {modes!r}")
+    if not chosen or any(
+        isinstance(n, bool) or not isinstance(n, int | np.integer) or not 2 <= n <= MAX_FOLDS for n in chosen
+    ):
+        raise ValueError(
+            f"modes must be integers from 2 to {MAX_FOLDS} (the numbers of folds), got {modes!r}"
+        )
     outer = number_triple("outer_growth", outer_growth)
     if any(not 0 < x for x in outer):
         raise ValueError(f"outer_growth must be three positive growth factors, got {outer_growth!r}")
