@@ -318,6 +318,7 @@ def figure_fe_mesh() -> Any:
 #: the figures that need felupe (the FE benchmarks)
 FE_FIGURES = ("fe-convergence", "fe-mesh")
 
+
 @styled
 def figure_tube_folding() -> Any:
     """Mucosal folding: the critical growth g_cr(n) of each mode, three mucosa thicknesses (§1.4.4)."""

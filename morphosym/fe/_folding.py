@@ -20,7 +20,6 @@ from typing import Any
 
 import numpy as np
 
-from .._numeric import positive_number as _positive
 from ._block import solve
 from ._engine import count, felupe, growth_mixed
 from ._tube import _mesh
@@ -151,25 +150,18 @@ def _ring(
     angular: int,
     bulk: float,
     step: float,
-    imperfection: tuple[float, int] = (0.0, 0),
 ) -> _Ring:
-    """The quarter ring, its inner layer grown by g (times 1 + ε cos nΘ for an imperfection (ε, n))."""
+    """The quarter ring, its inner layer grown by g along the folding path."""
     fem = felupe()
-    A_, H_, B_ = (_positive(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
-    if not A_ < H_ < B_:
-        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
-    if growth not in ("isotropic", "hoop"):
-        raise ValueError(f"growth must be 'isotropic' or 'hoop', got {growth!r}")
-    if outer_face not in ("free", "fixed"):
-        raise ValueError(f"outer_face must be 'free' or 'fixed', got {outer_face!r}")
-    moduli = (_positive("mu_inner", mu_inner), _positive("mu_outer", mu_outer))
+    from ..tube.wrinkling import _validated
+
+    A_, H_, B_, *moduli = _validated(A, H, B, growth, outer_face, mu_inner, mu_outer)
     radial, angular = count("radial", radial, 4), count("angular", angular, 8)
     mesh = _mesh(fem, A_, H_, B_, radial, angular, math.pi / 2)
     region = fem.RegionQuad(mesh)
     X = fem.Field(region, dim=2, values=mesh.points).interpolate()
     R = np.hypot(X[0], X[1])
     c, s = X[0] / R, X[1] / R
-    Theta = np.arctan2(X[1], X[0])
     centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
     in_inner = np.broadcast_to(centre < H_, R.shape)
     scale = max(moduli)
@@ -178,12 +170,10 @@ def _ring(
     growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk
     points = mesh.points
     radius = np.hypot(points[:, 0], points[:, 1])
-    amplitude, folds = imperfection
 
     def tensor(g: float) -> np.ndarray:
-        local = (g - 1.0) * (1.0 + amplitude * np.cos(folds * Theta)) + 1.0
-        g_r = np.where(in_inner, local if growth == "isotropic" else 1.0, 1.0)
-        g_t = np.where(in_inner, local, 1.0)
+        g_r = np.where(in_inner, g if growth == "isotropic" else 1.0, 1.0)
+        g_t = np.where(in_inner, g, 1.0)
         G = np.zeros((3, 3, *R.shape))
         G[0, 0] = g_r * c * c + g_t * s * s
         G[1, 1] = g_r * s * s + g_t * c * c
@@ -309,4 +299,3 @@ def folding_onset(
     radii = np.unique(np.round(radius, 12))
     size = max(float(np.max(np.diff(radii))), B_ * (math.pi / 2) / angular)
     return FoldingOnset(onset, max(spectrum, key=spectrum.get), spectrum, size)
-

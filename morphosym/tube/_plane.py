@@ -1,6 +1,6 @@
 """The plane-strain incremental equations of a pre-stressed incompressible tube for a circumferential
 mode n, derived with SymPy in Stroh form y' = M(r) y, and two independent solvers of their
-bifurcation problem (T.9, the mucosal-folding analysis of :mod:`~morphosym.tube.wrinkling`).
+bifurcation problem (§1.4.4, the mucosal-folding analysis of :mod:`~morphosym.tube.wrinkling`).
 
 Derivation (done once, symbolically, for any isotropic energy): about a base state with principal
 axes (e_r, e_θ, e_z) and pressure p̄(r), the incremental nominal stress of an incompressible solid is
@@ -30,6 +30,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cache
 from itertools import combinations, pairwise
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -37,7 +38,7 @@ from scipy.integrate import solve_ivp
 
 from .._numeric import lambdified
 
-__all__ = ["PlaneLayer", "collocation_condition", "compound_condition", "plane_system"]
+__all__ = ["PlaneLayer", "collocation_condition", "compound_condition", "neo_hookean", "plane_system"]
 
 #: the coefficients a layer supplies at each r: the six moduli, p̄, and the derivatives
 #: A_rrrr', A_rrθθ', A_rθrθ', A_rθθr', p̄'
@@ -46,6 +47,12 @@ Coefficients = Callable[[float], Sequence[float]]
 MODULI = ("A_rrrr", "A_tttt", "A_rrtt", "A_rtrt", "A_trtr", "A_rttr")
 #: the face conditions: traction-free, or held (zero displacement)
 FACES = ("free", "fixed")
+
+
+def neo_hookean(mu: Any, b_r: Any, b_t: Any, db_r: Any, pbar: Any, dpbar: Any) -> tuple[Any, ...]:
+    """The coefficients of a neo-Hookean layer, A_piqj = µ δ_ij B_pq (§1.4.4): A_rrrr = A_rθrθ = µ b_r,
+    A_θθθθ = A_θrθr = µ b_θ, the others zero, then p̄ and the derivatives in :data:`Coefficients`' order."""
+    return (mu * b_r, mu * b_t, 0.0, mu * b_r, mu * b_t, 0.0, pbar, mu * db_r, 0.0, mu * db_r, 0.0, dpbar)
 
 
 @dataclass(frozen=True)
@@ -59,7 +66,7 @@ class PlaneLayer:
 
 @cache
 def plane_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray], dict[str, sp.Expr]]:
-    """The plane-strain incremental equations of mode n solved for y' = M y, and the face tractions (T.9).
+    """The plane-strain incremental equations of mode n solved for y' = M y, and the face tractions (§1.4.4).
 
     Returns
     -------
@@ -220,7 +227,7 @@ def _across(r: float, n: float, left: PlaneLayer, right: PlaneLayer) -> np.ndarr
 def compound_condition(layers: Sequence[PlaneLayer], n: float, outer_face: str = "free") -> float:
     """The bifurcation condition by the compound matrix method: the outer face's 2×2 minor of the two
     bore-free solutions (their tractions for a free face, their displacements for a fixed one), the
-    compound normalised to unit length (T.9)."""
+    compound normalised to unit length (§1.4.4)."""
     first = layers[0]
     bore = _t(first.inner, n, first)
     # the bore-free solutions with (U, V) = (1, 0) and (0, 1): a basis that varies smoothly with the
@@ -265,7 +272,7 @@ def collocation_condition(
     layers: Sequence[PlaneLayer], n: float, outer_face: str = "free", points: int = 40
 ) -> float:
     """The bifurcation condition by Chebyshev collocation of y' = M y on every layer: the scaled
-    determinant of the collocation matrix with the faces' and interfaces' rows (T.9)."""
+    determinant of the collocation matrix with the faces' and interfaces' rows (§1.4.4)."""
     m = points + 1
     block = 4 * m
     size = block * len(layers)

@@ -66,7 +66,7 @@ def _compressed_layer(lam: float, mu: float, depth: float) -> list[_plane.PlaneL
         r = np.asarray(r, dtype=float)
         b_r, b_t = lam**-2, lam**2
         pbar = mu * b_r - jump * np.log(r / A)
-        return (mu * b_r, mu * b_t, 0.0, mu * b_r, mu * b_t, 0.0, pbar, 0.0, 0.0, 0.0, 0.0, -jump / r)
+        return _plane.neo_hookean(mu, b_r, b_t, 0.0, pbar, -jump / r)
 
     return [_plane.PlaneLayer(A, A + depth, coefficients)]
 
@@ -216,12 +216,12 @@ def _film_on_substrate(eps: float, ratio: float, h: float) -> list[_plane.PlaneL
         r = np.asarray(r, dtype=float)
         b_r, b_t = lam**-2, lam**2
         pbar = film * b_r - jump * np.log(r / A)
-        return (film * b_r, film * b_t, 0.0, film * b_r, film * b_t, 0.0, pbar, 0.0, 0.0, 0.0, 0.0, -jump / r)
+        return _plane.neo_hookean(film, b_r, b_t, 0.0, pbar, -jump / r)
 
     def in_substrate(r: Any) -> tuple[Any, ...]:
         r = np.asarray(r, dtype=float)
         pbar = 1.0 - interface + 0.0 * r  # σ_rr is constant (equal stretches), p̄ = µ − σ_rr
-        return (1.0, 1.0, 0.0, 1.0, 1.0, 0.0, pbar, 0.0, 0.0, 0.0, 0.0, 0.0 * r)
+        return _plane.neo_hookean(1.0, 1.0, 1.0, 0.0, pbar, 0.0 * r)
 
     return [_plane.PlaneLayer(A, A + h, in_film), _plane.PlaneLayer(A + h, A + 61 * h, in_substrate)]
 

@@ -17,8 +17,8 @@ increment exists; the selected pattern is n_cr = argmin g_cr(n). Two independent
 
 For many folds the mode lives in a boundary layer at the inner face, whose local state is a
 half-space compressed along the face: the critical hoop stretch of the face then tends to Biot's
-surface-instability stretch, the real root of λ³ + λ² + λ − 1 = 0 (:func:`biot_stretch`, derived
-here from the half-space's own incremental problem).
+surface-instability stretch, the real root of λ³ + λ² + λ − 1 = 0 (:func:`biot_stretch`, the
+record T.10, derived from the half-space's own incremental problem).
 """
 
 from __future__ import annotations
@@ -26,7 +26,6 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from functools import cache
 from typing import Any
 
 import numpy as np
@@ -51,57 +50,42 @@ _G_MAX = 8.0
 _G_STEP = 0.02
 
 
-@cache
 def biot_condition() -> sp.Expr:
-    """Biot's surface-instability condition of a neo-Hookean half-space in plane strain, derived.
+    """Biot's surface-instability condition of a neo-Hookean half-space in plane strain (T.10).
 
-    The half-space x₂ < 0 is compressed along its face to the stretch λ (B = diag(λ², λ⁻²), the face
-    traction-free, p̄ = µλ⁻²). An increment u ∝ exp(ikx₁ + ksx₂) solves µ(b₁∂₁² + b₂∂₂²)u = ∇ṗ and
-    div u = 0; the solutions that decay into the solid have s = 1 (with ṗ ≠ 0) and s = λ² (ṗ = 0).
-    The face's incremental tractions ṡ₂₁ = µb₂(∂₂u₁ + ∂₁u₂), ṡ₂₂ = 2µb₂∂₂u₂ − ṗ of the two must be
-    dependent: the determinant, with its factors that cannot vanish for 0 < λ < 1 removed.
+    Read from the record T.10, which derives it from the half-space's two decaying modes: its
+    factored condition (λ − 1)(λ³ + λ² + λ − 1) = 0 without the factor λ − 1 (no compression).
 
     Returns
     -------
     sympy.Expr
         The polynomial in λ whose root in (0, 1) is Biot's critical stretch: λ³ + λ² + λ − 1.
     """
-    lam, k, mu = sp.symbols("lambda k mu", positive=True)
-    x1, x2 = sp.symbols("x1 x2", real=True)
-    b1, b2 = lam**2, lam**-2
-    rows = []
-    for s, with_pressure in ((sp.Integer(1), True), (lam**2, False)):
-        wave = sp.exp(sp.I * k * x1 + k * s * x2)
-        u2 = wave
-        u1 = sp.I * s * wave  # div u = 0: i k u1 + k s u2 = 0
-        # the x₂ equation gives ṗ (∂₂ṗ = k s ṗ); ṗ = 0 where b₂ s² = b₁
-        pdot = mu * (-b1 + b2 * s**2) * k**2 * u2 / (k * s) if with_pressure else sp.Integer(0)
-        first = mu * (-b1 + b2 * s**2) * k**2 * u1 - sp.diff(pdot, x1)  # the x₁ equation
-        if sp.simplify(first) != 0:
-            raise RuntimeError("the half-space mode does not satisfy the x₁ equation")
-        t21 = mu * b2 * (sp.diff(u1, x2) + sp.diff(u2, x1))
-        t22 = 2 * mu * b2 * sp.diff(u2, x2) - pdot
-        rows.append([sp.simplify(t.subs(x2, 0) / sp.exp(sp.I * k * x1)) for t in (t21, t22)])
-    determinant = sp.factor(sp.simplify(sp.Matrix(rows).det()))
-    factors = [f for f, _ in sp.factor_list(sp.numer(sp.together(determinant)))[1] if f.has(lam)]
-    # λ − 1, λ + 1 and λ³ − λ² + λ + 1 have no root in (0, 1): the one factor left is Biot's
-    left = [f for f in factors if any(0 < r < 1 for r in sp.Poly(f, lam).real_roots())]
-    if len(left) != 1:
-        raise RuntimeError(f"expected one factor with a root in (0, 1), got {left}")
-    return sp.expand(left[0].subs(lam, sp.Symbol("lambda", positive=True)))
+    from .._derivation import chapter
+
+    factored = next(
+        step.relation.lhs
+        for step in chapter["T.10"].steps
+        if isinstance(step.relation, sp.Equality)
+        and step.relation.rhs == 0
+        and isinstance(step.relation.lhs, sp.Mul)
+        and len(step.relation.lhs.args) == 2
+    )
+    (cubic,) = [f for f in factored.args if sp.degree(f, *f.free_symbols) == 3]
+    return sp.expand(cubic)
 
 
 def biot_stretch() -> float:
-    """Biot's critical stretch of a compressed neo-Hookean half-space, the root of λ³ + λ² + λ − 1 in (0, 1).
+    """Biot's critical stretch of a compressed neo-Hookean half-space, λ³ + λ² + λ − 1 = 0 (T.10).
 
     Returns
     -------
     float
-        λ_B ≈ 0.543689 (a compressive strain of about 46 %).
+        λ_B ≈ 0.543689 (a compressive strain of about 46 %): the result of the record T.10.
     """
-    polynomial = biot_condition()
-    (root,) = [r for r in sp.Poly(polynomial, *polynomial.free_symbols).real_roots() if 0 < r < 1]
-    return float(sp.N(root, 30))
+    from .._derivation import chapter
+
+    return float(sp.N(chapter["T.10"].result.rhs, 30))
 
 
 @dataclass(frozen=True)
@@ -231,22 +215,7 @@ def _base(f: Folding, g: float) -> tuple[list[_plane.PlaneLayer], Any]:
 
         def coefficients(r: float, layer: Any = layer) -> tuple[float, ...]:
             b_r, db_r, b_t, _, pbar, dpbar = layer.coefficients(r)
-            mu = layer.mu
-            # neo-Hookean: A_piqj = µ δ_ij B_pq
-            return (
-                mu * b_r,
-                mu * b_t,
-                0.0,
-                mu * b_r,
-                mu * b_t,
-                0.0,
-                pbar,
-                mu * db_r,
-                0.0,
-                mu * db_r,
-                0.0,
-                dpbar,
-            )
+            return _plane.neo_hookean(layer.mu, b_r, b_t, db_r, pbar, dpbar)
 
         layers.append(_plane.PlaneLayer(layer.inner, layer.outer, coefficients))
     f._cache[key] = (layers, state)
@@ -285,6 +254,21 @@ def _critical(f: Folding, n: int) -> float:
     return math.inf
 
 
+def _validated(
+    A: Any, H: Any, B: Any, growth: Any, outer_face: Any, mu_inner: Any, mu_outer: Any
+) -> tuple[float, float, float, float, float]:
+    """The folding problem's radii and moduli as floats, or a ValueError naming the bad input (§1.4.4);
+    shared by :func:`folding` and the FE onset :func:`morphosym.fe.folding_onset`."""
+    A_, H_, B_ = (positive_number(name, value) for name, value in (("A", A), ("H", H), ("B", B)))
+    if not A_ < H_ < B_:
+        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
+    if growth not in GROWTH:
+        raise ValueError(f"growth must be one of {', '.join(GROWTH)}, got {growth!r}")
+    if outer_face not in OUTER_FACES:
+        raise ValueError(f"outer_face must be one of {', '.join(OUTER_FACES)}, got {outer_face!r}")
+    return A_, H_, B_, positive_number("mu_inner", mu_inner), positive_number("mu_outer", mu_outer)
+
+
 def folding(
     A: float,
     H: float,
@@ -321,18 +305,9 @@ def folding(
     Folding
         With ``critical(n)`` (g_cr of mode n), ``curve()``, ``mode`` (n_cr) and ``growth`` (g_cr(n_cr)).
     """
-    A_ = positive_number("A", A)
-    H_ = positive_number("H", H)
-    B_ = positive_number("B", B)
-    if not A_ < H_ < B_:
-        raise ValueError(f"the radii must satisfy 0 < A < H < B, got A={A!r}, H={H!r}, B={B!r}")
-    if growth not in GROWTH:
-        raise ValueError(f"growth must be one of {', '.join(GROWTH)}, got {growth!r}")
-    if outer_face not in OUTER_FACES:
-        raise ValueError(f"outer_face must be one of {', '.join(OUTER_FACES)}, got {outer_face!r}")
+    A_, H_, B_, *moduli = _validated(A, H, B, growth, outer_face, mu_inner, mu_outer)
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    moduli = (positive_number("mu_inner", mu_inner), positive_number("mu_outer", mu_outer))
     chosen = tuple(modes)
     if not chosen or any(
         isinstance(n, bool) or not isinstance(n, int | np.integer) or not 2 <= n <= MAX_FOLDS for n in chosen
