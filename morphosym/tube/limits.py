@@ -258,6 +258,7 @@ def film_wrinkling() -> Derivation:
     K_ = E_substrate * k_wave / 2
     plate = sp.Eq(D_ * k_wave**4 * w_amp - eps_film * E_film * h_film * k_wave**2 * w_amp + K_ * w_amp, 0)
     strain_k = h_film**2 * k_wave**2 / 12 + E_substrate / (2 * E_film * k_wave * h_film)
+    strain_of = sp.Function(eps_film.name)  # ε(k), the strain of step 2 as a function of k
     k_cr = (3 * E_substrate / E_film) ** sp.Rational(1, 3) / h_film
     result = sp.Eq(eps_film, (3 * E_substrate / E_film) ** sp.Rational(2, 3) / 4)
     return Derivation(
@@ -283,15 +284,16 @@ def film_wrinkling() -> Derivation:
                 by=(1,),
             ),
             Step(
-                sp.Eq(sp.diff(strain_k, k_wave), 0),
-                "the wave that appears first is the one of least strain: dε/dk = 0 for ε(k) above",
+                sp.Eq(sp.Derivative(strain_of(k_wave), k_wave), 0),
+                "the wave that appears first is the one of least strain: dε/dk = 0",
                 premise=True,
             ),
             Step(
                 sp.Eq(k_wave, k_cr),
-                "the critical wavenumber k h = (3Ē_s/Ē_f)^{1/3} (the real root)",
-                solves=sp.Eq(sp.diff(strain_k, k_wave), 0),
-                by=(3,),
+                "the critical wavenumber k h = (3Ē_s/Ē_f)^{1/3} (the real root), with ε(k) of step 2",
+                solves=sp.Eq(sp.Derivative(strain_of(k_wave), k_wave), 0),
+                using=((strain_of(k_wave), strain_k),),
+                by=(3, 2),
             ),
             Step(result, "the critical strain", using=((k_wave, k_cr),), by=(2, 4)),
         ),
