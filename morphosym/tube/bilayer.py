@@ -340,7 +340,8 @@ def bilayer(
     mu_outer: float = 1.0,
     axial: str = "plane-strain",
     pressure: float = 0.0,
-) -> Bilayer:
+    W: Any = None,
+) -> Bilayer | Any:
     """The grown bilayer tube in equilibrium, faces traction-free (or an inner pressure) (T.1–T.7).
 
     Parameters
@@ -355,6 +356,13 @@ def bilayer(
         ``"plane-strain"`` (λ = 1) or ``"free"`` (λ with no resultant axial force).
     pressure : float
         Pressure on the inner face, σ_rr(a) = −P (default 0).
+    W : sympy expression in I1, I2, or a pair of them, optional
+        The strain energy per unit modulus, numeric constants (:mod:`morphosym.constitutive`,
+        :func:`~morphosym.constitutive.parse_energy`): layer i stores µ_i·W (µ_i·W_i for a pair
+        (W_inner, W_outer)). Default neo-Hookean, solved by the closed forms T.1–T.7; any other W by
+        quadrature of the radial equilibrium (:class:`~morphosym.tube._general.GeneralBilayer`, the
+        same ``a``, ``h``, ``b``, ``axial_stretch``, ``stress``, ``axial_force``, ``hoop_jump``,
+        ``opened`` and ``opening_angle``).
 
     Returns
     -------
@@ -386,6 +394,10 @@ def bilayer(
         "axial": axial,
         "pressure": pressure_,
     }
+    if W is not None:
+        from ._general import general_bilayer
+
+        return general_bilayer(spec, W)
     lam_ = 1.0 if axial == "plane-strain" else _free_stretch(spec)
     tube = _state(_solve_inner_radius(spec, lam_, 1.0), spec, lam_, 1.0)
     return _refined(tube, spec) if _small_stress(tube) else tube

@@ -118,6 +118,7 @@ class Folding:
     modes: tuple[int, ...]
     method: str
     outer_growth: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    W: Any = None
     _cache: dict[Any, Any] = field(default_factory=dict, repr=False, compare=False)
 
     def critical(self, n: int) -> float:
@@ -201,6 +202,12 @@ def _base(f: Folding, g: float) -> tuple[list[_plane.PlaneLayer], Any]:
         "axial": "plane-strain",
         "pressure": 0.0,
     }
+    if f.W is not None:
+        from . import _general
+
+        general = _general.general_bilayer(spec, f.W, f.outer_face)
+        f._cache[key] = (_general.plane_layers(general), general)
+        return f._cache[key]
     if f.outer_face == "free":
         a = _solve_inner_radius(spec, 1.0, 1.0)
     else:  # r(B) = B: the radii follow from incompressibility alone
@@ -280,6 +287,7 @@ def folding(
     modes: Iterable[int] = range(2, 31),
     method: str = "collocation",
     outer_growth: Any = (1.0, 1.0, 1.0),
+    W: Any = None,
 ) -> Folding:
     """The circumferential wrinkling (mucosal folding) of a growing bilayer tube in plane strain (§1.4.4).
 
@@ -299,6 +307,11 @@ def folding(
         ``"collocation"`` (Chebyshev, default) or ``"compound"`` (the compound matrix method).
     outer_growth : sequence of 3 floats
         The outer layer's own growth (γ_r, γ_θ, γ_z), held fixed (default none: 1, 1, 1).
+    W : sympy expression in I1, I2, or a pair of them, optional
+        The layers' strain energy per unit modulus (numeric constants), from
+        :mod:`morphosym.constitutive` or :func:`~morphosym.constitutive.parse_energy`: layer i stores
+        µ_i·W (µ_i·W_i for a pair (W_inner, W_outer)). Default neo-Hookean, µ_i (I1 − 3)/2, solved
+        from the closed forms T.1–T.3; any other W by quadrature of the radial equilibrium.
 
     Returns
     -------
@@ -318,6 +331,26 @@ def folding(
     outer = number_triple("outer_growth", outer_growth)
     if any(not 0 < x for x in outer):
         raise ValueError(f"outer_growth must be three positive growth factors, got {outer_growth!r}")
+    energy = None
+    if W is not None:
+        from . import _general
+
+        pair = isinstance(W, tuple | list)
+        if pair and len(W) != 2:
+            raise ValueError(f"W must be one energy or a pair (W_inner, W_outer), got {len(W)} entries")
+        names = ("W_inner", "W_outer") if pair else ("W",)
+        for name, each in zip(names, W if pair else (W,), strict=True):
+            _general.material(each, name)  # validated now, not at the first g of the scan
+        energy = tuple(W) if pair else W
     return Folding(
-        A_, H_, B_, growth, *moduli, outer_face, tuple(sorted({int(n) for n in chosen})), method, outer
+        A_,
+        H_,
+        B_,
+        growth,
+        *moduli,
+        outer_face,
+        tuple(sorted({int(n) for n in chosen})),
+        method,
+        outer,
+        energy,
     )

@@ -1,0 +1,473 @@
+"""The grown bilayer tube for any isotropic incompressible energy W(I1, I2) of
+:mod:`morphosym.constitutive`: its base state by quadrature and its plane-strain incremental moduli
+(§1.4, the tube's ``W=`` keyword; morphosym's addition).
+
+For a neo-Hookean tube the records T.1–T.7 give the stress in closed form; for any other W it has
+none, and the same equilibrium is solved numerically from its primitive statement. The kinematics
+are the chapter's (independent of W): in each layer r² = r₀² + J_G (R² − R₀²)/(κ λ), with the elastic
+stretches α_θ = κ r/(γ_θ R), α_z = λ/γ_z, α_r = 1/(α_θ α_z). With W_i = ∂W/∂α_i the principal Cauchy
+stresses are σ_i = α_i W_i − p̄, and the radial equilibrium dσ_rr/dr = (σ_θθ − σ_rr)/r, integrated
+by Gauss–Legendre quadrature from the inner face (σ_rr(a) = −P), gives σ_rr; the inner radius a
+makes σ_rr(b) = 0 (or r(B) = B for a tube held at its outer face). The resultant axial force is
+2π ∫ σ_zz r dr and the cut ring's moment ∫ σ_θθ r dr, each reduced by one integration by parts to a
+single quadrature of the stress differences.
+
+The incremental moduli of an incompressible isotropic solid in its principal axes (Ogden's): A_iijj
+= α_i α_j W_ij and, for i ≠ j, A_ijij = (α_i W_i − α_j W_j) α_i²/(α_i² − α_j²), which for W(I1, I2)
+is 2 α_i² (W₁ + α_k² W₂) (k the third axis: no division, so equal stretches need no limit), and
+A_ijji = A_ijij − α_i W_i. A neo-Hookean W gives µ δ_ij B_pq, the map of :func:`._plane.neo_hookean`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Any
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike
+from scipy.optimize import brentq, fsolve
+
+from .._numeric import lambdified
+from ..symbols import I1, I2
+from . import _plane
+
+__all__ = ["GeneralBilayer", "Material", "general_bilayer", "material", "plane_layers"]
+
+_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(64)
+
+#: the stretches' symbols of the material functions (α_θ and α_z; α_r = 1/(α_θ α_z))
+_AT, _AZ = sp.symbols("alpha_theta alpha_z", positive=True)
+
+
+@dataclass(frozen=True)
+class Material:
+    """The material functions of one energy W(I1, I2), in the stretches (α_θ, α_z), α_r = 1/(α_θ α_z).
+
+    ``hoop(at, az)`` is σ_θθ − σ_rr, ``axial(at, az)`` σ_zz − σ_rr, ``radial(at, az)`` α_r W_r (so
+    p̄ = α_r W_r − σ_rr), ``moduli(at, az)`` the six plane moduli of :data:`._plane.MODULI` and
+    ``rates(at, az)`` the α_θ-derivatives of A_rrrr, A_rrθθ, A_rθrθ, A_rθθr and α_r W_r.
+    """
+
+    energy: sp.Expr
+    shear_modulus: float
+    hoop: Any
+    axial: Any
+    radial: Any
+    moduli: Any
+    rates: Any
+
+
+def _energy_of(W: Any, name: str = "W") -> sp.Expr:
+    """W validated by :mod:`morphosym.constitutive` and with numbers for all its constants."""
+    from ..theory.constitutive import _energy
+
+    try:
+        expr = _energy(W)
+    except ValueError as error:
+        raise ValueError(str(error).replace("parameter 'W'", f"parameter {name!r}")) from None
+    constants = sorted(str(x) for x in expr.free_symbols - {I1, I2})
+    if constants:
+        raise ValueError(
+            f"parameter {name!r} must have numbers for its constants to solve the tube; it contains "
+            f"{', '.join(constants)} (give them as numbers, e.g. constitutive.gent(1.0, 20.0))"
+        )
+    return expr
+
+
+@cache
+def _material(energy: sp.Expr) -> Material:
+    ar, at, az = sp.symbols("alpha_r alpha_theta alpha_z", positive=True)
+    i1 = ar**2 + at**2 + az**2
+    i2 = ar**2 * at**2 + at**2 * az**2 + az**2 * ar**2
+    w = energy.subs({I1: i1, I2: i2}, simultaneous=True)
+    stretch = (ar, at, az)
+    first = [sp.diff(w, x) for x in stretch]
+    w1 = sp.diff(energy, I1).subs({I1: i1, I2: i2}, simultaneous=True)
+    w2 = sp.diff(energy, I2).subs({I1: i1, I2: i2}, simultaneous=True)
+    a_rtrt = 2 * ar**2 * (w1 + az**2 * w2)
+    a_trtr = 2 * at**2 * (w1 + az**2 * w2)
+    moduli = [
+        ar**2 * sp.diff(w, ar, 2),
+        at**2 * sp.diff(w, at, 2),
+        ar * at * sp.diff(w, ar, at),
+        a_rtrt,
+        a_trtr,
+        a_rtrt - ar * first[0],
+    ]
+    plane = {ar: 1 / (at * az)}
+    hoop = (at * first[1] - ar * first[0]).subs(plane)
+    axial = (az * first[2] - ar * first[0]).subs(plane)
+    radial = (ar * first[0]).subs(plane)
+    moduli = [m.subs(plane) for m in moduli]
+    rates = [sp.diff(moduli[i], at) for i in (0, 2, 3, 5)] + [sp.diff(radial, at)]
+    at_rest = {I1: 3, I2: 3}
+    shear = float(2 * (sp.diff(energy, I1) + sp.diff(energy, I2)).subs(at_rest))
+    args = (_AT, _AZ)
+    rename = {at: _AT, az: _AZ}
+    return Material(
+        energy,
+        shear,
+        lambdified(args, hoop.subs(rename), "numpy"),
+        lambdified(args, axial.subs(rename), "numpy"),
+        lambdified(args, radial.subs(rename), "numpy"),
+        lambdified(args, [m.subs(rename) for m in moduli], "numpy"),
+        lambdified(args, [m.subs(rename) for m in rates], "numpy"),
+    )
+
+
+def material(W: Any, name: str = "W") -> Material:
+    """The material functions of the energy W(I1, I2) (numeric constants), or a ValueError naming ``name``."""
+    energy = _energy_of(W, name)
+    made = _material(energy)
+    if not (math.isfinite(made.shear_modulus) and made.shear_modulus > 0):
+        raise ValueError(
+            f"parameter {name!r} must give a positive shear modulus 2(W₁ + W₂) at rest; it gives "
+            f"{made.shear_modulus:g}"
+        )
+    return made
+
+
+def _broadcast(value: Any, shape: tuple[int, ...]) -> np.ndarray:
+    return np.broadcast_to(np.asarray(value, dtype=float), shape)
+
+
+# --------------------------------------------------------------------------------- the base state
+@dataclass(frozen=True)
+class _Layer:
+    """One layer's kinematics: reference radii [R0, R1], current inner radius r0, growth, energy
+    µ·W (a material and its factor µ), with the tube's λ and κ."""
+
+    R0: float
+    R1: float
+    r0: float
+    growth: tuple[float, float, float]
+    mu: float
+    material: Material
+    lam: float
+    kappa: float
+
+    @property
+    def jacobian(self) -> float:
+        return math.prod(self.growth)
+
+    @property
+    def r1(self) -> float:
+        return math.sqrt(self.r0**2 + self.jacobian * (self.R1**2 - self.R0**2) / (self.kappa * self.lam))
+
+    def reference(self, r: Any) -> Any:
+        return np.sqrt(self.R0**2 + self.kappa * self.lam * (r**2 - self.r0**2) / self.jacobian)
+
+    def stretches(self, r: Any) -> tuple[Any, float]:
+        return self.kappa * r / (self.growth[1] * self.reference(r)), self.lam / self.growth[2]
+
+    def hoop(self, r: Any) -> Any:
+        """σ_θθ − σ_rr at r."""
+        at, az = self.stretches(r)
+        return self.mu * np.asarray(self.material.hoop(at, az), dtype=float)
+
+    def radial_rise(self, r: Any) -> Any:
+        """∫_{r0}^{r} (σ_θθ − σ_rr)/s ds, by Gauss–Legendre quadrature (r a float or an array)."""
+        r = np.asarray(r, dtype=float)
+        half = 0.5 * (r - self.r0)[..., None]
+        s = self.r0 + half * (_NODES + 1.0)
+        return np.sum(_WEIGHTS * self.hoop(s) / s, axis=-1) * half[..., 0]
+
+    def integral(self, values: Any) -> float:
+        """∫_{r0}^{r1} f(s) s ds of a function of the stretches, by Gauss–Legendre quadrature."""
+        half = 0.5 * (self.r1 - self.r0)
+        s = self.r0 + half * (_NODES + 1.0)
+        return float(half * np.sum(_WEIGHTS * values(s) * s))
+
+
+def _layers(spec: dict[str, Any], a: float, lam: float, kappa: float) -> list[_Layer]:
+    inner = _Layer(spec["A"], spec["H"], a, spec["inner"], spec["mu_inner"], spec["W_inner"], lam, kappa)
+    outer = _Layer(
+        spec["H"], spec["B"], inner.r1, spec["outer"], spec["mu_outer"], spec["W_outer"], lam, kappa
+    )
+    return [inner, outer]
+
+
+def _outer_radial(a: float, spec: dict[str, Any], lam: float, kappa: float) -> float:
+    """σ_rr(b) for the inner radius a (σ_rr(a) = −P)."""
+    with np.errstate(all="ignore"):
+        total = -spec["pressure"] + sum(
+            float(layer.radial_rise(layer.r1)) for layer in _layers(spec, a, lam, kappa)
+        )
+    return total
+
+
+def _domain_error(spec: dict[str, Any]) -> ValueError:
+    return ValueError(
+        "no equilibrium inside the energy's domain: the stretches leave the range where W is defined "
+        f"(W_inner = {spec['W_inner'].energy}, W_outer = {spec['W_outer'].energy}); reduce the growth"
+    )
+
+
+def _inner_radius(spec: dict[str, Any], lam: float, kappa: float, guess: float) -> float:
+    """a from σ_rr(b) = 0: σ_rr(b) rises with a; a bracket grown from the neo-Hookean guess."""
+
+    def f(a: float) -> float:
+        return _outer_radial(a, spec, lam, kappa)
+
+    low, high = guess / 1.02, guess * 1.02  # off the neo-Hookean root: the solve finds its own
+    f_low, f_high = f(low), f(high)
+    for _ in range(200):
+        if math.isfinite(f_low) and math.isfinite(f_high) and f_low <= 0 <= f_high:
+            break
+        if not (math.isfinite(f_low) and math.isfinite(f_high)):
+            raise _domain_error(spec)
+        if f_low > 0:
+            low /= 1.05
+            f_low = f(low)
+        if f_high < 0:
+            high *= 1.05
+            f_high = f(high)
+    else:
+        raise ValueError("no equilibrium: no inner radius makes the outer face traction-free")
+    if f_low == 0:
+        return low
+    return float(brentq(f, low, high, xtol=1e-15 * spec["B"], rtol=1e-15, maxiter=500))
+
+
+def _fixed_radius(spec: dict[str, Any]) -> float:
+    """a of the tube held at r(B) = B in plane strain (incompressibility alone)."""
+    h2 = spec["B"] ** 2 - math.prod(spec["outer"]) * (spec["B"] ** 2 - spec["H"] ** 2)
+    a2 = h2 - math.prod(spec["inner"]) * (spec["H"] ** 2 - spec["A"] ** 2)
+    if not (h2 > 0 and a2 > 0):
+        raise ValueError("the growth closes the bore of the tube held at its outer radius")
+    return math.sqrt(a2)
+
+
+@dataclass(frozen=True)
+class GeneralBilayer:
+    """The grown bilayer tube of any energy W(I1, I2) in equilibrium (the ``W=`` path of
+    :func:`~morphosym.tube.bilayer`): radii, axial stretch, opening factor κ and the stress by
+    quadrature of the radial equilibrium.
+
+    Attributes
+    ----------
+    a, h, b : float
+        Current radii of the inner face, the interface and the outer face.
+    axial_stretch : float
+        λ (1 in plane strain).
+    kappa : float
+        The opening factor θ = κΘ (1 for the closed tube).
+    """
+
+    spec: dict[str, Any] = field(repr=False)
+    a: float
+    h: float
+    b: float
+    axial_stretch: float
+    kappa: float = 1.0
+    _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def __getattr__(self, name: str) -> Any:  # A, H, B, inner, outer, mu_inner, mu_outer, axial, pressure
+        spec = self.__dict__.get("spec", {})
+        if name in spec and not name.startswith("W_"):
+            return spec[name]
+        raise AttributeError(name)
+
+    @property
+    def energies(self) -> tuple[sp.Expr, sp.Expr]:
+        """The layers' energies per unit modulus (W_inner, W_outer)."""
+        return self.spec["W_inner"].energy, self.spec["W_outer"].energy
+
+    @property
+    def hoop_jump(self) -> float:
+        """The jump of σ_θθ across the interface, outer minus inner side (σ_rr is continuous there)."""
+        inner, outer = self.layers
+        return float(outer.hoop(self.h) - inner.hoop(self.h))
+
+    @property
+    def layers(self) -> list[_Layer]:
+        return _layers(self.spec, self.a, self.axial_stretch, self.kappa)
+
+    def stress(self, radius: ArrayLike) -> tuple[Any, Any, Any]:
+        """(σ_rr, σ_θθ, σ_zz) at current radius r in [a, b], by quadrature; at r = h the inner layer's.
+
+        Parameters
+        ----------
+        radius : float or array
+            Current radius, a <= r <= b.
+
+        Returns
+        -------
+        tuple
+            Floats for a float, arrays for an array.
+        """
+        where = np.asarray(radius, dtype=float)
+        slack = 1e-12 * self.b
+        if np.any(~np.isfinite(where)) or np.any(where < self.a - slack) or np.any(where > self.b + slack):
+            raise ValueError(
+                f"radius must lie in the wall, {self.a:.6g} <= r <= {self.b:.6g}, got {radius!r}"
+            )
+        where = np.clip(where, self.a, self.b)
+        inner, outer = self.layers
+        out = [np.empty_like(where) for _ in range(3)]
+        start = -self.spec["pressure"]
+        interface = start + float(inner.radial_rise(inner.r1))
+        for layer, base, mask in ((inner, start, where <= self.h), (outer, interface, where > self.h)):
+            if not np.any(mask):
+                continue
+            r = where[mask]
+            radial = base + layer.radial_rise(r)
+            at, az = layer.stretches(r)
+            out[0][mask] = radial
+            out[1][mask] = radial + layer.hoop(r)
+            out[2][mask] = radial + layer.mu * np.asarray(layer.material.axial(at, az), dtype=float)
+        if np.ndim(radius) == 0:
+            return float(out[0]), float(out[1]), float(out[2])
+        return out[0], out[1], out[2]
+
+    def axial_force(self) -> float:
+        """The resultant axial force 2π ∫ σ_zz r dr over the wall: zero for the free tube.
+
+        By parts, ∫ σ_rr r dr = [σ_rr r²/2] − ½ ∫ (σ_θθ − σ_rr) r dr, so with σ_rr(a) = −P, σ_rr(b) = 0
+        the force is 2π (P a²/2 + Σ ∫ (σ_zz − σ_rr − (σ_θθ − σ_rr)/2) r dr).
+        """
+        return _axial_force(self.spec, self.a, self.axial_stretch, self.kappa)
+
+    def opened(self) -> GeneralBilayer:
+        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain: σ_rr = 0 on both
+        faces and no moment on the cut, ∫ σ_θθ r dr = ½ ∫ (σ_θθ − σ_rr) r dr = 0."""
+        if "opened" not in self._cache:
+            self._cache["opened"] = _open(self)
+        return self._cache["opened"]
+
+    def opening_angle(self) -> float:
+        """The opening angle Φ = 2π(1 − κ) of the cut ring, in radians, plane strain."""
+        return 2 * math.pi * (1 - self.opened().kappa)
+
+
+def _axial_force(spec: dict[str, Any], a: float, lam: float, kappa: float) -> float:
+    total = spec["pressure"] * a * a / 2
+    with np.errstate(all="ignore"):
+        for layer in _layers(spec, a, lam, kappa):
+
+            def part(s: Any, layer: _Layer = layer) -> Any:
+                at, az = layer.stretches(s)
+                axial = layer.mu * np.asarray(layer.material.axial(at, az), dtype=float)
+                return axial - 0.5 * layer.hoop(s)
+
+            total += layer.integral(part)
+    return 2 * math.pi * total
+
+
+def _moment(spec: dict[str, Any], a: float, kappa: float) -> float:
+    with np.errstate(all="ignore"):
+        return sum(0.5 * layer.integral(layer.hoop) for layer in _layers(spec, a, 1.0, kappa))
+
+
+def _open(t: GeneralBilayer) -> GeneralBilayer:
+    if t.spec["pressure"] != 0 or t.axial_stretch != 1.0:
+        raise ValueError("the opened ring is solved in plane strain with no pressure (axial='plane-strain')")
+    spec = dict(t.spec)
+    guess = _neo_guess(spec)
+
+    def residual(x: Sequence[float]) -> list[float]:
+        a, kappa = x
+        return [_outer_radial(a, spec, 1.0, kappa), _moment(spec, a, kappa) / spec["B"] ** 2]
+
+    neo = guess.opened()
+    solution, _info, ok, message = fsolve(residual, [neo.a, neo.kappa], full_output=True, xtol=1e-14)
+    a, kappa = (float(v) for v in solution)
+    scale = max(
+        spec["mu_inner"] * spec["W_inner"].shear_modulus, spec["mu_outer"] * spec["W_outer"].shear_modulus
+    )
+    if (
+        ok != 1
+        or not all(math.isfinite(v) for v in residual(solution))
+        or max(map(abs, residual(solution))) > 1e-9 * scale
+    ):
+        raise ValueError(f"no opened configuration found for this energy and growth ({message.strip()})")
+    inner = _layers(spec, a, 1.0, kappa)
+    return GeneralBilayer(spec, a, inner[0].r1, inner[1].r1, 1.0, kappa)
+
+
+def _neo_guess(spec: dict[str, Any]) -> Any:
+    """The neo-Hookean tube of the same shear moduli at rest: the starting point of every solve."""
+    from .bilayer import bilayer
+
+    return bilayer(
+        spec["A"],
+        spec["H"],
+        spec["B"],
+        spec["inner"],
+        spec["outer"],
+        spec["mu_inner"] * spec["W_inner"].shear_modulus,
+        spec["mu_outer"] * spec["W_outer"].shear_modulus,
+        axial=spec["axial"],
+        pressure=spec["pressure"],
+    )
+
+
+def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> GeneralBilayer:
+    """The bilayer of ``spec`` (validated radii, growth, moduli, axial, pressure) with energy µ·W in
+    each layer; ``W`` one energy or a pair (inner, outer). ``outer_face="fixed"`` holds r(B) = B."""
+    if isinstance(W, tuple | list):
+        if len(W) != 2:
+            raise ValueError(f"W must be one energy or a pair (W_inner, W_outer), got {len(W)} entries")
+        W_inner, W_outer = material(W[0], "W_inner"), material(W[1], "W_outer")
+    else:
+        W_inner = W_outer = material(W)
+    spec = {**spec, "W_inner": W_inner, "W_outer": W_outer}
+    if outer_face == "fixed":
+        if spec["axial"] != "plane-strain" or spec["pressure"] != 0:
+            raise ValueError("the tube held at its outer radius is solved in plane strain with no pressure")
+        a, lam = _fixed_radius(spec), 1.0
+    elif spec["axial"] == "plane-strain":
+        lam = 1.0
+        a = _inner_radius(spec, lam, 1.0, _neo_guess(spec).a)
+    else:
+        guess = _neo_guess(spec)
+
+        def force(lam_: float) -> float:
+            return _axial_force(spec, _inner_radius(spec, lam_, 1.0, guess.a), lam_, 1.0)
+
+        low, high = guess.axial_stretch / 1.02, guess.axial_stretch * 1.02
+        for _ in range(60):
+            if force(low) * force(high) < 0:
+                break
+            low, high = low / 1.1, high * 1.1
+        else:
+            raise ValueError("no axial stretch makes the resultant axial force vanish")
+        lam = float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
+        a = _inner_radius(spec, lam, 1.0, guess.a)
+    layers = _layers(spec, a, lam, 1.0)
+    for layer in layers:
+        values = layer.hoop(layer.r0 + (layer.r1 - layer.r0) * 0.5 * (_NODES + 1.0))
+        if not np.all(np.isfinite(values)):
+            raise _domain_error(spec)
+    return GeneralBilayer(spec, a, layers[0].r1, layers[1].r1, lam, 1.0)
+
+
+# ------------------------------------------------------------------------- the incremental moduli
+def plane_layers(state: GeneralBilayer) -> list[_plane.PlaneLayer]:
+    """The plane-strain incremental coefficients of :data:`._plane.Coefficients` in each layer (§1.4.4)."""
+    out = []
+    start = -state.spec["pressure"]
+    for layer in state.layers:
+
+        def coefficients(r: Any, layer: _Layer = layer, start: float = start) -> tuple[Any, ...]:
+            r = np.asarray(r, dtype=float)
+            at, az = layer.stretches(r)
+            big = layer.reference(r)
+            d_big = layer.kappa * layer.lam * r / (layer.jacobian * big)
+            d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r * d_big / big)
+            mu = layer.mu
+            moduli = [mu * _broadcast(m, r.shape) for m in layer.material.moduli(at, az)]
+            rates = [mu * _broadcast(m, r.shape) * d_at for m in layer.material.rates(at, az)]
+            sigma_r = start + layer.radial_rise(r)
+            pbar = mu * _broadcast(layer.material.radial(at, az), r.shape) - sigma_r
+            d_pbar = rates[4] - layer.hoop(r) / r
+            values = (*moduli, pbar, *rates[:4], d_pbar)
+            return tuple(float(v) for v in values) if r.ndim == 0 else values
+
+        out.append(_plane.PlaneLayer(layer.r0, layer.r1, coefficients))
+        start = start + float(layer.radial_rise(layer.r1))
+    return out

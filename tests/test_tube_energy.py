@@ -1,0 +1,136 @@
+"""The tube for any energy W(I1, I2) (the ``W=`` keyword of ``tube.bilayer`` and ``tube.folding``):
+the quadrature path against the neo-Hookean closed forms, against an energy minimisation, against
+the moduli's definition, and Mooney–Rivlin's plane-strain equivalence to neo-Hookean."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from morphosym import constitutive
+from morphosym.symbols import I1, I2
+from morphosym.tube import _energy, _general, bilayer, folding
+
+RADII = (1.0, 1.25, 2.0)
+INNER, OUTER = (1.3, 1.2, 1.0), (1.0, 1.05, 1.0)
+GENT = constitutive.gent(1.0, 0.5)  # a short chain (Jm = 0.5): far from neo-Hookean at these stretches
+
+
+def _density(W: sp.Expr):
+    return sp.lambdify((I1, I2), W, "numpy")  # takes complex numbers: the minimiser's complex steps
+
+
+def test_neo_hookean_through_the_quadrature_path_is_the_closed_form() -> None:
+    for axial in ("plane-strain", "free"):
+        closed = bilayer(*RADII, INNER, OUTER, 1.0, 3.0, axial=axial)
+        quad = bilayer(*RADII, INNER, OUTER, 1.0, 3.0, axial=axial, W=constitutive.neo_hookean(1))
+        assert isinstance(quad, _general.GeneralBilayer)
+        assert quad.a == pytest.approx(closed.a, rel=1e-13)
+        assert quad.axial_stretch == pytest.approx(closed.axial_stretch, rel=1e-13)
+        r = np.linspace(closed.a, closed.b, 9)
+        np.testing.assert_allclose(np.array(quad.stress(r)), np.array(closed.stress(r)), atol=1e-12)
+        assert quad.hoop_jump == pytest.approx(closed.hoop_jump, abs=1e-12)
+        assert abs(quad.axial_force()) < 1e-12 if axial == "free" else True
+    plane = bilayer(*RADII, INNER, OUTER, 1.0, 3.0, W=constitutive.neo_hookean(1))
+    assert plane.opening_angle() == pytest.approx(
+        bilayer(*RADII, INNER, OUTER, 1.0, 3.0).opening_angle(), abs=1e-11
+    )
+
+
+def test_a_gent_tube_is_the_minimum_of_its_energy() -> None:
+    # the energy minimiser knows only W (no stress, no moduli): a, λ and κ at its stationary points
+    growth, moduli = (INNER, OUTER), (1.0, 3.0)
+    densities = (_density(GENT), _density(GENT))
+    plane = bilayer(*RADII, INNER, OUTER, *moduli, W=GENT)
+    assert plane.a == pytest.approx(
+        _energy.inner_radius(RADII, growth, moduli, densities=densities), rel=1e-10
+    )
+    free = bilayer(*RADII, INNER, OUTER, *moduli, axial="free", W=GENT)
+    a, lam = _energy.free_tube(RADII, growth, moduli, densities)
+    assert (free.a, free.axial_stretch) == pytest.approx((a, lam), rel=1e-9)
+    assert abs(free.axial_force()) < 1e-10
+    a, kappa = _energy.opened_ring(RADII, growth, moduli, densities)
+    opened = plane.opened()
+    assert (opened.a, opened.kappa) == pytest.approx((a, kappa), rel=1e-9)
+    # the energy matters: the Gent tube is not the neo-Hookean one
+    neo = bilayer(*RADII, INNER, OUTER, *moduli)
+    assert abs(plane.opening_angle() - neo.opening_angle()) > 1e-3
+    assert abs(plane.stress(plane.a)[1] - neo.stress(neo.a)[1]) > 1e-2
+
+
+@pytest.mark.parametrize("W", [GENT, constitutive.fung(1.0, 0.7), constitutive.mooney_rivlin(0.3, 0.2)])
+def test_the_moduli_are_the_second_derivatives_of_the_energy_in_F(W) -> None:
+    # A_piqj = F_pα F_qβ ∂²W/∂F_iα ∂F_jβ at F = diag(α_r, α_θ, α_z), W a function of the whole F
+    F = sp.Matrix(3, 3, sp.symbols("F0:9", real=True))
+    C = F.T * F
+    i1 = C.trace()
+    i2 = (i1**2 - (C * C).trace()) / 2
+    w = W.subs({I1: i1, I2: i2}, simultaneous=True)
+    at, az = 1.35, 0.9
+    stretches = (1 / (at * az), at, az)
+    point = {F[i, j]: (stretches[i] if i == j else 0.0) for i in range(3) for j in range(3)}
+    made = _general.material(W)
+
+    def modulus(p: int, i: int, q: int, j: int) -> float:
+        second = sp.diff(w, F[i, p], F[j, q]).subs(point)
+        return float(stretches[p] * stretches[q] * second)
+
+    # the plane system's A_piqj multiplies ∂u_j/∂x_q in ṡ_pi: A_rθrθ (p = r, i = θ, q = r, j = θ)
+    # multiplies ∂u_θ/∂r in ṡ_rθ
+    r, t = 0, 1
+    expected = [
+        modulus(r, r, r, r),
+        modulus(t, t, t, t),
+        modulus(r, r, t, t),
+        modulus(r, t, r, t),
+        modulus(t, r, t, r),
+        modulus(r, t, t, r),
+    ]
+    got = [float(m) for m in made.moduli(at, az)]
+    np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("face", ["free", "fixed"])
+def test_mooney_rivlin_folds_as_neo_hookean_in_plane_strain(face) -> None:
+    # in plane strain (α_z = 1, α_r α_θ = 1) I2 = I1: C1(I1 − 3) + C2(I2 − 3) is neo-Hookean with
+    # µ = 2(C1 + C2), so its bifurcation is too, though its moduli (A_rrθθ, A_rθθr ≠ 0) and p̄ differ
+    c1, c2 = 0.35, 0.15
+    neo = folding(1.0, 1.15, 2.0, mu_inner=1.0, mu_outer=3.0, outer_face=face)
+    mr = folding(
+        1.0, 1.15, 2.0, mu_inner=1.0, mu_outer=3.0, outer_face=face, W=constitutive.mooney_rivlin(c1, c2)
+    )
+    assert math.isfinite(neo.critical(6))
+    assert mr.critical(6) == pytest.approx(neo.critical(6), abs=1e-10)
+    # a changed inner modulus is seen (scaling both layers' energies alike would leave g_cr alone)
+    skewed = (constitutive.mooney_rivlin(0.4, 0.15), constitutive.neo_hookean(1))
+    changed = folding(1.0, 1.15, 2.0, mu_inner=1.0, mu_outer=3.0, outer_face=face, W=skewed)
+    assert abs(changed.critical(6) - neo.critical(6)) > 1e-3
+
+
+def test_gent_folding_by_both_solvers() -> None:
+    args = {"mu_inner": 1.0, "mu_outer": 2.0, "outer_face": "fixed", "W": constitutive.gent(1.0, 2.0)}
+    by_collocation = folding(1.0, 1.2, 2.0, **args).critical(6)
+    by_compound = folding(1.0, 1.2, 2.0, **args, method="compound").critical(6)
+    assert by_collocation == pytest.approx(by_compound, abs=1e-9)
+    neo = folding(1.0, 1.2, 2.0, mu_inner=1.0, mu_outer=2.0, outer_face="fixed").critical(6)
+    assert abs(by_collocation - neo) > 1e-3  # the stiffening chain changes the onset
+
+
+@pytest.mark.parametrize(
+    ("W", "named"),
+    [
+        (constitutive.gent(), "W"),  # symbolic constants: no numbers to solve with
+        ("I1 - 3", "W"),
+        ((constitutive.gent(1.0, 3.0),), "W"),
+        ((constitutive.neo_hookean(1), constitutive.fung()), "W_outer"),
+        (-constitutive.neo_hookean(1), "W"),  # a negative shear modulus
+    ],
+)
+def test_a_bad_energy_is_named(W, named) -> None:
+    with pytest.raises(ValueError, match=named):
+        folding(1.0, 1.2, 2.0, W=W)
+    with pytest.raises(ValueError, match=named):
+        bilayer(*RADII, INNER, OUTER, W=W)
