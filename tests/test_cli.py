@@ -257,14 +257,22 @@ def test_console_script_is_installed() -> None:
 
 
 def test_figure_writes_png_and_pdf_deterministically(tmp_path) -> None:
-    first, second = tmp_path / "a", tmp_path / "b"
-    for out in (first, second):
-        result = run("figure", "1.3", "--out", str(out))
+    # drawn twice, each time into an empty cache (so drawn, not copied), then a third time from the
+    # cache the first drawing filled: the same bytes all three times
+    first, second, third = tmp_path / "a", tmp_path / "b", tmp_path / "c"
+    for out, cache in (
+        (first, tmp_path / "cache-1"),
+        (second, tmp_path / "cache-2"),
+        (third, tmp_path / "cache-1"),
+    ):
+        result = run("figure", "1.3", "--out", str(out), cache=cache)
         assert result.returncode == 0, result.stderr
         assert result.stdout.split() == [str(out / "fig-1.3.png"), str(out / "fig-1.3.pdf")]
+    kept = sorted(p.name for p in (tmp_path / "cache-1").rglob("fig-*"))
+    assert kept == ["fig-1.3.pdf", "fig-1.3.png"]
     for name in ("fig-1.3.png", "fig-1.3.pdf"):
         data = (first / name).read_bytes()
-        assert len(data) > 10_000 and data == (second / name).read_bytes()
+        assert len(data) > 10_000 and data == (second / name).read_bytes() == (third / name).read_bytes()
     assert (first / "fig-1.3.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (first / "fig-1.3.pdf").read_bytes()[:5] == b"%PDF-"
 

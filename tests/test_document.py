@@ -85,21 +85,30 @@ def test_the_pdf_has_pages_and_every_label(built) -> None:
 
 
 def test_two_builds_give_the_same_bytes(built, tmp_path) -> None:
-    # the same verification rendered again: the document, the JSON and the figures byte for byte
+    # the same verification rendered again: the document and the JSON byte for byte (the figures
+    # come from the cache the first build filled; the next test draws them afresh)
     again = build(tmp_path, pdf=False, progress=lambda line: None, outcomes=built.outcomes)
     for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
         assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
-    for name in ("fig-1.3.pdf", "fig-1.5.png"):
-        assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
+
+
+@pytest.mark.parametrize("label", ["1.3", "1.5"])
+def test_a_figure_drawn_afresh_is_the_built_one(built, tmp_path, label) -> None:
+    # drawn again without the cache: the build's figure (drawn by it, or copied from the cache by
+    # it) byte for byte, so a figure is deterministic and a kept one is what the code draws now
+    from morphosym.faces.figures import write_figure
+
+    for path in write_figure(label, tmp_path, cached=False):
+        assert path.read_bytes() == (built.out / "figures" / path.name).read_bytes(), path.name
 
 
 @pytest.mark.slow
 def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(built, tmp_path) -> None:
+    # the verification done again in one process: the same document and JSON (the figures do not
+    # depend on it: they are drawn in this process either way)
     again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)
     for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
         assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
-    for name in ("fig-1.3.pdf", "fig-1.5.png"):
-        assert (again.out / "figures" / name).read_bytes() == (built.out / "figures" / name).read_bytes()
 
 
 def test_long_sums_are_broken_over_lines_and_nothing_is_left_out() -> None:

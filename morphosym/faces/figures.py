@@ -9,6 +9,7 @@ the same bytes.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -357,15 +358,44 @@ FIGURES: dict[str, Callable[[], Any]] = {
 }
 
 
-def write_figure(label: str, out: str | Path = ".") -> list[Path]:
+def _stored(label: str) -> Path:
+    """The cache folder of the drawn figures: keyed by morphosym's source and the versions of the
+    numerics (:func:`morphosym._cache.key`), of matplotlib and, for the FE figures, of felupe."""
+    import zlib
+
+    import matplotlib
+
+    from .. import _cache
+
+    versions = [matplotlib.__version__]
+    if label in FE_FIGURES:
+        try:
+            import felupe
+            import tensortrax
+
+            versions += [felupe.__version__, tensortrax.__version__]
+        except ImportError:  # pragma: no cover - drawn only where felupe is
+            pass
+    tag = zlib.crc32(repr(versions).encode())
+    return _cache.folder() / f"figures-{_cache.key()}-{tag:08x}"
+
+
+def write_figure(label: str, out: str | Path = ".", cached: bool = True) -> list[Path]:
     """Draw figure ``label`` (a key of :data:`FIGURES`) as PNG and PDF into ``out`` (Fig 1.3, Fig 1.5).
+
+    A figure is computed from the registry's numerics, which take minutes for some (the tumour's
+    simulations, the tube's solvers): the drawn files are kept in morphosym's cache, keyed by its
+    source and the versions of what draws them, and copied from there while neither changes (the
+    same bytes: the drawing is deterministic, and a test draws figures afresh against the build's).
 
     Parameters
     ----------
     label : str
-        ``"1.3"``, ``"1.5"`` or ``"front-1d"``.
+        A key of :data:`FIGURES`: ``"1.3"``, ``"1.5"``, ``"front-1d"``, the tube's and the FE figures.
     out : str or Path
         Directory, created if missing.
+    cached : bool
+        Take the files from the cache where they are (default); ``False`` draws them again.
 
     Returns
     -------
@@ -376,9 +406,23 @@ def write_figure(label: str, out: str | Path = ".") -> list[Path]:
         raise ValueError(f"unknown figure {label!r}; choose one of {', '.join(FIGURES)}")
     directory = Path(out)
     directory.mkdir(parents=True, exist_ok=True)
-    figure = FIGURES[label]()
     paths = [directory / f"fig-{label}.png", directory / f"fig-{label}.pdf"]
+    store = _stored(label)
+    kept = [store / path.name for path in paths]
+    if cached and all(path.is_file() for path in kept):
+        for source, target in zip(kept, paths, strict=True):
+            target.write_bytes(source.read_bytes())
+        return paths
+    figure = FIGURES[label]()
     with house_style():
         figure.savefig(paths[0], metadata=_PNG_METADATA)
         figure.savefig(paths[1], metadata=_PDF_METADATA)
+    try:  # a cache folder that cannot be written is simply not used
+        store.mkdir(parents=True, exist_ok=True)
+        for source, target in zip(paths, kept, strict=True):
+            partial = target.with_name(f".{target.name}.{os.getpid()}")
+            partial.write_bytes(source.read_bytes())
+            os.replace(partial, target)  # whole files only: another process may read it now
+    except OSError:
+        pass
     return paths

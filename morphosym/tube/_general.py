@@ -21,7 +21,6 @@ A_ijji = A_ijij − α_i W_i. A neo-Hookean W gives µ δ_ij B_pq, the map of :f
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
@@ -29,7 +28,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 from numpy.typing import ArrayLike
-from scipy.optimize import brentq, fsolve
+from scipy.optimize import brentq
 
 from .._numeric import lambdified
 from ..symbols import I1, I2
@@ -208,12 +207,12 @@ def _domain_error(spec: dict[str, Any]) -> ValueError:
 
 
 def _inner_radius(spec: dict[str, Any], lam: float, kappa: float, guess: float) -> float:
-    """a from σ_rr(b) = 0: σ_rr(b) rises with a; a bracket grown from the neo-Hookean guess."""
+    """a from σ_rr(b) = 0: σ_rr(b) rises with a; a bracket grown from the guess."""
 
     def f(a: float) -> float:
         return _outer_radial(a, spec, lam, kappa)
 
-    low, high = guess / 1.02, guess * 1.02  # off the neo-Hookean root: the solve finds its own
+    low, high = guess / 1.02, guess * 1.02
     f_low, f_high = f(low), f(high)
     for _ in range(200):
         if math.isfinite(f_low) and math.isfinite(f_high) and f_low <= 0 <= f_high:
@@ -364,46 +363,30 @@ def _moment(spec: dict[str, Any], a: float, kappa: float) -> float:
 
 
 def _open(t: GeneralBilayer) -> GeneralBilayer:
+    """κ from the cut ring's moment, a(κ) from σ_rr(b) = 0 at each κ: a bracket grown around κ = 1."""
     if t.spec["pressure"] != 0 or t.axial_stretch != 1.0:
         raise ValueError("the opened ring is solved in plane strain with no pressure (axial='plane-strain')")
     spec = dict(t.spec)
-    guess = _neo_guess(spec)
 
-    def residual(x: Sequence[float]) -> list[float]:
-        a, kappa = x
-        return [_outer_radial(a, spec, 1.0, kappa), _moment(spec, a, kappa) / spec["B"] ** 2]
+    def moment(kappa: float) -> float:
+        return _moment(spec, _inner_radius(spec, 1.0, kappa, t.a), kappa)
 
-    neo = guess.opened()
-    solution, _info, ok, message = fsolve(residual, [neo.a, neo.kappa], full_output=True, xtol=1e-14)
-    a, kappa = (float(v) for v in solution)
-    scale = max(
-        spec["mu_inner"] * spec["W_inner"].shear_modulus, spec["mu_outer"] * spec["W_outer"].shear_modulus
-    )
-    if (
-        ok != 1
-        or not all(math.isfinite(v) for v in residual(solution))
-        or max(map(abs, residual(solution))) > 1e-9 * scale
-    ):
-        raise ValueError(f"no opened configuration found for this energy and growth ({message.strip()})")
+    low, high = 0.95, 1.05
+    for _ in range(40):
+        if moment(low) * moment(high) < 0:
+            break
+        low, high = max(low / 1.2, 0.02), min(high * 1.2, 50.0)
+    else:
+        raise ValueError("no opened configuration: the cut ring's moment does not vanish for κ in [0.02, 50]")
+    kappa = float(brentq(moment, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
+    a = _inner_radius(spec, 1.0, kappa, t.a)
     inner = _layers(spec, a, 1.0, kappa)
     return GeneralBilayer(spec, a, inner[0].r1, inner[1].r1, 1.0, kappa)
 
 
-def _neo_guess(spec: dict[str, Any]) -> Any:
-    """The neo-Hookean tube of the same shear moduli at rest: the starting point of every solve."""
-    from .bilayer import bilayer
-
-    return bilayer(
-        spec["A"],
-        spec["H"],
-        spec["B"],
-        spec["inner"],
-        spec["outer"],
-        spec["mu_inner"] * spec["W_inner"].shear_modulus,
-        spec["mu_outer"] * spec["W_outer"].shear_modulus,
-        axial=spec["axial"],
-        pressure=spec["pressure"],
-    )
+def _first_guess(spec: dict[str, Any]) -> float:
+    """A start for the inner radius: the bore of the inner layer grown free of the outer one."""
+    return spec["A"] * math.sqrt(spec["inner"][0] * spec["inner"][1])
 
 
 def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> GeneralBilayer:
@@ -422,14 +405,14 @@ def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> G
         a, lam = _fixed_radius(spec), 1.0
     elif spec["axial"] == "plane-strain":
         lam = 1.0
-        a = _inner_radius(spec, lam, 1.0, _neo_guess(spec).a)
+        a = _inner_radius(spec, lam, 1.0, _first_guess(spec))
     else:
-        guess = _neo_guess(spec)
+        guess = _first_guess(spec)
 
         def force(lam_: float) -> float:
-            return _axial_force(spec, _inner_radius(spec, lam_, 1.0, guess.a), lam_, 1.0)
+            return _axial_force(spec, _inner_radius(spec, lam_, 1.0, guess), lam_, 1.0)
 
-        low, high = guess.axial_stretch / 1.02, guess.axial_stretch * 1.02
+        low, high = 1.0 / 1.02, 1.02
         for _ in range(60):
             if force(low) * force(high) < 0:
                 break
@@ -437,7 +420,7 @@ def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> G
         else:
             raise ValueError("no axial stretch makes the resultant axial force vanish")
         lam = float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
-        a = _inner_radius(spec, lam, 1.0, guess.a)
+        a = _inner_radius(spec, lam, 1.0, guess)
     layers = _layers(spec, a, lam, 1.0)
     for layer in layers:
         values = layer.hoop(layer.r0 + (layer.r1 - layer.r0) * 0.5 * (_NODES + 1.0))

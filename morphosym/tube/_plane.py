@@ -38,7 +38,15 @@ from scipy.integrate import solve_ivp
 
 from .._numeric import lambdified
 
-__all__ = ["PlaneLayer", "collocation_condition", "compound_condition", "neo_hookean", "plane_system"]
+__all__ = [
+    "PlaneLayer",
+    "collocation_condition",
+    "collocation_determinant",
+    "collocation_root",
+    "compound_condition",
+    "neo_hookean",
+    "plane_system",
+]
 
 #: the coefficients a layer supplies at each r: the six moduli, p̄, and the derivatives
 #: A_rrrr', A_rrθθ', A_rθrθ', A_rθθr', p̄'
@@ -272,7 +280,33 @@ def collocation_condition(
     layers: Sequence[PlaneLayer], n: float, outer_face: str = "free", points: int = 40
 ) -> float:
     """The bifurcation condition by Chebyshev collocation of y' = M y on every layer: the scaled
-    determinant of the collocation matrix with the faces' and interfaces' rows (§1.4.4)."""
+    determinant of the collocation matrix with the faces' and interfaces' rows (§1.4.4), as
+    sign · |det|^(1/size) (of order one; for a root, refine with :func:`collocation_root`)."""
+    sign, logdet, size = collocation_determinant(layers, n, outer_face, points)
+    return float(sign * math.exp(logdet / size))
+
+
+def collocation_root(parts: Callable[[float], tuple[float, float, int]], low: float, high: float) -> float:
+    """The root in [low, high] of a collocation determinant whose sign changes there (§1.4.4).
+
+    ``parts(x)`` gives :func:`collocation_determinant`'s (sign, log|det|, size) at x. Brent's method
+    runs on sign · exp(log|det| − log|det(low)|), which is analytic through the root (where
+    |det|^(1/size) has a cusp that reduces Brent's method to bisection)."""
+    from scipy.optimize import brentq
+
+    reference = parts(low)[1]
+
+    def smooth(x: float) -> float:
+        sign, logdet, _ = parts(x)
+        return float(sign * math.exp(min(logdet - reference, 700.0)))
+
+    return float(brentq(smooth, low, high, xtol=1e-13, rtol=1e-14, maxiter=200))
+
+
+def collocation_determinant(
+    layers: Sequence[PlaneLayer], n: float, outer_face: str = "free", points: int = 40
+) -> tuple[float, float, int]:
+    """The collocation matrix's determinant (rows scaled to unit length) as (sign, log|det|, size)."""
     m = points + 1
     block = 4 * m
     size = block * len(layers)
@@ -317,4 +351,4 @@ def collocation_condition(
             matrix[row, index * block : (index + 1) * block : m] -= t_right[j]
     scale = np.linalg.norm(matrix, axis=1)
     sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
-    return float(sign * math.exp(logdet / size))
+    return float(sign), float(logdet), size

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import minimize_scalar
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
@@ -75,16 +75,16 @@ def _run_biot(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     k, mu = p["k"], p["mu"]
     n = k * _RADIUS  # a wave of wavenumber k along the face
 
-    def condition(lam: float) -> float:
+    def parts(lam: float) -> tuple[float, float, int]:
         # the deep end held: a free one would carry a surface wave of its own, and the two waves'
         # coupling splits the root into a close pair
-        return _plane.collocation_condition(_compressed_layer(lam, mu, 50.0 / k), n, "fixed", points=80)
+        return _plane.collocation_determinant(_compressed_layer(lam, mu, 50.0 / k), n, "fixed", points=80)
 
     grid = np.linspace(0.95, 0.3, 27)
-    values = [condition(x) for x in grid]
-    for high, low, f_high, f_low in zip(grid[:-1], grid[1:], values[:-1], values[1:], strict=True):
-        if f_high * f_low < 0:
-            return d.twin(), brentq(condition, low, high, xtol=1e-14)
+    signs = [parts(x)[0] for x in grid]
+    for high, low, s_high, s_low in zip(grid[:-1], grid[1:], signs[:-1], signs[1:], strict=True):
+        if s_high != s_low:
+            return d.twin(), _plane.collocation_root(parts, float(low), float(high))
     raise RuntimeError("no surface instability of the compressed layer found")
 
 
@@ -229,16 +229,18 @@ def _film_on_substrate(eps: float, ratio: float, h: float) -> list[_plane.PlaneL
 def _film_strain(k: float, ratio: float, h: float) -> float:
     """The smallest compression of the film at which a wave of wavenumber k exists."""
 
-    def condition(eps: float) -> float:
-        return _plane.collocation_condition(_film_on_substrate(eps, ratio, h), k * _RADIUS, "free", points=50)
+    def parts(eps: float) -> tuple[float, float, int]:
+        return _plane.collocation_determinant(
+            _film_on_substrate(eps, ratio, h), k * _RADIUS, "free", points=50
+        )
 
     grid = np.linspace(1e-4, 0.2, 101)
-    previous = condition(grid[0])
+    previous = parts(grid[0])[0]
     for low, high in pairwise(grid):
-        value = condition(high)
-        if previous * value < 0:
-            return float(brentq(condition, low, high, xtol=1e-13))
-        previous = value
+        sign = parts(high)[0]
+        if sign != previous:
+            return _plane.collocation_root(parts, float(low), float(high))
+        previous = sign
     return math.inf
 
 

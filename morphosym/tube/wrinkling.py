@@ -40,14 +40,15 @@ __all__ = ["Folding", "biot_condition", "biot_stretch", "folding"]
 GROWTH = ("isotropic", "hoop")
 OUTER_FACES = _plane.FACES
 METHODS = ("collocation", "compound")
-#: the most folds solved: the two solvers agree to 5e-13 at n = 200 (collocation with its 120
+#: the most folds solved: the two solvers agree to 4e-12 at n = 200 (collocation with its 90
 #: points per layer resolves the face's boundary layer of width about r/n); beyond, it is untested
 MAX_FOLDS = 200
 
 #: the growth factors scanned for the first root: from 1 to this bound
 _G_MAX = 8.0
-#: the scan's step in g (each bracket is then refined to float64 by Brent's method)
-_G_STEP = 0.02
+#: the scan's step in g (each bracket is then refined to float64 by Brent's method; a local minimum
+#: of the condition's size between steps is searched for a close pair of roots)
+_G_STEP = 0.05
 
 
 def biot_condition() -> sp.Expr:
@@ -236,29 +237,71 @@ def _condition(f: Folding, g: float, n: int) -> float:
     return _plane.collocation_condition(layers, n, f.outer_face, points=_points(n))
 
 
+def _parts(f: Folding, g: float, n: int) -> tuple[float, float]:
+    """The condition at g as (sign, log of its size): the collocation's log|det|, the compound's
+    log|minor|."""
+    key = ("parts", g, n)  # the scan's last point is Brent's first: computed once
+    if key not in f._cache:
+        layers, _ = _base(f, g)
+        if f.method == "compound":
+            value = _plane.compound_condition(layers, n, f.outer_face)
+            f._cache[key] = (float(np.sign(value)), math.log(abs(value)) if value else -math.inf, 1)
+        else:
+            f._cache[key] = _plane.collocation_determinant(layers, n, f.outer_face, _points(n))
+    sign, size, _ = f._cache[key]
+    return sign, size
+
+
 def _points(n: int) -> int:
-    """Collocation points per layer: enough for the boundary layer of mode n (width about r/n)."""
-    return max(40, min(120, 24 + 2 * n))
+    """Collocation points per layer: enough for the boundary layer of mode n (width about r/n); the
+    Chebyshev points crowd at the faces, where it lies. 24 + n, from 40 to 90: g_cr agrees with the
+    compound matrix method to 4e-12 for n = 2..200 on four neo-Hookean tubes (free and fixed, soft
+    and stiff mucosa, both growth paths), and to 1e-12 on a Gent tube (J_m = 2) at n = 6, where 24
+    points per layer were 2e-7 off."""
+    return max(40, min(90, 24 + n))
+
+
+def _root(f: Folding, n: int, low: float, high: float) -> float:
+    """The root of the condition in [low, high], where its sign changes: Brent's method on a function
+    analytic through the root (the collocation's determinant relative to its value at ``low``)."""
+    if f.method == "compound":
+        return float(brentq(lambda x: _condition(f, x, n), low, high, xtol=1e-13, rtol=1e-14))
+    return _plane.collocation_root(lambda x: (*_parts(f, x, n), 0), low, high)
 
 
 def _critical(f: Folding, n: int) -> float:
-    """The first root of the condition in g > 1: a scan in steps of 0.02, then Brent's method."""
-    previous_g = 1.0 + 1e-6
-    try:
-        previous = _condition(f, previous_g, n)
-    except ValueError:
-        return math.inf
-    for g in np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP):
+    """The first root of the condition in g > 1: a scan in steps of 0.05, a search at every local
+    minimum of the condition's size that the scan meets (where two roots closer than the step would
+    hide, the condition dipping through zero and back between two steps), then Brent's method."""
+    scanned: list[tuple[float, float, float]] = []  # (g, sign, log size)
+    for g in (1.0 + 1e-6, *np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP)):
         try:
-            value = _condition(f, float(g), n)
+            sign, size = _parts(f, float(g), n)
         except ValueError:  # the base state ends (the bore closes) before the mode is unstable
             return math.inf
-        if value == 0.0:
+        if sign == 0.0:
             return float(g)
-        if np.sign(value) != np.sign(previous):
-            return float(brentq(lambda x: _condition(f, x, n), previous_g, float(g), xtol=1e-13, rtol=1e-14))
-        previous_g, previous = float(g), value
+        if scanned and sign != scanned[-1][1]:
+            return _root(f, n, scanned[-1][0], float(g))
+        if len(scanned) >= 2 and scanned[-1][2] < min(scanned[-2][2], size):
+            hidden = _hidden_pair(f, n, scanned[-2][0], float(g), sign)
+            if hidden is not None:
+                return _root(f, n, scanned[-2][0], hidden)
+        scanned.append((float(g), sign, size))
     return math.inf
+
+
+def _hidden_pair(f: Folding, n: int, low: float, high: float, sign: float) -> float | None:
+    """Where the condition's size is least in [low, high], if its sign is changed there (two roots
+    between two steps of the scan, the first of them then in [low, that point]); else None."""
+    from scipy.optimize import minimize_scalar
+
+    def size(x: float) -> float:
+        return _parts(f, x, n)[1]
+
+    least = minimize_scalar(size, bounds=(low, high), method="bounded", options={"xatol": 1e-7})
+    point = float(least.x)
+    return point if _parts(f, point, n)[0] != sign else None
 
 
 def _validated(
