@@ -151,3 +151,17 @@ def test_felupe_onset_converges_to_the_closed_analysis() -> None:
     order = math.log(errors[0] / errors[1]) / math.log(coarse.size / fine.size)
     assert order > 1.0  # the FE onset converges to the closed analysis (Q1/P0: about h²)
     assert fine.spectrum[6] > 0.95
+
+
+def test_a_close_pair_of_roots_between_two_steps_of_the_scan_is_found(monkeypatch) -> None:
+    # a condition with two roots 0.006 apart, both between the scan's points 1.50 and 1.55: its sign
+    # is the same at every scan point, and only the search at the local minimum of its size finds it
+    from morphosym.tube import wrinkling
+
+    def parts(f, g, n):
+        value = (g - 1.502) * (g - 1.508)
+        return float(np.sign(value)), math.log(abs(value)) if value else -math.inf
+
+    monkeypatch.setattr(wrinkling, "_parts", parts)
+    tube = folding(1.0, 1.2, 2.0, modes=[5])
+    assert tube.critical(5) == pytest.approx(1.502, abs=1e-12)
