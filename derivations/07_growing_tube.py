@@ -175,3 +175,23 @@ check("07.4", my_errata)
 
 # %%
 solution("07.4")
+
+# %%
+exercise("07.5")
+
+# %%
+my_growth = None  # a number
+check("07.5", my_growth)
+
+# %%
+solution("07.5")
+
+# %%
+exercise("07.6")
+
+# %%
+my_folds = None  # a whole number
+check("07.6", my_folds)
+
+# %%
+solution("07.6")

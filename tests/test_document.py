@@ -103,12 +103,13 @@ def test_a_figure_drawn_afresh_is_the_built_one(built, tmp_path, label) -> None:
 
 
 @pytest.mark.slow
-def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(built, tmp_path) -> None:
-    # the verification done again in one process: the same document and JSON (the figures do not
-    # depend on it: they are drawn in this process either way)
-    again = build(tmp_path, pdf=False, progress=lambda line: None, jobs=1)
+def test_a_sequential_build_gives_the_same_bytes_as_a_parallel_one(outcomes, tmp_path) -> None:
+    # the verification done again in one process: the same document and JSON as the parallel one
+    # of this run (the figures do not depend on it, and neither build compiles the PDF)
+    parallel = build(tmp_path / "parallel", pdf=False, progress=lambda line: None, outcomes=outcomes)
+    again = build(tmp_path / "sequential", pdf=False, progress=lambda line: None, jobs=1)
     for name in ("derivations.tex", "verification.json", "errata.json", "errata.md"):
-        assert (again.out / name).read_bytes() == (built.out / name).read_bytes(), name
+        assert (again.out / name).read_bytes() == (parallel.out / name).read_bytes(), name
 
 
 def test_long_sums_are_broken_over_lines_and_nothing_is_left_out() -> None:

@@ -20,6 +20,31 @@ def angle() -> float:
     return math.degrees(tube.bilayer(1.0, 1.5, 2.0, (1.0, 1.1, 1.0), (1.0, 1.0, 1.0)).opening_angle())
 
 
+def onset() -> float:
+    return tube.folding(1.0, 1.2, 2.0, mu_outer=2.0, outer_face="fixed").critical(6)
+
+
+def _stiff_mucosa() -> tube.Folding:
+    return tube.folding(1.0, 1.05, 2.0, mu_inner=20.0, mu_outer=1.0, outer_face="free", modes=range(6, 19))
+
+
+def pattern() -> int:
+    return _stiff_mucosa().mode
+
+
+def _pattern_explained() -> str:
+    import math
+
+    folds = _stiff_mucosa()
+    length = 2 * math.pi * 0.05 * (20.0 / 3.0) ** (1.0 / 3.0)
+    return (
+        f"n_cr = {folds.mode} folds, at g_cr = {folds.growth:.5f}. The film's wavelength "
+        f"2πh(µ_f/3µ_s)^(1/3) = {length:.4f} fits 2πA/ℓ = {2 * math.pi / length:.2f} times round the bore: "
+        "the flat film's estimate, which the tube's curvature and its finite strain correct by about "
+        "one fold (T.11 is its limit as h → 0)."
+    )
+
+
 #: the lesson's exercises, by rising difficulty
 EXERCISES = (
     Exercise(
@@ -76,5 +101,33 @@ EXERCISES = (
             "every tube record "
             "is 'derived', morphosym's own addition."
         ),
+    ),
+    Exercise(
+        key="07.5",
+        kind="numeric",
+        level=2,
+        prompt=r"Mucosal folding: the tube $A = 1$, $H = 1.2$, $B = 2$ held at its outer face, its mucosa "
+        r"twice as soft as the outer layer ($\mu_i = 1$, $\mu_o = 2$), grown isotropically. At what "
+        r"growth $g_{\mathrm{cr}}$ does the mode of 6 folds appear?",
+        hint="tube.folding(A, H, B, mu_outer=..., outer_face='fixed').critical(n)",
+        expected=onset,
+        explain=lambda: (
+            f"g_cr(6) = {onset():.6f}: the first growth at which the incremental problem of 6 folds "
+            "has a solution with the bore free and the outer face held."
+        ),
+        rel=1e-7,
+    ),
+    Exercise(
+        key="07.6",
+        kind="numeric",
+        level=4,
+        prompt=r"A thin stiff mucosa: $A = 1$, $H = 1.05$, $B = 2$, $\mu_i = 20$, $\mu_o = 1$, the outer "
+        "face free. First predict the number of folds from the film–substrate wavelength "
+        r"$\ell = 2\pi h(\mu_f/3\mu_s)^{1/3}$ ($n \approx 2\pi A/\ell$), then find the pattern "
+        r"$n_{\mathrm{cr}}$ that the tube selects among $n = 6, \dots, 18$.",
+        hint="tube.folding(..., modes=range(6, 19)).mode; h = H − A",
+        expected=pattern,
+        explain=_pattern_explained,
+        rel=1e-6,  # a whole number: any other is refused
     ),
 )
