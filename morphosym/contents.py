@@ -147,15 +147,25 @@ FIGURE_AFTER: dict[str, tuple[str, str] | tuple[tuple[str, str], ...]] = {
         ),
     ),
     "T.11": (
-        "tube-folding",
-        "Mucosal folding of a growing tube held at its outer face: the critical growth of each mode n, "
-        "for three thicknesses of the mucosa (equal moduli, isotropic growth); the pattern n_cr is the "
-        "minimum, and the thinner mucosa folds into more wrinkles",
+        (
+            "tube-folding",
+            "Mucosal folding of a growing tube held at its outer face: the critical growth of each mode n, "
+            "for three thicknesses of the mucosa (equal moduli, isotropic growth); the pattern n_cr is the "
+            "minimum, and the thinner mucosa folds into more wrinkles",
+        ),
+        (
+            "tube-folding-phases",
+            "The pattern of folds n_cr against the mucosa's thickness, for three modulus ratios of mucosa "
+            "to outer layer (A = 1, B = 2, isotropic growth; n_cr by descent to the least g_cr(n) from "
+            "the film's estimate): the thinner and the softer the mucosa, the more folds, until the outer "
+            "layer is itself thin (at H = 1.5 the equal-moduli tube has more folds than at H = 1.25); "
+            "with its outer face free, a thick mucosa grows without folding for g up to 8",
+        ),
     ),
 }
 
 #: the figures drawn at full width (two or three panels); the others are one column wide
-FULL_WIDTH = frozenset({"1.3", "1.5"})
+FULL_WIDTH = frozenset({"1.3", "1.5", "tube-folding-phases"})
 
 
 def figures_after(label: str) -> list[tuple[str, str]]:

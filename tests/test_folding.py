@@ -165,3 +165,11 @@ def test_a_close_pair_of_roots_between_two_steps_of_the_scan_is_found(monkeypatc
     monkeypatch.setattr(wrinkling, "_parts", parts)
     tube = folding(1.0, 1.2, 2.0, modes=[5])
     assert tube.critical(5) == pytest.approx(1.502, abs=1e-12)
+
+
+def test_the_descent_finds_the_pattern_every_mode_gives() -> None:
+    # the phase diagram's cheap n_cr (a walk to the lower neighbour) against the minimum over all modes
+    tube = folding(1.0, 1.12, 2.0, outer_face="fixed", modes=range(2, 31))
+    assert tube.descend(25) == tube.descend(3) == tube.mode
+    with pytest.raises(ValueError, match="start must be one of the modes"):
+        tube.descend(40)

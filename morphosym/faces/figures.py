@@ -344,6 +344,66 @@ def figure_tube_folding() -> Any:
     return figure
 
 
+#: the phase diagram's mucosa thicknesses (H − A)/A and modulus ratios µ_i/µ_o (A = 1, B = 2)
+_PHASE_THICKNESS = (0.06, 0.12, 0.25, 0.5)
+_PHASE_RATIOS = (0.25, 1.0, 4.0)
+_PHASE_FOLDS = (4, 6, 10, 20, 40, 60, 100)
+
+
+def _phase_pattern(h: float, ratio: float, face: str, start: int) -> int | None:
+    """n_cr of the mucosa (h, µ_i/µ_o) by descent from ``start``, or None where no mode folds for g <= 8."""
+    from ..tube import folding
+
+    tube = folding(1.0, 1.0 + h, 2.0, mu_inner=ratio, mu_outer=1.0, outer_face=face, modes=range(2, 201))
+    try:
+        return tube.descend(start)
+    except ValueError:  # the tube grows without folding (a thick mucosa with a free outer face)
+        return None
+
+
+@styled
+def figure_tube_folding_phases() -> Any:
+    """n_cr against the mucosa's thickness and modulus ratio, free and fixed outer face (§1.4.4)."""
+    figure, panels = house_figure(DOUBLE, 2.5, 1, 2)
+    line = {**MARKERS, "linestyle": "-", "fillstyle": "full"}
+    for axes, face in zip(panels, ("free", "fixed"), strict=True):
+        for colour, ratio in zip(PALETTE[:3], _PHASE_RATIOS, strict=True):
+            points: list[tuple[float, int]] = []
+            # the first start from the film's wavelength, A/(h (µ_i/3µ_o)^(1/3)); then n ~ 1/h
+            start = round(1.0 / (_PHASE_THICKNESS[0] * (ratio / 3.0) ** (1.0 / 3.0)))
+            for h in _PHASE_THICKNESS:
+                if points:
+                    start = round(points[-1][1] * points[-1][0] / h)
+                n = _phase_pattern(h, ratio, face, max(2, min(200, start)))
+                if n is None:
+                    break  # a thicker mucosa folds even less
+                points.append((h, n))
+            if points:
+                xs, ys = zip(*points, strict=True)
+                axes.plot(xs, ys, color=colour, label=rf"$\mu_i/\mu_o = {ratio:g}$", **line)
+        axes.set_xscale("log")
+        axes.set_yscale("log")
+        axes.set_xticks(_PHASE_THICKNESS, [f"{h:g}" for h in _PHASE_THICKNESS])
+        axes.set_xticks([], minor=True)
+        axes.set_yticks(_PHASE_FOLDS, [str(n) for n in _PHASE_FOLDS])
+        axes.set_yticks([], minor=True)
+        axes.set_ylim(3, 200)
+        axes.set_xlabel(r"mucosa thickness $(H - A)/A$")
+        axes.set_title(f"outer face {face}")
+    panels[0].text(
+        0.97,
+        0.97,
+        "a line ends where the mucosa\nno longer folds for $g \\leq 8$",
+        transform=panels[0].transAxes,
+        ha="right",
+        va="top",
+        fontsize=7,
+    )
+    panels[0].set_ylabel(r"folds $n_{\mathrm{cr}}$")
+    panels[1].legend(loc="upper right")
+    return figure
+
+
 FIGURES: dict[str, Callable[[], Any]] = {
     "1.3": figure_1_3,
     "1.5": figure_1_5,
@@ -353,6 +413,7 @@ FIGURES: dict[str, Callable[[], Any]] = {
     "tube-buckling": figure_tube_buckling,
     "tube-growth-buckling": figure_tube_growth_buckling,
     "tube-folding": figure_tube_folding,
+    "tube-folding-phases": figure_tube_folding_phases,
     "fe-convergence": figure_fe_convergence,
     "fe-mesh": figure_fe_mesh,
 }

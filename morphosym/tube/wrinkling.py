@@ -161,6 +161,27 @@ class Folding:
             )
         return min(n for n, g in curve.items() if g == best)
 
+    def descend(self, start: int) -> int:
+        """The n of a local minimum of g_cr(n) over :attr:`modes`, reached from ``start`` by steps to
+        the lower neighbour: n_cr at a few modes' cost where the curve has one minimum (as every
+        curve drawn here has), for the phase diagram; :attr:`mode` compares every mode."""
+        modes = self.modes
+        if start not in modes:
+            raise ValueError(f"start must be one of the modes {modes[0]}..{modes[-1]}, got {start!r}")
+        index = modes.index(start)
+        while True:
+            here = self.critical(modes[index])
+            left = self.critical(modes[index - 1]) if index > 0 else math.inf
+            right = self.critical(modes[index + 1]) if index + 1 < len(modes) else math.inf
+            if left < here and left <= right:
+                index -= 1
+            elif right < here:
+                index += 1
+            else:
+                if not math.isfinite(here):
+                    raise ValueError(f"mode n = {modes[index]} and its neighbours never become unstable")
+                return modes[index]
+
     @property
     def growth(self) -> float:
         """The critical growth of the selected pattern, g_cr(n_cr)."""
