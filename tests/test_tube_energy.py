@@ -127,6 +127,11 @@ def test_gent_folding_by_both_solvers() -> None:
         ((constitutive.gent(1.0, 3.0),), "W"),
         ((constitutive.neo_hookean(1), constitutive.fung()), "W_outer"),
         (-constitutive.neo_hookean(1), "W"),  # a negative shear modulus
+        (sp.sqrt(I1 - 3), "W"),  # no finite shear modulus at rest
+        (sp.Function("f")(I1), "W"),
+        (sp.floor(I1) + (I1 - 3) / 2, "W"),
+        ((sp.Symbol("I1") - 3) / 2, "morphosym.symbols.I1"),  # a symbol that is not the invariant
+        ((1 + sp.I) * (I1 - 3) / 2, "W"),
     ],
 )
 def test_a_bad_energy_is_named(W, named) -> None:
@@ -134,3 +139,45 @@ def test_a_bad_energy_is_named(W, named) -> None:
         folding(1.0, 1.2, 2.0, W=W)
     with pytest.raises(ValueError, match=named):
         bilayer(*RADII, INNER, OUTER, W=W)
+
+
+def test_a_state_beyond_the_energy_s_domain_is_refused() -> None:
+    # Gent's W₁ = µ/2 / (1 − (I1 − 3)/J_m) stays finite past its pole, with its sign flipped: W itself
+    # (a logarithm there of a negative number) is what tells the state is outside: a root of σ_rr(b)
+    # past the pole was once returned; the root inside the domain is the energy's minimum
+    gent = constitutive.gent(1.0, 1.0)
+    inside = bilayer(1.0, 1.25, 2.0, (2.0, 2.0, 1.0), OUTER, 1.0, 3.0, W=gent)
+    densities = (_density(gent), _density(gent))
+    minimum = _energy.inner_radius(RADII, ((2.0, 2.0, 1.0), OUTER), (1.0, 3.0), densities=densities)
+    assert inside.a == pytest.approx(minimum, rel=1e-10)
+    with pytest.raises(ValueError, match="energy's domain"):
+        bilayer(1.0, 1.25, 2.0, (2.0, 2.0, 1.0), OUTER, 1.0, 3.0, W=constitutive.gent(1.0, 0.1))
+    # the folding scan ends where the base state does: no root is taken from the pole
+    tight = folding(1.0, 1.2, 2.0, mu_outer=2.0, outer_face="fixed", W=constitutive.gent(1.0, 0.5))
+    assert tight.critical(6) == math.inf
+    with pytest.raises(ValueError, match="resolve in float64"):  # moduli beyond float64's range
+        folding(1.0, 1.2, 2.0, mu_outer=2.0, outer_face="fixed", W=constitutive.fung(1.0, 1e3)).critical(6)
+
+
+@pytest.mark.parametrize(
+    ("radii", "inner"),
+    [((1.0, 1.25, 2.0), (1000.0, 1.0, 1.0)), ((1e-3, 1.0, 1e3), INNER), ((1e-6, 1.0, 1.0 + 1e-6), INNER)],
+)
+def test_the_quadrature_holds_over_decades_of_radius(radii, inner) -> None:
+    closed = bilayer(*radii, inner, OUTER, 1.0, 3.0)
+    quad = bilayer(*radii, inner, OUTER, 1.0, 3.0, W=constitutive.neo_hookean(1))
+    assert quad.a == pytest.approx(closed.a, rel=1e-9)
+    r = np.geomspace(closed.a, closed.b, 7)
+    scale = np.max(np.abs(np.array(closed.stress(r))))
+    np.testing.assert_allclose(np.array(quad.stress(r)), np.array(closed.stress(r)), atol=1e-9 * scale)
+
+
+def test_the_general_tube_opens_as_the_closed_form_does_and_keeps_its_inputs() -> None:
+    import pickle
+
+    # cut open in plane strain with no pressure, whatever the tube's own axial condition (T.6, T.7)
+    free = bilayer(*RADII, INNER, OUTER, 1.0, 3.0, axial="free", W=constitutive.neo_hookean(1))
+    closed = bilayer(*RADII, INNER, OUTER, 1.0, 3.0, axial="free")
+    assert free.opening_angle() == pytest.approx(closed.opening_angle(), abs=1e-11)
+    assert (free.A, free.inner, free.mu_outer, free.axial) == (1.0, INNER, 3.0, "free")
+    assert pickle.loads(pickle.dumps(free)) == free and hash(free) == hash(pickle.loads(pickle.dumps(free)))

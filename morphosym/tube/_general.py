@@ -46,13 +46,15 @@ _AT, _AZ = sp.symbols("alpha_theta alpha_z", positive=True)
 class Material:
     """The material functions of one energy W(I1, I2), in the stretches (α_θ, α_z), α_r = 1/(α_θ α_z).
 
-    ``hoop(at, az)`` is σ_θθ − σ_rr, ``axial(at, az)`` σ_zz − σ_rr, ``radial(at, az)`` α_r W_r (so
-    p̄ = α_r W_r − σ_rr), ``moduli(at, az)`` the six plane moduli of :data:`._plane.MODULI` and
-    ``rates(at, az)`` the α_θ-derivatives of A_rrrr, A_rrθθ, A_rθrθ, A_rθθr and α_r W_r.
+    ``value(at, az)`` is W itself, ``hoop(at, az)`` σ_θθ − σ_rr, ``axial(at, az)`` σ_zz − σ_rr,
+    ``radial(at, az)`` α_r W_r (so p̄ = α_r W_r − σ_rr), ``moduli(at, az)`` the six plane moduli of
+    :data:`._plane.MODULI` and ``rates(at, az)`` the α_θ-derivatives of A_rrrr, A_rrθθ, A_rθrθ, A_rθθr
+    and α_r W_r.
     """
 
     energy: sp.Expr
     shear_modulus: float
+    value: Any
     hoop: Any
     axial: Any
     radial: Any
@@ -64,6 +66,16 @@ def _energy_of(W: Any, name: str = "W") -> sp.Expr:
     """W validated by :mod:`morphosym.constitutive` and with numbers for all its constants."""
     from ..theory.constitutive import _energy
 
+    if isinstance(W, sp.Expr):
+        strangers = sorted(str(x) for x in W.free_symbols if str(x) in ("I1", "I2") and x not in (I1, I2))
+        if strangers:
+            raise ValueError(
+                f"parameter {name!r} uses symbols named {', '.join(strangers)} that are not morphosym's "
+                "invariants: build it from morphosym.symbols.I1 and I2 (or with constitutive.parse_energy)"
+            )
+        unknown = sorted(str(f.func) for f in W.atoms(sp.core.function.AppliedUndef))
+        if unknown:
+            raise ValueError(f"parameter {name!r} contains undefined functions: {', '.join(unknown)}")
     try:
         expr = _energy(W)
     except ValueError as error:
@@ -104,12 +116,15 @@ def _material(energy: sp.Expr) -> Material:
     moduli = [m.subs(plane) for m in moduli]
     rates = [sp.diff(moduli[i], at) for i in (0, 2, 3, 5)] + [sp.diff(radial, at)]
     at_rest = {I1: 3, I2: 3}
-    shear = float(2 * (sp.diff(energy, I1) + sp.diff(energy, I2)).subs(at_rest))
+    shear = complex(sp.N(2 * (sp.diff(energy, I1) + sp.diff(energy, I2)).subs(at_rest)))
+    if shear.imag or not math.isfinite(shear.real):
+        raise ValueError(f"a real, finite shear modulus 2(W₁ + W₂) at rest (I1 = I2 = 3); it gives {shear}")
     args = (_AT, _AZ)
     rename = {at: _AT, az: _AZ}
     return Material(
         energy,
-        shear,
+        shear.real,
+        lambdified(args, w.subs(plane).subs(rename), "numpy"),
         lambdified(args, hoop.subs(rename), "numpy"),
         lambdified(args, axial.subs(rename), "numpy"),
         lambdified(args, radial.subs(rename), "numpy"),
@@ -121,8 +136,26 @@ def _material(energy: sp.Expr) -> Material:
 def material(W: Any, name: str = "W") -> Material:
     """The material functions of the energy W(I1, I2) (numeric constants), or a ValueError naming ``name``."""
     energy = _energy_of(W, name)
-    made = _material(energy)
-    if not (math.isfinite(made.shear_modulus) and made.shear_modulus > 0):
+    try:
+        made = _material(energy)
+        with np.errstate(all="ignore"):  # the state at rest: α = 1, where every W is defined
+            at_rest = [
+                made.value(1.0, 1.0),
+                made.hoop(1.0, 1.0),
+                *made.moduli(1.0, 1.0),
+                *made.rates(1.0, 1.0),
+            ]
+        finite = all(np.isfinite(complex(v)) and complex(v).imag == 0 for v in at_rest)
+    except ValueError as error:
+        raise ValueError(f"parameter {name!r} must give {error}") from None
+    except (TypeError, ArithmeticError, AttributeError) as error:  # not differentiable, or not numeric
+        raise ValueError(
+            f"parameter {name!r} must be a differentiable function of I1, I2 with real values at rest: "
+            f"{type(error).__name__}: {str(error)[:80]}"
+        ) from None
+    if not finite:
+        raise ValueError(f"parameter {name!r} must have finite real stresses and moduli at rest (α = 1)")
+    if not made.shear_modulus > 0:
         raise ValueError(
             f"parameter {name!r} must give a positive shear modulus 2(W₁ + W₂) at rest; it gives "
             f"{made.shear_modulus:g}"
@@ -135,6 +168,24 @@ def _broadcast(value: Any, shape: tuple[int, ...]) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------- the base state
+#: the quadrature's pieces are at most this wide in log r (a layer spanning decades of radius is
+#: integrated piece by piece, each with the 64 Gauss–Legendre nodes)
+_PIECE = 0.2
+
+
+def _log_nodes(low: Any, high: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Nodes s and weights w of ∫_low^high f(s) ds/s = Σ w f(s), composite Gauss–Legendre in log s,
+    for a float or an array of upper ends (the last axis runs over the nodes)."""
+    top = np.log(np.asarray(high, dtype=float)) - math.log(low)
+    pieces = max(1, math.ceil(float(np.max(np.abs(top), initial=0.0)) / _PIECE))
+    width = top[..., None] / pieces
+    starts = math.log(low) + width * np.arange(pieces)
+    t = starts[..., None] + 0.5 * width[..., None] * (_NODES + 1.0)
+    weights = np.broadcast_to(0.5 * width[..., None] * _WEIGHTS, t.shape)
+    shape = (*np.shape(top), pieces * _NODES.size)
+    return np.exp(t).reshape(shape), weights.reshape(shape)
+
+
 @dataclass(frozen=True)
 class _Layer:
     """One layer's kinematics: reference radii [R0, R1], current inner radius r0, growth, energy
@@ -169,17 +220,27 @@ class _Layer:
         return self.mu * np.asarray(self.material.hoop(at, az), dtype=float)
 
     def radial_rise(self, r: Any) -> Any:
-        """∫_{r0}^{r} (σ_θθ − σ_rr)/s ds, by Gauss–Legendre quadrature (r a float or an array)."""
-        r = np.asarray(r, dtype=float)
-        half = 0.5 * (r - self.r0)[..., None]
-        s = self.r0 + half * (_NODES + 1.0)
-        return np.sum(_WEIGHTS * self.hoop(s) / s, axis=-1) * half[..., 0]
+        """∫_{r0}^{r} (σ_θθ − σ_rr)/s ds, by composite Gauss–Legendre quadrature in log s."""
+        s, w = _log_nodes(self.r0, r)
+        return np.sum(w * self.hoop(s), axis=-1)
 
     def integral(self, values: Any) -> float:
-        """∫_{r0}^{r1} f(s) s ds of a function of the stretches, by Gauss–Legendre quadrature."""
-        half = 0.5 * (self.r1 - self.r0)
-        s = self.r0 + half * (_NODES + 1.0)
-        return float(half * np.sum(_WEIGHTS * values(s) * s))
+        """∫_{r0}^{r1} f(s) s ds of a function of the stretches, composite Gauss–Legendre in log s."""
+        s, w = _log_nodes(self.r0, self.r1)
+        return float(np.sum(w * values(s) * s * s))
+
+    def admissible(self) -> bool:
+        """Whether W, its stresses and its moduli are finite and real through the layer: the state
+        lies in the energy's domain (Gent's I1 < 3 + J_m, no overflow of Fung's exponential)."""
+        s, _ = _log_nodes(self.r0, self.r1)
+        s = np.concatenate(([self.r0, self.r1], s))
+        at, az = self.stretches(s)
+        with np.errstate(all="ignore"):
+            parts = [self.material.value(at, az), self.material.hoop(at, az), self.material.axial(at, az)]
+            parts += [*self.material.moduli(at, az), *self.material.rates(at, az)]
+        return all(np.all(np.isfinite(np.asarray(p, dtype=complex))) for p in parts) and all(
+            not np.any(np.iscomplex(np.asarray(p))) for p in parts
+        )
 
 
 def _layers(spec: dict[str, Any], a: float, lam: float, kappa: float) -> list[_Layer]:
@@ -191,45 +252,62 @@ def _layers(spec: dict[str, Any], a: float, lam: float, kappa: float) -> list[_L
 
 
 def _outer_radial(a: float, spec: dict[str, Any], lam: float, kappa: float) -> float:
-    """σ_rr(b) for the inner radius a (σ_rr(a) = −P)."""
+    """σ_rr(b) for the inner radius a (σ_rr(a) = −P); NaN where the state leaves W's domain."""
+    layers = _layers(spec, a, lam, kappa)
+    if not all(layer.admissible() for layer in layers):
+        return math.nan
     with np.errstate(all="ignore"):
-        total = -spec["pressure"] + sum(
-            float(layer.radial_rise(layer.r1)) for layer in _layers(spec, a, lam, kappa)
-        )
-    return total
+        return -spec["pressure"] + sum(float(layer.radial_rise(layer.r1)) for layer in layers)
 
 
 def _domain_error(spec: dict[str, Any]) -> ValueError:
     return ValueError(
-        "no equilibrium inside the energy's domain: the stretches leave the range where W is defined "
-        f"(W_inner = {spec['W_inner'].energy}, W_outer = {spec['W_outer'].energy}); reduce the growth"
+        "no equilibrium inside the energy's domain: W, its stresses or its moduli are not finite at the "
+        f"stretches the growth asks for (W_inner = {spec['W_inner'].energy}, W_outer = "
+        f"{spec['W_outer'].energy}: past Gent's I1 = 3 + J_m, or an exponential beyond float64); reduce "
+        "the growth"
     )
 
 
 def _inner_radius(spec: dict[str, Any], lam: float, kappa: float, guess: float) -> float:
-    """a from σ_rr(b) = 0: σ_rr(b) rises with a; a bracket grown from the guess."""
+    """a from σ_rr(b) = 0. σ_rr(b) rises with a: from the guess, steps that grow geometrically down
+    (σ_rr(b) > 0) or up (< 0) to a bracket; a step that leaves W's domain is halved (in log a) back
+    towards the last admissible radius until the bracket closes or the domain is shown to end first."""
 
     def f(a: float) -> float:
         return _outer_radial(a, spec, lam, kappa)
 
-    low, high = guess / 1.02, guess * 1.02
-    f_low, f_high = f(low), f(high)
-    for _ in range(200):
-        if math.isfinite(f_low) and math.isfinite(f_high) and f_low <= 0 <= f_high:
+    floor = 1e-12 * spec["A"]
+    here, value = guess, f(guess)
+    for k in range(1, 60):  # a start inside W's domain: radii ever further below and above the guess
+        if math.isfinite(value):
             break
-        if not (math.isfinite(f_low) and math.isfinite(f_high)):
-            raise _domain_error(spec)
-        if f_low > 0:
-            low /= 1.05
-            f_low = f(low)
-        if f_high < 0:
-            high *= 1.05
-            f_high = f(high)
+        here = guess * 1.05 ** ((k // 2 + 1) ** 1.5 * (1 if k % 2 else -1))
+        value = f(here)
     else:
-        raise ValueError("no equilibrium: no inner radius makes the outer face traction-free")
-    if f_low == 0:
-        return low
-    return float(brentq(f, low, high, xtol=1e-15 * spec["B"], rtol=1e-15, maxiter=500))
+        raise _domain_error(spec)
+    factor = 1.05
+    for _ in range(400):
+        if value == 0:
+            return here
+        step = here / factor if value > 0 else here * factor
+        if step < floor:
+            raise ValueError(
+                "no equilibrium with an open bore: the growth closes the inner face (a → 0); reduce the "
+                "inner layer's growth or the pressure"
+            )
+        other = f(step)
+        if not math.isfinite(other):  # out of W's domain: back towards the admissible side
+            if factor < 1 + 1e-12:
+                raise _domain_error(spec)
+            factor = math.sqrt(factor)
+            continue
+        if (other > 0) != (value > 0) or other == 0:
+            low, high = sorted((here, step))
+            return float(brentq(f, low, high, xtol=1e-15 * spec["B"], rtol=1e-15, maxiter=500))
+        here, value = step, other
+        factor = min(factor**1.5, 10.0)
+    raise ValueError("no equilibrium: no inner radius makes the outer face traction-free")
 
 
 def _fixed_radius(spec: dict[str, Any]) -> float:
@@ -249,6 +327,10 @@ class GeneralBilayer:
 
     Attributes
     ----------
+    A, H, B, inner, outer, mu_inner, mu_outer, axial, pressure
+        As given to :func:`~morphosym.tube.bilayer`.
+    W_inner, W_outer : sympy.Expr
+        The layers' energies per unit modulus (layer i stores µ_i·W_i).
     a, h, b : float
         Current radii of the inner face, the interface and the outer face.
     axial_stretch : float
@@ -257,7 +339,17 @@ class GeneralBilayer:
         The opening factor θ = κΘ (1 for the closed tube).
     """
 
-    spec: dict[str, Any] = field(repr=False)
+    A: float
+    H: float
+    B: float
+    inner: tuple[float, float, float]
+    outer: tuple[float, float, float]
+    mu_inner: float
+    mu_outer: float
+    axial: str
+    pressure: float
+    W_inner: sp.Expr
+    W_outer: sp.Expr
     a: float
     h: float
     b: float
@@ -265,16 +357,11 @@ class GeneralBilayer:
     kappa: float = 1.0
     _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
 
-    def __getattr__(self, name: str) -> Any:  # A, H, B, inner, outer, mu_inner, mu_outer, axial, pressure
-        spec = self.__dict__.get("spec", {})
-        if name in spec and not name.startswith("W_"):
-            return spec[name]
-        raise AttributeError(name)
-
     @property
-    def energies(self) -> tuple[sp.Expr, sp.Expr]:
-        """The layers' energies per unit modulus (W_inner, W_outer)."""
-        return self.spec["W_inner"].energy, self.spec["W_outer"].energy
+    def spec(self) -> dict[str, Any]:
+        names = ("A", "H", "B", "inner", "outer", "mu_inner", "mu_outer", "axial", "pressure")
+        spec = {name: getattr(self, name) for name in names}
+        return {**spec, "W_inner": _material(self.W_inner), "W_outer": _material(self.W_outer)}
 
     @property
     def hoop_jump(self) -> float:
@@ -308,7 +395,7 @@ class GeneralBilayer:
         where = np.clip(where, self.a, self.b)
         inner, outer = self.layers
         out = [np.empty_like(where) for _ in range(3)]
-        start = -self.spec["pressure"]
+        start = -self.pressure
         interface = start + float(inner.radial_rise(inner.r1))
         for layer, base, mask in ((inner, start, where <= self.h), (outer, interface, where > self.h)):
             if not np.any(mask):
@@ -332,8 +419,10 @@ class GeneralBilayer:
         return _axial_force(self.spec, self.a, self.axial_stretch, self.kappa)
 
     def opened(self) -> GeneralBilayer:
-        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain: σ_rr = 0 on both
-        faces and no moment on the cut, ∫ σ_θθ r dr = ½ ∫ (σ_θθ − σ_rr) r dr = 0."""
+        """The ring cut along a radius, opened into a sector θ = κΘ in plane strain with no pressure
+        (as :meth:`Bilayer.opened <morphosym.tube.Bilayer.opened>`, whatever the tube's own axial
+        condition): σ_rr = 0 on both faces and no moment on the cut, ∫ σ_θθ r dr =
+        ½ ∫ (σ_θθ − σ_rr) r dr = 0."""
         if "opened" not in self._cache:
             self._cache["opened"] = _open(self)
         return self._cache["opened"]
@@ -362,14 +451,25 @@ def _moment(spec: dict[str, Any], a: float, kappa: float) -> float:
         return sum(0.5 * layer.integral(layer.hoop) for layer in _layers(spec, a, 1.0, kappa))
 
 
+def _state(spec: dict[str, Any], a: float, lam: float, kappa: float) -> GeneralBilayer:
+    layers = _layers(spec, a, lam, kappa)
+    if not all(layer.admissible() for layer in layers):
+        raise _domain_error(spec)
+    names = ("A", "H", "B", "inner", "outer", "mu_inner", "mu_outer", "axial", "pressure")
+    given = {name: spec[name] for name in names}
+    energies = {"W_inner": spec["W_inner"].energy, "W_outer": spec["W_outer"].energy}
+    return GeneralBilayer(
+        **given, **energies, a=a, h=layers[0].r1, b=layers[1].r1, axial_stretch=lam, kappa=kappa
+    )
+
+
 def _open(t: GeneralBilayer) -> GeneralBilayer:
     """κ from the cut ring's moment, a(κ) from σ_rr(b) = 0 at each κ: a bracket grown around κ = 1."""
-    if t.spec["pressure"] != 0 or t.axial_stretch != 1.0:
-        raise ValueError("the opened ring is solved in plane strain with no pressure (axial='plane-strain')")
-    spec = dict(t.spec)
+    spec = {**t.spec, "axial": "plane-strain", "pressure": 0.0}
+    start = _inner_radius(spec, 1.0, 1.0, _first_guess(spec))
 
     def moment(kappa: float) -> float:
-        return _moment(spec, _inner_radius(spec, 1.0, kappa, t.a), kappa)
+        return _moment(spec, _inner_radius(spec, 1.0, kappa, start), kappa)
 
     low, high = 0.95, 1.05
     for _ in range(40):
@@ -379,9 +479,7 @@ def _open(t: GeneralBilayer) -> GeneralBilayer:
     else:
         raise ValueError("no opened configuration: the cut ring's moment does not vanish for κ in [0.02, 50]")
     kappa = float(brentq(moment, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
-    a = _inner_radius(spec, 1.0, kappa, t.a)
-    inner = _layers(spec, a, 1.0, kappa)
-    return GeneralBilayer(spec, a, inner[0].r1, inner[1].r1, 1.0, kappa)
+    return _state(spec, _inner_radius(spec, 1.0, kappa, start), 1.0, kappa)
 
 
 def _first_guess(spec: dict[str, Any]) -> float:
@@ -402,31 +500,23 @@ def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> G
     if outer_face == "fixed":
         if spec["axial"] != "plane-strain" or spec["pressure"] != 0:
             raise ValueError("the tube held at its outer radius is solved in plane strain with no pressure")
-        a, lam = _fixed_radius(spec), 1.0
-    elif spec["axial"] == "plane-strain":
-        lam = 1.0
-        a = _inner_radius(spec, lam, 1.0, _first_guess(spec))
+        return _state(spec, _fixed_radius(spec), 1.0, 1.0)
+    if spec["axial"] == "plane-strain":
+        return _state(spec, _inner_radius(spec, 1.0, 1.0, _first_guess(spec)), 1.0, 1.0)
+    guess = _first_guess(spec)
+
+    def force(lam_: float) -> float:
+        return _axial_force(spec, _inner_radius(spec, lam_, 1.0, guess), lam_, 1.0)
+
+    low, high = 1.0 / 1.02, 1.02
+    for _ in range(60):
+        if force(low) * force(high) < 0:
+            break
+        low, high = low / 1.1, high * 1.1
     else:
-        guess = _first_guess(spec)
-
-        def force(lam_: float) -> float:
-            return _axial_force(spec, _inner_radius(spec, lam_, 1.0, guess), lam_, 1.0)
-
-        low, high = 1.0 / 1.02, 1.02
-        for _ in range(60):
-            if force(low) * force(high) < 0:
-                break
-            low, high = low / 1.1, high * 1.1
-        else:
-            raise ValueError("no axial stretch makes the resultant axial force vanish")
-        lam = float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
-        a = _inner_radius(spec, lam, 1.0, guess)
-    layers = _layers(spec, a, lam, 1.0)
-    for layer in layers:
-        values = layer.hoop(layer.r0 + (layer.r1 - layer.r0) * 0.5 * (_NODES + 1.0))
-        if not np.all(np.isfinite(values)):
-            raise _domain_error(spec)
-    return GeneralBilayer(spec, a, layers[0].r1, layers[1].r1, lam, 1.0)
+        raise ValueError("no axial stretch makes the resultant axial force vanish")
+    lam = float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
+    return _state(spec, _inner_radius(spec, lam, 1.0, guess), lam, 1.0)
 
 
 # ------------------------------------------------------------------------- the incremental moduli
@@ -437,20 +527,39 @@ def plane_layers(state: GeneralBilayer) -> list[_plane.PlaneLayer]:
     for layer in state.layers:
 
         def coefficients(r: Any, layer: _Layer = layer, start: float = start) -> tuple[Any, ...]:
-            r = np.asarray(r, dtype=float)
-            at, az = layer.stretches(r)
-            big = layer.reference(r)
-            d_big = layer.kappa * layer.lam * r / (layer.jacobian * big)
-            d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r * d_big / big)
-            mu = layer.mu
-            moduli = [mu * _broadcast(m, r.shape) for m in layer.material.moduli(at, az)]
-            rates = [mu * _broadcast(m, r.shape) * d_at for m in layer.material.rates(at, az)]
-            sigma_r = start + layer.radial_rise(r)
-            pbar = mu * _broadcast(layer.material.radial(at, az), r.shape) - sigma_r
-            d_pbar = rates[4] - layer.hoop(r) / r
-            values = (*moduli, pbar, *rates[:4], d_pbar)
-            return tuple(float(v) for v in values) if r.ndim == 0 else values
+            with np.errstate(all="ignore"):
+                values = _coefficients(layer, start, np.asarray(r, dtype=float))
+            if not all(np.all(np.isfinite(v)) for v in values):
+                raise ValueError(
+                    "the incremental moduli are not finite in the base state: it leaves the energy's domain"
+                )
+            return values
 
+        nodes, _ = _log_nodes(layer.r0, layer.r1)
+        shear = np.abs(np.asarray(coefficients(np.concatenate(([layer.r0, layer.r1], nodes)))[3]))
+        spread = shear.max() / shear.min() if shear.min() > 0 else math.inf
+        if not spread <= _plane.MODULI_RANGE:
+            raise _plane.Unresolved(
+                f"the base state's shear modulus A_rθrθ varies across a layer by {spread:.1e} (> "
+                f"{_plane.MODULI_RANGE:.0e}): beyond what the folding solvers resolve in float64 (an "
+                "energy that stiffens this steeply: reduce its exponent, or the growth)"
+            )
         out.append(_plane.PlaneLayer(layer.r0, layer.r1, coefficients))
         start = start + float(layer.radial_rise(layer.r1))
     return out
+
+
+def _coefficients(layer: _Layer, start: float, r: np.ndarray) -> tuple[Any, ...]:
+    """The coefficients of :data:`._plane.Coefficients` of one layer at r (σ_rr(r0) = ``start``)."""
+    at, az = layer.stretches(r)
+    big = layer.reference(r)
+    d_big = layer.kappa * layer.lam * r / (layer.jacobian * big)
+    d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r * d_big / big)
+    mu = layer.mu
+    moduli = [mu * _broadcast(m, r.shape) for m in layer.material.moduli(at, az)]
+    rates = [mu * _broadcast(m, r.shape) * d_at for m in layer.material.rates(at, az)]
+    sigma_r = start + layer.radial_rise(r)
+    pbar = mu * _broadcast(layer.material.radial(at, az), r.shape) - sigma_r
+    d_pbar = rates[4] - layer.hoop(r) / r
+    values = (*moduli, pbar, *rates[:4], d_pbar)
+    return tuple(float(v) for v in values) if r.ndim == 0 else values

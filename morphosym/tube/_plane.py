@@ -39,7 +39,9 @@ from scipy.integrate import solve_ivp
 from .._numeric import lambdified
 
 __all__ = [
+    "MODULI_RANGE",
     "PlaneLayer",
+    "Unresolved",
     "collocation_condition",
     "collocation_determinant",
     "collocation_root",
@@ -61,6 +63,16 @@ def neo_hookean(mu: Any, b_r: Any, b_t: Any, db_r: Any, pbar: Any, dpbar: Any) -
     """The coefficients of a neo-Hookean layer, A_piqj = µ δ_ij B_pq (§1.4.4): A_rrrr = A_rθrθ = µ b_r,
     A_θθθθ = A_θrθr = µ b_θ, the others zero, then p̄ and the derivatives in :data:`Coefficients`' order."""
     return (mu * b_r, mu * b_t, 0.0, mu * b_r, mu * b_t, 0.0, pbar, mu * db_r, 0.0, mu * db_r, 0.0, dpbar)
+
+
+class Unresolved(ValueError):
+    """A base state the solvers cannot resolve in float64: its moduli vary across a layer by more
+    than :data:`MODULI_RANGE` (an energy that stiffens exponentially, say), and the collocation
+    determinant's sign is noise; the folding analysis then refuses, rather than reports a root."""
+
+
+#: the largest ratio of a layer's shear modulus A_rθrθ between two of its points that is solved
+MODULI_RANGE = 1e12
 
 
 @dataclass(frozen=True)
@@ -349,6 +361,6 @@ def collocation_determinant(
             matrix[row] = 0.0
             matrix[row, (index - 1) * block + points : index * block : m] += t_left[j]
             matrix[row, index * block : (index + 1) * block : m] -= t_right[j]
-    scale = np.linalg.norm(matrix, axis=1)
+    scale = np.max(np.abs(matrix), axis=1)  # each row to unit size (the largest entry: no overflow)
     sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
     return float(sign), float(logdet), size

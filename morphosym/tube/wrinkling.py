@@ -134,7 +134,8 @@ class Folding:
         -------
         float
             g_cr(n); ``math.inf`` where no g up to 8 makes mode n unstable (the base state stays
-            stable, or the bore closes first).
+            stable, or it ends first: the bore closes, or the stretches leave W's domain, such as
+            Gent's I1 < 3 + J_m).
         """
         if isinstance(n, bool) or not isinstance(n, int | np.integer) or not 2 <= n <= MAX_FOLDS:
             raise ValueError(f"n must be an integer >= 2 and <= {MAX_FOLDS} (the number of folds), got {n!r}")
@@ -298,8 +299,10 @@ def _critical(f: Folding, n: int) -> float:
     for g in (1.0 + 1e-6, *np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP)):
         try:
             sign, size = _parts(f, float(g), n)
-        except ValueError:  # the base state ends (the bore closes) before the mode is unstable
-            return math.inf
+        except _plane.Unresolved:
+            raise
+        except ValueError:  # the base state ends (the bore closes, or W's domain ends) before g
+            return _at_the_end(f, n, scanned[-1], float(g)) if scanned else math.inf
         if sign == 0.0:
             return float(g)
         if scanned and sign != scanned[-1][1]:
@@ -310,6 +313,28 @@ def _critical(f: Folding, n: int) -> float:
                 return _root(f, n, scanned[-2][0], hidden)
         scanned.append((float(g), sign, size))
     return math.inf
+
+
+def _at_the_end(f: Folding, n: int, last: tuple[float, float, float], beyond: float) -> float:
+    """A root between the last scan point and the growth where the base state ends (bisected to
+    1e-12): the condition's sign at the end, against the last point's; else ``inf``."""
+    low, high = last[0], beyond
+    while high - low > 1e-12 * high:
+        middle = 0.5 * (low + high)
+        try:
+            _base(f, middle)
+            low = middle
+        except _plane.Unresolved:
+            raise
+        except ValueError:
+            high = middle
+    try:
+        sign, _ = _parts(f, low, n)
+    except _plane.Unresolved:
+        raise
+    except ValueError:  # the moduli end with the state
+        return math.inf
+    return _root(f, n, last[0], low) if sign != last[1] else math.inf
 
 
 def _hidden_pair(f: Folding, n: int, low: float, high: float, sign: float) -> float | None:
