@@ -230,9 +230,12 @@ def _run_eshelby_small(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]
     rng = np.random.default_rng(int(1e6 * p["seed"]))
     strains = [float(x) for x in rng.uniform(-1, 1, 4)]
     pressures = [float(x) for x in rng.uniform(-2, 2, 2)]
-    with mpmath.workdps(80):  # R = O(h²) = 1e-30 out of terms O(1)
+    # R = O(h²) = 1e-50 out of terms O(1), and R/h² carries a relative O(h) remainder: at h = 1e-15 it
+    # reached 1.2e-12 where the quadratic difference nearly cancels (C2 = 0, seed 0.02), over the
+    # tolerance
+    with mpmath.workdps(120):
         c1, c2 = mpmath.mpf(p["C1"]), mpmath.mpf(p["C2"])
-        h = mpmath.mpf(10) ** -15
+        h = mpmath.mpf(10) ** -25
 
         def energy(A: Any) -> Any:  # Mooney-Rivlin W(A), A an mpmath matrix
             B = A * A.T
@@ -345,8 +348,8 @@ def eshelby_small_strain() -> Derivation:
         ),
         checks=(
             _check(
-                "mpmath at 80 digits: (E − E*) + (T − T*) of a Mooney-Rivlin solid from the definitions "
-                "(1.51a), (1.48), ∂W/∂A by mpmath.diff, random pressures, strains h ε with h = 1e-15, "
+                "mpmath at 120 digits: (E − E*) + (T − T*) of a Mooney-Rivlin solid from the definitions "
+                "(1.51a), (1.48), ∂W/∂A by mpmath.diff, random pressures, strains h ε with h = 1e-25, "
                 "over h², µ = 2(C1 + C2)",
                 _run_eshelby_small,
                 {"seed": (0.0, 1.0), "C1": (0.1, 2.0), "C2": (0.0, 1.0)},
@@ -571,10 +574,20 @@ def _run_layers(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
         fraction=p["phi"],
     )
     load, target = p["sigma_bar_over_mu"] * p["mu"], p["sigma_star_over_mu"] * p["mu"]
-    times = np.array([60.0 / (p["k"] * p["mu"])])
-    run = _simulate(model, "cauchy", "load", load, (p["k"], 0.0), target, 1.0, times)
+    # late enough: g at 60/(kµ) and 90/(kµ) must agree to 1e-9, else both times are doubled (the
+    # decay is slow for some layers: at σ̄ = 0, t*/µ = 0.25, φ = 0.75, µ/µ_p = 3, g at 60/(kµ) was
+    # still 6e-8 from its limit)
+    late = 60.0 / (p["k"] * p["mu"])
+    for _ in range(5):
+        run = _simulate(
+            model, "cauchy", "load", load, (p["k"], 0.0), target, 1.0, np.array([late, 1.5 * late])
+        )
+        g = np.asarray(run["g"], dtype=float)
+        if abs(g[1] - g[0]) <= 1e-9 * abs(g[1]):
+            break
+        late *= 2.0
     closed = d.twin(sigma_bar=load, sigma_star=target, phi_p=p["phi"], mu=p["mu"], mu_p=p["mu_p"])
-    return closed, run["g"][-1]
+    return closed, g[1]
 
 
 @chapter.register("1.51f")
