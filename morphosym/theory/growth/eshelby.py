@@ -219,6 +219,10 @@ def eshelby_diagonal() -> Derivation:
                 _run_eshelby_diagonal,
                 {"seed": (0.0, 1.0), "C1": (0.1, 2.0), "C2": (0.0, 1.0)},
                 tolerance=1e-12,
+                # the float64 reference's own accuracy: E − E* is a difference of terms up to about
+                # 10 (1 + C1 + C2), which rounding leaves 1e-15 apart; a draw (seed 0) where the
+                # difference nearly cancels, −1.6e-4, was 8.9e-16 off (5.6e-12 relative)
+                atol=lambda p: 1e-13 * (1.0 + p["C1"] + p["C2"]),
             ),
         ),
     )
