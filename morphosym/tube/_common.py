@@ -10,7 +10,9 @@ written twice.
 from __future__ import annotations
 
 import math
+from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from .._numeric import Parameter
@@ -247,3 +249,13 @@ h_film = _symbol("h_f", "h", "h", positive=True)  #: the film's thickness
 E_film = _symbol("E_f", r"\bar{E}_f", "Ē_f", positive=True)  #: the film's plane-strain modulus
 E_substrate = _symbol("E_s", r"\bar{E}_s", "Ē_s", positive=True)  #: the substrate's plane-strain modulus
 w_amp = _symbol("w_0", "w_0", "w₀", positive=True)  #: the wrinkle's amplitude
+
+
+def in_wall(radius: Any, a: float, b: float) -> np.ndarray:
+    """``radius`` as an array in the wall [a, b] (clipped within 1e-12 b), or a ValueError naming it:
+    the guard of every tube's ``stress(r)``."""
+    where = np.asarray(radius, dtype=float)
+    slack = 1e-12 * b
+    if np.any(~np.isfinite(where)) or np.any(where < a - slack) or np.any(where > b + slack):
+        raise ValueError(f"radius must lie in the wall, {a:.6g} <= r <= {b:.6g}, got {radius!r}")
+    return np.clip(where, a, b)

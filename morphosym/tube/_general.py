@@ -33,6 +33,7 @@ from scipy.optimize import brentq
 from .._numeric import lambdified
 from ..symbols import I1, I2
 from . import _plane
+from ._common import in_wall
 
 __all__ = ["GeneralBilayer", "Material", "general_bilayer", "material", "plane_layers"]
 
@@ -386,13 +387,7 @@ class GeneralBilayer:
         tuple
             Floats for a float, arrays for an array.
         """
-        where = np.asarray(radius, dtype=float)
-        slack = 1e-12 * self.b
-        if np.any(~np.isfinite(where)) or np.any(where < self.a - slack) or np.any(where > self.b + slack):
-            raise ValueError(
-                f"radius must lie in the wall, {self.a:.6g} <= r <= {self.b:.6g}, got {radius!r}"
-            )
-        where = np.clip(where, self.a, self.b)
+        where = in_wall(radius, self.a, self.b)
         inner, outer = self.layers
         out = [np.empty_like(where) for _ in range(3)]
         start = -self.pressure

@@ -24,7 +24,7 @@ from .._derivation import chapter
 from .._numeric import ArrayLike, lambdified, real_number
 from .._numeric import number_triple as _triple
 from .._numeric import positive_number as _positive
-from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, lam, mu, opening, r, r0, sigma0
+from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, in_wall, lam, mu, opening, r, r0, sigma0
 
 __all__ = ["Bilayer", "bilayer"]
 
@@ -119,13 +119,7 @@ class Bilayer:
         tuple
             Floats for a float, arrays for an array.
         """
-        where = np.asarray(radius, dtype=float)
-        slack = 1e-12 * self.b
-        if np.any(~np.isfinite(where)) or np.any(where < self.a - slack) or np.any(where > self.b + slack):
-            raise ValueError(
-                f"radius must lie in the wall, {self.a:.6g} <= r <= {self.b:.6g}, got {radius!r}"
-            )
-        where = np.clip(where, self.a, self.b)
+        where = in_wall(radius, self.a, self.b)
         if "exact" in self._cache:
             return _exact_stress(self, radius, where)
         out = [np.empty_like(where) for _ in range(3)]
