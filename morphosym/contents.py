@@ -135,14 +135,15 @@ FIGURE_AFTER: dict[str, tuple[str, str] | tuple[tuple[str, str], ...]] = {
     "T.3": ("tube-hoop", "The residual hoop stress across the wall of two grown bilayer tubes"),
     "T.7": ("tube-opening", "The opening angle of the cut ring against the hoop growth of one layer"),
     "T.8": (
-        (
-            "tube-buckling",
-            "The exact critical strain of the growth-free tube approaches Euler's as (B/L) squared",
-        ),
+        "tube-buckling",
+        "The exact critical strain of the growth-free tube approaches Euler's as (B/L) squared",
+    ),
+    "T.9": (
         (
             "tube-growth-buckling",
             "Growth alters buckling: the grown tube's critical strain, from its natural length, against "
-            "Euler's strain for its grown shape; hoop growth of the inner layer (tension outside) lowers it, "
+            "Euler's strain for its grown shape (equal moduli, where T.9's strain is T.8's); hoop growth "
+            "of the inner layer (tension outside) lowers it, "
             "hoop growth of the outer layer (tension inside) raises it",
         ),
     ),
@@ -165,7 +166,7 @@ FIGURE_AFTER: dict[str, tuple[str, str] | tuple[tuple[str, str], ...]] = {
 }
 
 #: the figures drawn at full width (two or three panels); the others are one column wide
-FULL_WIDTH = frozenset({"1.3", "1.5", "tube-folding-phases"})
+FULL_WIDTH = frozenset({"1.3", "1.5", "tube-folding-phases", "tube-folded"})
 
 
 def figures_after(label: str) -> list[tuple[str, str]]:

@@ -266,6 +266,17 @@ I_area = _symbol("I_area", "I", "I", positive=True)  #: second moment of area of
 S_area = _symbol("S_area", "S", "S", positive=True)  #: area of the section
 epsilon_cr = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)  #: critical strain
 
+# --- the growing tube (§1.4): the two-layer column (T.9) ---------------------------------------------
+H_tube = _symbol("H", "H", "H", positive=True, meaning="reference interface radius A < H < B")
+mu_in = _symbol("mu_i", r"\mu_i", "µ_i", positive=True, meaning="shear modulus of the inner layer µ_i > 0")
+mu_out = _symbol("mu_o", r"\mu_o", "µ_o", positive=True, meaning="shear modulus of the outer layer µ_o > 0")
+E_in = _symbol("E_i", "E_i", "E_i", positive=True)  #: the inner layer's Young's modulus, 3µ_i
+E_out = _symbol("E_o", "E_o", "E_o", positive=True)  #: the outer layer's Young's modulus, 3µ_o
+I_in = _symbol("I_i", "I_i", "I_i", positive=True)  #: the inner annulus' second moment of area
+I_out = _symbol("I_o", "I_o", "I_o", positive=True)  #: the outer annulus' second moment of area
+S_in = _symbol("S_i", "S_i", "S_i", positive=True)  #: the inner annulus' area
+S_out = _symbol("S_o", "S_o", "S_o", positive=True)  #: the outer annulus' area
+
 # --- the growth laws on a material point (§1.3.4) ----------------------------------------------------
 g_dot = _symbol("g_dot", r"\dot{g}", "ġ", real=True)  #: its rate
 T11 = _symbol("T11", r"T_{11}", "T₁₁", real=True)  #: the axial Cauchy stress (the entry T_entries[0])

@@ -48,6 +48,16 @@ PARAGRAPHS = (
 FIGURES = (
     ("fe-convergence", r"FE error against the bulk modulus: first order in $1/K$, the incompressible limit."),
     ("fe-mesh", "FE error of the grown tube against the element size: second order in $h$."),
+    (
+        "tube-folded",
+        "Mucosal folding on felupe, past the onset: a thin stiff mucosa ($A = 1$, $H = 1.06$, "
+        r"$\mu_i = 10\,\mu_o$) inside a soft outer layer held at $B = 2$, grown isotropically with an "
+        r"imperfection of one per cent of $(g - 1)$ in $\cos n\Theta$, $n = 10$ the pattern of the closed "
+        "analysis (§1.4.4); the quarter ring is solved and drawn mirrored. Left: the deformed ring at "
+        r"$g = 1.2\,g_{\mathrm{cr}}$, coloured by the hoop Cauchy stress. Right: the folds' amplitude, "
+        r"small below $g_{\mathrm{cr}}$, rising steeply just before it (the imperfection rounds the "
+        "bifurcation), then growing steadily: a stable wrinkle.",
+    ),
 )
 
 _NOTE = (
@@ -60,6 +70,14 @@ _NOTE = (
 )
 
 _MISSING = 'felupe is not installed here (`pip install -e ".[fe]"`); `morphosym fe` runs the benchmarks.'
+
+
+def _width(name: str) -> str:
+    """A figure's width in the PDF: the full line for the two-panel figures, else 0.62 of it."""
+    from ..contents import FULL_WIDTH
+
+    return r"\linewidth" if name in FULL_WIDTH else r"0.62\linewidth"
+
 
 _CODE = re.compile(r"`([^`]+)`")
 _EMPHASIS = re.compile(r"\*([^*]+)\*")
@@ -161,7 +179,7 @@ def latex_section(benchmarks: Sequence[Benchmark] | None) -> str:
                 [
                     r"\begin{figure}[!htb]",
                     r"  \centering",
-                    f"  \\includegraphics[width=0.62\\linewidth]{{figures/fig-{name}.pdf}}",
+                    f"  \\includegraphics[width={_width(name)}]{{figures/fig-{name}.pdf}}",
                     f"  \\caption{{{latex(caption)}}}",
                     r"\end{figure}",
                 ]

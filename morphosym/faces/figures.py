@@ -317,7 +317,7 @@ def figure_fe_mesh() -> Any:
 
 
 #: the figures that need felupe (the FE benchmarks)
-FE_FIGURES = ("fe-convergence", "fe-mesh")
+FE_FIGURES = ("fe-convergence", "fe-mesh", "tube-folded")
 
 
 @styled
@@ -404,6 +404,50 @@ def figure_tube_folding_phases() -> Any:
     return figure
 
 
+#: the folded tube's geometry: a thin stiff mucosa inside a soft outer layer held at its radius
+FOLDED = {"A": 1.0, "H": 1.06, "B": 2.0, "mu_inner": 10.0, "mu_outer": 1.0}
+
+
+@styled
+def figure_tube_folded() -> Any:
+    """The folded mucosa on felupe, grown past g_cr: deformed ring coloured by hoop stress (§1.4.4)."""
+    from matplotlib.collections import PolyCollection
+
+    from ..fe import folded_ring
+
+    ring = folded_ring(**FOLDED)
+    figure, (left, right) = house_figure(DOUBLE, 3.0, 1, 2)
+    current = ring.points + ring.displacement
+    quads = current[ring.cells]
+    polygons, values = [], []
+    for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):  # the quarter mirrored in its symmetry lines
+        polygons.extend(quads * np.array([sx, sy]))
+        values.extend(ring.hoop_stress)
+    limit = float(np.max(np.abs(ring.hoop_stress)))
+    collection = PolyCollection(
+        polygons, array=np.asarray(values), cmap="RdBu_r", edgecolors="face", linewidths=0.1
+    )
+    collection.set_clim(-limit, limit)
+    left.add_collection(collection)
+    left.set_aspect("equal")
+    left.set_xlim(-2.1, 2.1)
+    left.set_ylim(-2.1, 2.1)
+    left.set_axis_off()
+    bar = figure.colorbar(collection, ax=left, shrink=0.8)
+    bar.set_label(r"hoop stress $\sigma_{\theta\theta}/\mu_o$")
+    last = ring.growths[-1] / ring.critical
+    left.set_title(rf"$g = {last:.2f}\,g_{{\mathrm{{cr}}}}$: {ring.mode} folds")
+    ratio = np.asarray(ring.growths) / ring.critical
+    right.semilogy(ratio, ring.amplitudes, "-", color=PALETTE[0], label="felupe, imperfection 1 per cent")
+    right.semilogy(ratio, ring.amplitudes, color=PALETTE[0], **MARKERS)
+    right.axvline(1.0, color="0.4", lw=0.8, ls=":", label=r"$g_{\mathrm{cr}}$ of the closed analysis")
+    right.set_xlabel(r"growth $g\,/\,g_{\mathrm{cr}}$")
+    right.set_ylabel(r"fold amplitude $/\,(H - A)$")
+    right.set_title(r"$A = 1$, $H = 1.06$, $B = 2$ held, $\mu_i = 10\,\mu_o$")
+    right.legend(loc="lower right")
+    return figure
+
+
 FIGURES: dict[str, Callable[[], Any]] = {
     "1.3": figure_1_3,
     "1.5": figure_1_5,
@@ -414,6 +458,7 @@ FIGURES: dict[str, Callable[[], Any]] = {
     "tube-growth-buckling": figure_tube_growth_buckling,
     "tube-folding": figure_tube_folding,
     "tube-folding-phases": figure_tube_folding_phases,
+    "tube-folded": figure_tube_folded,
     "fe-convergence": figure_fe_convergence,
     "fe-mesh": figure_fe_mesh,
 }

@@ -45,7 +45,7 @@ from ._engine import (
     growth_tensor,
     small_strain_material,
 )
-from ._folding import FoldingOnset, folding_onset
+from ._folding import FoldedRing, FoldingOnset, folded_ring, folding_onset
 from ._study import Benchmark, mesh_exact, observed_order, study
 from ._tube import RingSolution, ring
 
@@ -55,11 +55,13 @@ __all__ = [
     "TUBE",
     "Benchmark",
     "FEMissing",
+    "FoldedRing",
     "FoldingOnset",
     "NotConverged",
     "RingSolution",
     "affine_growth",
     "energy_material",
+    "folded_ring",
     "folding_onset",
     "free_growth",
     "free_stress",

@@ -24,7 +24,7 @@ from ._block import solve
 from ._engine import count, felupe, growth_mixed
 from ._tube import _mesh
 
-__all__ = ["FoldingOnset", "folding_onset"]
+__all__ = ["FoldedRing", "FoldingOnset", "folded_ring", "folding_onset"]
 
 
 @dataclass(frozen=True)
@@ -150,8 +150,10 @@ def _ring(
     angular: int,
     bulk: float,
     step: float,
+    imperfection: tuple[int, float] | None = None,
 ) -> _Ring:
-    """The quarter ring, its inner layer grown by g along the folding path."""
+    """The quarter ring, its inner layer grown by g along the folding path; with ``imperfection``
+    (n, ε), the inner layer's growth factors carry the factor 1 + ε (g − 1) cos nΘ."""
     fem = felupe()
     from ..tube.wrinkling import _validated
 
@@ -171,9 +173,15 @@ def _ring(
     points = mesh.points
     radius = np.hypot(points[:, 0], points[:, 1])
 
+    bump = 1.0
+    if imperfection is not None:
+        folds, size = imperfection
+        bump = 1.0 + size * np.cos(folds * np.arctan2(X[1], X[0]))
+
     def tensor(g: float) -> np.ndarray:
-        g_r = np.where(in_inner, g if growth == "isotropic" else 1.0, 1.0)
-        g_t = np.where(in_inner, g, 1.0)
+        factor = 1.0 + (bump - 1.0) * (g - 1.0)
+        g_r = np.where(in_inner, (g if growth == "isotropic" else 1.0) * factor, 1.0)
+        g_t = np.where(in_inner, g * factor, 1.0)
         G = np.zeros((3, 3, *R.shape))
         G[0, 0] = g_r * c * c + g_t * s * s
         G[1, 1] = g_r * s * s + g_t * c * c
@@ -299,3 +307,116 @@ def folding_onset(
     radii = np.unique(np.round(radius, 12))
     size = max(float(np.max(np.diff(radii))), B_ * (math.pi / 2) / angular)
     return FoldingOnset(onset, max(spectrum, key=spectrum.get), spectrum, size)
+
+
+@dataclass(frozen=True)
+class FoldedRing:
+    """The grown quarter ring past the onset of folding on felupe.
+
+    Attributes
+    ----------
+    points, cells : numpy.ndarray
+        The reference mesh: node coordinates (m×2) and quadrilaterals (c×4).
+    displacement : numpy.ndarray
+        The displacement of each node (m×2) at the last growth.
+    hoop_stress : numpy.ndarray
+        The hoop Cauchy stress σ_θθ of each cell (the mean over its quadrature points), in units of
+        µ_outer, at the last growth.
+    growths : tuple of float
+        The growth factors g of the ramp.
+    amplitudes : tuple of float
+        Half the spread of the inner face's current radius at each g, over the mucosa's thickness H − A.
+    mode : int
+        The folds imposed by the imperfection: the closed analysis' n_cr among the even modes.
+    critical : float
+        g_cr of that mode from :func:`morphosym.tube.folding`.
+    """
+
+    points: np.ndarray
+    cells: np.ndarray
+    displacement: np.ndarray
+    hoop_stress: np.ndarray
+    growths: tuple[float, ...]
+    amplitudes: tuple[float, ...]
+    mode: int
+    critical: float
+
+
+def folded_ring(
+    A: float,
+    H: float,
+    B: float,
+    mu_inner: float = 10.0,
+    mu_outer: float = 1.0,
+    beyond: float = 1.2,
+    imperfection: float = 0.01,
+    radial: int = 16,
+    angular: int = 144,
+    increments: int = 30,
+    bulk: float = 1e5,
+) -> FoldedRing:
+    """The folded mucosa: the grown quarter ring on felupe ramped past g_cr with an imperfection (§1.4.4).
+
+    The ring of :func:`folding_onset` (isotropic growth of the inner layer, outer face held), its inner
+    layer's growth factors multiplied by 1 + ε (g − 1) cos nΘ with n the closed analysis' pattern
+    among the even modes (those the quarter ring holds), is grown in equal increments of g from 1 to
+    ``beyond`` × g_cr(n) by Newton's method from each state. Below g_cr the imperfection's response
+    stays small; past it, the folds grow (for a mucosa stiffer than its substrate, a stable wrinkle:
+    the ramp goes on; for equal moduli, the path turns back near g_cr and Newton fails, as the
+    post-buckling of Biot's instability leads to it).
+
+    Parameters
+    ----------
+    A, H, B : float
+        Reference radii, 0 < A < H < B.
+    mu_inner, mu_outer : float
+        Neo-Hookean shear moduli, > 0.
+    beyond : float
+        The last growth over g_cr, in (1, 2].
+    imperfection : float
+        ε, in (0, 0.1].
+    radial, angular : int
+        Cells across the wall (>= 4) and along the quarter ring (>= 8).
+    increments : int
+        Growth increments of the ramp, >= 4.
+    bulk : float
+        Bulk modulus, at least 100 times the larger µ.
+
+    Returns
+    -------
+    FoldedRing
+    """
+    from .._numeric import real_number
+    from ..tube import folding
+
+    beyond_ = real_number("beyond", beyond)
+    if not 1.0 < beyond_ <= 2.0:
+        raise ValueError(f"beyond must be in (1, 2] (the last growth over g_cr), got {beyond!r}")
+    size = real_number("imperfection", imperfection)
+    if not 0.0 < size <= 0.1:
+        raise ValueError(f"imperfection must be in (0, 0.1], got {imperfection!r}")
+    steps = count("increments", increments, 4)
+    closed = folding(A, H, B, mu_inner=mu_inner, mu_outer=mu_outer, outer_face="fixed", modes=range(2, 61, 2))
+    n, critical = closed.mode, closed.growth
+    ring = _ring(A, H, B, "isotropic", mu_inner, mu_outer, "fixed", radial, angular, bulk, 0.02, (n, size))
+    points = ring.mesh.points
+    face = np.isclose(np.hypot(points[:, 0], points[:, 1]), ring.A)
+    growths = tuple(float(g) for g in np.linspace(1.0, beyond_ * critical, steps + 1)[1:])
+    amplitudes = []
+    for g in growths:
+        ring.solid.umat = growth_mixed(ring.mu, ring.ratio, ring.tensor(g))
+        solve(ring.fem, [ring.solid], ring.bounds, ring.ratio, f"{ring.context} past g_cr at g={g:.6g}")
+        current = points[face] + ring.field.fields[0].values[face]
+        radius = np.hypot(current[:, 0], current[:, 1])
+        amplitudes.append(float((radius.max() - radius.min()) / 2 / (ring.H - ring.A)))
+    displacement = ring.field.fields[0].values.copy()
+    stress = ring.solid.evaluate.cauchy_stress(ring.field) * ring.scale / mu_outer  # 3×3×q×c
+    current = points + displacement
+    centre = current[ring.mesh.cells].mean(axis=1)
+    angle = np.arctan2(centre[:, 1], centre[:, 0])
+    c, s = np.cos(angle), np.sin(angle)
+    mean = stress.mean(axis=2)
+    hoop = s * s * mean[0, 0] - 2 * s * c * mean[0, 1] + c * c * mean[1, 1]
+    return FoldedRing(
+        points.copy(), ring.mesh.cells.copy(), displacement, hoop, growths, tuple(amplitudes), n, critical
+    )

@@ -28,8 +28,26 @@ from scipy.optimize import brentq
 
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
-from .._numeric import Parameter, lambdified
-from ..symbols import A_tube, B_tube, E_young, I_area, L_tube, P_cr, S_area, epsilon_cr
+from .._numeric import Constraint, Parameter, lambdified
+from ..symbols import (
+    A_tube,
+    B_tube,
+    E_in,
+    E_out,
+    E_young,
+    H_tube,
+    I_area,
+    I_in,
+    I_out,
+    L_tube,
+    P_cr,
+    S_area,
+    S_in,
+    S_out,
+    epsilon_cr,
+    mu_in,
+    mu_out,
+)
 
 __all__ = [
     "GrownBuckling",
@@ -83,19 +101,19 @@ def euler_strain(A: float, B: float, L: float) -> float:
 
 
 def weighted_euler_strain(a: float, h: float, b: float, L: float, mu_inner: float, mu_outer: float) -> float:
-    """Euler's strain of a two-layer column, π² Σµ(r₁⁴ − r₀⁴)/(4L² Σµ(r₁² − r₀²)) (T.8).
+    """Euler's strain of a two-layer column, π² Σµ(r₁⁴ − r₀⁴)/(4L² Σµ(r₁² − r₀²)) (T.9).
 
     Euler's load π² Σ E I / L² over the column's axial stiffness Σ E S, each layer with its own
     E = 3µ (incompressible), I = π(r₁⁴ − r₀⁴)/4 and S = π(r₁² − r₀²); with one modulus it is
     :func:`euler_strain`. The yardstick against which growth's effect on buckling reads true for
-    layers of unequal moduli.
+    layers of unequal moduli. The twin of the record T.9, at the radii and length given.
 
     Parameters
     ----------
     a, h, b : float
         Radii of the inner face, the interface and the outer face, 0 < a < h < b.
     L : float
-        Length, > 0.
+        Length, L > 2b (a column).
     mu_inner, mu_outer : float
         The layers' shear moduli, > 0.
 
@@ -118,9 +136,9 @@ def weighted_euler_strain(a: float, h: float, b: float, L: float, mu_inner: floa
     )
     if not a_ < h_ < b_:
         raise ValueError(f"the radii must satisfy 0 < a < h < b, got a={a!r}, h={h!r}, b={b!r}")
-    bending = m_i * (h_**4 - a_**4) + m_o * (b_**4 - h_**4)
-    axial = m_i * (h_**2 - a_**2) + m_o * (b_**2 - h_**2)
-    return math.pi**2 * bending / (4 * L_**2 * axial)
+    if not L_ > 2 * b_:
+        raise ValueError(f"L must be > 2b for a column, got L={L!r}, b={b!r}")
+    return float(chapter["T.9"].twin(A=a_, H=h_, B=b_, L=L_, mu_i=m_i, mu_o=m_o))
 
 
 #: the thinnest bore the shooting resolves, as a fraction of the outer radius (thinner: a stiff, slow
@@ -310,6 +328,123 @@ def euler_limit() -> Derivation:
                 "400, where the slender limit holds to about 8 (B/L)²",
                 _run_euler_limit,
                 {"A_over_B": (0.2, 0.8), "L_over_B": (200.0, 400.0)},
+                tolerance=3e-4,
+            ),
+        ),
+    )
+
+
+# ===================================================================== (T.9) the two-layer column
+_BENDING = mu_in * (H_tube**4 - A_tube**4) + mu_out * (B_tube**4 - H_tube**4)
+_STIFFNESS = mu_in * (H_tube**2 - A_tube**2) + mu_out * (B_tube**2 - H_tube**2)
+_WEIGHTED = sp.pi**2 * _BENDING / (4 * L_tube**2 * _STIFFNESS)
+
+
+def _run_two_layer_limit(d: Derivation, p: dict[str, float]) -> tuple[Any, Any]:
+    A_ = p["A_over_B"]
+    H_ = A_ + p["H_fraction"] * (1.0 - A_)
+    L_, ratio = p["L_over_B"], p["mu_ratio"]
+    three_d = grown_buckling(A_, H_, 1.0, (1, 1, 1), (1, 1, 1), L_, ratio, 1.0)
+    return d.twin(A=A_, H=H_, B=1.0, L=L_, mu_i=ratio, mu_o=1.0), three_d.strain
+
+
+@chapter.register("T.9")
+def two_layer_limit() -> Derivation:
+    """The two-layer column buckles at π² Σµ(r₁⁴ − r₀⁴)/(4L² Σµ(r₁² − r₀²)) (T.9)."""
+    I_i = sp.pi * (H_tube**4 - A_tube**4) / 4
+    I_o = sp.pi * (B_tube**4 - H_tube**4) / 4
+    S_i = sp.pi * (H_tube**2 - A_tube**2)
+    S_o = sp.pi * (B_tube**2 - H_tube**2)
+    load = sp.pi**2 * (E_in * I_in + E_out * I_out) / L_tube**2
+    stiffness = E_in * S_in + E_out * S_out
+    strain = sp.pi**2 * (E_in * I_in + E_out * I_out) / (stiffness * L_tube**2)
+    return Derivation(
+        title="Euler buckling of the two-layer tube: the slender limit",
+        section="1.4.3",
+        assumptions=(
+            "Two bonded incompressible neo-Hookean layers, A < R < H with modulus µ_i and H < R < B with "
+            "µ_o, length L ≫ B, hinged ends, compressed axially; no growth.",
+            "Slender limit: Euler's composite column, the layers bending about the common axis with one "
+            "curvature (plane sections stay plane), each with the small-strain Young's modulus E = 3µ of "
+            "an incompressible solid.",
+        ),
+        steps=(
+            Step(
+                sp.Eq(P_cr, load),
+                "Euler's critical load of a hinged column whose bending stiffness is the sum of the "
+                "layers' E I",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(epsilon_cr, P_cr / stiffness),
+                "one axial strain in both layers: the load is carried in proportion to each layer's E S "
+                "(Hooke's law)",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(epsilon_cr, strain),
+                "the critical strain ε_cr = P_cr/(E_i S_i + E_o S_o)",
+                using=((epsilon_cr, P_cr / stiffness), (P_cr, load)),
+                by=(2, 1),
+            ),
+            Step(sp.Eq(E_in, 3 * mu_in), "the inner layer's Young's modulus (incompressible)", premise=True),
+            Step(sp.Eq(E_out, 3 * mu_out), "the outer layer's Young's modulus", premise=True),
+            Step(sp.Eq(I_in, I_i), "the second moment of area of the annulus A < R < H", premise=True),
+            Step(sp.Eq(I_out, I_o), "the second moment of area of the annulus H < R < B", premise=True),
+            Step(sp.Eq(S_in, S_i), "the area of the annulus A < R < H", premise=True),
+            Step(sp.Eq(S_out, S_o), "the area of the annulus H < R < B", premise=True),
+            Step(
+                sp.Eq(epsilon_cr, _WEIGHTED),
+                "the factor 3 and the π of the areas cancel between the bending and the axial stiffness",
+                using=(
+                    (epsilon_cr, strain),
+                    (E_in, 3 * mu_in),
+                    (E_out, 3 * mu_out),
+                    (I_in, I_i),
+                    (I_out, I_o),
+                    (S_in, S_i),
+                    (S_out, S_o),
+                ),
+                by=(3, 4, 5, 6, 7, 8, 9),
+            ),
+        ),
+        result=sp.Eq(epsilon_cr, _WEIGHTED),
+        printed=None,
+        verdict="derived",
+        note="Not in the chapter. With µ_i = µ_o it is T.8's π²(A² + B²)/(4L²). This is the yardstick "
+        "for growth's effect on buckling when the moduli differ: against the plain Euler strain of the "
+        "grown shape, π²(a² + b²)/(4ℓ²), hoop growth of either layer lowers the critical strain's ratio "
+        "at µ_i/µ_o = 1/2, so that the direction of the effect cannot be read from it; against this "
+        "strain of the grown radii and length, inner hoop growth lowers the ratio and outer hoop growth "
+        "raises it (the tests hold both, from the three-dimensional solver). Growth's effect does not "
+        "vanish in the slender limit: the residual stress changes the layers' incremental stiffness, "
+        "so the grown tube's critical strain is not this strain of its grown shape (at µ_i/µ_o = 1/2, "
+        "A : H : B = 0.5 : 0.75 : 1 and L/B = 400, a hoop growth of 1.1 in the inner layer gave 0.9926 "
+        "of it, in the outer layer 1.0083); `grown_buckling` solves that problem in three dimensions.",
+        parameters=(
+            Parameter.of(A_tube),
+            Parameter.of(H_tube),
+            Parameter.of(B_tube),
+            Parameter(L_tube, 0, math.inf, meaning="reference length L > 2B"),
+            Parameter.of(mu_in),
+            Parameter.of(mu_out),
+        ),
+        constraints=(
+            Constraint(sp.And(A_tube < H_tube, H_tube < B_tube), "the radii must satisfy A < H < B"),
+            Constraint(L_tube > 2 * B_tube, "a column: L > 2B"),
+        ),
+        checks=(
+            _check(
+                "the three-dimensional incremental problem of the compressed two-layer neo-Hookean tube "
+                "(mode n = 1, hinged ends; `grown_buckling` without growth) solved by shooting with SciPy "
+                "ODE integration: 1 − λ_cr at L/B from 200 to 400, moduli in a ratio from 1/5 to 5",
+                _run_two_layer_limit,
+                {
+                    "A_over_B": (0.2, 0.8),
+                    "H_fraction": (0.2, 0.8),
+                    "L_over_B": (200.0, 400.0),
+                    "mu_ratio": (0.2, 5.0),
+                },
                 tolerance=3e-4,
             ),
         ),
