@@ -273,7 +273,10 @@ def test_generated_source_does_not_depend_on_the_hash_seed() -> None:
     here = hashlib.sha256((umat(W, "cauchy") + ufl(W, "eshelby", api="basix")).encode()).hexdigest()
     seed = "12345" if os.environ.get("PYTHONHASHSEED") != "12345" else "54321"
     there = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True,
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        check=True,
         env={**os.environ, "PYTHONHASHSEED": seed},
     ).stdout.strip()
     assert there == here

@@ -14,6 +14,7 @@ from morphosym.export import ufl
 
 pytestmark = pytest.mark.xdist_group("export-fe")
 
+
 def _load(source: str, folder: Path, name: str):
     path = folder / f"{name}.py"
     path.write_text(source)

@@ -173,3 +173,38 @@ def test_the_descent_finds_the_pattern_every_mode_gives() -> None:
     assert tube.descend(25) == tube.descend(3) == tube.mode
     with pytest.raises(ValueError, match="start must be one of the modes"):
         tube.descend(40)
+
+
+def test_felupe_ring_folds_past_the_closed_onset_and_not_before() -> None:
+    # a thin stiff mucosa grown on felupe with a cos nΘ imperfection, n the closed analysis' pattern:
+    # the folds stay small below g_cr (the imperfection's response) and grow past it
+    import numpy as np
+
+    from morphosym.fe import folded_ring
+
+    ring = folded_ring(1.0, 1.06, 2.0, radial=8, angular=72, increments=12, beyond=1.1)
+    assert ring.mode == folding(1.0, 1.06, 2.0, mu_inner=10.0, outer_face="fixed", modes=range(2, 61, 2)).mode
+    ratio = np.asarray(ring.growths) / ring.critical
+    amplitude = np.asarray(ring.amplitudes)
+    assert amplitude[ratio < 0.96].max() < 0.01  # below the onset: a small response
+    assert amplitude[ratio > 1.04].min() > 0.5  # past it: folds half the mucosa's thickness deep
+    assert np.all(np.diff(amplitude) > 0)
+    # the mucosa is compressed along the folds, and carries the largest hoop stress
+    centre = np.hypot(*ring.points[ring.cells].mean(axis=1).T)
+    assert ring.hoop_stress[centre < 1.06].min() < 0
+    assert np.abs(ring.hoop_stress[centre > 1.06]).max() < np.abs(ring.hoop_stress[centre < 1.06]).max()
+
+
+@pytest.mark.parametrize(
+    ("keyword", "value", "message"),
+    [
+        ("beyond", 0.9, "beyond must be in"),
+        ("imperfection", 0.0, "imperfection must be in"),
+        ("increments", 2, "increments"),
+    ],
+)
+def test_folded_ring_refuses_bad_input(keyword, value, message) -> None:
+    from morphosym.fe import folded_ring
+
+    with pytest.raises(ValueError, match=message):
+        folded_ring(1.0, 1.06, 2.0, **{keyword: value})

@@ -168,13 +168,25 @@ class TestRegistry:
         step = (Step(sp.Eq(x, 1), "g", premise=True),)
         with pytest.raises(ValueError, match="verdict"):
             Derivation(
-                label="1.2", title="t", section="1.2", assumptions=(), steps=step, result=sp.Eq(x, 1),
-                printed=sp.Eq(x, 1), verdict="fine",
+                label="1.2",
+                title="t",
+                section="1.2",
+                assumptions=(),
+                steps=step,
+                result=sp.Eq(x, 1),
+                printed=sp.Eq(x, 1),
+                verdict="fine",
             )
         with pytest.raises(ValueError, match="needs a note"):
             Derivation(
-                label="1.2", title="t", section="1.2", assumptions=(), steps=step, result=sp.Eq(x, 1),
-                printed=sp.Eq(x, 2), verdict="erratum",
+                label="1.2",
+                title="t",
+                section="1.2",
+                assumptions=(),
+                steps=step,
+                result=sp.Eq(x, 1),
+                printed=sp.Eq(x, 2),
+                verdict="erratum",
             )
 
     def test_nearest_labels(self) -> None:

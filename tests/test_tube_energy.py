@@ -4,6 +4,7 @@ the moduli's definition, and Mooney–Rivlin's plane-strain equivalence to neo-H
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -181,3 +182,106 @@ def test_the_general_tube_opens_as_the_closed_form_does_and_keeps_its_inputs() -
     assert free.opening_angle() == pytest.approx(closed.opening_angle(), abs=1e-11)
     assert (free.A, free.inner, free.mu_outer, free.axial) == (1.0, INNER, 3.0, "free")
     assert pickle.loads(pickle.dumps(free)) == free and hash(free) == hash(pickle.loads(pickle.dumps(free)))
+
+
+# ------------------------------------------------------------------ W= in buckling (T.8, T.9)
+@pytest.mark.parametrize("W", [GENT, constitutive.fung(1.0, 0.7), constitutive.mooney_rivlin(0.3, 0.2)])
+@pytest.mark.parametrize("stretches", [(1.35, 0.9), (0.8**-0.5, 0.8)])  # unequal; and α_r = α_θ
+def test_the_3d_moduli_are_the_second_derivatives_of_the_energy_in_F(W, stretches) -> None:
+    # all fifteen principal moduli of the Euler mode's equations, A_piqj = F_pα F_qβ ∂²W/∂F_iα ∂F_jβ
+    from morphosym.tube import incremental
+
+    F = sp.Matrix(3, 3, sp.symbols("F0:9", real=True))
+    C = F.T * F
+    i1 = C.trace()
+    i2 = (i1**2 - (C * C).trace()) / 2
+    w = W.subs({I1: i1, I2: i2}, simultaneous=True)
+    at, az = stretches
+    alpha = (1 / (at * az), at, az)
+    point = {F[i, j]: (alpha[i] if i == j else 0.0) for i in range(3) for j in range(3)}
+    index = {"r": 0, "t": 1, "z": 2}
+
+    def modulus(name: str) -> float:
+        p, i, q, j = (index[c] for c in name[2:])  # A_piqj multiplies ∂u_j/∂x_q in ṡ_pi
+        return float(alpha[p] * alpha[q] * sp.diff(w, F[i, p], F[j, q]).subs(point))
+
+    moduli, _ = _general.moduli_3d(_general.material(W).energy)
+    got = [float(m) for m in moduli(at, az)]
+    np.testing.assert_allclose(got, [modulus(n) for n in incremental.MODULI], rtol=1e-12, atol=1e-12)
+
+
+def test_the_incremental_stress_holds_every_nonzero_modulus_of_the_energy() -> None:
+    # the incremental equations assemble ṡ_pi from A_piqj by name (incremental._modulus): every one
+    # of the 81 components of F_pα F_qβ ∂²W/∂F_iα ∂F_jβ at a diagonal F is either zero or the named
+    # modulus, for an energy with all of them nonzero (Mooney–Rivlin, unequal stretches)
+    from morphosym.tube import incremental
+
+    W = constitutive.mooney_rivlin(0.3, 0.2)
+    F = sp.Matrix(3, 3, sp.symbols("F0:9", real=True))
+    C = F.T * F
+    i1 = C.trace()
+    w = W.subs({I1: i1, I2: (i1**2 - (C * C).trace()) / 2}, simultaneous=True)
+    at, az = 1.35, 0.9
+    alpha = (1 / (at * az), at, az)
+    point = {F[i, j]: (alpha[i] if i == j else 0.0) for i in range(3) for j in range(3)}
+    moduli, _ = _general.moduli_3d(_general.material(W).energy)
+    named = dict(zip(incremental.MODULI, (float(m) for m in moduli(at, az)), strict=True))
+    axes = "rtz"
+    for p, i, q, j in np.ndindex(3, 3, 3, 3):
+        value = float(alpha[p] * alpha[q] * sp.diff(w, F[i, p], F[j, q]).subs(point))
+        name = incremental._modulus(axes[p], axes[i], axes[q], axes[j])
+        if name is None:
+            assert abs(value) < 1e-12, (axes[p], axes[i], axes[q], axes[j], value)
+        else:
+            assert value == pytest.approx(named[name], rel=1e-12), name
+
+
+def test_neo_hookean_buckling_through_the_general_moduli_is_the_closed_path() -> None:
+    from morphosym.tube import euler_buckling
+    from morphosym.tube.buckling import grown_buckling
+
+    neo = constitutive.neo_hookean(1)
+    assert euler_buckling(0.5, 1.0, 20.0, W=neo) == pytest.approx(euler_buckling(0.5, 1.0, 20.0), abs=1e-13)
+    layers, radii = ((1.0, 1.1, 1.0), (1.0, 1.0, 1.0)), (0.5, 0.75, 1.0)
+    closed = grown_buckling(*radii, *layers, 20.0, 0.5, 1.0)
+    general = grown_buckling(*radii, *layers, 20.0, 0.5, 1.0, W=neo)
+    assert general.stretch == pytest.approx(closed.stretch, abs=1e-13)
+    assert general.free_stretch == pytest.approx(closed.free_stretch, abs=1e-13)
+    assert general.force == pytest.approx(closed.force, rel=1e-9)
+
+
+@pytest.mark.parametrize("W", [constitutive.gent(1.0, 2.0), constitutive.mooney_rivlin(0.3, 0.2)])
+def test_a_tube_of_any_energy_buckles_at_euler_s_strain_in_the_slender_limit(W) -> None:
+    # any incompressible W is Hookean with E = 3µ at small strain: 1 − ε_cr/ε_E falls as (B/L)²
+    from morphosym.tube.buckling import collocation_buckling, critical_strain, euler_strain
+
+    gaps = []
+    for L in (20.0, 40.0, 80.0):
+        strain = critical_strain(0.5, 1.0, L, W=W)
+        gaps.append(1.0 - strain / euler_strain(0.5, 1.0, L))
+        assert 1.0 - strain == pytest.approx(collocation_buckling(0.5, 1.0, L, W=W), abs=1e-11)
+    assert gaps[0] > 0
+    for coarse, fine in itertools.pairwise(gaps):
+        assert coarse / fine == pytest.approx(4.0, rel=0.05)
+    # the energy matters away from the limit: a short chain stiffens the tube
+    short = critical_strain(0.5, 1.0, 10.0, W=constitutive.gent(1.0, 0.3))
+    assert abs(short - critical_strain(0.5, 1.0, 10.0)) > 1e-4
+
+
+def test_a_grown_gent_tube_by_both_solvers_and_a_bad_energy_named() -> None:
+    from morphosym.tube.buckling import grown_buckling
+
+    radii, layers = (0.5, 0.75, 1.0), ((1.0, 1.1, 1.0), (1.0, 1.0, 1.0))
+    pair = (GENT, constitutive.neo_hookean(1))
+    shooting = grown_buckling(*radii, *layers, 20.0, 0.5, 1.0, W=pair)
+    collocation = grown_buckling(*radii, *layers, 20.0, 0.5, 1.0, W=pair, method="collocation")
+    assert collocation.stretch == pytest.approx(shooting.stretch, abs=1e-11)
+    assert shooting.force < 0
+    neo = grown_buckling(*radii, *layers, 20.0, 0.5, 1.0)
+    assert abs(shooting.stretch - neo.stretch) > 1e-6  # the Gent mucosa is seen
+    with pytest.raises(ValueError, match="W"):
+        grown_buckling(*radii, *layers, 20.0, W=sp.Symbol("c") * (I1 - 3))
+    from morphosym.tube import euler_buckling
+
+    with pytest.raises(ValueError, match="W"):
+        euler_buckling(0.5, 1.0, 20.0, W=sp.Symbol("c") * (I1 - 3))

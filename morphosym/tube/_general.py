@@ -32,10 +32,18 @@ from scipy.optimize import brentq
 
 from .._numeric import lambdified
 from ..symbols import I1, I2
-from . import _plane
+from . import _plane, incremental
 from ._common import in_wall
 
-__all__ = ["GeneralBilayer", "Material", "general_bilayer", "material", "plane_layers"]
+__all__ = [
+    "GeneralBilayer",
+    "Material",
+    "general_bilayer",
+    "incremental_layers",
+    "material",
+    "moduli_3d",
+    "plane_layers",
+]
 
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(64)
 
@@ -129,6 +137,42 @@ def _material(energy: sp.Expr) -> Material:
         lambdified(args, hoop.subs(rename), "numpy"),
         lambdified(args, axial.subs(rename), "numpy"),
         lambdified(args, radial.subs(rename), "numpy"),
+        lambdified(args, [m.subs(rename) for m in moduli], "numpy"),
+        lambdified(args, [m.subs(rename) for m in rates], "numpy"),
+    )
+
+
+@cache
+def moduli_3d(energy: sp.Expr) -> tuple[Any, Any]:
+    """The fifteen incremental moduli of :data:`.incremental.MODULI` of W in the stretches (α_θ, α_z),
+    α_r = 1/(α_θ α_z), and the α_θ-derivatives of those of :data:`.incremental.RATES` followed by
+    that of α_r W_r (T.8's equations for any W): A_iijj = α_i α_j W_ij, A_ijij = 2α_i²(W₁ + α_k²W₂),
+    A_ijji = −2α_i²α_j²W₂, each lambdified for numpy."""
+    ar, at, az = sp.symbols("alpha_r alpha_theta alpha_z", positive=True)
+    i1 = ar**2 + at**2 + az**2
+    i2 = ar**2 * at**2 + at**2 * az**2 + az**2 * ar**2
+    w = energy.subs({I1: i1, I2: i2}, simultaneous=True)
+    w1 = sp.diff(energy, I1).subs({I1: i1, I2: i2}, simultaneous=True)
+    w2 = sp.diff(energy, I2).subs({I1: i1, I2: i2}, simultaneous=True)
+    alpha = {"r": ar, "t": at, "z": az}
+    values = {}
+    for name in incremental.MODULI:
+        i, j, q, m = name[2:]
+        if i == j and q == m:  # A_iiqq
+            values[name] = alpha[i] * alpha[q] * sp.diff(w, alpha[i], alpha[q])
+        elif i == q and j == m:  # A_ijij, k the third axis
+            (third,) = set("rtz") - {i, j}
+            values[name] = 2 * alpha[i] ** 2 * (w1 + alpha[third] ** 2 * w2)
+        else:  # A_ijji
+            values[name] = -2 * alpha[i] ** 2 * alpha[j] ** 2 * w2
+    radial = ar * sp.diff(w, ar)
+    plane = {ar: 1 / (at * az)}
+    moduli = [values[name].subs(plane) for name in incremental.MODULI]
+    rates = [sp.diff(values[name].subs(plane), at) for name in incremental.RATES]
+    rates.append(sp.diff(radial.subs(plane), at))
+    rename = {at: _AT, az: _AZ}
+    args = (_AT, _AZ)
+    return (
         lambdified(args, [m.subs(rename) for m in moduli], "numpy"),
         lambdified(args, [m.subs(rename) for m in rates], "numpy"),
     )
@@ -558,3 +602,37 @@ def _coefficients(layer: _Layer, start: float, r: np.ndarray) -> tuple[Any, ...]
     d_pbar = rates[4] - layer.hoop(r) / r
     values = (*moduli, pbar, *rates[:4], d_pbar)
     return tuple(float(v) for v in values) if r.ndim == 0 else values
+
+
+def incremental_layers(state: GeneralBilayer) -> list[incremental.Layer]:
+    """The three-dimensional incremental coefficients of :data:`.incremental.COEFFICIENTS` in each
+    layer of the base state, for T.8's Euler mode (the tube's ``W=`` in buckling)."""
+    out = []
+    start = -state.spec["pressure"]
+    for layer in state.layers:
+        moduli, rates = moduli_3d(layer.material.energy)
+
+        def coefficients(
+            r: Any, layer: _Layer = layer, start: float = start, moduli: Any = moduli, rates: Any = rates
+        ) -> tuple[float, ...]:
+            r_ = np.asarray(r, dtype=float)
+            with np.errstate(all="ignore"):
+                at, az = layer.stretches(r_)
+                big = layer.reference(r_)
+                d_big = layer.kappa * layer.lam * r_ / (layer.jacobian * big)
+                d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r_ * d_big / big)
+                values = [layer.mu * float(m) for m in moduli(at, az)]
+                slopes = [layer.mu * float(m) * float(d_at) for m in rates(at, az)]
+                sigma_r = start + float(layer.radial_rise(r_))
+                pbar = layer.mu * float(layer.material.radial(at, az)) - sigma_r
+                d_pbar = slopes[-1] - float(layer.hoop(r_)) / float(r_)
+            out = (*values, pbar, *slopes[:-1], d_pbar)
+            if not all(math.isfinite(v) for v in out):
+                raise ValueError(
+                    "the incremental moduli are not finite in the base state: it leaves the energy's domain"
+                )
+            return out
+
+        out.append(incremental.Layer(layer.r0, layer.r1, layer.mu, coefficients))
+        start = start + float(layer.radial_rise(layer.r1))
+    return out

@@ -40,6 +40,7 @@ from .._numeric import lambdified
 
 __all__ = [
     "MODULI_RANGE",
+    "RATES",
     "PlaneLayer",
     "Unresolved",
     "collocation_condition",
@@ -55,6 +56,8 @@ __all__ = [
 Coefficients = Callable[[float], Sequence[float]]
 
 MODULI = ("A_rrrr", "A_tttt", "A_rrtt", "A_rtrt", "A_trtr", "A_rttr")
+#: the moduli whose r-derivative the coefficients carry, after p̄
+RATES = ("A_rrrr", "A_rrtt", "A_rtrt", "A_rttr")
 #: the face conditions: traction-free, or held (zero displacement)
 FACES = ("free", "fixed")
 

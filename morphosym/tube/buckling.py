@@ -60,24 +60,64 @@ __all__ = [
 ]
 
 
-def _homogeneous_determinant(lam: float, A: float, B: float, L: float, mu: float, method: str) -> float:
-    """The bifurcation determinant of the growth-free tube compressed to λ, by either solver (T.8)."""
+def _homogeneous_determinant(
+    lam: float, A: float, B: float, L: float, mu: float, method: str, energy: Any = None
+) -> float:
+    """The bifurcation determinant of the growth-free tube compressed to λ, by either solver (T.8);
+    ``energy`` W(I1, I2) (validated, numeric constants), default neo-Hookean."""
     from . import incremental
 
-    layers = incremental.homogeneous(A, B, lam, mu)
+    layers = incremental.homogeneous(A, B, lam, mu) if energy is None else _compressed(A, B, lam, mu, energy)
     k = math.pi / (lam * L)
     if method == "shooting":
         return incremental.shooting_determinant(layers, k)
     return incremental.collocation_determinant(layers, k, n=28)
 
 
-def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
-    """λ_cr by Chebyshev collocation, the second solver (T.8): the sign change of det nearest Euler's."""
+def _compressed(A: float, B: float, lam: float, mu: float, energy: Any) -> list[Any]:
+    """The growth-free tube of energy µ·W compressed to λ: stretches (λ^(-1/2), λ^(-1/2), λ), the faces
+    free (σ_rr = 0, so p̄ = µ α_r W_r), every coefficient constant."""
+    from . import _general, incremental
+
+    at, az = lam**-0.5, lam
+    moduli, _ = _general.moduli_3d(energy)
+    with np.errstate(all="ignore"):
+        values = [mu * float(m) for m in moduli(at, az)]
+        pbar = mu * float(_general._material(energy).radial(at, az))
+    coefficients = (*values, pbar, *([0.0] * len(incremental.RATES)), 0.0)
+    if not all(math.isfinite(v) for v in coefficients):
+        raise ValueError(f"the tube compressed to λ = {lam:.6g} leaves the energy W's domain")
+    return [incremental.Layer(A / math.sqrt(lam), B / math.sqrt(lam), mu, lambda r: coefficients)]
+
+
+def _energy(W: Any) -> Any:
+    """W validated for the tube (numeric constants), as the expression that keys the caches; None for
+    the neo-Hookean default."""
+    if W is None:
+        return None
+    from . import _general
+
+    return _general.material(W).energy
+
+
+def collocation_buckling(A: float, B: float, L: float, mu: float = 1.0, W: Any = None) -> float:
+    """λ_cr by Chebyshev collocation, the second solver (T.8): the sign change of det nearest Euler's.
+
+    Parameters
+    ----------
+    A, B, L, mu, W
+        As :func:`euler_buckling`.
+
+    Returns
+    -------
+    float
+    """
     A_, B_, L_, _ = _validate(A, B, L, mu)
+    energy = _energy(W)
     a, slenderness = A_ / B_, L_ / B_  # λ_cr depends on the shape only, not on µ nor on the scale
 
     def f(lam: float) -> float:
-        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "collocation")
+        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "collocation", energy)
 
     low, high = _bracket(f, slenderness, a, 1.0)
     return float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
@@ -175,28 +215,28 @@ def _validate(A: float, B: float, L: float, mu: float) -> tuple[float, float, fl
     return values[0], values[1], values[2], values[3]
 
 
-def _critical_strain_3d(a: float, slenderness: float) -> float:
+def _critical_strain_3d(a: float, slenderness: float, energy: Any = None) -> float:
     """1 − λ_cr of the 3D problem for B = 1, µ = 1 (λ_cr does not depend on µ nor on the scale)."""
 
     def f(lam: float) -> float:
-        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "shooting")
+        return _homogeneous_determinant(lam, a, 1.0, slenderness, 1.0, "shooting", energy)
 
     low, high = _bracket(f, slenderness, a, 1.0)
     return 1.0 - float(brentq(f, low, high, xtol=1e-15, rtol=1e-14, maxiter=200))
 
 
 @cache
-def _slender_coefficients(a: float) -> tuple[float, float]:
+def _slender_coefficients(a: float, energy: Any = None) -> tuple[float, float]:
     """c, d of the slender expansion 1 − λ_cr = ε_E (1 + c (B/L)² + d (B/L)⁴), from the 3D problem
     solved at the two slendernesses of :data:`_FIT` (two equations, two unknowns)."""
     x = [1.0 / length**2 for length in _FIT]
-    ratio = [_critical_strain_3d(a, length) / euler_strain(a, 1.0, length) - 1.0 for length in _FIT]
+    ratio = [_critical_strain_3d(a, length, energy) / euler_strain(a, 1.0, length) - 1.0 for length in _FIT]
     d = (ratio[1] / x[1] - ratio[0] / x[0]) / (x[1] - x[0])
     c = ratio[0] / x[0] - d * x[0]
     return c, d
 
 
-def critical_strain(A: float, B: float, L: float, mu: float = 1.0) -> float:
+def critical_strain(A: float, B: float, L: float, mu: float = 1.0, W: Any = None) -> float:
     """The critical axial strain 1 − λ_cr of the neo-Hookean tube, mode n = 1, hinged ends (T.8).
 
     Up to L/B = 400 the three-dimensional incremental problem is solved (shooting); beyond, where its
@@ -212,6 +252,10 @@ def critical_strain(A: float, B: float, L: float, mu: float = 1.0) -> float:
         Reference length, L > 2B and long enough that Euler's strain is below 0.3 (a column).
     mu : float
         Shear modulus, > 0 (the strain does not depend on it).
+    W : sympy expression in I1, I2, optional
+        The strain energy per unit modulus (numeric constants), from :mod:`morphosym.constitutive` or
+        :func:`~morphosym.constitutive.parse_energy`; the tube stores µ·W. Default neo-Hookean,
+        (I1 − 3)/2. Any W meets Euler's strain in the slender limit (E = 3 × its shear modulus).
 
     Returns
     -------
@@ -219,16 +263,17 @@ def critical_strain(A: float, B: float, L: float, mu: float = 1.0) -> float:
         1 − λ_cr > 0.
     """
     A_, B_, L_, _ = _validate(A, B, L, mu)
+    energy = _energy(W)
     a, slenderness = A_ / B_, L_ / B_
     if slenderness <= _SLENDER:
-        return _critical_strain_3d(a, slenderness)
-    c, d = _slender_coefficients(round(a, 15))
+        return _critical_strain_3d(a, slenderness, energy)
+    c, d = _slender_coefficients(round(a, 15), energy)
     x = 1.0 / slenderness**2
     return euler_strain(a, 1.0, slenderness) * (1.0 + c * x + d * x * x)
 
 
-def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
-    """The critical axial stretch λ_cr < 1 of the neo-Hookean tube, mode n = 1, hinged ends (T.8).
+def euler_buckling(A: float, B: float, L: float, mu: float = 1.0, W: Any = None) -> float:
+    """The critical axial stretch λ_cr < 1 of the compressed tube, mode n = 1, hinged ends (T.8).
 
     Parameters
     ----------
@@ -238,6 +283,10 @@ def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
         Reference length, L > 2B and long enough that Euler's strain is below 0.3 (a column).
     mu : float
         Shear modulus, > 0 (λ_cr does not depend on it).
+    W : sympy expression in I1, I2, optional
+        The strain energy per unit modulus (numeric constants), from :mod:`morphosym.constitutive` or
+        :func:`~morphosym.constitutive.parse_energy`; the tube stores µ·W. Default neo-Hookean: the
+        moduli µ δ_ij B_pq; any other W through Ogden's principal moduli in the same equations.
 
     Returns
     -------
@@ -245,7 +294,7 @@ def euler_buckling(A: float, B: float, L: float, mu: float = 1.0) -> float:
         The largest λ < 1 at which the compressed tube admits a buckled state: 1 − :func:`critical_strain`
         (for a very slender tube, 1 − λ is below float64's resolution at 1: take the strain itself).
     """
-    return 1.0 - critical_strain(A, B, L, mu)
+    return 1.0 - critical_strain(A, B, L, mu, W)
 
 
 # ============================================================================ (T.8) Euler's limit
@@ -485,7 +534,7 @@ def _radial_stress_function() -> Callable[..., Any]:
 
 def _grown_layers(state: Any) -> list[Any]:
     """The base state's coefficients b_r, b_r', b_θ, b_z, p̄, p̄' in each layer of a bilayer (T.9)."""
-    from .incremental import Layer
+    from .incremental import Layer, neo_hookean
 
     stress = _radial_stress_function()
     lam, kappa = state.axial_stretch, state.kappa
@@ -508,18 +557,34 @@ def _grown_layers(state: Any) -> list[Any]:
             d_radial2 = gt**2 / (kappa**2 * axial**2) * 2.0 * (kappa * lam / jacobian - big2 / r**2) / r
             pbar = modulus * radial2 - np.asarray(stress(r, *arguments, *start), dtype=float)
             d_pbar = modulus * d_radial2 - modulus * (hoop2 - radial2) / r
-            return radial2, d_radial2, hoop2, axial**2, pbar, d_pbar
+            return neo_hookean(modulus, radial2, d_radial2, hoop2, axial**2, pbar, d_pbar)
 
         layers.append(Layer(low, high, modulus, coefficients))
     return layers
 
 
-def _grown_determinant(lam: float, spec: dict[str, Any], L: float, method: str) -> float:
-    from . import incremental
+def _grown_state(lam: float, spec: dict[str, Any]) -> Any:
+    """The grown bilayer of ``spec`` at the axial stretch λ: the closed forms (neo-Hookean), or the
+    quadrature of :mod:`._general` where ``spec`` carries the layers' materials."""
+    if "W_inner" in spec:
+        from . import _general
+
+        return _general._state(spec, _general._inner_radius(spec, lam, 1.0, spec["guess"]), lam, 1.0)
     from .bilayer import _solve_inner_radius, _state
 
-    state = _state(_solve_inner_radius(spec, lam, 1.0), spec, lam, 1.0)
-    layers = _grown_layers(state)
+    return _state(_solve_inner_radius(spec, lam, 1.0), spec, lam, 1.0)
+
+
+def _grown_determinant(lam: float, spec: dict[str, Any], L: float, method: str) -> float:
+    from . import incremental
+
+    state = _grown_state(lam, spec)
+    if "W_inner" in spec:
+        from . import _general
+
+        layers = _general.incremental_layers(state)
+    else:
+        layers = _grown_layers(state)
     k = math.pi / (lam * L)
     if method == "shooting":
         return incremental.shooting_determinant(layers, k)
@@ -536,6 +601,7 @@ def grown_buckling(
     mu_inner: float = 1.0,
     mu_outer: float = 1.0,
     method: str = "shooting",
+    W: Any = None,
 ) -> GrownBuckling:
     """Euler buckling (n = 1, hinged ends) of the grown bilayer tube compressed axially (T.9).
 
@@ -547,19 +613,25 @@ def grown_buckling(
         Reference length, L > 2B.
     method : str
         ``"shooting"`` or ``"collocation"``: the two solvers of the incremental problem.
+    W : sympy expression in I1, I2, or a pair of them, optional
+        The layers' strain energy per unit modulus, as for :func:`morphosym.tube.bilayer` (layer i
+        stores µ_i·W, or µ_i·W_i for a pair); default neo-Hookean. Any other W: the base state by
+        quadrature and Ogden's principal moduli in the same incremental equations.
 
     Returns
     -------
     GrownBuckling
     """
-    from .bilayer import _state, bilayer
+    from .bilayer import bilayer
 
     if method not in ("shooting", "collocation"):
         raise ValueError(f"method must be 'shooting' or 'collocation', got {method!r}")
-    free = bilayer(A, H, B, inner, outer, mu_inner, mu_outer, axial="free")
+    free = bilayer(A, H, B, inner, outer, mu_inner, mu_outer, axial="free", W=W)
     _validate(A, B, L, 1.0)
     spec = {name: getattr(free, name) for name in ("A", "H", "B", "inner", "outer", "mu_inner", "mu_outer")}
     spec |= {"axial": "free", "pressure": 0.0}
+    if W is not None:
+        spec = {**free.spec, "axial": "free", "pressure": 0.0, "guess": free.a}  # with the materials
     estimate = euler_strain(free.a, free.b, free.axial_stretch * L) * free.axial_stretch
     if not estimate < _COLUMN * free.axial_stretch:
         raise ValueError(
@@ -578,7 +650,5 @@ def grown_buckling(
             break
     else:
         raise ValueError("no buckling stretch found near Euler's estimate for this grown tube")
-    from .bilayer import _solve_inner_radius
-
-    state = _state(_solve_inner_radius(spec, lam, 1.0), spec, lam, 1.0)
+    state = _grown_state(lam, spec)
     return GrownBuckling(lam, free.axial_stretch, 1 - lam / free.axial_stretch, state.axial_force())

@@ -1,13 +1,15 @@
-"""The incremental equations of a pre-stressed neo-Hookean tube, derived with SymPy, in Stroh form
-y' = M(r) y, and two solvers of their bifurcation problem (T.8, T.9).
+"""The incremental equations of a pre-stressed incompressible tube, derived with SymPy for any
+isotropic energy, in Stroh form y' = M(r) y, and two solvers of their bifurcation problem (T.8, T.9).
 
-Derivation (done once, symbolically): the incremental nominal stress of an incompressible
-neo-Hookean solid about a state with B = diag(b_r, b_θ, b_z)(r) and pressure p̄(r) is
-ṡ_pi = µ b_p ∂u_i/∂x_p + p̄ ∂u_p/∂x_i − ṗ δ_pi (A0_piqj = µ δ_ij B_pq); equilibrium is div ṡ = 0
-(first index) and incompressibility div u = 0, all in cylindrical components. The Euler mode
-u = (U cos θ sin kz, V sin θ sin kz, W cos θ cos kz), ṗ = Q cos θ sin kz separates them into three
-second-order ODEs in r and one first-order constraint, which SymPy solves for (U', V'', W'', Q'):
-the state y = (U, V, W, V', W', Q). The tractions on r = const are ṡ_rr, ṡ_rθ, ṡ_rz.
+Derivation (done once, symbolically): about a state whose principal axes are (r, θ, z), with the
+stretches and the pressure p̄ functions of r, the incremental nominal stress of an incompressible
+isotropic solid is ṡ_pi = A_piqj ∂u_j/∂x_q + p̄ ∂u_p/∂x_i − ṗ δ_pi, whose moduli in principal axes
+are A_iijj, A_ijij and A_ijji = A_jiij (i ≠ j), the rest zero (Ogden's): fifteen functions of r
+(:data:`MODULI`). A neo-Hookean solid has A_piqj = µ δ_ij B_pq (:func:`neo_hookean`). Equilibrium is
+div ṡ = 0 (first index) and incompressibility div u = 0, all in cylindrical components. The Euler
+mode u = (U cos θ sin kz, V sin θ sin kz, W cos θ cos kz), ṗ = Q cos θ sin kz separates them into
+three second-order ODEs in r and one first-order constraint, which SymPy solves for (U', V'', W'',
+Q'): the state y = (U, V, W, V', W', Q). The tractions on r = const are ṡ_rr, ṡ_rθ, ṡ_rz.
 
 Solvers: shooting (three traction-free solutions from the bore, carried across interfaces by the
 continuity of displacement and traction, the 3×3 determinant of the outer face's tractions) and
@@ -27,15 +29,47 @@ from scipy.integrate import solve_ivp
 
 from .._numeric import lambdified
 
-__all__ = ["Layer", "collocation_determinant", "shooting_determinant", "stroh_system"]
+__all__ = [
+    "COEFFICIENTS",
+    "MODULI",
+    "RATES",
+    "Layer",
+    "collocation_determinant",
+    "neo_hookean",
+    "shooting_determinant",
+    "stroh_system",
+]
 
-#: the base state's coefficients a layer supplies at each r: b_r, b_r', b_θ, b_z, p̄, p̄'
-Coefficients = Callable[[float], tuple[float, float, float, float, float, float]]
+#: the incremental moduli in the principal axes (r, θ, z) = (r, t, z): A_iijj (i <= j), A_ijij
+#: (i ≠ j) and A_ijji (i < j, equal to A_jiij)
+MODULI = (
+    "A_rrrr", "A_tttt", "A_zzzz", "A_rrtt", "A_rrzz", "A_ttzz",
+    "A_rtrt", "A_trtr", "A_rzrz", "A_zrzr", "A_tztz", "A_ztzt",
+    "A_rttr", "A_rzzr", "A_tzzt",
+)  # fmt: skip
+#: the moduli whose r-derivative the radial equilibrium of the increments needs (those of ṡ_ri)
+RATES = ("A_rrrr", "A_rrtt", "A_rrzz", "A_rtrt", "A_rzrz", "A_rttr", "A_rzzr")
+#: the coefficients a layer supplies at each r: the moduli, p̄, the derivatives of :data:`RATES`, p̄'
+COEFFICIENTS = (*MODULI, "pbar", *(f"d{name}" for name in RATES), "dpbar")
+
+Coefficients = Callable[[float], tuple[float, ...]]
+
+
+def neo_hookean(
+    mu: float, b_r: float, db_r: float, b_t: float, b_z: float, pbar: float, dpbar: float
+) -> tuple:
+    """The coefficients of a neo-Hookean layer, A_piqj = µ δ_ij B_pq (T.8): A_iiii = A_ijij = µ b_i,
+    the others zero, then p̄ and the derivatives, in the order of :data:`COEFFICIENTS`."""
+    moduli = (mu * b_r, mu * b_t, mu * b_z, 0.0, 0.0, 0.0, mu * b_r, mu * b_t, mu * b_r, mu * b_z)
+    moduli += (mu * b_t, mu * b_z, 0.0, 0.0, 0.0)
+    rates = (mu * db_r, 0.0, 0.0, mu * db_r, mu * db_r, 0.0, 0.0)
+    return (*moduli, pbar, *rates, dpbar)
 
 
 @dataclass(frozen=True)
 class Layer:
-    """A layer of the base state: its current radii [inner, outer], modulus and coefficients."""
+    """A layer of the base state: its current radii [inner, outer], a modulus scale and its
+    coefficients of :data:`COEFFICIENTS` at r."""
 
     inner: float
     outer: float
@@ -43,20 +77,36 @@ class Layer:
     coefficients: Coefficients
 
 
+def _modulus(i: str, j: str, q: str, m: str) -> str | None:
+    """The name in :data:`MODULI` of A_ijqm in principal axes, or None where it vanishes."""
+    order = "rtz"
+    if i == j and q == m:
+        first, second = sorted((i, q), key=order.index)
+        return f"A_{first}{first}{second}{second}"
+    if i == q and j == m:
+        return f"A_{i}{j}{i}{j}"
+    if i == m and j == q:
+        first, second = sorted((i, j), key=order.index)
+        return f"A_{first}{second}{second}{first}"
+    return None
+
+
 @cache
 def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray], dict[str, sp.Expr]]:
-    """The incremental equations solved for y' = M y, and the face tractions, from SymPy (T.9).
+    """The incremental equations solved for y' = M y, and the face tractions, from SymPy (T.8).
 
     Returns
     -------
     (matrix, tractions, equations)
-        ``matrix(r, k, mu, b_r, db_r, b_θ, b_z, p̄, dp̄)`` is M (6×6); ``tractions(...)`` the 3×6 map
-        from y to (ṡ_rr, ṡ_rθ, ṡ_rz); ``equations`` the separated equilibrium and incompressibility.
+        ``matrix(r, k, *coefficients)`` is M (6×6), the coefficients in the order of
+        :data:`COEFFICIENTS`; ``tractions(...)`` the 3×6 map from y to (ṡ_rr, ṡ_rθ, ṡ_rz);
+        ``equations`` the separated equilibrium and incompressibility.
     """
-    r, k, mu = sp.symbols("r k mu", positive=True)
+    r, k = sp.symbols("r k", positive=True)
     theta, z = sp.symbols("theta z", real=True)
     U, V, W, Q = (sp.Function(n)(r) for n in "UVWQ")
-    br, bt, bz, pb = (sp.Function(n)(r) for n in ("b_r", "b_theta", "b_z", "pbar"))
+    moduli = {name: sp.Function(name)(r) for name in MODULI}
+    pb = sp.Function("pbar")(r)
     ur = U * sp.cos(theta) * sp.sin(k * z)
     ut = V * sp.sin(theta) * sp.sin(k * z)
     uz = W * sp.cos(theta) * sp.cos(k * z)
@@ -72,10 +122,15 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
         ("z", "t"): sp.diff(uz, theta) / r,
         ("z", "z"): sp.diff(uz, z),
     }
-    b = {"r": br, "t": bt, "z": bz}
 
-    def s(p: str, i: str) -> sp.Expr:
-        return mu * b[p] * grad[(i, p)] + pb * grad[(p, i)] - (pdot if p == i else 0)
+    def s(p: str, i: str) -> sp.Expr:  # ṡ_pi = A_piqj ∂u_j/∂x_q + p̄ ∂u_p/∂x_i − ṗ δ_pi
+        total = pb * grad[(p, i)] - (pdot if p == i else 0)
+        for q in "rtz":
+            for j in "rtz":
+                name = _modulus(p, i, q, j)
+                if name is not None:
+                    total += moduli[name] * grad[(j, q)]
+        return total
 
     div_r = sp.diff(s("r", "r"), r) + sp.diff(s("t", "r"), theta) / r + sp.diff(s("z", "r"), z)
     div_r += (s("r", "r") - s("t", "t")) / r
@@ -92,10 +147,10 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
         (incompressible, sp.cos(theta) * sp.sin(k * z)),
     )
     at = {theta: sp.Rational(1, 3), z: sp.Rational(1, 5) / k}
-    separated = [sp.expand(sp.simplify((e / mode).subs(at))) for e, mode in modes]
+    separated = [sp.expand(e.subs(at) / mode.subs(at)) for e, mode in modes]
     # state symbols and the coefficient symbols
     y = sp.symbols("U V W dV dW Q")
-    c = sp.symbols("b_r db_r b_theta b_z pbar dpbar")
+    c = {name: sp.Symbol(name) for name in COEFFICIENTS}
     dU, d2U, d2V, d2W, dQ = sp.symbols("dU d2U d2V d2W dQ")
     replace = {
         sp.Derivative(U, (r, 2)): d2U,
@@ -105,11 +160,14 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
         sp.Derivative(V, r): y[3],
         sp.Derivative(W, r): y[4],
         sp.Derivative(Q, r): dQ,
-        sp.Derivative(br, r): c[1],
-        sp.Derivative(pb, r): c[5],
+        sp.Derivative(pb, r): c["dpbar"],
+        **{sp.Derivative(moduli[name], r): c[f"d{name}"] for name in RATES},
     }
-    functions = {U: y[0], V: y[1], W: y[2], Q: y[5], br: c[0], bt: c[2], bz: c[3], pb: c[4]}
+    functions = {U: y[0], V: y[1], W: y[2], Q: y[5], pb: c["pbar"], **{moduli[n]: c[n] for n in MODULI}}
     plain = [e.subs(replace).subs(functions) for e in separated]
+    stray = {str(x) for e in plain for x in e.atoms(sp.Derivative)}
+    if stray:  # a modulus differentiated that RATES does not list
+        raise RuntimeError(f"the incremental equations need derivatives not supplied: {sorted(stray)}")
     first = sp.solve(plain[3], dU)[0]
     second = sp.diff(first.subs({y[0]: U, y[1]: V, y[2]: W}), r)  # U'' from the constraint
     second = second.subs({sp.Derivative(U, r): first, sp.Derivative(V, r): y[3], sp.Derivative(W, r): y[4]})
@@ -120,11 +178,11 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     faces = [s("r", "r"), s("r", "t"), s("r", "z")]
     face_modes = (sp.cos(theta) * sp.sin(k * z), sp.sin(theta) * sp.sin(k * z), sp.cos(theta) * sp.cos(k * z))
     traction = [
-        sp.expand(sp.simplify((f / m).subs(at))).subs(replace).subs(functions).subs(dU, first)
+        sp.expand(f.subs(at) / m.subs(at)).subs(replace).subs(functions).subs(dU, first)
         for f, m in zip(faces, face_modes, strict=True)
     ]
     traction_matrix = sp.Matrix([[sp.diff(t, v) for v in y] for t in traction])
-    arguments = (r, k, mu, *c)
+    arguments = (r, k, *(c[name] for name in COEFFICIENTS))
     return (
         lambdified(arguments, matrix, "numpy"),
         lambdified(arguments, traction_matrix, "numpy"),
@@ -134,12 +192,12 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
 
 def _m(r: float, k: float, layer: Layer) -> np.ndarray:
     matrix, _, _ = stroh_system()
-    return np.asarray(matrix(r, k, layer.mu, *layer.coefficients(r)), dtype=float)
+    return np.asarray(matrix(r, k, *layer.coefficients(r)), dtype=float)
 
 
 def _t(r: float, k: float, layer: Layer) -> np.ndarray:
     _, tractions, _ = stroh_system()
-    return np.asarray(tractions(r, k, layer.mu, *layer.coefficients(r)), dtype=float)
+    return np.asarray(tractions(r, k, *layer.coefficients(r)), dtype=float)
 
 
 def _free_basis(r: float, k: float, layer: Layer) -> np.ndarray:
@@ -236,5 +294,5 @@ def collocation_determinant(layers: Sequence[Layer], k: float, n: int = 24) -> f
 
 def homogeneous(inner: float, outer: float, lam: float, mu: float) -> list[Layer]:
     """The growth-free tube compressed to λ: b = (1/λ, 1/λ, λ²), p̄ = µ/λ, constant."""
-    coefficients = (1 / lam, 0.0, 1 / lam, lam**2, mu / lam, 0.0)
+    coefficients = neo_hookean(mu, 1 / lam, 0.0, 1 / lam, lam**2, mu / lam, 0.0)
     return [Layer(inner / math.sqrt(lam), outer / math.sqrt(lam), mu, lambda r: coefficients)]

@@ -240,12 +240,19 @@ def _base(f: Folding, g: float) -> tuple[list[_plane.PlaneLayer], Any]:
             raise ValueError("the growth closes the bore of the tube held at its outer radius")
         a = math.sqrt(a2)
     state = _state(a, spec, 1.0, 1.0)
+    from .incremental import COEFFICIENTS
+
+    # the plane problem's coefficients are the 3D ones of the in-plane components, by name
+    pick = [
+        COEFFICIENTS.index(name)
+        for name in (*_plane.MODULI, "pbar", *(f"d{n}" for n in _plane.RATES), "dpbar")
+    ]
     layers = []
     for layer in _grown_layers(state):
 
         def coefficients(r: float, layer: Any = layer) -> tuple[float, ...]:
-            b_r, db_r, b_t, _, pbar, dpbar = layer.coefficients(r)
-            return _plane.neo_hookean(layer.mu, b_r, b_t, db_r, pbar, dpbar)
+            values = layer.coefficients(r)
+            return tuple(values[i] for i in pick)
 
         layers.append(_plane.PlaneLayer(layer.inner, layer.outer, coefficients))
     f._cache[key] = (layers, state)
