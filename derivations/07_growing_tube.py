@@ -31,7 +31,7 @@
 # %%
 import numpy as np
 
-from morphosym import tube
+from morphosym import constitutive, tube
 from morphosym.exercises import check, exercise, solution
 from morphosym.teaching import plot_tube_hoop, show, slider
 from morphosym.tube.buckling import euler_strain, grown_buckling
@@ -110,6 +110,25 @@ for name, layers in (("inner", ((1, 1.1, 1), (1, 1, 1))), ("outer", ((1, 1, 1), 
     free = tube.bilayer(0.5, 0.75, 1.0, *layers, axial="free")
     shape = euler_strain(free.a, free.b, free.axial_stretch * 20.0)
     print(f"hoop growth of the {name} layer: critical strain / Euler's = {result.strain / shape:.5f}")
+
+# %% [markdown]
+# With layers of unequal moduli the yardstick must weigh them: a slender two-layer tube buckles at
+# the composite column's strain (T.9), against which the direction above holds.
+
+# %%
+show("T.9")
+
+# %% [markdown]
+# **Any energy.** `W=` takes any $W(I_1, I_2)$ of `morphosym.constitutive`: the incremental moduli
+# come from Ogden's principal formulas. A Gent tube with short chains is stiffer at finite strain,
+# yet meets Euler's strain in the slender limit like every incompressible solid.
+
+# %%
+gent = constitutive.gent(1.0, 0.3)
+for slenderness in (10, 40):
+    neo = 1 - tube.euler_buckling(0.5, 1.0, slenderness)
+    short = 1 - tube.euler_buckling(0.5, 1.0, slenderness, W=gent)
+    print(f"L/B = {slenderness}: neo-Hookean {neo:.6e}, Gent (J_m = 0.3) {short:.6e}")
 
 # %% [markdown]
 # ## 5. Stability: mucosal folding

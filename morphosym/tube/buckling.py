@@ -469,7 +469,7 @@ def two_layer_limit() -> Derivation:
         "vanish in the slender limit: the residual stress changes the layers' incremental stiffness, "
         "so the grown tube's critical strain is not this strain of its grown shape (at µ_i/µ_o = 1/2, "
         "A : H : B = 0.5 : 0.75 : 1 and L/B = 400, a hoop growth of 1.1 in the inner layer gave 0.9926 "
-        "of it, in the outer layer 1.0083); `grown_buckling` solves that problem in three dimensions.",
+        "of it, in the outer layer 1.0083); the grown tube's solver takes that problem in three dimensions.",
         parameters=(
             Parameter.of(A_tube),
             Parameter.of(H_tube),
@@ -480,13 +480,12 @@ def two_layer_limit() -> Derivation:
         ),
         constraints=(
             Constraint(sp.And(A_tube < H_tube, H_tube < B_tube), "the radii must satisfy A < H < B"),
-            Constraint(L_tube > 2 * B_tube, "a column: L > 2B"),
         ),
         checks=(
             _check(
                 "the three-dimensional incremental problem of the compressed two-layer neo-Hookean tube "
-                "(mode n = 1, hinged ends; `grown_buckling` without growth) solved by shooting with SciPy "
-                "ODE integration: 1 − λ_cr at L/B from 200 to 400, moduli in a ratio from 1/5 to 5",
+                "(mode n = 1, hinged ends; the grown tube's solver without growth) solved by shooting with "
+                "SciPy ODE integration: 1 − λ_cr at L/B from 200 to 400, moduli in a ratio from 1/5 to 5",
                 _run_two_layer_limit,
                 {
                     "A_over_B": (0.2, 0.8),
