@@ -94,6 +94,15 @@ print("opening angle (degrees):", round(float(np.degrees(t.opening_angle())), 4)
 # %%
 show("T.8")
 
+# %% [markdown]
+# For the growth-free tube the increments have a closed form (Wilkes 1955): modified Bessel functions
+# of $kr$ for the pressure and of $\lambda^{3/2} k r$ for the pressure-free potentials. The six
+# amplitudes meet the traction-free faces where a $6 \times 6$ determinant vanishes, at the very
+# stretches that the two numerical solvers find.
+
+# %%
+show("T.8a")
+
 # %%
 for slenderness in (10, 40, 100):
     exact = 1 - tube.euler_buckling(0.5, 1.0, slenderness)

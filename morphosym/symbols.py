@@ -266,6 +266,18 @@ I_area = _symbol("I_area", "I", "I", positive=True)  #: second moment of area of
 S_area = _symbol("S_area", "S", "S", positive=True)  #: area of the section
 epsilon_cr = _symbol("epsilon_cr", r"\varepsilon_{\mathrm{cr}}", "ε_cr", positive=True)  #: critical strain
 
+# --- the growing tube (§1.4): Wilkes' solution of the compressed tube (T.8a) ------------------------
+b_lateral = _symbol("b_1", "b_1", "b₁", positive=True)  #: B_rr = B_θθ of the compressed tube, 1/λ
+b_axial = _symbol("b_3", "b_3", "b₃", positive=True)  #: B_zz of the compressed tube, λ²
+eta_wilkes = _symbol("eta", r"\eta", "η", positive=True)  #: √(b₃/b₁), the shear potentials' scale
+k_axial = _symbol("k", "k", "k", positive=True)  #: the axial wavenumber π/(λL) of the Euler mode
+C_wilkes = tuple(_symbol(f"C{i}", f"C_{i}", f"C{i}", real=True) for i in range(1, 7))  #: the amplitudes
+P_of = sp.Function("P")  #: the radial part of the incremental pressure, ṗ = P(r) cos θ sin kz
+Psi_of = sp.Function("Psi")  #: the radial part of the potential ψ = Ψ(r) sin θ sin kz
+Omega_of = sp.Function("Omega")  #: the radial part of the potential ω = Ω(r) cos θ cos kz
+chi_of = sp.Function("chi")  #: the radial part of the potential χ = X(r) cos θ sin kz
+U_of = sp.Function("U")  #: the radial displacement's part, u_r = U(r) cos θ sin kz
+
 # --- the growing tube (§1.4): the two-layer column (T.9) ---------------------------------------------
 H_tube = _symbol("H", "H", "H", positive=True, meaning="reference interface radius A < H < B")
 mu_in = _symbol("mu_i", r"\mu_i", "µ_i", positive=True, meaning="shear modulus of the inner layer µ_i > 0")

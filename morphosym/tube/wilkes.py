@@ -13,14 +13,208 @@ a = A/√λ, b = B/√λ and k = π/(λL) for hinged ends.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from functools import cache
 from typing import Any
 
 import mpmath
 import sympy as sp
 
+from .._checks import Residual
+from .._checks import sampled_check as _check
+from .._derivation import Derivation, Step, chapter
+from ..symbols import C_wilkes as C_
+from ..symbols import (
+    Omega_of,
+    P_of,
+    Psi_of,
+    U_of,
+    b_axial,
+    b_lateral,
+    chi_of,
+    eta_wilkes,
+    k_axial,
+    lam,
+    mu,
+    r,
+)
+
 __all__ = ["wilkes_buckling", "wilkes_determinant"]
+
+
+# ======================================================================== (T.8a) Wilkes' solution
+def _bessel_ode(f: Any, scale: sp.Expr) -> sp.Equality:
+    """The radial equation of a potential whose mode is harmonic in θ (order 1): f'' + f'/r −
+    (1/r² + scale²) f = 0, the modified Bessel equation of order 1 in scale·r."""
+    return sp.Eq(f(r).diff(r, 2) + f(r).diff(r) / r - (1 / r**2 + scale**2) * f(r), 0)
+
+
+def _solutions() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The radial parts P, Ψ, Ω of Wilkes' field (the ODE solutions of T.8a), η = λ^(3/2) in place."""
+    d = chapter["T.8a"]
+    found = {}
+    for step in d.steps:
+        relation = step.relation
+        if step.ode is not None and isinstance(relation.lhs, sp.core.function.AppliedUndef):
+            found[relation.lhs.func] = relation.rhs.subs(eta_wilkes, lam ** sp.Rational(3, 2))
+    return found[P_of], found[Psi_of], found[Omega_of]
+
+
+def _run_roots(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    from .buckling import euler_buckling
+
+    A_, L_ = p["A_over_B"], p["L_over_B"]
+    return wilkes_buckling(A_, 1.0, L_), euler_buckling(A_, 1.0, L_)
+
+
+@cache
+def _residual() -> tuple[list[sp.Symbol], Callable[..., Any]]:
+    _, residual = _system()
+    symbols = sorted(residual.free_symbols, key=str)
+    return symbols, sp.lambdify(symbols, residual, "mpmath", cse=True)
+
+
+def _run_field(d: Derivation, p: Mapping[str, float]) -> Residual:
+    """The residual of the primitive equations, µ(b₁∇⊥² + b₃∂²_z)u − ∇ṗ and div u, for Wilkes' field
+    at one point, at 40 digits (the amplitudes C₁…C₆ all 1), against zero."""
+    symbols, at = _residual()
+    with mpmath.workdps(40):
+        values = at(*(mpmath.mpf(p.get(x.name, 1.0)) for x in symbols))
+        size = max(abs(v) for v in values)
+    return Residual(float(size), 0.0)
+
+
+@chapter.register("T.8a")
+def wilkes_solution() -> Derivation:
+    """The compressed tube's Euler-mode increments in modified Bessel functions, Wilkes' solution (T.8a)."""
+    b1, b3, eta, k = b_lateral, b_axial, eta_wilkes, k_axial
+    pressure = _bessel_ode(P_of, k)
+    shear = _bessel_ode(Psi_of, eta * k)
+    twist = _bessel_ode(Omega_of, eta * k)
+    solution_p = C_[0] * sp.besseli(1, k * r) + C_[1] * sp.besselk(1, k * r)
+    solution_psi = C_[2] * sp.besseli(1, eta * k * r) + C_[3] * sp.besselk(1, eta * k * r)
+    solution_omega = C_[4] * sp.besseli(1, eta * k * r) + C_[5] * sp.besselk(1, eta * k * r)
+    potential = P_of(r) / (mu * (b1 - b3) * k**2)
+    radial = chi_of(r).diff(r) + Psi_of(r) / r - k * Omega_of(r).diff(r)
+    eta_value = lam ** sp.Rational(3, 2)
+    # the result written as a reader would: I₁' = (I₀ + I₂)/2 and K₁' = −(K₀ + K₂)/2
+    x, y = k * r, eta_value * k * r
+    i, kk = sp.besseli, sp.besselk
+    result = sp.Eq(
+        U_of(r),
+        lam * (C_[0] * (i(0, x) + i(2, x)) - C_[1] * (kk(0, x) + kk(2, x))) / (2 * mu * (1 - lam**3) * k)
+        + (C_[2] * i(1, y) + C_[3] * kk(1, y)) / r
+        - eta_value * k**2 * (C_[4] * (i(0, y) + i(2, y)) - C_[5] * (kk(0, y) + kk(2, y))) / 2,
+    )
+    return Derivation(
+        title="Wilkes' solution: the compressed tube's buckling increments in Bessel functions",
+        section="1.4.3",
+        assumptions=(
+            "The growth-free incompressible neo-Hookean tube compressed to the axial stretch λ, "
+            "homogeneous: B = diag(b₁, b₁, b₃), the faces free (p̄ = µb₁).",
+            "The incremental equations µ(b₁∇² + (b₃ − b₁)∂²_z)u = ∇ṗ and div u = 0, for the Euler mode: ṗ = "
+            "P(r) cos θ sin kz, u = ∇χ + ∇×(ψ e_z) + ∇×∇×(ω e_z) with χ = X(r) cos θ sin kz, "
+            "ψ = Ψ(r) sin θ sin kz, ω = Ω(r) cos θ cos kz, and u_r = U(r) cos θ sin kz.",
+        ),
+        steps=(
+            Step(sp.Eq(b1, 1 / lam), "the lateral stretch λ^(−1/2) of the incompressible tube", premise=True),
+            Step(sp.Eq(b3, lam**2), "the axial stretch λ", premise=True),
+            Step(
+                pressure,
+                "the divergence of the equilibrium with div u = 0: ṗ is harmonic, ∇²ṗ = 0, in the mode",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(P_of(r), solution_p),
+                "the modified Bessel functions of order 1 in kr",
+                ode=(pressure, {}),
+                by=(3,),
+            ),
+            Step(
+                sp.Eq(eta**2, b3 / b1),
+                "notation: the ratio of the axial to the lateral stretch squared",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(eta, eta_value),
+                "η > 0",
+                solves=sp.Eq(eta**2, b3 / b1),
+                using=((b1, 1 / lam), (b3, lam**2)),
+                by=(5, 1, 2),
+            ),
+            Step(
+                shear,
+                "the pressure-free part ∇×(ψ e_z): µ(b₁∇² + (b₃ − b₁)∂²_z)ψ = 0, its radial equation with "
+                "η²k² for k²",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(Psi_of(r), solution_psi),
+                "the modified Bessel functions of order 1 in ηkr",
+                ode=(shear, {}),
+                by=(7,),
+            ),
+            Step(twist, "the pressure-free part ∇×∇×(ω e_z): the same equation for ω", premise=True),
+            Step(
+                sp.Eq(Omega_of(r), solution_omega),
+                "the modified Bessel functions of order 1 in ηkr",
+                ode=(twist, {}),
+                by=(9,),
+            ),
+            Step(
+                sp.Eq(chi_of(r), potential),
+                "the irrotational part ∇χ carries the pressure: µ(b₁ − b₃)k²χ = ṗ",
+                premise=True,
+            ),
+            Step(
+                sp.Eq(U_of(r), radial),
+                "the radial component of ∇χ + ∇×(ψ e_z) + ∇×∇×(ω e_z) in the mode",
+                premise=True,
+            ),
+            Step(
+                result,
+                "the three potentials in the radial displacement, with b₁, b₃ and η",
+                using=(
+                    (U_of(r), radial),
+                    (chi_of(r), potential),
+                    (P_of(r), solution_p),
+                    (Psi_of(r), solution_psi),
+                    (Omega_of(r), solution_omega),
+                    (eta, eta_value),
+                    (b1, 1 / lam),
+                    (b3, lam**2),
+                ),
+                by=(12, 11, 4, 8, 10, 6, 1, 2),
+            ),
+        ),
+        result=result,
+        printed=None,
+        verdict="derived",
+        note="Not in the chapter (Wilkes 1955). V(r) and W(r) follow from the same potentials; the "
+        "tractions ṡ_rr, ṡ_rθ, ṡ_rz = 0 on both faces, linear in the six amplitudes, have a non-trivial "
+        "solution where their 6×6 determinant vanishes, with a = A/√λ, b = B/√λ and k = π/(λL) for "
+        "hinged ends: Wilkes' condition, whose roots are the buckling stretches of T.8.",
+        checks=(
+            _check(
+                "the roots of Wilkes' 6×6 determinant (mpmath, 30 digits) against the buckling "
+                "stretch of T.8's three-dimensional incremental equations, shot from the bore by SciPy "
+                "ODE integration, at A/B from 0.3 to 0.8 and L/B from 6 to 20",
+                _run_roots,
+                {"A_over_B": (0.3, 0.8), "L_over_B": (6.0, 20.0)},
+                tolerance=1e-11,
+                draws=2,
+            ),
+            _check(
+                "the field of the potentials substituted into the primitive equations µ(b₁∇² + (b₃ − b₁)"
+                "∂²_z)u = ∇ṗ and div u = 0 (all four components, derivatives by SymPy) at a point, "
+                "at 40 digits (mpmath): the largest residual",
+                _run_field,
+                {"r": (0.3, 2.0), "k": (0.2, 3.0), "lambda": (0.5, 0.99), "theta": (0.1, 3.0), "z": (-1, 1)},
+                tolerance=1e-30,
+                draws=2,
+            ),
+        ),
+    )
 
 
 @cache
@@ -28,28 +222,22 @@ def _system() -> tuple[Callable[..., Any], sp.Expr]:
     """The 6×6 matrix of the face tractions in C₁…C₆ (lambdified for mpmath), and the residual of the
     field's equilibrium and incompressibility (zero for every C, checked at points by the tests)."""
     r, k, mu, lam = sp.symbols("r k mu lambda", positive=True)
-    a, b = sp.symbols("a b", positive=True)
     theta, z = sp.symbols("theta z", real=True)
     C = sp.symbols("C1:7")
     b1, b3 = 1 / lam, lam**2
-    eta = sp.sqrt(b3 / b1)
     pbar = mu * b1  # the faces are free: σ_rr = µ b₁ − p̄ = 0
-    pdot = (C[0] * sp.besseli(1, k * r) + C[1] * sp.besselk(1, k * r)) * sp.cos(theta) * sp.sin(k * z)
+    solution_p, solution_psi, solution_omega = (
+        f.subs(dict(zip(C_, C, strict=True)))
+        for f in _solutions()  # r, k, µ, λ: the same symbols
+    )
+    pdot = solution_p * sp.cos(theta) * sp.sin(k * z)
     chi = pdot / (mu * k**2 * (b1 - b3))
 
     def grad(f: sp.Expr) -> list[sp.Expr]:
         return [sp.diff(f, r), sp.diff(f, theta) / r, sp.diff(f, z)]
 
-    psi = (
-        (C[2] * sp.besseli(1, eta * k * r) + C[3] * sp.besselk(1, eta * k * r))
-        * sp.sin(theta)
-        * sp.sin(k * z)
-    )
-    omega = (
-        (C[4] * sp.besseli(1, eta * k * r) + C[5] * sp.besselk(1, eta * k * r))
-        * sp.cos(theta)
-        * sp.cos(k * z)
-    )
+    psi = solution_psi * sp.sin(theta) * sp.sin(k * z)
+    omega = solution_omega * sp.cos(theta) * sp.cos(k * z)
     curl_psi = [sp.diff(psi, theta) / r, -sp.diff(psi, r), sp.Integer(0)]
     laplacian = sp.diff(r * sp.diff(omega, r), r) / r + sp.diff(omega, theta, 2) / r**2 + sp.diff(omega, z, 2)
     double_curl = [*grad(sp.diff(omega, z))[:2], grad(sp.diff(omega, z))[2] - laplacian]
@@ -88,12 +276,20 @@ def _system() -> tuple[Callable[..., Any], sp.Expr]:
         sp.sin(theta) * sp.sin(k * z),
         sp.cos(theta) * sp.cos(k * z),
     )
-    tractions = [(s("r", i) / m).subs(at) for i, m in zip("rtz", modes, strict=True)]
+    tractions = [(s("r", i) / m).xreplace(at) for i, m in zip("rtz", modes, strict=True)]
     rows = sp.Matrix([[sp.diff(t, c) for c in C] for t in tractions])
-    matrix = sp.Matrix.vstack(rows.subs(r, a), rows.subs(r, b))
-    compiled = sp.lambdify((a, b, k, mu, lam), matrix, "mpmath")
-    values = {symbol: 1 for symbol in C}
-    return compiled, sp.Matrix(residual).subs(values)
+    at_radius = sp.lambdify((r, k, mu, lam), rows, "mpmath", cse=True)
+
+    def compiled(a: Any, b: Any, k: Any, mu: Any, lam: Any) -> list[list[Any]]:
+        """The tractions' rows at the inner face, then at the outer face."""
+        return [
+            [face[i, j] for j in range(6)]
+            for face in (at_radius(a, k, mu, lam), at_radius(b, k, mu, lam))
+            for i in range(3)
+        ]
+
+    values = {symbol: sp.Integer(1) for symbol in C}
+    return compiled, sp.Matrix(residual).xreplace(values)
 
 
 def wilkes_determinant(lam: float, A: float, B: float, L: float) -> Any:
