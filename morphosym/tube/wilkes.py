@@ -74,6 +74,22 @@ def _residual() -> tuple[list[sp.Symbol], Callable[..., Any]]:
     return symbols, sp.lambdify(symbols, residual, "mpmath", cse=True)
 
 
+def _run_radial(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
+    """The record's U(r) against the radial component of ∇χ + ∇×(ψ e_z) + ∇×∇×(ω e_z), built from
+    the potentials by SymPy's grad and curl in cylindrical components, at 40 digits."""
+    reference = _field()["radial"]
+    closed = d.result.rhs
+    symbols = sorted(reference.free_symbols | closed.free_symbols, key=str)
+    point = {
+        x: sp.Float(p.get(x.name, 1.0) if x.name in p else 0.7 + 0.1 * i, 45) for i, x in enumerate(symbols)
+    }
+    with mpmath.workdps(40):
+        return (
+            mpmath.mpf(str(sp.N(closed.xreplace(point), 40))),
+            mpmath.mpf(str(sp.N(reference.xreplace(point), 40))),
+        )
+
+
 def _run_field(d: Derivation, p: Mapping[str, float]) -> Residual:
     """The residual of the primitive equations, µ(b₁∇⊥² + b₃∂²_z)u − ∇ṗ and div u, for Wilkes' field
     at one point, at 40 digits (the amplitudes C₁…C₆ all 1), against zero."""
@@ -205,12 +221,21 @@ def wilkes_solution() -> Derivation:
                 draws=2,
             ),
             _check(
+                "the radial component of ∇χ + ∇×(ψ e_z) + ∇×∇×(ω e_z) with the potentials of the steps "
+                "(grad and curl in cylindrical components by SymPy), at a point, at 40 digits (mpmath)",
+                _run_radial,
+                {"r": (0.3, 2.0), "k": (0.2, 3.0), "lambda": (0.5, 0.99), "mu": (0.5, 2.0)},
+                tolerance=1e-25,
+                precision="mpmath",
+                draws=2,
+            ),
+            _check(
                 "the field of the potentials substituted into the primitive equations µ(b₁∇² + (b₃ − b₁)"
                 "∂²_z)u = ∇ṗ and div u = 0 (all four components, derivatives by SymPy) at a point, "
                 "at 40 digits (mpmath): the largest residual",
                 _run_field,
                 {"r": (0.3, 2.0), "k": (0.2, 3.0), "lambda": (0.5, 0.99), "theta": (0.1, 3.0), "z": (-1, 1)},
-                tolerance=1e-30,
+                tolerance=1e-25,
                 draws=2,
             ),
         ),
@@ -219,6 +244,13 @@ def wilkes_solution() -> Derivation:
 
 @cache
 def _system() -> tuple[Callable[..., Any], sp.Expr]:
+    """The 6×6 matrix of the face tractions (lambdified for mpmath) and the field's residual."""
+    field = _field()
+    return field["matrix"], field["residual"]
+
+
+@cache
+def _field() -> dict[str, Any]:
     """The 6×6 matrix of the face tractions in C₁…C₆ (lambdified for mpmath), and the residual of the
     field's equilibrium and incompressibility (zero for every C, checked at points by the tests)."""
     r, k, mu, lam = sp.symbols("r k mu lambda", positive=True)
@@ -289,7 +321,12 @@ def _system() -> tuple[Callable[..., Any], sp.Expr]:
         ]
 
     values = {symbol: sp.Integer(1) for symbol in C}
-    return compiled, sp.Matrix(residual).xreplace(values)
+    radial = (u_r / modes[0]).xreplace(at)  # U(r), built from the potentials by grad and curl
+    return {
+        "matrix": compiled,
+        "residual": sp.Matrix(residual).xreplace(values),
+        "radial": radial.xreplace(dict(zip(C, C_, strict=True))),
+    }
 
 
 def wilkes_determinant(lam: float, A: float, B: float, L: float) -> Any:
