@@ -588,19 +588,26 @@ def plane_layers(state: GeneralBilayer) -> list[_plane.PlaneLayer]:
     return out
 
 
-def _coefficients(layer: _Layer, start: float, r: np.ndarray) -> tuple[Any, ...]:
-    """The coefficients of :data:`._plane.Coefficients` of one layer at r (σ_rr(r0) = ``start``)."""
+def _coefficients(
+    layer: _Layer, start: float, r: np.ndarray, moduli_of: Any = None, rates_of: Any = None
+) -> tuple[Any, ...]:
+    """The incremental coefficients of one layer at r (σ_rr(r0) = ``start``): the moduli, p̄, the
+    r-derivatives of the moduli ``rates_of`` lists, p̄'. ``moduli_of`` and ``rates_of`` are functions
+    of (α_θ, α_z), the rates' last entry that of α_r W_r: by default the plane moduli of
+    :data:`._plane.Coefficients`, or those of :func:`moduli_3d` for T.8's equations."""
+    moduli_of = layer.material.moduli if moduli_of is None else moduli_of
+    rates_of = layer.material.rates if rates_of is None else rates_of
     at, az = layer.stretches(r)
     big = layer.reference(r)
     d_big = layer.kappa * layer.lam * r / (layer.jacobian * big)
     d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r * d_big / big)
     mu = layer.mu
-    moduli = [mu * _broadcast(m, r.shape) for m in layer.material.moduli(at, az)]
-    rates = [mu * _broadcast(m, r.shape) * d_at for m in layer.material.rates(at, az)]
+    moduli = [mu * _broadcast(m, r.shape) for m in moduli_of(at, az)]
+    rates = [mu * _broadcast(m, r.shape) * d_at for m in rates_of(at, az)]
     sigma_r = start + layer.radial_rise(r)
     pbar = mu * _broadcast(layer.material.radial(at, az), r.shape) - sigma_r
-    d_pbar = rates[4] - layer.hoop(r) / r
-    values = (*moduli, pbar, *rates[:4], d_pbar)
+    d_pbar = rates[-1] - layer.hoop(r) / r
+    values = (*moduli, pbar, *rates[:-1], d_pbar)
     return tuple(float(v) for v in values) if r.ndim == 0 else values
 
 
@@ -615,18 +622,8 @@ def incremental_layers(state: GeneralBilayer) -> list[incremental.Layer]:
         def coefficients(
             r: Any, layer: _Layer = layer, start: float = start, moduli: Any = moduli, rates: Any = rates
         ) -> tuple[float, ...]:
-            r_ = np.asarray(r, dtype=float)
             with np.errstate(all="ignore"):
-                at, az = layer.stretches(r_)
-                big = layer.reference(r_)
-                d_big = layer.kappa * layer.lam * r_ / (layer.jacobian * big)
-                d_at = layer.kappa / (layer.growth[1] * big) * (1.0 - r_ * d_big / big)
-                values = [layer.mu * float(m) for m in moduli(at, az)]
-                slopes = [layer.mu * float(m) * float(d_at) for m in rates(at, az)]
-                sigma_r = start + float(layer.radial_rise(r_))
-                pbar = layer.mu * float(layer.material.radial(at, az)) - sigma_r
-                d_pbar = slopes[-1] - float(layer.hoop(r_)) / float(r_)
-            out = (*values, pbar, *slopes[:-1], d_pbar)
+                out = _coefficients(layer, start, np.asarray(float(r)), moduli, rates)
             if not all(math.isfinite(v) for v in out):
                 raise ValueError(
                     "the incremental moduli are not finite in the base state: it leaves the energy's domain"

@@ -532,7 +532,8 @@ def _radial_stress_function() -> Callable[..., Any]:
 
 
 def _grown_layers(state: Any) -> list[Any]:
-    """The base state's coefficients b_r, b_r', b_θ, b_z, p̄, p̄' in each layer of a bilayer (T.9)."""
+    """The base state's incremental coefficients of :data:`.incremental.COEFFICIENTS` in each layer of
+    a neo-Hookean bilayer, from b_r, b_r', b_θ, b_z, p̄, p̄' of its closed forms (T.8)."""
     from .incremental import Layer, neo_hookean
 
     stress = _radial_stress_function()

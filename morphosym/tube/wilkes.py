@@ -80,9 +80,8 @@ def _run_radial(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
     reference = _field()["radial"]
     closed = d.result.rhs
     symbols = sorted(reference.free_symbols | closed.free_symbols, key=str)
-    point = {
-        x: sp.Float(p.get(x.name, 1.0) if x.name in p else 0.7 + 0.1 * i, 45) for i, x in enumerate(symbols)
-    }
+    # the drawn r, k, λ, µ; the amplitudes C₁…C₆ at 0.7, 0.8, … (distinct, so that no term cancels)
+    point = {x: sp.Float(p[x.name] if x.name in p else 0.7 + 0.1 * i, 45) for i, x in enumerate(symbols)}
     with mpmath.workdps(40):
         return (
             mpmath.mpf(str(sp.N(closed.xreplace(point), 40))),
@@ -91,7 +90,7 @@ def _run_radial(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 
 
 def _run_field(d: Derivation, p: Mapping[str, float]) -> Residual:
-    """The residual of the primitive equations, µ(b₁∇⊥² + b₃∂²_z)u − ∇ṗ and div u, for Wilkes' field
+    """The residual of the primitive equations, µ(b₁∇² + (b₃ − b₁)∂²_z)u − ∇ṗ and div u, for Wilkes' field
     at one point, at 40 digits (the amplitudes C₁…C₆ all 1), against zero."""
     symbols, at = _residual()
     with mpmath.workdps(40):
