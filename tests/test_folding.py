@@ -184,6 +184,16 @@ def test_felupe_ring_folds_past_the_closed_onset_and_not_before() -> None:
 
     ring = folded_ring(1.0, 1.06, 2.0, radial=8, angular=72, increments=12, beyond=1.1)
     assert ring.mode == folding(1.0, 1.06, 2.0, mu_inner=10.0, outer_face="fixed", modes=range(2, 61, 2)).mode
+    # the FE inner face itself folds in that mode: its current radius' cos nΘ content, by quadrature
+    face = np.isclose(np.hypot(*ring.points.T), 1.0)
+    theta = np.arctan2(ring.points[face, 1], ring.points[face, 0])
+    order = np.argsort(theta)
+    radius = np.hypot(*(ring.points[face] + ring.displacement[face]).T)[order]
+    theta = theta[order]
+    content = {
+        n: abs(np.trapezoid((radius - radius.mean()) * np.cos(n * theta), theta)) for n in range(2, 41, 2)
+    }
+    assert max(content, key=content.get) == ring.mode
     ratio = np.asarray(ring.growths) / ring.critical
     amplitude = np.asarray(ring.amplitudes)
     assert amplitude[ratio < 0.96].max() < 0.01  # below the onset: a small response
