@@ -4,6 +4,8 @@ The references are never the generated code: the Cauchy stress from complex-step
 Ψ(A) in numpy and from morphosym's symbolic ``cauchy_stress``; the tangent from central differences
 of the Kirchhoff stress under Jaumann perturbations F̂ = F + ε/2 (eₖ⊗eₗ + eₗ⊗eₖ) F; the growth
 update from the registry's closed forms (1.50a), (1.50c). Mutants with a dropped term must fail.
+Plane strain and axisymmetric elements (NTENS = 4) are held to the 3D call and to the same
+independent references; other element types must be refused.
 """
 
 from __future__ import annotations
@@ -27,6 +29,10 @@ pytestmark = [
 ]
 
 _VI, _VJ = (0, 1, 2, 0, 0, 1), (0, 1, 2, 1, 2, 2)
+#: the entries a plane-strain or axisymmetric F (and G) may carry: F13 = F23 = F31 = F32 = 0
+_PLANE = np.array([[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+#: the NTENS = 4 components 11 22 33 12 among the 3D Voigt order 11 22 33 12 13 23
+_PLANE_VOIGT = [0, 1, 2, 3]
 _USER = "c1*(I1 - 3) + c2*(I2 - 3)**2 + c3*(I1 - 3)**3"  # the user's own W, named constants
 
 #: energy name -> (W with symbolic constants, their values in PROPS order)
@@ -105,36 +111,42 @@ def _complex_step_cauchy(psi, A: np.ndarray) -> np.ndarray:
     return P @ A.T / np.linalg.det(A)
 
 
-def _draw(rng: np.random.Generator, size: float = 0.15) -> tuple[np.ndarray, np.ndarray]:
-    """A deformation F and a growth G near the identity (det near 1: a nearly incompressible body)."""
-    F = np.eye(3) + size * rng.standard_normal((3, 3))
-    G = np.eye(3) + size * rng.standard_normal((3, 3))
+def _draw(rng: np.random.Generator, size: float = 0.15, plane: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """A deformation F and a growth G near the identity (det near 1: a nearly incompressible body);
+    ``plane``: both with F13 = F23 = F31 = F32 = 0 (plane strain, axisymmetric)."""
+    mask = _PLANE if plane else np.ones((3, 3))
+    F = np.eye(3) + size * rng.standard_normal((3, 3)) * mask
+    G = np.eye(3) + size * rng.standard_normal((3, 3)) * mask
     G /= np.cbrt(np.linalg.det(G)) / (1 + 0.1 * rng.uniform(-1, 1))
     F *= np.cbrt(np.linalg.det(G) / np.linalg.det(F)) * (1 + 0.002 * rng.uniform(-1, 1))
     return F, G
 
 
-def _jaumann_difference(material: Umat, F: np.ndarray, G: np.ndarray, dtime: float, eps: float) -> np.ndarray:
-    """(τ(F̂₊) − τ(F̂₋))/(2ε J) under F̂ = F ± ε/2 (eₖ⊗eₗ + eₗ⊗eₖ) F, in Voigt order (the DDSDDE)."""
+def _jaumann_difference(
+    material: Umat, F: np.ndarray, G: np.ndarray, dtime: float, eps: float, ntens: int = 6
+) -> np.ndarray:
+    """(τ(F̂₊) − τ(F̂₋))/(2ε J) under F̂ = F ± ε/2 (eₖ⊗eₗ + eₗ⊗eₖ) F, in Voigt order (the DDSDDE);
+    ``ntens`` = 4: kl = 11, 22, 33, 12 only (F̂ stays plane), τ from the NTENS = 4 call's STRESS."""
     J = np.linalg.det(F)
-    out = np.zeros((6, 6))
-    for b in range(6):
+    out = np.zeros((ntens, ntens))
+    for b in range(ntens):
         E = np.zeros((3, 3))
         E[_VI[b], _VJ[b]] += 0.5
         E[_VJ[b], _VI[b]] += 0.5
         taus = []
         for sign in (1, -1):
             Fh = F + sign * eps * E @ F
-            taus.append(np.linalg.det(Fh) * material(Fh, G, dtime)[0])
+            taus.append(np.linalg.det(Fh) * material(Fh, G, dtime, ntens=ntens)[0])
         d = (taus[0] - taus[1]) / (2 * eps * J)
-        out[:, b] = [d[_VI[a], _VJ[a]] for a in range(6)]
+        out[:, b] = [d[_VI[a], _VJ[a]] for a in range(ntens)]
     return out
 
 
-def _tangent_error(material: Umat, F, G, dtime) -> float:
-    _, ddsdde, _, _, pnewdt = material(F, G, dtime)
+def _tangent_error(material: Umat, F, G, dtime, ntens: int = 6) -> float:
+    _, ddsdde, _, _, pnewdt = material(F, G, dtime, ntens=ntens)
     assert pnewdt == 1.0
-    difference = _jaumann_difference(material, F, G, dtime, 1e-6)
+    assert ddsdde.shape == (ntens, ntens)
+    difference = _jaumann_difference(material, F, G, dtime, 1e-6, ntens)
     return float(np.abs(difference - ddsdde).max() / np.abs(ddsdde).max())
 
 
@@ -203,6 +215,115 @@ def test_a_dropped_term_fails_the_tangent_test(libraries, mutant) -> None:
     assert _tangent_error(correct, F, G, 0.5) < 1e-6
     assert _tangent_error(wrong, F, G, 0.5) > 1e-2
     np.testing.assert_array_equal(correct(F, G, 0.5)[0], wrong(F, G, 0.5)[0])  # same stress
+
+
+# ------------------------------------------------------- plane strain and axisymmetric: NTENS = 4
+def _voigt(T: np.ndarray) -> np.ndarray:
+    """The 3D Voigt vector 11 22 33 12 13 23 of a symmetric 3×3 stress."""
+    return np.array([T[_VI[a], _VJ[a]] for a in range(6)])
+
+
+@pytest.mark.parametrize("energy", ["neo-hookean", "user"])
+@pytest.mark.parametrize("law", ["prescribed", "cauchy", "eshelby"])
+def test_plane_strain_umat_is_the_3d_umats_11_22_33_12_block(libraries, energy, law) -> None:
+    """NDI = 3, NSHR = 1, NTENS = 4 at a plane F and G: STRESS, DDSDDE and STATEV are the 3D call's
+    components 11 22 33 12; and the 3D call's 13, 23 stresses and its couplings between those and the
+    plane components vanish there, so the four components drop nothing."""
+    material = Umat(libraries(energy, law), _props(energy, law))
+    rng = np.random.default_rng(29)
+    for _ in range(3):
+        F, G = _draw(rng, plane=True)
+        assert np.linalg.det(F) > 0 and np.linalg.det(G) > 0
+        T3, D3, G3, sse3, pnewdt3 = material(F, G, 0.5)
+        T4, D4, G4, sse4, pnewdt4 = material(F, G, 0.5, ntens=4)
+        assert pnewdt3 == pnewdt4 == 1.0
+        assert D4.shape == (4, 4)
+        s3, s4 = _voigt(T3), _voigt(T4)
+        assert np.abs(s4[_PLANE_VOIGT] - s3[_PLANE_VOIGT]).max() <= 1e-14 * np.abs(s3).max()
+        block = D3[np.ix_(_PLANE_VOIGT, _PLANE_VOIGT)]
+        assert np.abs(D4 - block).max() <= 1e-14 * np.abs(D3).max()
+        np.testing.assert_array_equal(G4, G3)
+        assert sse4 == sse3
+        # the plane state is closed: no 13, 23 stress, no coupling of the 13, 23 strains, G stays plane
+        assert np.abs(s3[4:]).max() <= 1e-14 * np.abs(s3).max()
+        assert np.abs(D3[:4, 4:]).max() <= 1e-14 * np.abs(D3).max()
+        assert np.abs(D3[4:, :4]).max() <= 1e-14 * np.abs(D3).max()
+        assert np.abs(G3 * (1 - _PLANE)).max() <= 1e-14
+
+
+@pytest.mark.parametrize("energy", ["neo-hookean", "user"])
+@pytest.mark.parametrize("law", ["prescribed", "cauchy", "eshelby"])
+def test_plane_strain_umat_against_independent_references(libraries, energy, law) -> None:
+    """NTENS = 4 alone, never the 3D call: STRESS is the complex-step Cauchy stress of Ψ(A), the new
+    G solves backward Euler's step of the law with that stress (or with E = Ψ 1 − Aᵀ ∂Ψ/∂A), and the
+    4×4 DDSDDE is the central difference of τ under the in-plane Jaumann perturbations (kl = 11,
+    22, 33, 12)."""
+    values = _props(energy, law)
+    n = len(ENERGIES[energy][1])
+    material = Umat(libraries(energy, law), values)
+    psi = _numeric_energy(energy, values[n])
+    rng = np.random.default_rng(31)
+    dtime = 0.5
+    for _ in range(2):
+        F, G = _draw(rng, plane=True)
+        T, _, G_new, sse, pnewdt = material(F, G, dtime, ntens=4)
+        assert pnewdt == 1.0
+        A = F @ np.linalg.inv(G_new)
+        reference = _complex_step_cauchy(psi, A)  # its 13, 23 entries included: those STRESS has not
+        assert np.abs(T - reference).max() <= 1e-12 * np.abs(reference).max()
+        assert abs(sse - np.linalg.det(G_new) * psi(A)) <= 1e-12 * abs(sse) + 1e-14
+        if law == "prescribed":
+            np.testing.assert_array_equal(G_new, G)
+        else:
+            k, star = values[n + 1], values[n + 2]
+            if law == "cauchy":
+                drive = reference
+            else:  # E = Ψ 1 − C S = Ψ 1 − Aᵀ P, P = ∂Ψ/∂A = J_A T A⁻ᵀ
+                drive = psi(A) * np.eye(3) - np.linalg.det(A) * A.T @ reference @ np.linalg.inv(A.T)
+            residual = G_new - G - dtime * k * (drive - star * np.eye(3)) @ G_new
+            assert np.abs(G_new - G).max() > 1e-3  # it grew
+            assert np.abs(residual).max() <= 1e-11 * np.abs(G_new).max()
+        # central differences at ε = 1e-6, as in the 3D test
+        assert _tangent_error(material, F, G, dtime, ntens=4) < 1e-6
+
+
+@pytest.mark.parametrize(
+    ("ntens", "ndi"),
+    [(5, 3), (4, 2), (3, 2)],
+    ids=["ntens-5", "ntens-4-ndi-2", "plane-stress"],
+)
+def test_other_element_types_are_refused(libraries, ntens, ndi) -> None:
+    """NTENS = 5, NTENS = 4 with NDI = 2 and plane stress (NDI = 2, NSHR = 1) are refused as a short
+    NSTATV is: PNEWDT = 0.5 and STRESS, DDSDDE, STATEV and SSE left as they came (zeros and G); the
+    same point as a plane-strain element is accepted."""
+    material = Umat(libraries("neo-hookean", "cauchy"), _props("neo-hookean", "cauchy"))
+    F, G = _draw(np.random.default_rng(37), plane=True)
+    T, ddsdde, G_new, sse, pnewdt = material(F, G, 0.5, ntens=4)
+    assert pnewdt == 1.0 and np.abs(T).max() > 0 and np.abs(ddsdde).max() > 0
+    T, ddsdde, G_new, sse, pnewdt = material(F, G, 0.5, ntens=ntens, ndi=ndi)
+    assert pnewdt == 0.5
+    assert not T.any() and not ddsdde.any() and sse == 0.0
+    np.testing.assert_array_equal(G_new, G)
+
+
+def test_a_refused_element_type_says_why(libraries) -> None:
+    """The refusal's message (gfortran's stdout, written out when the process ends: a subprocess)."""
+    import subprocess
+    import sys
+
+    library = libraries("neo-hookean", "cauchy")
+    values = _props("neo-hookean", "cauchy")
+    code = (
+        "import numpy as np; from morphosym.export._harness import Umat; "
+        f"m = Umat({str(library)!r}, {values!r}); "
+        "print('PNEWDT', m(np.eye(3), np.eye(3), 0.5, ntens=4, ndi=2)[4], flush=True)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert "PNEWDT 0.5" in out
+    assert "NTENS = 4 with NDI = 3 (plane strain" in out
+    assert "plane stress, NDI = 2, is not supported" in out
+    got = out.split("got NDI, NSHR, NTENS, NSTATV, NPROPS =")[1].split()
+    assert [int(x) for x in got[:5]] == [2, 2, 4, 9, len(values)]
 
 
 # ---------------------------------------------------------------------------------- growth update
@@ -297,6 +418,7 @@ def test_generated_source_is_deterministic_and_names_its_conventions() -> None:
     assert first == second
     assert umat(W, "eshelby") != first
     phrases = ("J**(-2/3) I1", "K/2 (J - 1)**2", "11 22 33 12 13 23", "Jaumann", "STATEV(1:9) = G row-major")
+    phrases += ("components 11 22 33 12 (NTENS = 4)", "Plane stress (NDI = 2) is not")
     for phrase in phrases:
         assert phrase in first
     assert "MUTANT" not in first

@@ -115,21 +115,27 @@ class Umat:
         self.props = np.ascontiguousarray(props, dtype=float)
 
     def __call__(
-        self, F: Any, G: Any, dtime: float = 0.0, statev: Any = None
+        self, F: Any, G: Any, dtime: float = 0.0, statev: Any = None, *, ntens: int = 6, ndi: int = 3
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
         """Call the UMAT once at DFGRD1 = F with STATEV(1:9) = G row-major.
+
+        ``ntens`` and ``ndi`` are Abaqus' NTENS and NDI (NSHR = NTENS − NDI): 6 and 3 for 3D
+        elements, 4 and 3 for plane strain and axisymmetric ones (F then has F13 = F23 = F31 = F32
+        = 0); the UMAT refuses the others (PNEWDT = 0.5, STRESS and DDSDDE left at zero).
 
         Returns
         -------
         (ndarray, ndarray, ndarray, float, float)
-            The Cauchy stress (3×3), DDSDDE (6×6, rows and columns in Voigt order 11 22 33 12 13
-            23), the new G (3×3), SSE and PNEWDT.
+            The Cauchy stress (3×3, from STRESS's NDI direct components and then its shear ones in
+            the order 12 13 23; those STRESS does not carry are zero), DDSDDE (NTENS×NTENS, rows and
+            columns in Voigt order 11 22 33 12 13 23, or 11 22 33 12 for NTENS = 4), the new G (3×3),
+            SSE and PNEWDT.
         """
-        stress = np.zeros(6)
+        stress = np.zeros(ntens)
         nstatv = 9 if statev is None else len(statev)
         state = np.zeros(nstatv) if statev is None else np.array(statev, dtype=float)
         state[:9] = np.asarray(G, dtype=float).reshape(9)
-        ddsdde = np.zeros((6, 6), order="F")
+        ddsdde = np.zeros((ntens, ntens), order="F")
         dfgrd1 = np.asfortranarray(np.asarray(F, dtype=float))
         dfgrd0 = np.asfortranarray(np.eye(3))
         names = ("sse", "spd", "scd", "rpl", "drpldt", "temp", "dtemp")
@@ -140,9 +146,9 @@ class Umat:
         ints = {
             name: ctypes.c_int(value)
             for name, value in {
-                "ndi": 3,
-                "nshr": 3,
-                "ntens": 6,
+                "ndi": ndi,
+                "nshr": ntens - ndi,
+                "ntens": ntens,
                 "nstatv": nstatv,
                 "nprops": len(self.props),
                 "noel": 1,
@@ -153,7 +159,7 @@ class Umat:
                 "kinc": 1,
             }.items()
         }
-        zeros6 = [np.zeros(6) for _ in range(5)]
+        zeros6 = [np.zeros(ntens) for _ in range(5)]
         time = np.zeros(2)
         predef, dpred, coords = np.zeros(1), np.zeros(1), np.zeros(3)
         drot = np.asfortranarray(np.eye(3))
@@ -202,9 +208,11 @@ class Umat:
             ctypes.byref(ints["kinc"]),
             ctypes.c_size_t(80),
         )
-        T = np.empty((3, 3))
-        for a in range(6):
-            T[_VI[a], _VJ[a]] = T[_VJ[a], _VI[a]] = stress[a]
+        T = np.zeros((3, 3))
+        # Abaqus' order: the NDI direct components, then the NSHR shear ones 12, 13, 23
+        slots = [(i, i) for i in range(ndi)] + [(0, 1), (0, 2), (1, 2)][: ntens - ndi]
+        for a, (i, j) in enumerate(slots):
+            T[i, j] = T[j, i] = stress[a]
         return T, np.array(ddsdde), state[:9].reshape(3, 3), scalars["sse"].value, pnewdt.value
 
 

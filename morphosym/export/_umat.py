@@ -91,7 +91,9 @@ def umat(W: sp.Expr, law: str = "cauchy", *, _mutant: str | None = None) -> str:
     Returns
     -------
     str
-        The source: the same bytes for the same input.
+        The source: the same bytes for the same input. The UMAT serves 3D elements (NTENS = 6) and
+        plane-strain or axisymmetric ones (NDI = 3, NTENS = 4: STRESS 11 22 33 12 and that 4×4 block
+        of DDSDDE); it refuses plane stress (NDI = 2) and any other NTENS with PNEWDT = 0.5.
     """
     expression = energy(W)
     name = law_name(law)
@@ -142,11 +144,17 @@ TEMPLATE = """\
 ! PROPS (NPROPS >= @NPROPS@; units: stress for the moduli and t*, e*; 1/(stress time) for k):
 @PROPS@
 ! STATEV(1:9) = G row-major (G11 G12 G13 G21 ... G33), NSTATV >= 9; SSE = J_G Psi.
-! STRESS: the Cauchy stress tau/J, J = det F, Voigt order 11 22 33 12 13 23 (3D elements, NTENS = 6).
+! Elements: 3D (NDI = 3, NSHR = 3, NTENS = 6), and plane strain or axisymmetric (NDI = 3, NSHR = 1,
+!   NTENS = 4, DFGRD1 the full 3x3 with F13 = F23 = F31 = F32 = 0). Plane stress (NDI = 2) is not
+!   supported (it needs an iteration on F33): any other NDI, NSHR, NTENS is refused (PNEWDT = 0.5).
+! STRESS: the Cauchy stress tau/J, J = det F, Voigt order 11 22 33 12 13 23 (NTENS = 6), or its
+!   components 11 22 33 12 (NTENS = 4).
 ! DDSDDE: the Jaumann-rate tangent of Abaqus' finite-strain convention, J C with
 !   d(tau) = J C : D for dF = D F, D symmetric (no spin), growth's algorithmic part included; columns
-!   in engineering shear (the 12, 13, 23 strains are gamma = 2 eps). With growth it is not symmetric:
-!   use *USER MATERIAL, UNSYMM.
+!   in engineering shear (the 12, 13, 23 strains are gamma = 2 eps); for NTENS = 4 its rows and
+!   columns 11 22 33 12. With growth it is not symmetric: use *USER MATERIAL, UNSYMM.
+! The computation is the 3D one in every case (STRESS and DDSDDE in the local S6(6), D6(6, 6)); for
+!   NTENS = 4 the caller gets their components 11 22 33 12, the first four of the 3D Voigt order.
 ! DFGRD0, TIME, STRAN, DSTRAN, TEMP, PREDEF and the other arguments are not used.
 
 subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPLDT, STRAN, DSTRAN, &
@@ -168,11 +176,16 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
   real(8) :: CM(3, 3, 3, 3), KM(3, 3), DRIVE(3, 3), JF, JG, DT, RATE, STAR
   real(8) :: R(9), JAC(9, 9), LU(9, 9), RHS(9), DG(3, 3), DA(3, 3), DTAU(3, 3), DD(3, 3), DTOT(3, 3)
   real(8) :: DSYM(3, 3), BIG, GTRY(3, 3), RTRY(9), STEP, RPREV
+  ! the 3D STRESS and DDSDDE (Voigt 11 22 33 12 13 23), whatever NTENS: the caller's are packed from them
+  real(8) :: S6(6), D6(6, 6)
   integer :: IT, I, J, K, INFO, LS
   logical :: CONVERGED
 
-  if (NTENS /= 6 .or. NSTATV < 9 .or. NPROPS < @NPROPS@) then
-    write (*, *) 'morphosym UMAT: needs NTENS = 6, NSTATV >= 9, NPROPS >= @NPROPS@'
+  if (.not. (NTENS == 6 .or. (NTENS == 4 .and. NDI == 3 .and. NSHR == 1)) &
+      .or. NSTATV < 9 .or. NPROPS < @NPROPS@) then
+    write (*, *) 'morphosym UMAT: needs NTENS = 6 (3D) or NTENS = 4 with NDI = 3 (plane strain, ', &
+        'axisymmetric; plane stress, NDI = 2, is not supported), NSTATV >= 9, NPROPS >= @NPROPS@; ', &
+        'got NDI, NSHR, NTENS, NSTATV, NPROPS =', NDI, NSHR, NTENS, NSTATV, NPROPS
     PNEWDT = 0.5d0
     return
   end if
@@ -250,7 +263,7 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
 
   ! --- the Cauchy stress and the state -----------------------------------------------------------
   do I = 1, 6
-    STRESS(I) = JG * TAUE(VI(I), VJ(I)) / JF
+    S6(I) = JG * TAUE(VI(I), VJ(I)) / JF
   end do
   do I = 1, 3
     do J = 1, 3
@@ -292,7 +305,15 @@ subroutine UMAT(STRESS, STATEV, DDSDDE, SSE, SPD, SCD, RPL, DDSDDT, DRPLDE, DRPL
       DTOT = DTOT + GROWTHTANGENT * JG * (MSG_TRACE(matmul(GI, DG)) * TAUE + DTAU)
     end if
     do I = 1, 6
-      DDSDDE(I, K) = DTOT(VI(I), VJ(I)) / JF
+      D6(I, K) = DTOT(VI(I), VJ(I)) / JF
+    end do
+  end do
+
+  ! --- the caller's STRESS and DDSDDE: all of S6, D6 (NTENS = 6) or their 11 22 33 12 (NTENS = 4) -----
+  do I = 1, NTENS
+    STRESS(I) = S6(I)
+    do K = 1, NTENS
+      DDSDDE(I, K) = D6(I, K)
     end do
   end do
 
