@@ -61,9 +61,26 @@ def set_blas_threads(threads: int) -> list[int]:
     return previous
 
 
+_DEPTH = [0]  #: how many :func:`one_blas_thread` blocks enclose the running code
+
+
 @contextlib.contextmanager
 def one_blas_thread() -> Iterator[None]:
-    """Inside the block, the loaded OpenBLAS libraries run on one thread (see the module docstring)."""
+    """Inside the block, the loaded OpenBLAS libraries run on one thread (see the module docstring);
+    a block inside another costs nothing (the libraries are looked up once, by the outermost)."""
+    if _DEPTH[0]:
+        yield
+        return
+    _DEPTH[0] += 1
+    try:
+        with _one_thread():
+            yield
+    finally:
+        _DEPTH[0] -= 1
+
+
+@contextlib.contextmanager
+def _one_thread() -> Iterator[None]:
     controls = _controls(tuple(_loaded_openblas()))
     previous = [int(get()) for _, get in controls]  # type: ignore[operator]
     for set_, _ in controls:

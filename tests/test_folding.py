@@ -158,13 +158,35 @@ def test_a_close_pair_of_roots_between_two_steps_of_the_scan_is_found(monkeypatc
     # is the same at every scan point, and only the search at the local minimum of its size finds it
     from morphosym.tube import wrinkling
 
-    def parts(f, g, n):
+    def parts(f, g, n, points=None):  # the same condition at both levels of the scan
         value = (g - 1.502) * (g - 1.508)
         return float(np.sign(value)), math.log(abs(value)) if value else -math.inf
 
     monkeypatch.setattr(wrinkling, "_parts", parts)
     tube = folding(1.0, 1.2, 2.0, modes=[5])
     assert tube.critical(5) == pytest.approx(1.502, abs=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("fine_roots", "coarse_roots", "first"),
+    [
+        ((1.5021,), (1.5021 + 1e-9,), 1.5021),  # the scan's root close: the tightest bracket
+        ((1.5021,), (1.5021 + 3e-4,), 1.5021),  # further off: a wider bracket
+        ((1.5021,), (1.63,), 1.5021),  # far off: the fine level scans itself
+        ((1.2, 1.5021), (1.5021,), 1.2),  # a fine root the coarse scan misses: found by the fine scan
+    ],
+)
+def test_the_answer_is_always_the_fine_conditions_first_root(monkeypatch, fine_roots, coarse_roots, first):
+    # the scan runs on a coarse collocation and only seeds the fine level's bracket: whatever the coarse
+    # condition says, the root returned is the fine condition's first
+    from morphosym.tube import wrinkling
+
+    def parts(f, g, n, points=None):
+        value = math.prod(g - root for root in (fine_roots if points is None else coarse_roots))
+        return float(np.sign(value)), math.log(abs(value)) if value else -math.inf
+
+    monkeypatch.setattr(wrinkling, "_parts", parts)
+    assert folding(1.0, 1.2, 2.0, modes=[5]).critical(5) == pytest.approx(first, abs=1e-12)
 
 
 def test_the_descent_finds_the_pattern_every_mode_gives() -> None:

@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
+from scipy.linalg import block_diag as scipy_block_diag
 
 from .._numeric import lambdified
 
@@ -188,11 +189,17 @@ def _m(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
 
 def _m_at(radii: np.ndarray, n: float, layer: PlaneLayer) -> np.ndarray:
     """M at every radius of ``radii`` at once, shape (len(radii), 4, 4) (coefficients that accept arrays)."""
+    return np.moveaxis(_m_entries(radii, n, layer), -1, 0)
+
+
+def _m_entries(radii: np.ndarray, n: float, layer: PlaneLayer) -> np.ndarray:
+    """M at every radius of ``radii``, shape (4, 4, len(radii)): M_ij(r_p) at [i, j, p]."""
     rows = plane_system()[0](radii, n, *layer.coefficients(radii))
-    entries = np.array(
-        [[np.broadcast_to(np.asarray(e, dtype=float), radii.shape) for e in row] for row in rows]
-    )
-    return np.moveaxis(entries, -1, 0)
+    entries = np.empty((4, 4, radii.size))
+    for i, row in enumerate(rows):
+        for j, value in enumerate(row):
+            entries[i, j] = value  # a constant entry (a number) fills its row of radii
+    return entries
 
 
 def _t(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
@@ -283,12 +290,21 @@ def compound_condition(layers: Sequence[PlaneLayer], n: float, outer_face: str =
 
 # ------------------------------------------------------------------------- Chebyshev collocation
 def _chebyshev(points: int, a: float, b: float) -> tuple[np.ndarray, np.ndarray]:
+    """The Chebyshev points of [a, b] from a to b and their differentiation matrix."""
+    x, d = _unit_chebyshev(points)
+    return a + (b - a) * (1.0 - x) / 2.0, -2.0 / (b - a) * d
+
+
+@cache
+def _unit_chebyshev(points: int) -> tuple[np.ndarray, np.ndarray]:
+    """The Chebyshev points cos(πj/N) of [−1, 1] and their differentiation matrix (Trefethen's cheb)."""
     x = np.cos(np.pi * np.arange(points + 1) / points)
     c = np.hstack([2.0, np.ones(points - 1), 2.0]) * (-1.0) ** np.arange(points + 1)
     dx = x[:, None] - x[None, :]
     d = np.outer(c, 1.0 / c) / (dx + np.eye(points + 1))
     d -= np.diag(d.sum(axis=1))
-    return a + (b - a) * (1.0 - x) / 2.0, -2.0 / (b - a) * d
+    x.flags.writeable = d.flags.writeable = False
+    return x, d
 
 
 def collocation_condition(
@@ -301,12 +317,15 @@ def collocation_condition(
     return float(sign * math.exp(logdet / size))
 
 
-def collocation_root(parts: Callable[[float], tuple[float, float, int]], low: float, high: float) -> float:
+def collocation_root(
+    parts: Callable[[float], tuple[float, float, int]], low: float, high: float, tolerance: float = 1e-13
+) -> float:
     """The root in [low, high] of a collocation determinant whose sign changes there (§1.4.4).
 
     ``parts(x)`` gives :func:`collocation_determinant`'s (sign, log|det|, size) at x. Brent's method
     runs on sign · exp(log|det| − log|det(low)|), which is analytic through the root (where
-    |det|^(1/size) has a cusp that reduces Brent's method to bisection)."""
+    |det|^(1/size) has a cusp that reduces Brent's method to bisection), to ``tolerance`` (absolute,
+    and relative from 1e-13 on: ten times that)."""
     from scipy.optimize import brentq
 
     reference = parts(low)[1]
@@ -315,55 +334,111 @@ def collocation_root(parts: Callable[[float], tuple[float, float, int]], low: fl
         sign, logdet, _ = parts(x)
         return float(sign * math.exp(min(logdet - reference, 700.0)))
 
-    return float(brentq(smooth, low, high, xtol=1e-13, rtol=1e-14, maxiter=200))
+    return float(brentq(smooth, low, high, xtol=tolerance, rtol=max(1e-14, tolerance / 10), maxiter=200))
 
 
 def collocation_determinant(
     layers: Sequence[PlaneLayer], n: float, outer_face: str = "free", points: int = 40
 ) -> tuple[float, float, int]:
-    """The collocation matrix's determinant (rows scaled to unit length) as (sign, log|det|, size)."""
+    """The collocation matrix's determinant (rows scaled to unit length) as (sign, log|det|, size).
+
+    The matrix is block diagonal, a block of 4(points + 1) rows per layer, but for the interface rows
+    (continuity of displacement and traction), which reach into the neighbouring layer: it is built
+    as its blocks and those rows' entries outside them, and its determinant is the blocks' times a
+    small correction (:func:`_block_logdet`)."""
     m = points + 1
     block = 4 * m
-    size = block * len(layers)
-    matrix = np.zeros((size, size))
-    nodes = np.arange(m)
-    components = np.arange(4)
-    # rows base + i m + p, columns base + j m + p: −M_ij(r_p), for every i, j, p at once
-    rows = (components[:, None, None] * m + nodes[None, None, :]).repeat(4, axis=1)
-    cols = (components[None, :, None] * m + nodes[None, None, :]).repeat(4, axis=0)
-    for index, layer in enumerate(layers):
+    count = len(layers)
+    size = block * count
+    rows, cols = _placement(m)
+    blocks = []
+    for layer in layers:
         radii, d1 = _chebyshev(points, layer.inner, layer.outer)
-        base = index * block
+        local = np.zeros((block, block))
         for i in range(4):
-            matrix[base + i * m : base + (i + 1) * m, base + i * m : base + (i + 1) * m] += d1
-        coefficients = np.moveaxis(_m_at(radii, n, layer), 0, -1)  # (4, 4, m): M_ij at r_p
-        matrix[base + rows, base + cols] -= coefficients
+            local[i * m : (i + 1) * m, i * m : (i + 1) * m] = d1
+        local[rows, cols] -= _m_entries(radii, n, layer)  # −M_ij(r_p)
+        blocks.append(local)
+    # the interface rows: (layer, row in its block) and their entries outside the block
+    coupled: list[tuple[int, int]] = []
+    outside = np.zeros((2 * 2 * (count - 1), size))
 
-    def put(row: int, layer: int, point: int, values: np.ndarray) -> None:
-        matrix[row] = 0.0
-        matrix[row, layer * block + point : (layer + 1) * block : m] += values
+    def put(layer: int, row: int, point: int, values: np.ndarray) -> None:
+        blocks[layer][row] = 0.0
+        blocks[layer][row, point::m] += values  # components 0..3 at the point
 
     first, last = layers[0], layers[-1]
     faces = _t(first.inner, n, first)
     for j in range(2):
-        put(j * m, 0, 0, faces[j])  # the bore: rows of components 0, 1 at the first point
+        put(0, j * m, 0, faces[j])  # the bore: rows of components 0, 1 at the first point
     faces = _t(last.outer, n, last) if outer_face == "free" else np.eye(4)[:2]
-    end = len(layers) - 1
     for j in range(2):
-        put(end * block + (2 + j) * m + points, end, points, faces[j])
-    for index in range(1, len(layers)):
+        put(count - 1, (2 + j) * m + points, points, faces[j])
+    for index in range(1, count):
         left, right = layers[index - 1], layers[index]
         t_left, t_right = _t(left.outer, n, left), _t(right.inner, n, right)
         for j in range(2):  # displacement continuity in the left layer's rows 2, 3 at its last point
-            row = (index - 1) * block + (2 + j) * m + points
-            matrix[row] = 0.0
-            matrix[row, (index - 1) * block + j * m + points] = 1.0
-            matrix[row, index * block + j * m] = -1.0
+            row = (2 + j) * m + points
+            blocks[index - 1][row] = 0.0
+            blocks[index - 1][row, j * m + points] = 1.0
+            outside[len(coupled), index * block + j * m] = -1.0
+            coupled.append((index - 1, row))
         for j in range(2):  # traction continuity in the right layer's rows 0, 1 at its first point
-            row = index * block + j * m
-            matrix[row] = 0.0
-            matrix[row, (index - 1) * block + points : index * block : m] += t_left[j]
-            matrix[row, index * block : (index + 1) * block : m] -= t_right[j]
-    scale = np.max(np.abs(matrix), axis=1)  # each row to unit size (the largest entry: no overflow)
-    sign, logdet = np.linalg.slogdet(matrix / scale[:, None])
+            put(index, j * m, 0, -t_right[j])
+            outside[len(coupled), (index - 1) * block + points : index * block : m] += t_left[j]
+            coupled.append((index, j * m))
+    # each row to unit size (its largest entry, inside or outside its block: no overflow)
+    scales = [np.max(np.abs(local), axis=1) for local in blocks]
+    for k, (layer, row) in enumerate(coupled):
+        scales[layer][row] = max(scales[layer][row], float(np.max(np.abs(outside[k]))))
+        outside[k] /= scales[layer][row]
+    for local, scale in zip(blocks, scales, strict=True):
+        local /= scale[:, None]
+    sign, logdet = _block_logdet(blocks, coupled, outside)
     return float(sign), float(logdet), size
+
+
+@cache
+def _placement(m: int) -> tuple[np.ndarray, np.ndarray]:
+    """The rows i m + p and columns j m + p of −M_ij(r_p) in a layer's block, for every i, j, p."""
+    nodes = np.arange(m)
+    components = np.arange(4)
+    rows = (components[:, None, None] * m + nodes[None, None, :]).repeat(4, axis=1)
+    cols = (components[None, :, None] * m + nodes[None, None, :]).repeat(4, axis=0)
+    return rows, cols
+
+
+def _block_logdet(
+    blocks: Sequence[np.ndarray], coupled: Sequence[tuple[int, int]], outside: np.ndarray
+) -> tuple[float, float]:
+    """sign and log|det| of M = B + P E: B block diagonal (``blocks``), P the unit columns of the
+    ``coupled`` rows (layer, row) and E their entries outside their blocks (``outside``, one row
+    each, in the whole matrix's columns). det M = det B · det(I + E B⁻¹ P): the blocks' LU
+    factorisations cost a fraction of the whole's (a quarter for two layers)."""
+    from scipy.linalg.lapack import dgetrf, dgetrs
+
+    block = blocks[0].shape[0]
+    solved = np.zeros((block * len(blocks), len(coupled)))  # B⁻¹ P
+    sign, logdet = 1.0, 0.0
+    for index, local in enumerate(blocks):
+        lu, pivots, info = dgetrf(local)
+        if info != 0:  # a singular block: the whole matrix's own factorisation
+            whole = scipy_block_diag(*blocks)
+            for k, (layer, row) in enumerate(coupled):
+                whole[layer * block + row] += outside[k]
+            whole_sign, whole_logdet = np.linalg.slogdet(whole)
+            return float(whole_sign), float(whole_logdet)
+        diagonal = np.diag(lu)
+        swaps = np.count_nonzero(pivots != np.arange(block))
+        sign *= float(np.prod(np.sign(diagonal))) * (-1.0) ** swaps
+        logdet += float(np.sum(np.log(np.abs(diagonal))))
+        mine = [k for k, (layer, _) in enumerate(coupled) if layer == index]
+        if mine:
+            units = np.zeros((block, len(mine)))
+            units[[coupled[k][1] for k in mine], np.arange(len(mine))] = 1.0
+            x, _ = dgetrs(lu, pivots, units)
+            solved[index * block : (index + 1) * block, mine] = x
+    if not coupled:
+        return sign, logdet
+    small_sign, small_logdet = np.linalg.slogdet(np.eye(len(coupled)) + outside @ solved)
+    return sign * float(small_sign), logdet + float(small_logdet)

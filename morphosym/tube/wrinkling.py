@@ -149,7 +149,10 @@ class Folding:
 
     def curve(self) -> dict[int, float]:
         """g_cr(n) for every mode of :attr:`modes`, by mode."""
-        return {n: self.critical(n) for n in self.modes}
+        from .._threads import one_blas_thread
+
+        with one_blas_thread():
+            return {n: self.critical(n) for n in self.modes}
 
     @property
     def mode(self) -> int:
@@ -266,63 +269,113 @@ def _condition(f: Folding, g: float, n: int) -> float:
     return _plane.collocation_condition(layers, n, f.outer_face, points=_points(n))
 
 
-def _parts(f: Folding, g: float, n: int) -> tuple[float, float]:
-    """The condition at g as (sign, log of its size): the collocation's log|det|, the compound's
-    log|minor|."""
-    key = ("parts", g, n)  # the scan's last point is Brent's first: computed once
+def _parts(f: Folding, g: float, n: int, points: int | None = None) -> tuple[float, float]:
+    """The condition at g as (sign, log of its size): the collocation's log|det| (``points`` per layer,
+    default :func:`_points`), the compound's log|minor|."""
+    points = _points(n) if points is None else points
+    key = ("parts", g, n, points)  # the scan's last point is Brent's first: computed once
     if key not in f._cache:
         layers, _ = _base(f, g)
         if f.method == "compound":
             value = _plane.compound_condition(layers, n, f.outer_face)
             f._cache[key] = (float(np.sign(value)), math.log(abs(value)) if value else -math.inf, 1)
         else:
-            f._cache[key] = _plane.collocation_determinant(layers, n, f.outer_face, _points(n))
+            f._cache[key] = _plane.collocation_determinant(layers, n, f.outer_face, points)
     sign, size, _ = f._cache[key]
     return sign, size
 
 
 def _points(n: int) -> int:
     """Collocation points per layer: enough for the boundary layer of mode n (width about r/n); the
-    Chebyshev points crowd at the faces, where it lies. 24 + n, from 40 to 90: g_cr agrees with the
-    compound matrix method to 4e-12 for n = 2..200 on four neo-Hookean tubes (free and fixed, soft
-    and stiff mucosa, both growth paths), and to 1e-12 on a Gent tube (J_m = 2) at n = 6, where 24
-    points per layer were 2e-7 off."""
-    return max(40, min(90, 24 + n))
+    Chebyshev points crowd at the faces, where it lies. 24 + n/2, from 40 to 90: g_cr agrees with the
+    compound matrix method to 1.5e-12 at n = 40, 70, 120, 200 on four neo-Hookean tubes (free and
+    fixed, soft and stiff mucosa, both growth paths), with collocation on 1.6 times the points to
+    8e-13 at n = 2..200 on six, and with the compound matrix method to 1e-12 on a Gent tube (J_m = 2)
+    at n = 6, where 24 points per layer were 2e-7 off. (24 + n, the rule before, was no closer.)"""
+    return max(40, min(90, 24 + n // 2))
 
 
-def _root(f: Folding, n: int, low: float, high: float) -> float:
+def _scan_points(n: int) -> int:
+    """Collocation points per layer of the scan for the first root, 16 + n/3 (from 16 to 82): under
+    two thirds of :func:`_points` at n = 60, under a quarter of its cost, and its root within 1e-5 of
+    the fine one on the tubes of :func:`_points` (1e-7 on most); the fine level then refines the root
+    in a bracket of its own, so that the answer is always the fine condition's."""
+    return 16 + n // 3
+
+
+def _root(f: Folding, n: int, low: float, high: float, points: int | None = None) -> float:
     """The root of the condition in [low, high], where its sign changes: Brent's method on a function
     analytic through the root (the collocation's determinant relative to its value at ``low``)."""
     if f.method == "compound":
         return float(brentq(lambda x: _condition(f, x, n), low, high, xtol=1e-13, rtol=1e-14))
-    return _plane.collocation_root(lambda x: (*_parts(f, x, n), 0), low, high)
+    tolerance = 1e-13 if points is None else 1e-7  # the scan's root only seeds the fine bracket
+    return _plane.collocation_root(lambda x: (*_parts(f, x, n, points), 0), low, high, tolerance)
+
+
+#: the half-widths of the fine level's brackets about the scan's root, tried in turn
+_BRACKETS = (1e-7, 1e-5, 1e-3)
 
 
 def _critical(f: Folding, n: int) -> float:
+    """The first root of the condition in g > 1, in two levels for the collocation: the scan of
+    :func:`_first_root` on the coarse collocation of :func:`_scan_points`, then the fine collocation
+    of :func:`_points` in a bracket about the coarse root, where its own sign changes and its sign at
+    g = 1 is that of the bracket's low end (no fine root below it). Where either fails (or the scan
+    met the end of the base state), the fine level scans from g = 1 itself."""
+    if f.method == "compound":
+        return _first_root(f, n)
+    rough = _first_root(f, n, _scan_points(n))
+    if f._cache.pop(("end", n), False):
+        return _first_root(f, n)
+    start = _parts(f, _G_START, n)[0]
+    if not math.isfinite(rough):  # the fine sign at the scan's end too: a change means a root missed
+        return rough if _parts(f, _G_END, n)[0] == start else _first_root(f, n)
+    for width in _BRACKETS:
+        low, high = rough * (1.0 - width), rough * (1.0 + width)
+        try:
+            below, above = _parts(f, low, n)[0], _parts(f, high, n)[0]
+        except ValueError:  # the bracket leaves the base state: scan at the fine level
+            break
+        if below == start and above != below:
+            return _root(f, n, low, high)
+    return _first_root(f, n)
+
+
+#: the scan's points: from just above g = 1 (where the tube is stress-free) to :data:`_G_MAX`
+_SCAN = tuple(float(g) for g in (1.0 + 1e-6, *np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP)))
+_G_START, _G_END = _SCAN[0], _SCAN[-1]
+
+
+def _first_root(f: Folding, n: int, points: int | None = None) -> float:
     """The first root of the condition in g > 1: a scan in steps of 0.05, a search at every local
     minimum of the condition's size that the scan meets (where two roots closer than the step would
-    hide, the condition dipping through zero and back between two steps), then Brent's method."""
+    hide, the condition dipping through zero and back between two steps), then Brent's method; with
+    ``points`` per layer of the collocation (default :func:`_points`)."""
     scanned: list[tuple[float, float, float]] = []  # (g, sign, log size)
-    for g in (1.0 + 1e-6, *np.arange(1.0 + _G_STEP, _G_MAX + _G_STEP / 2, _G_STEP)):
+    for g in _SCAN:
         try:
-            sign, size = _parts(f, float(g), n)
+            sign, size = _parts(f, float(g), n, points)
         except _plane.Unresolved:
             raise
         except ValueError:  # the base state ends (the bore closes, or W's domain ends) before g
-            return _at_the_end(f, n, scanned[-1], float(g)) if scanned else math.inf
+            if points is not None:
+                f._cache[("end", n)] = True  # the fine level redoes this case from the start
+            return _at_the_end(f, n, scanned[-1], float(g), points) if scanned else math.inf
         if sign == 0.0:
             return float(g)
         if scanned and sign != scanned[-1][1]:
-            return _root(f, n, scanned[-1][0], float(g))
+            return _root(f, n, scanned[-1][0], float(g), points)
         if len(scanned) >= 2 and scanned[-1][2] < min(scanned[-2][2], size):
-            hidden = _hidden_pair(f, n, scanned[-2][0], float(g), sign)
+            hidden = _hidden_pair(f, n, scanned[-2][0], float(g), sign, points)
             if hidden is not None:
-                return _root(f, n, scanned[-2][0], hidden)
+                return _root(f, n, scanned[-2][0], hidden, points)
         scanned.append((float(g), sign, size))
     return math.inf
 
 
-def _at_the_end(f: Folding, n: int, last: tuple[float, float, float], beyond: float) -> float:
+def _at_the_end(
+    f: Folding, n: int, last: tuple[float, float, float], beyond: float, points: int | None = None
+) -> float:
     """A root between the last scan point and the growth where the base state ends (bisected to
     1e-12): the condition's sign at the end, against the last point's; else ``inf``."""
     low, high = last[0], beyond
@@ -336,25 +389,27 @@ def _at_the_end(f: Folding, n: int, last: tuple[float, float, float], beyond: fl
         except ValueError:
             high = middle
     try:
-        sign, _ = _parts(f, low, n)
+        sign, _ = _parts(f, low, n, points)
     except _plane.Unresolved:
         raise
     except ValueError:  # the moduli end with the state
         return math.inf
-    return _root(f, n, last[0], low) if sign != last[1] else math.inf
+    return _root(f, n, last[0], low, points) if sign != last[1] else math.inf
 
 
-def _hidden_pair(f: Folding, n: int, low: float, high: float, sign: float) -> float | None:
+def _hidden_pair(
+    f: Folding, n: int, low: float, high: float, sign: float, points: int | None = None
+) -> float | None:
     """Where the condition's size is least in [low, high], if its sign is changed there (two roots
     between two steps of the scan, the first of them then in [low, that point]); else None."""
     from scipy.optimize import minimize_scalar
 
     def size(x: float) -> float:
-        return _parts(f, x, n)[1]
+        return _parts(f, x, n, points)[1]
 
     least = minimize_scalar(size, bounds=(low, high), method="bounded", options={"xatol": 1e-7})
     point = float(least.x)
-    return point if _parts(f, point, n)[0] != sign else None
+    return point if _parts(f, point, n, points)[0] != sign else None
 
 
 def _validated(
