@@ -147,6 +147,21 @@ for slenderness in (10, 40):
 # into $n$ folds. The pattern is the mode that goes first. Two limits are closed forms: many folds
 # live in a boundary layer at the face, which wrinkles like a compressed half-space at Biot's stretch
 # (T.10); a thin stiff mucosa wrinkles like a film on a substrate (T.11).
+#
+# Both rest on the incremental equations of the pre-stressed tube. With the tractions on $r$ =
+# const as unknowns beside the displacements, they take Stroh's form $r\,\eta' = G\,\eta$ (T.12):
+# $G$ is built of four combinations of the moduli, none of their derivatives, and $\eta$ is continuous
+# where the mucosa meets the outer layer.
+
+# %%
+show("T.12")
+
+# %% [markdown]
+# A neo-Hookean layer at rest ($b_r = b_\theta = 1$, $\bar p = \mu$) gives $\alpha = \beta = \mu$,
+# $\gamma = 0$, $\kappa = 4\mu$; the compressed face of a grown mucosa changes all four.
+
+# %%
+print(tube.stroh.stroh_matrix(4, moduli=(1, 1, 0, 1, 1, 0), pbar=1))
 
 # %%
 show("T.10")

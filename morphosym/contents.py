@@ -94,7 +94,7 @@ PARTS: tuple[Part, ...] = (
         ("morphosym.tube",),
         "growing-tube",
         "The growing tube (§1.4, morphosym's addition)",
-        ("morphosym.tube", "morphosym.tube.buckling", "morphosym.tube.wrinkling"),
+        ("morphosym.tube", "morphosym.tube.buckling", "morphosym.tube.wrinkling", "morphosym.tube.stroh"),
     ),
 )
 

@@ -11,14 +11,24 @@ import re
 
 import sympy as sp
 
-from .symbols import LATEX_NAMES, UNICODE_NAMES
+from .symbols import FUNCTION_UNICODE, LATEX_NAMES, UNICODE_NAMES
 
 __all__ = ["TOO_LONG", "latex", "one_line", "pretty"]
 
 #: LaTeX characters above which a relation is too long to display without a compact form
 TOO_LONG = 1200
 
-_DISPLAY = {symbol: sp.Symbol(name, **symbol.assumptions0) for symbol, name in UNICODE_NAMES.items()}
+#: each symbol's stand-in for the terminal, kept up to date with UNICODE_NAMES (a module's symbols are
+#: made when it is first imported, after this one)
+_DISPLAY: dict[sp.Symbol, sp.Symbol] = {}
+
+
+def _display_names() -> dict[sp.Symbol, sp.Symbol]:
+    if len(_DISPLAY) != len(UNICODE_NAMES):
+        _DISPLAY.update({s: sp.Symbol(name, **s.assumptions0) for s, name in UNICODE_NAMES.items()})
+    return _DISPLAY
+
+
 _SUPERSCRIPT_DIGITS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
@@ -47,9 +57,21 @@ def one_line(expr: sp.Basic) -> str:
 
 def pretty(expr: sp.Basic) -> str:
     """Unicode rendering of a SymPy expression for a terminal, in the chapter's notation."""
-    shown = expr.xreplace(_DISPLAY)
+    shown = _displayed(expr)
     if isinstance(shown, sp.logic.boolalg.BooleanAtom) and not isinstance(expr, sp.logic.boolalg.BooleanAtom):
         # an unevaluated step (Gt(..., evaluate=False)) must stay a relation on display
         with sp.evaluate(False):
-            shown = expr.xreplace(_DISPLAY)
+            shown = _displayed(expr)
     return sp.pretty(shown, use_unicode=True, wrap_line=False)
+
+
+def _displayed(expr: sp.Basic) -> sp.Basic:
+    """The expression with the terminal's names: symbols (σ*), and functions of FUNCTION_UNICODE (Σ_θ)."""
+    shown = expr.xreplace(_display_names())
+    applied = sp.core.function.AppliedUndef
+    named = {
+        e: sp.Function(FUNCTION_UNICODE[e.func.__name__])(*e.args)
+        for e in shown.atoms(applied)
+        if e.func.__name__ in FUNCTION_UNICODE
+    }
+    return shown.xreplace(named) if named else shown

@@ -27,6 +27,17 @@ def _symbol(name: str, latex: str, unicode: str, *, meaning: str = "", **assumpt
     return symbol
 
 
+#: a function's terminal rendering where SymPy's own is poor (``Sigma_theta`` as Σ_θ), by its name
+FUNCTION_UNICODE: dict[str, str] = {}
+
+
+def _function(name: str, unicode: str, **assumptions: bool) -> type[sp.Function]:
+    """An undefined function of the chapter (``Sigma_theta(r)``) with its terminal rendering (Σ_θ);
+    SymPy's LaTeX of the name (``\\Sigma_{\\theta}``) is kept."""
+    FUNCTION_UNICODE[name] = unicode
+    return sp.Function(name, **assumptions)
+
+
 def _entries(name: str, latex: str, unicode: str) -> tuple[sp.Symbol, ...]:
     """The nine real entries of a general 3×3 matrix, row by row: ``G11`` … ``G33``, each a parameter
     meaning "entry G11 (any real)"."""
@@ -564,6 +575,7 @@ sigma_rr_of = sp.Function("sigma_rr")  #: σ_rr(r): the radial stress of a tube 
 sigma_zz_of = sp.Function("sigma_zz")  #: σ_zz(r): the axial stress of a tube layer
 
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)] + [
+    "FUNCTION_UNICODE",
     "LATEX_NAMES",
     "UNICODE_NAMES",
     "MEANINGS",

@@ -61,6 +61,21 @@ def test_a_thin_stiff_mucosa_wrinkles_like_a_film_on_a_substrate() -> None:
     assert abs(f.mode - folds) < 2.0
 
 
+def test_a_thin_soft_mucosa_wrinkles_at_a_short_wavelength_near_biot() -> None:
+    # the issue's third limit: a thin soft mucosa on a stiffer outer layer folds at a wavelength of
+    # the order of its own thickness, its face at onset close to Biot's half-space stretch (the
+    # stiff layer below holds the long waves back; the short ones see a half-space)
+    h = 0.05
+    f = folding(1.0, 1.0 + h, 2.0, mu_inner=0.05, outer_face="fixed", modes=range(20, 201, 10))
+    wavelength = 2 * math.pi / f.mode
+    assert 1.0 < wavelength / h < 3.0
+    assert f.surface_stretch(f.mode) == pytest.approx(biot_stretch(), rel=0.02)
+    assert f.surface_stretch(f.mode) > biot_stretch()
+    # against a stiff mucosa of the same thickness, many more folds
+    stiff = folding(1.0, 1.0 + h, 2.0, mu_inner=20.0, outer_face="fixed", modes=range(2, 41))
+    assert f.mode > 4 * stiff.mode
+
+
 def test_the_growth_free_tube_is_stable() -> None:
     f = folding(1.0, 1.2, 2.0, outer_face="fixed", modes=range(2, 6))
     assert all(g > 1.05 for g in f.curve().values())
@@ -240,3 +255,56 @@ def test_folded_ring_refuses_bad_input(keyword, value, message) -> None:
 
     with pytest.raises(ValueError, match=message):
         folded_ring(1.0, 1.06, 2.0, **{keyword: value})
+
+
+def test_the_stroh_matrix_carries_an_exact_elastic_field() -> None:
+    # T.12's G at rest (neo-Hookean, b_r = b_θ = 1, p̄ = µ = 1) against a field of plane incompressible
+    # elasticity built here from its stream function ψ = r^(n+2) sin nθ (biharmonic), its pressure
+    # fixed by the radial equilibrium; the tractions from the stress law ṡ = ∇u + ∇uᵀ − ṗ 1
+    import sympy as sp
+
+    from morphosym.tube.stroh import stroh_matrix
+
+    r, th, c = sp.symbols("r theta c", positive=True)
+    n = 3
+    psi = r ** (n + 2) * sp.sin(n * th)
+    ur, ut = sp.diff(psi, th) / r, -sp.diff(psi, r)
+    p = c * r**n * sp.cos(n * th)
+    srr = 2 * sp.diff(ur, r) - p
+    stt = 2 * (sp.diff(ut, th) + ur) / r - p
+    srt = sp.diff(ut, r) + (sp.diff(ur, th) - ut) / r
+    radial = sp.diff(srr, r) + sp.diff(srt, th) / r + (srr - stt) / r
+    (value,) = sp.solve(sp.simplify(radial / sp.cos(n * th)), c)
+    hoop = sp.diff(srt, r) + sp.diff(stt, th) / r + 2 * srt / r
+    assert sp.simplify(hoop.subs(c, value)) == 0  # the field is in equilibrium
+    assert sp.simplify(sp.diff(ur, r) + (sp.diff(ut, th) + ur) / r) == 0  # and incompressible
+    at = {th: sp.Rational(1, 5)}
+    eta = sp.Matrix(
+        [
+            (ur / sp.cos(n * th)).subs(at),
+            (ut / sp.sin(n * th)).subs(at),
+            (r * srr.subs(c, value) / sp.cos(n * th)).subs(at),
+            (r * srt / sp.sin(n * th)).subs(at),
+        ]
+    ).applyfunc(sp.simplify)
+    G = stroh_matrix(n, moduli=(1, 1, 0, 1, 1, 0), pbar=1)
+    for radius in (0.7, 1.3, 2.1):
+        lhs = np.array((r * eta.diff(r)).subs(r, radius), dtype=float).ravel()
+        rhs = G @ np.array(eta.subs(r, radius), dtype=float).ravel()
+        assert np.allclose(lhs, rhs, rtol=1e-13, atol=1e-13 * np.abs(rhs).max())
+
+
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        ((4, (1, 1, 0, 1, 1), 1), "moduli must be six"),
+        ((4, (1, 1, 0, 0, 1, 0), 1), "A_1212 must be > 0"),
+        ((0, (1, 1, 0, 1, 1, 0), 1), "n must be a number > 0"),
+        ((4, (1, 1, 0, 1, 1, 0), float("nan")), "pbar must be a finite number"),
+    ],
+)
+def test_the_stroh_matrix_refuses_bad_input(args, named) -> None:
+    from morphosym.tube.stroh import stroh_matrix
+
+    with pytest.raises(ValueError, match=named):
+        stroh_matrix(*args)

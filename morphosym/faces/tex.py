@@ -137,7 +137,7 @@ def to_latex(
             case Figure(name, caption):
                 width = r"\linewidth" if name in FULL_WIDTH else r"0.62\linewidth"  # one column: its size
                 out += [
-                    r"\begin{figure}[ht]",
+                    r"\begin{figure}[H]",  # here, after its record (a float could land in the next)
                     r"  \centering",
                     f"  \\includegraphics[width={width}]{{figures/fig-{name}.pdf}}",
                     f"  \\caption{{{prose_latex(caption)}.}}",

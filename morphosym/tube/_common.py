@@ -19,6 +19,7 @@ from .._numeric import Parameter
 from ..symbols import (  # defined once there
     R,
     R_named,
+    _function,
     _symbol,
     az_named,
     c_named,
@@ -259,3 +260,29 @@ def in_wall(radius: Any, a: float, b: float) -> np.ndarray:
     if np.any(~np.isfinite(where)) or np.any(where < a - slack) or np.any(where > b + slack):
         raise ValueError(f"radius must lie in the wall, {a:.6g} <= r <= {b:.6g}, got {radius!r}")
     return np.clip(where, a, b)
+
+
+# ------------------------------------------------- the incremental equations in Stroh form (T.12)
+n_fold = _symbol("n", "n", "n", positive=True)  #: the number of folds, the mode cos nθ
+theta_polar = _symbol("theta_polar", r"\theta", "θ", real=True)  #: the polar angle
+#: the mode's radial parts: u_r = U(r) cos nθ, u_θ = V(r) sin nθ, ṗ = Q(r) cos nθ, and the tractions'
+#: amplitudes on r = const, ṡ_rr = Σ_r(r) cos nθ, ṡ_rθ = Σ_θ(r) sin nθ
+U_mode, V_mode, Q_mode = (sp.Function(name) for name in ("U", "V", "Q"))
+Sigma_r, Sigma_t = _function("Sigma_r", "Σ_r"), _function("Sigma_theta", "Σ_θ")
+#: the incremental moduli of the base state in its principal axes (plane strain; index 1 = r, 2 = θ),
+#: functions of r: A_1111 = A_rrrr, A_2222 = A_θθθθ, A_1122 = A_rrθθ, A_1212 = A_rθrθ, A_2121 = A_θrθr,
+#: A_1221 = A_rθθr
+A_moduli = tuple(sp.Function(f"A_{ijkl}") for ijkl in ("1111", "2222", "1122", "1212", "2121", "1221"))
+pbar_of = _function("pbar", "p̄")  #: the base state's pressure p̄(r)
+#: the increments as fields of (r, θ): u_r, u_θ, ṗ and the nominal stress ṡ_11, ṡ_22, ṡ_12, ṡ_21
+u_r_field, u_t_field, pdot_field = (
+    _function(name, unicode) for name, unicode in (("u_r", "u_r"), ("u_theta", "u_θ"), ("pdot", "ṗ"))
+)
+s_rr_field, s_tt_field, s_rt_field, s_tr_field = (
+    _function(f"sdot_{ij}", f"ṡ_{ij}") for ij in ("11", "22", "12", "21")
+)
+#: the Stroh matrix' four combinations of the moduli
+alpha_stroh = _symbol("alpha_S", r"\alpha", "α", real=True)  #: A_rθrθ
+beta_stroh = _symbol("beta_S", r"\beta", "β", real=True)  #: A_rθθr + p̄
+gamma_stroh = _symbol("gamma_S", r"\gamma", "γ", real=True)  #: A_θrθr − β²/α
+kappa_stroh = _symbol("kappa_S", r"\kappa", "κ", real=True)  #: A_rrrr − 2A_rrθθ + A_θθθθ + 2p̄
