@@ -34,7 +34,8 @@ _GREEK = {
     "µ": r"\mu", "ν": r"\nu", "ξ": r"\xi", "π": r"\pi", "ρ": r"\rho", "ϱ": r"\rho", "σ": r"\sigma",
     "τ": r"\tau", "φ": r"\varphi", "χ": r"\chi", "ψ": r"\psi", "ω": r"\omega", "Γ": r"\Gamma",
     "Δ": r"\Delta", "Θ": r"\Theta", "Λ": r"\Lambda", "Σ": r"\Sigma", "Φ": r"\Phi", "Ψ": r"\Psi",
-    "Ω": r"\Omega", "ℓ": r"\ell", "𝔸": r"\mathbb{A}", "𝔹": r"\mathbb{B}", "𝒢": r"\mathcal{G}", "∞": r"\infty",
+    "Ω": r"\Omega", "Ξ": r"\Xi", "Π": r"\Pi",
+    "ℓ": r"\ell", "𝔸": r"\mathbb{A}", "𝔹": r"\mathbb{B}", "𝒢": r"\mathcal{G}", "∞": r"\infty",
 }  # fmt: skip
 _OPERATORS = {
     "=": "=", "<": "<", ">": ">", ">=": r"\geq", "<=": r"\leq", "≤": r"\leq", "≥": r"\geq",

@@ -93,15 +93,25 @@ def step_math(step: Any) -> tuple[str, bool]:
     """``(LaTeX, entrywise)`` of a step: its display if it has one (``entrywise`` where the relation
     checked behind it is written in matrix entries)."""
     if step.display is not None:
-        return math(step.display), entrywise(step.relation)
+        return math(step.display), entrywise(step.relation) and not _shows_matrices(step.display)
     return math(step.relation), False
 
 
 def result_math(d: Any) -> tuple[str, bool]:
     """``(LaTeX, entrywise)`` of a record's result: its display if it has one."""
     if d.display is not None:
-        return math(d.display), is_long(d.result) and entrywise(d.result)
+        return math(d.display), is_long(d.result) and entrywise(d.result) and not _shows_matrices(d.display)
     return math(d.result), False
+
+
+def _shows_matrices(display: Any) -> bool:
+    """Whether a display writes its matrices out (T.12's system): then it is no tensor notation, and
+    the note that the entries were checked behind it does not apply."""
+    if isinstance(display, str):
+        return r"\begin{matrix}" in display or r"\begin{pmatrix}" in display
+    return isinstance(display, sp.Basic) and any(
+        isinstance(n, sp.MatrixBase) for n in sp.preorder_traversal(display)
+    )
 
 
 def printed_math(d: Any) -> tuple[str, bool] | None:

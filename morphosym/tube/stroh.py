@@ -28,6 +28,7 @@ import sympy as sp
 from .._checks import Residual
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
+from ..notation import latex
 from ..symbols import r
 from ._common import (
     A_moduli,
@@ -105,11 +106,17 @@ def stroh_equations() -> Derivation:
         (alpha_stroh, a4),
     )
     eta = sp.ImmutableMatrix([U, V, r * Sr, r * St])
+    # the documents' compact forms: Θ and Ξ for the amplitudes of ṡ_θθ and ṡ_θr (never checked)
+    Theta, Xi = sp.Symbol("Theta"), sp.Symbol("Xi")
+    compact_r = (dSr + (Sr - Theta + n * Xi) / r) * c
+    compact_t = (dSt + (St - n * Theta + Xi) / r) * s
     product_r = (sp.Derivative(r * Sr, r), Sr + r * dSr)
     product_t = (sp.Derivative(r * St, r), St + r * dSt)
     lhs = r * sp.ImmutableMatrix([dU, dV, sp.Derivative(r * Sr, r), sp.Derivative(r * St, r)])
     stroh = sp.ImmutableMatrix(_stroh(alpha_stroh, beta_stroh, gamma_stroh, kappa_stroh, n))
     result = sp.Eq(lhs, sp.MatMul(stroh, eta, evaluate=False), evaluate=False)  # shown as G η
+    short = r"\left[\begin{matrix}U\\V\\r \Sigma_{r}\\r \Sigma_{\theta}\end{matrix}\right]"
+    display = rf"r\,\frac{{d}}{{dr}} {short} = {latex(stroh)} {short}"
 
     steps = (
         Step(sp.Eq(ur, U * c), "the mode: the radial displacement u_r = U(r) cos nθ", premise=True),  # 1
@@ -186,34 +193,52 @@ def stroh_equations() -> Derivation:
             by=(12, 23),
         ),
         Step(sp.Eq(dV, v_rate), "solved for V'", solves=sp.Eq(St, st_amp), by=(24,)),  # 25
-        Step(sp.Eq(stt, hoop_amp * c), "the mode in ṡ_θθ", using=mode_p, by=(6, 1, 2, 3)),  # 26
-        Step(sp.Eq(s_tr, shear_amp * s), "the mode in ṡ_θr", using=mode, by=(8, 1, 2)),  # 27
+        Step(  # 26
+            sp.Eq(stt, hoop_amp * c), "the mode in ṡ_θθ: Θ(r) cos nθ", using=mode_p, by=(6, 1, 2, 3)
+        ),
+        Step(sp.Eq(s_tr, shear_amp * s), "the mode in ṡ_θr: Ξ(r) sin nθ", using=mode, by=(8, 1, 2)),  # 27
         Step(  # 28
             sp.Eq(radial_amp * c, radial),
-            "the tractions' amplitudes and the mode in the radial equilibrium",
+            "the tractions' amplitudes and the mode in the radial equilibrium (Θ, Ξ of steps 26, 27)",
             using=((srr, Sr * c), (s_tr, shear_amp * s), (stt, hoop_amp * c)),
             by=(11, 27, 26),
+            display=sp.Eq(compact_r, radial),
         ),
         Step(  # 29
             sp.Eq(radial_amp * c, 0),
             "radial equilibrium in the mode",
             using=((radial_amp * c, radial), (radial, 0)),
             by=(28, 9),
+            display=sp.Eq(compact_r, 0),
         ),
-        Step(sp.Eq(dSr, sr_rate), "solved for Σ_r'", solves=sp.Eq(radial_amp * c, 0), by=(29,)),  # 30
+        Step(  # 30
+            sp.Eq(dSr, sr_rate),
+            "solved for Σ_r'",
+            solves=sp.Eq(radial_amp * c, 0),
+            by=(29,),
+            display=sp.Eq(dSr, -(Sr - Theta + n * Xi) / r),
+        ),
         Step(  # 31
             sp.Eq(hoop_eq_amp * s, hoop),
-            "the tractions' amplitudes and the mode in the hoop equilibrium",
+            "the tractions' amplitudes and the mode in the hoop equilibrium (Θ, Ξ of steps 26, 27)",
             using=((srt, St * s), (stt, hoop_amp * c), (s_tr, shear_amp * s)),
             by=(12, 26, 27),
+            display=sp.Eq(compact_t, hoop),
         ),
         Step(  # 32
             sp.Eq(hoop_eq_amp * s, 0),
             "hoop equilibrium in the mode",
             using=((hoop_eq_amp * s, hoop), (hoop, 0)),
             by=(31, 10),
+            display=sp.Eq(compact_t, 0),
         ),
-        Step(sp.Eq(dSt, st_rate), "solved for Σ_θ'", solves=sp.Eq(hoop_eq_amp * s, 0), by=(32,)),  # 33
+        Step(  # 33
+            sp.Eq(dSt, st_rate),
+            "solved for Σ_θ'",
+            solves=sp.Eq(hoop_eq_amp * s, 0),
+            by=(32,),
+            display=sp.Eq(dSt, (n * Theta - St - Xi) / r),
+        ),
         Step(sp.Eq(*product_r), "the product rule", op="identity"),  # 34
         Step(sp.Eq(*product_t), "the product rule", op="identity"),  # 35
         Step(  # 36
@@ -230,6 +255,7 @@ def stroh_equations() -> Derivation:
                 *definitions,
             ),
             by=(34, 35, 30, 33, 22, 25, 19, 13, 14, 15, 16),
+            display=display,
         ),
     )
     return Derivation(
@@ -243,6 +269,7 @@ def stroh_equations() -> Derivation:
         ),
         steps=steps,
         result=result,
+        display=display,
         printed=None,
         verdict="derived",
         note="Not in the chapter: the equations of its closing stability analysis (mucosal folding), in "
@@ -439,7 +466,7 @@ def _minor_condition(layers: Sequence[Any], n: int, result: sp.Basic) -> float:
     phi = np.zeros(6)
     phi[_PAIRS.index((0, 1))] = 1.0  # η = (1, 0, 0, 0) ∧ (0, 1, 0, 0): free tractions at the bore
     for layer in layers:
-        for low, high in pairwise(np.linspace(layer.inner, layer.outer, 5)):
+        for low, high in pairwise(np.linspace(layer.inner, layer.outer, 3)):
             solution = solve_ivp(
                 lambda x, v, layer=layer: _compound(g(x, layer)) @ v,
                 (low, high),
@@ -465,5 +492,7 @@ def _run_folding(d: Derivation, p: Mapping[str, float]) -> tuple[float, float]:
     def condition(g: float) -> float:
         return _minor_condition(_base(tube, g)[0], n, d.result)
 
-    low, high = target * (1 - 2e-3), target * (1 + 2e-3)
+    # a bracket of ±1e-6 about folding's root: a G that puts its own root elsewhere has no sign
+    # change there and fails the check
+    low, high = target * (1 - 1e-6), target * (1 + 1e-6)
     return float(brentq(condition, low, high, xtol=1e-14, rtol=1e-13)), target
