@@ -99,31 +99,42 @@ def _energy_of(W: Any, name: str = "W") -> sp.Expr:
 
 
 @cache
-def _material(energy: sp.Expr) -> Material:
+def _principal(energy: sp.Expr) -> tuple[sp.Expr, dict[str, sp.Expr], tuple[sp.Symbol, sp.Symbol, sp.Symbol]]:
+    """W in the principal stretches (α_r, α_θ, α_z) and its fifteen incremental moduli of
+    :data:`.incremental.MODULI`, written once for the plane and the 3D problems (Ogden's principal
+    formulas): A_iijj = α_i α_j W_ij, A_ijij = 2α_i²(W₁ + α_k²W₂), A_ijji = −2α_i²α_j²W₂ (equal to
+    A_ijij − α_i W_i)."""
     ar, at, az = sp.symbols("alpha_r alpha_theta alpha_z", positive=True)
     i1 = ar**2 + at**2 + az**2
     i2 = ar**2 * at**2 + at**2 * az**2 + az**2 * ar**2
     w = energy.subs({I1: i1, I2: i2}, simultaneous=True)
-    stretch = (ar, at, az)
-    first = [sp.diff(w, x) for x in stretch]
     w1 = sp.diff(energy, I1).subs({I1: i1, I2: i2}, simultaneous=True)
     w2 = sp.diff(energy, I2).subs({I1: i1, I2: i2}, simultaneous=True)
-    a_rtrt = 2 * ar**2 * (w1 + az**2 * w2)
-    a_trtr = 2 * at**2 * (w1 + az**2 * w2)
-    moduli = [
-        ar**2 * sp.diff(w, ar, 2),
-        at**2 * sp.diff(w, at, 2),
-        ar * at * sp.diff(w, ar, at),
-        a_rtrt,
-        a_trtr,
-        a_rtrt - ar * first[0],
-    ]
+    alpha = {"r": ar, "t": at, "z": az}
+    values = {}
+    for name in incremental.MODULI:
+        i, j, q, m = name[2:]
+        if i == j and q == m:  # A_iiqq
+            values[name] = alpha[i] * alpha[q] * sp.diff(w, alpha[i], alpha[q])
+        elif i == q and j == m:  # A_ijij, k the third axis
+            (third,) = set("rtz") - {i, j}
+            values[name] = 2 * alpha[i] ** 2 * (w1 + alpha[third] ** 2 * w2)
+        else:  # A_ijji
+            values[name] = -2 * alpha[i] ** 2 * alpha[j] ** 2 * w2
+    return w, values, (ar, at, az)
+
+
+@cache
+def _material(energy: sp.Expr) -> Material:
+    w, values, (ar, at, az) = _principal(energy)
+    first = [sp.diff(w, x) for x in (ar, at, az)]
     plane = {ar: 1 / (at * az)}
     hoop = (at * first[1] - ar * first[0]).subs(plane)
     axial = (az * first[2] - ar * first[0]).subs(plane)
     radial = (ar * first[0]).subs(plane)
-    moduli = [m.subs(plane) for m in moduli]
-    rates = [sp.diff(moduli[i], at) for i in (0, 2, 3, 5)] + [sp.diff(radial, at)]
+    # the plane problem's moduli (:data:`._plane.MODULI`) picked from the fifteen by name
+    moduli = [values[name].subs(plane) for name in _plane.MODULI]
+    rates = [sp.diff(values[name].subs(plane), at) for name in _plane.RATES] + [sp.diff(radial, at)]
     at_rest = {I1: 3, I2: 3}
     shear = complex(sp.N(2 * (sp.diff(energy, I1) + sp.diff(energy, I2)).subs(at_rest)))
     if shear.imag or not math.isfinite(shear.real):
@@ -146,25 +157,8 @@ def _material(energy: sp.Expr) -> Material:
 def moduli_3d(energy: sp.Expr) -> tuple[Any, Any]:
     """The fifteen incremental moduli of :data:`.incremental.MODULI` of W in the stretches (α_θ, α_z),
     α_r = 1/(α_θ α_z), and the α_θ-derivatives of those of :data:`.incremental.RATES` followed by
-    that of α_r W_r (T.8's equations for any W): A_iijj = α_i α_j W_ij, A_ijij = 2α_i²(W₁ + α_k²W₂),
-    A_ijji = −2α_i²α_j²W₂, each lambdified for numpy."""
-    ar, at, az = sp.symbols("alpha_r alpha_theta alpha_z", positive=True)
-    i1 = ar**2 + at**2 + az**2
-    i2 = ar**2 * at**2 + at**2 * az**2 + az**2 * ar**2
-    w = energy.subs({I1: i1, I2: i2}, simultaneous=True)
-    w1 = sp.diff(energy, I1).subs({I1: i1, I2: i2}, simultaneous=True)
-    w2 = sp.diff(energy, I2).subs({I1: i1, I2: i2}, simultaneous=True)
-    alpha = {"r": ar, "t": at, "z": az}
-    values = {}
-    for name in incremental.MODULI:
-        i, j, q, m = name[2:]
-        if i == j and q == m:  # A_iiqq
-            values[name] = alpha[i] * alpha[q] * sp.diff(w, alpha[i], alpha[q])
-        elif i == q and j == m:  # A_ijij, k the third axis
-            (third,) = set("rtz") - {i, j}
-            values[name] = 2 * alpha[i] ** 2 * (w1 + alpha[third] ** 2 * w2)
-        else:  # A_ijji
-            values[name] = -2 * alpha[i] ** 2 * alpha[j] ** 2 * w2
+    that of α_r W_r (T.8's equations for any W), from :func:`_principal`, each lambdified for numpy."""
+    w, values, (ar, at, az) = _principal(energy)
     radial = ar * sp.diff(w, ar)
     plane = {ar: 1 / (at * az)}
     moduli = [values[name].subs(plane) for name in incremental.MODULI]
