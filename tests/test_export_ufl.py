@@ -108,6 +108,29 @@ def test_basix_growth_update_kernel_is_backward_euler_with_the_closed_form_stres
     assert np.abs(out.reshape(-1, 9) - expected.reshape(9)).max() <= 1e-12 * g
 
 
+def test_basix_driver_solves_the_rod_between_walls(tmp_path) -> None:
+    """The basix module's walls(): its ffcx kernels assembled in numpy on four hexahedra, Newton from
+    u = 0, against (1.19) with K = 1e6 µ (the nearly incompressible part leaves about 1e-7)."""
+    pytest.importorskip("basix")
+    pytest.importorskip("ffcx.codegeneration.jit")
+    W = constitutive.mooney_rivlin(0.7, 0.2)
+    module = _load(ufl(W, "prescribed", api="basix"), tmp_path, "growth_walls")
+    g = 1.4
+    assert module.CONSTANTS == ()  # W's constants are numbers here: the driver's constants are (K,)
+    solved = module.walls(g, [1.8e6], cache_dir=tmp_path / "ffcx")  # K = 1e6 µ, µ = 2(C1 + C2)
+    sigma = rod.walls_stress(g - 1, W)
+    for value in solved["T11"]:
+        assert value == pytest.approx(sigma, rel=1e-6)
+    assert max(abs(t) for t in solved["T22"]) < 1e-6 * abs(sigma)  # the lateral faces are free
+    residuals = solved["residuals"]
+    assert residuals[-1] <= 1e-11 and solved["iterations"] <= 8
+    assert residuals[-1] < residuals[-2] ** 1.5  # Newton's quadratic convergence at the end
+    with pytest.raises(ValueError, match="constants must be 1 numbers, K"):
+        module.walls(g, [0.7, 0.2, 1.8e6])
+    with pytest.raises(ValueError, match="g and K must be > 0"):
+        module.walls(-1.0, [1.8e6])
+
+
 def test_ufl_sources_are_deterministic_and_validated() -> None:
     W = constitutive.parse_energy("c1*(I1 - 3) + c2*log(I2/3)")
     assert ufl(W, "eshelby", api="basix") == ufl(W, "eshelby", api="basix")

@@ -447,7 +447,8 @@ def _dolfinx_tube_rows(where: Path) -> list[Row]:
 
 
 def basix_rows(folder: Path | None = None) -> list[Row]:
-    """The basix.ufl module compiled by ffcx: the residual kernel on one element against (1.19)."""
+    """The basix.ufl module compiled by ffcx: the residual kernel on one element against (1.19), and
+    the module's own driver, walls(), solving the rod between walls by Newton's method."""
     from ..theory.constitutive import neo_hookean
     from ._ufl import ufl
 
@@ -467,6 +468,9 @@ def basix_rows(folder: Path | None = None) -> list[Row]:
     R, reference = element_residual(compiled[0], cffi.FFI(), g, mu, 1e3 * mu)
     sigma = rod.walls_stress(g - 1, "neo-hookean", mu)
     error = float(np.abs(R - reference).max() / np.abs(reference).max())
+    # the module's own driver: Newton on four hexahedra, the Jacobian kernel UFL's derivative
+    solved = module.walls(g, [mu, 1e6 * mu], cache_dir=where / "ffcx")
+    worst = max(solved["T11"], key=lambda value: abs(value - sigma))
     return [
         Row(
             "basix",
@@ -478,7 +482,18 @@ def basix_rows(folder: Path | None = None) -> list[Row]:
             0,
             (),
             f"one hexahedron, residual kernel vs P(σ = {sigma:.6g}) of (1.19)",
-        )
+        ),
+        Row(
+            "basix",
+            "walls-neo-hookean",
+            worst,
+            sigma,
+            abs(worst / sigma - 1),
+            1e-6,
+            solved["iterations"],
+            tuple(solved["residuals"]),
+            "the module's walls(): 4 hexahedra, K = 1e6, assembled in numpy from the ffcx kernels",
+        ),
     ]
 
 

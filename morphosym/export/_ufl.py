@@ -77,6 +77,8 @@ def ufl(W: sp.Expr, law: str = "cauchy", api: str = "dolfinx-0.5") -> str:
     source = _MODULE.replace("@ELEMENTS@", elements)
     if api == "dolfinx-0.5":
         source += _DRIVER
+    else:
+        source += _BASIX_DRIVER
     replacements = {
         "@ENERGY@": str(expression),
         "@DIGEST@": digest,
@@ -217,6 +219,106 @@ def forms(cell="hexahedron", degree=1, quadrature_degree=2):
     return {"residual": R, "jacobian": jacobian(R, u, du), "u": u, "G": G, "constants": c, "dt": dt,
             "update": growth_update(F, G, dt, c), "stress": cauchy_stress(F, G, c), "mesh": mesh,
             "points": basix.make_quadrature(getattr(basix.CellType, cell), quadrature_degree)[0]}
+'''
+
+_BASIX_DRIVER = '''
+
+# ---------------------------------------------------------- a driver (ffcx and numpy, no dolfinx)
+LENGTH, WIDTH = 2.0, 0.5  # the rod of morphosym's fe benchmarks: a 2 x 0.5 x 0.5 block
+
+
+def box(cells=(4, 1, 1)):
+    """A structured mesh of hexahedra on the rod [0, LENGTH] x [0, WIDTH]^2: the points and each
+    cell's eight vertices in basix's order (x fastest)."""
+    import numpy as np
+
+    nx, ny, nz = cells
+    axes = [np.linspace(0.0, side, count + 1) for side, count in ((LENGTH, nx), (WIDTH, ny), (WIDTH, nz))]
+    points = np.array([[x, y, z] for z in axes[2] for y in axes[1] for x in axes[0]])
+
+    def node(i, j, k):
+        return i + (nx + 1) * (j + (ny + 1) * k)
+
+    corners = [(v & 1, (v >> 1) & 1, (v >> 2) & 1) for v in range(8)]
+    vertices = [
+        [node(i + a, j + b, k + d) for a, b, d in corners]
+        for k in range(nz)
+        for j in range(ny)
+        for i in range(nx)
+    ]
+    return points, np.array(vertices)
+
+
+def walls(g, constants, cells=(4, 1, 1), cache_dir=None, tolerance=1e-11, iterations=25):
+    """The rod between walls (1.19), grown by G = diag(g, 1, 1) (prescribed at every quadrature
+    point): u_x = 0 on both walls x = 0 and x = LENGTH, the lateral faces free (u_y = 0 on y = 0 and
+    u_z = 0 on z = 0 only hold the rigid motions). The residual and its Jacobian are this module's
+    forms, compiled by ffcx and assembled here cell by cell; Newton's method from u = 0.
+    constants: CONSTANTS then K. Returns T11 and T22 (the Cauchy stress at the quadrature points of
+    every cell, their extremes), the Newton iterations and the residual norms (relative to the first)."""
+    import cffi
+    import ffcx.codegeneration.jit as jit
+    import numpy as np
+
+    names = CONSTANTS + ("K",)
+    if len(constants) != len(names) or not all(isinstance(x, (int, float)) for x in constants):
+        raise ValueError(f"constants must be {len(names)} numbers, {', '.join(names)}; got {constants!r}")
+    if not (g > 0 and constants[-1] > 0):
+        raise ValueError(f"g and K must be > 0; got g = {g!r}, K = {constants[-1]!r}")
+    f = forms()
+    compiled, _, _ = jit.compile_forms([f["residual"], f["jacobian"]], cache_dir=cache_dir)
+    expressions, _, _ = jit.compile_expressions([(f["stress"], f["points"])], cache_dir=cache_dir)
+    ffi = cffi.FFI()
+    kernels = [form.form_integrals[0].tabulate_tensor_float64 for form in compiled]
+    stress_kernel = expressions[0].tabulate_tensor_float64
+    c = np.array(constants, dtype=float)
+    quadrature = len(f["points"])
+    growth = np.tile(np.diag([g, 1.0, 1.0]).reshape(9), quadrature)
+
+    def call(kernel, size, w, coordinates):
+        out = np.zeros(size)
+        kernel(ffi.cast("double *", out.ctypes.data), ffi.cast("double *", w.ctypes.data),
+               ffi.cast("double *", c.ctypes.data), ffi.cast("double *", coordinates.ctypes.data),
+               ffi.NULL, ffi.NULL, ffi.NULL)
+        return out
+
+    points, vertices = box(cells)
+    size = 3 * len(points)
+    held = np.zeros(size, dtype=bool)
+    held[0::3] = np.isclose(points[:, 0], 0.0) | np.isclose(points[:, 0], LENGTH)
+    held[1::3] = np.isclose(points[:, 1], 0.0)
+    held[2::3] = np.isclose(points[:, 2], 0.0)
+    free = ~held
+    dofs = [(3 * cell[:, None] + np.arange(3)).reshape(-1) for cell in vertices]
+    where = [points[cell].reshape(-1).copy() for cell in vertices]
+    u = np.zeros(size)
+    norms = []
+    for _ in range(iterations):
+        R, J = np.zeros(size), np.zeros((size, size))
+        for d, x in zip(dofs, where):
+            w = np.concatenate([u[d], growth])
+            R[d] += call(kernels[0], 24, w, x)
+            J[np.ix_(d, d)] += call(kernels[1], 576, w, x).reshape(24, 24)
+        norms.append(float(np.linalg.norm(R[free])))
+        if norms[-1] <= tolerance * norms[0]:
+            break
+        u[free] -= np.linalg.solve(J[np.ix_(free, free)], R[free])
+    else:
+        raise RuntimeError(f"Newton did not converge in {iterations} iterations: {norms}")
+    stresses = np.array([call(stress_kernel, 9 * quadrature, np.concatenate([u[d], growth]), x)
+                         for d, x in zip(dofs, where)]).reshape(-1, 9)
+    return {"T11": (float(stresses[:, 0].min()), float(stresses[:, 0].max())),
+            "T22": (float(stresses[:, 4].min()), float(stresses[:, 4].max())),
+            "iterations": len(norms) - 1, "residuals": [n / norms[0] for n in norms]}
+
+
+if __name__ == "__main__":  # python growth_basix.py walls '{"g": 1.5, "constants": [1, 1e6]}'
+    import json
+    import sys
+
+    if len(sys.argv) != 3 or sys.argv[1] != "walls":
+        raise SystemExit("usage: python growth_basix.py walls JSON (keys g, constants)")
+    print(json.dumps(walls(**json.loads(sys.argv[2]))))
 '''
 
 _DOLFINX = '''

@@ -36,7 +36,8 @@ PARAGRAPHS = (
     "perturbations (a UMAT without the Jaumann term, or without growth's algorithmic part, fails), its "
     "growth update the material point of (1.50a) and (1.50c). The table runs the generated codes on "
     "the benchmarks: the UMAT inside felupe, the dolfinx-0.5 module's drivers, the basix.ufl module's "
-    "kernels compiled by ffcx on one element.",
+    "kernels compiled by ffcx on one element, and that module's own driver, which assembles those "
+    "kernels in numpy and solves the rod between walls by Newton's method.",
 )
 
 _NOTE = (
