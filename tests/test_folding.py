@@ -308,3 +308,24 @@ def test_the_stroh_matrix_refuses_bad_input(args, named) -> None:
 
     with pytest.raises(ValueError, match=named):
         stroh_matrix(*args)
+
+
+def test_the_stroh_records_compact_forms_say_what_its_steps_say() -> None:
+    # the documents show steps 28-33 of T.12 with Θ and Ξ for the amplitudes of ṡ_θθ and ṡ_θr (steps
+    # 26, 27); displays are not checked by the verifier, so here: each is its step with them put back
+    import sympy as sp
+
+    from morphosym import chapter
+    from morphosym.tube._common import n_fold, theta_polar
+
+    steps = chapter["T.12"].steps
+    theta, xi = sp.Symbol("Theta"), sp.Symbol("Xi")
+    back = {
+        theta: steps[25].relation.rhs / sp.cos(n_fold * theta_polar),
+        xi: steps[26].relation.rhs / sp.sin(n_fold * theta_polar),
+    }
+    compact = [s for s in steps if isinstance(s.display, sp.Equality) and s.display.free_symbols & {theta, xi}]
+    assert len(compact) == 6
+    for step in compact:
+        for shown, checked in zip(step.display.args, step.relation.args, strict=True):
+            assert sp.expand(shown.xreplace(back) - checked) == 0

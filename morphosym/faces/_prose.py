@@ -106,7 +106,7 @@ _TOKEN = re.compile(
     r"""
     (?P<space>\s+)
   | (?P<number>\d+(?:\.\d+)?(?:e[+-]?\d+\b)?)
-  | (?P<word>(?:[A-Za-z][\u0300-\u036f]*)+\d*(?:_(?:[A-Za-z0-9]+|(?=\{)))?)
+  | (?P<word>(?:[A-Za-z][\u0300-\u036f]*)+\d*(?:_(?:[A-Za-z0-9α-ω]+|(?=\{)))?)
   | (?P<greek>[α-ωΓ-Ωµϱℓ𝔸𝔹𝒢∞][\u0300-\u036f]*(?:_[A-Za-zα-ω0-9]+|\d+(?![\d.]))?)
   | (?P<op>>=|<=|[=<>≤≥≠≈≪≫−+×·⊗∂∇∫∮∑⇔⇒→|~√∛½/∈±])
   | (?P<sup>[⁰¹²³⁴⁻⁺ᵀ]+)
@@ -132,6 +132,7 @@ class _Item:
 
 
 def _tokens(text: str) -> list[_Item]:
+    text = text.translate(_DOTTED)  # ṡ as s and a combining dot: a Latin letter with its accent
     return [_Item(m.lastgroup or "other", m.group(0)) for m in _TOKEN.finditer(text)]
 
 
@@ -167,7 +168,13 @@ class _Context:
     markdown: bool
 
 
+#: the precomposed Latin letters with a dot above (ṡ, ṗ), read as the letter and a combining dot
+_DOTTED = str.maketrans({c: unicodedata.normalize("NFD", c) for c in "ḃċḋėḟġḣṁṅȯṗṙṡṫẇẋẏż"})
+
+
 def _subscript(index: str, context: _Context) -> str:
+    if any(c in _GREEK for c in index):  # ṡ_rθ: components, Latin and Greek
+        return "_{" + "".join(_GREEK.get(c, c) + (" " if c in _GREEK else "") for c in index).strip() + "}"
     tensorial = {"ij", "ii", "rr", "zz", "rz"}  # indices, italic; words (cr, dim) are roman
     if index in _WORD_SUBSCRIPTS or (len(index) > 1 and index.isalpha() and index not in tensorial):
         return rf"_{{\mathrm{{{index}}}}}"

@@ -194,12 +194,20 @@ def stroh_equations() -> Derivation:
         ),
         Step(sp.Eq(dV, v_rate), "solved for V'", solves=sp.Eq(St, st_amp), by=(24,)),  # 25
         Step(  # 26
-            sp.Eq(stt, hoop_amp * c), "the mode in ṡ_θθ: Θ(r) cos nθ", using=mode_p, by=(6, 1, 2, 3)
+            sp.Eq(stt, hoop_amp * c),
+            "the mode in ṡ_θθ (its amplitude is Θ in the documents' compact forms below)",
+            using=mode_p,
+            by=(6, 1, 2, 3),
         ),
-        Step(sp.Eq(s_tr, shear_amp * s), "the mode in ṡ_θr: Ξ(r) sin nθ", using=mode, by=(8, 1, 2)),  # 27
+        Step(  # 27
+            sp.Eq(s_tr, shear_amp * s),
+            "the mode in ṡ_θr (its amplitude is Ξ in the documents' compact forms below)",
+            using=mode,
+            by=(8, 1, 2),
+        ),
         Step(  # 28
             sp.Eq(radial_amp * c, radial),
-            "the tractions' amplitudes and the mode in the radial equilibrium (Θ, Ξ of steps 26, 27)",
+            "the tractions' amplitudes and the mode in the radial equilibrium",
             using=((srr, Sr * c), (s_tr, shear_amp * s), (stt, hoop_amp * c)),
             by=(11, 27, 26),
             display=sp.Eq(compact_r, radial),
@@ -220,7 +228,7 @@ def stroh_equations() -> Derivation:
         ),
         Step(  # 31
             sp.Eq(hoop_eq_amp * s, hoop),
-            "the tractions' amplitudes and the mode in the hoop equilibrium (Θ, Ξ of steps 26, 27)",
+            "the tractions' amplitudes and the mode in the hoop equilibrium",
             using=((srt, St * s), (stt, hoop_amp * c), (s_tr, shear_amp * s)),
             by=(12, 26, 27),
             display=sp.Eq(compact_t, hoop),
@@ -264,7 +272,9 @@ def stroh_equations() -> Derivation:
         assumptions=(
             "An incompressible base state in plane strain whose principal axes are e_r, e_θ, with its "
             "incremental moduli A_1111, A_2222, A_1122, A_1212, A_2121, A_1221 (index 1 = r, 2 = θ) and "
-            "its pressure p̄, functions of r: any isotropic energy, any growth that keeps those axes.",
+            "its pressure p̄, functions of r: any isotropic energy, any growth that keeps those axes. The "
+            "moduli have the major symmetry of a hyperelastic solid (A_2211 = A_1122, A_2112 = A_1221), "
+            "and A_1212 ≠ 0.",
             "Increments of one circumferential mode n: u = (U(r) cos nθ, V(r) sin nθ), ṗ = Q(r) cos nθ.",
         ),
         steps=steps,
@@ -276,7 +286,8 @@ def stroh_equations() -> Derivation:
         "the form of Moulton and Goriely (2011), with the tractions as unknowns. G1 = [[−1, −n], [nβ/α, "
         "β/α]], G2 = diag(0, 1/α), G3 = [[κ + n²γ, n(κ + γ)], [n(κ + γ), n²κ + γ]] is symmetric, and "
         "the fourth block is −G1 transposed. No derivative of a modulus appears, and η is continuous "
-        "where two layers meet: a face is free where rΣ_r = rΣ_θ = 0 and held where U = V = 0. For a "
+        "where two layers meet: a face is free where rΣ_r = rΣ_θ = 0 (a face unloaded in the base "
+        "state too; a pressure on it would add terms) and held where U = V = 0. For a "
         "neo-Hookean layer α = µb_r, β = p̄, γ = µb_θ − p̄²/(µb_r) and κ = µ(b_r + b_θ) + 2p̄. The "
         "folding analysis solves the same increments in the state (U, V, V', Q) from its own "
         "derivation; the second check compares the two.",
@@ -295,8 +306,8 @@ def stroh_equations() -> Derivation:
                 draws=2,
             ),
             _check(
-                "the critical growth of a grown bilayer tube (mode n, outer face held) from the Stroh "
-                "system alone, η carried through both layers by SciPy's ODE integration of its "
+                "the critical growth of a grown neo-Hookean bilayer tube (mode n, outer face held) from "
+                "the Stroh system alone, η carried through both layers by SciPy's ODE integration of its "
                 "2-compound from the bore's free face, the root of the outer face's 2×2 minor of U and V by "
                 "Brent's method, against folding's own g_cr, Chebyshev collocation of the "
                 "folding analysis' separately derived equations in (U, V, V', Q)",
@@ -310,28 +321,36 @@ def stroh_equations() -> Derivation:
 
 
 # ------------------------------------------------------------------------------------- the twins
-def _compiled(module: str = "numpy", result: sp.Basic | None = None) -> Callable[..., Any]:
-    """G of the record's result (the registry's, or ``result``: a check's record) as a function of
-    (n, A_1111, …, A_1221, p̄) in ``module`` (numpy or mpmath): read from the result's right side,
-    r η' = G η, as its Jacobian in η."""
-    return _compile(chapter["T.12"].result if result is None else result, module)
+def _compiled(module: str = "numpy", d: Derivation | None = None) -> Callable[..., Any]:
+    """G of the record (the registry's, or ``d``: a check's record, a mutant's perhaps) as a function
+    of (n, A_1111, …, A_1221, p̄) in ``module`` (numpy or mpmath): read from the result's right side,
+    r η' = G η, as its Jacobian in η, with α, β, γ and κ as the record's own steps define them."""
+    d = chapter["T.12"] if d is None else d
+    combinations = (alpha_stroh, beta_stroh, gamma_stroh, kappa_stroh)
+    definitions = tuple(
+        (step.relation.lhs, step.relation.rhs)
+        for step in d.steps
+        if isinstance(step.relation, sp.Equality) and step.relation.lhs in combinations
+    )
+    return _compile(d.result, definitions, module)
 
 
 @cache
-def _compile(result: sp.Basic, module: str) -> Callable[..., Any]:
+def _compile(result: sp.Basic, definitions: tuple[tuple[sp.Basic, sp.Basic], ...], module: str) -> Callable:
     placeholders = sp.symbols("e1:5")
     state = {U_mode(r): placeholders[0], V_mode(r): placeholders[1]}
     state |= {Sigma_r(r): placeholders[2] / r, Sigma_t(r): placeholders[3] / r}
-    rhs = sp.Matrix(result.rhs.doit()).xreplace(state)
-    matrix = sp.simplify(rhs.jacobian(placeholders))
+    matrix = sp.Matrix(result.rhs.doit()).xreplace(state).jacobian(placeholders)
     moduli = sp.symbols("a1:7")
     pbar = sp.Symbol("p")
-    definitions = {
-        gamma_stroh: moduli[4] - beta_stroh**2 / alpha_stroh,
-        kappa_stroh: moduli[0] - 2 * moduli[2] + moduli[1] + 2 * pbar,
-    }
-    matrix = matrix.xreplace(definitions).xreplace({beta_stroh: moduli[5] + pbar, alpha_stroh: moduli[3]})
-    return sp.lambdify((n_fold, *moduli, pbar), matrix.tolist(), module)
+    plain = {f(r): x for f, x in zip(A_moduli, moduli, strict=True)} | {pbar_of(r): pbar}
+    named = {symbol: value.xreplace(plain) for symbol, value in definitions}
+    for _ in range(len(named) + 1):  # γ is written with β and α: until none is left
+        matrix = matrix.xreplace(named)
+    leftover = matrix.free_symbols & set(named) | (matrix.free_symbols - {n_fold, *moduli, pbar})
+    if leftover:
+        raise RuntimeError(f"T.12's G has symbols its steps do not define: {sorted(map(str, leftover))}")
+    return sp.lambdify((n_fold, *moduli, pbar), sp.simplify(matrix).tolist(), module)
 
 
 def stroh_matrix(n: float, moduli: Sequence[float], pbar: float) -> np.ndarray:
@@ -382,7 +401,7 @@ def _run_field(d: Derivation, p: Mapping[str, float]) -> Residual:
 
         moduli = [field(i) for i in range(6)]
         pbar = field(6)
-        compiled = _compiled("mpmath", d.result)
+        compiled = _compiled("mpmath", d)
 
         def g_at(x: Any) -> Any:
             return mpmath.matrix(compiled(n, *(m(x) for m in moduli), pbar(x)))
@@ -450,14 +469,14 @@ def _run_field(d: Derivation, p: Mapping[str, float]) -> Residual:
     return Residual(size, mpmath.mpf(0))
 
 
-def _minor_condition(layers: Sequence[Any], n: int, result: sp.Basic) -> float:
+def _minor_condition(layers: Sequence[Any], n: int, d: Derivation) -> float:
     """The outer face's minor U ∧ V of the two bore-free solutions of r η' = G η (held outer face),
     carried by the 2-compound through every layer (η continuous at the interfaces), normalised."""
     from scipy.integrate import solve_ivp
 
     from ._plane import _PAIRS, _compound
 
-    compiled = _compiled("numpy", result)
+    compiled = _compiled("numpy", d)
 
     def g(x: float, layer: Any) -> np.ndarray:
         values = layer.coefficients(x)
@@ -490,7 +509,7 @@ def _run_folding(d: Derivation, p: Mapping[str, float]) -> tuple[float, float]:
     target = tube.critical(n)
 
     def condition(g: float) -> float:
-        return _minor_condition(_base(tube, g)[0], n, d.result)
+        return _minor_condition(_base(tube, g)[0], n, d)
 
     # a bracket of ±1e-6 about folding's root: a G that puts its own root elsewhere has no sign
     # change there and fails the check
