@@ -324,7 +324,9 @@ def test_the_stroh_records_compact_forms_say_what_its_steps_say() -> None:
         theta: steps[25].relation.rhs / sp.cos(n_fold * theta_polar),
         xi: steps[26].relation.rhs / sp.sin(n_fold * theta_polar),
     }
-    compact = [s for s in steps if isinstance(s.display, sp.Equality) and s.display.free_symbols & {theta, xi}]
+    compact = [
+        s for s in steps if isinstance(s.display, sp.Equality) and s.display.free_symbols & {theta, xi}
+    ]
     assert len(compact) == 6
     for step in compact:
         for shown, checked in zip(step.display.args, step.relation.args, strict=True):
