@@ -331,3 +331,75 @@ def test_the_stroh_records_compact_forms_say_what_its_steps_say() -> None:
     for step in compact:
         for shown, checked in zip(step.display.args, step.relation.args, strict=True):
             assert sp.expand(shown.xreplace(back) - checked) == 0
+
+
+def test_the_stroh_records_premises_are_the_field_equations_of_t8_and_the_folding_solver() -> None:
+    # T.12 writes its premises out (stress law, equilibrium) for the reader; the 3D system of T.8
+    # and the folding solver's plane system build theirs by `_increments`. The same equations: here
+    # the shared builder, fed T.12's fields and moduli, gives T.12's premises 5-10 term for term
+    import sympy as sp
+
+    from morphosym import chapter
+    from morphosym.symbols import r
+    from morphosym.tube import _common as c
+    from morphosym.tube import _increments
+
+    th, z = c.theta_polar, sp.Symbol("z", real=True)
+    a1, a2, a3, a4, a5, a6 = (f(r) for f in c.A_moduli)
+    moduli = dict(
+        zip(
+            ("A_rrrr", "A_tttt", "A_rrtt", "A_rtrt", "A_trtr", "A_rttr"),
+            (a1, a2, a3, a4, a5, a6),
+            strict=True,
+        )
+    )
+    fields = {"r": c.u_r_field(r, th), "t": c.u_t_field(r, th)}
+    grad = _increments.gradient(fields, r, th, z)
+    plane = (("r", "r"), ("t", "t"), ("r", "t"), ("t", "r"))
+    stress = _increments.nominal_stress(grad, moduli, c.pbar_of(r), c.pdot_field(r, th), plane)
+    named = (c.s_rr_field, c.s_tt_field, c.s_rt_field, c.s_tr_field)
+    div = _increments.divergence(dict(zip(plane, (f(r, th) for f in named), strict=True)), r, th, z)
+    steps = chapter["T.12"].steps
+    shared = [
+        *(sp.Eq(f(r, th), stress[k]) for f, k in zip(named, plane, strict=True)),
+        sp.Eq(div["r"], 0),
+        sp.Eq(div["t"], 0),
+    ]
+    for step, equation in zip(steps[4:10], shared, strict=True):
+        assert step.premise
+        assert sp.expand(step.relation.lhs - equation.lhs) == 0
+        assert sp.expand(step.relation.rhs - equation.rhs) == 0
+    # and a wrong builder would be seen: the stress law without p̄ differs from premise 5
+    wrong = _increments.nominal_stress(grad, moduli, 0, c.pdot_field(r, th), plane)
+    assert sp.expand(steps[4].relation.rhs - wrong[("r", "r")]) != 0
+
+
+def test_t8s_three_dimensional_system_at_k_zero_is_the_folding_solvers_plane_system_at_n_one() -> None:
+    # T.8's y' = M y (mode 1, axial wavenumber k, y = U, V, W, V', W', Q) and the folding solver's
+    # plane system (mode n, y = U, V, V', Q) are two specialisations of one set of field equations;
+    # at k = 0 the first's (U, V, V', Q) block is the second's at n = 1, and the W coupling goes as k²
+    from morphosym.tube import _plane, incremental
+
+    m3, t3, _ = incremental.stroh_system()
+    m2, t2, _ = _plane.plane_system()
+    rng = np.random.default_rng(20261222)
+    block = np.ix_([0, 1, 3, 5], [0, 1, 3, 5])
+    for _ in range(5):
+        c3 = dict(
+            zip(incremental.COEFFICIENTS, rng.uniform(0.3, 2.0, len(incremental.COEFFICIENTS)), strict=True)
+        )
+        c2 = (
+            [c3[n] for n in _plane.MODULI]
+            + [c3["pbar"]]
+            + [c3[f"d{n}"] for n in _plane.RATES]
+            + [c3["dpbar"]]
+        )
+        r = rng.uniform(0.5, 2.0)
+        plane = np.asarray(m2(r, 1, *c2), dtype=float)
+        assert np.allclose(
+            np.asarray(m3(r, 0.0, *c3.values()), dtype=float)[block], plane, rtol=0, atol=1e-13
+        )
+        far = np.abs(np.asarray(m3(r, 1e-3, *c3.values()), dtype=float)[block] - plane).max()
+        assert 1e-9 < far < 1e-4  # of order k²: the 3D terms are there, and vanish with k
+        faces = np.asarray(t3(r, 0.0, *c3.values()), dtype=float)[np.ix_([0, 1], [0, 1, 3, 5])]
+        assert np.allclose(faces, np.asarray(t2(r, 1, *c2), dtype=float), rtol=0, atol=1e-13)

@@ -9,7 +9,8 @@ state (in plane strain the six A_rrrr, A_θθθθ, A_rrθθ = A_θθrr, A_rθrθ
 function of r); equilibrium is div ṡ = 0 (first index) and incompressibility div u = 0, in
 cylindrical components. The mode u = (U(r) cos nθ, V(r) sin nθ, 0), ṗ = Q(r) cos nθ separates them
 into two second-order ODEs and one first-order constraint, which SymPy solves for (U', V'', Q'): the
-state y = (U, V, V', Q). The tractions on r = const are ṡ_rr, ṡ_rθ. A neo-Hookean layer has
+state y = (U, V, V', Q). The field equations are those of T.8's three-dimensional system
+(:mod:`._increments`, written once), without z. The tractions on r = const are ṡ_rr, ṡ_rθ. A neo-Hookean layer has
 A_piqj = µ δ_ij B_pq (A_rrrr = A_rθrθ = µ b_r, A_θθθθ = A_θrθr = µ b_θ, the others zero).
 
 Solvers, sharing nothing but M and the face rows:
@@ -38,6 +39,7 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import block_diag as scipy_block_diag
 
 from .._numeric import lambdified
+from . import _increments
 
 __all__ = [
     "MODULI_RANGE",
@@ -107,31 +109,14 @@ def plane_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     pb = sp.Function("pbar")(r)
     ur, ut = U * sp.cos(n * theta), V * sp.sin(n * theta)
     pdot = Q * sp.cos(n * theta)
-    grad = {  # ∂u_i/∂x_p, (i, p)
-        ("r", "r"): sp.diff(ur, r),
-        ("r", "t"): (sp.diff(ur, theta) - ut) / r,
-        ("t", "r"): sp.diff(ut, r),
-        ("t", "t"): (sp.diff(ut, theta) + ur) / r,
-    }
-    stress = {  # ṡ_pi = A_piqj u_j,q + p̄ u_p,i − ṗ δ_pi
-        ("r", "r"): a["A_rrrr"] * grad[("r", "r")]
-        + a["A_rrtt"] * grad[("t", "t")]
-        + pb * grad[("r", "r")]
-        - pdot,
-        ("t", "t"): a["A_rrtt"] * grad[("r", "r")]
-        + a["A_tttt"] * grad[("t", "t")]
-        + pb * grad[("t", "t")]
-        - pdot,
-        ("r", "t"): a["A_rtrt"] * grad[("t", "r")] + a["A_rttr"] * grad[("r", "t")] + pb * grad[("r", "t")],
-        ("t", "r"): a["A_trtr"] * grad[("r", "t")] + a["A_rttr"] * grad[("t", "r")] + pb * grad[("t", "r")],
-    }
-    s = stress
-    div_r = (
-        sp.diff(s[("r", "r")], r) + sp.diff(s[("t", "r")], theta) / r + (s[("r", "r")] - s[("t", "t")]) / r
-    )
-    div_t = (
-        sp.diff(s[("r", "t")], r) + sp.diff(s[("t", "t")], theta) / r + (s[("r", "t")] + s[("t", "r")]) / r
-    )
+    # the field equations in cylindrical components, as in three dimensions (:mod:`._increments`):
+    # no z, so only the six moduli of the plane enter
+    z = sp.Symbol("z", real=True)
+    grad = _increments.gradient({"r": ur, "t": ut}, r, theta, z)
+    plane = (("r", "r"), ("r", "t"), ("t", "r"), ("t", "t"))
+    s = _increments.nominal_stress(grad, a, pb, pdot, plane)
+    div = _increments.divergence(s, r, theta, z)
+    div_r, div_t = div["r"], div["t"]
     incompressible = grad[("r", "r")] + grad[("t", "t")]
     at = {theta: sp.Rational(1, 7) / n}  # a generic angle: the mode's factor divides out
     separated = [

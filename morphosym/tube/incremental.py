@@ -9,7 +9,10 @@ are A_iijj, A_ijij and A_ijji = A_jiij (i ≠ j), the rest zero (Ogden's): fifte
 div ṡ = 0 (first index) and incompressibility div u = 0, all in cylindrical components. The Euler
 mode u = (U cos θ sin kz, V sin θ sin kz, W cos θ cos kz), ṗ = Q cos θ sin kz separates them into
 three second-order ODEs in r and one first-order constraint, which SymPy solves for (U', V'', W'',
-Q'): the state y = (U, V, W, V', W', Q). The tractions on r = const are ṡ_rr, ṡ_rθ, ṡ_rz.
+Q'): the state y = (U, V, W, V', W', Q). The tractions on r = const are ṡ_rr, ṡ_rθ, ṡ_rz. The
+field equations themselves (gradient, stress law, divergence in cylindrical components) are
+:mod:`._increments`', which the plane-strain folding system of :mod:`._plane` is built from too: at
+k = 0 this system's (U, V, V', Q) block is that one's at n = 1 (a test holds them to it).
 
 Solvers: shooting (three traction-free solutions from the bore, carried across interfaces by the
 continuity of displacement and traction, the 3×3 determinant of the outer face's tractions) and
@@ -28,6 +31,7 @@ import sympy as sp
 from scipy.integrate import solve_ivp
 
 from .._numeric import lambdified
+from . import _increments
 
 __all__ = [
     "COEFFICIENTS",
@@ -40,13 +44,8 @@ __all__ = [
     "stroh_system",
 ]
 
-#: the incremental moduli in the principal axes (r, θ, z) = (r, t, z): A_iijj (i <= j), A_ijij
-#: (i ≠ j) and A_ijji (i < j, equal to A_jiij)
-MODULI = (
-    "A_rrrr", "A_tttt", "A_zzzz", "A_rrtt", "A_rrzz", "A_ttzz",
-    "A_rtrt", "A_trtr", "A_rzrz", "A_zrzr", "A_tztz", "A_ztzt",
-    "A_rttr", "A_rzzr", "A_tzzt",
-)  # fmt: skip
+#: the incremental moduli in the principal axes (r, θ, z) = (r, t, z) (:data:`._increments.MODULI`)
+MODULI = _increments.MODULI
 #: the moduli whose r-derivative the radial equilibrium of the increments needs (those of ṡ_ri)
 RATES = ("A_rrrr", "A_rrtt", "A_rrzz", "A_rtrt", "A_rzrz", "A_rttr", "A_rzzr")
 #: the coefficients a layer supplies at each r: the moduli, p̄, the derivatives of :data:`RATES`, p̄'
@@ -77,20 +76,6 @@ class Layer:
     coefficients: Coefficients
 
 
-def _modulus(i: str, j: str, q: str, m: str) -> str | None:
-    """The name in :data:`MODULI` of A_ijqm in principal axes, or None where it vanishes."""
-    order = "rtz"
-    if i == j and q == m:
-        first, second = sorted((i, q), key=order.index)
-        return f"A_{first}{first}{second}{second}"
-    if i == q and j == m:
-        return f"A_{i}{j}{i}{j}"
-    if i == m and j == q:
-        first, second = sorted((i, j), key=order.index)
-        return f"A_{first}{second}{second}{first}"
-    return None
-
-
 @cache
 def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray], dict[str, sp.Expr]]:
     """The incremental equations solved for y' = M y, and the face tractions, from SymPy (T.8).
@@ -111,34 +96,11 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     ut = V * sp.sin(theta) * sp.sin(k * z)
     uz = W * sp.cos(theta) * sp.cos(k * z)
     pdot = Q * sp.cos(theta) * sp.sin(k * z)
-    grad = {
-        ("r", "r"): sp.diff(ur, r),
-        ("r", "t"): (sp.diff(ur, theta) - ut) / r,
-        ("r", "z"): sp.diff(ur, z),
-        ("t", "r"): sp.diff(ut, r),
-        ("t", "t"): (sp.diff(ut, theta) + ur) / r,
-        ("t", "z"): sp.diff(ut, z),
-        ("z", "r"): sp.diff(uz, r),
-        ("z", "t"): sp.diff(uz, theta) / r,
-        ("z", "z"): sp.diff(uz, z),
-    }
-
-    def s(p: str, i: str) -> sp.Expr:  # ṡ_pi = A_piqj ∂u_j/∂x_q + p̄ ∂u_p/∂x_i − ṗ δ_pi
-        total = pb * grad[(p, i)] - (pdot if p == i else 0)
-        for q in "rtz":
-            for j in "rtz":
-                name = _modulus(p, i, q, j)
-                if name is not None:
-                    total += moduli[name] * grad[(j, q)]
-        return total
-
-    div_r = sp.diff(s("r", "r"), r) + sp.diff(s("t", "r"), theta) / r + sp.diff(s("z", "r"), z)
-    div_r += (s("r", "r") - s("t", "t")) / r
-    div_t = sp.diff(s("r", "t"), r) + sp.diff(s("t", "t"), theta) / r + sp.diff(s("z", "t"), z)
-    div_t += (s("r", "t") + s("t", "r")) / r
-    div_z = (
-        sp.diff(s("r", "z"), r) + sp.diff(s("t", "z"), theta) / r + sp.diff(s("z", "z"), z) + s("r", "z") / r
-    )
+    # the field equations in cylindrical components, written once (:mod:`._increments`)
+    grad = _increments.gradient({"r": ur, "t": ut, "z": uz}, r, theta, z)
+    stress = _increments.nominal_stress(grad, moduli, pb, pdot)
+    div = _increments.divergence(stress, r, theta, z)
+    div_r, div_t, div_z = div["r"], div["t"], div["z"]
     incompressible = grad[("r", "r")] + grad[("t", "t")] + grad[("z", "z")]
     modes = (
         (div_r, sp.cos(theta) * sp.sin(k * z)),
@@ -175,7 +137,7 @@ def stroh_system() -> tuple[Callable[..., np.ndarray], Callable[..., np.ndarray]
     solved = sp.solve([e.subs({dU: first, d2U: second}) for e in plain[:3]], [dQ, d2V, d2W], dict=True)[0]
     rates = [first, y[3], y[4], solved[d2V], solved[d2W], solved[dQ]]
     matrix = sp.Matrix([[sp.diff(rate, v) for v in y] for rate in rates])
-    faces = [s("r", "r"), s("r", "t"), s("r", "z")]
+    faces = [stress[("r", "r")], stress[("r", "t")], stress[("r", "z")]]
     face_modes = (sp.cos(theta) * sp.sin(k * z), sp.sin(theta) * sp.sin(k * z), sp.cos(theta) * sp.cos(k * z))
     traction = [
         sp.expand(f.subs(at) / m.subs(at)).subs(replace).subs(functions).subs(dU, first)
