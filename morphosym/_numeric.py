@@ -717,8 +717,13 @@ def solve_ivp_strict(rhs: Callable[..., Any], span: tuple[float, float], y0: Any
     return solution
 
 
-def invert_increasing(law: Callable[[float], float], stress: float) -> float:
-    """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq."""
+def invert_increasing(law: Callable[[float], float], stress: float, hint: float | None = None) -> float:
+    """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq.
+
+    ``hint``, a stretch near the answer (the last one, inside an ODE's right-hand side), starts the
+    bracket there, widened from 1e-6 of it by factors of 16; without it, or where that bracket finds
+    no sign change within a factor of 2, the bracket is grown from α = 1 by halving and doubling.
+    Either way brentq then solves to the same relative tolerance (8.9e-16)."""
     from scipy.optimize import brentq
 
     known: dict[float, float] = {}
@@ -729,17 +734,36 @@ def invert_increasing(law: Callable[[float], float], stress: float) -> float:
             known[x] = given(x)
         return known[x]
 
-    low, high = 1.0, 1.0
-    for _ in range(2000):
-        if law(low) <= stress:
-            break
-        low /= 2.0
-    for _ in range(2000):
-        if law(high) >= stress:
-            break
-        high *= 2.0
-    if not law(low) <= stress <= law(high):
-        raise ValueError(f"no positive stretch carries the stress {stress!r}")
+    bracket = _near(law, stress, hint) if hint is not None and hint > 0 and math.isfinite(hint) else None
+    if bracket is None:
+        low, high = 1.0, 1.0
+        for _ in range(2000):
+            if law(low) <= stress:
+                break
+            low /= 2.0
+        for _ in range(2000):
+            if law(high) >= stress:
+                break
+            high *= 2.0
+        if not law(low) <= stress <= law(high):
+            raise ValueError(f"no positive stretch carries the stress {stress!r}")
+    else:
+        low, high = bracket
     if low == high:
         return low
     return brentq(lambda x: law(x) - stress, low, high, xtol=1e-300, rtol=8.9e-16, maxiter=500)
+
+
+def _near(law: Callable[[float], float], stress: float, hint: float) -> tuple[float, float] | None:
+    """A bracket [low, high] of ``stress`` around ``hint`` (see :func:`invert_increasing`), or None."""
+    at = law(hint)
+    if at == stress:
+        return hint, hint
+    width = 1e-6
+    while width <= 1.0:
+        other = hint * (1 + width) if at < stress else hint / (1 + width)
+        value = law(other)
+        if (value >= stress) if at < stress else (value <= stress):
+            return (hint, other) if at < stress else (other, hint)
+        width *= 16
+    return None

@@ -211,10 +211,10 @@ def test_the_3d_moduli_are_the_second_derivatives_of_the_energy_in_F(W, stretche
 
 
 def test_the_incremental_stress_holds_every_nonzero_modulus_of_the_energy() -> None:
-    # the incremental equations assemble ṡ_pi from A_piqj by name (incremental._modulus): every one
+    # the incremental equations assemble ṡ_pi from A_piqj by name (_increments.modulus_name): every one
     # of the 81 components of F_pα F_qβ ∂²W/∂F_iα ∂F_jβ at a diagonal F is either zero or the named
     # modulus, for an energy with all of them nonzero (Mooney–Rivlin, unequal stretches)
-    from morphosym.tube import incremental
+    from morphosym.tube import _increments, incremental
 
     W = constitutive.mooney_rivlin(0.3, 0.2)
     F = sp.Matrix(3, 3, sp.symbols("F0:9", real=True))
@@ -229,7 +229,7 @@ def test_the_incremental_stress_holds_every_nonzero_modulus_of_the_energy() -> N
     axes = "rtz"
     for p, i, q, j in np.ndindex(3, 3, 3, 3):
         value = float(alpha[p] * alpha[q] * sp.diff(w, F[i, p], F[j, q]).subs(point))
-        name = incremental._modulus(axes[p], axes[i], axes[q], axes[j])
+        name = _increments.modulus_name(axes[p], axes[i], axes[q], axes[j])
         if name is None:
             assert abs(value) < 1e-12, (axes[p], axes[i], axes[q], axes[j], value)
         else:

@@ -10,8 +10,9 @@ function of r); equilibrium is div ṡ = 0 (first index) and incompressibility d
 cylindrical components. The mode u = (U(r) cos nθ, V(r) sin nθ, 0), ṗ = Q(r) cos nθ separates them
 into two second-order ODEs and one first-order constraint, which SymPy solves for (U', V'', Q'): the
 state y = (U, V, V', Q). The field equations are those of T.8's three-dimensional system
-(:mod:`._increments`, written once), without z. The tractions on r = const are ṡ_rr, ṡ_rθ. A neo-Hookean layer has
-A_piqj = µ δ_ij B_pq (A_rrrr = A_rθrθ = µ b_r, A_θθθθ = A_θrθr = µ b_θ, the others zero).
+(:mod:`._increments`, written once), without z. The tractions on r = const are ṡ_rr, ṡ_rθ. A
+neo-Hookean layer has A_piqj = µ δ_ij B_pq (A_rrrr = A_rθrθ = µ b_r, A_θθθθ = A_θrθr = µ b_θ, the
+others zero).
 
 Solvers, sharing nothing but M and the face rows:
 

@@ -168,7 +168,8 @@ def _free_basis(r: float, k: float, layer: Layer) -> np.ndarray:
 
 
 def _across(r: float, k: float, left: Layer, right: Layer, y: np.ndarray) -> np.ndarray:
-    """The state on the right of an interface: the same (U, V, W) and the same tractions."""
+    """The state on the right of an interface: the same (U, V, W) and the same tractions (``y`` a
+    state, or states as columns)."""
     t_left, t_right = _t(r, k, left), _t(r, k, right)
     target = t_left @ y - t_right[:, :3] @ y[:3]
     rest = np.linalg.solve(t_right[:, 3:], target)
@@ -176,24 +177,24 @@ def _across(r: float, k: float, left: Layer, right: Layer, y: np.ndarray) -> np.
 
 
 def shooting_determinant(layers: Sequence[Layer], k: float) -> float:
-    """The normalised determinant of the outer face's tractions of three bore-free solutions."""
-    columns = []
-    for start in _free_basis(layers[0].inner, k, layers[0]).T:
-        y = start
-        for index, layer in enumerate(layers):
-            if index:
-                y = _across(layer.inner, k, layers[index - 1], layer, y)
-            solution = solve_ivp(
-                lambda r, v, layer=layer: _m(r, k, layer) @ v,
-                (layer.inner, layer.outer),
-                y,
-                method="DOP853",
-                rtol=1e-12,
-                atol=1e-14,
-            )
-            y = solution.y[:, -1]
-        columns.append(_t(layers[-1].outer, k, layers[-1]) @ y)
-    matrix = np.array(columns).T
+    """The normalised determinant of the outer face's tractions of three bore-free solutions (T.8).
+
+    The three solutions are integrated together, as the columns of Y' = M Y (one evaluation of M a
+    step for all three; DOP853, rtol 1e-12, atol 1e-14, the error judged over every component)."""
+    columns = _free_basis(layers[0].inner, k, layers[0])
+    for index, layer in enumerate(layers):
+        if index:
+            columns = _across(layer.inner, k, layers[index - 1], layer, columns)
+        solution = solve_ivp(
+            lambda r, v, layer=layer: (_m(r, k, layer) @ v.reshape(6, 3)).ravel(),
+            (layer.inner, layer.outer),
+            columns.ravel(),
+            method="DOP853",
+            rtol=1e-12,
+            atol=1e-14,
+        )
+        columns = solution.y[:, -1].reshape(6, 3)
+    matrix = _t(layers[-1].outer, k, layers[-1]) @ columns
     return float(np.linalg.det(matrix) / np.prod(np.linalg.norm(matrix, axis=0)))
 
 

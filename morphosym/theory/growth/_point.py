@@ -72,14 +72,17 @@ class _Point:
     fraction: float = 1.0  # area fraction of the active layer
 
 
-def _elastic_stretch(model: _Point, control: str, value: float, g: float) -> float:
-    """α of the active layer: λ/g under displacement; under load from the load balance (brentq)."""
+def _elastic_stretch(model: _Point, control: str, value: float, g: float, hint: float | None = None) -> float:
+    """α of the active layer: λ/g under displacement; under load from the load balance (brentq,
+    its bracket started at ``hint``, the last α, where given)."""
     if control == "displacement":
         return value / g
     if model.passive is None:
-        return _invert_law(model.stress, value)
+        return _invert_law(model.stress, value, hint)
     total = _invert_law(
-        lambda lam: model.fraction * model.stress(lam / g) + (1 - model.fraction) * model.passive(lam), value
+        lambda lam: model.fraction * model.stress(lam / g) + (1 - model.fraction) * model.passive(lam),
+        value,
+        None if hint is None else hint * g,
     )
     return total / g
 
@@ -104,8 +107,11 @@ def _simulate(
     if control == "load" and model.passive is None:  # the load alone fixes α
         fixed = _elastic_stretch(model, control, value, 1.0)
 
+    last: list[float] = []  # the last α: the next inversion's bracket starts there
+
     def rhs(_: float, y: np.ndarray) -> list[float]:
-        a = fixed if fixed is not None else _elastic_stretch(model, control, value, y[0])
+        a = fixed if fixed is not None else _elastic_stretch(model, control, value, y[0], *last[-1:])
+        last[:] = [a]
         if law == "cauchy":
             return [rates[0] * (model.stress(a) - target) * y[0]]
         if law == "eshelby":
