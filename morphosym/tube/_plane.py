@@ -196,23 +196,31 @@ def _t(r: float, n: float, layer: PlaneLayer) -> np.ndarray:
 _PAIRS = tuple(combinations(range(4), 2))  #: the 2-compound's components φ_ij, i < j
 
 
-def _compound(matrix: np.ndarray) -> np.ndarray:
-    """The 6×6 map of φ = y ∧ z induced by y' = M y, z' = M z: (M y) ∧ z + y ∧ (M z)."""
-    out = np.zeros((6, 6))
+def _compound_tensor() -> np.ndarray:
+    """The linear map M ↦ M⁽²⁾ of :func:`_compound` as a 36×16 matrix of 0, ±1."""
+    out = np.zeros((6, 6, 4, 4))
     for row, (i, j) in enumerate(_PAIRS):
         for col, (k, m) in enumerate(_PAIRS):
             # d φ_ij = Σ_s M_is φ_sj + M_js φ_is
-            value = 0.0
             if m == j:
-                value += matrix[i, k]
+                out[row, col, i, k] += 1.0
             if k == j:
-                value -= matrix[i, m]
+                out[row, col, i, m] -= 1.0
             if k == i:
-                value += matrix[j, m]
+                out[row, col, j, m] += 1.0
             if m == i:
-                value -= matrix[j, k]
-            out[row, col] = value
-    return out
+                out[row, col, j, k] -= 1.0
+    return out.reshape(36, 16)
+
+
+_COMPOUND = _compound_tensor()
+
+
+def _compound(matrix: np.ndarray) -> np.ndarray:
+    """The 6×6 map of φ = y ∧ z induced by y' = M y, z' = M z: (M y) ∧ z + y ∧ (M z). Each entry
+    is one entry of M or the sum of two (so the product by the constant :data:`_COMPOUND` is exact
+    in any order)."""
+    return (_COMPOUND @ matrix.reshape(16)).reshape(6, 6)
 
 
 def _wedge(y: np.ndarray, z: np.ndarray) -> np.ndarray:
