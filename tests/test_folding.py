@@ -131,6 +131,26 @@ def test_a_stable_tube_says_so() -> None:
         _ = f.mode
 
 
+def test_an_error_that_is_not_the_end_of_the_base_state_is_not_read_as_one(monkeypatch) -> None:
+    # the scan stops where the base state ends (StateEnds: the bore closes, W's domain ends) and
+    # reports no fold; any other error inside the condition must reach the caller, not become inf
+    from morphosym.tube import _plane
+    from morphosym.tube._common import StateEnds
+
+    def broken(*args, **kwargs):
+        raise ValueError("a fault inside the solver")
+
+    monkeypatch.setattr(_plane, "collocation_determinant", broken)
+    with pytest.raises(ValueError, match="a fault inside the solver"):
+        folding(1.0, 1.1, 2.0, outer_face="fixed", modes=(6,)).critical(6)
+
+    def ends(*args, **kwargs):
+        raise StateEnds("the bore closes")
+
+    monkeypatch.setattr(_plane, "collocation_determinant", ends)
+    assert folding(1.0, 1.1, 2.0, outer_face="fixed", modes=(6,)).critical(6) == math.inf
+
+
 @pytest.mark.parametrize("face", ["free", "fixed"])
 def test_the_supplied_derivatives_are_the_derivatives(face) -> None:
     # the moduli's and p̄'s r-derivatives in the coefficients against a central difference of the

@@ -41,6 +41,13 @@ from ..symbols import sigma_zz as sigma_zz
 
 _INF = math.inf
 
+
+class StateEnds(ValueError):
+    """The grown tube has no base state here: no equilibrium (the bore closes, the outer face stays in
+    compression) or the state leaves the energy's domain. The folding scans stop at it; any other
+    error propagates."""
+
+
 r = _symbol("r", "r", "r", positive=True)  #: current radius
 R0 = _symbol("R0", "R_0", "R₀", positive=True)  #: the layer's reference inner radius
 

@@ -33,7 +33,7 @@ from scipy.optimize import brentq
 from .._numeric import lambdified
 from ..symbols import I1, I2
 from . import _plane, incremental
-from ._common import in_wall
+from ._common import StateEnds, in_wall
 
 __all__ = [
     "GeneralBilayer",
@@ -299,8 +299,8 @@ def _outer_radial(a: float, spec: dict[str, Any], lam: float, kappa: float) -> f
         return -spec["pressure"] + sum(float(layer.radial_rise(layer.r1)) for layer in layers)
 
 
-def _domain_error(spec: dict[str, Any]) -> ValueError:
-    return ValueError(
+def _domain_error(spec: dict[str, Any]) -> StateEnds:
+    return StateEnds(
         "no equilibrium inside the energy's domain: W, its stresses or its moduli are not finite at the "
         f"stretches the growth asks for (W_inner = {spec['W_inner'].energy}, W_outer = "
         f"{spec['W_outer'].energy}: past Gent's I1 = 3 + J_m, or an exponential beyond float64); reduce "
@@ -331,7 +331,7 @@ def _inner_radius(spec: dict[str, Any], lam: float, kappa: float, guess: float) 
             return here
         step = here / factor if value > 0 else here * factor
         if step < floor:
-            raise ValueError(
+            raise StateEnds(
                 "no equilibrium with an open bore: the growth closes the inner face (a → 0); reduce the "
                 "inner layer's growth or the pressure"
             )
@@ -346,7 +346,7 @@ def _inner_radius(spec: dict[str, Any], lam: float, kappa: float, guess: float) 
             return float(brentq(f, low, high, xtol=1e-15 * spec["B"], rtol=1e-15, maxiter=500))
         here, value = step, other
         factor = min(factor**1.5, 10.0)
-    raise ValueError("no equilibrium: no inner radius makes the outer face traction-free")
+    raise StateEnds("no equilibrium: no inner radius makes the outer face traction-free")
 
 
 def _fixed_radius(spec: dict[str, Any]) -> float:
@@ -354,7 +354,7 @@ def _fixed_radius(spec: dict[str, Any]) -> float:
     h2 = spec["B"] ** 2 - math.prod(spec["outer"]) * (spec["B"] ** 2 - spec["H"] ** 2)
     a2 = h2 - math.prod(spec["inner"]) * (spec["H"] ** 2 - spec["A"] ** 2)
     if not (h2 > 0 and a2 > 0):
-        raise ValueError("the growth closes the bore of the tube held at its outer radius")
+        raise StateEnds("the growth closes the bore of the tube held at its outer radius")
     return math.sqrt(a2)
 
 
@@ -547,7 +547,7 @@ def general_bilayer(spec: dict[str, Any], W: Any, outer_face: str = "free") -> G
             break
         low, high = low / 1.1, high * 1.1
     else:
-        raise ValueError("no axial stretch makes the resultant axial force vanish")
+        raise StateEnds("no axial stretch makes the resultant axial force vanish")
     lam = float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
     return _state(spec, _inner_radius(spec, lam, 1.0, guess), lam, 1.0)
 
@@ -563,7 +563,7 @@ def plane_layers(state: GeneralBilayer) -> list[_plane.PlaneLayer]:
             with np.errstate(all="ignore"):
                 values = _coefficients(layer, start, np.asarray(r, dtype=float))
             if not all(np.all(np.isfinite(v)) for v in values):
-                raise ValueError(
+                raise StateEnds(
                     "the incremental moduli are not finite in the base state: it leaves the energy's domain"
                 )
             return values
@@ -619,7 +619,7 @@ def incremental_layers(state: GeneralBilayer) -> list[incremental.Layer]:
             with np.errstate(all="ignore"):
                 out = _coefficients(layer, start, np.asarray(float(r)), moduli, rates)
             if not all(math.isfinite(v) for v in out):
-                raise ValueError(
+                raise StateEnds(
                     "the incremental moduli are not finite in the base state: it leaves the energy's domain"
                 )
             return out

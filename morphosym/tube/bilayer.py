@@ -24,7 +24,21 @@ from .._derivation import chapter
 from .._numeric import ArrayLike, lambdified, real_number
 from .._numeric import number_triple as _triple
 from .._numeric import positive_number as _positive
-from ._common import R0, axial_stress, gamma_r, gamma_theta, gamma_z, in_wall, lam, mu, opening, r, r0, sigma0
+from ._common import (
+    R0,
+    StateEnds,
+    axial_stress,
+    gamma_r,
+    gamma_theta,
+    gamma_z,
+    in_wall,
+    lam,
+    mu,
+    opening,
+    r,
+    r0,
+    sigma0,
+)
 
 __all__ = ["Bilayer", "bilayer"]
 
@@ -236,9 +250,9 @@ def _solve_inner_radius(spec: dict[str, Any], lam_: float, kappa: float) -> floa
             break
         high *= 2.0
     else:
-        raise ValueError("no equilibrium: the outer face stays in compression for every inner radius")
+        raise StateEnds("no equilibrium: the outer face stays in compression for every inner radius")
     if not f_low < 0:
-        raise ValueError(
+        raise StateEnds(
             "no equilibrium with an open bore: the growth closes the inner face (a → 0); reduce the inner "
             "layer's growth or the pressure"
         )
@@ -266,7 +280,7 @@ def _free_stretch(spec: dict[str, Any]) -> float:
             break
         low, high = low / 1.3, high * 1.3
     else:
-        raise ValueError("no axial stretch makes the resultant axial force vanish")
+        raise StateEnds("no axial stretch makes the resultant axial force vanish")
     return float(brentq(force, low, high, xtol=1e-15, rtol=1e-15, maxiter=500))
 
 

@@ -34,6 +34,7 @@ from scipy.optimize import brentq
 
 from .._numeric import number_triple, positive_number
 from . import _plane
+from ._common import StateEnds
 
 __all__ = ["Folding", "biot_condition", "biot_stretch", "folding"]
 
@@ -240,7 +241,7 @@ def _base(f: Folding, g: float) -> tuple[list[_plane.PlaneLayer], Any]:
         h2 = f.B**2 - math.prod(f.outer_growth) * (f.B**2 - f.H**2)
         a2 = h2 - math.prod(inner) * (f.H**2 - f.A**2)
         if not (h2 > 0 and a2 > 0):
-            raise ValueError("the growth closes the bore of the tube held at its outer radius")
+            raise StateEnds("the growth closes the bore of the tube held at its outer radius")
         a = math.sqrt(a2)
     state = _state(a, spec, 1.0, 1.0)
     from .incremental import COEFFICIENTS
@@ -334,7 +335,7 @@ def _critical(f: Folding, n: int) -> float:
         low, high = rough * (1.0 - width), rough * (1.0 + width)
         try:
             below, above = _parts(f, low, n)[0], _parts(f, high, n)[0]
-        except ValueError:  # the bracket leaves the base state: scan at the fine level
+        except StateEnds:  # the bracket leaves the base state: scan at the fine level
             break
         if below == start and above != below:
             return _root(f, n, low, high)
@@ -355,9 +356,7 @@ def _first_root(f: Folding, n: int, points: int | None = None) -> float:
     for g in _SCAN:
         try:
             sign, size = _parts(f, float(g), n, points)
-        except _plane.Unresolved:
-            raise
-        except ValueError:  # the base state ends (the bore closes, or W's domain ends) before g
+        except StateEnds:  # the base state ends (the bore closes, or W's domain ends) before g
             if points is not None:
                 f._cache[("end", n)] = True  # the fine level redoes this case from the start
             return _at_the_end(f, n, scanned[-1], float(g), points) if scanned else math.inf
@@ -384,15 +383,11 @@ def _at_the_end(
         try:
             _base(f, middle)
             low = middle
-        except _plane.Unresolved:
-            raise
-        except ValueError:
+        except StateEnds:
             high = middle
     try:
         sign, _ = _parts(f, low, n, points)
-    except _plane.Unresolved:
-        raise
-    except ValueError:  # the moduli end with the state
+    except StateEnds:  # the moduli end with the state
         return math.inf
     return _root(f, n, last[0], low, points) if sign != last[1] else math.inf
 
