@@ -721,9 +721,10 @@ def invert_increasing(law: Callable[[float], float], stress: float, hint: float 
     """The stretch α > 0 at which the (increasing) law gives ``stress``: bracketed brentq.
 
     ``hint``, a stretch near the answer (the last one, inside an ODE's right-hand side), starts the
-    bracket there, widened from 1e-6 of it by factors of 16; without it, or where that bracket finds
-    no sign change within a factor of 2, the bracket is grown from α = 1 by halving and doubling.
-    Either way brentq then solves to the same relative tolerance (8.9e-16)."""
+    bracket there, widened from 1e-6 of it by factors of 16 up to 6.6 %; without it, or where that
+    finds no sign change, or the law cannot be evaluated there (it raises, or is not finite), the
+    bracket is grown from α = 1 by halving and doubling, as without a hint. Either way brentq then
+    solves to the same relative tolerance (8.9e-16)."""
     from scipy.optimize import brentq
 
     known: dict[float, float] = {}
@@ -755,15 +756,23 @@ def invert_increasing(law: Callable[[float], float], stress: float, hint: float 
 
 
 def _near(law: Callable[[float], float], stress: float, hint: float) -> tuple[float, float] | None:
-    """A bracket [low, high] of ``stress`` around ``hint`` (see :func:`invert_increasing`), or None."""
-    at = law(hint)
-    if at == stress:
-        return hint, hint
-    width = 1e-6
-    while width <= 1.0:
-        other = hint * (1 + width) if at < stress else hint / (1 + width)
-        value = law(other)
-        if (value >= stress) if at < stress else (value <= stress):
-            return (hint, other) if at < stress else (other, hint)
-        width *= 16
+    """A bracket [low, high] of ``stress`` around ``hint`` (see :func:`invert_increasing`), or None
+    where there is none within 6.6 % of it or the law fails there (the caller then starts at 1)."""
+    try:
+        at = law(hint)
+        if not math.isfinite(at):
+            return None
+        if at == stress:
+            return hint, hint
+        width = 1e-6
+        while width <= 1.0:
+            other = hint * (1 + width) if at < stress else hint / (1 + width)
+            value = law(other)
+            if not math.isfinite(value):
+                return None
+            if (value >= stress) if at < stress else (value <= stress):
+                return (hint, other) if at < stress else (other, hint)
+            width *= 16
+    except (ArithmeticError, ValueError):  # outside the law's domain (a math domain error, overflow)
+        return None
     return None

@@ -423,3 +423,42 @@ def test_t8s_three_dimensional_system_at_k_zero_is_the_folding_solvers_plane_sys
         assert 1e-9 < far < 1e-4  # of order k²: the 3D terms are there, and vanish with k
         faces = np.asarray(t3(r, 0.0, *c3.values()), dtype=float)[np.ix_([0, 1], [0, 1, 3, 5])]
         assert np.allclose(faces, np.asarray(t2(r, 1, *c2), dtype=float), rtol=0, atol=1e-13)
+
+
+def test_the_shared_gradient_and_divergence_are_the_cartesian_ones_in_cylindrical_components() -> None:
+    # independent of every premise in the package: a polynomial vector field and a polynomial tensor
+    # field in Cartesian coordinates, their gradient and divergence (first index) taken there and
+    # rotated into (e_r, e_θ, e_z), against _increments' cylindrical formulas, at drawn points (all
+    # nine gradient components and all three rows of the divergence, z included)
+    import sympy as sp
+
+    from morphosym.tube import _increments
+
+    r, th, z = sp.Symbol("r", positive=True), *sp.symbols("theta z", real=True)
+    x, y = r * sp.cos(th), r * sp.sin(th)
+    X, Y, Z = sp.symbols("X Y Z", real=True)
+    cart = {X: x, Y: y, Z: z}
+    Q = sp.Matrix(
+        [[sp.cos(th), sp.sin(th), 0], [-sp.sin(th), sp.cos(th), 0], [0, 0, 1]]
+    )  # rows e_r, e_θ, e_z
+    u = sp.Matrix([X**2 * Y + Z, X * Z - Y**3 + 2 * Z**2, X * Y * Z + X])
+    H = u.jacobian([X, Y, Z])  # H_ij = ∂u_i/∂x_j
+    S = sp.Matrix(3, 3, lambda p, i: (p + 1) * X**2 * Z + (i - 1) * Y * Z**2 + X * Y * (p - i) + i * Z)
+    div = sp.Matrix([sum(sp.diff(S[p, i], (X, Y, Z)[p]) for p in range(3)) for i in range(3)])
+    u_cyl = (Q * u.subs(cart)).applyfunc(sp.expand)
+    grad = _increments.gradient(dict(zip("rtz", u_cyl, strict=True)), r, th, z)
+    expected_grad = Q * H.subs(cart) * Q.T
+    S_cyl = Q * S.subs(cart) * Q.T
+    shared_div = _increments.divergence(
+        {(a, b): S_cyl[m, k] for m, a in enumerate("rtz") for k, b in enumerate("rtz")}, r, th, z
+    )
+    expected_div = Q * div.subs(cart)
+    rng = np.random.default_rng(7)
+    for _ in range(3):
+        at = {r: rng.uniform(0.5, 2.0), th: rng.uniform(0, 6.28), z: rng.uniform(-1, 1)}
+        for m, a in enumerate("rtz"):
+            for k, b in enumerate("rtz"):
+                assert float(grad[(a, b)].subs(at)) == pytest.approx(
+                    float(expected_grad[m, k].subs(at)), abs=1e-12
+                )
+            assert float(shared_div[a].subs(at)) == pytest.approx(float(expected_div[m].subs(at)), abs=1e-11)

@@ -206,3 +206,37 @@ def test_the_reported_cases() -> None:
     with pytest.raises(OverflowError, match="t="):
         rod.walls_stress(1e200, "neo-hookean", 1e200)
     assert np.all(np.isfinite(rod.walls_stress(np.logspace(-100, 100, 50), "hooke", 1.0)))
+
+
+def test_inverting_a_law_from_a_hint_gives_the_root_without_one() -> None:
+    # the stress-law inversion inside ODE right-hand sides starts at the last stretch; near or far,
+    # or where the law fails at the hint, the root is the one the unhinted search finds
+    import math
+
+    from morphosym._numeric import invert_increasing
+
+    def neo(a):
+        return a**2 - 1 / a
+
+    rng = np.random.default_rng(1)
+    for stress in rng.uniform(-5.0, 20.0, 40):
+        plain = invert_increasing(neo, stress)
+        assert neo(plain) == pytest.approx(stress, rel=1e-13, abs=1e-13)
+        for hint in (plain * (1 + 1e-9), plain * 0.97, plain * 3.0, 1e-3, 50.0):
+            assert invert_increasing(neo, stress, hint) == pytest.approx(plain, rel=4e-15)
+
+    def bounded(a):  # defined only below a lock (a Gent-like limit): raises beyond it
+        if a >= 3.0:
+            raise ValueError("math domain error")
+        return math.log(a) - math.log((3.0 - a) / 2.0)
+
+    def locked(a):  # not finite beyond the lock
+        return math.nan if a >= 3.0 else math.log(a) - math.log((3.0 - a) / 2.0)
+
+    def steep(a):
+        return math.expm1(5.0 * (a - 1.0))
+
+    for law, stress in ((bounded, 0.3), (locked, 0.3), (steep, 2.0)):
+        plain = invert_increasing(law, stress)
+        for hint in (3.5, 150.0, 1e-6):  # in the failing region, or far from the root
+            assert invert_increasing(law, stress, hint) == pytest.approx(plain, rel=4e-15), (law, hint)

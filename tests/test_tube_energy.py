@@ -227,6 +227,7 @@ def test_the_incremental_stress_holds_every_nonzero_modulus_of_the_energy() -> N
     moduli, _ = _general.moduli_3d(_general.material(W).energy)
     named = dict(zip(incremental.MODULI, (float(m) for m in moduli(at, az)), strict=True))
     axes = "rtz"
+    tensor = np.zeros((3, 3, 3, 3))
     for p, i, q, j in np.ndindex(3, 3, 3, 3):
         value = float(alpha[p] * alpha[q] * sp.diff(w, F[i, p], F[j, q]).subs(point))
         name = _increments.modulus_name(axes[p], axes[i], axes[q], axes[j])
@@ -234,6 +235,18 @@ def test_the_incremental_stress_holds_every_nonzero_modulus_of_the_energy() -> N
             assert abs(value) < 1e-12, (axes[p], axes[i], axes[q], axes[j], value)
         else:
             assert value == pytest.approx(named[name], rel=1e-12), name
+        tensor[p, i, q, j] = value
+    # and the stress law built from the names is the full contraction ṡ_pi = A_piqj ∂u_j/∂x_q + p̄ ∂u_p/∂x_i
+    # − ṗ δ_pi of that tensor, at a drawn gradient (every modulus distinct here: a swapped or dropped
+    # name in any of the nine components fails)
+    rng = np.random.default_rng(20261222)
+    gradient = rng.uniform(-1.0, 1.0, (3, 3))  # [j, q] = ∂u_j/∂x_q
+    pbar, pdot = 0.7, -0.4
+    grad = {(axes[j], axes[q]): float(gradient[j, q]) for j in range(3) for q in range(3)}
+    built = _increments.nominal_stress(grad, named, pbar, pdot)
+    full = np.einsum("piqj,jq->pi", tensor, gradient) + pbar * gradient - pdot * np.eye(3)
+    for p, i in np.ndindex(3, 3):
+        assert float(built[(axes[p], axes[i])]) == pytest.approx(full[p, i], rel=1e-12, abs=1e-12), (p, i)
 
 
 def test_neo_hookean_buckling_through_the_general_moduli_is_the_closed_path() -> None:
