@@ -143,7 +143,12 @@ def _simulate(
     reached = states.shape[1]
     g = np.full(times.shape, np.nan)
     g[:reached] = states[0]
-    a = np.array([_elastic_stretch(model, control, value, x) if np.isfinite(x) else np.nan for x in g])
+    # α along the solution, each inversion started at the one before (as inside the right-hand side)
+    a = np.full(times.shape, np.nan)
+    for index, x in enumerate(g):
+        if np.isfinite(x):
+            before = a[index - 1] if index and np.isfinite(a[index - 1]) else None
+            a[index] = _elastic_stretch(model, control, value, x, before)
     out = {
         "g": g,
         "alpha": a,
