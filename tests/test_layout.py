@@ -140,3 +140,17 @@ def test_the_floor_test_sees_an_arrow_back_up() -> None:
     """A check of the check: the record machinery importing a face is an arrow back up."""
     assert _floor("morphosym._derivation") < _floor("morphosym.faces.outline")
     assert _floor("morphosym.tube.layers") < _floor("morphosym.verification")
+
+
+def test_every_expression_is_compiled_by_the_one_wrapper() -> None:
+    # _numeric.lambdified is the one place that compiles SymPy (common subexpressions, a Piecewise
+    # outside numpy evaluated lazily): no module calls sympy's lambdify around it
+    package = Path(morphosym.__file__).parent
+    calls = [
+        f"{path.relative_to(package)}:{number}"
+        for path in sorted(package.rglob("*.py"))
+        if path.name != "_numeric.py"
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1)
+        if re.search(r"\b(sp|sympy)\.lambdify\(|^\s*from sympy import .*\blambdify\b", line)
+    ]
+    assert calls == []

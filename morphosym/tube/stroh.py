@@ -28,6 +28,7 @@ import sympy as sp
 from .._checks import Residual
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
+from .._numeric import lambdified
 from ..notation import latex
 from ..symbols import r
 from ._common import (
@@ -350,7 +351,7 @@ def _compile(result: sp.Basic, definitions: tuple[tuple[sp.Basic, sp.Basic], ...
     leftover = matrix.free_symbols & set(named) | (matrix.free_symbols - {n_fold, *moduli, pbar})
     if leftover:
         raise RuntimeError(f"T.12's G has symbols its steps do not define: {sorted(map(str, leftover))}")
-    return sp.lambdify((n_fold, *moduli, pbar), sp.simplify(matrix).tolist(), module)
+    return lambdified((n_fold, *moduli, pbar), sp.simplify(matrix).tolist(), module)
 
 
 def stroh_matrix(n: float, moduli: Sequence[float], pbar: float) -> np.ndarray:

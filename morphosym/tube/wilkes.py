@@ -23,6 +23,7 @@ import sympy as sp
 from .._checks import Residual
 from .._checks import sampled_check as _check
 from .._derivation import Derivation, Step, chapter
+from .._numeric import lambdified
 from ..symbols import C_wilkes as C_
 from ..symbols import (
     Omega_of,
@@ -71,7 +72,7 @@ def _run_roots(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
 def _residual() -> tuple[list[sp.Symbol], Callable[..., Any]]:
     _, residual = _system()
     symbols = sorted(residual.free_symbols, key=str)
-    return symbols, sp.lambdify(symbols, residual, "mpmath", cse=True)
+    return symbols, lambdified(symbols, residual, "mpmath")
 
 
 def _run_radial(d: Derivation, p: Mapping[str, float]) -> tuple[Any, Any]:
@@ -309,7 +310,7 @@ def _field() -> dict[str, Any]:
     )
     tractions = [(s("r", i) / m).xreplace(at) for i, m in zip("rtz", modes, strict=True)]
     rows = sp.Matrix([[sp.diff(t, c) for c in C] for t in tractions])
-    at_radius = sp.lambdify((r, k, mu, lam), rows, "mpmath", cse=True)
+    at_radius = lambdified((r, k, mu, lam), rows, "mpmath")
 
     def compiled(a: Any, b: Any, k: Any, mu: Any, lam: Any) -> list[list[Any]]:
         """The tractions' rows at the inner face, then at the outer face."""
