@@ -202,39 +202,22 @@ def umat_ring(
     (morphosym.fe.RingSolution, tuple)
         The solution, and the residual norms of each increment's Newton iterations.
     """
-    import math
-
     from ..fe._engine import felupe
-    from ..fe._tube import RingSolution, _bounds, _direction, _mesh
+    from ..fe._tube import _bounds, _growth, _ring, _solution
 
     fem = felupe()
-    span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
-    mesh = _mesh(fem, A, H, B, radial, angular, span)
-    region = fem.RegionQuad(mesh)
-    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
-    R = np.hypot(X[0], X[1])
-    c, s = X[0] / R, X[1] / R
-    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
-    in_inner = np.broadcast_to(centre < H, R.shape)
+    geometry = _ring(fem, A, H, B, radial, opened)
+    X = geometry.X
     scale = max(mu_inner, mu_outer)
-    props = np.zeros((2, *R.shape))
-    props[0] = np.where(in_inner, mu_inner / scale, mu_outer / scale)
+    props = np.zeros((2, *X.shape[1:]))
+    props[0] = np.where(geometry.in_inner, mu_inner / scale, mu_outer / scale)
     ratio = bulk / scale
 
     def growth(fraction: float) -> np.ndarray:
-        def part(i: int) -> np.ndarray:
-            return np.where(in_inner, 1 + fraction * (inner[i] - 1), 1 + fraction * (outer[i] - 1))
+        return _growth(geometry, inner, outer, fraction)
 
-        g_r, g_t, g_z = part(0), part(1), part(2)
-        G = np.zeros((3, 3, *R.shape))
-        G[0, 0] = g_r * c * c + g_t * s * s
-        G[1, 1] = g_r * s * s + g_t * c * c
-        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
-        G[2, 2] = g_z
-        return G
-
-    field = fem.FieldsMixed(region, n=3, planestrain=True)
-    bounds = _bounds(fem, field, mesh.points, A, opened)
+    field = fem.FieldsMixed(geometry.region, n=3, planestrain=True)
+    bounds = _bounds(fem, field, geometry.mesh.points, A, opened)
     isochoric = umat_material(material, 0.0, props)
     norms: list[tuple[float, ...]] = []
     solid = None
@@ -254,30 +237,9 @@ def umat_ring(
             solid = fem.SolidBody(mixed, field)
         else:
             solid.umat = mixed
-        solid.results.statevars = G.reshape(9, *R.shape).copy()
+        solid.results.statevars = G.reshape(9, *X.shape[1:]).copy()
         norms.append(tuple(_solve(fem, field, solid, bounds, ratio)))
     assert solid is not None
     sigma = scale * solid.evaluate.cauchy_stress(field)
-    x = X + field[0].interpolate()[:2]
-    r = np.hypot(x[0], x[1])
-    cc, ss = x[0] / r, x[1] / r
-    hoop = ss * ss * sigma[0, 0] + cc * cc * sigma[1, 1] - 2 * ss * cc * sigma[0, 1]
-    radial_stress = cc * cc * sigma[0, 0] + ss * ss * sigma[1, 1] + 2 * ss * cc * sigma[0, 1]
-    points = mesh.points
-    current = points + field[0].values[:, :2]
-    inner_face = np.isclose(np.hypot(points[:, 0], points[:, 1]), A)
-    turn, straightness = _direction(points, current, math.pi / 2)
-    radii = np.unique(np.round(np.hypot(points[:, 0], points[:, 1]), 12))
-    h = max(float(np.max(np.diff(radii))), B * span / angular)
-    solution = RingSolution(
-        a=float(np.mean(np.hypot(current[inner_face, 0], current[inner_face, 1]))),
-        radius=r.mean(axis=0),
-        hoop=hoop.mean(axis=0),
-        radial=radial_stress.mean(axis=0),
-        axial=sigma[2, 2].mean(axis=0),
-        row=np.repeat(np.arange(radial), angular),
-        kappa=turn / (math.pi / 2),
-        straightness=straightness,
-        size=float(h),
-    )
+    solution = _solution(geometry, field, sigma, A, B)
     return solution, tuple(norms)

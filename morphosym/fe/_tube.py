@@ -102,6 +102,80 @@ def _bounds(fem: Any, field: Any, points: np.ndarray, A: float, opened: bool) ->
     return bounds
 
 
+@dataclass(frozen=True)
+class _Ring:
+    """The ring's mesh and the quantities at its quadrature points that both drivers use (the
+    native material of :func:`ring` and the UMAT of ``export``): reference points X, the polar
+    frame (c, s) = (cos Θ, sin Θ) and which points lie in the inner layer."""
+
+    mesh: Any
+    region: Any
+    X: np.ndarray
+    c: np.ndarray
+    s: np.ndarray
+    centre: np.ndarray
+    in_inner: np.ndarray
+    span: float
+    angular: int
+    radial: int
+
+
+def _ring(fem: Any, A: float, H: float, B: float, radial: int, opened: bool) -> _Ring:
+    """The quarter ring (or the half ring, cut open), 2·radial (4·radial) cells around."""
+    span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
+    mesh = _mesh(fem, A, H, B, radial, angular, span)
+    region = fem.RegionQuad(mesh)
+    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
+    R = np.hypot(X[0], X[1])
+    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
+    in_inner = np.broadcast_to(centre < H, R.shape)
+    return _Ring(mesh, region, X, X[0] / R, X[1] / R, centre, in_inner, span, angular, radial)
+
+
+def _growth(ring: _Ring, inner: Sequence[float], outer: Sequence[float], fraction: float) -> np.ndarray:
+    """G at the quadrature points, ``fraction`` of the way from 1 to each layer's (γ_r, γ_θ, γ_z),
+    in the Cartesian axes: shape (3, 3, points, cells)."""
+
+    def part(i: int) -> np.ndarray:
+        return np.where(ring.in_inner, 1 + fraction * (inner[i] - 1), 1 + fraction * (outer[i] - 1))
+
+    c, s = ring.c, ring.s
+    g_r, g_t, g_z = part(0), part(1), part(2)
+    G = np.zeros((3, 3, *c.shape))
+    G[0, 0] = g_r * c * c + g_t * s * s
+    G[1, 1] = g_r * s * s + g_t * c * c
+    G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
+    G[2, 2] = g_z
+    return G
+
+
+def _solution(ring: _Ring, field: Any, sigma: np.ndarray, A: float, B: float) -> RingSolution:
+    """The cell averages of the polar stresses, the inner radius and the cut's direction of a solved
+    ring (``sigma`` the Cauchy stress at the quadrature points)."""
+    points = ring.mesh.points
+    x = ring.X + field[0].interpolate()[:2]
+    r = np.hypot(x[0], x[1])
+    cc, ss = x[0] / r, x[1] / r
+    hoop = ss * ss * sigma[0, 0] + cc * cc * sigma[1, 1] - 2 * ss * cc * sigma[0, 1]
+    radial_stress = cc * cc * sigma[0, 0] + ss * ss * sigma[1, 1] + 2 * ss * cc * sigma[0, 1]
+    current = points + field[0].values[:, :2]
+    inner_face = np.isclose(np.hypot(points[:, 0], points[:, 1]), A)
+    turn, straightness = _direction(points, current, math.pi / 2)
+    radii = np.unique(np.round(np.hypot(points[:, 0], points[:, 1]), 12))
+    h = max(float(np.max(np.diff(radii))), B * ring.span / ring.angular)  # the longest cell edge
+    return RingSolution(
+        a=float(np.mean(np.hypot(current[inner_face, 0], current[inner_face, 1]))),
+        radius=r.mean(axis=0),
+        hoop=hoop.mean(axis=0),
+        radial=radial_stress.mean(axis=0),
+        axial=sigma[2, 2].mean(axis=0),
+        row=np.repeat(np.arange(ring.radial), ring.angular),
+        kappa=turn / (math.pi / 2),
+        straightness=straightness,
+        size=float(h),
+    )
+
+
 def ring(
     A: float,
     H: float,
@@ -149,37 +223,19 @@ def ring(
     if not isinstance(opened, (bool, np.bool_)):
         raise ValueError(f"opened must be True or False, got {opened!r}")
     increments = count("increments", increments, 1)
-    span, angular = (math.pi, 4 * radial) if opened else (math.pi / 2, 2 * radial)
-    mesh = _mesh(fem, A_, H_, B_, radial, angular, span)
-    region = fem.RegionQuad(mesh)
-    X = fem.Field(region, dim=2, values=mesh.points).interpolate()
-    R = np.hypot(X[0], X[1])
-    c, s = X[0] / R, X[1] / R
-    centre = np.hypot(*mesh.points[mesh.cells].mean(axis=1).T)
-    in_inner = np.broadcast_to(centre < H_, R.shape)
+    geometry = _ring(fem, A_, H_, B_, radial, opened)
     scale = max(moduli)  # solved in units of the larger modulus
-    mu = np.where(centre < H_, moduli[0], moduli[1])[None, :] / scale
-    points = mesh.points
+    mu = np.where(geometry.centre < H_, moduli[0], moduli[1])[None, :] / scale
+    points = geometry.mesh.points
     growth_mixed(mu * scale, bulk, np.eye(3))  # validates bulk before any work
     ratio = float(bulk) / scale
 
     def growth(fraction: float) -> np.ndarray:
-        def part(i: int) -> np.ndarray:
-            return np.where(
-                in_inner, 1 + fraction * (grown["inner"][i] - 1), 1 + fraction * (grown["outer"][i] - 1)
-            )
-
-        g_r, g_t, g_z = part(0), part(1), part(2)
-        G = np.zeros((3, 3, *R.shape))
-        G[0, 0] = g_r * c * c + g_t * s * s
-        G[1, 1] = g_r * s * s + g_t * c * c
-        G[0, 1] = G[1, 0] = (g_r - g_t) * c * s
-        G[2, 2] = g_z
-        return G
+        return _growth(geometry, grown["inner"], grown["outer"], fraction)
 
     context = f"ring(A={A!r}, H={H!r}, B={B!r}, inner={inner!r}, outer={outer!r}, opened={opened!r})"
     while True:  # growth stepped in increments, halved where Newton fails, down to 1/64
-        field = fem.FieldsMixed(region, n=3, planestrain=True)
+        field = fem.FieldsMixed(geometry.region, n=3, planestrain=True)
         bounds = _bounds(fem, field, points, A_, opened)
         solid = fem.SolidBody(growth_mixed(mu, ratio, np.eye(3)), field)
         try:
@@ -192,24 +248,4 @@ def ring(
                 raise
             increments *= 2
     sigma = scale * solid.evaluate.cauchy_stress(field)
-    x = X + field[0].interpolate()[:2]
-    r = np.hypot(x[0], x[1])
-    cc, ss = x[0] / r, x[1] / r
-    hoop = ss * ss * sigma[0, 0] + cc * cc * sigma[1, 1] - 2 * ss * cc * sigma[0, 1]
-    radial_stress = cc * cc * sigma[0, 0] + ss * ss * sigma[1, 1] + 2 * ss * cc * sigma[0, 1]
-    current = points + field[0].values[:, :2]
-    inner_face = np.isclose(np.hypot(points[:, 0], points[:, 1]), A_)
-    turn, straightness = _direction(points, current, math.pi / 2)
-    radii = np.unique(np.round(np.hypot(points[:, 0], points[:, 1]), 12))
-    h = max(float(np.max(np.diff(radii))), B_ * span / angular)  # the longest cell edge
-    return RingSolution(
-        a=float(np.mean(np.hypot(current[inner_face, 0], current[inner_face, 1]))),
-        radius=r.mean(axis=0),
-        hoop=hoop.mean(axis=0),
-        radial=radial_stress.mean(axis=0),
-        axial=sigma[2, 2].mean(axis=0),
-        row=np.repeat(np.arange(radial), angular),
-        kappa=turn / (math.pi / 2),
-        straightness=straightness,
-        size=float(h),
-    )
+    return _solution(geometry, field, sigma, A_, B_)
