@@ -39,6 +39,7 @@ from ..symbols import (
     mu,
     r,
 )
+from . import _increments
 
 __all__ = ["wilkes_buckling", "wilkes_determinant"]
 
@@ -274,32 +275,21 @@ def _field() -> dict[str, Any]:
     laplacian = sp.diff(r * sp.diff(omega, r), r) / r + sp.diff(omega, theta, 2) / r**2 + sp.diff(omega, z, 2)
     double_curl = [*grad(sp.diff(omega, z))[:2], grad(sp.diff(omega, z))[2] - laplacian]
     u_r, u_t, u_z = (p + q + s for p, q, s in zip(grad(chi), curl_psi, double_curl, strict=True))
-    gradient = {
-        ("r", "r"): sp.diff(u_r, r),
-        ("r", "t"): (sp.diff(u_r, theta) - u_t) / r,
-        ("r", "z"): sp.diff(u_r, z),
-        ("t", "r"): sp.diff(u_t, r),
-        ("t", "t"): (sp.diff(u_t, theta) + u_r) / r,
-        ("t", "z"): sp.diff(u_t, z),
-        ("z", "r"): sp.diff(u_z, r),
-        ("z", "t"): sp.diff(u_z, theta) / r,
-        ("z", "z"): sp.diff(u_z, z),
-    }
+    # the field equations of the increments, as T.8's 3D system writes them (:mod:`._increments`),
+    # with the neo-Hookean moduli A_piqj = µ δ_ij B_pq: A_pipi = µ b_p, every other one zero
+    gradient = _increments.gradient({"r": u_r, "t": u_t, "z": u_z}, r, theta, z)
     stretch = {"r": b1, "t": b1, "z": b3}
-
-    def s(p: str, i: str) -> sp.Expr:  # ṡ_pi = µ b_p ∂u_i/∂x_p + p̄ ∂u_p/∂x_i − ṗ δ_pi
-        return mu * stretch[p] * gradient[(i, p)] + pbar * gradient[(p, i)] - (pdot if p == i else 0)
-
+    moduli = dict.fromkeys(_increments.MODULI, sp.S.Zero)
+    for p_ in "rtz":
+        for i_ in "rtz":
+            moduli[_increments.modulus_name(p_, i_, p_, i_)] = mu * stretch[p_]
+    # ṡ_pi = µ b_p ∂u_i/∂x_p + p̄ ∂u_p/∂x_i − ṗ δ_pi
+    stress = _increments.nominal_stress(gradient, moduli, pbar, pdot)
+    divergence = _increments.divergence(stress, r, theta, z)
     residual = [
-        sp.diff(s("r", "r"), r)
-        + sp.diff(s("t", "r"), theta) / r
-        + sp.diff(s("z", "r"), z)
-        + (s("r", "r") - s("t", "t")) / r,
-        sp.diff(s("r", "t"), r)
-        + sp.diff(s("t", "t"), theta) / r
-        + sp.diff(s("z", "t"), z)
-        + (s("r", "t") + s("t", "r")) / r,
-        sp.diff(s("r", "z"), r) + sp.diff(s("t", "z"), theta) / r + sp.diff(s("z", "z"), z) + s("r", "z") / r,
+        divergence["r"],
+        divergence["t"],
+        divergence["z"],
         gradient[("r", "r")] + gradient[("t", "t")] + gradient[("z", "z")],
     ]
     at = {theta: sp.Rational(1, 3), z: sp.Rational(1, 5) / k}  # a generic point: the mode divides out
@@ -308,7 +298,7 @@ def _field() -> dict[str, Any]:
         sp.sin(theta) * sp.sin(k * z),
         sp.cos(theta) * sp.cos(k * z),
     )
-    tractions = [(s("r", i) / m).xreplace(at) for i, m in zip("rtz", modes, strict=True)]
+    tractions = [(stress[("r", i)] / m).xreplace(at) for i, m in zip("rtz", modes, strict=True)]
     rows = sp.Matrix([[sp.diff(t, c) for c in C] for t in tractions])
     at_radius = lambdified((r, k, mu, lam), rows, "mpmath")
 
